@@ -1,0 +1,20 @@
+"""The console entry point: the :data:`cli.app.main` group with every command added.
+
+Each command module imports :data:`cli.app.main` and adds its commands; importing them
+here is what makes ``kr --help`` list them all.
+"""
+
+from __future__ import annotations
+
+from cli.app import main
+
+__all__ = ["main", "run"]
+
+
+def run() -> None:
+    """Run ``kr`` on ``sys.argv`` (the console script)."""
+    main(prog_name="kr")
+
+
+if __name__ == "__main__":
+    run()

@@ -1,0 +1,1 @@
+"""The assembly knowledge base, built on :mod:`frames` and :mod:`rules`."""

@@ -1,0 +1,141 @@
+"""The one tolerance policy of the project: linear and angular, and the tests built on it.
+
+Glossary: ``u``, ``v`` direction vectors (any length, not zero); ``p`` a point;
+``a`` an axis direction; ``tol`` a :class:`Tolerance`.
+
+- :class:`Tolerance` -- the linear (length units of the file) and angular (radians)
+  tolerances; an assembly file may override either (``tolerance:`` key).
+- :data:`DEFAULT` -- the project's defaults.
+- :func:`unit` -- normalise, refusing a (near) zero vector.
+- :func:`is_parallel`, :func:`is_perpendicular` -- directions compared up to sign,
+  because a constraint vector's sign carries no meaning.
+- :func:`is_same_direction`, :func:`is_opposite` -- where the sign does matter
+  (outward normals of faces in contact, a shaft pointing into a hole).
+- :func:`is_point_on_line`, :func:`is_coaxial` -- axis positions, which the paper
+  ignores and we do not.
+
+Every geometric comparison in ``kr`` goes through these functions, so that changing
+the policy (say, relative instead of absolute lengths) happens here and nowhere else.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+__all__ = [
+    "Tolerance",
+    "DEFAULT",
+    "unit",
+    "is_zero",
+    "is_parallel",
+    "is_perpendicular",
+    "is_same_direction",
+    "is_opposite",
+    "is_point_on_line",
+    "is_coaxial",
+    "distance_point_to_line",
+    "angle_between",
+]
+
+
+@dataclass(frozen=True)
+class Tolerance:
+    """Absolute tolerances: ``linear`` in the file's length unit, ``angular`` in radians.
+
+    Two directions are parallel when the sine of the angle between them is at most
+    ``angular``; two points coincide when they are at most ``linear`` apart.
+    """
+
+    linear: float = 1.0e-6
+    angular: float = 1.0e-6
+
+    def __post_init__(self) -> None:
+        for name in ("linear", "angular"):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and np.isfinite(value) and value > 0):
+                raise ValueError(f"tolerance {name} must be a positive number, got {value!r}")
+
+
+DEFAULT = Tolerance()
+
+
+def _vec(v: ArrayLike) -> np.ndarray:
+    return np.asarray(v, dtype=np.float64).reshape(3)
+
+
+def unit(v: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
+    """Return ``v`` scaled to length 1; raise ``ValueError`` for a vector shorter than ``tol.linear``."""
+    arr = _vec(v)
+    norm = float(np.linalg.norm(arr))
+    if norm <= tol.linear:
+        raise ValueError(f"expected a non-zero vector, got {arr.tolist()!r}")
+    return arr / norm
+
+
+def is_zero(v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
+    """Is ``v`` no longer than the linear tolerance?"""
+    return float(np.linalg.norm(_vec(v))) <= tol.linear
+
+
+def _sin_cos(u: ArrayLike, v: ArrayLike) -> tuple[float, float]:
+    a = _vec(u)
+    b = _vec(v)
+    na = np.linalg.norm(a)
+    nb = np.linalg.norm(b)
+    if na == 0.0 or nb == 0.0:
+        raise ValueError("direction vectors must not be zero")
+    a = a / na
+    b = b / nb
+    return float(np.linalg.norm(np.cross(a, b))), float(np.dot(a, b))
+
+
+def is_parallel(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
+    """Are ``u`` and ``v`` parallel or anti-parallel (sign ignored)?"""
+    sin, _ = _sin_cos(u, v)
+    return sin <= tol.angular
+
+
+def is_perpendicular(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
+    """Are ``u`` and ``v`` at right angles?"""
+    _, cos = _sin_cos(u, v)
+    return abs(cos) <= tol.angular
+
+
+def is_same_direction(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
+    """Do ``u`` and ``v`` point the same way (sign counts)?"""
+    sin, cos = _sin_cos(u, v)
+    return sin <= tol.angular and cos > 0.0
+
+
+def is_opposite(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
+    """Do ``u`` and ``v`` point opposite ways (outward normals of faces in contact)?"""
+    sin, cos = _sin_cos(u, v)
+    return sin <= tol.angular and cos < 0.0
+
+
+def angle_between(u: ArrayLike, v: ArrayLike) -> float:
+    """The angle between two directions in radians, in [0, pi], stable near 0 and pi."""
+    sin, cos = _sin_cos(u, v)
+    return float(np.arctan2(sin, cos))
+
+
+def distance_point_to_line(p: ArrayLike, point: ArrayLike, a: ArrayLike) -> float:
+    """Distance from ``p`` to the line through ``point`` along direction ``a``."""
+    d = unit(a)
+    w = _vec(p) - _vec(point)
+    return float(np.linalg.norm(w - np.dot(w, d) * d))
+
+
+def is_point_on_line(p: ArrayLike, point: ArrayLike, a: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
+    """Is ``p`` within ``tol.linear`` of the line through ``point`` along ``a``?"""
+    return distance_point_to_line(p, point, a) <= tol.linear
+
+
+def is_coaxial(
+    p1: ArrayLike, a1: ArrayLike, p2: ArrayLike, a2: ArrayLike, tol: Tolerance = DEFAULT
+) -> bool:
+    """Are the lines (p1, a1) and (p2, a2) the same line (directions up to sign)?"""
+    return is_parallel(a1, a2, tol) and is_point_on_line(p2, p1, a1, tol)

@@ -1,0 +1,9 @@
+"""Shared test settings: hypothesis runs derandomised in CI so a failure reproduces."""
+
+import os
+
+from hypothesis import settings
+
+settings.register_profile("ci", derandomize=True, deadline=None, max_examples=100)
+settings.register_profile("dev", deadline=None)
+settings.load_profile("ci" if os.environ.get("CI") else "dev")
