@@ -192,7 +192,7 @@ class GroupIndex:
         self.graph = graph
         self.joining = joining
         self.stationary = frozenset(stationary)
-        for body in sorted(self.stationary - set(graph), key=repr):
+        for body in sorted((b for b in self.stationary if b not in graph), key=repr):
             check_body(graph, body, "stationary")
         self._group: dict[BodyName, Group] = {}
         self._neighbours: dict[Group, tuple[Group, ...]] = {}
