@@ -38,7 +38,7 @@ def stack(n: int) -> tuple[nx.MultiGraph, str, set[str]]:
 
 
 def grid(n: int) -> tuple[nx.MultiGraph, str, set[str]]:
-    """A square grid of about ``n`` blocks; returns the graph, the middle body, the stationary set."""
+    """A grid of about ``n`` blocks; returns the graph, the middle body, the stationary set."""
     side = math.isqrt(n)
     name = [[f"B{r}_{c}" for c in range(side)] for r in range(side)]
     graph = nx.MultiGraph()

@@ -78,7 +78,9 @@ class _Ranking:
         self.adjacent.append(tuple(found))
 
 
-def _root(graph: nx.Graph, body: BodyName, stationary: Iterable[BodyName]) -> tuple[GroupIndex, Group]:
+def _root(
+    graph: nx.Graph, body: BodyName, stationary: Iterable[BodyName]
+) -> tuple[GroupIndex, Group]:
     index = GroupIndex(graph, stationary)
     check_body(graph, body)
     return index, index.group_of(body)
@@ -113,7 +115,9 @@ def _breadth_first(index: GroupIndex, root: Group) -> Iterator[Group]:
         rank += 1
 
 
-def set_order_key(groups: Iterable[Group], rank: Mapping[Group, int]) -> tuple[int, tuple[int, ...]]:
+def set_order_key(
+    groups: Iterable[Group], rank: Mapping[Group, int]
+) -> tuple[int, tuple[int, ...]]:
     """Sort key of a candidate set: its number of nodes, then its members' sorted ranks.
 
     Example

@@ -156,8 +156,11 @@ def test_nodes_are_the_simple_paths(problem):
     graph, body, stationary = problem
     root = contact_tree(graph, body, stationary)
     contracted = contracted_graph(graph, stationary)
-    expected = sorted(simple_paths(contracted, (root.group,)), key=lambda p: [sorted(g) for g in p])
-    found = sorted((node.path for node in walk(root)), key=lambda p: [sorted(g) for g in p])
+    def by_names(path):
+        return [sorted(group) for group in path]
+
+    expected = sorted(simple_paths(contracted, (root.group,)), key=by_names)
+    found = sorted((node.path for node in walk(root)), key=by_names)
     assert found == expected
 
 

@@ -110,7 +110,8 @@ def test_bounds(kwargs, expected):
 @pytest.mark.parametrize(
     ("kwargs", "error", "match"),
     [
-        ({"body": "B9"}, UnknownBodyError, r"body: expected a body of the contact graph, got 'B9'"),
+        ({"body": "B9"}, UnknownBodyError,
+         r"body: expected a body of the contact graph, got 'B9'"),
         ({"stationary": {"Q"}}, UnknownBodyError, r"stationary: .* got 'Q'"),
         ({"max_size": 0}, BoundError, r"max_size: expected None or an int >= 1, got 0"),
         ({"limit": -2}, BoundError, r"limit: expected None or an int >= 0, got -2"),
@@ -177,8 +178,10 @@ def reference_order(graph, body, stationary):
     root = group[body]
     if root not in contracted:
         return []
-    names = lambda ns: sorted(ns, key=lambda g: sorted(g))  # noqa: E731
-    ranked = [root] + [v for _, v in nx.bfs_edges(contracted, root, sort_neighbors=names)]
+    def by_names(groups):
+        return sorted(groups, key=sorted)
+
+    ranked = [root] + [v for _, v in nx.bfs_edges(contracted, root, sort_neighbors=by_names)]
     rank = {g: i for i, g in enumerate(ranked)}
     others = ranked[1:]
     sets = [
@@ -210,7 +213,7 @@ def test_bounds_cut_the_full_order(problem, max_size, limit):
     """Bounded orders are the full order filtered by size, then cut to the limit."""
     graph, body, stationary = problem
     full = list(cooperative_order(graph, body, stationary))
-    groups = {g: len(g) for g in breadth_first_groups(graph, body, stationary)}
+    groups = list(breadth_first_groups(graph, body, stationary))
     bounded = list(cooperative_order(graph, body, stationary, max_size=max_size, limit=limit))
 
     def nodes(bodies):
