@@ -83,6 +83,18 @@ def test_plain_graph_is_accepted():
     assert attached_groups(graph) == [frozenset({"A", "B"}), frozenset({"C"})]
 
 
+def test_self_loops_are_ignored():
+    """A body in contact with itself neither joins nor neighbours anything."""
+    graph = nx.MultiGraph()
+    graph.add_edge("A", "A", kind="against")
+    graph.add_edge("A", "A", kind="attached")
+    graph.add_edge("A", "B", kind="fit")
+    index = GroupIndex(graph)
+    assert attached_groups(graph) == [frozenset({"A"}), frozenset({"B"})]
+    assert index.neighbours(index.group_of("A")) == (frozenset({"B"}),)
+    assert contracted_graph(graph).number_of_edges() == 1
+
+
 @given(contact_graphs())
 def test_groups_partition_the_bodies(graph):
     """Every body is in exactly one group, and each group is a joining component."""
