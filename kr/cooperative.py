@@ -1,4 +1,4 @@
-"""The cooperative search order: which sets of bodies to try moving together (paper 8.2, Fig. 17).
+"""The cooperative search order: the sets of bodies to try moving together (paper 8.2, Fig. 17).
 
 When a body cannot make a motion alone, it is tried together with its neighbours, the
 fewest bodies first, in breadth-first order. Attached groups count as one node,
@@ -19,8 +19,9 @@ The order is a pure function of the graph, the target and the stationary set:
    node (rank 0), visiting the neighbours of each node sorted by
    :func:`kr.groups.group_key` and never passing through a stationary node. This is the
    order in which the nodes first appear in a breadth-first walk of the graph-to-tree
-   expansion (:mod:`kr.contact_tree`, Fig. 18), whose rooted subtrees are exactly the
-   candidates.
+   expansion (:mod:`kr.contact_tree`, Fig. 18); the groups met on a rooted subtree of
+   that expansion avoiding its stationary leaves form a candidate, and every candidate
+   is met so.
 2. Sort the candidates by ``(number of nodes, sorted tuple of their ranks)``; tuples are
    compared lexicographically. Each candidate appears once.
 
