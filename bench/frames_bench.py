@@ -1,0 +1,128 @@
+"""Benchmark of the frame system against plain nested dicts, measured in the same run.
+
+Builds N instance frames (default 100,000) under a 5-level ``ako`` chain
+(``level0`` <- ... <- ``level4`` <- instances) and times, each also on plain nested
+dicts doing the same job:
+
+- creation: ``net.instance(name, ako=("level4",), slots={"own": {"value": [i]}})``
+  against ``d[name] = {"ako": ("level4",), "own": (i,)}`` plus the inverse list;
+- own get: ``net.get(name, "own")`` against ``d[name]["own"]``;
+- inherited get: ``net.get(name, "top")`` (a value on ``level0``) against walking the
+  dicts' ako chain up to the first frame that has the slot;
+- frames of a kind: ``net.frames_of_kind("level0")`` against a breadth-first walk of the
+  dicts' inverse lists.
+
+Run by hand from the repository root (installed, or with ``PYTHONPATH=.``):
+``python bench/frames_bench.py [N]``. Prints seconds and the ratio
+frames / dicts for each; the aims are own get <= 5x and inherited get <= 20x.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable
+
+from frames import Network
+
+LEVELS = 5
+
+
+def _best(fn: Callable[[], object], repeat: int = 3) -> float:
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def _frames_build(n: int) -> Network:
+    net = Network()
+    net.generic("level0", slots={"top": {"value": ["from the top"]}})
+    for level in range(1, LEVELS):
+        net.generic(f"level{level}", ako=(f"level{level - 1}",))
+    for i in range(n):
+        net.instance(f"i{i}", ako=("level4",), slots={"own": {"value": [i]}})
+    return net
+
+
+def _dicts_build(n: int) -> dict[str, dict]:
+    d: dict[str, dict] = {"level0": {"ako": (), "instance": [], "top": ("from the top",)}}
+    for level in range(1, LEVELS):
+        d[f"level{level}"] = {"ako": (f"level{level - 1}",), "instance": []}
+        d[f"level{level - 1}"]["instance"].append(f"level{level}")
+    for i in range(n):
+        d[f"i{i}"] = {"ako": ("level4",), "instance": [], "own": (i,)}
+        d["level4"]["instance"].append(f"i{i}")
+    return d
+
+
+def _dict_inherited(d: dict[str, dict], name: str, slot: str) -> tuple:
+    frame = d[name]
+    while slot not in frame:
+        frame = d[frame["ako"][0]]
+    return frame[slot]
+
+
+def _dict_kind(d: dict[str, dict], kind: str) -> tuple:
+    seen: dict[str, None] = {}
+    todo = [kind]
+    while todo:
+        nxt = []
+        for name in todo:
+            for child in d[name]["instance"]:
+                if child not in seen:
+                    seen[child] = None
+                    nxt.append(child)
+        todo = nxt
+    return tuple(seen)
+
+
+def main(n: int = 100_000) -> None:
+    """Run every measurement and print a table of seconds and ratios."""
+    names = [f"i{i}" for i in range(n)]
+    rows = []
+
+    t_net = _best(lambda: _frames_build(n), repeat=1)
+    t_dict = _best(lambda: _dicts_build(n), repeat=1)
+    rows.append(("creation", t_net, t_dict))
+
+    net = _frames_build(n)
+    d = _dicts_build(n)
+    get = net.get
+
+    def own_net() -> None:
+        for name in names:
+            get(name, "own")
+
+    def own_dict() -> None:
+        for name in names:
+            d[name]["own"]
+
+    rows.append(("own get", _best(own_net), _best(own_dict)))
+
+    def inh_net() -> None:
+        for name in names:
+            get(name, "top")
+
+    def inh_dict() -> None:
+        for name in names:
+            _dict_inherited(d, name, "top")
+
+    rows.append(("inherited get", _best(inh_net), _best(inh_dict)))
+    assert get(names[-1], "top") == _dict_inherited(d, names[-1], "top")  # noqa: S101 -- a bench self-check
+
+    rows.append(("frames of a kind", _best(lambda: net.frames_of_kind("level0")), _best(lambda: _dict_kind(d, "level0"))))
+
+    print(f"frames benchmark: {n:,} instances under a {LEVELS}-level ako chain")
+    print(f"{'operation':<18}{'frames s':>12}{'dicts s':>12}{'ratio':>8}")
+    for label, a, b in rows:
+        print(f"{label:<18}{a:>12.4f}{b:>12.4f}{a / b:>8.1f}")
+    lookup = rows[1][2]
+    print(f"inherited get / one plain dict lookup: {rows[2][1] / lookup:.1f} (aim <= 20)")
+    print(f"own get / one plain dict lookup:       {rows[1][1] / lookup:.1f} (aim <= 5)")
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 100_000)
