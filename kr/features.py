@@ -52,7 +52,8 @@ class Feature:
     ``radius`` its disc; a face with neither is unbounded. Holes and shafts have a
     profile: ``radius`` (circular) or ``rect`` = (w, h), w along x (a key). Holes have
     ``depth`` and ``through``; shafts have ``length``. ``builtin`` marks the features
-    a shape brings with it.
+    a shape brings with it. ``source`` keeps ``at``, the axis and ``xdir`` as the file
+    gave them, so that writing the file back reproduces ``feature2body`` exactly.
     """
 
     object: str
@@ -66,6 +67,8 @@ class Feature:
     through: bool = False
     length: float | None = None
     builtin: bool = False
+    source: tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...] | None] | None = field(
+        default=None, compare=False)
     mark: Any = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
