@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
+from frames.errors import UnknownSlotError
 from frames.frame import AKO, INSTANCE, Source
 from frames.values import ANY, index_of, plain
 
@@ -111,7 +112,10 @@ class Queries:
         if slot in (AKO, INSTANCE):
             has = bool(f.instances) if slot == INSTANCE else bool(f.values.get(AKO))
             return Source("own", frame) if has else Source("none", None)
-        found = self._info(f, slot).found
+        info = self._info(f, slot)
+        if not info.known:
+            raise UnknownSlotError(f"{frame}.{slot}: expected a slot of {frame!r} or of its kinds, got {slot!r}")
+        found = info.found
         if found is None:
             return Source("none", None)
         return Source(found[0], found[1])
