@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from kr.errors import KRError, LoadError, Problem
+from kr.errors import LoadError, Problem, UnknownNameError
 from kr.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
 from kr.geometry import check_transform, transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.relation_check import check_relation
@@ -54,13 +54,6 @@ FIT_KINDS = ("circular", "restricted", "key")
 TASK_OPS = ("establish-against", "insert", "move", "break")
 #: Object and feature names: letters, digits, ``_`` and ``-``.
 NAME_PATTERN = re.compile(r"[A-Za-z0-9_-]+\Z")
-
-
-class UnknownNameError(KRError, KeyError):
-    """Raised when a model is asked for an object or feature it does not have."""
-
-    def __str__(self) -> str:
-        return str(self.args[0]) if self.args else ""
 
 
 class _ValueEq:

@@ -7,6 +7,10 @@ Every class derives from :class:`KRError`. The CLI reports any of them as bad in
 - :class:`KRError` -- the base class.
 - :class:`Problem` -- one thing wrong in an input, with its place (a mark) when known.
 - :class:`LoadError` -- an assembly file that cannot be loaded: every problem found in it.
+- :class:`UnknownNameError` -- a model asked for an object or feature it does not have.
+- :class:`UnknownBodyError` -- a body named to the contact-graph functions is not in the graph.
+- :class:`ContactGraphError` -- a contact graph that is directed or has an edge without a kind.
+- :class:`BoundError` -- a size, depth or count bound that is not a whole number in range.
 """
 
 from __future__ import annotations
@@ -15,7 +19,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["KRError", "Problem", "LoadError"]
+__all__ = ["KRError", "Problem", "LoadError", "UnknownNameError", "UnknownBodyError", "ContactGraphError", "BoundError"]
 
 
 class KRError(Exception):
@@ -43,3 +47,25 @@ class LoadError(KRError, ValueError):
     def __init__(self, problems: Iterable[Problem]) -> None:
         self.problems: list[Problem] = list(problems)
         super().__init__("\n".join(str(p) for p in self.problems))
+
+
+class UnknownNameError(KRError, KeyError):
+    """Raised when a model is asked for an object or feature it does not have."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
+class UnknownBodyError(KRError, KeyError):
+    """Raised when a body named as the target or as stationary is not in the graph."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
+class ContactGraphError(KRError, ValueError):
+    """Raised when the contact graph is directed or an edge has no ``kind``."""
+
+
+class BoundError(KRError, ValueError):
+    """Raised when a size, depth or count bound is not a whole number in range."""

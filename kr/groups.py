@@ -13,7 +13,7 @@ always move together, so the cooperative search treats each such group as one no
   neighbouring groups of a group, whether a group is stationary.
 - :func:`contracted_graph` -- the whole contracted graph as an ``nx.Graph``.
 - :class:`UnknownBodyError`, :class:`ContactGraphError`, :class:`BoundError` -- the
-  errors of this family of functions.
+  errors of this family of functions (defined in :mod:`kr.errors`, re-exported here).
 
 The contact graph is an undirected ``nx.Graph`` or ``nx.MultiGraph`` whose nodes are body
 names and whose edges carry a ``kind`` (``against``, ``fit``, ``thread``, ``attached``,
@@ -27,7 +27,7 @@ from collections.abc import Hashable, Iterable, Iterator
 
 import networkx as nx
 
-from kr.errors import KRError
+from kr.errors import BoundError, ContactGraphError, UnknownBodyError
 
 __all__ = [
     "BodyName",
@@ -48,21 +48,6 @@ BodyName = str
 Group = frozenset[BodyName]
 
 JOINING_KINDS: frozenset[str] = frozenset({"attached", "rigid"})
-
-
-class UnknownBodyError(KRError, KeyError):
-    """Raised when a body named as the target or as stationary is not in the graph."""
-
-    def __str__(self) -> str:
-        return str(self.args[0]) if self.args else ""
-
-
-class ContactGraphError(KRError, ValueError):
-    """Raised when the contact graph is directed or an edge has no ``kind``."""
-
-
-class BoundError(KRError, ValueError):
-    """Raised when a size, depth or count bound is not a whole number in range."""
 
 
 def check_graph(graph: nx.Graph) -> None:
