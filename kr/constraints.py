@@ -147,21 +147,17 @@ class Constraint:
             raise ConstraintError(f"constraint {code}: has no dof, got {self.dof!r}")
 
     def canonical(self, tol: Tolerance = DEFAULT) -> Constraint:
-        """The same constraint written one way: ``cv``'s first non-zero component positive,
-        ``point`` the point of the axis nearest the world origin, and components within
-        the tolerance of zero written as zero, so that equal constraints print alike."""
+        """The same constraint written one way: ``cv``'s first component beyond the
+        angular tolerance positive and ``point`` the point of the axis nearest the world
+        origin, so that equal constraints print alike (values are not rounded)."""
         cv, point = self.cv, self.point
         if cv is not None:
-            snapped = [0.0 if abs(c) <= tol.angular else c for c in cv]
-            length = math.sqrt(sum(c * c for c in snapped)) or 1.0
-            first = next((c for c in snapped if c != 0.0), 1.0)
-            sign = (1.0 if first > 0 else -1.0) / length
-            cv = (snapped[0] * sign + 0.0, snapped[1] * sign + 0.0, snapped[2] * sign + 0.0)
+            first = next((c for c in cv if abs(c) > tol.angular), 1.0)
+            if first < 0:
+                cv = (-cv[0] + 0.0, -cv[1] + 0.0, -cv[2] + 0.0)
         if point is not None and cv is not None and self.code in AXIS_CODES:
             t = point[0] * cv[0] + point[1] * cv[1] + point[2] * cv[2]
-            point = tuple(p - t * c for p, c in zip(point, cv))  # type: ignore[assignment]
-        if point is not None:
-            point = tuple(0.0 if abs(p) <= tol.linear else p + 0.0 for p in point)  # type: ignore[assignment]
+            point = tuple(p - t * c + 0.0 for p, c in zip(point, cv))  # type: ignore[assignment]
         if cv == self.cv and point == self.point:
             return self
         return Constraint(self.code, cv, point, self.pitch, self.source, self.dof)
@@ -213,7 +209,8 @@ class Constraint:
 
     def __str__(self) -> str:
         def text(v: Sequence[float]) -> str:
-            return "(" + ", ".join(f"{x + 0.0:.6g}" for x in v) + ")"
+            # rounded for reading only: rounding noise such as 6e-21 prints as 0
+            return "(" + ", ".join(f"{round(x, 9) + 0.0:.6g}" for x in v) + ")"
 
         parts = [self.code]
         if self.cv is not None:

@@ -64,10 +64,10 @@ def test_cv_is_normalised_and_dof_filled_in() -> None:
         (Constraint("TPR", (0, -1, -1)), Constraint("TPR", (0, 1, 1))),
         (Constraint("RL", (0, 0, -1), (3, 4, 9)), Constraint("RL", (0, 0, 1), (3, 4, 0))),
         (Constraint("HEL", (-1, 0, 0), (7, 1, 2), 1.5), Constraint("HEL", (1, 0, 0), (0, 1, 2), 1.5)),
-        (Constraint("TL", (1e-9, -1, 0)), Constraint("TL", (0, 1, 0))),
+        (Constraint("TL", (1e-9, -1, 0)), Constraint("TL", (-1e-9, 1, 0))),
         (Constraint("FIX"), Constraint("FIX")),
     ],
-    ids=["tl-sign", "tpr-sign", "rl-foot", "hel-foot-pitch-kept", "noise-zeroed", "fix"],
+    ids=["tl-sign", "tpr-sign", "rl-foot", "hel-foot-pitch-kept", "sign-beyond-noise", "fix"],
 )
 def test_canonical_fixes_sign_and_foot_point(given_: Constraint, expected: Constraint) -> None:
     """canonical(): first non-zero cv component positive, point nearest the origin."""
