@@ -44,6 +44,7 @@ __all__ = [
     "Task",
     "AssemblyModel",
     "UnknownNameError",
+    "motion_from_rotation",
     "load_assembly",
     "parse_assembly",
 ]
@@ -127,7 +128,7 @@ class Relation(_ValueEq):
     fit: str | None = None
     pitch: float | None = None
     owner: str | None = None
-    listed_in: str | None = field(default=None, compare=False)
+    listed_in: str | None = None
     mark: Any = field(default=None, compare=False)
 
     @property
@@ -152,7 +153,9 @@ class Task(_ValueEq):
     establish-against and break name ``first`` and ``second``; insert names the shaft
     (``first``) and the hole (``second``) with an optional ``depth``; move names the
     ``object`` and either ``by``, a world-frame motion (new body2world = by @ old), or
-    ``to``, its destination body2world.
+    ``to``, its destination body2world. ``rotate`` keeps a ``by`` given as a rotation
+    the way the file wrote it (axis, angle in degrees, the point ``about``, then ``xyz``),
+    so that writing the file back reproduces it.
     """
 
     op: str
@@ -162,6 +165,8 @@ class Task(_ValueEq):
     depth: float | None = None
     by: np.ndarray | None = None
     to: np.ndarray | None = None
+    rotate: tuple[tuple[float, ...], float, tuple[float, ...], tuple[float, ...]] | None = field(
+        default=None, compare=False)
     mark: Any = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -298,6 +303,13 @@ class _Parser:
         self.named_pairs: set[frozenset[str]] = set()
         # Objects whose pose (or an enclosing assembly's) is wrong: their relations go unchecked.
         self.broken: set[str] = set()
+        # Names already reported as wrong: a reference to them is not a second problem.
+        self.failed_objects: set[str] = set()
+        self.failed_features: set[str] = set()
+        # Objects whose dimensions or feature table are wrong: their feature list is incomplete.
+        self.incomplete: set[str] = set()
+        # The ``rotate`` form of the move being parsed, kept for writing back.
+        self.rotate: tuple[Any, ...] | None = None
 
     # -- small checks; each records a problem and returns None on failure --------------
 
@@ -354,6 +366,14 @@ class _Parser:
             return None
         return value
 
+    def title(self, value: Any, mark: Any) -> str | None:
+        if _is_number(value):
+            value = str(value)
+        if not isinstance(value, str) or not value.strip():
+            self.problem(mark, f"expected the assembly name to be a non-empty string, got {_got(value)}")
+            return None
+        return value
+
     # -- the file --------------------------------------------------------------------
 
     def parse(self, data: Any) -> AssemblyModel:
@@ -361,7 +381,7 @@ class _Parser:
                            ("assembly", "tolerance", "objects", "relations", "tasks"), ("assembly", "objects"))
         if top is None:
             raise LoadError(self.problems)
-        name = self.name(top["assembly"], mark_of(top, "assembly"), "the assembly name") if "assembly" in top else None
+        name = self.title(top["assembly"], mark_of(top, "assembly")) if "assembly" in top else None
         if "tolerance" in top:
             self.tolerance(top["tolerance"], mark_of(top, "tolerance"))
         if "objects" in top:
@@ -371,7 +391,7 @@ class _Parser:
         relations = self.relations()
         tasks = self.tasks(top["tasks"], mark_of(top, "tasks"), relations) if "tasks" in top else ()
         if self.problems:
-            raise LoadError(self.problems)
+            raise LoadError(sorted(self.problems, key=_place))
         owners = {r.owner for r in relations}
         objects = {}
         for obj_name, kwargs in self.objects.items():
@@ -439,6 +459,8 @@ class _Parser:
             self.object_marks[name] = mark_of(value, key, of_key=True)
             if self.object(name, spec, mark_of(value, key), parent, parent2world):
                 names.append(name)
+            else:
+                self.failed_objects.add(name)
         return names
 
     def object(self, name: str, value: Any, mark: Any, parent: str | None, parent2world: np.ndarray) -> bool:
@@ -468,17 +490,21 @@ class _Parser:
         self.objects[name] = kwargs
         self.world[name] = body2world
         features: dict[str, Feature] = {}
+        if shape != "assembly":
+            self.incomplete.add(name)
         if shape == "block" and "size" in spec:
             size = self.vector(spec["size"], mark_of(spec, "size"), f"the size of {name}", positive=True)
             if size is not None:
                 kwargs["size"] = tuple(float(v) for v in size)
                 features = block_features(name, size)
+                self.incomplete.discard(name)
         elif shape == "cylinder" and "radius" in spec and "length" in spec:
             radius = self.number(spec["radius"], mark_of(spec, "radius"), f"the radius of {name}", positive=True)
             length = self.number(spec["length"], mark_of(spec, "length"), f"the length of {name}", positive=True)
             if radius is not None and length is not None:
                 kwargs.update(radius=radius, length=length)
                 features = cylinder_features(name, radius, length)
+                self.incomplete.discard(name)
         if "features" in spec:
             self.feature_table(name, shape, spec["features"], mark_of(spec, "features"), features)
         kwargs["features"] = features
@@ -494,6 +520,7 @@ class _Parser:
     def feature_table(self, obj: str, shape: str, value: Any, mark: Any, features: dict[str, Feature]) -> None:
         if not isinstance(value, dict):
             self.problem(mark, f"expected the features of {obj} to be a mapping of names to features, got {_got(value)}")
+            self.incomplete.add(obj)
             return
         for key, spec in value.items():
             key_mark = mark_of(value, key, of_key=True)
@@ -506,6 +533,8 @@ class _Parser:
             feature = self.feature(obj, name, spec, mark_of(value, key))
             if feature is not None:
                 features[name] = feature
+            else:
+                self.failed_features.add(f"{obj}.{name}")
 
     def feature(self, obj: str, name: str, value: Any, mark: Any) -> Feature | None:
         ref = f"{obj}.{name}"
@@ -604,10 +633,14 @@ class _Parser:
             self.problem(mark, f"expected {role} as OBJECT.FEATURE, got {_got(value)}")
             return None
         obj, name = value.split(".")
+        if obj in self.failed_objects or value in self.failed_features:
+            return None
         if obj not in self.objects:
             self.problem(mark, f"unknown object {obj!r} in {value!r}")
             return None
         features = self.objects[obj]["features"]
+        if name not in features and obj in self.incomplete:
+            return None
         if name not in features:
             have = ", ".join(features) or "none"
             self.problem(mark, f"unknown feature {name!r} of {obj} in {value!r} (it has: {have})")
@@ -619,6 +652,8 @@ class _Parser:
         return feature
 
     def object_ref(self, value: Any, mark: Any) -> str | None:
+        if isinstance(value, str) and value in self.failed_objects:
+            return None
         if not isinstance(value, str) or value not in self.objects:
             self.problem(mark, f"expected the name of an object, got {_got(value)}" if not isinstance(value, str)
                          else f"unknown object {value!r}")
@@ -848,8 +883,11 @@ class _Parser:
         if "to" in spec:
             to = self.pose(spec["to"], mark_of(spec, "to"), "the destination ('to')")
             return Task("move", object=obj, to=to, mark=mark) if obj is not None and to is not None else None
+        self.rotate = None
         by = self.motion(spec["by"], mark_of(spec, "by"))
-        return Task("move", object=obj, by=by, mark=mark) if obj is not None and by is not None else None
+        if obj is None or by is None:
+            return None
+        return Task("move", object=obj, by=by, rotate=self.rotate, mark=mark)
 
     def motion(self, value: Any, mark: Any) -> np.ndarray | None:
         spec = self.mapping(value, mark, "the motion ('by')", ("xyz", "rpy", "matrix", "rotate"))
@@ -870,11 +908,30 @@ class _Parser:
         if axis is None or angle is None or about is None or xyz is None:
             return None
         try:
-            a = unit(axis, self.tol)
+            unit(axis, self.tol)
         except ValueError as err:
             self.problem(mark_of(rot, "axis"), f"the rotation axis: {err}")
             return None
-        return transform_from_axis_angle_point(a, float(np.radians(angle)), about, xyz)
+        self.rotate = (tuple(axis.tolist()), float(angle), tuple(about.tolist()), tuple(xyz.tolist()))
+        return motion_from_rotation(axis, angle, about, xyz)
+
+
+def motion_from_rotation(axis: Any, angle: float, about: Any = (0.0, 0.0, 0.0),
+                         xyz: Any = (0.0, 0.0, 0.0)) -> np.ndarray:
+    """The world motion of a task's ``by: {rotate: {axis, angle, about}, xyz}``: ``angle`` in degrees.
+
+    Raises
+    ------
+    ValueError
+        For a zero axis.
+    """
+    return transform_from_axis_angle_point(unit(axis), float(np.radians(angle)), about, xyz)
+
+
+def _place(problem: Problem) -> tuple[int, int]:
+    """Sort key putting problems in file order; those without a line first."""
+    mark = problem.mark
+    return (getattr(mark, "line", 0), getattr(mark, "column", 0))
 
 
 def _profile_mismatch(shaft: Feature, hole: Feature, tol: Tolerance) -> str | None:

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from kr.assembly_file import AssemblyModel, ObjectModel, Relation, Task
+from kr.assembly_file import AssemblyModel, ObjectModel, Relation, Task, motion_from_rotation
 from kr.features import Feature, feature_frame
 from kr.geometry import (
     axis_angle_point_from_transform,
@@ -82,8 +82,15 @@ def pose_to_yaml(m: np.ndarray) -> dict[str, Any]:
     return {"matrix": [_v(row) for row in m]}
 
 
-def _motion(m: np.ndarray) -> dict[str, Any]:
-    """A task's motion: as a pose if exact, else as ``rotate`` about a point if exact, else a matrix."""
+def _motion(m: np.ndarray, rotate: Any = None) -> dict[str, Any]:
+    """A task's motion: as the file wrote it, else as a pose or a ``rotate`` if exact, else a matrix."""
+    if rotate is not None:
+        axis, angle, about, xyz = rotate
+        if np.array_equal(motion_from_rotation(axis, angle, about, xyz), m):
+            by: dict[str, Any] = _Flow(rotate=_Flow(axis=_v(axis), angle=_n(angle), about=_v(about)))
+            if any(x != 0.0 for x in xyz):
+                by["xyz"] = _v(xyz)
+            return by
     out = pose_to_yaml(m)
     if "matrix" not in out:
         return _Flow(out)
@@ -93,7 +100,7 @@ def _motion(m: np.ndarray) -> dict[str, Any]:
         back = transform_from_axis_angle_point(
             screw.axis, float(np.radians(rotate["angle"])), screw.point, screw.translation)
         if np.array_equal(back, m):
-            by: dict[str, Any] = {"rotate": _Flow(rotate)}
+            by = _Flow(rotate=_Flow(rotate))
             if np.any(screw.translation != 0.0):
                 by["xyz"] = _v(screw.translation)
             return by
@@ -144,9 +151,9 @@ def _relation(r: Relation) -> dict[str, Any]:
 
 def _task(t: Task) -> dict[str, Any]:
     if t.op == "move":
-        spec: dict[str, Any] = {"object": t.object}
+        spec: dict[str, Any] = _Flow(object=t.object)
         if t.by is not None:
-            spec["by"] = _motion(t.by)
+            spec["by"] = _motion(t.by, t.rotate)
         else:
             spec["to"] = _Flow(pose_to_yaml(t.to))
         return {"move": spec}
@@ -182,13 +189,12 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
 def dump_assembly(model: AssemblyModel) -> str:
     """The model as assembly-file YAML; :func:`kr.assembly_file.parse_assembly` gives it back equal.
 
-    Each relation is written in the ``relations:`` list it was read from (its owning
-    assembly's for a model built in code); the default tolerance is left out.
+    Each relation is written in the ``relations:`` list it was read from (``listed_in``;
+    the file's own list when None); the default tolerance is left out.
     """
     listed: dict[str | None, list[Relation]] = {}
     for r in model.relations:
-        where = r.listed_in if r.listed_in in model.objects else r.owner
-        listed.setdefault(where, []).append(r)
+        listed.setdefault(r.listed_in if r.listed_in in model.objects else None, []).append(r)
     doc: dict[str, Any] = {"assembly": model.name}
     if model.tolerance != DEFAULT:
         doc["tolerance"] = _Flow({"linear": _n(model.tolerance.linear), "angular": _degrees_exact(model.tolerance.angular)})
