@@ -176,7 +176,12 @@ class Network(Queries):
                     if facet != "value":
                         self.put_facet(name, slot, facet, datum)
                 if "value" in spec:
-                    self.set(name, slot, spec["value"])
+                    # The frame is new, so setting is putting each value (no removals).
+                    values = spec["value"]
+                    if isinstance(values, (str, bytes, Mapping)) or not isinstance(values, Iterable):
+                        raise InvalidValueError(f"{name}.{slot}: expected a list of values, got {values!r}")
+                    for value in values:
+                        self.put(name, slot, value)
                 elif slot not in frame.facets:
                     self._write(frame, slot, ())
         except BaseException:
