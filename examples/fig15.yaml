@@ -5,6 +5,7 @@
 # Answer: the task is never possible; kr run refuses it (no progress on iteration):
 #   kr run fig15.yaml       ->  task 0 establish-against refused
 #   kr dof fig15.yaml B2    ->  FREE   (the attached group B1+B2 has no outside relation)
+#   kr dof fig15.yaml B1    ->  FREE   (the same group)
 # Counts: objects=2 relations=1 tasks=1
 assembly: fig15
 objects:

@@ -1,0 +1,156 @@
+"""The answers the examples in ``examples/`` should give: ground truth, worked out by hand.
+
+Pure data for the CLI tests (nothing here is computed by the code under test).
+
+- :data:`ANSWERS` -- ``kr dof FILE BODY [BODY...] --json``: for each file and set of
+  bodies, the code, the constraint vector (its sign carries no meaning) and, for TLR,
+  RL and HEL, a point on the axis (any point on that line will do); ``rules`` is
+  ``"default"`` (the exact answer) or ``"paper"`` (the nine rules as published), given
+  for the paper only where its answer differs. ``UNRESOLVED``: the nine rules cannot
+  reduce the set to one constraint.
+- :data:`GROUP_ORDERS` -- ``kr groups FILE BODY --json``: the cooperative search order.
+- :data:`TASK_OUTCOMES` -- ``kr run FILE --json``: each task's status.
+
+Semantics (the brief): against -> TPR along the face normal; circular fit -> TLR along
+the axis through the axis point; restricted fit -> RL; key -> TL; thread -> HEL with the
+pitch; stationary -> STATIONARY; attached bodies and the parts of a rigid assembly form
+one group whose constraints are their outside ones; relations inside a set moving
+together are ignored. World axes: x right, y into the page, z up.
+"""
+
+from __future__ import annotations
+
+X = [1.0, 0.0, 0.0]
+Y = [0.0, 1.0, 0.0]
+Z = [0.0, 0.0, 1.0]
+
+ANSWERS: list[dict] = [
+    # -- Fig. 5 ------------------------------------------------------------------
+    dict(file="fig05.yaml", bodies=["B2"], rules="default", code="TL", cv=Y, point=None,
+         note="TPR x (B1) and TPR z (B3) at right angles: rule 1, TL along x cross z"),
+    dict(file="fig05.yaml", bodies=["B1"], rules="default", code="TPR", cv=X, point=None,
+         note="one contact, B2's left face: TPR along its normal"),
+    dict(file="fig05-b4.yaml", bodies=["B2"], rules="default", code="FIX", cv=None, point=None,
+         note="three independent contact normals x, y, z leave no translation and no rotation"),
+    dict(file="fig05-b4.yaml", bodies=["B2"], rules="paper", code="UNRESOLVED", cv=None, point=None,
+         note="the paper says FIX but its rules cannot: TPR & TPR -> TL, then TL & TPR has no rule"),
+    dict(file="fig05-b4.yaml", bodies=["B2", "B4"], rules="default", code="TL", cv=Y, point=None,
+         note="B2-B4 ignored; B1 (x) and B3 (z) remain: TL along y"),
+    dict(file="fig05-b4.yaml", bodies=["B2", "B3"], rules="default", code="TL", cv=Z, point=None,
+         note="B2-B3 ignored; B1 (x) and B4 (y) remain: TL along z"),
+    dict(file="fig05-b4.yaml", bodies=["B2", "B1"], rules="default", code="TL", cv=X, point=None,
+         note="B2-B1 ignored; B3 (z) and B4 (y) remain: TL along x"),
+    # -- Figs. 6, 7 --------------------------------------------------------------
+    dict(file="fig06.yaml", bodies=["B1"], rules="default", code="TL", cv=Y, point=None,
+         note="TPR z (B2 below) and TPR x (B3 at the left): rule 1, TL along z cross x"),
+    dict(file="fig07a.yaml", bodies=["B1"], rules="default", code="TPR", cv=Z, point=None,
+         note="contacts below and above, normals opposite: rule 2, TPR"),
+    dict(file="fig07b.yaml", bodies=["B1"], rules="default", code="TPR", cv=Z, point=None,
+         note="two supports under one face, normals the same: rule 2, TPR"),
+    # -- Fig. 8 ------------------------------------------------------------------
+    dict(file="fig08.yaml", bodies=["B1"], rules="default", code="FIX", cv=None, point=None,
+         note="TLR z (peg B2) and TLR x (shaft in B3), not parallel: rule 3, FIX"),
+    dict(file="fig08.yaml", bodies=["B1", "B2"], rules="default", code="TLR", cv=X, point=[0.0, 0.0, 15.0],
+         note="the peg is carried along; only B1's shaft in B3 remains, axis y = 0, z = 15"),
+    dict(file="fig08.yaml", bodies=["B1", "B3"], rules="default", code="TLR", cv=Z, point=[0.0, 0.0, 0.0],
+         note="B3 is carried along; only the peg B2 in B1's hole remains, axis x = y = 0"),
+    # -- Figs. 9, 10, 11 ---------------------------------------------------------
+    dict(file="fig09.yaml", bodies=["B1"], rules="default", code="TLR", cv=Z, point=[0.0, 0.0, 0.0],
+         note="one pin in two coaxial holes: rule 4, TLR (right here because the axes coincide)"),
+    dict(file="fig10.yaml", bodies=["B1"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="contact normal parallel to the fit axis: rule 5, rotation about the hole's axis only"),
+    dict(file="fig11a.yaml", bodies=["B1"], rules="default", code="TL", cv=X, point=None,
+         note="fit axis x in the contact plane (CV1 . CV2 = 0): rule 6, TL along the axis"),
+    dict(file="fig11b.yaml", bodies=["B1"], rules="default", code="FIX", cv=None, point=None,
+         note="fit axis (0.6, 0, 0.8) oblique to the contact normal z: rule 6, FIX"),
+    # -- Figs. 15, 17 ------------------------------------------------------------
+    dict(file="fig15.yaml", bodies=["B2"], rules="default", code="FREE", cv=None, point=None,
+         note="B2 moves with its attached B1; the group has no relation with anything outside"),
+    dict(file="fig15.yaml", bodies=["B1"], rules="default", code="FREE", cv=None, point=None,
+         note="the same attached group B1+B2, seen from B1"),
+    dict(file="fig17.yaml", bodies=["B1"], rules="default", code="TPR", cv=Z, point=None,
+         note="on B2 and under B3, both contact normals z: rule 2, TPR"),
+    # -- hinge -------------------------------------------------------------------
+    dict(file="hinge.yaml", bodies=["LEAF2"], rules="default", code="RL", cv=Z, point=[100.0, 0.0, 0.0],
+         note="knuckle on the lower leaf (TPR z) and the pin through it (TLR z, coaxial): rule 5, RL about the pin"),
+    dict(file="hinge.yaml", bodies=["PIN"], rules="default", code="RL", cv=Z, point=[100.0, 0.0, 0.0],
+         note="restricted fit in LEAF1 (RL) and a coaxial fit in LEAF2 (TLR): RL about the pin"),
+    dict(file="hinge.yaml", bodies=["PIN"], rules="paper", code="UNRESOLVED", cv=None, point=None,
+         note="the paper has no rule for RL with TLR; exactly RL about the pin, the TLR adds nothing"),
+    dict(file="hinge.yaml", bodies=["LEAF2", "PIN"], rules="default", code="RL", cv=Z, point=[100.0, 0.0, 0.0],
+         note="outside: PIN's restricted fit in LEAF1 (RL) and LEAF2 on LEAF1 (TPR z): RL about the pin"),
+    dict(file="hinge.yaml", bodies=["LEAF2", "PIN"], rules="paper", code="UNRESOLVED", cv=None, point=None,
+         note="no rule for RL with TPR; exactly RL about the pin (rotation about a normal's parallel is allowed)"),
+    dict(file="hinge.yaml", bodies=["LEAF1"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="attached to the stationary FRAME: rule 7"),
+    # -- drawer ------------------------------------------------------------------
+    dict(file="drawer.yaml", bodies=["DRAWER"], rules="default", code="TL", cv=X, point=None,
+         note="two parallel rods 60 apart (TLR x at y = 30 and at y = -30): turning about one "
+              "moves the other's hole off its rod, so TL along x"),
+    dict(file="drawer.yaml", bodies=["DRAWER"], rules="paper", code="TLR", cv=X, point=[0.0, 30.0, 0.0],
+         note="the paper is wrong here: rule 4 looks only at directions and keeps TLR (point: the "
+              "first listed rod's axis, ROD1 at y = 30; ROD2's at y = -30 is rule 4's other choice); exactly TL"),
+    dict(file="drawer.yaml", bodies=["ROD1"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="a part of the rigid CABINET, which is stationary: the group is stationary"),
+    # -- piston ------------------------------------------------------------------
+    dict(file="piston.yaml", bodies=["PISTON"], rules="default", code="FIX", cv=None, point=None,
+         note="bore (TLR z) and wrist pin (TLR y) not parallel: rule 3, FIX"),
+    dict(file="piston.yaml", bodies=["ROD"], rules="default", code="TL", cv=Y, point=None,
+         note="wrist pin (TLR y at z = 100) and crank pin (TLR y at z = 40), parallel but 60 apart: TL along y"),
+    dict(file="piston.yaml", bodies=["ROD"], rules="paper", code="TLR", cv=Y, point=[0.0, 0.0, 100.0],
+         note="the paper is wrong: rule 4 ignores the offset (point: the first listed pin, the wrist pin; "
+              "the crank pin's axis at z = 40 is its other choice); exactly TL"),
+    dict(file="piston.yaml", bodies=["CRANK"], rules="default", code="TL", cv=Y, point=None,
+         note="crank pin (TLR y at z = 40) and journal (TLR y at z = 15), parallel, 25 apart: TL along y"),
+    dict(file="piston.yaml", bodies=["CRANK"], rules="paper", code="TLR", cv=Y, point=[0.0, 0.0, 40.0],
+         note="the paper is wrong: rule 4 keeps TLR (point: the first listed, the crank pin; the "
+              "journal at z = 15 is its other choice); exactly TL"),
+    dict(file="piston.yaml", bodies=["ROD", "CRANK"], rules="default", code="TL", cv=Y, point=None,
+         note="outside: wrist pin (TLR y at z = 100) and journal (TLR y at z = 15): TL along y"),
+    dict(file="piston.yaml", bodies=["ROD", "CRANK"], rules="paper", code="TLR", cv=Y, point=[0.0, 0.0, 100.0],
+         note="the paper is wrong: rule 4 keeps TLR (point: the wrist pin, listed first; the "
+              "journal at z = 15 is its other choice); exactly TL"),
+    dict(file="piston.yaml", bodies=["PISTON", "ROD", "CRANK"], rules="default", code="FIX", cv=None, point=None,
+         note="outside: bore (TLR z) and journal (TLR y): rule 3, FIX; the slider-crank's one DOF "
+              "is not a motion of a rigid set"),
+    dict(file="piston.yaml", bodies=["ENGINE"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary: rule 7"),
+    # -- bolt --------------------------------------------------------------------
+    dict(file="bolt.yaml", bodies=["BOLT"], rules="default", code="HEL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="thread in the nut (HEL, pitch 1.5) and a coaxial fit in the plate (TLR): the screw motion"),
+    dict(file="bolt.yaml", bodies=["BOLT"], rules="paper", code="UNRESOLVED", cv=None, point=None,
+         note="the paper has no rule for HEL; exactly HEL about the bolt's axis"),
+    dict(file="bolt.yaml", bodies=["NUT"], rules="default", code="FIX", cv=None, point=None,
+         note="the screw motion (HEL) needs translation along z that the contact with the plate (TPR z) forbids"),
+    dict(file="bolt.yaml", bodies=["NUT"], rules="paper", code="UNRESOLVED", cv=None, point=None,
+         note="no rule for HEL with TPR; exactly FIX"),
+    dict(file="bolt.yaml", bodies=["BOLT", "NUT"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="thread ignored; bolt in the plate's hole (TLR z) and nut on the plate (TPR z): rule 5, RL"),
+    # -- keyed -------------------------------------------------------------------
+    dict(file="keyed.yaml", bodies=["BAR"], rules="default", code="TL", cv=Z, point=None,
+         note="a rectangular tenon in a matching slot: a key, TL along the slot's axis"),
+]
+
+GROUP_ORDERS: list[dict] = [
+    dict(file="fig17.yaml", body="B1", order=[
+        ["B1"],
+        ["B1", "B2"],
+        ["B1", "B3"],
+        ["B1", "B2", "B3"],
+        ["B1", "B2", "B4"],
+        ["B1", "B2", "B5"],
+        ["B1", "B2", "B3", "B4"],
+        ["B1", "B2", "B3", "B5"],
+        ["B1", "B2", "B4", "B5"],  # the set the paper's list leaves out, in its place
+        ["B1", "B2", "B3", "B4", "B5"],
+    ]),
+]
+
+TASK_OUTCOMES: list[dict] = [
+    dict(file="fig15.yaml", statuses=["refused"],
+         note="B2 against B1 while B1 is attached to B2: B1 moves along, no progress, never possible"),
+    dict(file="drawer.yaml", statuses=["done"],
+         note="the drawer pulled out 20 along -x: its TL; the rods stay 40 deep in the through holes"),
+    dict(file="hinge.yaml", statuses=["done"],
+         note="LEAF2 swung 90 degrees about the pin's axis: its RL; the knuckle faces still overlap"),
+]

@@ -1,0 +1,122 @@
+"""Every example assembly loads, round-trips through the writer and has the counts its header says."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from kr.assembly_file import load_assembly, parse_assembly
+from kr.assembly_writer import dump_assembly
+from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+FILES = sorted(EXAMPLES.glob("*.yaml"))
+COUNTS = re.compile(r"^# Counts: objects=(\d+) relations=(\d+) tasks=(\d+)$", re.MULTILINE)
+CODES = {"FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL", "UNRESOLVED"}
+
+
+def test_the_examples_are_there():
+    """The paper's figures and our mechanisms are all present."""
+    names = {f.stem for f in FILES}
+    wanted = {"fig05", "fig05-b4", "fig06", "fig07a", "fig07b", "fig08", "fig09", "fig10", "fig11a",
+              "fig11b", "fig15", "fig17", "hinge", "drawer", "piston"}
+    assert wanted <= names
+
+
+@pytest.mark.parametrize("path", FILES, ids=[f.name for f in FILES])
+def test_example_loads_with_the_counts_its_header_says(path):
+    """The header's Counts line matches the loaded model."""
+    text = path.read_text(encoding="utf-8")
+    assert text.startswith("# "), "an example opens with a header comment"
+    found = COUNTS.search(text)
+    assert found, "the header has a Counts line"
+    model = load_assembly(path)
+    assert (len(model.objects), len(model.relations), len(model.tasks)) == tuple(map(int, found.groups()))
+
+
+@pytest.mark.parametrize("path", FILES, ids=[f.name for f in FILES])
+def test_example_round_trips_through_the_writer(path):
+    """load(dump(load(f))) == load(f), and dumping again gives the same text."""
+    model = load_assembly(path)
+    text = dump_assembly(model)
+    again = parse_assembly(text, "dumped.yaml")
+    assert again == model
+    assert [r.listed_in for r in again.relations] == [r.listed_in for r in model.relations]
+    for name in model.objects:
+        assert np.array_equal(again.body2world[name], model.body2world[name])
+    assert dump_assembly(again) == text
+
+
+def _header(file: str) -> str:
+    return (EXAMPLES / file).read_text(encoding="utf-8").split("\nassembly:")[0]
+
+
+@pytest.mark.parametrize("answer", ANSWERS, ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ANSWERS])
+def test_answer_names_a_real_file_and_bodies(answer):
+    """Each answer is well formed and names bodies of its example."""
+    model = load_assembly(EXAMPLES / answer["file"])
+    assert set(answer) == {"file", "bodies", "rules", "code", "cv", "point", "note"}
+    assert set(answer["bodies"]) <= set(model.objects)
+    assert answer["rules"] in ("default", "paper")
+    assert answer["code"] in CODES
+    has_axis = answer["code"] in ("TLR", "RL", "HEL")
+    assert (answer["point"] is not None) == has_axis
+    assert (answer["cv"] is not None) == (answer["code"] in ("TPR", "TLR", "TL", "RL", "HEL"))
+    if answer["cv"] is not None:
+        assert np.isclose(np.linalg.norm(answer["cv"]), 1.0)
+    assert answer["note"]
+
+
+@pytest.mark.parametrize("answer", [a for a in ANSWERS if a["rules"] == "default"],
+                         ids=[f"{a['file']}:{'+'.join(a['bodies'])}" for a in ANSWERS if a["rules"] == "default"])
+def test_default_answer_is_in_its_examples_header(answer):
+    """The answer agrees with the example's header, where the reader sees it."""
+    header = _header(answer["file"])
+    line = next((ln for ln in header.splitlines()
+                 if re.search(rf"kr dof \S+ {' '.join(answer['bodies'])}\s+->", ln)), None)
+    assert line is not None, f"{answer['file']} header names kr dof ... {' '.join(answer['bodies'])}"
+    assert re.search(rf"->\s+{answer['code']}\b", line)
+
+
+@pytest.mark.parametrize("answer", [a for a in ANSWERS if a["point"] is not None],
+                         ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ANSWERS if a["point"] is not None])
+def test_answer_point_is_on_a_fit_axis_of_the_example(answer):
+    """An axis answer's line is the axis of one of the example's fits or threads."""
+    model = load_assembly(EXAMPLES / answer["file"])
+    point, cv = np.array(answer["point"]), np.array(answer["cv"])
+    on_some_axis = False
+    for r in model.relations:
+        if r.kind in ("fit", "thread"):
+            hole = model.placed(r.second)
+            w = point - hole.origin
+            off = np.linalg.norm(w - np.dot(w, hole.axis) * hole.axis)
+            if off < 1e-9 and np.linalg.norm(np.cross(hole.axis, cv)) < 1e-9:
+                on_some_axis = True
+    assert on_some_axis
+
+
+def test_every_paper_answer_has_a_default_one():
+    """The paper's answers are given only beside the exact one they differ from."""
+    default = {(a["file"], tuple(a["bodies"])): a for a in ANSWERS if a["rules"] == "default"}
+    for a in ANSWERS:
+        if a["rules"] == "paper":
+            exact = default[(a["file"], tuple(a["bodies"]))]
+            assert (exact["code"], exact["cv"]) != (a["code"], a["cv"])
+
+
+def test_group_orders_and_task_outcomes_name_real_things():
+    """The fig17 order starts at the body, grows by one at a time and covers every set once."""
+    for entry in GROUP_ORDERS:
+        model = load_assembly(EXAMPLES / entry["file"])
+        order = entry["order"]
+        assert order[0] == [entry["body"]]
+        assert all(set(s) <= set(model.objects) and s[0] == entry["body"] for s in order)
+        assert [len(s) for s in order] == sorted(len(s) for s in order)
+        assert len({frozenset(s) for s in order}) == len(order)
+    for entry in TASK_OUTCOMES:
+        model = load_assembly(EXAMPLES / entry["file"])
+        assert len(entry["statuses"]) == len(model.tasks)
+        assert set(entry["statuses"]) <= {"done", "refused"}
