@@ -1,0 +1,316 @@
+"""The assembly domain as frames: the generic frames and the demons that do the work.
+
+This is the paper's frame network (Fig. 19b) on :mod:`frames`:
+
+- objects (``block``, ``cylinder``, ``assembly``, all ``physical-object``), their
+  features (``face``, ``hole``, ``shaft``), relations (``against``, ``fit`` with its
+  kinds ``circular-fit``, ``restricted-fit``, ``key-fit``, ``thread``, ``attached``) and
+  constraints (one generic frame per code, all ``constraint``) are frames;
+- putting ``holds: true`` on a relation fires ``map-relation``, which makes one
+  constraint frame on each of the two bodies (paper Fig. 3: against -> TPR along the
+  body's own face normal, circular fit -> TLR, restricted -> RL, key -> TL, thread ->
+  HEL); removing that value fires ``unmap-relation``, which deletes them (a relation
+  is dissolved so, before its frame is deleted: ``KnowledgeBase.remove_relation``). ``attached`` maps to no constraint: it links the two bodies' ``attached_to``;
+- ``stationary: true`` on an object fires ``map-stationary`` (a STATIONARY constraint);
+- a body's ``dof`` slot is an if-needed demon (``compute-dof``) that simplifies the
+  constraints of the body's attached group with the knowledge base's rule set, in world
+  coordinates, and caches the answer as the body's own value; any change to a member's
+  ``constraints``, ``pose`` or ``attached_to`` removes the cached answers of the whole
+  group (``group-changed``), so the next ``get`` recomputes it and nothing else does.
+
+Constraint frames keep their vectors in the body's own coordinates, as the paper does:
+they do not change when the body moves, and are turned into world coordinates when
+simplified. The settings the demons need (rule set, tolerance) are slots of the frame
+:data:`SETTINGS`, so the whole state is in the network.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from frames import ALL, DemonCall, DemonRegistry, Network
+from kr.constraints import AXIS_CODES, Constraint
+from kr.simplify import Simplification, simplify
+from kr.tolerance import Tolerance
+
+__all__ = [
+    "SETTINGS",
+    "RELATION_FRAMES",
+    "CONSTRAINT_OF_FIT",
+    "define_domain",
+    "domain_registry",
+    "constraint_name",
+    "relation_name",
+    "tolerance_of",
+    "rules_of",
+    "group_members",
+    "world_constraints",
+    "simplify_members",
+]
+
+#: The instance frame holding the knowledge base's settings (rule set, tolerance, file).
+SETTINGS = "knowledge-base"
+
+#: The generic frame of each relation kind (fit by its kind).
+RELATION_FRAMES = {
+    "against": "against",
+    "circular": "circular-fit",
+    "restricted": "restricted-fit",
+    "key": "key-fit",
+    "thread": "thread",
+    "attached": "attached",
+}
+
+#: The constraint code each fit kind maps to (paper Fig. 3).
+CONSTRAINT_OF_FIT = {"circular": "TLR", "restricted": "RL", "key": "TL"}
+
+_FRAME = {"type": "frame"}
+_CONSTRAINT_CODES = ("FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL")
+
+
+def relation_name(kind: str, first: str, second: str) -> str:
+    """The frame name of a relation: ``against:B1.right:B2.left``."""
+    return f"{kind}:{first}:{second}"
+
+
+def constraint_name(body: str, cause: str) -> str:
+    """The frame name of the constraint on ``body`` caused by ``cause`` (a relation or ``stationary``)."""
+    return f"c:{body}:{cause}"
+
+
+def define_domain(net: Network) -> None:
+    """Define the domain's generic frames in ``net`` (whose registry is :func:`domain_registry`)."""
+    net.generic("thing")
+    net.generic("physical-object", ("thing",), {
+        "pose": {"if_added": "group-changed", "if_removed": "group-changed"},
+        "stationary": {"default": False, "if_added": "map-stationary", "if_removed": "unmap-stationary"},
+        "part_of": _FRAME,
+        "features": _FRAME,
+        "constraints": {"type": "frame", "if_added": "group-changed", "if_removed": "group-changed"},
+        "attached_to": {"type": "frame", "if_added": "group-changed", "if_removed": "group-changed"},
+        "dof": {"if_needed": "compute-dof", "cache": True},
+    })
+    net.generic("primitive", ("physical-object",))
+    net.generic("block", ("primitive",), {"size": {}})
+    net.generic("cylinder", ("primitive",), {"radius": {}, "length": {}})
+    net.generic("assembly", ("physical-object",), {"parts": _FRAME, "rigid": {"default": False}})
+    net.generic("feature", ("thing",), {
+        "of": _FRAME, "at": {}, "axis": {}, "xdir": {},
+        "world_at": {"if_needed": "world-at"}, "world_axis": {"if_needed": "world-axis"},
+        "builtin": {"default": False},
+    })
+    net.generic("face", ("feature",), {"extent": {}, "radius": {}})
+    net.generic("hole", ("feature",), {"radius": {}, "rect": {}, "depth": {}, "through": {"default": False}})
+    net.generic("shaft", ("feature",), {"radius": {}, "rect": {}, "length": {}})
+    net.generic("relation", ("thing",), {
+        "first": _FRAME, "second": _FRAME, "bodies": _FRAME, "owner": _FRAME, "listed_in": _FRAME,
+        "holds": {"if_added": "map-relation", "if_removed": "unmap-relation"},
+        "order": {},
+    })
+    net.generic("against", ("relation",))
+    net.generic("fit", ("relation",), {"fit_kind": {}})
+    net.generic("circular-fit", ("fit",), {"fit_kind": {"default": "circular"}})
+    net.generic("restricted-fit", ("fit",), {"fit_kind": {"default": "restricted"}})
+    net.generic("key-fit", ("fit",), {"fit_kind": {"default": "key"}})
+    net.generic("thread", ("relation",), {"pitch": {}})
+    net.generic("attached", ("relation",))
+    net.generic("constraint", ("thing",), {
+        "code": {}, "cv": {}, "point": {}, "pitch": {},
+        "body": _FRAME, "partner": _FRAME, "relation": _FRAME,
+    })
+    for code in _CONSTRAINT_CODES:
+        net.generic(code, ("constraint",), {"code": {"default": code}})
+    net.generic("settings", ("thing",), {"rules": {}, "linear": {}, "angular": {}, "file": {}, "name": {}})
+
+
+# ---------------------------------------------------------------------- reading helpers
+
+
+def tolerance_of(net: Network) -> Tolerance:
+    """The knowledge base's tolerance, from :data:`SETTINGS`."""
+    return Tolerance(linear=net.get1(SETTINGS, "linear"), angular=net.get1(SETTINGS, "angular"))
+
+
+def rules_of(net: Network) -> str:
+    """The knowledge base's rule set (a shipped name or a path), from :data:`SETTINGS`."""
+    return net.get1(SETTINGS, "rules")
+
+
+def _pose(net: Network, body: str) -> np.ndarray:
+    return np.array(net.get1(body, "pose"), dtype=np.float64)
+
+
+def group_members(net: Network, bodies: Iterable[str]) -> frozenset[str]:
+    """Every object that moves when ``bodies`` move together.
+
+    Moving an object moves the objects attached to it, the parts of an assembly, and,
+    for a part of a rigid assembly, the whole assembly (whose parts are attached).
+    """
+    seen: set[str] = set()
+    todo = deque(bodies)
+    while todo:
+        name = todo.popleft()
+        if name in seen:
+            continue
+        seen.add(name)
+        todo.extend(net.get(name, "attached_to"))
+        if net.isa(name, "assembly"):
+            todo.extend(net.get(name, "parts"))
+        for parent in net.get(name, "part_of"):
+            if net.get1(parent, "rigid"):
+                todo.append(parent)
+    return frozenset(seen)
+
+
+def world_constraints(net: Network, members: frozenset[str]) -> list[Constraint]:
+    """The constraints on ``members`` from outside them, in world coordinates.
+
+    A constraint whose partner is a member is internal to the set (no relative motion)
+    and left out; STATIONARY has no partner and always counts.
+    """
+    out: list[Constraint] = []
+    for body in sorted(members):
+        names = net.get(body, "constraints")
+        if not names:
+            continue
+        pose = None
+        for name in names:
+            partner = net.get1(name, "partner", None)
+            if partner is not None and partner in members:
+                continue
+            if pose is None:
+                pose = _pose(net, body)
+            out.append(_to_world(net, name, pose))
+    return out
+
+
+def _to_world(net: Network, name: str, pose: np.ndarray) -> Constraint:
+    code = net.get1(name, "code")
+    cv = net.get1(name, "cv", None)
+    point = net.get1(name, "point", None)
+    R = pose[:3, :3]
+    world_cv = None if cv is None else tuple(float(x) for x in R @ np.asarray(cv, dtype=np.float64))
+    world_point = None if point is None else tuple(
+        float(x) for x in R @ np.asarray(point, dtype=np.float64) + pose[:3, 3])
+    return Constraint(code, world_cv, world_point, net.get1(name, "pitch", None),
+                      net.get1(name, "relation", None) or "stationary")
+
+
+def simplify_members(net: Network, members: frozenset[str], rules: str | None = None) -> Simplification:
+    """Simplify the outside constraints of ``members`` with ``rules`` (default: the KB's set)."""
+    return simplify(world_constraints(net, members), rules if rules is not None else rules_of(net),
+                    tol=tolerance_of(net))
+
+
+# ---------------------------------------------------------------------- demons
+
+
+def _map_relation(call: DemonCall) -> None:
+    net, rel = call.network, call.frame
+    if call.value is not True:
+        return
+    first, second = net.get1(rel, "first"), net.get1(rel, "second")
+    if net.isa(rel, "attached"):
+        net.put(first, "attached_to", second)
+        net.put(second, "attached_to", first)
+        return
+    if net.isa(rel, "against"):
+        code, pitch = "TPR", None
+    elif net.isa(rel, "thread"):
+        code, pitch = "HEL", net.get1(rel, "pitch")
+    else:
+        code, pitch = CONSTRAINT_OF_FIT[net.get1(rel, "fit_kind")], None
+    for feature, other in ((first, second), (second, first)):
+        body, partner = net.get1(feature, "of"), net.get1(other, "of")
+        name = constraint_name(body, rel)
+        point = net.get1(feature, "at") if code in AXIS_CODES else None
+        slots = {
+            "cv": {"value": [net.get1(feature, "axis")]},
+            "body": {"value": [body]}, "partner": {"value": [partner]}, "relation": {"value": [rel]},
+        }
+        if point is not None:
+            slots["point"] = {"value": [point]}
+        if pitch is not None:
+            slots["pitch"] = {"value": [pitch]}
+        net.instance(name, (code,), slots)
+        net.put(body, "constraints", name)
+
+
+def _unmap_relation(call: DemonCall) -> None:
+    net, rel = call.network, call.frame
+    first, second = net.get1(rel, "first"), net.get1(rel, "second")
+    if net.isa(rel, "attached"):
+        net.remove(first, "attached_to", second)
+        net.remove(second, "attached_to", first)
+        return
+    for feature in (first, second):
+        name = constraint_name(net.get1(feature, "of"), rel)
+        if name in net:
+            net.delete(name)
+
+
+def _map_stationary(call: DemonCall) -> None:
+    net, body = call.network, call.frame
+    if call.value is True:
+        name = constraint_name(body, "stationary")
+        net.instance(name, ("STATIONARY",), {"body": {"value": [body]}})
+        net.put(body, "constraints", name)
+
+
+def _unmap_stationary(call: DemonCall) -> None:
+    name = constraint_name(call.frame, "stationary")
+    if call.value is True and name in call.network:
+        call.network.delete(name)
+
+
+def _group_changed(call: DemonCall) -> None:
+    net = call.network
+    changed = [call.frame]
+    if call.slot == "attached_to" and call.value in net:
+        changed.append(call.value)  # an attachment changes the groups on both sides
+    for member in group_members(net, changed):
+        net.remove(member, "dof", ALL)
+
+
+def _compute_dof(call: DemonCall) -> Sequence[object]:
+    net, body = call.network, call.frame
+    result = simplify_members(net, group_members(net, (body,))).result
+    return [dof_value(result, rules_of(net))]
+
+
+def dof_value(result: Constraint, rules: str) -> dict[str, object]:
+    """A simplified constraint as the plain value the ``dof`` slot holds."""
+    value: dict[str, object] = {"code": result.code, "cv": result.cv, "point": result.point, "rules": rules}
+    if result.pitch is not None:
+        value["pitch"] = result.pitch
+    return value
+
+
+def _world_at(call: DemonCall) -> Sequence[object]:
+    net, feature = call.network, call.frame
+    pose = _pose(net, net.get1(feature, "of"))
+    local = np.asarray(net.get1(feature, "at"), dtype=np.float64)
+    return [tuple(float(x) for x in pose[:3, :3] @ local + pose[:3, 3])]
+
+
+def _world_axis(call: DemonCall) -> Sequence[object]:
+    net, feature = call.network, call.frame
+    pose = _pose(net, net.get1(feature, "of"))
+    return [tuple(float(x) for x in pose[:3, :3] @ np.asarray(net.get1(feature, "axis"), dtype=np.float64))]
+
+
+def domain_registry() -> DemonRegistry:
+    """A registry holding the domain's demons, by the names the generic frames use."""
+    registry = DemonRegistry()
+    registry.add("map-relation", _map_relation)
+    registry.add("unmap-relation", _unmap_relation)
+    registry.add("map-stationary", _map_stationary)
+    registry.add("unmap-stationary", _unmap_stationary)
+    registry.add("group-changed", _group_changed)
+    registry.add("compute-dof", _compute_dof)
+    registry.add("world-at", _world_at)
+    registry.add("world-axis", _world_axis)
+    return registry

@@ -1,0 +1,326 @@
+"""The assembly knowledge base: a loaded assembly file as a network of frames.
+
+- :class:`KnowledgeBase` -- built from an :class:`~kr.assembly_file.AssemblyModel`
+  (``KnowledgeBase(model)``, :meth:`KnowledgeBase.load`); answers what a body
+  or a set of bodies can still do (:meth:`~KnowledgeBase.dof`), gives the contact graph
+  the group and cooperative-order searches run on, and writes itself back as a model
+  (:meth:`~KnowledgeBase.to_model`) that loads to the same state.
+- :class:`DofAnswer` -- the answer to a DOF question, with everything ``--explain`` shows.
+
+Every object, feature, relation and constraint is an instance frame; the demons of
+:mod:`kr.domain` map relations to constraints and compute ``dof`` on demand. The model
+is kept only for what frames do not change: shapes, sizes and features.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import networkx as nx
+import numpy as np
+
+from frames import Network
+from kr.assembly_file import AssemblyModel, ObjectModel, Relation, load_assembly
+from kr.constraints import Constraint
+from kr.domain import (
+    RELATION_FRAMES,
+    SETTINGS,
+    define_domain,
+    domain_registry,
+    group_members,
+    relation_name,
+    simplify_members,
+    world_constraints,
+)
+from kr.errors import KRError, UnknownBodyError
+from kr.features import Feature, PlacedFeature, place
+from kr.geometry import invert_transform
+from kr.relation_check import check_relation
+from kr.simplify import Simplification
+
+__all__ = ["KnowledgeBase", "DofAnswer", "RelationError", "UnknownRelationError"]
+
+
+class RelationError(KRError, ValueError):
+    """Raised when a relation added to the knowledge base does not hold in the current poses."""
+
+
+class UnknownRelationError(KRError, KeyError):
+    """Raised when a relation asked for is not in the knowledge base."""
+
+    def __str__(self) -> str:
+        return str(self.args[0])
+
+
+def _matrix_value(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
+    return tuple(tuple(float(x) for x in row) for row in np.asarray(m))
+
+
+def _vector_value(v: np.ndarray) -> tuple[float, ...]:
+    return tuple(float(x) for x in v)
+
+
+@dataclass(frozen=True)
+class DofAnswer:
+    """What a set of bodies moving together can still do.
+
+    ``bodies`` as asked; ``members`` every object that moves with them (attached
+    groups, parts of assemblies); ``relations`` the relations with outside bodies that
+    constrain them; ``constraints`` those relations' constraints in world coordinates;
+    ``simplification`` the rule set's run over them.
+    """
+
+    bodies: tuple[str, ...]
+    members: tuple[str, ...]
+    relations: tuple[str, ...]
+    constraints: tuple[Constraint, ...]
+    simplification: Simplification
+
+    @property
+    def result(self) -> Constraint:
+        """The simplified constraint."""
+        return self.simplification.result
+
+    def to_json(self) -> dict[str, object]:
+        """The ``kr dof --json`` document (../shared/spec/cli.md), plus ``members``."""
+        data: dict[str, object] = {"bodies": list(self.bodies)}
+        data.update(self.result.to_json())
+        data["rules"] = self.simplification.rules
+        data["members"] = list(self.members)
+        if self.result.code == "UNRESOLVED":
+            data["remaining"] = [c.to_json() for c in self.simplification.remaining]
+        return data
+
+
+class KnowledgeBase:
+    """A loaded assembly: frames in a semantic network, with the model's geometry.
+
+    Parameters
+    ----------
+    model
+        The validated assembly file.
+    rules
+        The rule set ``dof`` simplifies with: a shipped name or a path.
+    """
+
+    def __init__(self, model: AssemblyModel, rules: str = "default") -> None:
+        self.model = model
+        self.net = Network(domain_registry())
+        define_domain(self.net)
+        self._build(rules)
+
+    @classmethod
+    def load(cls, path: str | Path, rules: str = "default") -> KnowledgeBase:
+        """Load the assembly file at ``path``; :class:`~kr.errors.LoadError` lists every problem."""
+        return cls(load_assembly(path), rules)
+
+    # ------------------------------------------------------------------ building
+    def _build(self, rules: str) -> None:
+        net, model = self.net, self.model
+        tol = model.tolerance
+        net.instance(SETTINGS, ("settings",), {
+            "rules": {"value": [str(rules)]}, "linear": {"value": [tol.linear]},
+            "angular": {"value": [tol.angular]}, "file": {"value": [model.file]}, "name": {"value": [model.name]},
+        })
+        with net.transaction():
+            for obj in model.objects.values():
+                self._add_object(obj)
+            for obj in model.objects.values():
+                if obj.parent is not None:
+                    net.put(obj.name, "part_of", obj.parent)
+                    net.put(obj.parent, "parts", obj.name)
+                if obj.is_assembly and obj.rigid:
+                    net.put(obj.name, "rigid", True)
+            for order, relation in enumerate(model.relations):
+                self.add_relation(relation, order, check=False)  # the loader checked it
+            for obj in model.objects.values():
+                if obj.stationary:
+                    net.put(obj.name, "stationary", True)
+
+    def _add_object(self, obj: ObjectModel) -> None:
+        net = self.net
+        slots: dict[str, dict[str, object]] = {"pose": {"value": [_matrix_value(self.model.body2world[obj.name])]}}
+        if obj.size is not None:
+            slots["size"] = {"value": [tuple(obj.size)]}
+        if obj.radius is not None:
+            slots["radius"] = {"value": [obj.radius]}
+        if obj.length is not None:
+            slots["length"] = {"value": [obj.length]}
+        net.instance(obj.name, (obj.shape,), slots)
+        for feature in obj.features.values():
+            self._add_feature(feature)
+            net.put(obj.name, "features", feature.ref)
+
+    def _add_feature(self, f: Feature) -> None:
+        slots: dict[str, dict[str, object]] = {
+            "of": {"value": [f.object]},
+            "at": {"value": [_vector_value(f.origin)]},
+            "axis": {"value": [_vector_value(f.axis)]},
+            "xdir": {"value": [_vector_value(f.xdir)]},
+        }
+        for name in ("extent", "rect"):
+            if getattr(f, name) is not None:
+                slots[name] = {"value": [tuple(getattr(f, name))]}
+        for name in ("radius", "depth", "length"):
+            if getattr(f, name) is not None:
+                slots[name] = {"value": [getattr(f, name)]}
+        if f.through:
+            slots["through"] = {"value": [True]}
+        if f.builtin:
+            slots["builtin"] = {"value": [True]}
+        self.net.instance(f.ref, (f.kind,), slots)
+
+    def add_relation(self, relation: Relation, order: int | None = None, *, check: bool = True) -> str:
+        """Add ``relation`` as a frame and map it to constraints; return the frame's name.
+
+        Raises :class:`RelationError` (and changes nothing) when the relation does not
+        hold in the current poses, saying by how much it misses.
+        """
+        net = self.net
+        if check and relation.kind != "attached":
+            first, second = self.placed(relation.first), self.placed(relation.second)
+            misses = check_relation(relation.kind, first, second, self.model.tolerance, relation.pitch)
+            if misses:
+                raise RelationError(f"{relation} does not hold: " + "; ".join(misses))
+        kind = relation.fit if relation.kind == "fit" else relation.kind
+        name = relation_name(relation.kind, relation.first, relation.second)
+        a, b = relation.objects
+        slots: dict[str, dict[str, object]] = {
+            "first": {"value": [relation.first]}, "second": {"value": [relation.second]},
+            "bodies": {"value": [a, b]},
+            "order": {"value": [len(self.relations()) if order is None else order]},
+        }
+        if relation.owner is not None:
+            slots["owner"] = {"value": [relation.owner]}
+        if relation.listed_in is not None:
+            slots["listed_in"] = {"value": [relation.listed_in]}
+        if relation.pitch is not None:
+            slots["pitch"] = {"value": [relation.pitch]}
+        with net.transaction():
+            net.instance(name, (RELATION_FRAMES[kind],), slots)
+            net.put(name, "holds", True)
+        return name
+
+    def remove_relation(self, name: str) -> None:
+        """Dissolve the relation frame ``name``: its constraints go, then the frame."""
+        if name not in self.net or not self.net.isa(name, "relation") or self.net.is_generic(name):
+            raise UnknownRelationError(f"{self.model.file}: no relation {name!r} (relations: {', '.join(self.relations())})")
+        with self.net.transaction():
+            self.net.remove(name, "holds", True)
+            self.net.delete(name)
+
+    # ------------------------------------------------------------------ reading
+    @property
+    def rules(self) -> str:
+        """The rule set ``dof`` uses."""
+        return self.net.get1(SETTINGS, "rules")
+
+    def objects(self) -> tuple[str, ...]:
+        """Every object, in file order (assemblies before their parts)."""
+        return tuple(self.model.objects)
+
+    def relations(self) -> tuple[str, ...]:
+        """Every relation frame, in the order they were added."""
+        found = [n for n in self.net.frames_of_kind("relation") if not self.net.is_generic(n)]
+        return tuple(sorted(found, key=lambda n: self.net.get1(n, "order")))
+
+    def check_body(self, name: str) -> None:
+        """Raise :class:`UnknownBodyError` unless ``name`` is an object of the assembly."""
+        if name not in self.model.objects:
+            known = ", ".join(self.model.objects)
+            raise UnknownBodyError(f"{self.model.file}: unknown object {name!r} (objects: {known})")
+
+    def pose(self, name: str) -> np.ndarray:
+        """The world pose (body2world) of object ``name``."""
+        self.check_body(name)
+        return np.array(self.net.get1(name, "pose"), dtype=np.float64)
+
+    def placed(self, ref: str) -> PlacedFeature:
+        """The feature ``OBJECT.FEATURE`` with its world frame from the object's current pose."""
+        feature = self.model.feature(ref)
+        return place(feature, self.pose(feature.object))
+
+    def dof(self, bodies: str | tuple[str, ...] | list[str], rules: str | None = None) -> DofAnswer:
+        """What ``bodies`` moving together can still do, simplified with ``rules``.
+
+        One body with the knowledge base's own rule set is answered through its
+        ``dof`` slot (cached by the frames until something it depends on changes);
+        anything else is computed on the spot.
+        """
+        asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
+        for name in asked:
+            self.check_body(name)
+        members = group_members(self.net, asked)
+        constraints = tuple(world_constraints(self.net, members))
+        simplification = simplify_members(self.net, members, rules)
+        relations = tuple(dict.fromkeys(c.source for c in constraints if c.source != "stationary"))
+        return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification)
+
+    def dof_slot(self, body: str) -> dict[str, object]:
+        """The body's ``dof`` slot (computed by its if-needed demon, then cached)."""
+        self.check_body(body)
+        return self.net.get1(body, "dof")
+
+    def stationary(self) -> tuple[str, ...]:
+        """The objects declared stationary."""
+        return tuple(n for n in self.model.objects if self.net.get1(n, "stationary"))
+
+    def contact_graph(self) -> nx.MultiGraph:
+        """Primitive bodies joined by their relations (edge ``kind``), parts of a rigid assembly by ``rigid``.
+
+        Assemblies are not nodes: their parts are. The graph is built from the relation
+        frames each time it is asked for, so it is never out of step with them.
+        """
+        graph = nx.MultiGraph()
+        net = self.net
+        primitives = [n for n, o in self.model.objects.items() if not o.is_assembly]
+        graph.add_nodes_from(primitives)
+        for rel in self.relations():
+            a, b = net.get(rel, "bodies")
+            kind = "attached" if net.isa(rel, "attached") else ("fit" if net.isa(rel, "fit") else
+                                                                 "thread" if net.isa(rel, "thread") else "against")
+            for x in self._primitives_of(a):
+                for y in self._primitives_of(b):
+                    graph.add_edge(x, y, kind=kind, relation=rel)
+        for name, obj in self.model.objects.items():
+            if obj.is_assembly and net.get1(name, "rigid"):
+                parts = [p for p in self.model.members(name) if not self.model.objects[p].is_assembly]
+                for x, y in zip(parts, parts[1:]):
+                    graph.add_edge(x, y, kind="rigid", relation=name)
+        return graph
+
+    def _primitives_of(self, name: str) -> list[str]:
+        obj = self.model.objects[name]
+        if not obj.is_assembly:
+            return [name]
+        return [p for p in self.model.members(name) if not self.model.objects[p].is_assembly]
+
+    def primitives_of(self, names: tuple[str, ...] | list[str]) -> tuple[str, ...]:
+        """The primitive bodies among ``names``, assemblies replaced by their parts."""
+        out: dict[str, None] = {}
+        for name in names:
+            self.check_body(name)
+            out.update(dict.fromkeys(self._primitives_of(name)))
+        return tuple(out)
+
+    # ------------------------------------------------------------------ writing back
+    def to_model(self) -> AssemblyModel:
+        """The knowledge base as a model: the file's geometry, the frames' poses and relations."""
+        net, model = self.net, self.model
+        world = {name: np.array(net.get1(name, "pose"), dtype=np.float64) for name in model.objects}
+        objects = {}
+        for name, obj in model.objects.items():
+            parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
+            objects[name] = replace(obj, body2parent=invert_transform(parent2world) @ world[name],
+                                    stationary=bool(net.get1(name, "stationary")))
+        relations = tuple(self._relation_model(rel) for rel in self.relations())
+        return replace(model, objects=objects, relations=relations, body2world=world)
+
+    def _relation_model(self, rel: str) -> Relation:
+        net = self.net
+        first, second = net.get1(rel, "first"), net.get1(rel, "second")
+        kind = next(k for k in ("against", "attached", "thread", "fit") if net.isa(rel, k))
+        return Relation(kind, first, second, fit=net.get1(rel, "fit_kind") if kind == "fit" else None,
+                        pitch=net.get1(rel, "pitch") if kind == "thread" else None, owner=net.get1(rel, "owner", None),
+                        listed_in=net.get1(rel, "listed_in", None))
