@@ -1,0 +1,193 @@
+"""Knowledge-base queries: ``kr check``, ``kr show``, ``kr query``, ``kr find``.
+
+They read an assembly file into frames and ask the frame system: what is there, where a
+slot's value comes from, which frames match.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import click
+import yaml
+
+from cli.app import main
+from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, open_kb, show_value
+from frames import AKO, INSTANCE
+from frames.errors import UnknownFrameError
+from kr.kb import KnowledgeBase
+
+__all__ = ["check", "show", "query", "find"]
+
+
+def _summary(kb: KnowledgeBase) -> dict[str, object]:
+    model = kb.model
+    shapes = Counter(o.shape for o in model.objects.values())
+    kinds = Counter(("fit (" + r.fit + ")") if r.kind == "fit" else r.kind for r in model.relations)
+    return {
+        "assembly": model.name,
+        "file": model.file,
+        "objects": {"total": len(model.objects), **dict(sorted(shapes.items()))},
+        "features": sum(len(o.features) for o in model.objects.values()),
+        "relations": {"total": len(model.relations), **dict(sorted(kinds.items()))},
+        "assemblies": [n for n, o in model.objects.items() if o.is_assembly],
+        "stationary": list(kb.stationary()),
+        "tasks": len(model.tasks),
+        "frames": len(kb.net),
+    }
+
+
+@main.command()
+@FILE_ARGUMENT
+@JSON_OPTION
+def check(file: str, as_json: bool) -> None:
+    """Load and validate FILE: a summary, or every error with its place (exit 2)."""
+    kb = open_kb(file)
+    data = _summary(kb)
+    if as_json:
+        echo_json(data)
+        return
+
+    def counts(table: dict[str, int]) -> str:
+        rest = ", ".join(f"{n} {k}" for k, n in table.items() if k != "total")
+        return f"{table['total']}" + (f" ({rest})" if rest else "")
+
+    click.echo(f"{file}: assembly {data['assembly']!r} is valid; every relation holds in the poses given.")
+    click.echo(f"  objects:    {counts(data['objects'])}")
+    click.echo(f"  features:   {data['features']}")
+    click.echo(f"  relations:  {counts(data['relations'])}")
+    click.echo(f"  assemblies: {', '.join(data['assemblies']) or 'none'}")
+    click.echo(f"  stationary: {', '.join(data['stationary']) or 'none'}")
+    click.echo(f"  tasks:      {data['tasks']}")
+    click.echo(f"  frames:     {data['frames']} in the semantic network")
+
+
+def _kind_chain(kb: KnowledgeBase, frame: str) -> str:
+    return " < ".join(kb.net.linearisation(frame)[1:])
+
+
+def _frame_or_error(kb: KnowledgeBase, frame: str) -> None:
+    if frame not in kb.net:
+        near = sorted(n for n in kb.net if n.split(".")[0] == frame.split(".")[0] and not kb.net.is_generic(n))
+        hint = f" (frames starting so: {', '.join(near[:8])})" if near else " (kr show FILE lists them)"
+        raise UnknownFrameError(f"{kb.model.file}: no frame {frame!r}{hint}")
+
+
+def _slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, object]]:
+    net = kb.net
+    rows = []
+    for slot in net.slots(frame):
+        if slot == INSTANCE and not net.is_generic(frame):
+            continue
+        source = net.source(frame, slot)
+        info = net.slot_info(frame, slot) if slot not in (AKO, INSTANCE) else None
+        values = net.get(frame, slot)
+        demons: dict[str, object] = {}
+        if info is not None:
+            for event in ("if_added", "if_removed", "require"):
+                if getattr(info, event):
+                    demons[event] = list(getattr(info, event))
+            if info.found is not None and info.found[0] == "if_needed":
+                demons["if_needed"] = info.found[2][0]
+        where = source.kind if source.frame in (None, frame) else f"{source.kind} from {source.frame}"
+        if source.kind == "if_needed":
+            where = f"computed by if-needed demon {demons.get('if_needed')!r} of {source.frame}"
+        rows.append({"slot": slot, "values": list(values), "source": source.kind, "from": source.frame,
+                     "where": where, "demons": demons})
+    return rows
+
+
+@main.command()
+@FILE_ARGUMENT
+@click.argument("frame", required=False)
+@JSON_OPTION
+def show(file: str, frame: str | None, as_json: bool) -> None:
+    """Every frame with its kind; or, with FRAME, each slot: value, source, demons."""
+    kb = open_kb(file)
+    net = kb.net
+    if frame is None:
+        names = [n for n in net if not net.is_generic(n)]
+        if as_json:
+            echo_json({"frames": [{"name": n, "ako": list(net.linearisation(n)[1:])} for n in names]})
+            return
+        width = max(len(n) for n in names)
+        for name in names:
+            click.echo(f"{name:<{width}}  {_kind_chain(kb, name)}")
+        return
+    _frame_or_error(kb, frame)
+    rows = _slot_rows(kb, frame)
+    if as_json:
+        echo_json({"frame": frame, "generic": net.is_generic(frame), "ako": list(net.linearisation(frame)[1:]),
+                   "slots": rows})
+        return
+    click.echo(f"{frame}  ({'generic' if net.is_generic(frame) else 'instance'}; {_kind_chain(kb, frame)})")
+    for row in rows:
+        values = row["values"]
+        text = ", ".join(show_value(v) for v in values) if values else "-"
+        click.echo(f"  {row['slot']}: {text}")
+        click.echo(f"      {row['where']}")
+        for event, names in row["demons"].items():
+            if event != "if_needed":
+                click.echo(f"      {event}: {', '.join(names)}")
+
+
+@main.command()
+@FILE_ARGUMENT
+@click.argument("frame")
+@click.argument("slot")
+@JSON_OPTION
+def query(file: str, frame: str, slot: str, as_json: bool) -> None:
+    """One slot's values, running if-needed demons (e.g. a body's dof)."""
+    kb = open_kb(file)
+    _frame_or_error(kb, frame)
+    source = kb.net.source(frame, slot)  # before get: an if-needed value is cached by it
+    values = kb.net.get(frame, slot)
+    if as_json:
+        echo_json({"frame": frame, "slot": slot, "values": list(values), "source": source.kind,
+                   "from": source.frame})
+        return
+    for value in values:
+        click.echo(show_value(value))
+
+
+def _where(spec: str) -> tuple[str, object]:
+    slot, sep, text = spec.partition("=")
+    if not sep or not slot:
+        raise click.BadParameter(f"expected SLOT=VALUE, got {spec!r}", param_hint="--where")
+    try:
+        value = yaml.safe_load(text) if text else ""
+    except yaml.YAMLError:
+        value = text
+    if isinstance(value, list):
+        value = tuple(value)
+    return slot, value
+
+
+@main.command()
+@FILE_ARGUMENT
+@click.option("--ako", "kind", metavar="KIND", help="Only frames of this kind (through ako, transitively).")
+@click.option("--where", "conditions", multiple=True, metavar="SLOT=VALUE",
+              help="Only frames whose SLOT has VALUE (read as YAML: true, 3, B1). Repeatable.")
+@click.option("--generic", is_flag=True, help="Include generic frames (kinds).")
+@JSON_OPTION
+def find(file: str, kind: str | None, conditions: tuple[str, ...], generic: bool, as_json: bool) -> None:
+    """Frames that match every condition given (no condition: every instance)."""
+    kb = open_kb(file)
+    net = kb.net
+    wanted = [_where(c) for c in conditions]
+    if kind is not None:
+        _frame_or_error(kb, kind)
+        names = list(net.frames_of_kind(kind))
+    else:
+        names = list(net)
+    found = []
+    for name in names:
+        if net.is_generic(name) and not generic:
+            continue
+        if all(slot in net.slots(name) and value in net.get(name, slot) for slot, value in wanted):
+            found.append(name)
+    if as_json:
+        echo_json({"frames": found})
+        return
+    for name in found:
+        click.echo(name)

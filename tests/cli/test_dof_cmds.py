@@ -1,0 +1,90 @@
+"""``kr dof``, ``kr groups``, ``kr tree`` and ``kr demo`` through click's runner."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from cli.main import main
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def run(*args: str):
+    return CliRunner().invoke(main, list(args))
+
+
+def example(name: str) -> str:
+    return str(EXAMPLES / name)
+
+
+class TestDof:
+    """``kr dof`` as the CLI contract says."""
+
+    def test_json_shape(self):
+        result = run("dof", example("fig05.yaml"), "B2", "--json")
+        assert result.exit_code == 0, result.output
+        data = json.loads(result.output)
+        assert data["bodies"] == ["B2"] and data["code"] == "TL" and data["rules"] == "default"
+        assert np.allclose(np.abs(data["cv"]), [0, 1, 0]) and data["point"] is None
+
+    def test_text_and_explain(self):
+        result = run("dof", example("fig05.yaml"), "B2", "--explain")
+        assert result.exit_code == 0, result.output
+        out = result.output
+        assert "against B1.right B2.left -> TPR" in out
+        assert "rule firings (default):" in out
+        assert out.strip().splitlines()[-1].startswith("B2: TL cv (0, 1, 0)")
+
+    def test_several_bodies(self):
+        data = json.loads(run("dof", example("fig05-b4.yaml"), "B2", "B4", "--json").output)
+        assert data["bodies"] == ["B2", "B4"] and data["code"] == "TL"
+        assert np.allclose(np.abs(data["cv"]), [0, 1, 0])
+
+    def test_paper_rules(self):
+        data = json.loads(run("dof", example("fig05-b4.yaml"), "B2", "--rules", "paper", "--json").output)
+        assert data["rules"] == "paper" and data["code"] == "UNRESOLVED"
+        assert len(data["remaining"]) == 2
+
+    @pytest.mark.parametrize("args, message", [
+        (("B9",), "unknown object 'B9'"),
+        (("B2", "--rules", "no-such-set"), "no-such-set"),
+    ])
+    def test_bad_input(self, args, message):
+        result = run("dof", example("fig05.yaml"), *args)
+        assert result.exit_code == 2, result.output
+        assert result.output.startswith("error: ") and message in result.output
+
+
+class TestGroupsTree:
+    """``kr groups`` and ``kr tree``."""
+
+    def test_groups_json(self):
+        data = json.loads(run("groups", example("fig05.yaml"), "B2", "--json").output)
+        assert data == {"body": "B2", "attached": ["B2"], "order": [["B2"], ["B2", "B1"]]}
+
+    def test_groups_limit(self):
+        data = json.loads(run("groups", example("fig05.yaml"), "B2", "--json", "--limit", "1").output)
+        assert data["order"] == [["B2"]]
+
+    def test_tree(self):
+        result = run("tree", example("fig05.yaml"), "B2")
+        assert result.exit_code == 0, result.output
+        assert "B1" in result.output and "B3 (stationary)" in result.output
+
+
+class TestDemo:
+    """``kr demo`` tells the story with computed answers."""
+
+    def test_story(self):
+        result = run("demo")
+        assert result.exit_code == 0, result.output
+        out = result.output
+        assert "B2: TL along (0, 1, 0)" in out
+        assert "B2: FIX" in out
+        assert "paper rule set:   DRAWER: TLR" in out
+        assert "default rule set: DRAWER: TL" in out

@@ -1,0 +1,101 @@
+"""``kr check``, ``kr show``, ``kr query``, ``kr find`` through click's runner."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from cli.main import main
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+FIG5 = str(EXAMPLES / "fig05.yaml")
+
+
+def run(*args: str):
+    return CliRunner().invoke(main, list(args))
+
+
+class TestCheck:
+    """``kr check``: a summary or every error with its place."""
+
+    def test_summary(self):
+        result = run("check", FIG5)
+        assert result.exit_code == 0, result.output
+        assert "every relation holds" in result.output
+        assert "objects:    3 (3 block)" in result.output
+        assert "relations:  2 (2 against)" in result.output
+
+    def test_json(self):
+        data = json.loads(run("check", FIG5, "--json").output)
+        assert data["objects"] == {"total": 3, "block": 3}
+        assert data["stationary"] == ["B3"]
+
+    def test_errors_have_places_and_exit_2(self, tmp_path):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text("assembly: x\nobjects:\n  B1: {shape: block, size: [1, 1, 1], colour: red}\n"
+                       "  B2: {shape: blob}\n")
+        result = run("check", str(bad))
+        assert result.exit_code == 2
+        lines = result.output.strip().splitlines()
+        assert len(lines) == 2, result.output
+        assert all(line.startswith(f"error: {bad}:") for line in lines)
+        assert "colour" in lines[0] and ":3:" in lines[0]
+        assert "Traceback" not in result.output
+
+    def test_missing_file(self, tmp_path):
+        result = run("check", str(tmp_path / "nope.yaml"))
+        assert result.exit_code == 2 and result.output.startswith("error: ")
+
+
+class TestShow:
+    """``kr show``: frames with their kinds; one frame's slots with sources and demons."""
+
+    def test_every_frame_with_its_kind(self):
+        result = run("show", FIG5)
+        assert result.exit_code == 0
+        lines = {line.split()[0]: line for line in result.output.splitlines()}
+        assert "block < primitive < physical-object < thing" in lines["B2"]
+        assert "TPR < constraint < thing" in lines["c:B2:against:B1.right:B2.left"]
+
+    def test_slot_sources_and_demons(self):
+        result = run("show", FIG5, "B2")
+        assert result.exit_code == 0, result.output
+        out = result.output
+        assert "stationary: false\n      default from physical-object" in out
+        assert "dof: {code: TL" in out
+        assert "computed by if-needed demon 'compute-dof' of physical-object" in out
+        assert "if_added: group-changed" in out
+
+    def test_unknown_frame(self):
+        result = run("show", FIG5, "B9")
+        assert result.exit_code == 2 and "no frame 'B9'" in result.output
+
+
+class TestQueryFind:
+    """``kr query`` runs if-needed demons; ``kr find`` filters by kind and slot values."""
+
+    def test_query_dof(self):
+        data = json.loads(run("query", FIG5, "B2", "dof", "--json").output)
+        assert data["values"][0]["code"] == "TL"
+
+    def test_query_world_axis(self):
+        result = run("query", FIG5, "B1.right", "world_axis")
+        assert result.output.strip() == "(1, 0, 0)"
+
+    def test_query_unknown_slot(self):
+        result = run("query", FIG5, "B2", "colour")
+        assert result.exit_code == 2 and "colour" in result.output
+
+    def test_find(self):
+        assert run("find", FIG5, "--ako", "block").output.split() == ["B3", "B2", "B1"]
+        assert run("find", FIG5, "--where", "stationary=true").output.split() == ["B3"]
+        out = run("find", FIG5, "--ako", "constraint", "--where", "body=B2").output.split()
+        assert sorted(out) == ["c:B2:against:B1.right:B2.left", "c:B2:against:B2.bottom:B3.top"]
+
+    @pytest.mark.parametrize("args", [("--where", "oops"), ("--ako", "nothing")])
+    def test_find_bad_input(self, args):
+        result = run("find", FIG5, *args)
+        assert result.exit_code == 2 and result.output.startswith("error: ")
