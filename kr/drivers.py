@@ -1,0 +1,320 @@
+"""The task-level drivers: move, establish-against, insert, break (paper sections 5, 8).
+
+- :func:`run_task` -- carry out one :class:`~kr.assembly_file.Task` on a knowledge base,
+  completely or not at all: an :class:`Outcome` saying done (with the motions sent) or
+  refused (with the reason); a refused task changes nothing (one frame-system
+  transaction, rolled back).
+- :class:`Motion` -- one world-frame rigid motion of listed bodies, as the
+  manipulator-level program records it.
+- :class:`Refusal` -- raised inside a task to refuse it; the reason names what blocks.
+
+How a motion ``M`` (world frame, ``new body2world = M @ old``) is carried out
+(paper 8.2): the body's attached group tries first, then the cooperative order's sets,
+fewest bodies first. Each set's relations with bodies outside it are simplified (the
+knowledge base's rule set) into what the set may do; :func:`kr.feasibility.split_motion`
+takes the share of what is left that the set can do (rotation only about an allowed
+axis at its place, translation in the allowed directions), and the set moves by it.
+The search ends when nothing is left, or refuses when the order is exhausted (bounded by
+:data:`MAX_SETS`). Stationary bodies never move. Afterwards every relation of every
+moved body must still hold (the loop equation, with range of motion: faces overlapping,
+insertion depths within hole and shaft) and no moved body may interpenetrate a body it
+is not related to; otherwise the task is refused.
+
+establish-against and insert compute the minimal motion (:mod:`kr.establish`), carry it
+out, and iterate (paper Fig. 15, 16): when the motion also carried the other body, the
+relation may still not hold; the motion still needed is computed again and compared with
+the previous one (:func:`kr.establish.is_progress`: angle first, then distance); no
+progress means refusal. Then the new relation is added (its demons map it to
+constraints). ``break`` removes a relation; nothing else ever does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from kr.assembly_file import Relation, Task
+from kr.collision import Solid, penetrations, solid_from_object
+from kr.constraints import NAMED_DOF, Constraint
+from kr.cooperative import cooperative_order
+from kr.domain import group_members, world_constraints
+from kr.errors import KRError
+from kr.establish import RefusedError, against_motion, insert_motion, is_progress, loop_error
+from kr.feasibility import is_feasible, split_motion
+from kr.geometry import axis_angle_point_from_transform, invert_transform
+from kr.kb import KnowledgeBase
+from kr.relation_check import check_relation
+from kr.twists import intersect, twist_basis
+
+__all__ = ["Motion", "Outcome", "Refusal", "run_task", "MAX_SETS", "MAX_ITERATIONS"]
+
+#: How many cooperative sets a motion may try before it is refused.
+MAX_SETS = 64
+#: How many times establish-against and insert recompute the motion (Fig. 15, 16).
+MAX_ITERATIONS = 8
+
+
+class Refusal(KRError):
+    """Raised to refuse a task: ``str()`` says which relation or body blocks it and what motion was needed."""
+
+
+@dataclass(frozen=True)
+class Motion:
+    """One world-frame rigid motion applied to every body in ``bodies`` (new pose = matrix @ old)."""
+
+    bodies: tuple[str, ...]
+    matrix: np.ndarray
+
+    def to_json(self) -> dict[str, object]:
+        """The ``kr run --json`` form: rotate ``angle`` degrees about ``axis`` through ``point``, then translate."""
+        screw = axis_angle_point_from_transform(self.matrix)
+        axis = None if screw.axis is None else [float(x) for x in screw.axis]
+        point = None if screw.point is None else [float(x) for x in screw.point]
+        return {"bodies": list(self.bodies), "translation": [float(x) for x in screw.translation],
+                "axis": axis, "angle": float(np.degrees(screw.angle)), "point": point}
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What became of one task: ``status`` ``done`` or ``refused``; ``reason`` for a refusal."""
+
+    index: int
+    op: str
+    status: str
+    reason: str | None
+    motions: tuple[Motion, ...] = ()
+
+    def to_json(self) -> dict[str, object]:
+        """The ``kr run --json`` form of one task."""
+        return {"index": self.index, "op": self.op, "status": self.status, "reason": self.reason,
+                "motions": [m.to_json() for m in self.motions]}
+
+
+def describe_motion(M: np.ndarray) -> str:
+    """A motion as short text: the turn (degrees about an axis through a point) and the translation."""
+    screw = axis_angle_point_from_transform(M)
+
+    def vec(v: np.ndarray) -> str:
+        return "(" + ", ".join(f"{round(float(x), 6) + 0.0:g}" for x in v) + ")"
+
+    parts = []
+    if screw.axis is not None:
+        parts.append(f"turn {np.degrees(screw.angle):.4g} deg about {vec(screw.axis)} through {vec(screw.point)}")
+    if float(np.linalg.norm(screw.translation)) > 0.0:
+        parts.append(f"translate {vec(screw.translation)}")
+    return ", then ".join(parts) or "no motion"
+
+
+# ---------------------------------------------------------------------- the task loop
+
+
+def run_task(kb: KnowledgeBase, task: Task, index: int = 0) -> Outcome:
+    """Carry out ``task`` completely, or refuse it and leave the knowledge base as it was."""
+    try:
+        with kb.net.transaction():
+            motions = _TASKS[task.op](_Driver(kb), task)
+    except (Refusal, RefusedError) as err:
+        return Outcome(index, task.op, "refused", str(err))
+    return Outcome(index, task.op, "done", None, tuple(motions))
+
+
+class _Driver:
+    """One task's work on a knowledge base: poses, feasibility, checks."""
+
+    def __init__(self, kb: KnowledgeBase) -> None:
+        self.kb = kb
+        self.net = kb.net
+        self.tol = kb.model.tolerance
+        self.moved: set[str] = set()
+        #: Pairs of bodies a relation being established will relate (not collisions).
+        self.pending: set[frozenset[str]] = set()
+
+    # -- moving --------------------------------------------------------------------
+    def candidates(self, body: str) -> Iterator[frozenset[str]]:
+        """The sets to try moving ``body`` with: its own group, then the cooperative order."""
+        own = group_members(self.net, (body,))
+        yield own
+        primitives = self.kb.primitives_of([body])
+        if not primitives:
+            return
+        graph = self.kb.contact_graph()
+        stationary = self.kb.primitives_of(self.kb.stationary())
+        seen = {own}
+        for bodies in cooperative_order(graph, primitives[0], stationary, limit=MAX_SETS):
+            members = group_members(self.net, (*bodies, body))
+            if members not in seen:
+                seen.add(members)
+                yield members
+
+    def allowed(self, members: frozenset[str]) -> tuple[Constraint, np.ndarray | Constraint]:
+        """What ``members`` may do together: the rule set's answer, and the space to split with."""
+        constraints = world_constraints(self.net, members)
+        result = self.kb.dof(tuple(sorted(members))).result
+        if result.code in NAMED_DOF and result.code != "STATIONARY":
+            return result, result
+        # A rule set that cannot name the answer: use the exact intersection itself.
+        return result, intersect([twist_basis(c, self.tol) for c in constraints], self.tol)
+
+    def carry_out(self, body: str, M: np.ndarray, what: str) -> list[Motion]:
+        """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`Refusal` if no set can."""
+        if self.is_identity(M):
+            return []
+        motions: list[Motion] = []
+        rest = M
+        first_result: Constraint | None = None
+        for members in self.candidates(body):
+            result, space = self.allowed(members)
+            if first_result is None:
+                first_result = result
+            if result.code == "STATIONARY":
+                continue
+            about = self.kb.pose(body)[:3, 3]
+            part, rest = split_motion(rest, space, self.tol, about=about)
+            if not self.is_identity(part):
+                self.apply(members, part)
+                motions.append(Motion(tuple(sorted(members)), part))
+            if self.is_identity(rest):
+                return motions
+        raise Refusal(self.blocked_reason(body, M, rest, what, first_result))
+
+    def blocked_reason(self, body: str, M: np.ndarray, rest: np.ndarray, what: str,
+                       result: Constraint | None) -> str:
+        members = group_members(self.net, (body,))
+        stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
+        if stationary:
+            whose = "is" if stationary == [body] else f"moves with {', '.join(stationary)}, which is"
+            return f"{what} needs {describe_motion(M)}, but {body} {whose} stationary"
+        blockers = [c.source for c in world_constraints(self.net, members)
+                    if c.code not in ("FREE",) and not is_feasible(rest, c, self.tol)]
+        code = result.code if result is not None else "?"
+        names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
+        return (f"{what} needs {describe_motion(M)}; {body} can do only {code} alone and no set of up to "
+                f"{MAX_SETS} neighbours moving with it can do {describe_motion(rest)}; blocked by {names}")
+
+    def apply(self, members: frozenset[str], M: np.ndarray) -> None:
+        for name in sorted(members):
+            pose = M @ np.array(self.net.get1(name, "pose"), dtype=np.float64)
+            self.net.set(name, "pose", [tuple(tuple(float(x) for x in row) for row in pose)])
+            self.moved.add(name)
+
+    def is_identity(self, M: np.ndarray) -> bool:
+        screw = axis_angle_point_from_transform(M, self.tol)
+        return screw.axis is None and float(np.linalg.norm(screw.translation)) <= self.tol.linear
+
+    # -- checking ------------------------------------------------------------------
+    def check_relations(self) -> None:
+        """Every relation of a moved body still holds (loop equation, range of motion)."""
+        for rel in self.kb.relations():
+            if self.net.isa(rel, "attached"):
+                continue
+            first, second = self.net.get1(rel, "first"), self.net.get1(rel, "second")
+            a, b = first.split(".")[0], second.split(".")[0]
+            if a not in self.moved and b not in self.moved:
+                continue
+            kind = "against" if self.net.isa(rel, "against") else "thread" if self.net.isa(rel, "thread") else "fit"
+            pitch = self.net.get1(rel, "pitch") if kind == "thread" else None
+            misses = check_relation(kind, self.kb.placed(first), self.kb.placed(second), self.tol, pitch)
+            if misses:
+                raise Refusal(f"the motion would break {rel}: " + "; ".join(misses))
+
+    def check_collisions(self) -> None:
+        """No moved body interpenetrates a body it has no relation with."""
+        moved = [n for n in sorted(self.moved) if not self.kb.model.objects[n].is_assembly]
+        if not moved:
+            return
+        related = {frozenset(e) for e in self.kb.contact_graph().edges()} | self.pending
+        solids = {n: self.solid(n) for n, o in self.kb.model.objects.items() if not o.is_assembly}
+        pairs = [(m, o) for m in moved for o in solids if o != m and frozenset((m, o)) not in related
+                 and not (o in self.moved and o < m)]
+        if not pairs:
+            return
+        centres = {n: s.body2world[:3, 3] for n, s in solids.items()}
+        near = [(m, o) for m, o in pairs if float(np.linalg.norm(centres[m] - centres[o]))
+                <= solids[m].bounding_radius + solids[o].bounding_radius + self.tol.linear]
+        if not near:
+            return
+        depths = penetrations([solids[m] for m, _ in near], [solids[o] for _, o in near])
+        for (m, o), depth in zip(near, depths):
+            if depth > self.tol.linear:
+                raise Refusal(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
+
+    def solid(self, name: str) -> Solid:
+        return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))
+
+    def finish(self) -> None:
+        self.check_relations()
+        self.check_collisions()
+
+    # -- establishing ----------------------------------------------------------------
+    def establish(self, kind: str, first: str, second: str, motion, what: str) -> list[Motion]:
+        """Move ``first``'s body until the relation holds, iterating while it makes progress."""
+        body = first.split(".")[0]
+        self.pending.add(frozenset((body, second.split(".")[0])))
+        motions: list[Motion] = []
+        previous = None
+        for _ in range(MAX_ITERATIONS):
+            M = motion()
+            size = loop_error(kind, self.kb.placed(first), self.kb.placed(second), self.tol)
+            if self.is_identity(M) and size[0] <= self.tol.linear and size[1] <= self.tol.angular:
+                break
+            if previous is not None and not is_progress(previous, size, self.tol):
+                raise Refusal(f"{what}: no progress: moving {body} also moves {second.split('.')[0]} "
+                              f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the relation "
+                              "cannot be established under the existing relations")
+            previous = size
+            motions.extend(self.carry_out(body, M, what))
+        else:
+            raise Refusal(f"{what}: the relation still does not hold after {MAX_ITERATIONS} tries")
+        self.finish()
+        return motions
+
+
+def _move(d: _Driver, task: Task) -> list[Motion]:
+    body = task.object
+    old = d.kb.pose(body)
+    M = task.by if task.by is not None else task.to @ invert_transform(old)
+    motions = d.carry_out(body, np.asarray(M), f"move {body}")
+    d.finish()
+    return motions
+
+
+def _establish_against(d: _Driver, task: Task) -> list[Motion]:
+    what = f"establish {task.first} against {task.second}"
+    if _relation_between(d.kb, task.first, task.second) is not None:
+        raise Refusal(f"{what}: the relation already holds")
+    motions = d.establish("against", task.first, task.second,
+                          lambda: against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol), what)
+    d.kb.add_relation(Relation("against", task.first, task.second))
+    return motions
+
+
+def _insert(d: _Driver, task: Task) -> list[Motion]:
+    what = f"insert {task.first} into {task.second}"
+    if _relation_between(d.kb, task.first, task.second) is not None:
+        raise Refusal(f"{what}: the shaft is in the hole already")
+    motions = d.establish("fit", task.first, task.second,
+                          lambda: insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol),
+                          what)
+    fit = "key" if d.kb.model.feature(task.second).profile == "rect" else "circular"
+    d.kb.add_relation(Relation("fit", task.first, task.second, fit=fit))
+    return motions
+
+
+def _break(d: _Driver, task: Task) -> list[Motion]:
+    rel = _relation_between(d.kb, task.first, task.second)
+    if rel is None:
+        raise Refusal(f"break {task.first}, {task.second}: no such relation")
+    d.kb.remove_relation(rel)
+    return []
+
+
+def _relation_between(kb: KnowledgeBase, a: str, b: str) -> str | None:
+    for rel in kb.relations():
+        if {kb.net.get1(rel, "first"), kb.net.get1(rel, "second")} == {a, b}:
+            return rel
+    return None
+
+
+_TASKS = {"move": _move, "establish-against": _establish_against, "insert": _insert, "break": _break}
