@@ -6,6 +6,10 @@ here is what makes ``kr --help`` list them all.
 
 from __future__ import annotations
 
+import cli.demo_cmd  # noqa: F401
+import cli.dof_cmds  # noqa: F401
+import cli.kb_cmds  # noqa: F401
+import cli.run_cmd  # noqa: F401
 from cli.app import main
 
 __all__ = ["main", "run"]

@@ -1,0 +1,119 @@
+"""The story ``kr demo`` tells: the knowledge base at work on the paper's Fig. 5, no file needed.
+
+- :data:`FIG5` -- the built-in assembly: a floor B3 (stationary), a block B2 on it, a
+  wall block B1 to its left, and a block B4 behind B2 that does not touch it yet.
+- :data:`DRAWER` -- a drawer on two parallel rods: where the paper's rules go wrong.
+- :func:`demo_story` -- the narration, one line at a time, every answer computed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from kr.assembly_file import Relation, parse_assembly
+from kr.constraints import Constraint
+from kr.cooperative import cooperative_order
+from kr.kb import KnowledgeBase
+
+__all__ = ["FIG5", "DRAWER", "demo_story"]
+
+FIG5 = """\
+assembly: figure-5
+objects:
+  B3: {shape: block, size: [100, 60, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  B2: {shape: block, size: [20, 20, 20], pose: {xyz: [0, 0, 10]}}
+  B1: {shape: block, size: [10, 60, 40], pose: {xyz: [-15, 0, 25]}}
+  B4: {shape: block, size: [40, 10, 40], pose: {xyz: [10, 15, 25]}}
+relations:
+  - against: [B1.right, B2.left]
+  - against: [B2.bottom, B3.top]
+"""
+
+DRAWER = """\
+assembly: drawer
+objects:
+  CABINET:
+    shape: block
+    size: [100, 60, 10]
+    stationary: true
+    features:
+      H1: {kind: hole, at: [-30, -30, 0], axis: [0, -1, 0], radius: 2, depth: 60, through: true}
+      H2: {kind: hole, at: [30, -30, 0], axis: [0, -1, 0], radius: 2, depth: 60, through: true}
+  DRAWER:
+    shape: block
+    size: [80, 40, 4]
+    pose: {xyz: [0, -50, 0]}
+    features:
+      R1: {kind: shaft, at: [-30, 45, 0], axis: [0, 1, 0], radius: 2, length: 40}
+      R2: {kind: shaft, at: [30, 45, 0], axis: [0, 1, 0], radius: 2, length: 40}
+relations:
+  - fit: [DRAWER.R1, CABINET.H1]
+  - fit: [DRAWER.R2, CABINET.H2]
+"""
+
+
+def _text(c: Constraint) -> str:
+    def vec(v: tuple[float, ...]) -> str:
+        return "(" + ", ".join(f"{x + 0.0:g}" for x in v) + ")"
+
+    out = c.code
+    if c.cv is not None:
+        out += f" along {vec(c.cv)}" if c.code in ("TL", "TLR") else f" about {vec(c.cv)}" \
+            if c.code == "RL" else f" normal {vec(c.cv)}"
+    if c.point is not None:
+        out += f" through {vec(c.point)}"
+    return out
+
+
+def demo_story() -> Iterator[str]:
+    """The narration of ``kr demo``, each answer computed by the knowledge base as it goes."""
+    kb = KnowledgeBase(parse_assembly(FIG5, "<figure-5>"))
+    net = kb.net
+    yield "kr demo: the knowledge base of paper Fig. 5, step by step."
+    yield ""
+    yield "1. Load the assembly. B3 is a stationary floor, B2 a block standing on it,"
+    yield "   B1 a wall block against B2's left face, B4 a block behind B2, not touching it."
+    yield f"   The semantic network holds {len(net)} frames; the relations are frames too:"
+    for rel in kb.relations():
+        yield f"     {rel}  (a kind of {net.linearisation(rel)[1]})"
+    yield "   Adding a relation frame fired its demon, which put a constraint frame on each body:"
+    for name in net.get("B2", "constraints"):
+        yield f"     B2.constraints: {name}  ({net.get1(name, 'code')}, from {net.get1(name, 'relation')})"
+    yield ""
+    yield "2. What can B2 still do? Its dof slot is computed by an if-needed demon that runs"
+    yield f"   the rule set '{kb.rules}' over B2's constraints in world coordinates:"
+    answer = kb.dof("B2")
+    for line in answer.simplification.explain():
+        yield f"     {line}"
+    yield f"   B2: {_text(answer.result)}: it can only slide in and out of the page."
+    yield f"   B2.dof slot now holds (cached until a constraint or pose changes): {_text(answer.result)}"
+    yield ""
+    yield "3. Now B2 touches B4 behind it: add the relation 'B2.back against B4.front'."
+    kb.add_relation(Relation("against", "B2.back", "B4.front"))
+    cached = "B2" in net and "dof" in net.own_slots("B2") and bool(net.get("B2", "dof"))
+    yield f"   The new constraint frames invalidated B2's cached dof (still cached: {cached})."
+    answer = kb.dof("B2")
+    yield f"   B2: {_text(answer.result)}: it cannot move by itself any more."
+    yield "   But moving together with one neighbour, relations inside the pair are ignored:"
+    for partner in ("B4", "B1", "B3"):
+        pair = kb.dof(("B2", partner))
+        yield f"     B2 with {partner}: {_text(pair.result)}"
+    yield "   (B3 is the stationary floor, so B2 and B3 together cannot move at all.)"
+    yield ""
+    yield "4. Which neighbours would a task-level command try first? The cooperative order"
+    yield "   (paper 8.2): every connected set containing B2, fewest bodies first,"
+    yield "   stationary bodies excluded:"
+    graph = kb.contact_graph()
+    for bodies in cooperative_order(graph, "B2", kb.stationary()):
+        yield f"     ({', '.join(bodies)}) -> {_text(kb.dof(bodies).result)}"
+    yield ""
+    yield "5. Where the paper's nine rules go wrong: a drawer on two parallel rods whose axes"
+    yield "   are offset. The paper's rule 4 (TLR & parallel TLR -> TLR) looks at directions only."
+    drawer = KnowledgeBase(parse_assembly(DRAWER, "<drawer>"))
+    paper = drawer.dof("DRAWER", "paper").result
+    exact = drawer.dof("DRAWER").result
+    yield f"   paper rule set:   DRAWER: {_text(paper)}  (it would let the drawer spin about a rod)"
+    yield f"   default rule set: DRAWER: {_text(exact)}  (axis positions used: it only slides)"
+    yield ""
+    yield "Try it on files: kr check examples/fig05.yaml; kr dof examples/fig05-b4.yaml B2 --explain;"
+    yield "kr groups examples/fig17.yaml B1; kr rules list; kr --help."
