@@ -1,0 +1,57 @@
+"""Every example answers as worked out by hand (tests/kr/example_answers.py), through the CLI's JSON."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from cli.main import main
+from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def run_json(*args: str) -> tuple[int, dict]:
+    result = CliRunner().invoke(main, [*args, "--json"])
+    assert result.exception is None or isinstance(result.exception, SystemExit), result.output
+    return result.exit_code, json.loads(result.output)
+
+
+def on_line(point, cv, expected_point) -> bool:
+    """Is ``expected_point`` on the line through ``point`` along ``cv``?"""
+    d = np.asarray(expected_point, float) - np.asarray(point, float)
+    u = np.asarray(cv, float)
+    return bool(np.linalg.norm(d - np.dot(d, u) * u) < 1e-6)
+
+
+@pytest.mark.parametrize("case", ANSWERS, ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ANSWERS])
+def test_dof(case):
+    code, data = run_json("dof", str(EXAMPLES / case["file"]), *case["bodies"], "--rules", case["rules"])
+    assert code == 0
+    assert data["code"] == case["code"], case["note"]
+    assert data["rules"] == case["rules"] and data["bodies"] == case["bodies"]
+    if case["cv"] is None:
+        assert data["cv"] is None
+    else:
+        assert np.allclose(np.abs(np.dot(data["cv"], case["cv"])), 1.0, atol=1e-9), (data["cv"], case["note"])
+    if case["point"] is None:
+        assert data["point"] is None
+    else:
+        assert on_line(data["point"], data["cv"], case["point"]), (data["point"], case["note"])
+
+
+@pytest.mark.parametrize("case", GROUP_ORDERS, ids=[g["file"] for g in GROUP_ORDERS])
+def test_cooperative_order(case):
+    code, data = run_json("groups", str(EXAMPLES / case["file"]), case["body"])
+    assert code == 0 and data["order"] == case["order"]
+
+
+@pytest.mark.parametrize("case", TASK_OUTCOMES, ids=[t["file"] for t in TASK_OUTCOMES])
+def test_tasks(case):
+    code, data = run_json("run", str(EXAMPLES / case["file"]), "--keep-going")
+    assert [t["status"] for t in data["tasks"]] == case["statuses"], case["note"]
+    assert code == (1 if "refused" in case["statuses"] else 0)
