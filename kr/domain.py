@@ -123,7 +123,9 @@ def define_domain(net: Network) -> None:
     })
     for code in _CONSTRAINT_CODES:
         net.generic(code, ("constraint",), {"code": {"default": code}})
-    net.generic("settings", ("thing",), {"rules": {}, "linear": {}, "angular": {}, "file": {}, "name": {}})
+    net.generic("settings", ("thing",), {
+        "rules": {}, "linear": {}, "angular": {}, "file": {}, "name": {}, "next_order": {"default": 0},
+    })
 
 
 # ---------------------------------------------------------------------- reading helpers

@@ -33,6 +33,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
+import networkx as nx
 import numpy as np
 
 from kr.assembly_file import Relation, Task
@@ -52,6 +53,9 @@ __all__ = ["Motion", "Outcome", "Refusal", "run_task", "MAX_SETS", "MAX_ITERATIO
 
 #: How many cooperative sets a motion may try before it is refused.
 MAX_SETS = 64
+#: How far (in contacts) from the body the cooperative search looks; sets have at most
+#: one node more than this.
+SEARCH_RADIUS = 6
 #: How many times establish-against and insert recompute the motion (Fig. 15, 16).
 MAX_ITERATIONS = 8
 
@@ -139,14 +143,24 @@ class _Driver:
         primitives = self.kb.primitives_of([body])
         if not primitives:
             return
-        graph = self.kb.contact_graph()
-        stationary = self.kb.primitives_of(self.kb.stationary())
+        graph = self.kb.neighbourhood_graph(body, SEARCH_RADIUS)
+        stationary = [n for n in graph if self.is_stationary(n)]
         seen = {own}
-        for bodies in cooperative_order(graph, primitives[0], stationary, limit=MAX_SETS):
+        for bodies in cooperative_order(graph, primitives[0], stationary, max_size=SEARCH_RADIUS + 1,
+                                        limit=MAX_SETS):
             members = group_members(self.net, (*bodies, body))
             if members not in seen:
                 seen.add(members)
                 yield members
+
+    def is_stationary(self, name: str) -> bool:
+        """Is ``name``, or an assembly it is a part of, declared stationary?"""
+        objects = self.kb.model.objects
+        while name is not None:
+            if self.net.get1(name, "stationary"):
+                return True
+            name = objects[name].parent
+        return False
 
     def allowed(self, members: frozenset[str]) -> tuple[Constraint, np.ndarray | Constraint]:
         """What ``members`` may do together: the rule set's answer, and the space to split with."""
@@ -206,13 +220,10 @@ class _Driver:
     # -- checking ------------------------------------------------------------------
     def check_relations(self) -> None:
         """Every relation of a moved body still holds (loop equation, range of motion)."""
-        for rel in self.kb.relations():
+        for rel in dict.fromkeys(r for body in sorted(self.moved) for r in self.kb.relations_of(body)):
             if self.net.isa(rel, "attached"):
                 continue
             first, second = self.net.get1(rel, "first"), self.net.get1(rel, "second")
-            a, b = first.split(".")[0], second.split(".")[0]
-            if a not in self.moved and b not in self.moved:
-                continue
             kind = "against" if self.net.isa(rel, "against") else "thread" if self.net.isa(rel, "thread") else "fit"
             pitch = self.net.get1(rel, "pitch") if kind == "thread" else None
             misses = check_relation(kind, self.kb.placed(first), self.kb.placed(second), self.tol, pitch)
@@ -224,21 +235,34 @@ class _Driver:
         moved = [n for n in sorted(self.moved) if not self.kb.model.objects[n].is_assembly]
         if not moved:
             return
-        related = {frozenset(e) for e in self.kb.contact_graph().edges()} | self.pending
-        solids = {n: self.solid(n) for n, o in self.kb.model.objects.items() if not o.is_assembly}
-        pairs = [(m, o) for m in moved for o in solids if o != m and frozenset((m, o)) not in related
-                 and not (o in self.moved and o < m)]
-        if not pairs:
-            return
-        centres = {n: s.body2world[:3, 3] for n, s in solids.items()}
-        near = [(m, o) for m, o in pairs if float(np.linalg.norm(centres[m] - centres[o]))
-                <= solids[m].bounding_radius + solids[o].bounding_radius + self.tol.linear]
+        graph = self.kb.neighbourhood_graph(moved[0], 0)
+        for name in moved[1:]:
+            graph = nx.compose(graph, self.kb.neighbourhood_graph(name, 0))
+        related = {frozenset(e) for e in graph.edges()} | self.pending
+        names = [n for n, o in self.kb.model.objects.items() if not o.is_assembly]
+        centres = np.array([self.net.get1(n, "pose")[i][3] for n in names for i in range(3)]).reshape(-1, 3)
+        reach = np.array([self.reach(n) for n in names])
+        index = {n: i for i, n in enumerate(names)}
+        near = []
+        for m in moved:
+            i = index[m]
+            close = np.flatnonzero(np.linalg.norm(centres - centres[i], axis=1) <= reach + reach[i] + self.tol.linear)
+            near += [(m, names[j]) for j in close.tolist() if names[j] != m
+                     and frozenset((m, names[j])) not in related and not (names[j] in self.moved and names[j] < m)]
         if not near:
             return
+        solids = {n: self.solid(n) for pair in near for n in pair}
         depths = penetrations([solids[m] for m, _ in near], [solids[o] for _, o in near])
         for (m, o), depth in zip(near, depths):
             if depth > self.tol.linear:
                 raise Refusal(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
+
+    def reach(self, name: str) -> float:
+        """The radius of the sphere about a primitive's centre that holds it."""
+        obj = self.kb.model.objects[name]
+        if obj.shape == "block":
+            return float(np.linalg.norm(obj.size)) / 2.0
+        return float(np.hypot(obj.radius, obj.length / 2.0))
 
     def solid(self, name: str) -> Solid:
         return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))
@@ -311,7 +335,7 @@ def _break(d: _Driver, task: Task) -> list[Motion]:
 
 
 def _relation_between(kb: KnowledgeBase, a: str, b: str) -> str | None:
-    for rel in kb.relations():
+    for rel in kb.relations_of(a.split(".")[0]):
         if {kb.net.get1(rel, "first"), kb.net.get1(rel, "second")} == {a, b}:
             return rel
     return None

@@ -132,8 +132,8 @@ class KnowledgeBase:
                     net.put(obj.parent, "parts", obj.name)
                 if obj.is_assembly and obj.rigid:
                     net.put(obj.name, "rigid", True)
-            for order, relation in enumerate(model.relations):
-                self.add_relation(relation, order, check=False)  # the loader checked it
+            for relation in model.relations:
+                self.add_relation(relation, check=False)  # the loader checked it
             for obj in model.objects.values():
                 if obj.stationary:
                     net.put(obj.name, "stationary", True)
@@ -189,7 +189,7 @@ class KnowledgeBase:
         slots: dict[str, dict[str, object]] = {
             "first": {"value": [relation.first]}, "second": {"value": [relation.second]},
             "bodies": {"value": [a, b]},
-            "order": {"value": [len(self.relations()) if order is None else order]},
+            "order": {"value": [self._next_order() if order is None else order]},
         }
         if relation.owner is not None:
             slots["owner"] = {"value": [relation.owner]}
@@ -201,6 +201,12 @@ class KnowledgeBase:
             net.instance(name, (RELATION_FRAMES[kind],), slots)
             net.put(name, "holds", True)
         return name
+
+    def _next_order(self) -> int:
+        """The next relation's place in the order relations are listed and saved."""
+        order = self.net.get1(SETTINGS, "next_order")
+        self.net.set(SETTINGS, "next_order", [order + 1])
+        return order
 
     def remove_relation(self, name: str) -> None:
         """Dissolve the relation frame ``name``: its constraints go, then the frame."""
@@ -223,6 +229,12 @@ class KnowledgeBase:
     def relations(self) -> tuple[str, ...]:
         """Every relation frame, in the order they were added."""
         found = [n for n in self.net.frames_of_kind("relation") if not self.net.is_generic(n)]
+        return tuple(sorted(found, key=lambda n: self.net.get1(n, "order")))
+
+    def relations_of(self, name: str) -> tuple[str, ...]:
+        """The relation frames involving object ``name`` (those linking to it by ``bodies``), oldest first."""
+        self.check_body(name)
+        found = [rel for rel, _, key in self.net.graph.in_edges(name, keys=True) if key == "bodies"]
         return tuple(sorted(found, key=lambda n: self.net.get1(n, "order")))
 
     def check_body(self, name: str) -> None:
@@ -273,22 +285,64 @@ class KnowledgeBase:
         frames each time it is asked for, so it is never out of step with them.
         """
         graph = nx.MultiGraph()
-        net = self.net
-        primitives = [n for n, o in self.model.objects.items() if not o.is_assembly]
-        graph.add_nodes_from(primitives)
+        graph.add_nodes_from(n for n, o in self.model.objects.items() if not o.is_assembly)
         for rel in self.relations():
-            a, b = net.get(rel, "bodies")
-            kind = "attached" if net.isa(rel, "attached") else ("fit" if net.isa(rel, "fit") else
-                                                                 "thread" if net.isa(rel, "thread") else "against")
-            for x in self._primitives_of(a):
-                for y in self._primitives_of(b):
-                    graph.add_edge(x, y, kind=kind, relation=rel)
+            self._add_relation_edges(graph, rel)
         for name, obj in self.model.objects.items():
-            if obj.is_assembly and net.get1(name, "rigid"):
-                parts = [p for p in self.model.members(name) if not self.model.objects[p].is_assembly]
-                for x, y in zip(parts, parts[1:]):
-                    graph.add_edge(x, y, kind="rigid", relation=name)
+            if obj.is_assembly and self.net.get1(name, "rigid"):
+                parts = self._primitives_of(name)
+                graph.add_edges_from(zip(parts, parts[1:]), kind="rigid", relation=name)
         return graph
+
+    def neighbourhood_graph(self, body: str, radius: int) -> nx.MultiGraph:
+        """The contact graph of the primitives within ``radius`` contacts of ``body``'s primitives.
+
+        Found by walking the semantic network (each body's relation frames are the
+        frames linking to it by ``bodies``), so its cost depends on the neighbourhood,
+        not on the assembly. Every connected set of at most ``radius + 1`` nodes
+        containing ``body`` lies in it, with the contacts among its members.
+        """
+        self.check_body(body)
+        graph = nx.MultiGraph()
+        frontier = list(self._primitives_of(body))
+        graph.add_nodes_from(frontier)
+        done_relations: set[str] = set()
+        done_rigid: set[str] = set()
+        walked: set[str] = set()
+        for _ in range(radius + 1):
+            reached: list[str] = []
+            walked.update(frontier)
+            for primitive in frontier:
+                for holder in (primitive, *self._ancestors(primitive)):
+                    for rel, _, key in self.net.graph.in_edges(holder, keys=True):
+                        if key == "bodies" and rel not in done_relations:
+                            done_relations.add(rel)
+                            reached += self._add_relation_edges(graph, rel)
+                    if holder != primitive and holder not in done_rigid and self.net.get1(holder, "rigid"):
+                        done_rigid.add(holder)
+                        parts = self._primitives_of(holder)
+                        graph.add_edges_from(zip(parts, parts[1:]), kind="rigid", relation=holder)
+                        reached += parts
+            frontier = [n for n in dict.fromkeys(reached) if n not in walked]
+        return graph
+
+    def _add_relation_edges(self, graph: nx.MultiGraph, rel: str) -> list[str]:
+        net = self.net
+        a, b = net.get(rel, "bodies")
+        kind = next(k for k in ("attached", "fit", "thread", "against") if net.isa(rel, k))
+        xs, ys = self._primitives_of(a), self._primitives_of(b)
+        for x in xs:
+            for y in ys:
+                graph.add_edge(x, y, kind=kind, relation=rel)
+        return [*xs, *ys]
+
+    def _ancestors(self, name: str) -> list[str]:
+        out = []
+        parent = self.model.objects[name].parent
+        while parent is not None:
+            out.append(parent)
+            parent = self.model.objects[parent].parent
+        return out
 
     def _primitives_of(self, name: str) -> list[str]:
         obj = self.model.objects[name]

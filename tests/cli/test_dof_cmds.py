@@ -65,7 +65,8 @@ class TestGroupsTree:
 
     def test_groups_json(self):
         data = json.loads(run("groups", example("fig05.yaml"), "B2", "--json").output)
-        assert data == {"body": "B2", "attached": ["B2"], "order": [["B2"], ["B2", "B1"]]}
+        assert data == {"body": "B2", "attached": ["B2"],
+                        "order": [["B2"], ["B2", "B1"], ["B2", "B3"], ["B2", "B1", "B3"]]}
 
     def test_groups_limit(self):
         data = json.loads(run("groups", example("fig05.yaml"), "B2", "--json", "--limit", "1").output)
@@ -74,7 +75,12 @@ class TestGroupsTree:
     def test_tree(self):
         result = run("tree", example("fig05.yaml"), "B2")
         assert result.exit_code == 0, result.output
-        assert "B1" in result.output and "B3 (stationary)" in result.output
+        assert result.output.splitlines() == ["B2", "├── B1", "└── B3"]
+
+    def test_tree_stops_at_stationary_bodies(self):
+        result = run("tree", example("piston.yaml"), "PISTON")
+        assert result.exit_code == 0, result.output
+        assert "ENGINE (stationary)" in result.output
 
 
 class TestDemo:

@@ -31,7 +31,8 @@ class TestCheck:
     def test_json(self):
         data = json.loads(run("check", FIG5, "--json").output)
         assert data["objects"] == {"total": 3, "block": 3}
-        assert data["stationary"] == ["B3"]
+        assert data["stationary"] == []
+        assert json.loads(run("check", str(EXAMPLES / "piston.yaml"), "--json").output)["stationary"] == ["ENGINE"]
 
     def test_errors_have_places_and_exit_2(self, tmp_path):
         bad = tmp_path / "bad.yaml"
@@ -91,7 +92,8 @@ class TestQueryFind:
 
     def test_find(self):
         assert run("find", FIG5, "--ako", "block").output.split() == ["B3", "B2", "B1"]
-        assert run("find", FIG5, "--where", "stationary=true").output.split() == ["B3"]
+        assert run("find", FIG5, "--where", "stationary=false").output.split() == ["B3", "B2", "B1"]
+        assert run("find", str(EXAMPLES / "piston.yaml"), "--where", "stationary=true").output.split() == ["ENGINE"]
         out = run("find", FIG5, "--ako", "constraint", "--where", "body=B2").output.split()
         assert sorted(out) == ["c:B2:against:B1.right:B2.left", "c:B2:against:B2.bottom:B3.top"]
 
