@@ -422,7 +422,7 @@ class _Parser:
             if "xyz" in pose or "rpy" in pose:
                 self.problem(mark, f"expected either 'matrix' or 'xyz'/'rpy' in {where}, got both")
                 return None
-            return self.matrix(pose["matrix"], mark_of(pose, "matrix"), f"{where} matrix")
+            return self.matrix(pose["matrix"], mark_of(pose, "matrix"), f"the matrix of {where}")
         xyz = self.vector(pose["xyz"], mark_of(pose, "xyz"), f"{where} xyz") if "xyz" in pose else np.zeros(3)
         rpy = self.vector(pose["rpy"], mark_of(pose, "rpy"), f"{where} rpy") if "rpy" in pose else np.zeros(3)
         if xyz is None or rpy is None:
@@ -867,8 +867,9 @@ class _Parser:
         if depth is not None:
             limit = shaft.length if hole.through else min(shaft.length, hole.depth)
             if depth > limit + self.tol.linear:
-                self.problem(vmark, f"expected an insertion depth of at most {limit:g} "
-                                    f"(shaft length {shaft.length:g}, hole depth {hole.depth}), got {depth:g}")
+                why = "the hole goes through" if hole.through else f"hole depth {hole.depth:g}"
+                self.problem(mark_of(spec, "depth"), f"expected an insertion depth of at most {limit:g} "
+                                                     f"(shaft length {shaft.length:g}, {why}), got {depth:g}")
                 return None
         return Task("insert", shaft.ref, hole.ref, depth=depth, mark=mark)
 
