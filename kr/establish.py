@@ -232,12 +232,13 @@ def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None
 
 
 def relation_motion(kind: str, first: PlacedFeature, second: PlacedFeature,
-                    tol: Tolerance = DEFAULT) -> np.ndarray:
+                    tol: Tolerance = DEFAULT, overlap: float | None = None) -> np.ndarray:
     """The minimal motion of ``first``'s body that makes the relation hold, keeping what already does.
 
-    For a fit (or thread) the tip keeps its depth when that is within range, else it
-    goes to the nearest end of the range; profile sizes are not a matter of pose and
-    are not reflected here (see :func:`kr.relation_check.check_fit`).
+    For against it is :func:`against_motion` (``overlap`` passed on). For a fit (or
+    thread) the tip keeps its depth when that is within range, else it goes to the
+    nearest end of the range; profile sizes are not a matter of pose and are not
+    reflected here (see :func:`kr.relation_check.check_fit`).
 
     Raises
     ------
@@ -247,7 +248,7 @@ def relation_motion(kind: str, first: PlacedFeature, second: PlacedFeature,
         For features of the wrong kinds.
     """
     if kind == "against":
-        return against_motion(first, second, tol)
+        return against_motion(first, second, tol, overlap)
     if kind in ("fit", "thread"):
         _require(first, "shaft", "the first feature")
         _require(second, "hole", "the second feature")
@@ -277,11 +278,13 @@ def loop_error(rel_kind: str, first: PlacedFeature, second: PlacedFeature,
     """By how much the loop equation of a relation misses: (distance, angle).
 
     The distance is how far ``first``'s origin (face centre, shaft tip) must move, the
-    angle how far its body must turn, in the minimal motion of :func:`relation_motion`.
-    Both are within ``tol`` when :func:`kr.relation_check.check_relation` accepts the
-    relation, and after that motion the checker accepts it.
+    angle how far its body must turn, in the minimal motion of :func:`relation_motion`
+    asking for the least overlap the checker accepts (``tol.linear``). So when
+    :func:`kr.relation_check.check_relation` accepts the relation both are within the
+    tolerance (the angle up to a factor sqrt(2) when a key is both tilted and turned by
+    the tolerance); after :func:`relation_motion` they are zero to rounding.
     """
-    return motion_measure(relation_motion(rel_kind, first, second, tol), first.origin)
+    return motion_measure(relation_motion(rel_kind, first, second, tol, overlap=tol.linear), first.origin)
 
 
 def is_smaller(a: Measure, b: Measure, tol: Tolerance = DEFAULT) -> bool:

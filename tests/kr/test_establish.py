@@ -431,3 +431,25 @@ def test_custom_tolerance():
     bottom = place(B2["bottom"], transform_from_xyz_rpy([100, 0, 30]))
     M = against_motion(bottom, TABLE, tol)
     assert M[0, 3] == pytest.approx(-(75.0 + 2e-3))
+
+
+tilts = st.lists(st.floats(-0.1, 0.1), min_size=2, max_size=2)
+nudges = st.lists(st.floats(-1.5, 1.5), min_size=3, max_size=3)
+
+
+@settings(max_examples=80)
+@given(st.floats(-14, 14), st.floats(-14, 14), st.floats(-np.pi, np.pi), tilts, nudges)
+def test_loop_error_within_tolerance_when_checker_accepts(x, y, yaw, turn, nudge):
+    """Near a holding pose, whenever the checker accepts, the loop error is within the tolerance."""
+    rotation = np.r_[turn, 0.0] * TOL.angular
+    base = transform_from_xyz_rpy([x, y, 10], [0, 0, yaw])
+    wobble = transform_from_xyz_rpy(np.asarray(nudge) * TOL.linear, rotation)
+    bottom = place(B2["bottom"], base @ wobble)
+    if check_against(bottom, TABLE) == []:
+        d, a = loop_error("against", bottom, TABLE)
+        assert d <= TOL.linear * (1 + 1e-6) and a <= TOL.angular * (1 + 1e-6)
+    hl = place(hole(), np.eye(4))
+    sh = place(shaft(), transform_from_xyz_rpy([0, 0, 2], [0, 0, yaw]) @ wobble)
+    if check_fit(sh, hl) == []:
+        d, a = loop_error("fit", sh, hl)
+        assert d <= TOL.linear * (1 + 1e-6) and a <= TOL.angular * (1 + 1e-6)
