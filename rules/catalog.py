@@ -1,0 +1,84 @@
+"""The rule sets that ship in ``rules/sets/`` and how a name or path finds its file.
+
+- :func:`shipped` -- name -> description line of every shipped set, in name order; a
+  set's name is the ``name:`` its file gives (the file's stem if it gives none).
+- :func:`shipped_names` -- just the names.
+- :func:`locate` -- a shipped set's name, or a path, to the file and the text to load.
+
+A shipped name wins over a file of the same name in the current folder; write
+``./NAME`` to mean the file. Files are read afresh on each call (a handful of small
+files), so a set added while a process runs is seen.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from rules.errors import RuleError, SourceError, UnknownRuleSetError
+from rules.yaml_source import load_yaml
+
+__all__ = ["shipped", "shipped_names", "locate", "sets_folder"]
+
+
+def sets_folder() -> Path:
+    """The folder of the shipped rule sets."""
+    return Path(str(resources.files("rules.sets")))
+
+
+def _catalog(folder: Path) -> dict[str, tuple[Path, str]]:
+    """Each shipped set's name -> (file, description line)."""
+    found: dict[str, tuple[Path, str]] = {}
+    for path in sorted(folder.glob("*.yaml")):
+        if not path.is_file():
+            continue
+        try:
+            data = load_yaml(path.read_text(encoding="utf-8"), str(path))
+        except (SourceError, OSError, UnicodeDecodeError) as err:
+            name, description = path.stem, f"(cannot be read: {err})"
+        else:
+            data = data if isinstance(data, dict) else {}
+            name = data.get("name") if isinstance(data.get("name"), str) else path.stem
+            text = data.get("description")
+            description = text.strip().split("\n")[0] if isinstance(text, str) else ""
+        if name in found:
+            raise RuleError(f"{path}: rule set name {name!r} is already used by {found[name][0]}")
+        found[name] = (path, description)
+    return found
+
+
+def shipped(folder: Path | None = None) -> dict[str, str]:
+    """Each shipped set's name and the first line of its description, sorted by name."""
+    catalog = _catalog(folder or sets_folder())
+    return {name: catalog[name][1] for name in sorted(catalog)}
+
+
+def shipped_names(folder: Path | None = None) -> tuple[str, ...]:
+    """The names of the shipped rule sets, sorted."""
+    return tuple(sorted(_catalog(folder or sets_folder())))
+
+
+def locate(source: str | Path, base: Path | None = None, *, folder: Path | None = None) -> tuple[str, str]:
+    """Return ``(file label, text)`` for a shipped set name or a rule file path.
+
+    A relative path is taken from ``base`` (the folder of the file that names it) when
+    given, else from the current folder.
+
+    Raises
+    ------
+    UnknownRuleSetError
+        When ``source`` is neither a shipped name nor an existing file.
+    OSError
+        When the file exists but cannot be read.
+    """
+    catalog = _catalog(folder or sets_folder())
+    if isinstance(source, str) and source in catalog:
+        path = catalog[source][0]
+        return str(path), path.read_text(encoding="utf-8")
+    path = Path(source)
+    if base is not None and not path.is_absolute():
+        path = base / path
+    if path.is_file():
+        return str(path), path.read_text(encoding="utf-8")
+    names = ", ".join(sorted(catalog)) or "none"
+    raise UnknownRuleSetError(f"expected a shipped rule set ({names}) or a rule file, got {str(source)!r}")
