@@ -17,7 +17,7 @@ most :data:`MAX_NESTING` deep, and nothing reaches Python except through a
 - :class:`Node` and its kinds -- :class:`Literal`, :class:`Var`, :class:`Unary`,
   :class:`Binary`, :class:`Call`, :class:`Vector`, :class:`Index`; each knows its column.
 - :func:`parse` -- text to a tree; raises :class:`~rules.errors.ExpressionError`.
-- :func:`variables` -- the variable names a tree reads.
+- :func:`variables` -- the variable names a tree reads; :func:`walk` -- all its nodes.
 - :func:`check` -- the problems of a tree against a registry and the bound variables
   (unknown function, wrong number of arguments, unbound variable, constant type error),
   as ``(column, message)`` pairs, all of them.
@@ -47,6 +47,7 @@ __all__ = [
     "Index",
     "parse",
     "variables",
+    "walk",
     "check",
     "compile_node",
     "render",
@@ -314,6 +315,17 @@ def _children(node: Node) -> tuple[Node, ...]:
     return ()
 
 
+def walk(node: Node) -> list[Node]:
+    """Every node of the tree, ``node`` first."""
+    found = []
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        found.append(current)
+        stack.extend(reversed(_children(current)))
+    return found
+
+
 def variables(node: Node) -> set[str]:
     """The names of the variables ``node`` reads (without the ``?``)."""
     found: set[str] = set()
@@ -357,7 +369,7 @@ def check(node: Node, registry: FunctionRegistry, bound: Collection[str]) -> lis
     while stack:
         current = stack.pop()
         if isinstance(current, Var) and current.name not in bound:
-            problems.append((current.column, f"variable ?{current.name} is not bound here"))
+            problems.append((current.column, f"variable ?{current.name} is not bound by any pattern of the rule"))
         elif isinstance(current, Call):
             if current.name not in registry:
                 known = ", ".join(registry) or "none"
