@@ -45,6 +45,7 @@ __all__ = [
     "AssemblyModel",
     "UnknownNameError",
     "motion_from_rotation",
+    "matrix_from_written",
     "load_assembly",
     "parse_assembly",
 ]
@@ -89,6 +90,8 @@ class ObjectModel(_ValueEq):
 
     ``parent`` is the assembly it is a part of (None at the top). Assemblies list
     their direct ``parts``; an assembly is ``rigid`` when no relation is owned by it.
+    ``pose_written`` is the pose as the file wrote it (see :func:`matrix_from_written`),
+    so that writing the file back keeps the user's form.
     """
 
     name: str
@@ -102,6 +105,7 @@ class ObjectModel(_ValueEq):
     features: Mapping[str, Feature] = field(default_factory=dict)
     parts: tuple[str, ...] = ()
     rigid: bool = False
+    pose_written: Mapping[str, Any] | None = field(default=None, compare=False)
     mark: Any = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -153,9 +157,8 @@ class Task(_ValueEq):
     establish-against and break name ``first`` and ``second``; insert names the shaft
     (``first``) and the hole (``second``) with an optional ``depth``; move names the
     ``object`` and either ``by``, a world-frame motion (new body2world = by @ old), or
-    ``to``, its destination body2world. ``rotate`` keeps a ``by`` given as a rotation
-    the way the file wrote it (axis, angle in degrees, the point ``about``, then ``xyz``),
-    so that writing the file back reproduces it.
+    ``to``, its destination body2world. ``written`` keeps ``by`` or ``to`` as the file
+    wrote it (see :func:`matrix_from_written`), so that writing the file back keeps it.
     """
 
     op: str
@@ -165,8 +168,7 @@ class Task(_ValueEq):
     depth: float | None = None
     by: np.ndarray | None = None
     to: np.ndarray | None = None
-    rotate: tuple[tuple[float, ...], float, tuple[float, ...], tuple[float, ...]] | None = field(
-        default=None, compare=False)
+    written: Mapping[str, Any] | None = field(default=None, compare=False)
     mark: Any = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
@@ -308,8 +310,8 @@ class _Parser:
         self.failed_features: set[str] = set()
         # Objects whose dimensions or feature table are wrong: their feature list is incomplete.
         self.incomplete: set[str] = set()
-        # The ``rotate`` form of the move being parsed, kept for writing back.
-        self.rotate: tuple[Any, ...] | None = None
+        # The last pose or motion parsed, as written, kept for writing back.
+        self.written: dict[str, Any] | None = None
 
     # -- small checks; each records a problem and returns None on failure --------------
 
@@ -415,6 +417,7 @@ class _Parser:
     # -- objects ---------------------------------------------------------------------
 
     def pose(self, value: Any, mark: Any, where: str) -> np.ndarray | None:
+        self.written = None
         pose = self.mapping(value, mark, where, ("xyz", "rpy", "matrix"))
         if pose is None:
             return None
@@ -422,12 +425,16 @@ class _Parser:
             if "xyz" in pose or "rpy" in pose:
                 self.problem(mark, f"expected either 'matrix' or 'xyz'/'rpy' in {where}, got both")
                 return None
-            return self.matrix(pose["matrix"], mark_of(pose, "matrix"), f"the matrix of {where}")
+            m = self.matrix(pose["matrix"], mark_of(pose, "matrix"), f"the matrix of {where}")
+            if m is not None:
+                self.written = {"matrix": tuple(tuple(float(v) for v in row) for row in pose["matrix"])}
+            return m
         xyz = self.vector(pose["xyz"], mark_of(pose, "xyz"), f"{where} xyz") if "xyz" in pose else np.zeros(3)
         rpy = self.vector(pose["rpy"], mark_of(pose, "rpy"), f"{where} rpy") if "rpy" in pose else np.zeros(3)
         if xyz is None or rpy is None:
             return None
-        return transform_from_xyz_rpy(xyz, np.radians(rpy))
+        self.written = {k: tuple(v.tolist()) for k, v in (("xyz", xyz), ("rpy", rpy)) if k in pose}
+        return matrix_from_written(self.written)
 
     def matrix(self, value: Any, mark: Any, what: str) -> np.ndarray | None:
         if not isinstance(value, list) or len(value) != 4:
@@ -479,13 +486,14 @@ class _Parser:
         if spec is None:
             return False
         body2parent = self.pose(spec["pose"], mark_of(spec, "pose"), f"the pose of {name}") if "pose" in spec else np.eye(4)
+        written = self.written if "pose" in spec else None
         stationary = self.flag(spec["stationary"], mark_of(spec, "stationary"), f"stationary of {name}") \
             if "stationary" in spec else False
         if body2parent is None or (parent is not None and parent in self.broken):
             self.broken.add(name)
         body2world = parent2world @ (body2parent if body2parent is not None else np.eye(4))
         kwargs: dict[str, Any] = {"name": name, "shape": shape, "body2parent": body2parent, "parent": parent,
-                                  "stationary": bool(stationary), "mark": mark_of(spec)}
+                                  "stationary": bool(stationary), "pose_written": written, "mark": mark_of(spec)}
         # Registered before its parts, so that objects run parents first.
         self.objects[name] = kwargs
         self.world[name] = body2world
@@ -883,14 +891,16 @@ class _Parser:
             return None
         if "to" in spec:
             to = self.pose(spec["to"], mark_of(spec, "to"), "the destination ('to')")
-            return Task("move", object=obj, to=to, mark=mark) if obj is not None and to is not None else None
-        self.rotate = None
+            if obj is None or to is None:
+                return None
+            return Task("move", object=obj, to=to, written=self.written, mark=mark)
         by = self.motion(spec["by"], mark_of(spec, "by"))
         if obj is None or by is None:
             return None
-        return Task("move", object=obj, by=by, rotate=self.rotate, mark=mark)
+        return Task("move", object=obj, by=by, written=self.written, mark=mark)
 
     def motion(self, value: Any, mark: Any) -> np.ndarray | None:
+        self.written = None
         spec = self.mapping(value, mark, "the motion ('by')", ("xyz", "rpy", "matrix", "rotate"))
         if spec is None:
             return None
@@ -913,8 +923,13 @@ class _Parser:
         except ValueError as err:
             self.problem(mark_of(rot, "axis"), f"the rotation axis: {err}")
             return None
-        self.rotate = (tuple(axis.tolist()), float(angle), tuple(about.tolist()), tuple(xyz.tolist()))
-        return motion_from_rotation(axis, angle, about, xyz)
+        rotate = {"axis": tuple(axis.tolist()), "angle": float(angle)}
+        if "about" in rot:
+            rotate["about"] = tuple(about.tolist())
+        self.written = {"rotate": rotate}
+        if "xyz" in spec:
+            self.written["xyz"] = tuple(xyz.tolist())
+        return matrix_from_written(self.written)
 
 
 def motion_from_rotation(axis: Any, angle: float, about: Any = (0.0, 0.0, 0.0),
@@ -927,6 +942,25 @@ def motion_from_rotation(axis: Any, angle: float, about: Any = (0.0, 0.0, 0.0),
         For a zero axis.
     """
     return transform_from_axis_angle_point(unit(axis), float(np.radians(angle)), about, xyz)
+
+
+def matrix_from_written(written: Mapping[str, Any]) -> np.ndarray:
+    """The 4x4 of a pose or motion in its file form, checks aside (the loader checks first).
+
+    ``{xyz, rpy}`` (degrees, either left out), ``{matrix}`` (its last row taken as
+    0 0 0 1), or a motion ``{rotate: {axis, angle, about}, xyz}``. The loader builds
+    every pose through this, so the written form always gives back the model's matrix.
+    """
+    if "rotate" in written:
+        rot = written["rotate"]
+        return motion_from_rotation(rot["axis"], rot["angle"], rot.get("about", (0.0, 0.0, 0.0)),
+                                    written.get("xyz", (0.0, 0.0, 0.0)))
+    if "matrix" in written:
+        m = np.array(written["matrix"], dtype=np.float64)
+        m[3] = (0.0, 0.0, 0.0, 1.0)
+        return m
+    return transform_from_xyz_rpy(np.asarray(written.get("xyz", (0.0, 0.0, 0.0)), dtype=np.float64),
+                                  np.radians(np.asarray(written.get("rpy", (0.0, 0.0, 0.0)), dtype=np.float64)))
 
 
 def _place(problem: Problem) -> tuple[int, int]:

@@ -5,6 +5,9 @@
 - :func:`pose_to_yaml` -- a pose as ``{xyz, rpy}`` (degrees) when that reproduces the
   matrix bit for bit, else as ``{matrix}``: readable where exact, exact always.
 
+Poses, motions and feature frames loaded from a file are written back in the form the
+file gave them (the model keeps it) whenever that form still gives the model's matrix.
+
 Whole numbers are written without a decimal point; every other float is written with
 ``repr`` precision, so nothing is lost on the way back.
 """
@@ -17,7 +20,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from kr.assembly_file import AssemblyModel, ObjectModel, Relation, Task, motion_from_rotation
+from kr.assembly_file import AssemblyModel, ObjectModel, Relation, Task, matrix_from_written
 from kr.features import Feature, feature_frame
 from kr.geometry import (
     axis_angle_point_from_transform,
@@ -82,15 +85,31 @@ def pose_to_yaml(m: np.ndarray) -> dict[str, Any]:
     return {"matrix": [_v(row) for row in m]}
 
 
-def _motion(m: np.ndarray, rotate: Any = None) -> dict[str, Any]:
+def _as_written(m: np.ndarray, written: Any) -> dict[str, Any] | None:
+    """The pose or motion in the form the file gave it, if that still gives exactly ``m``."""
+    if written is None or not np.array_equal(matrix_from_written(written), m):
+        return None
+    out: dict[str, Any] = _Flow()
+    for key, value in written.items():
+        if key == "rotate":
+            out[key] = _Flow({k: (_n(v) if k == "angle" else _v(v)) for k, v in value.items()})
+        elif key == "matrix":
+            out[key] = [_v(row) for row in value]
+        else:
+            out[key] = _v(value)
+    return out
+
+
+def _pose(m: np.ndarray, written: Any = None) -> dict[str, Any]:
+    """A pose as the file wrote it, else the readable-if-exact form of :func:`pose_to_yaml`."""
+    return _as_written(m, written) or _Flow(pose_to_yaml(m))
+
+
+def _motion(m: np.ndarray, written: Any = None) -> dict[str, Any]:
     """A task's motion: as the file wrote it, else as a pose or a ``rotate`` if exact, else a matrix."""
-    if rotate is not None:
-        axis, angle, about, xyz = rotate
-        if np.array_equal(motion_from_rotation(axis, angle, about, xyz), m):
-            by: dict[str, Any] = _Flow(rotate=_Flow(axis=_v(axis), angle=_n(angle), about=_v(about)))
-            if any(x != 0.0 for x in xyz):
-                by["xyz"] = _v(xyz)
-            return by
+    as_written = _as_written(m, written)
+    if as_written is not None:
+        return as_written
     out = pose_to_yaml(m)
     if "matrix" not in out:
         return _Flow(out)
@@ -153,9 +172,9 @@ def _task(t: Task) -> dict[str, Any]:
     if t.op == "move":
         spec: dict[str, Any] = _Flow(object=t.object)
         if t.by is not None:
-            spec["by"] = _motion(t.by, t.rotate)
+            spec["by"] = _motion(t.by, t.written)
         else:
-            spec["to"] = _Flow(pose_to_yaml(t.to))
+            spec["to"] = _pose(t.to, t.written)
         return {"move": spec}
     if t.op == "insert" and t.depth is not None:
         return {"insert": _Flow(shaft=t.first, hole=t.second, depth=_n(t.depth))}
@@ -171,8 +190,8 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
     elif obj.shape == "cylinder":
         out["radius"] = _n(obj.radius)
         out["length"] = _n(obj.length)
-    if not np.array_equal(obj.body2parent, np.eye(4)):
-        out["pose"] = _Flow(pose_to_yaml(obj.body2parent))
+    if obj.pose_written is not None or not np.array_equal(obj.body2parent, np.eye(4)):
+        out["pose"] = _pose(obj.body2parent, obj.pose_written)
     if obj.stationary:
         out["stationary"] = True
     extra = {name: _feature(f) for name, f in obj.features.items() if not f.builtin}

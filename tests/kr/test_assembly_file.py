@@ -577,7 +577,7 @@ class TestTour:
         assert t[3].object == "B2" and np.array_equal(t[3].by, transform_from_xyz_rpy([5, 0, 0]))
         assert np.allclose(t[4].by, transform_from_axis_angle_point([0, 0, 1], np.pi / 2, [0, 0, 10]))
         assert np.array_equal(t[4].by, motion_from_rotation([0, 0, 1], 90, [0, 0, 10]))
-        assert t[4].rotate == ((0.0, 0.0, 1.0), 90.0, (0.0, 0.0, 10.0), (0.0, 0.0, 0.0))
+        assert t[4].written == {"rotate": {"axis": (0.0, 0.0, 1.0), "angle": 90.0, "about": (0.0, 0.0, 10.0)}}
         assert np.allclose(t[5].to, transform_from_xyz_rpy([5, 0, 10], [0, 0, np.pi / 2])) and t[5].by is None
         assert (t[6].first, t[6].second) == ("B2.bottom", "B1.top")
 
