@@ -27,9 +27,9 @@ the shortest slide in the plane that makes them overlap by ``overlap`` (default 
 the linear tolerance: the least the checker accepts, doubled against rounding; see
 :func:`kr.overlap.overlap_shift`). The rotation about the normal and any further slide
 are left unspent. For a fit, the translation brings the tip onto the hole's axis at
-the depth asked; the rotation about the axis is not spent, except for a key, which turns
-by the smallest angle that lines its rectangle up with the slot's (up to a half turn,
-or a quarter turn when the sides are swapped or the key is square).
+the depth asked; the rotation about the axis is not spent, except for a key, which takes
+the smallest of the rotations onto the orientations its slot admits (two, up to a half
+turn; four when the key is square).
 """
 
 from __future__ import annotations
@@ -104,35 +104,39 @@ def _turn_onto(u: np.ndarray, v: np.ndarray, flip_axis: np.ndarray, centre: np.n
     return _turn_onto(-u, v, flip_axis, centre, tol) @ flip
 
 
-def _signed_angle(x: np.ndarray, target: np.ndarray, axis: np.ndarray) -> float:
-    return float(np.arctan2(np.dot(np.cross(x, target), axis), np.dot(x, target)))
-
-
-def _key_turn(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> float:
-    """The smallest signed turn about the (lined-up) axis aligning a key with its slot; 0 if none fits."""
+def _key_targets(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> list[np.ndarray]:
+    """The directions the key's x axis may take in the slot: up to a half turn, a quarter when sides swap."""
     s, h = shaft.feature, hole.feature
     if s.rect is None or h.rect is None:
-        return 0.0
+        return []
     (ws, hs), (wh, hh) = s.rect, h.rect
     targets = []
     if abs(ws - wh) <= tol.linear and abs(hs - hh) <= tol.linear:
         targets += [hole.xdir, -hole.xdir]
     if abs(ws - hh) <= tol.linear and abs(hs - wh) <= tol.linear:
         targets += [hole.ydir, -hole.ydir]
-    if not targets:
-        return 0.0
-    angles = [_signed_angle(shaft.xdir, t, shaft.axis) for t in targets]
-    return angles[int(np.argmin(np.abs(angles)))]
+    return targets
+
+
+def _about(R: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    return transform_from(R, centre - R @ centre)
 
 
 def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> np.ndarray:
-    """Turn the shaft about its tip so that it points into the hole, a key lined up with its slot."""
-    turn = _turn_onto(shaft.axis, -hole.axis, shaft.xdir, shaft.origin, tol)
-    turned = _moved(turn, shaft)
-    angle = _key_turn(turned, hole, tol)
-    if angle != 0.0:
-        turn = transform_from_axis_angle_point(turned.axis, angle, turned.origin) @ turn
-    return turn
+    """Turn the shaft about its tip so that it points into the hole, a key lined up with its slot.
+
+    A round shaft may end at any turn about the axis, so the least rotation is the one
+    taking its axis straight onto the hole's. A key may end in only two or four
+    orientations; the least rotation is the smallest of the rotations onto each.
+    """
+    targets = _key_targets(shaft, hole, tol)
+    if not targets:
+        return _turn_onto(shaft.axis, -hole.axis, shaft.xdir, shaft.origin, tol)
+    z = -hole.axis
+    frame = shaft.feature2world[:3, :3]
+    turns = [np.column_stack((x, np.cross(z, x), z)) @ frame.T for x in targets]
+    angles = [axis_angle_from_matrix(R)[1] for R in turns]
+    return _about(turns[int(np.argmin(angles))], shaft.origin)
 
 
 def _depth_limit(shaft: PlacedFeature, hole: PlacedFeature) -> float:

@@ -409,6 +409,26 @@ def test_insert_property(pose, depth, key_turn):
     assert rotation_angle(Mk) <= np.pi / 2 + 1e-12
 
 
+@settings(max_examples=60)
+@given(poses, st.sampled_from([((4.0, 2.0), (4.0, 2.0), 2), ((2.0, 4.0), (4.0, 2.0), 2), ((3.0, 3.0), (3.0, 3.0), 4)]))
+def test_key_rotation_is_the_least(pose, sizes):
+    """A key takes the least rotation: every other orientation its slot admits is farther."""
+    key_rect, slot_rect, n = sizes
+    slot = place(hole(rect=slot_rect, axis=(0.3, 0.1, 1.0)), transform_from_xyz_rpy([2, 3, 4], [0.2, 0.1, 0.0]))
+    key = place(shaft(rect=key_rect), transform_from_xyz_rpy(*pose))
+    M = insert_motion(key, slot)
+    final = moved(M, key)
+    assert check_fit(final, slot) == []
+    start = key.feature2world[:3, :3]
+    chosen = rotation_angle(M)
+    for k in range(1, n):
+        turn = transform_from_axis_angle_point(slot.axis, 2 * np.pi * k / n)[:3, :3]
+        other = turn @ final.feature2world[:3, :3]
+        alternative = np.eye(4)
+        alternative[:3, :3] = other @ start.T
+        assert chosen <= rotation_angle(alternative) + 1e-9
+
+
 @settings(max_examples=40)
 @given(poses)
 def test_loop_error_zero_after(pose):

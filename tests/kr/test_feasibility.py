@@ -10,10 +10,13 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from kr.constraints import Constraint, ConstraintError
+from kr.establish import against_motion, insert_motion, loop_error
 from kr.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform, twist_residual
+from kr.features import Feature, block_features, feature_frame, place
 from kr.geometry import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point, transform_from_xyz_rpy
+from kr.relation_check import check_fit
 from kr.tolerance import DEFAULT
-from kr.twists import twist_basis
+from kr.twists import exact_simplify, twist_basis
 
 Z = (0.0, 0.0, 1.0)
 X = (1.0, 0.0, 0.0)
@@ -289,3 +292,44 @@ def test_default_tolerance_used():
     """The default tolerance is the project's."""
     assert is_feasible(shift(0, 0, DEFAULT.linear / 2), Constraint("FIX"))
     assert not is_feasible(shift(0, 0, DEFAULT.linear * 2), Constraint("FIX"))
+
+
+class TestPaperFigures:
+    """The establishing motions of kr.establish checked against the constraints they meet (Fig. 10, 11)."""
+
+    def test_fig11_fit_in_the_plane_leaves_translation_along_the_axis(self):
+        """Fig. 11: a peg on the table in a side hole slides deeper along the axis, but cannot rise."""
+        table = block_features("B1", [60, 60, 10])["top"]
+        hole = Feature("B3", "H", "hole", feature_frame([-5, 0, -8], [-1, 0, 0]), radius=2.0, depth=6.0)
+        peg = Feature("P", "S", "shaft", feature_frame([5, 0, -1], [1, 0, 0]), radius=2.0, length=10.0)
+        b3_pose = transform_from_xyz_rpy([30, 0, 15])
+        peg_pose = transform_from_xyz_rpy([23, 0, 8])  # tip 3 into the hole; it rests on the table (TPR)
+        h, s = place(hole, b3_pose), place(peg, peg_pose)
+        assert check_fit(s, h) == []
+        dof = exact_simplify([Constraint("TPR", tuple(place(table, np.eye(4)).axis)),
+                              Constraint("TLR", tuple(h.axis), tuple(h.origin))])
+        assert dof.code == "TL" and abs(dof.cv[0]) == pytest.approx(1.0)
+        deeper = insert_motion(s, h)  # to the hole's depth, 6
+        assert same(deeper, shift(3, 0, 0))
+        assert is_feasible(deeper, dof)
+        part, rest = split_motion(shift(1, 0, 3), dof)
+        assert same(part, shift(1, 0, 0)) and same(rest, shift(0, 0, 3))
+
+    def test_fig10_fit_along_the_normal_leaves_rotation_only(self):
+        """Fig. 10: a flanged peg seated in a hole turns about the hole's axis and nothing else."""
+        top = place(block_features("B3", [40, 40, 20])["top"], np.eye(4))
+        hole = place(Feature("B3", "H", "hole", feature_frame([3, 4, 10], [0, 0, 1]), radius=2.0, depth=12.0),
+                          np.eye(4))
+        flange = block_features("P", [10, 10, 2])["bottom"]
+        peg = Feature("P", "S", "shaft", feature_frame([0, 0, -9], [0, 0, -1]), radius=2.0, length=8.0)
+        pose = transform_from_xyz_rpy([20, -7, 40], [0.3, -0.2, 0.5])
+        # insert the peg as deep as its length: the flange then lands on the block
+        M = insert_motion(place(peg, pose), hole)
+        pose = M @ pose
+        assert loop_error("against", place(flange, pose), top) == pytest.approx((0.0, 0.0), abs=1e-9)
+        assert same(against_motion(place(flange, pose), top), np.eye(4))
+        dof = exact_simplify([Constraint("TPR", (0, 0, 1)), Constraint("TLR", (0, 0, 1), tuple(hole.origin))])
+        assert dof.code == "RL"
+        assert is_feasible(rot(Z, 2.0, hole.origin), dof)
+        assert not is_feasible(rot(Z, 2.0, hole.origin + [1, 0, 0]), dof)
+        assert not is_feasible(shift(0, 0, -1), dof)
