@@ -7,7 +7,9 @@ Pure data for the CLI tests (nothing here is computed by the code under test).
   RL and HEL, a point on the axis (any point on that line will do); ``rules`` is
   ``"default"`` (the exact answer) or ``"paper"`` (the nine rules as published), given
   for the paper only where its answer differs. ``UNRESOLVED``: the nine rules cannot
-  reduce the set to one constraint.
+  reduce the set to one constraint. Optional ``other_points``: where a rule may keep
+  either of two constraints (rule 4's "TLR CV1 or TLR CV2" on offset parallel axes), the
+  other axes that are equally the rule's answer; a point on any of them is right.
 - :data:`GROUP_ORDERS` -- ``kr groups FILE BODY --json``: the cooperative search order.
 - :data:`TASK_OUTCOMES` -- ``kr run FILE --json``: each task's status.
 
@@ -88,6 +90,7 @@ ANSWERS: list[dict] = [
          note="two parallel rods 60 apart (TLR x at y = 30 and at y = -30): turning about one "
               "moves the other's hole off its rod, so TL along x"),
     dict(file="drawer.yaml", bodies=["DRAWER"], rules="paper", code="TLR", cv=X, point=[0.0, 30.0, 0.0],
+         other_points=[[0.0, -30.0, 0.0]],
          note="the paper is wrong here: rule 4 looks only at directions and keeps TLR (point: the "
               "first listed rod's axis, ROD1 at y = 30; ROD2's at y = -30 is rule 4's other choice); exactly TL"),
     dict(file="drawer.yaml", bodies=["ROD1"], rules="default", code="STATIONARY", cv=None, point=None,
@@ -98,16 +101,19 @@ ANSWERS: list[dict] = [
     dict(file="piston.yaml", bodies=["ROD"], rules="default", code="TL", cv=Y, point=None,
          note="wrist pin (TLR y at z = 100) and crank pin (TLR y at z = 40), parallel but 60 apart: TL along y"),
     dict(file="piston.yaml", bodies=["ROD"], rules="paper", code="TLR", cv=Y, point=[0.0, 0.0, 100.0],
+         other_points=[[0.0, 0.0, 40.0]],
          note="the paper is wrong: rule 4 ignores the offset (point: the first listed pin, the wrist pin; "
               "the crank pin's axis at z = 40 is its other choice); exactly TL"),
     dict(file="piston.yaml", bodies=["CRANK"], rules="default", code="TL", cv=Y, point=None,
          note="crank pin (TLR y at z = 40) and journal (TLR y at z = 15), parallel, 25 apart: TL along y"),
     dict(file="piston.yaml", bodies=["CRANK"], rules="paper", code="TLR", cv=Y, point=[0.0, 0.0, 40.0],
+         other_points=[[0.0, 0.0, 15.0]],
          note="the paper is wrong: rule 4 keeps TLR (point: the first listed, the crank pin; the "
               "journal at z = 15 is its other choice); exactly TL"),
     dict(file="piston.yaml", bodies=["ROD", "CRANK"], rules="default", code="TL", cv=Y, point=None,
          note="outside: wrist pin (TLR y at z = 100) and journal (TLR y at z = 15): TL along y"),
     dict(file="piston.yaml", bodies=["ROD", "CRANK"], rules="paper", code="TLR", cv=Y, point=[0.0, 0.0, 100.0],
+         other_points=[[0.0, 0.0, 15.0]],
          note="the paper is wrong: rule 4 keeps TLR (point: the wrist pin, listed first; the "
               "journal at z = 15 is its other choice); exactly TL"),
     dict(file="piston.yaml", bodies=["PISTON", "ROD", "CRANK"], rules="default", code="FIX", cv=None, point=None,

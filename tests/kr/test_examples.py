@@ -58,7 +58,9 @@ def _header(file: str) -> str:
 def test_answer_names_a_real_file_and_bodies(answer):
     """Each answer is well formed and names bodies of its example."""
     model = load_assembly(EXAMPLES / answer["file"])
-    assert set(answer) == {"file", "bodies", "rules", "code", "cv", "point", "note"}
+    assert {"file", "bodies", "rules", "code", "cv", "point", "note"} <= set(answer)
+    assert set(answer) <= {"file", "bodies", "rules", "code", "cv", "point", "note", "other_points"}
+    assert answer["point"] is not None or "other_points" not in answer
     assert set(answer["bodies"]) <= set(model.objects)
     assert answer["rules"] in ("default", "paper")
     assert answer["code"] in CODES
@@ -86,16 +88,17 @@ def test_default_answer_is_in_its_examples_header(answer):
 def test_answer_point_is_on_a_fit_axis_of_the_example(answer):
     """An axis answer's line is the axis of one of the example's fits or threads."""
     model = load_assembly(EXAMPLES / answer["file"])
-    point, cv = np.array(answer["point"]), np.array(answer["cv"])
-    on_some_axis = False
-    for r in model.relations:
-        if r.kind in ("fit", "thread"):
-            hole = model.placed(r.second)
-            w = point - hole.origin
-            off = np.linalg.norm(w - np.dot(w, hole.axis) * hole.axis)
-            if off < 1e-9 and np.linalg.norm(np.cross(hole.axis, cv)) < 1e-9:
-                on_some_axis = True
-    assert on_some_axis
+    cv = np.array(answer["cv"])
+    for point in [answer["point"], *answer.get("other_points", [])]:
+        on_some_axis = False
+        for r in model.relations:
+            if r.kind in ("fit", "thread"):
+                hole = model.placed(r.second)
+                w = np.array(point) - hole.origin
+                off = np.linalg.norm(w - np.dot(w, hole.axis) * hole.axis)
+                if off < 1e-9 and np.linalg.norm(np.cross(hole.axis, cv)) < 1e-9:
+                    on_some_axis = True
+        assert on_some_axis, point
 
 
 def test_every_paper_answer_has_a_default_one():
