@@ -56,6 +56,10 @@ def plain(value: Any, where: str) -> Value:
         if not math.isfinite(value):
             raise InvalidValueError(f"{where}: expected a finite number, got {value!r}")
         return value
+    if kind is tuple or kind is list:
+        # Vectors and matrices are the common case: plain floats all the way down.
+        out = tuple(item if type(item) is float and math.isfinite(item) else plain(item, where) for item in value)
+        return out
     if isinstance(value, bool):
         return bool(value)
     if isinstance(value, str):
