@@ -33,6 +33,7 @@ import numpy as np
 
 from frames import ALL, DemonCall, DemonRegistry, Network
 from kr.constraints import AXIS_CODES, Constraint
+from kr.features import block_features, cylinder_features
 from kr.simplify import Simplification, simplify
 from kr.tolerance import Tolerance
 
@@ -41,6 +42,7 @@ __all__ = [
     "RELATION_FRAMES",
     "CONSTRAINT_OF_FIT",
     "define_domain",
+    "builtin_kind",
     "domain_registry",
     "constraint_name",
     "relation_name",
@@ -81,6 +83,11 @@ def constraint_name(body: str, cause: str) -> str:
     return f"c:{body}:{cause}"
 
 
+def builtin_kind(shape: str, feature: str) -> str:
+    """The generic frame of a shape's built-in feature: ``block-top``, ``cylinder-shaft``."""
+    return f"{shape}-{feature}"
+
+
 def define_domain(net: Network) -> None:
     """Define the domain's generic frames in ``net`` (whose registry is :func:`domain_registry`)."""
     net.generic("thing")
@@ -105,6 +112,16 @@ def define_domain(net: Network) -> None:
     net.generic("face", ("feature",), {"extent": {}, "radius": {}})
     net.generic("hole", ("feature",), {"radius": {}, "rect": {}, "depth": {}, "through": {"default": False}})
     net.generic("shaft", ("feature",), {"radius": {}, "rect": {}, "length": {}})
+    for shape, features in (("block", block_features("-", (2.0, 2.0, 2.0))),
+                            ("cylinder", cylinder_features("-", 1.0, 2.0))):
+        for f in features.values():
+            # A built-in feature's directions are the same on every object of the shape:
+            # its generic frame holds them once and each object's feature inherits them.
+            net.generic(builtin_kind(shape, f.name), (f.kind,), {
+                "axis": {"value": [tuple(float(x) for x in f.axis)]},
+                "xdir": {"value": [tuple(float(x) for x in f.xdir)]},
+                "builtin": {"value": [True]},
+            })
     net.generic("relation", ("thing",), {
         "first": _FRAME, "second": _FRAME, "bodies": _FRAME, "owner": _FRAME, "listed_in": _FRAME,
         "holds": {"if_added": "map-relation", "if_removed": "unmap-relation"},

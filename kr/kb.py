@@ -26,6 +26,7 @@ from kr.constraints import Constraint
 from kr.domain import (
     RELATION_FRAMES,
     SETTINGS,
+    builtin_kind,
     define_domain,
     domain_registry,
     group_members,
@@ -149,16 +150,20 @@ class KnowledgeBase:
             slots["length"] = {"value": [obj.length]}
         net.instance(obj.name, (obj.shape,), slots)
         for feature in obj.features.values():
-            self._add_feature(feature)
+            self._add_feature(feature, obj.shape)
             net.put(obj.name, "features", feature.ref)
 
-    def _add_feature(self, f: Feature) -> None:
+    def _add_feature(self, f: Feature, shape: str) -> None:
         slots: dict[str, dict[str, object]] = {
             "of": {"value": [f.object]},
             "at": {"value": [_vector_value(f.origin)]},
-            "axis": {"value": [_vector_value(f.axis)]},
-            "xdir": {"value": [_vector_value(f.xdir)]},
         }
+        if f.builtin:
+            kind = builtin_kind(shape, f.name)  # directions inherited from the shape's kind
+        else:
+            kind = f.kind
+            slots["axis"] = {"value": [_vector_value(f.axis)]}
+            slots["xdir"] = {"value": [_vector_value(f.xdir)]}
         for name in ("extent", "rect"):
             if getattr(f, name) is not None:
                 slots[name] = {"value": [tuple(getattr(f, name))]}
@@ -167,9 +172,7 @@ class KnowledgeBase:
                 slots[name] = {"value": [getattr(f, name)]}
         if f.through:
             slots["through"] = {"value": [True]}
-        if f.builtin:
-            slots["builtin"] = {"value": [True]}
-        self.net.instance(f.ref, (f.kind,), slots)
+        self.net.instance(f.ref, (kind,), slots)
 
     def add_relation(self, relation: Relation, order: int | None = None, *, check: bool = True) -> str:
         """Add ``relation`` as a frame and map it to constraints; return the frame's name.

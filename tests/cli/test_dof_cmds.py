@@ -75,7 +75,7 @@ class TestGroupsTree:
     def test_tree(self):
         result = run("tree", example("fig05.yaml"), "B2")
         assert result.exit_code == 0, result.output
-        assert result.output.splitlines() == ["B2", "├── B1", "└── B3"]
+        assert result.output.strip().splitlines() == ["B2", "├── B1", "└── B3"]
 
     def test_tree_stops_at_stationary_bodies(self):
         result = run("tree", example("piston.yaml"), "PISTON")
