@@ -41,7 +41,8 @@ def test_dof(case):
     if case["point"] is None:
         assert data["point"] is None
     else:
-        assert on_line(data["point"], data["cv"], case["point"]), (data["point"], case["note"])
+        choices = [case["point"], *case.get("other_points", [])]  # a rule may keep either axis
+        assert any(on_line(data["point"], data["cv"], p) for p in choices), (data["point"], case["note"])
 
 
 @pytest.mark.parametrize("case", GROUP_ORDERS, ids=[g["file"] for g in GROUP_ORDERS])
