@@ -139,8 +139,12 @@ def feature_frame(
         x0 = unit(xdir, tol)
         if not is_perpendicular(x0, z, tol):
             raise ValueError(f"expected xdir at right angles to the axis {z.tolist()!r}, got {x0.tolist()!r}")
-    x = unit(x0 - np.dot(x0, z) * z, tol)
-    y = np.cross(z, x)
+    # Through cross products rather than subtracting the projection: exact to rounding
+    # even when x0 is nearly along the axis (x = x0 less its part along z, normalised).
+    # Its length is the sine of the angle from the axis, known to be above tol.angular.
+    y = np.cross(z, x0)
+    y /= np.linalg.norm(y)
+    x = np.cross(y, z)
     return transform_from(np.column_stack((x, y, z)), at)
 
 

@@ -44,6 +44,14 @@ class TestFeatureFrame:
         assert np.isclose(np.linalg.det(R), 1.0)
         assert np.allclose(R[:, 2], np.array(axis) / np.linalg.norm(axis))
 
+    @pytest.mark.parametrize("axis", [(65.5, 0.015625, 0.0), (1.0, 2e-6, 0.0), (1.0, 0.0, -3e-6)], ids=str)
+    def test_axis_nearly_along_x_keeps_an_exact_frame(self, axis):
+        """Just off x, the body's x is projected off the axis without losing orthogonality."""
+        f = feature_frame([0, 0, 0], axis)
+        R = f[:3, :3]
+        assert np.abs(R.T @ R - np.eye(3)).max() <= 4e-16
+        assert abs(np.dot(R[:, 0], [1, 0, 0])) < 1e-3  # mostly perpendicular to the body's x
+
     def test_given_xdir_is_kept(self):
         """An xdir at right angles is normalised and used."""
         f = feature_frame([0, 0, 0], [0, 0, 1], [0, 2, 0])
