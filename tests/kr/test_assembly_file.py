@@ -51,6 +51,7 @@ CASES = {
  "stationary": HEAD + "  A: {shape: block, size: [1, 1, 1], stationary: yes please}\n",
  "duplicate-object": HEAD + "  A: {shape: block, size: [1, 1, 1]}\n  G:\n    parts:\n      A: {shape: block, size: [1, 1, 1]}\n",
  "assembly-keys": HEAD + "  G: {shape: assembly, size: [1, 1, 1]}\n",
+ "assembly-lists": HEAD + "  G: {parts: [P]}\n  H:\n    parts: {P: {shape: block, size: [1, 1, 1]}}\n    relations: {attached: [P, G]}\n",
  "pose-not-mapping": HEAD + "  A: {shape: block, size: [1, 1, 1], pose: [0, 0, 1]}\n",
  "pose-keys": HEAD + "  A: {shape: block, size: [1, 1, 1], pose: {xyz: [0, 0], rpy: [0, 0, 0], scale: 2}}\n",
  "pose-both": HEAD + "  A: {shape: block, size: [1, 1, 1], pose: {xyz: [0, 0, 0], matrix: []}}\n",
@@ -161,6 +162,10 @@ EXPECTED = {
     'assembly-keys': [
         "f.yaml:3:6: missing key 'parts' in object G (assembly)",
         "f.yaml:3:24: unknown key 'size' in object G (assembly) (allowed: shape, pose, stationary, parts, relations)",
+    ],
+    'assembly-lists': [
+        'f.yaml:3:14: expected the parts of G to be a mapping of names to objects, got a list of 1 items',
+        'f.yaml:6:16: expected the relations of H to be a list, got a mapping',
     ],
     'pose-not-mapping': [
         'f.yaml:3:44: expected the pose of A to be a mapping, got a list of 3 items',
