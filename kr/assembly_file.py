@@ -9,10 +9,17 @@
 - :class:`Task` -- establish-against, insert, move (by a world motion or to a world
   pose), break.
 - :func:`load_assembly`, :func:`parse_assembly` -- read a file or text; raise
-  :class:`kr.errors.LoadError` with every problem in the file, each with its place.
+  :class:`kr.errors.LoadError` with every problem in the file, each with its place,
+  in file order (a reference to something already reported wrong is not reported again).
+- :func:`matrix_from_written`, :func:`motion_from_rotation` -- a pose or motion from its
+  file form; the model keeps that form (``pose_written``, ``Task.written``) so that the
+  writer gives it back.
 
 Angles are degrees in the file (poses, rotations, the angular tolerance) and radians in
-the model. Relations are checked against the poses with :mod:`kr.relation_check`.
+the model. Relations are checked against the poses with :mod:`kr.relation_check`; where
+a relation is written (``listed_in``) is part of the model, since the file says it.
+YAML is read by :func:`rules.yaml_source.load_yaml`: safe, one document, no duplicate
+keys, alias bombs refused before anything is built.
 """
 
 from __future__ import annotations
