@@ -1,7 +1,7 @@
 """The story ``kr demo`` tells: the knowledge base at work on the paper's Fig. 5, no file needed.
 
-- :data:`FIG5` -- the built-in assembly: a floor B3 (stationary), a block B2 on it, a
-  wall block B1 to its left, and a block B4 behind B2 that does not touch it yet.
+- :data:`FIG5` -- the built-in assembly: a floor B3 (stationary, with a hole), a block B2
+  on it, a wall block B1 to its left, a block B4 behind B2 not touching it yet, a peg.
 - :data:`DRAWER` -- a drawer on two parallel rods: where the paper's rules go wrong.
 - :func:`demo_story` -- the narration, one line at a time, every answer computed.
 """
@@ -10,9 +10,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from kr.assembly_file import Relation, parse_assembly
+from kr.assembly_file import Task, parse_assembly
 from kr.constraints import Constraint
 from kr.cooperative import cooperative_order
+from kr.drivers import describe_motion, run_task
+from kr.geometry import transform_from_xyz_rpy
 from kr.kb import KnowledgeBase
 
 __all__ = ["FIG5", "DRAWER", "demo_story"]
@@ -20,10 +22,17 @@ __all__ = ["FIG5", "DRAWER", "demo_story"]
 FIG5 = """\
 assembly: figure-5
 objects:
-  B3: {shape: block, size: [100, 60, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  B3:
+    shape: block
+    size: [100, 60, 10]
+    pose: {xyz: [0, 0, -5]}
+    stationary: true
+    features:
+      H1: {kind: hole, at: [30, 0, 5], axis: [0, 0, 1], radius: 3, depth: 8}
   B2: {shape: block, size: [20, 20, 20], pose: {xyz: [0, 0, 10]}}
   B1: {shape: block, size: [10, 60, 40], pose: {xyz: [-15, 0, 25]}}
-  B4: {shape: block, size: [40, 10, 40], pose: {xyz: [10, 15, 25]}}
+  B4: {shape: block, size: [40, 10, 40], pose: {xyz: [10, 35, 25]}}
+  PEG: {shape: cylinder, radius: 3, length: 20, pose: {xyz: [30, 0, 40]}}
 relations:
   - against: [B1.right, B2.left]
   - against: [B2.bottom, B3.top]
@@ -71,8 +80,8 @@ def demo_story() -> Iterator[str]:
     net = kb.net
     yield "kr demo: the knowledge base of paper Fig. 5, step by step."
     yield ""
-    yield "1. Load the assembly. B3 is a stationary floor, B2 a block standing on it,"
-    yield "   B1 a wall block against B2's left face, B4 a block behind B2, not touching it."
+    yield "1. Load the assembly. B3 is a stationary floor, B2 a block standing on it, B1 a wall"
+    yield "   block against B2's left face, B4 a block behind B2 (not touching it yet), PEG a peg."
     yield f"   The semantic network holds {len(net)} frames; the relations are frames too:"
     for rel in kb.relations():
         yield f"     {rel}  (a kind of {net.linearisation(rel)[1]})"
@@ -86,28 +95,35 @@ def demo_story() -> Iterator[str]:
     for line in answer.simplification.explain():
         yield f"     {line}"
     yield f"   B2: {_text(answer.result)}: it can only slide in and out of the page."
-    yield f"   B2.dof slot now holds (cached until a constraint or pose changes): {_text(answer.result)}"
     yield ""
-    yield "3. Now B2 touches B4 behind it: add the relation 'B2.back against B4.front'."
-    kb.add_relation(Relation("against", "B2.back", "B4.front"))
-    cached = "B2" in net and "dof" in net.own_slots("B2") and bool(net.get("B2", "dof"))
-    yield f"   The new constraint frames invalidated B2's cached dof (still cached: {cached})."
+    yield "3. A task-level command: 'establish B4.front against B2.back'. The driver computes the"
+    yield "   least motion that makes the relation hold, checks it against every relation, does it:"
+    yield from _task(kb, Task("establish-against", first="B4.front", second="B2.back"))
+    cached = net.source("B2", "dof").kind == "own"
+    yield f"   The new relation's constraint frames dropped B2's cached dof (still cached: {cached})."
     answer = kb.dof("B2")
     yield f"   B2: {_text(answer.result)}: it cannot move by itself any more."
     yield "   But moving together with one neighbour, relations inside the pair are ignored:"
     for partner in ("B4", "B1", "B3"):
         pair = kb.dof(("B2", partner))
         yield f"     B2 with {partner}: {_text(pair.result)}"
-    yield "   (B3 is the stationary floor, so B2 and B3 together cannot move at all.)"
     yield ""
-    yield "4. Which neighbours would a task-level command try first? The cooperative order"
-    yield "   (paper 8.2): every connected set containing B2, fewest bodies first,"
-    yield "   stationary bodies excluded:"
-    graph = kb.contact_graph()
-    for bodies in cooperative_order(graph, "B2", kb.stationary()):
+    yield "4. The cooperative order (paper 8.2): every connected set containing B2, fewest bodies"
+    yield "   first, stationary bodies excluded:"
+    for bodies in cooperative_order(kb.contact_graph(), "B2", kb.stationary()):
         yield f"     ({', '.join(bodies)}) -> {_text(kb.dof(bodies).result)}"
+    yield "   So 'move B2 by (0, 5, 0)' is done by B2 and B4 together:"
+    yield from _task(kb, Task("move", object="B2", by=transform_from_xyz_rpy([0, 5, 0])))
     yield ""
-    yield "5. Where the paper's nine rules go wrong: a drawer on two parallel rods whose axes"
+    yield "5. 'insert PEG.shaft into B3.H1': line the axes up, push in to the hole's depth:"
+    yield from _task(kb, Task("insert", first="PEG.shaft", second="B3.H1"))
+    yield f"   PEG: {_text(kb.dof('PEG').result)}"
+    yield "   And a command that would break a relation is refused, changing nothing:"
+    before = net.to_data()
+    yield from _task(kb, Task("move", object="PEG", by=transform_from_xyz_rpy([5, 0, 0])))
+    yield f"   (the knowledge base is exactly as before: {net.to_data() == before})"
+    yield ""
+    yield "6. Where the paper's nine rules go wrong: a drawer on two parallel rods whose axes"
     yield "   are offset. The paper's rule 4 (TLR & parallel TLR -> TLR) looks at directions only."
     drawer = KnowledgeBase(parse_assembly(DRAWER, "<drawer>"))
     paper = drawer.dof("DRAWER", "paper").result
@@ -115,5 +131,16 @@ def demo_story() -> Iterator[str]:
     yield f"   paper rule set:   DRAWER: {_text(paper)}  (it would let the drawer spin about a rod)"
     yield f"   default rule set: DRAWER: {_text(exact)}  (axis positions used: it only slides)"
     yield ""
-    yield "Try it on files: kr check examples/fig05.yaml; kr dof examples/fig05-b4.yaml B2 --explain;"
-    yield "kr groups examples/fig17.yaml B1; kr rules list; kr --help."
+    yield "Next: kr check examples/fig05.yaml; kr dof examples/fig05-b4.yaml B2 --explain;"
+    yield "kr groups examples/fig17.yaml B1; kr run examples/fig15.yaml; kr rules list; kr --help."
+
+
+def _task(kb: KnowledgeBase, task: Task) -> Iterator[str]:
+    outcome = run_task(kb, task)
+    if outcome.status == "refused":
+        yield f"     refused: {outcome.reason}"
+        return
+    for motion in outcome.motions:
+        yield f"     done: {', '.join(motion.bodies)} moved: {describe_motion(motion.matrix)}"
+    if not outcome.motions:
+        yield "     done: no motion needed"

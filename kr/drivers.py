@@ -178,7 +178,9 @@ class _Driver:
         motions: list[Motion] = []
         rest = M
         first_result: Constraint | None = None
+        tried = 0
         for members in self.candidates(body):
+            tried += 1
             result, space = self.allowed(members)
             if first_result is None:
                 first_result = result
@@ -191,10 +193,10 @@ class _Driver:
                 motions.append(Motion(tuple(sorted(members)), part))
             if self.is_identity(rest):
                 return motions
-        raise Refusal(self.blocked_reason(body, M, rest, what, first_result))
+        raise Refusal(self.blocked_reason(body, M, rest, what, first_result, tried))
 
     def blocked_reason(self, body: str, M: np.ndarray, rest: np.ndarray, what: str,
-                       result: Constraint | None) -> str:
+                       result: Constraint | None, tried: int) -> str:
         members = group_members(self.net, (body,))
         stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
         if stationary:
@@ -204,8 +206,11 @@ class _Driver:
                     if c.code not in ("FREE",) and not is_feasible(rest, c, self.tol)]
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
-        return (f"{what} needs {describe_motion(M)}; {body} can do only {code} alone and no set of up to "
-                f"{MAX_SETS} neighbours moving with it can do {describe_motion(rest)}; blocked by {names}")
+        if tried > 1:
+            help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {describe_motion(rest)}"
+        else:
+            help_ = f"no neighbour can move with it to do {describe_motion(rest)}"
+        return f"{what} needs {describe_motion(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
 
     def apply(self, members: frozenset[str], M: np.ndarray) -> None:
         for name in sorted(members):
@@ -284,7 +289,9 @@ class _Driver:
             if self.is_identity(M) and size[0] <= self.tol.linear and size[1] <= self.tol.angular:
                 break
             if previous is not None and not is_progress(previous, size, self.tol):
-                raise Refusal(f"{what}: no progress: moving {body} also moves {second.split('.')[0]} "
+                other = second.split(".")[0]
+                how = "is attached to it" if other in group_members(self.net, (body,)) else "moved with it"
+                raise Refusal(f"{what}: no progress: moving {body} also moves {other}, which {how} "
                               f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the relation "
                               "cannot be established under the existing relations")
             previous = size

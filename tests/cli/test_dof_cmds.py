@@ -94,3 +94,8 @@ class TestDemo:
         assert "B2: FIX" in out
         assert "paper rule set:   DRAWER: TLR" in out
         assert "default rule set: DRAWER: TL" in out
+        assert "done: B4 moved: translate (0, -20, 0)" in out  # establish-against
+        assert "done: B2, B4 moved: translate (0, 5, 0)" in out  # a cooperative move
+        assert "done: PEG moved: translate (0, 0, -38)" in out  # insert
+        assert "refused: move PEG" in out and "blocked by fit:PEG.shaft:B3.H1" in out
+        assert "(the knowledge base is exactly as before: True)" in out
