@@ -284,6 +284,16 @@ def _is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
+#: YAML 1.1 reads ``1e-5`` (no dot) as text; it is taken as the number the user meant.
+_EXPONENT_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)[eE][-+]?\d+\Z")
+
+
+def _numeric(value: Any) -> Any:
+    if isinstance(value, str) and _EXPONENT_NUMBER.match(value):
+        return float(value)
+    return value
+
+
 _VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to"}
 _OBJECT_KEYS = {
     "block": ("shape", "size", "pose", "stationary", "features"),
@@ -341,6 +351,7 @@ class _Parser:
 
     def number(self, value: Any, mark: Any, what: str, *, positive: bool = False,
                nonnegative: bool = False) -> float | None:
+        value = _numeric(value)
         if not _is_number(value) or not np.isfinite(value):
             self.problem(mark, f"expected {what} to be a number, got {_got(value)}")
             return None

@@ -606,6 +606,15 @@ class TestModel:
         assert model.relations == () and model.tasks == ()
         assert np.array_equal(model.body2world["A"], np.eye(4))
 
+    def test_exponents_without_a_dot_are_numbers(self):
+        """YAML reads 1e-5 as text; the loader takes it as the number (1.0e-5 is YAML's own)."""
+        model = parse_assembly("assembly: t\ntolerance: {linear: 1e-5, angular: 2E-3}\n"
+                               "objects: {A: {shape: block, size: [1e1, 1, +1e0]}}\n")
+        assert model.tolerance == Tolerance(1e-5, float(np.radians(2e-3)))
+        assert model.objects["A"].size == (10.0, 1.0, 1.0)
+        assert problems("assembly: t\nobjects: {A: {shape: block, size: [1e, 1, 1]}}\n") == [
+            "f.yaml:2:36: expected the size of A[0] to be a number, got the string '1e'"]
+
     def test_partial_tolerance(self):
         """Either tolerance may be given alone; the other keeps its default."""
         model = parse_assembly("assembly: t\ntolerance: {linear: 0.5}\nobjects: {}\n")
