@@ -60,6 +60,20 @@ def _plain(value: Any) -> Any:
     return value
 
 
+def _dumps(value: Any, level: int) -> str:
+    """JSON text with mappings and lists of lists laid out, lists of plain values on one line."""
+    pad, inner = "  " * level, "  " * (level + 1)
+    if isinstance(value, dict) and value:
+        items = [f"{inner}{json.dumps(k)}: {_dumps(v, level + 1)}" for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(value, list) and any(isinstance(v, (dict, list)) for v in value):
+        if all(isinstance(v, list) and not any(isinstance(x, (dict, list)) for x in v) for v in value) \
+                and len(json.dumps(value)) <= 100:
+            return json.dumps(value)
+        return "[\n" + ",\n".join(inner + _dumps(v, level + 1) for v in value) + "\n" + pad + "]"
+    return json.dumps(value)
+
+
 def echo_json(data: Any) -> None:
-    """Print ``data`` as one JSON document (tuples as lists)."""
-    click.echo(json.dumps(_plain(data), indent=2))
+    """Print ``data`` as one JSON document (tuples as lists), vectors on one line."""
+    click.echo(_dumps(_plain(data), 0))
