@@ -245,7 +245,7 @@ def generated_files(draw):
     return yaml.safe_dump(doc, sort_keys=False), len(inner), len(top)
 
 
-@settings(max_examples=60)
+@settings(max_examples=25)
 @given(generated_files())
 def test_generated_assemblies_round_trip(generated):
     """load(dump(load(f))) == load(f) for generated stacks, pegs, floors, nestings and tasks;

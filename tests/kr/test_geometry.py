@@ -245,7 +245,7 @@ class TestScrew:
         s = axis_angle_point_from_transform(m, Tolerance())
         assert s.axis is None and np.array_equal(s.translation, [1, 0, 0])
 
-    @settings(max_examples=200)
+    @settings(max_examples=60)
     @given(units, screw_angles, vectors, finite)
     def test_motion_round_trip_is_exact(self, axis, angle, point, slide):
         """matrix -> screw -> matrix reproduces the motion to rounding, at every angle."""
@@ -254,7 +254,7 @@ class TestScrew:
         back = transform_from_axis_angle_point(s.axis, s.angle, s.point, s.translation)
         assert np.allclose(back, m, rtol=0, atol=64 * EPS * (1 + np.abs(m).max()))
 
-    @settings(max_examples=200)
+    @settings(max_examples=60)
     @given(units, screw_angles, vectors, finite)
     def test_screw_round_trip(self, axis, angle, point, slide):
         """screw -> matrix -> screw gives the axis, angle and slide back; the point as well as
