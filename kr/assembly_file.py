@@ -245,12 +245,18 @@ def load_assembly(path: str | Path) -> AssemblyModel:
     Raises
     ------
     LoadError
-        With every problem in the file, each ``FILE:LINE:COL: what is wrong``.
+        With every problem in the file, each ``FILE:LINE:COL: what is wrong``; also
+        for a file that is not UTF-8 text.
     OSError
         When the file cannot be read.
     """
     path = Path(path)
-    return parse_assembly(path.read_text(encoding="utf-8"), str(path))
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise LoadError([Problem(None, f"{path}: expected UTF-8 text, got byte "
+                                       f"0x{err.object[err.start]:02x} at offset {err.start}")]) from err
+    return parse_assembly(text, str(path))
 
 
 def parse_assembly(text: str, file: str = "<string>") -> AssemblyModel:

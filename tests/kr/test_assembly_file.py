@@ -638,6 +638,9 @@ class TestModel:
         assert load_assembly(str(path)).file == str(path)
         with pytest.raises(OSError):
             load_assembly(tmp_path / "missing.yaml")
+        path.write_bytes(b"assembly: caf\xe9\n")
+        with pytest.raises(LoadError, match=rf"^{path}: expected UTF-8 text, got byte 0xe9 at offset 13$"):
+            load_assembly(path)
 
     def test_models_compare_by_value(self):
         """Two loads of one text are equal; a changed pose is not."""
