@@ -31,14 +31,13 @@ from kr.domain import (
     domain_registry,
     group_members,
     relation_name,
-    simplify_members,
     world_constraints,
 )
 from kr.errors import KRError, UnknownBodyError
 from kr.features import Feature, PlacedFeature, place
 from kr.geometry import invert_transform
 from kr.relation_check import check_relation
-from kr.simplify import Simplification
+from kr.simplify import Simplification, simplify
 
 __all__ = ["KnowledgeBase", "DofAnswer", "RelationError", "UnknownRelationError"]
 
@@ -257,18 +256,18 @@ class KnowledgeBase:
         return place(feature, self.pose(feature.object))
 
     def dof(self, bodies: str | tuple[str, ...] | list[str], rules: str | None = None) -> DofAnswer:
-        """What ``bodies`` moving together can still do, simplified with ``rules``.
+        """What ``bodies`` moving together can still do, simplified with ``rules`` (default: the KB's set).
 
-        One body with the knowledge base's own rule set is answered through its
-        ``dof`` slot (cached by the frames until something it depends on changes);
-        anything else is computed on the spot.
+        Computed on the spot, with everything ``kr dof --explain`` shows; a body's
+        ``dof`` slot (:meth:`dof_slot`) holds the same answer cached by the frames.
         """
         asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
         for name in asked:
             self.check_body(name)
         members = group_members(self.net, asked)
         constraints = tuple(world_constraints(self.net, members))
-        simplification = simplify_members(self.net, members, rules)
+        simplification = simplify(constraints, rules if rules is not None else self.rules,
+                                  tol=self.model.tolerance)
         relations = tuple(dict.fromkeys(c.source for c in constraints if c.source != "stationary"))
         return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification)
 
