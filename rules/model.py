@@ -130,6 +130,8 @@ class Pattern:
 class Test:
     """A condition: the expression must be true for the bound variables."""
 
+    __test__ = False  # not a pytest test class, whatever its name
+
     node: Node
     mark: Mark | None = field(default=None, compare=False)
 

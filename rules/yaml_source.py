@@ -20,9 +20,8 @@ Domain-free: the rule loader and the assembly loader both use it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import yaml
 
@@ -53,9 +52,11 @@ MAX_EXPANSION = 100_000
 MAX_DEPTH = 200
 
 
-@dataclass(frozen=True)
-class Mark:
-    """A place in a source file; printed as ``FILE:LINE:COL`` with 1-based line and column."""
+class Mark(NamedTuple):
+    """A place in a source file; printed as ``FILE:LINE:COL`` with 1-based line and column.
+
+    A named tuple: one is made for every value of a file, and a tuple is made fastest.
+    """
 
     file: str
     line: int
@@ -171,6 +172,7 @@ class _Builder:
         self.max_depth = max_depth
         self.constructor = yaml.constructor.SafeConstructor()
         self.anchors: dict[str, tuple[Any, int] | None] = {}  # None: still open (recursive if used)
+        self.tags: dict[tuple[str, Any], str] = {}  # (text, implicit) -> resolved tag
         self.extra = 0  # nodes added by following aliases
 
     def fail(self, event: Any, message: str) -> SourceError:
@@ -284,7 +286,10 @@ class _Builder:
     def scalar(self, event: Any) -> Any:
         tag = event.tag
         if tag is None or tag == "!":
-            tag = self.loader.resolve(yaml.ScalarNode, event.value, event.implicit)
+            known = (event.value, event.implicit)
+            tag = self.tags.get(known)
+            if tag is None:
+                tag = self.tags[known] = self.loader.resolve(yaml.ScalarNode, event.value, event.implicit)
         if tag == _STR:
             value: Any = event.value
         elif tag == _MERGE:

@@ -228,7 +228,7 @@ class TestCheck:
         problems = check(parse("nope(?x) + abs(1, 2) + 'a' * 2 + -'b'"), registry(), {"y"})
         assert problems == [
             (1, "unknown function 'nope' (known: abs, is_null, len, max, min, pair, sqrt, twice)"),
-            (6, "variable ?x is not bound here"),
+            (6, "variable ?x is not bound by any pattern of the rule"),
             (12, "function 'abs' expected 1 arguments, got 2"),
             (24, "operator '*' expected a number, got 'a'"),
             (35, "operator '-' expected a number, got 'b'"),

@@ -11,7 +11,7 @@ from rules.errors import RuleSetError, SourceError, UnknownRuleSetError
 from rules.functions import FunctionRegistry, generic_functions
 from rules.loader import load_rule_set, load_rule_set_text
 from rules.model import Assert, Modify, Pattern, Retract
-from rules.model import Test as TestCondition
+from rules import model
 
 
 def functions() -> FunctionRegistry:
@@ -558,4 +558,4 @@ def test_test_condition_kept():
     """A test: condition keeps its expression and mark."""
     rule_set = load(rule_with('- a: {x: "?x"}\n- test: ?x > 1\n', "- assert: {b: {y: 1}}\n"))
     test = rule_set.rules[0].conditions[1]
-    assert isinstance(test, TestCondition) and str(test) == "?x > 1" and str(test.mark) == "r.yaml:8:15"
+    assert isinstance(test, model.Test) and str(test) == "?x > 1" and str(test.mark) == "r.yaml:8:15"

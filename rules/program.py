@@ -1,0 +1,325 @@
+"""A rule set compiled against a function registry: join plans of closures, ready to run.
+
+- :func:`compile_rule_set` -- a :class:`~rules.model.RuleSet` to a :class:`Program`.
+- :class:`Program` -- the compiled rules (reusable by any number of engines), the
+  working-memory indexes they need, and which rules a retraction may unblock.
+- :class:`CompiledRule` -- one rule: a join plan per anchor position (the pattern whose
+  fact is newest is matched first, then the others in pattern order), the ``not:``
+  patterns, the tests no pattern makes decidable, and the actions.
+- :class:`Step` -- one pattern in a plan. Its candidates come from one index lookup on
+  the fields already fixed (literals, and variables bound by earlier steps), so only
+  the new bindings and the expression checks are left to do per candidate.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from rules import expressions as ex
+from rules.functions import FunctionRegistry
+from rules.memory import key_function
+from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Test
+from rules.yaml_source import Mark
+
+__all__ = ["Program", "CompiledRule", "Step", "CompiledAction", "AnchorTable", "compile_rule_set"]
+
+Check = Callable[[dict[str, Any]], Any]
+
+
+@dataclass
+class Step:
+    """Match one pattern.
+
+    ``key_fields`` are looked up in the index of that name, with the key built from
+    ``key_parts`` (``(True, var)`` a bound variable, ``(False, value)`` a literal);
+    ``consts`` are what an anchor (a fact given, not looked up) must pass; ``binds``
+    are (field, variable) pairs first bound here and ``same`` the fields that repeat a
+    variable bound in this same pattern; ``checks`` are the expression terms and tests
+    that become decidable here, ``places`` their mark and text by ``id``.
+    """
+
+    type: str
+    position: int
+    binding: str | None
+    key_fields: tuple[str, ...]
+    key_parts: tuple[tuple[bool, Any], ...]
+    consts: tuple[tuple[str, Any], ...]
+    same: tuple[tuple[str, str], ...]
+    binds: tuple[tuple[str, str], ...]
+    checks: list[Check] = field(default_factory=list)
+    places: dict[int, tuple[Mark | None, str]] = field(default_factory=dict)
+    fact_key: str = ""
+    table: int = -1  # the working-memory index to look in (-1: all facts of the type)
+    key: Callable[[dict[str, Any]], tuple[Any, ...]] | None = None  # bindings -> the index key
+
+    def __post_init__(self) -> None:
+        self.fact_key = fact_key(self.position)
+        self.key = key_function(self.key_parts)
+
+
+@dataclass
+class CompiledAction:
+    """``kind`` assert/retract/modify; ``target`` the fact type or the fact variable(s)."""
+
+    kind: str
+    target: Any
+    consts: dict[str, Any]
+    copies: tuple[tuple[str, str], ...]
+    computed: tuple[tuple[str, Check], ...]
+    mark: Mark | None
+    text: str
+
+
+@dataclass
+class CompiledRule:
+    """One rule ready to run (see the module)."""
+
+    rule: Rule
+    rank: int
+    plans: list[list[Step]]
+    negatives: list[Step]
+    final_checks: list[Check]
+    final_places: dict[int, tuple[Mark | None, str]]
+    actions: list[CompiledAction]
+    fact_keys: tuple[str, ...] = ()
+
+    @property
+    def name(self) -> str:
+        return self.rule.name
+
+    @property
+    def salience(self) -> int:
+        return self.rule.salience
+
+
+#: One anchor: (salience, rank, position, rule, literals left to check).
+Anchor = tuple[int, int, int, "CompiledRule", tuple[tuple[str, Any], ...]]
+
+#: Anchors that share a probe: (fact type, index, key function of the new fact's
+#: fields, anchors), the probe's parts None when the plans have one step. A probe looks
+#: up the bucket of the plans' second step: if it holds no fact but the new one, none of
+#: these entries could ever yield (later facts are newer than the anchor), so none is
+#: pushed.
+AnchorGroup = tuple[Any, int, Any, list[Anchor]]
+
+
+@dataclass
+class AnchorTable:
+    """The anchors of one fact type, split on the literal field most of them test."""
+
+    field: str | None
+    by_value: dict[Any, list[AnchorGroup]]
+    rest: list[AnchorGroup]
+
+
+@dataclass
+class Program:
+    """A compiled rule set: its rules, the indexes per fact type, and the rules ``not:`` makes sensitive.
+
+    ``indexes`` lists the (fact type, field names) pairs to index facts by, in the
+    order of the ids the steps' ``table`` refer to; every type is also kept by type alone.
+    """
+
+    rule_set: RuleSet
+    rules: list[CompiledRule]
+    indexes: tuple[tuple[str, tuple[str, ...]], ...]
+    negative_types: dict[str, list[CompiledRule]]
+    anchors: dict[str, AnchorTable] = field(default_factory=dict)
+
+    @property
+    def name(self) -> str:
+        return self.rule_set.name
+
+
+def fact_key(position: int) -> str:
+    """Where the fact matched by pattern ``position`` is kept in the bindings (not a variable name)."""
+    return f"#{position}"
+
+
+def _field_check(key: str, name: str, fn: Check) -> Check:
+    return lambda b: b[key].fields.get(name) == fn(b)
+
+
+def _step(
+    pattern: Pattern, position: int, bound: set[str], registry: FunctionRegistry
+) -> tuple[Step, list[tuple[set[str], Check, Mark | None, str]]]:
+    """A step for ``pattern`` given the variables bound before it; also its expression terms."""
+    keyed: dict[str, tuple[bool, Any]] = {}
+    consts: list[tuple[str, Any]] = []
+    same: list[tuple[str, str]] = []
+    binds: list[tuple[str, str]] = []
+    local: set[str] = set()
+    exprs = []
+    for name, term in pattern.fields:
+        if term.kind == "literal":
+            consts.append((name, term.value))
+            keyed.setdefault(name, (False, term.value))
+        elif term.kind == "var":
+            if term.value in bound:  # equality guaranteed by the index lookup
+                keyed.setdefault(name, (True, term.value))
+            elif term.value in local:
+                same.append((name, term.value))
+            else:
+                binds.append((name, term.value))
+                local.add(term.value)
+        elif term.node is not None:
+            check = _field_check(fact_key(position), name, ex.compile_node(term.node, registry))
+            exprs.append((ex.variables(term.node), check, term.mark, f"{name}: {term.text()}"))
+    fields = tuple(sorted(keyed))
+    step = Step(
+        pattern.type,
+        position,
+        pattern.binding,
+        fields,
+        tuple(keyed[name] for name in fields),
+        tuple(consts),
+        tuple(same),
+        tuple(binds),
+    )
+    return step, exprs
+
+
+def _plan(rule: Rule, order: list[int], registry: FunctionRegistry) -> tuple[list[Step], list[Any]]:
+    patterns = rule.patterns
+    pending: list[tuple[set[str], Check, Mark | None, str]] = [
+        (ex.variables(t.node), ex.compile_node(t.node, registry), t.mark, f"test: {t}")
+        for t in rule.conditions
+        if isinstance(t, Test)
+    ]
+    bound: set[str] = set()
+    steps = []
+    for position in order:
+        step, exprs = _step(patterns[position], position, bound, registry)
+        bound |= {var for _, var in step.binds}
+        pending.extend(exprs)
+        ready = [item for item in pending if item[0] <= bound]
+        pending = [item for item in pending if not item[0] <= bound]
+        step.checks = [item[1] for item in ready]
+        step.places = {id(item[1]): (item[2], item[3]) for item in ready}
+        steps.append(step)
+    return steps, pending
+
+
+def _actions(rule: Rule, registry: FunctionRegistry) -> list[CompiledAction]:
+    actions = []
+    for action in rule.actions:
+        if isinstance(action, Retract):
+            actions.append(CompiledAction("retract", action.bindings, {}, (), (), action.mark, str(action)))
+            continue
+        consts: dict[str, Any] = {}
+        copies: list[tuple[str, str]] = []
+        computed: list[tuple[str, Check]] = []
+        for name, term in action.fields:
+            if term.kind == "literal":
+                consts[name] = term.value
+            elif term.kind == "var":
+                copies.append((name, term.value))
+            elif term.node is not None:
+                computed.append((name, ex.compile_node(term.node, registry)))
+        target = action.type if isinstance(action, Assert) else action.binding
+        kind = "assert" if isinstance(action, Assert) else "modify"
+        actions.append(CompiledAction(kind, target, consts, tuple(copies), tuple(computed), action.mark, str(action)))
+    return actions
+
+
+def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
+    """Compile every rule of a loaded (hence checked) rule set against ``registry``.
+
+    Example
+    -------
+    >>> from rules import generic_functions, load_rule_set_text
+    >>> text = '''
+    ... name: demo
+    ... description: one rule
+    ... rules:
+    ...   - name: r
+    ...     description: a to b
+    ...     when: [{a: {x: "?x"}}]
+    ...     then: [{assert: {b: {y: "= ?x + 1"}}}]
+    ... '''
+    >>> program = compile_rule_set(load_rule_set_text(text, "demo.yaml", generic_functions()), generic_functions())
+    >>> [rule.name for rule in program.rules], program.indexes
+    (['r'], ())
+    """
+    rules = []
+    indexes: dict[tuple[str, tuple[str, ...]], int] = {}
+    negative_types: dict[str, list[CompiledRule]] = {}
+    for rank, rule in enumerate(rule_set.rules):
+        count = len(rule.patterns)
+        plans = []
+        leftover: list[Any] = []
+        for k in range(count):
+            steps, leftover = _plan(rule, [k] + [i for i in range(count) if i != k], registry)
+            plans.append(steps)
+        if count == 0:
+            _, leftover = _plan(rule, [], registry)
+        bound = {term.value for p in rule.patterns for _, term in p.fields if term.kind == "var"}
+        negatives = []
+        for condition in rule.conditions:
+            if isinstance(condition, Pattern) and condition.negated:
+                step, exprs = _step(condition, -1, bound, registry)
+                step.checks = [item[1] for item in exprs]
+                step.places = {id(item[1]): (item[2], item[3]) for item in exprs}
+                negatives.append(step)
+        compiled = CompiledRule(
+            rule,
+            rank,
+            plans,
+            negatives,
+            [item[1] for item in leftover],
+            {id(item[1]): (item[2], item[3]) for item in leftover},
+            _actions(rule, registry),
+            tuple(fact_key(i) for i in range(count)),
+        )
+        rules.append(compiled)
+        for step in [*negatives, *(s for plan in plans for s in plan[1:])]:
+            if step.key_fields:
+                step.table = indexes.setdefault((step.type, step.key_fields), len(indexes))
+        for step in negatives:
+            sensitive = negative_types.setdefault(step.type, [])
+            if compiled not in sensitive:
+                sensitive.append(compiled)
+    return Program(rule_set, rules, tuple(indexes), negative_types, _anchor_tables(rules))
+
+
+def _probe(plan: list[Step]) -> tuple[Any, int, Any]:
+    if len(plan) < 2:
+        return (None, -1, None)
+    first, second = plan[0], plan[1]
+    fields_of = {var: name for name, var in first.binds}
+    recipe = tuple((True, fields_of[part]) if is_var else (False, part) for is_var, part in second.key_parts)
+    return (second.type, second.table, recipe)
+
+
+def _anchor_tables(rules: list[CompiledRule]) -> dict[str, AnchorTable]:
+    by_type: dict[str, list[tuple[CompiledRule, int, Step, Any]]] = {}
+    for rule in rules:
+        for position, plan in enumerate(rule.plans):
+            by_type.setdefault(plan[0].type, []).append((rule, position, plan[0], _probe(plan)))
+    tables = {}
+    for type_name, entries in by_type.items():
+        counts: dict[str, int] = {}
+        for _, _, step, _ in entries:
+            for name, _ in step.consts:
+                counts[name] = counts.get(name, 0) + 1
+        split = max(counts, key=lambda name: counts[name]) if counts else None
+        grouped: dict[Any, dict[Any, list[Anchor]]] = {}
+        rest: dict[Any, list[Anchor]] = {}
+        for rule, position, step, probe in entries:
+            consts = dict(step.consts)
+            if split is not None and split in consts:
+                groups = grouped.setdefault(consts.pop(split), {})
+            else:
+                groups = rest
+            groups.setdefault(probe, []).append((rule.salience, rule.rank, position, rule, tuple(consts.items())))
+
+        def finish(groups: dict[Any, list[Anchor]]) -> list[AnchorGroup]:
+            return [
+                (kind, table, key_function(recipe) if recipe is not None else None, anchors)
+                for (kind, table, recipe), anchors in groups.items()
+            ]
+
+        tables[type_name] = AnchorTable(split, {value: finish(groups) for value, groups in grouped.items()}, finish(rest))
+    return tables

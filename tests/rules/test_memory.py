@@ -1,0 +1,100 @@
+"""Tests of rules.memory: facts, time tags, indexes, the schema."""
+
+from __future__ import annotations
+
+from enum import IntEnum
+
+import numpy as np
+import pytest
+
+from rules.memory import Fact, FactError, WorkingMemory, key_function
+
+
+def memory() -> WorkingMemory:
+    return WorkingMemory([("c", ("body",)), ("c", ("body", "code"))], {"c": ("body", "code", "cv")})
+
+
+def test_tags_grow_and_index_lookup():
+    """Each fact gets a larger tag; lookups by indexed fields give the matching facts, oldest first."""
+    m = memory()
+    a = m.add("c", {"body": "B1", "code": "TPR"})
+    b = m.add("c", {"body": "B1", "code": "TLR"})
+    c = m.add("c", {"body": "B2", "code": "TPR"})
+    assert (a.tag, b.tag, c.tag) == (1, 2, 3)
+    assert list(m.lookup("c", ("body",), ("B1",)).values()) == [a, b]
+    assert list(m.lookup("c", ("body", "code"), ("B1", "TPR")).values()) == [a]
+    assert list(m.lookup("c").values()) == [a, b, c]
+    assert m.lookup("c", ("body",), ("B9",)) == {}
+    assert m.lookup("other") == {}
+    with pytest.raises(KeyError, match="facts of type 'c' are not indexed by \\('code',\\)"):
+        m.lookup("c", ("code",), ("TPR",))
+
+
+def test_remove_updates_indexes():
+    """A removed fact leaves every index; removing twice is False."""
+    m = memory()
+    a = m.add("c", {"body": "B1", "code": "TPR"})
+    assert m.remove(a) is True and m.remove(a) is False
+    assert m.lookup("c", ("body",), ("B1",)) == {} and len(m) == 0 and a not in m
+    assert m.tables[0] == {} and m.tables[1] == {}
+
+
+def test_schema_fills_and_refuses():
+    """Declared fields are all present (null when not given); others are refused."""
+    m = memory()
+    fact = m.add("c", {"code": "FIX"})
+    assert fact.fields == {"body": None, "code": "FIX", "cv": None}
+    with pytest.raises(FactError, match="fact c: expected fields among body, code, cv, got 'size'"):
+        m.add("c", {"size": 1})
+    assert m.add("free", {"anything": 1}).fields == {"anything": 1}
+
+
+def test_plain_values():
+    """Lists, numpy arrays and scalars and int enums become plain values; other objects are refused."""
+
+    class Level(IntEnum):
+        LOW = 1
+
+    m = WorkingMemory()
+    fact = m.add("v", {"a": [1, [2, 3]], "b": np.array([0.5, 1.0]), "c": np.float32(2.0), "d": Level.LOW, "e": (1, 2)})
+    assert fact.fields == {"a": (1, (2, 3)), "b": (0.5, 1.0), "c": 2.0, "d": 1, "e": (1, 2)}
+    assert type(fact["c"]) is float and type(fact["d"]) is int
+    for bad in (object(), {"x": 1}, ({"x": 1},), {1, 2}):
+        with pytest.raises(FactError, match="expected a plain value"):
+            m.add("v", {"a": bad})
+
+
+def test_typed_fields():
+    """Declared types are checked; null is always allowed."""
+    m = WorkingMemory([], {"c": ("n", "cv")}, {"c": {"n": "integer", "cv": "vector"}})
+    assert m.add("c", {"n": 2, "cv": [1, 2]}).fields == {"n": 2, "cv": (1, 2)}
+    assert m.add("c", {}).fields == {"n": None, "cv": None}
+    with pytest.raises(FactError, match="field 'n' expected a integer, got True"):
+        m.add("c", {"n": True})
+
+
+def test_facts_and_clock():
+    """facts() lists the live ones oldest first; tick() advances the clock without a fact."""
+    m = WorkingMemory()
+    a = m.add("x", {})
+    assert m.tick() == 2
+    b = m.add("y", {})
+    assert b.tag == 3 and m.facts() == [a, b] and m.facts("y") == [b] and m.facts("z") == []
+    assert isinstance(a, Fact) and a in m
+
+
+@pytest.mark.parametrize(
+    ("parts", "expected"),
+    [
+        (((True, "a"),), (1,)),
+        (((False, "k"),), ("k",)),
+        (((True, "a"), (True, "b")), (1, 2)),
+        (((True, "a"), (False, "k")), (1, "k")),
+        (((False, "k"), (True, "b")), ("k", 2)),
+        (((False, "k"), (False, "j")), ("k", "j")),
+        (((True, "a"), (False, "k"), (True, "missing")), (1, "k", None)),
+    ],
+)
+def test_key_function(parts, expected):
+    """Each shape of key reads the fields it names and keeps the literals."""
+    assert key_function(parts)({"a": 1, "b": 2}) == expected
