@@ -6,12 +6,15 @@
 - :func:`locate` -- a shipped set's name, or a path, to the file and the text to load.
 
 A shipped name wins over a file of the same name in the current folder; write
-``./NAME`` to mean the file. Files are read afresh on each call (a handful of small
-files), so a set added while a process runs is seen.
+``./NAME`` to mean the file. The catalog is cached and read again when the folder's
+``*.yaml`` files change (names, sizes, modification times), so a lookup costs a
+directory scan and a set added while a process runs is seen.
 """
 
 from __future__ import annotations
 
+import functools
+import os
 from importlib import resources
 from pathlib import Path
 
@@ -21,17 +24,44 @@ from rules.yaml_source import load_yaml
 __all__ = ["shipped", "shipped_names", "locate", "sets_folder"]
 
 
+@functools.cache
 def sets_folder() -> Path:
     """The folder of the shipped rule sets."""
     return Path(str(resources.files("rules.sets")))
 
 
+_CACHE: dict[Path, tuple[tuple[tuple[str, int, int], ...], dict[str, tuple[Path, str]]]] = {}
+
+
+def _signature(folder: Path) -> tuple[tuple[str, int, int], ...]:
+    """The folder's *.yaml files with their modification times and sizes."""
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return ()
+    found = []
+    for entry in entries:
+        if entry.name.endswith(".yaml") and entry.is_file():
+            status = entry.stat()
+            found.append((entry.name, status.st_mtime_ns, status.st_size))
+    return tuple(sorted(found))
+
+
 def _catalog(folder: Path) -> dict[str, tuple[Path, str]]:
-    """Each shipped set's name -> (file, description line)."""
+    """Each shipped set's name -> (file, description line), read again only when a file changes."""
+    signature = _signature(folder)
+    cached = _CACHE.get(folder)
+    if cached is not None and cached[0] == signature:
+        return cached[1]
+    found = _read_catalog(folder, signature)
+    _CACHE[folder] = (signature, found)
+    return found
+
+
+def _read_catalog(folder: Path, signature: tuple[tuple[str, int, int], ...]) -> dict[str, tuple[Path, str]]:
     found: dict[str, tuple[Path, str]] = {}
-    for path in sorted(folder.glob("*.yaml")):
-        if not path.is_file():
-            continue
+    for file_name, _, _ in signature:
+        path = folder / file_name
         try:
             data = load_yaml(path.read_text(encoding="utf-8"), str(path))
         except (SourceError, OSError, UnicodeDecodeError) as err:
