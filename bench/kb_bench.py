@@ -27,7 +27,6 @@ import time
 
 import yaml
 
-from kr.assembly_file import parse_assembly
 from kr.cooperative import cooperative_order
 from kr.kb import KnowledgeBase
 
@@ -86,7 +85,7 @@ def measure(kind: str, n: int) -> dict[str, float]:
     text, middle = (stack if kind == "stack" else grid)(n)
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     parse_s, _ = _timed(lambda: yaml.load(text, Loader=loader))
-    load_s, kb = _timed(lambda: KnowledgeBase(parse_assembly(text, f"<{kind}>")))
+    load_s, kb = _timed(lambda: KnowledgeBase.from_text(text, f"<{kind}>"))
     bodies = [name for name in kb.objects()]
     dof_s, answers = _timed(lambda: [kb.dof_slot(b)["code"] for b in bodies])
     cached_s, _ = _timed(lambda: [kb.dof_slot(b) for b in bodies])

@@ -14,6 +14,9 @@ is kept only for what frames do not change: shapes, sizes and features.
 
 from __future__ import annotations
 
+import gc
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -21,7 +24,7 @@ import networkx as nx
 import numpy as np
 
 from frames import Network
-from kr.assembly_file import AssemblyModel, ObjectModel, Relation, load_assembly
+from kr.assembly_file import AssemblyModel, ObjectModel, Relation, load_assembly, parse_assembly
 from kr.constraints import Constraint
 from kr.domain import (
     RELATION_FRAMES,
@@ -51,6 +54,23 @@ class UnknownRelationError(KRError, KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0])
+
+
+@contextmanager
+def _collector_paused() -> Iterator[None]:
+    """Pause the cyclic garbage collector while a file becomes frames.
+
+    Loading allocates hundreds of thousands of small tuples that all stay alive; each
+    automatic collection would scan them all again, which doubled the load time of a
+    10,000-body file. Nothing is lost: the collector runs as usual afterwards.
+    """
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def _matrix_value(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
@@ -113,7 +133,14 @@ class KnowledgeBase:
     @classmethod
     def load(cls, path: str | Path, rules: str = "default") -> KnowledgeBase:
         """Load the assembly file at ``path``; :class:`~kr.errors.LoadError` lists every problem."""
-        return cls(load_assembly(path), rules)
+        with _collector_paused():
+            return cls(load_assembly(path), rules)
+
+    @classmethod
+    def from_text(cls, text: str, file: str = "<string>", rules: str = "default") -> KnowledgeBase:
+        """Load an assembly from ``text`` (``file`` names it in error messages)."""
+        with _collector_paused():
+            return cls(parse_assembly(text, file), rules)
 
     # ------------------------------------------------------------------ building
     def _build(self, rules: str) -> None:
