@@ -31,6 +31,7 @@ objects:
     pose: {xyz: [60, 0, 10]}
     features:
       H1: {kind: hole, at: [0, 0, 10], axis: [0, 0, 1], radius: 2, depth: 12}
+      K1: {kind: hole, at: [5, 5, 10], axis: [0, 0, 1], profile: {rect: [4, 2]}, depth: 5}
 relations:
   - against: [B1.bottom, FLOOR.top]
   - against: [BASE.bottom, FLOOR.top]
@@ -123,6 +124,13 @@ class TestEstablish:
         before = kb.net.to_data()
         outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1", depth=15))
         assert outcome.status == "refused" and "depth 15 exceeds the hole's depth 12" in outcome.reason
+        assert kb.net.to_data() == before
+
+    def test_profiles_must_match(self):
+        kb = kb_of(BLOCKS)
+        before = kb.net.to_data()
+        outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.K1"))
+        assert outcome.status == "refused" and "profile" in outcome.reason, outcome.reason
         assert kb.net.to_data() == before
 
     def test_fig15_no_progress(self):
