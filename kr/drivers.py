@@ -314,7 +314,7 @@ def _move(d: _Driver, task: Task) -> list[Motion]:
 def _establish_against(d: _Driver, task: Task) -> list[Motion]:
     what = f"establish {task.first} against {task.second}"
     if _relation_between(d.kb, task.first, task.second) is not None:
-        raise Refusal(f"{what}: the relation already holds")
+        return []  # it holds already: nothing to do
     motions = d.establish("against", task.first, task.second,
                           lambda: against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol), what)
     d.kb.add_relation(Relation("against", task.first, task.second))
@@ -324,7 +324,11 @@ def _establish_against(d: _Driver, task: Task) -> list[Motion]:
 def _insert(d: _Driver, task: Task) -> list[Motion]:
     what = f"insert {task.first} into {task.second}"
     if _relation_between(d.kb, task.first, task.second) is not None:
-        raise Refusal(f"{what}: the shaft is in the hole already")
+        # In the hole already: slide it to the depth asked, keeping the fit.
+        M = insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol)
+        motions = d.carry_out(task.first.split(".")[0], M, what)
+        d.finish()
+        return motions
     motions = d.establish("fit", task.first, task.second,
                           lambda: insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol),
                           what)

@@ -119,6 +119,19 @@ class TestEstablish:
         assert np.allclose(tip, [60, 0, 8])  # 12 deep: the hole's depth (the shaft is longer)
         assert kb.dof("PEG").result.code == "TLR"
 
+    def test_insert_again_slides_to_the_new_depth(self):
+        kb = kb_of(BLOCKS)
+        assert run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1")).status == "done"
+        outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1", depth=5))
+        assert outcome.status == "done", outcome.reason
+        assert np.allclose(kb.placed("PEG.shaft").origin, [60, 0, 15])
+        assert kb.relations().count("fit:PEG.shaft:BASE.H1") == 1
+
+    def test_against_that_holds_is_done_without_motion(self):
+        kb = kb_of(BLOCKS)
+        outcome = run_task(kb, Task("establish-against", first="B1.bottom", second="FLOOR.top"))
+        assert outcome.status == "done" and outcome.motions == ()
+
     def test_insert_too_deep_is_refused(self):
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
@@ -196,6 +209,67 @@ def test_laws_of_task_sequences(steps):
             assert kb.net.to_data() == before
             continue
         assert every_relation_holds(kb) == []
+        for motion in outcome.motions:
+            for body in motion.bodies:
+                poses[body] = motion.matrix @ poses[body]
+    for name in kb.objects():
+        assert np.allclose(poses[name], kb.pose(name), atol=1e-7), name
+
+
+@st.composite
+def small_assemblies(draw):
+    """A stationary floor with 2-4 blocks of random sizes on it, some stacked, and a random task list."""
+    n = draw(st.integers(2, 4))
+    lines = ["assembly: random", "objects:",
+             "  FLOOR: {shape: block, size: [400, 400, 10], pose: {xyz: [0, 0, -5]}, stationary: true}"]
+    relations: list[str] = []
+    heights: list[float] = []  # the top of each block
+    centres: list[tuple[float, float]] = []
+    for i in range(n):
+        sx, sy, sz = (draw(st.integers(4, 20)) for _ in range(3))
+        stacked = i > 0 and draw(st.booleans())
+        if stacked:
+            z = heights[i - 1] + sz / 2
+            x, y = centres[i - 1]
+            relations.append(f"  - against: [B{i}.bottom, B{i - 1}.top]")
+        else:
+            z, (x, y) = sz / 2, (60 * i - 90, draw(st.integers(-50, 50)))
+            relations.append(f"  - against: [B{i}.bottom, FLOOR.top]")
+        lines.append(f"  B{i}: {{shape: block, size: [{sx}, {sy}, {sz}], pose: {{xyz: [{x}, {y}, {z}]}}}}")
+        heights.append(z + sz / 2)
+        centres.append((x, y))
+    text = "\n".join(lines + ["relations:"] + relations) + "\n"
+    bodies = [f"B{i}" for i in range(n)]
+    task = st.one_of(
+        st.builds(lambda b, v: Task("move", object=b, by=transform_from_xyz_rpy(v)),
+                  st.sampled_from(bodies), st.tuples(*[st.integers(-15, 15)] * 3)),
+        st.builds(lambda b, a, p, axis: Task("move", object=b, by=transform_from_axis_angle_point(
+            axis, np.radians(a), (p, 0, 0))), st.sampled_from(bodies), st.integers(-120, 120),
+            st.integers(-20, 20), st.sampled_from([(0, 0, 1), (1, 0, 0)])),
+        st.builds(lambda a, b: Task("establish-against", first=f"{a}.bottom", second=f"{b}.top"),
+                  st.sampled_from(bodies), st.sampled_from(bodies + ["FLOOR"])),
+        st.builds(lambda a, b: Task("break", first=f"{a}.bottom", second=f"{b}.top"),
+                  st.sampled_from(bodies), st.sampled_from(bodies + ["FLOOR"])),
+    )
+    return text, draw(st.lists(task, min_size=1, max_size=5))
+
+
+@settings(max_examples=25, deadline=None)
+@given(small_assemblies())
+def test_laws_on_random_assemblies(case):
+    """The same laws on random small assemblies: relations hold, refusals change nothing, motions replay."""
+    text, tasks = case
+    kb = kb_of(text)
+    poses = {name: kb.pose(name) for name in kb.objects()}
+    for task in tasks:
+        if task.op == "establish-against" and task.first.split(".")[0] == task.second.split(".")[0]:
+            continue
+        before = kb.net.to_data()
+        outcome = run_task(kb, task)
+        if outcome.status == "refused":
+            assert kb.net.to_data() == before, outcome.reason
+            continue
+        assert every_relation_holds(kb) == [], task
         for motion in outcome.motions:
             for body in motion.bodies:
                 poses[body] = motion.matrix @ poses[body]
