@@ -6,7 +6,6 @@ constraint remains) and reads the one left back. The rules are data
 (``rules/sets/*.yaml``); this module only feeds them and reads the answer.
 
 - :func:`simplify` -- one body's constraints (world frame) to a :class:`Simplification`.
-- :func:`simplify_many` -- many bodies in one engine run.
 - :class:`Simplification` -- ``result`` (``UNRESOLVED`` when the set cannot reduce the
   constraints to one), ``remaining``, ``rules``, ``trace``; :meth:`Simplification.explain`.
 - :func:`compiled_rules` -- the loaded and compiled set, cached per (source, tolerance).
@@ -30,7 +29,7 @@ from kr.constraints import CODES, Constraint, ConstraintError
 from kr.rule_functions import rule_functions
 from kr.tolerance import DEFAULT, Tolerance, is_coaxial, is_parallel, is_perpendicular
 from kr.twists import exact_simplify
-from rules import Engine, Fact, Firing, Program, RuleSet, RuleSetError, compile_rule_set, load_rule_set, shipped_names
+from rules import Engine, Fact, Firing, Program, RuleSet, RuleSetError, compile_rule_set, load_rule_set
 
 __all__ = [
     "FACT_TYPE",
@@ -39,7 +38,6 @@ __all__ = [
     "Simplification",
     "compiled_rules",
     "simplify",
-    "simplify_many",
     "generate_cases",
     "Disagreement",
     "RuleCheck",
@@ -68,6 +66,7 @@ class CompiledRules:
     program: Program
     tol: Tolerance
     pairwise: bool
+    descriptions: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def name(self) -> str:
@@ -79,10 +78,13 @@ _FUNCTIONS: dict[Tolerance, Any] = {}
 
 
 def _cache_key(source: str | Path | RuleSet, tol: Tolerance) -> tuple[Any, ...]:
+    """A cheap key (this runs on every call): a set by identity, a bare word as a shipped
+    name, a path by where it is and when it last changed."""
     if isinstance(source, RuleSet):
         return ("set", id(source), tol)
-    if isinstance(source, str) and source in shipped_names():
-        return ("name", source, tol)
+    text = str(source)
+    if isinstance(source, str) and "/" not in text and "\\" not in text and not text.endswith((".yaml", ".yml")):
+        return ("name", text, tol)
     path = Path(source)
     try:
         stamp = path.stat().st_mtime_ns
@@ -124,7 +126,8 @@ def compiled_rules(source: str | Path | RuleSet = "default", tol: Tolerance = DE
     _check_schema(rule_set)
     program = compile_rule_set(rule_set, functions)
     pairwise = all(len(rule.patterns) >= 2 for rule in rule_set.rules)
-    compiled = CompiledRules(rule_set, program, tol, pairwise)
+    descriptions = {rule.name: rule.description for rule in rule_set.rules}
+    compiled = CompiledRules(rule_set, program, tol, pairwise, descriptions)
     _CACHE[key] = compiled
     return compiled
 
@@ -206,8 +209,7 @@ def _conclude(
         result = remaining[0]
     else:
         result = Constraint("UNRESOLVED")
-    descriptions = {rule.name: rule.description for rule in rules.rule_set.rules}
-    return Simplification(result, remaining, rules.name, trace, given, descriptions)
+    return Simplification(result, remaining, rules.name, trace, given, rules.descriptions)
 
 
 def _checked(constraints: Sequence[Constraint]) -> tuple[Constraint, ...]:
@@ -267,39 +269,6 @@ def simplify(
     return _conclude(given, left, compiled, tuple(engine.trace))
 
 
-def simplify_many(
-    bodies: Mapping[str, Sequence[Constraint]],
-    rules: str | Path | RuleSet = "default",
-    *,
-    tol: Tolerance = DEFAULT,
-    max_firings: int | None = None,
-) -> dict[str, Simplification]:
-    """:func:`simplify` for many bodies at once, in one engine run (the rules join facts of
-    one body only, through ``body: ?b``). Returns each body's answer, in the order given."""
-    compiled = compiled_rules(rules, tol)
-    given = {str(body): _checked(constraints) for body, constraints in bodies.items()}
-    total = sum(len(c) for c in given.values())
-    engine = Engine(compiled.program, max_firings=_cap(total, max_firings))
-    for body, constraints in given.items():
-        if len(constraints) > 1 or not compiled.pairwise:
-            for c in constraints:
-                engine.assert_fact(FACT_TYPE, _fact_fields(body, c))
-    engine.run()
-    left: dict[str, list[Constraint]] = {}
-    for fact in engine.facts(FACT_TYPE):
-        left.setdefault(fact.fields.get("body"), []).append(_constraint_of(fact, compiled))
-    traces: dict[str, list[Firing]] = {}
-    for firing in engine.trace:
-        owner = firing.matched[0].fields.get("body") if firing.matched else None
-        traces.setdefault(owner, []).append(firing)
-    answers = {}
-    for body, constraints in given.items():
-        engine_ran = len(constraints) > 1 or not compiled.pairwise
-        rest = left.get(body, []) if engine_ran else list(constraints)
-        answers[body] = _conclude(constraints, rest, compiled, tuple(traces.get(body, ())))
-    return answers
-
-
 # -- checking a rule set against the exact reference ------------------------------------
 
 #: The codes combined by :func:`generate_cases`.
@@ -338,8 +307,10 @@ def _frame(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     return _random_rotation(rng), np.round(rng.uniform(-20, 20, size=3), 1)
 
 
-def _pair(codes: tuple[str, str], relation: tuple[str, str], rng: np.random.Generator) -> tuple[Constraint, ...]:
-    R, origin = _frame(rng)
+def _pair(
+    codes: tuple[str, str], relation: tuple[str, str], rng: np.random.Generator, aligned: bool
+) -> tuple[Constraint, ...]:
+    R, origin = (np.eye(3), np.zeros(3)) if aligned else _frame(rng)
     x, y, z = R[:, 0], R[:, 1], R[:, 2]
     oblique = math.radians(float(rng.choice([30.0, 50.0, 70.0])))
     direction, axis = relation
@@ -361,12 +332,12 @@ def _pair(codes: tuple[str, str], relation: tuple[str, str], rng: np.random.Gene
     return (_make(codes[0], z, origin, pitch, "c1"), _make(codes[1], d2, p2, other_pitch, "c2"))
 
 
-def _pair_table(rng: np.random.Generator) -> list[tuple[Constraint, ...]]:
+def _pair_table(rng: np.random.Generator, aligned: bool) -> list[tuple[Constraint, ...]]:
     table = []
     for i, first in enumerate(CHECK_CODES):
         for second in CHECK_CODES[i:]:
             for relation in RELATIONS:
-                table.append(_pair((first, second), relation, rng))
+                table.append(_pair((first, second), relation, rng, aligned))
     return table
 
 
@@ -389,12 +360,14 @@ def _random_case(rng: np.random.Generator) -> tuple[Constraint, ...]:
 
 
 def generate_cases(count: int, seed: int = 0) -> list[tuple[Constraint, ...]]:
-    """``count`` combinations to check: first a table of every pair of :data:`CHECK_CODES`
-    in every one of :data:`RELATIONS` (in a random frame each), then random ones of 2-4."""
+    """``count`` combinations to check: a table of every pair of :data:`CHECK_CODES` in
+    every one of :data:`RELATIONS`, first along the world axes (so that the examples a
+    check prints are easy to read), then again in a random frame each; then random
+    combinations of 2-4."""
     if count < 0:
         raise ValueError(f"expected a number of cases >= 0, got {count}")
     rng = np.random.default_rng(seed)
-    cases = _pair_table(rng)[:count]
+    cases = (_pair_table(rng, aligned=True) + _pair_table(rng, aligned=False))[:count]
     while len(cases) < count:
         cases.append(_random_case(rng))
     return cases

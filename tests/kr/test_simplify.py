@@ -16,7 +16,6 @@ from kr.simplify import (
     describe_relation,
     generate_cases,
     simplify,
-    simplify_many,
 )
 from kr.tolerance import DEFAULT, Tolerance
 from kr.twists import exact_simplify
@@ -80,7 +79,7 @@ def test_paper_rules_take_offset_fits_for_coaxial() -> None:
 
 # -- default == exact ---------------------------------------------------------------------
 
-TABLE = generate_cases(8 * 9 // 2 * len(RELATIONS))
+TABLE = generate_cases(2 * 8 * 9 // 2 * len(RELATIONS))  # the pair table, aligned and in random frames
 
 
 def _table_id(case: tuple[Constraint, ...]) -> str:
@@ -163,24 +162,6 @@ def test_explain_reads_as_if_then_with_codes_and_vectors() -> None:
     assert "tpr-tpr-crossed: TPR N1 & TPR N2, not parallel -> TL along N1 x N2" in line
     kept = simplify([C("TPR", Z, source="top"), C("TPR", (0, 0, -1), source="bottom")]).explain()
     assert "THEN keep TPR cv=(0, 0, 1) [" in kept[0] and ", drop TPR cv=(0, 0, 1) [" in kept[0]
-
-
-def test_simplify_many_matches_simplify_per_body() -> None:
-    """One engine run for many bodies gives each body the answer simplify gives it alone."""
-    bodies = {
-        "B1": [C("TPR", Z), C("TPR", X), C("TPR", Y)],
-        "B2": [C("TLR", Z, (0, 0, 0)), C("TLR", Z, (4, 0, 0))],
-        "B3": [C("HEL", Z, (0, 0, 0), 1.5)],
-        "B4": [],
-        "B5": [C("TL", X), C("RL", Y, (0, 0, 0))],
-    }
-    for rules in ("default", "paper"):
-        many = simplify_many(bodies, rules)
-        assert list(many) == list(bodies)
-        for body, constraints in bodies.items():
-            alone = simplify(constraints, rules)
-            assert many[body].result == alone.result, (rules, body)
-            assert [f.rule for f in many[body].trace] == [f.rule for f in alone.trace]
 
 
 def test_compiled_sets_are_cached_per_source_and_tolerance() -> None:
