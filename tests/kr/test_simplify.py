@@ -261,8 +261,8 @@ def test_check_default_agrees_and_paper_does_not() -> None:
 
 def test_generated_cases_are_reproducible_and_sized() -> None:
     """generate_cases(n, seed) gives n cases of 2-4 constraints, the same for the same seed."""
-    a, b = generate_cases(300, 5), generate_cases(300, 5)
-    assert len(a) == 300 and [[c.to_json() for c in case] for case in a] == [[c.to_json() for c in case] for case in b]
+    a, b = generate_cases(800, 5), generate_cases(800, 5)
+    assert len(a) == 800 and [[c.to_json() for c in case] for case in a] == [[c.to_json() for c in case] for case in b]
     assert all(2 <= len(case) <= 4 for case in a)
     assert any(len(case) == 4 for case in a)
     assert generate_cases(0) == []
