@@ -21,22 +21,30 @@ One support formula serves both shapes: the half-width of a solid's shadow on ``
 Exactness: block-block uses the 15 axes (3 + 3 face normals and the 9 cross products of
 edge directions), which hold the separating direction of every separated pair and the
 direction of least overlap of every overlapping one: the verdict and the depth are
-exact. With cylinders the candidate axes are: each solid's face normals and axis, the
+exact. With a cylinder the candidate axes are: each solid's face normals and axis, the
 cross products of a cylinder's axis with the other's edge directions or axis, the
 directions from a cylinder's axis to each block corner (side against corner or edge
 parallel to the axis) and from each cap's rim to each block corner (rim against
-corner), the direction between the nearest points of two cylinders' axes (side against
-side) and from one cylinder's axis to the other's cap rims (rim against side). Rim
-against a block edge and rim against rim have separating directions that need a
-quartic solved, and are not among them. So the test is conservative: "apart" is always
-right, "interpenetrating" may be wrong only for a rim passing within the depth of a
-block edge or another rim, and the depth is then an upper bound. Every contact an
-assembly puts in (face on face, cap on face, side on face, side on side, a cylinder
-lying along a block edge) is found exactly, touching as touching.
+corner), the direction between the nearest points of two cylinders' axes and the
+offsets between their centres (side against side), and from one cylinder's axis to the
+other's rims (rim against side). Rim against a block edge and rim against rim have
+separating directions no closed form gives, so a pair these axes call interpenetrating
+is settled by GJK (the distance between convex solids from their support points): if
+GJK proves a gap, the pair is apart (the result is minus that gap's lower bound); if the
+two solids shrunk by ``e = tol.linear / (2 sqrt 3)`` are apart, the true depth is at
+most ``tol.linear`` (each solid lies within ``sqrt 3 e`` of its shrunk self) and that is
+reported; otherwise the shrunk solids meet, so the true depth is at least ``2 e``, and
+the candidate axes' least overlap is reported, an upper bound of the true depth
+(exact whenever the direction of least overlap is among them, as for every contact an
+assembly puts in: face on face, cap on face, side on face, side on side, a cylinder
+along a block edge). So with cylinders "apart" and "touching" are always right, and a
+pair reported interpenetrating does interpenetrate, by at least about ``tol.linear / 2``
+(``2 e`` less GJK's accuracy, ``e / 4``).
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -59,6 +67,11 @@ __all__ = [
 ]
 
 SOLID_KINDS = ("block", "cylinder")
+
+# Rounding allowance in the simplex solver, relative; not a geometric tolerance.
+_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
+# GJK iterations before giving up (then the candidate axes' answer stands).
+_GJK_STEPS = 100
 
 
 class SolidError(KRError, ValueError):
@@ -242,11 +255,89 @@ def _depths(a: _Batch, b: _Batch, axes: np.ndarray) -> np.ndarray:
     return overlap.min(axis=1)
 
 
-def penetrations(first: list[Solid], second: list[Solid]) -> np.ndarray:
-    """The depth of overlap of each pair (first[i], second[i]) (P,); <= 0 means apart or touching.
+class _Convex:
+    """One solid for GJK: centre, rotation, half-extents, round radius; its support point in a direction."""
+
+    def __init__(self, centre: np.ndarray, R: np.ndarray, half: np.ndarray, round_radius: float) -> None:
+        self.centre, self.R, self.half, self.round = centre, R, half, round_radius
+
+    def eroded(self, depth: float) -> _Convex:
+        """The solid shrunk by ``depth`` from every face (kept non-negative)."""
+        half = np.where(self.half > 0.0, np.maximum(self.half - depth, 0.0), 0.0)
+        return _Convex(self.centre, self.R, half, max(self.round - depth, 0.0) if self.round > 0.0 else 0.0)
+
+    def support(self, d: np.ndarray) -> np.ndarray:
+        local = self.R.T @ d
+        point = np.where(local >= 0.0, self.half, -self.half)
+        flat = float(np.hypot(local[0], local[1]))
+        if self.round > 0.0 and flat > 0.0:
+            point = point + self.round * np.array([local[0] / flat, local[1] / flat, 0.0])
+        return self.centre + self.R @ point
+
+
+def _nearest_on_simplex(W: list[np.ndarray]) -> tuple[np.ndarray, list[np.ndarray]]:
+    """The point of the hull of up to 4 points nearest the origin, and the fewest points spanning it."""
+    best: tuple[float, np.ndarray, list[np.ndarray]] = (float(W[0] @ W[0]), W[0], [W[0]])
+    for size in range(1, len(W) + 1):
+        for subset in itertools.combinations(W, size):
+            P = np.array(subset)
+            E = P[1:] - P[0]
+            if size == 1:
+                lam = np.ones(1)
+            else:
+                G = E @ E.T
+                if abs(float(np.linalg.det(G))) <= _ROUNDING * float(np.trace(G)) ** (size - 1):
+                    continue
+                mu = np.linalg.solve(G, -E @ P[0])
+                lam = np.r_[1.0 - mu.sum(), mu]
+            if np.any(lam < -_ROUNDING):
+                continue
+            point = lam @ P
+            norm = float(point @ point)
+            if norm < best[0] * (1.0 - _ROUNDING):
+                best = (norm, point, list(subset))
+        if best[0] == 0.0:
+            break
+    return best[1], best[2]
+
+
+def _separation(a: _Convex, b: _Convex, accuracy: float) -> float:
+    """A lower bound of the distance between two convex solids (GJK); <= 0 when they meet within ``accuracy``."""
+    v = a.centre - b.centre
+    W: list[np.ndarray] = []
+    lower = -np.inf
+    for _ in range(_GJK_STEPS):
+        length = float(np.linalg.norm(v))
+        if length <= accuracy:
+            return min(lower, 0.0)
+        w = a.support(-v) - b.support(v)
+        lower = max(lower, float(np.dot(v, w)) / length)
+        if length - lower <= accuracy:
+            return lower
+        W.append(w)
+        v, W = _nearest_on_simplex(W)
+    return lower
+
+
+def _refine(a: _Batch, b: _Batch, i: int, depth: float, tol: Tolerance) -> float:
+    """Settle a pair with a cylinder that the candidate axes call interpenetrating (see the module)."""
+    ca = _Convex(a.centre[i], a.R[i], a.half[i], float(a.round[i]))
+    cb = _Convex(b.centre[i], b.R[i], b.half[i], float(b.round[i]))
+    erosion = tol.linear / (2.0 * np.sqrt(3.0))
+    gap = _separation(ca, cb, erosion / 4.0)
+    if gap > 0.0:
+        return -gap
+    if _separation(ca.eroded(erosion), cb.eroded(erosion), erosion / 4.0) > 0.0:
+        return min(depth, tol.linear)
+    return depth
+
+
+def penetrations(first: list[Solid], second: list[Solid], tol: Tolerance = DEFAULT) -> np.ndarray:
+    """The depth of overlap of each pair (first[i], second[i]) (P,); <= ``tol.linear`` means none.
 
     Positive: how far the solids interpenetrate (exact for blocks; an upper bound with
-    cylinders, see the module). Negative: they are apart by at least that much.
+    cylinders, see the module). Zero or negative: touching, or apart by at least that
+    much.
     """
     if len(first) != len(second):
         raise ValueError(f"expected as many first solids as second, got {len(first)} and {len(second)}")
@@ -266,15 +357,19 @@ def penetrations(first: list[Solid], second: list[Solid]) -> np.ndarray:
             axes = _block_cylinder_axes(pb, pa)
         else:
             axes = _cylinder_cylinder_axes(pa, pb)
-        out[idx] = _depths(pa, pb, axes)
+        depths = _depths(pa, pb, axes)
+        if kind != 0:
+            for k in np.flatnonzero(depths > tol.linear).tolist():
+                depths[k] = _refine(pa, pb, k, float(depths[k]), tol)
+        out[idx] = depths
     return out
 
 
 def penetration(a: Solid, b: Solid, tol: Tolerance = DEFAULT) -> float:
     """The depth by which two solids interpenetrate; at most ``tol.linear`` means they do not.
 
-    Touching faces give 0. ``tol`` is not used in the measure; it is the caller's
-    threshold, taken here so that every check reads the same.
+    Touching faces give 0. With a cylinder, ``tol`` also sets how finely a doubtful
+    pair is settled (see the module).
 
     Examples
     --------
@@ -284,8 +379,7 @@ def penetration(a: Solid, b: Solid, tol: Tolerance = DEFAULT) -> float:
     >>> round(penetration(a, b), 12)
     1.0
     """
-    del tol
-    return float(penetrations([a], [b])[0])
+    return float(penetrations([a], [b], tol)[0])
 
 
 def _sweep_pairs(centre: np.ndarray, radius: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -327,5 +421,5 @@ def colliding_pairs(solids: Mapping[str, Solid], in_contact: set[frozenset[str]]
                    if frozenset((names[x], names[y])) not in in_contact)
     if not pairs:
         return []
-    depth = penetrations([solids[p] for p, _ in pairs], [solids[q] for _, q in pairs])
+    depth = penetrations([solids[p] for p, _ in pairs], [solids[q] for _, q in pairs], tol)
     return [(p, q, float(d)) for (p, q), d in zip(pairs, depth) if d > tol.linear]

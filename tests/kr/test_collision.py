@@ -230,3 +230,74 @@ def test_tiny_scenes():
     """Zero or one solid has no pairs."""
     assert colliding_pairs({}, set()) == []
     assert colliding_pairs({"A": block([0, 0, 0])}, set()) == []
+
+
+def surface_points(s: Solid, n: int = 240) -> np.ndarray:
+    """Points spread over a solid's surface (a cylinder's rims included), world frame."""
+    if s.kind == "block":
+        h = s.half_extents
+        g = np.linspace(-1, 1, n // 8)
+        u, v = (a.ravel() for a in np.meshgrid(g, g))
+        faces = []
+        for axis in range(3):
+            for sign in (-1, 1):
+                p = np.zeros((len(u), 3))
+                others = [k for k in range(3) if k != axis]
+                p[:, axis] = sign
+                p[:, others[0]], p[:, others[1]] = u, v
+                faces.append(p * h)
+        local = np.vstack(faces)
+    else:
+        r, hz = s.radius, s.length / 2
+        th = np.linspace(0, 2 * np.pi, n, endpoint=False)
+        zs = np.linspace(-hz, hz, n // 4)
+        T, Zs = np.meshgrid(th, zs)
+        side = np.column_stack((r * np.cos(T.ravel()), r * np.sin(T.ravel()), Zs.ravel()))
+        Rr, Tc = np.meshgrid(np.linspace(0, r, n // 8), th)
+        disc = np.column_stack((Rr.ravel() * np.cos(Tc.ravel()), Rr.ravel() * np.sin(Tc.ravel())))
+        caps = [np.column_stack((disc, np.full(len(disc), z))) for z in (-hz, hz)]
+        local = np.vstack([side, *caps])
+    return local @ s.body2world[:3, :3].T + s.body2world[:3, 3]
+
+
+def distance_to(s: Solid, points: np.ndarray) -> float:
+    """The least distance from points to a solid (0 inside), exact per point."""
+    local = (points - s.body2world[:3, 3]) @ s.body2world[:3, :3]
+    if s.kind == "block":
+        excess = np.maximum(np.abs(local) - s.half_extents, 0.0)
+        return float(np.linalg.norm(excess, axis=1).min())
+    radial = np.maximum(np.hypot(local[:, 0], local[:, 1]) - s.radius, 0.0)
+    axial = np.maximum(np.abs(local[:, 2]) - s.length / 2, 0.0)
+    return float(np.hypot(radial, axial).min())
+
+
+@settings(max_examples=40)
+@given(cylinders, st.one_of(blocks, cylinders))
+def test_no_false_interpenetration_with_cylinders(a, b):
+    """With a cylinder, solids clearly apart are never reported interpenetrating (GJK settles rims)."""
+    gap = distance_to(b, surface_points(a))
+    if gap > 0.1:  # well beyond the sampling's error
+        assert penetration(a, b) <= DEFAULT.linear
+        assert penetration(b, a) <= DEFAULT.linear
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_rim_contacts_touch_then_overlap(seed):
+    """Brought together along a random direction, a tilted block meets a cylinder's rim: touching
+    is not interpenetration, a little further is."""
+    rng = np.random.default_rng(seed)
+    c = cyl([0, 0, 0])
+    d = rng.normal(size=3)
+    d /= np.linalg.norm(d)
+    rpy, size = rng.uniform(-3, 3, 3), rng.uniform(2, 8, 3)
+    lo, hi = 0.0, 40.0
+    for _ in range(60):
+        mid = (lo + hi) / 2
+        if penetration(block(d * mid, rpy, size), c) > DEFAULT.linear:
+            lo = mid
+        else:
+            hi = mid
+    touching = block(d * hi, rpy, size)
+    assert distance_to(c, surface_points(touching, 480)) < 0.05
+    assert penetration(touching, c) <= DEFAULT.linear
+    assert penetration(block(d * (hi - 0.01), rpy, size), c) > DEFAULT.linear
