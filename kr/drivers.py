@@ -244,9 +244,8 @@ class _Driver:
         for name in moved[1:]:
             graph = nx.compose(graph, self.kb.neighbourhood_graph(name, 0))
         related = {frozenset(e) for e in graph.edges()} | self.pending
-        names = [n for n, o in self.kb.model.objects.items() if not o.is_assembly]
-        centres = np.array([self.net.get1(n, "pose")[i][3] for n in names for i in range(3)]).reshape(-1, 3)
-        reach = np.array([self.reach(n) for n in names])
+        names, reach = self.kb.primitive_radii()
+        centres = self.kb.centres(names)
         index = {n: i for i, n in enumerate(names)}
         near = []
         for m in moved:
@@ -261,13 +260,6 @@ class _Driver:
         for (m, o), depth in zip(near, depths):
             if depth > self.tol.linear:
                 raise Refusal(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
-
-    def reach(self, name: str) -> float:
-        """The radius of the sphere about a primitive's centre that holds it."""
-        obj = self.kb.model.objects[name]
-        if obj.shape == "block":
-            return float(np.linalg.norm(obj.size)) / 2.0
-        return float(np.hypot(obj.radius, obj.length / 2.0))
 
     def solid(self, name: str) -> Solid:
         return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))

@@ -126,6 +126,7 @@ class KnowledgeBase:
 
     def __init__(self, model: AssemblyModel, rules: str = "default") -> None:
         self.model = model
+        self._radii: tuple[tuple[str, ...], np.ndarray] | None = None
         self.net = Network(domain_registry())
         define_domain(self.net)
         self._build(rules)
@@ -302,6 +303,24 @@ class KnowledgeBase:
         """The body's ``dof`` slot (computed by its if-needed demon, then cached)."""
         self.check_body(body)
         return self.net.get1(body, "dof")
+
+    def primitive_radii(self) -> tuple[tuple[str, ...], np.ndarray]:
+        """The primitive bodies and the radius of the sphere about each centre that holds it.
+
+        Shapes never change, so this is computed once (the drivers' broad phase).
+        """
+        if self._radii is None:
+            names = tuple(n for n, o in self.model.objects.items() if not o.is_assembly)
+            radii = np.array([float(np.linalg.norm(o.size)) / 2.0 if o.shape == "block"
+                              else float(np.hypot(o.radius, o.length / 2.0))
+                              for o in (self.model.objects[n] for n in names)])
+            self._radii = (names, radii)
+        return self._radii
+
+    def centres(self, names: tuple[str, ...]) -> np.ndarray:
+        """The world positions of the reference points of ``names``, shape (n, 3)."""
+        get1 = self.net.get1
+        return np.array([[p[0][3], p[1][3], p[2][3]] for p in (get1(n, "pose") for n in names)], dtype=np.float64)
 
     def stationary(self) -> tuple[str, ...]:
         """The objects declared stationary."""
