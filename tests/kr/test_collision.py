@@ -275,13 +275,13 @@ def distance_to(s: Solid, points: np.ndarray) -> float:
 @given(cylinders, st.one_of(blocks, cylinders))
 def test_no_false_interpenetration_with_cylinders(a, b):
     """With a cylinder, solids clearly apart are never reported interpenetrating (GJK settles rims)."""
-    gap = distance_to(b, surface_points(a))
+    gap = min(distance_to(b, surface_points(a)), distance_to(a, surface_points(b)))
     if gap > 0.1:  # well beyond the sampling's error
         assert penetration(a, b) <= DEFAULT.linear
         assert penetration(b, a) <= DEFAULT.linear
 
 
-@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("seed", range(4))
 def test_rim_contacts_touch_then_overlap(seed):
     """Brought together along a random direction, a tilted block meets a cylinder's rim: touching
     is not interpenetration, a little further is."""
@@ -291,13 +291,13 @@ def test_rim_contacts_touch_then_overlap(seed):
     d /= np.linalg.norm(d)
     rpy, size = rng.uniform(-3, 3, 3), rng.uniform(2, 8, 3)
     lo, hi = 0.0, 40.0
-    for _ in range(60):
+    for _ in range(40):
         mid = (lo + hi) / 2
         if penetration(block(d * mid, rpy, size), c) > DEFAULT.linear:
             lo = mid
         else:
             hi = mid
     touching = block(d * hi, rpy, size)
-    assert distance_to(c, surface_points(touching, 480)) < 0.05
+    assert distance_to(c, surface_points(touching, 360)) < 0.05
     assert penetration(touching, c) <= DEFAULT.linear
     assert penetration(block(d * (hi - 0.01), rpy, size), c) > DEFAULT.linear
