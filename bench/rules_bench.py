@@ -3,17 +3,24 @@
 Facts ``constraint(body, code, cv)`` for M bodies; two rules combine two constraints of
 the same body (two TPR with non-parallel vectors -> one TL along their cross product;
 two TLR with non-parallel vectors -> FIX); run to quiescence. Sizes: 1000 bodies x 2, 4
-and 8 facts, and 1 body x 200 facts. Each size prints the total time (load + run), the
-firings, firings per second, and the ratio to a hand-written Python loop doing the same
-combination with the same functions, measured in the same run.
+and 8 facts, and 1 body x 200 facts. Each size prints the total time (load, compile,
+assert, run), the firings, firings per second, and the ratio to a hand-written Python
+loop doing the same combination with the same functions, measured in the same run, and
+checks that both end with the same facts.
 
-Run by hand: ``python bench/rules_bench.py [--repeat N]``.
+Times are the best of ``--repeat`` runs, as CPU time of this process (on a shared
+machine, wall time swings with the other processes' load; the wall time of the best
+run is printed too).
+
+Run by hand: ``python3 -m bench.rules_bench [--repeat N]``.
 """
 
 from __future__ import annotations
 
 import argparse
 import time
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
@@ -50,9 +57,14 @@ rules:
       - assert: {constraint: {body: "?b", code: FIX, cv: null}}
 """
 
+SIZES = ((1000, 2), (1000, 4), (1000, 8), (1, 200))
 
-def make_facts(bodies: int, per_body: int, seed: int = 0) -> list[tuple[str, str, tuple[float, ...]]]:
-    """Codes in pairs TPR TPR TLR TLR ... per body, with random (so non-parallel) vectors."""
+Facts = list[tuple[str, str, tuple[float, ...]]]
+Result = list[tuple[str, str, Any]]
+
+
+def make_facts(bodies: int, per_body: int, seed: int = 0) -> Facts:
+    """Codes in pairs TPR TPR TLR TLR ... per body, with random (so non-parallel) unit vectors."""
     rng = np.random.default_rng(seed)
     vectors = rng.normal(size=(bodies * per_body, 3))
     vectors /= np.linalg.norm(vectors, axis=1, keepdims=True)
@@ -63,64 +75,82 @@ def make_facts(bodies: int, per_body: int, seed: int = 0) -> list[tuple[str, str
     return facts
 
 
-def run_engine(facts: list[tuple[str, str, tuple[float, ...]]]) -> tuple[int, list]:
-    """Load and compile the rules, assert the facts, run; return firings and the final facts."""
+def run_engine(facts: Facts) -> tuple[int, Result]:
+    """Load and compile the rules, assert the facts, run; return the firings and the final facts."""
     functions = rule_functions()
     program = compile_rule_set(load_rule_set_text(RULES, "bench.yaml", functions), functions)
     engine = Engine(program, keep_trace=False)
     for body, code, cv in facts:
         engine.assert_fact("constraint", body=body, code=code, cv=cv)
-    return engine.run(), engine.facts()
+    firings = engine.run()
+    return firings, [(f["body"], f["code"], f["cv"]) for f in engine.facts()]
 
 
-def run_loop(facts: list[tuple[str, str, tuple[float, ...]]]) -> int:
-    """The same combination by hand: per body and code, combine until no pair is left."""
+def run_loop(facts: Facts) -> tuple[int, Result]:
+    """The same combination by hand: per body and code, the newest constraint with the newest
+    non-parallel older one, until no pair is left (the order the engine's recency gives)."""
     functions = rule_functions()
     parallel, unit, cross = (functions[name].call for name in ("parallel", "unit", "cross"))
-    by_body: dict[str, dict[str, list[tuple[float, ...]]]] = {}
+    by_body: dict[str, dict[str, list[Any]]] = {}
     for body, code, cv in facts:
         by_body.setdefault(body, {}).setdefault(code, []).append(cv)
     firings = 0
     for codes in by_body.values():
         for code, result in (("TPR", "TL"), ("TLR", "FIX")):
             pending = codes.get(code, [])
-            while len(pending) >= 2:
+            done: list[Any] = []
+            while pending:
                 first = pending.pop()
                 for index in range(len(pending) - 1, -1, -1):
                     if not parallel(first, pending[index]):
                         second = pending.pop(index)
-                        codes.setdefault(result, []).append(unit(cross(first, second)) if result == "TL" else ())
+                        codes.setdefault(result, []).append(unit(cross(first, second)) if result == "TL" else None)
                         firings += 1
                         break
-    return firings
+                else:
+                    done.append(first)
+            codes[code] = done
+    final = [(body, code, cv) for body, codes in by_body.items() for code, cvs in codes.items() for cv in cvs]
+    return firings, final
 
 
-def measure(bodies: int, per_body: int, repeat: int) -> None:
-    facts = make_facts(bodies, per_body)
-    best_engine = best_loop = float("inf")
-    firings = loop_firings = 0
+def best(function: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
+    """The least CPU time over ``repeat`` calls, the wall time of that call, and its result."""
+    least, wall, result = float("inf"), 0.0, None
     for _ in range(repeat):
-        start = time.perf_counter()
-        firings, _ = run_engine(facts)
-        best_engine = min(best_engine, time.perf_counter() - start)
-        start = time.perf_counter()
-        loop_firings = run_loop(facts)
-        best_loop = min(best_loop, time.perf_counter() - start)
-    rate = firings / best_engine
-    print(
-        f"{bodies:5d} bodies x {per_body:3d} facts: {best_engine * 1e3:8.1f} ms, {firings:5d} firings, "
-        f"{rate:9.0f} firings/s; hand loop {best_loop * 1e3:6.1f} ms ({loop_firings} firings), "
-        f"engine/loop time ratio {best_engine / best_loop:5.1f}"
+        start_cpu, start_wall = time.process_time(), time.perf_counter()
+        result = function()
+        spent = time.process_time() - start_cpu
+        if spent < least:
+            least, wall = spent, time.perf_counter() - start_wall
+    return least, wall, result
+
+
+def _canonical(result: Result) -> list[tuple[str, str, Any]]:
+    return sorted((body, code, None if cv is None else tuple(round(x, 12) for x in cv)) for body, code, cv in result)
+
+
+def measure(bodies: int, per_body: int, repeat: int) -> str:
+    facts = make_facts(bodies, per_body)
+    engine_cpu, engine_wall, (firings, engine_final) = best(lambda: run_engine(facts), repeat)
+    loop_cpu, _, (loop_firings, loop_final) = best(lambda: run_loop(facts), repeat)
+    same = firings == loop_firings and _canonical(engine_final) == _canonical(loop_final)
+    return (
+        f"| {bodies:5d} x {per_body:3d} | {engine_cpu * 1e3:8.1f} | {engine_wall * 1e3:8.1f} | {firings:5d} "
+        f"| {firings / engine_cpu:9.0f} | {loop_cpu * 1e3:6.2f} | {engine_cpu / loop_cpu:5.1f} "
+        f"| {engine_cpu / firings * 1e6:6.1f} | {'yes' if same else 'NO'} |"
     )
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeat", type=int, default=5, help="best of N runs per size")
+    parser.add_argument("--repeat", type=int, default=7, help="best of N runs per size (default 7)")
     args = parser.parse_args()
-    for bodies, per_body in ((1000, 2), (1000, 4), (1000, 8), (1, 200)):
-        measure(bodies, per_body, args.repeat)
-    print("linearity: compare ms per firing across the 1000-body rows")
+    print("| bodies x facts | engine ms (CPU) | wall ms | firings | firings/s | loop ms | engine/loop | us/firing | same result |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for bodies, per_body in SIZES:
+        print(measure(bodies, per_body, args.repeat))
+    print("linearity: compare us/firing across the 1000-body rows (2, 4, 8 facts a body)")
 
 
 if __name__ == "__main__":

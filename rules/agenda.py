@@ -26,7 +26,7 @@ could fire, and a retracted fact costs a skip.
 - :class:`Strategy` -- the interface: ``key(salience, tag, rank, position)``.
 - :class:`SalienceRecency`, :class:`SalienceOrder` -- the strategies; :data:`STRATEGIES`
   names them.
-- :class:`Agenda` -- a heap of entries ``[*key, activations, rule, anchor, position]``.
+- :class:`Agenda` -- a heap of entries ``[*key, activations, rule, anchor, positions]``.
 """
 
 from __future__ import annotations
@@ -74,13 +74,14 @@ STRATEGIES: dict[str, Strategy] = {s.name: s for s in (SalienceRecency(), Salien
 
 
 class Agenda:
-    """Entries ordered by a strategy's key: ``[k0, k1, k2, k3, activations, rule, anchor, position]``.
+    """Entries ordered by a strategy's key: ``[k0, k1, k2, k3, activations, rule, anchor, positions]``.
 
     ``activations`` is an iterator, made when the entry first reaches the top if it
-    is None; ``anchor`` is the new fact the entry is about, at pattern ``position``
-    (None for an entry of freed activations). Keys never tie (a fact anchors a rule's
-    pattern once; each retraction has its own tick), so the heap never compares the
-    rest. The engine reads :attr:`heap` directly in its loop.
+    is None; ``anchor`` is the new fact the entry is about, at the pattern ``positions``
+    in increasing order (the key has the first; the others would come right after it,
+    so they share the entry), or None for an entry of freed activations. Keys never tie
+    (a fact anchors a rule's pattern once; each retraction has its own tick), so the
+    heap never compares the rest. The engine reads :attr:`heap` directly in its loop.
     """
 
     def __init__(self, strategy: Strategy | None = None) -> None:
@@ -90,7 +91,7 @@ class Agenda:
     def push(self, salience: int, tag: int, rank: int, position: int, activations: Any, rule: Any, anchor: Any) -> None:
         """Add an entry."""
         key = self.strategy.key(salience, tag, rank, position)
-        heapq.heappush(self.heap, [*key, activations, rule, anchor, position])
+        heapq.heappush(self.heap, [*key, activations, rule, anchor, (position,)])
 
     def __len__(self) -> int:
         return len(self.heap)

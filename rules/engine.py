@@ -25,7 +25,7 @@ from typing import Any
 from rules.agenda import Agenda, SalienceRecency, Strategy
 from rules.errors import EvaluationError, FiringCapError, RuleError
 from rules.functions import FunctionRegistry
-from rules.memory import Fact, WorkingMemory
+from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
 from rules.program import Check, CompiledRule, Program, Step, compile_rule_set
 from rules.trace import Firing
@@ -82,6 +82,7 @@ class Engine:
         self.trace: list[Firing] = []
         self.fired = 0
         self._blocked: dict[int, dict[tuple[int, ...], tuple[Any, tuple[Fact, ...], Bindings]]] = {}
+        self._debug = False
         for rule in program.rules:
             if not rule.plans:
                 self.agenda.push(rule.salience, 0, rule.rank, 0, self._unanchored(rule), rule, None)
@@ -111,9 +112,9 @@ class Engine:
         """The live facts (of one type), oldest first."""
         return self.memory.facts(type_name)
 
-    def _add(self, type_name: str, values: Mapping[str, Any]) -> Fact:
+    def _add(self, type_name: str, values: Mapping[str, Any], complete: bool = False) -> Fact:
         memory = self.memory
-        fact = memory.add(type_name, values)
+        fact = memory.add(type_name, values, complete=complete)
         table = self.program.anchors.get(type_name)
         if table is None:
             return fact
@@ -123,6 +124,7 @@ class Engine:
         key = None if self._recency else self.agenda.strategy.key
         group = table.by_value.get(fields.get(table.field)) if table.field is not None else None
         tables = memory.tables
+        last: list[Any] | None = None  # the entry just pushed: a rule's next position joins it
         for groups in (group, table.rest):
             if not groups:
                 continue
@@ -139,10 +141,16 @@ class Engine:
                         if fields.get(name) != value:
                             break
                     else:
-                        if key is None:
-                            heappush(heap, [-salience, -tag, rank, position, None, rule, fact, position])
+                        # A rule's entries for one fact would be adjacent on the agenda (their
+                        # keys differ in the position only), so they share one entry.
+                        if last is not None and last[5] is rule and last[7][-1] < position:
+                            last[7] = (*last[7], position)
+                        elif key is None:
+                            last = [-salience, -tag, rank, position, None, rule, fact, (position,)]
+                            heappush(heap, last)
                         else:
-                            heappush(heap, [*key(salience, tag, rank, position), None, rule, fact, position])
+                            last = [*key(salience, tag, rank, position), None, rule, fact, (position,)]
+                            heappush(heap, last)
         return fact
 
     def _after_retract(self, fact: Fact) -> None:
@@ -176,6 +184,15 @@ class Engine:
         if len(plan) == 1:
             return iter([(rule, (anchor,), b)]) if self._admits(rule, (anchor,), b) else None
         return self._join(rule, plan, 1, b, (anchor,), anchor.tag)
+
+    def _positions(self, rule: CompiledRule, positions: tuple[int, ...], anchor: Fact) -> Iterator[Activation]:
+        alive = self.memory.alive
+        for position in positions:
+            if anchor.tag not in alive:
+                return
+            activations = self._anchored(rule, position, anchor)
+            if activations is not None:
+                yield from activations
 
     def _unanchored(self, rule: CompiledRule) -> Iterator[Activation]:
         b: Bindings = {}
@@ -227,7 +244,7 @@ class Engine:
                     continue
             now = (*used, fact)
             if last:
-                if not self._admits(rule, now, nb):
+                if (rule.final_checks or rule.negatives) and not self._admits(rule, now, nb):
                     continue
                 yield rule, now, nb
             else:
@@ -313,6 +330,7 @@ class Engine:
             expression named); the engine is left as that firing found it.
         """
         cap = self.max_firings if max_firings is None else max_firings
+        self._debug = logger.isEnabledFor(logging.DEBUG)
         fired = 0
         counts = [0] * len(self.program.rules)
         alive = self.memory.alive
@@ -325,7 +343,12 @@ class Engine:
                 if anchor.tag not in alive:  # the new fact is gone: the entry can yield nothing
                     heappop(heap)
                     continue
-                activations = entry[4] = self._anchored(entry[5], entry[7], anchor)
+                positions = entry[7]
+                if len(positions) == 1:
+                    activations = self._anchored(entry[5], positions[0], anchor)
+                else:
+                    activations = self._positions(entry[5], positions, anchor)
+                entry[4] = activations
                 if activations is None:
                     heappop(heap)
                     continue
@@ -354,6 +377,7 @@ class Engine:
         asserted: list[Fact] = []
         retracted: list[Fact] = []
         memory = self.memory
+        sensitive = self.program.negative_types
         for action in rule.actions:
             try:
                 if action.kind == "retract":
@@ -361,31 +385,34 @@ class Engine:
                         fact = b[name]
                         if memory.remove(fact):
                             retracted.append(fact)
-                            self._after_retract(fact)
+                            if sensitive:
+                                self._after_retract(fact)
                     continue
                 if action.kind == "assert":
-                    values = dict(action.consts)
+                    values = action.consts.copy()
                     type_name = action.target
                 else:
                     old = b[action.target]
-                    values = dict(old.fields)
+                    values = old.fields.copy()
                     values.update(action.consts)
                     type_name = old.type
                 for name, var in action.copies:
                     values[name] = b[var]
                 for name, fn in action.computed:
-                    values[name] = fn(b)
+                    value = fn(b)
+                    values[name] = value if type(value) in EXACT_TYPES else plain(value, type_name, name)
                 if action.kind == "modify":
                     if memory.remove(old):
                         retracted.append(old)
-                        self._after_retract(old)
-                new = self._add(type_name, values)
+                        if sensitive:
+                            self._after_retract(old)
+                new = self._add(type_name, values, True)
                 if action.kind == "modify":
                     b[action.target] = new
                 asserted.append(new)
             except Exception as err:
                 raise _evaluation_error(rule, action.mark, action.text, err) from err
-        if self.keep_trace or logger.isEnabledFor(logging.DEBUG):
+        if self.keep_trace or self._debug:
             matched = tuple([b[key] for key in rule.fact_keys])
             firing = Firing(rule.name, matched, tuple(asserted), tuple(retracted), rule.rule.description)
             if self.keep_trace:

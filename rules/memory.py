@@ -17,10 +17,11 @@ from typing import Any
 from rules.errors import RuleError
 from rules.model import is_of_type
 
-__all__ = ["Fact", "WorkingMemory", "FactError", "key_function"]
+__all__ = ["Fact", "WorkingMemory", "FactError", "key_function", "plain"]
 
 _PLAIN = (str, int, float, bool, type(None))
 _EXACT = frozenset(_PLAIN)
+EXACT_TYPES = _EXACT  # the types a fact value may have as it is (tuples: of these)
 _EMPTY: dict[int, Any] = {}
 
 
@@ -48,20 +49,25 @@ class FactError(RuleError, ValueError):
     """A fact is malformed: an undeclared field, a value that is not plain, a wrong type."""
 
 
-def _plain(value: Any, type_name: str, field: str) -> Any:
+def plain(value: Any, type_name: str = "?", field: str = "?") -> Any:
+    """``value`` as a plain fact value (lists and arrays to tuples), or FactError naming the fact and field."""
     kind = type(value)
     if kind in _EXACT:
         return value
-    if kind is tuple and all(type(item) in _EXACT for item in value):
-        return value
+    if kind is tuple:  # a loop, not all() or issuperset(): both cost several times more on 3 items
+        for item in value:
+            if type(item) not in _EXACT:
+                break
+        else:
+            return value
     if isinstance(value, _PLAIN):  # a subclass (an IntEnum, a str subclass): its plain value
         for base in _PLAIN:
             if isinstance(value, base):
                 return base(value)
     if isinstance(value, (list, tuple)):
-        return tuple(_plain(item, type_name, field) for item in value)
+        return tuple(plain(item, type_name, field) for item in value)
     if hasattr(value, "tolist"):  # a numpy array or scalar, from a registered function
-        return _plain(value.tolist(), type_name, field)
+        return plain(value.tolist(), type_name, field)
     raise FactError(
         f"fact {type_name}: field {field!r} expected a plain value (string, number, boolean, null, vector), got {value!r}"
     )
@@ -132,8 +138,13 @@ class WorkingMemory:
         self.clock += 1
         return self.clock
 
-    def add(self, type_name: str, fields: Mapping[str, Any]) -> Fact:
+    def add(self, type_name: str, fields: Mapping[str, Any], *, complete: bool = False) -> Fact:
         """Add a fact and return it.
+
+        ``complete`` says that ``fields`` is a new dict the memory may keep, of plain
+        values, holding (for a declared type) every declared field in order: the
+        engine's own asserts are built so, and skip the copy and the checks but that
+        of declared types.
 
         Raises
         ------
@@ -141,27 +152,30 @@ class WorkingMemory:
             A field the schema does not declare, a value that is not plain, or one of
             the wrong declared type.
         """
-        declared = self.schema.get(type_name)
-        if declared is not None:
-            if not fields.keys() <= self._declared[type_name]:
-                unknown = next(name for name in fields if name not in self._declared[type_name])
-                raise FactError(f"fact {type_name}: expected fields among {', '.join(declared)}, got {unknown!r}")
-            values = dict.fromkeys(declared)
-            values.update(fields)
+        if complete:
+            values = fields  # type: ignore[assignment]
         else:
-            values = dict(fields)
-        exact = _EXACT
-        for name, value in values.items():
-            kind = type(value)
-            if kind in exact:
-                continue
-            if kind is tuple:  # a loop, not all() or issuperset(): both cost several times more on 3 items
-                for item in value:
-                    if type(item) not in exact:
-                        break
-                else:
+            declared = self.schema.get(type_name)
+            if declared is not None:
+                if not fields.keys() <= self._declared[type_name]:
+                    unknown = next(name for name in fields if name not in self._declared[type_name])
+                    raise FactError(f"fact {type_name}: expected fields among {', '.join(declared)}, got {unknown!r}")
+                values = dict.fromkeys(declared)
+                values.update(fields)
+            else:
+                values = dict(fields)
+            exact = _EXACT
+            for name, value in values.items():
+                kind = type(value)
+                if kind in exact:
                     continue
-            values[name] = _plain(value, type_name, name)
+                if kind is tuple:  # inline: a call per vector field costs as much as the loop
+                    for item in value:
+                        if type(item) not in exact:
+                            break
+                    else:
+                        continue
+                values[name] = plain(value, type_name, name)
         types = self.types.get(type_name)
         if types is not None:
             for name, kind in types.items():

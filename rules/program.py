@@ -61,7 +61,12 @@ class Step:
 
 @dataclass
 class CompiledAction:
-    """``kind`` assert/retract/modify; ``target`` the fact type or the fact variable(s)."""
+    """``kind`` assert/retract/modify; ``target`` the fact type or the fact variable(s).
+
+    ``consts`` is the template of an asserted fact's fields: for a declared type every
+    declared field in order (null unless a literal), so the result needs no filling in;
+    ``copies`` (field, variable) and ``computed`` (field, closure) complete it.
+    """
 
     kind: str
     target: Any
@@ -202,13 +207,14 @@ def _plan(rule: Rule, order: list[int], registry: FunctionRegistry) -> tuple[lis
     return steps, pending
 
 
-def _actions(rule: Rule, registry: FunctionRegistry) -> list[CompiledAction]:
+def _actions(rule: Rule, registry: FunctionRegistry, schema: dict[str, tuple[str, ...]]) -> list[CompiledAction]:
     actions = []
     for action in rule.actions:
         if isinstance(action, Retract):
             actions.append(CompiledAction("retract", action.bindings, {}, (), (), action.mark, str(action)))
             continue
-        consts: dict[str, Any] = {}
+        declared = schema.get(action.type) if isinstance(action, Assert) else None
+        consts: dict[str, Any] = dict.fromkeys(declared) if declared is not None else {}
         copies: list[tuple[str, str]] = []
         computed: list[tuple[str, Check]] = []
         for name, term in action.fields:
@@ -244,6 +250,7 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
     (['r'], ())
     """
     rules = []
+    schema = rule_set.fact_fields()
     indexes: dict[tuple[str, tuple[str, ...]], int] = {}
     negative_types: dict[str, list[CompiledRule]] = {}
     for rank, rule in enumerate(rule_set.rules):
@@ -270,7 +277,7 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
             negatives,
             [item[1] for item in leftover],
             {id(item[1]): (item[2], item[3]) for item in leftover},
-            _actions(rule, registry),
+            _actions(rule, registry, schema),
             tuple(fact_key(i) for i in range(count)),
         )
         rules.append(compiled)
