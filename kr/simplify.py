@@ -5,7 +5,8 @@ pitch, source)``, runs a rule set (paper section 7: rules applied pairwise until
 constraint remains) and reads the one left back. The rules are data
 (``rules/sets/*.yaml``); this module only feeds them and reads the answer.
 
-- :func:`simplify` -- one body's constraints (world frame) to a :class:`Simplification`.
+- :func:`simplify` -- one body's constraints (world frame) to a :class:`Simplification`;
+  ``rules="exact"`` (:data:`EXACT`) answers with the twist-space reference instead.
 - :class:`Simplification` -- ``result`` (``UNRESOLVED`` when the set cannot reduce the
   constraints to one), ``remaining``, ``rules``, ``trace``; :meth:`Simplification.explain`.
 - :func:`compiled_rules` -- the loaded and compiled set, cached per (source, tolerance).
@@ -32,6 +33,7 @@ from kr.twists import exact_simplify
 from rules import Engine, Fact, Firing, Program, RuleSet, RuleSetError, compile_rule_set, load_rule_set
 
 __all__ = [
+    "EXACT",
     "FACT_TYPE",
     "FACT_FIELDS",
     "CompiledRules",
@@ -46,6 +48,9 @@ __all__ = [
     "CHECK_CODES",
     "RELATIONS",
 ]
+
+#: The name that asks for the exact twist-space reference instead of a rule set.
+EXACT = "exact"
 
 #: The fact a constraint becomes, and its fields, as rule sets declare them.
 FACT_TYPE = "constraint"
@@ -239,7 +244,8 @@ def simplify(
     constraints : sequence of Constraint
         The body's constraints in world coordinates; none means FREE.
     rules : str, Path or RuleSet
-        A shipped set's name (``paper``, ``default``), a rule file, or a loaded set.
+        A shipped set's name (``paper``, ``default``), a rule file, or a loaded set;
+        ``"exact"`` asks :func:`kr.twists.exact_simplify` instead (no rules, no trace).
     max_firings : int, optional
         The engine's cap (default: generous for pairwise sets).
 
@@ -256,8 +262,11 @@ def simplify(
     >>> str(simplify([C("TPR", (0, 0, 1)), C("TPR", (1, 0, 0))]).result)
     'TL cv=(0, 1, 0)'
     """
-    compiled = compiled_rules(rules, tol)
     given = _checked(constraints)
+    if isinstance(rules, str) and rules == EXACT:
+        result = exact_simplify(given, tol)
+        return Simplification(result, (result,) if given else (), EXACT, (), given)
+    compiled = compiled_rules(rules, tol)
     if len(given) <= 1 and compiled.pairwise:
         # no rule of a pairwise set can match fewer than two facts: nothing would fire
         return _conclude(given, list(given), compiled, ())
@@ -411,22 +420,22 @@ class RuleCheck:
         return {"rules": self.rules, "cases": self.cases, "disagreements": [d.to_json() for d in self.disagreements]}
 
 
-def _disagrees(case: Sequence[Constraint], compiled: CompiledRules) -> tuple[Simplification, Constraint] | None:
-    said = simplify(case, compiled.rule_set, tol=compiled.tol)
-    exact = exact_simplify(case, compiled.tol)
-    if said.resolved and said.result.same_as(exact, compiled.tol):
+def _disagrees(case: Sequence[Constraint], source: str | RuleSet, tol: Tolerance) -> tuple[Simplification, Constraint] | None:
+    said = simplify(case, source, tol=tol)
+    exact = exact_simplify(case, tol)
+    if said.resolved and said.result.same_as(exact, tol):
         return None
     return said, exact
 
 
-def _shrink(case: tuple[Constraint, ...], compiled: CompiledRules) -> tuple[Constraint, ...]:
+def _shrink(case: tuple[Constraint, ...], source: str | RuleSet, tol: Tolerance) -> tuple[Constraint, ...]:
     """Drop constraints one at a time while the rules still disagree with the exact answer."""
     changed = True
     while changed and len(case) > 1:
         changed = False
         for index in range(len(case)):
             smaller = case[:index] + case[index + 1 :]
-            if _disagrees(smaller, compiled) is not None:
+            if _disagrees(smaller, source, tol) is not None:
                 case, changed = smaller, True
                 break
     return case
@@ -471,19 +480,24 @@ def check_rules(
     """Compare a rule set's conclusions with :func:`kr.twists.exact_simplify` on
     :func:`generate_cases`; each kind of disagreement is reported once, shrunk to a
     smallest example, with the number of cases of that kind."""
-    compiled = compiled_rules(rules, tol)
+    if isinstance(rules, str) and rules == EXACT:
+        source: str | RuleSet = EXACT
+        name = EXACT
+    else:
+        source = compiled_rules(rules, tol).rule_set
+        name = source.name
     found: dict[tuple[Any, ...], Disagreement] = {}
     for case in generate_cases(cases, seed):
-        outcome = _disagrees(case, compiled)
+        outcome = _disagrees(case, source, tol)
         if outcome is None:
             continue
-        small = _shrink(case, compiled)
-        said, exact = _disagrees(small, compiled) or outcome
-        key = _kind(small, said, exact, compiled.tol)
+        small = _shrink(case, source, tol)
+        said, exact = _disagrees(small, source, tol) or outcome
+        key = _kind(small, said, exact, tol)
         earlier = found.get(key)
         if earlier is None:
             found[key] = Disagreement(small, said, exact, 1)
         else:
             found[key] = Disagreement(earlier.constraints, earlier.rules_say, earlier.exact, earlier.count + 1)
     ordered = sorted(found.values(), key=lambda d: (len(d.constraints), [CODES.index(c.code) for c in d.constraints]))
-    return RuleCheck(compiled.name, cases, tuple(ordered))
+    return RuleCheck(name, cases, tuple(ordered))

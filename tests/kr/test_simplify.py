@@ -79,11 +79,20 @@ def test_paper_rules_take_offset_fits_for_coaxial() -> None:
 
 # -- default == exact ---------------------------------------------------------------------
 
-TABLE = generate_cases(2 * 8 * 9 // 2 * len(RELATIONS))  # the pair table, aligned and in random frames
+PAIRS = 8 * 9 // 2 * len(RELATIONS)
+TABLE = generate_cases(PAIRS)  # every pair of codes in every relation, along the world axes
+TURNED = generate_cases(2 * PAIRS)[PAIRS:]  # the same pairs, each in a random frame
 
 
 def _table_id(case: tuple[Constraint, ...]) -> str:
     return f"{case[0].code}-{case[1].code}-{describe_relation(case[0], case[1]).replace(', ', '-') or 'any'}"
+
+
+def _agrees_in_one_firing(case: tuple[Constraint, ...]) -> None:
+    answer = simplify(case)
+    exact = exact_simplify(case)
+    assert answer.resolved and _same(answer.result, exact), ([str(c) for c in case], str(answer.result), str(exact))
+    assert len(answer.trace) == 1
 
 
 @pytest.mark.parametrize("case", TABLE, ids=[_table_id(c) for c in TABLE])
@@ -91,15 +100,19 @@ def test_default_agrees_with_exact_on_every_pair(case: tuple[Constraint, ...]) -
     """Every pair of codes, with parallel, antiparallel, perpendicular and oblique vectors on
     coaxial, offset, intersecting and skew axes: the default set concludes the exact answer,
     in one firing (the rules for a pair exclude each other)."""
-    answer = simplify(case)
-    assert answer.resolved
-    assert _same(answer.result, exact_simplify(case)), (str(answer.result), str(exact_simplify(case)))
-    assert len(answer.trace) == 1
+    _agrees_in_one_firing(case)
+
+
+def test_default_agrees_with_exact_on_every_pair_in_random_frames() -> None:
+    """The same table turned and moved to random frames (no help from axis-aligned numbers)."""
+    for case in TURNED:
+        _agrees_in_one_firing(case)
 
 
 def test_the_table_covers_every_relation() -> None:
     """The pair table holds coaxial, offset, intersecting and skew axes and all three vector relations."""
     seen = {describe_relation(a, b) for a, b in TABLE}
+    assert seen == {describe_relation(a, b) for a, b in TURNED}
     for relation in ("parallel, coaxial", "parallel, offset", "perpendicular, intersecting",
                      "perpendicular, skew", "oblique, intersecting", "oblique, skew", "parallel",
                      "perpendicular", "oblique"):
@@ -162,6 +175,16 @@ def test_explain_reads_as_if_then_with_codes_and_vectors() -> None:
     assert "tpr-tpr-crossed: TPR N1 & TPR N2, not parallel -> TL along N1 x N2" in line
     kept = simplify([C("TPR", Z, source="top"), C("TPR", (0, 0, -1), source="bottom")]).explain()
     assert "THEN keep TPR cv=(0, 0, 1) [" in kept[0] and ", drop TPR cv=(0, 0, 1) [" in kept[0]
+
+
+def test_exact_answers_through_the_same_signature() -> None:
+    """rules="exact" gives kr.twists.exact_simplify's answer as a Simplification, no firings."""
+    fits = [C("TLR", Z, (0, 0, 0)), C("TLR", Z, (10, 0, 0))]
+    answer = simplify(fits, "exact")
+    assert answer.rules == "exact" and answer.trace == () and answer.explain() == []
+    assert answer.result == exact_simplify(fits) and answer.remaining == (answer.result,)
+    assert simplify([], "exact").result == C("FREE")
+    assert check_rules("exact", cases=60).agrees
 
 
 def test_compiled_sets_are_cached_per_source_and_tolerance() -> None:
