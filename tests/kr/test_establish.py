@@ -352,6 +352,17 @@ class TestOverlapShift:
         bottom = place(B2["bottom"], transform_from_xyz_rpy([500, 0, 0], [np.pi, 0, 0]))
         assert np.array_equal(overlap_shift(bottom, plane, 1.0), np.zeros(3))
 
+    def test_disc_deeper_than_its_radius(self):
+        """A small disc asked to overlap deeper than its radius goes that much past the edge."""
+        disc = place(cylinder_features("D", 1, 2)["bottom"], transform_from_xyz_rpy([30, 0, 5]))
+        t = overlap_shift(disc, TABLE, 1.5)
+        assert np.allclose(t, [-(30 - 20 + 0.5), 0, 0])
+        # and the other way round: a table-sized face slid onto a small fixed disc
+        small = place(cylinder_features("D", 1, 2)["top"], transform_from_xyz_rpy([0, 0, 0]))
+        face = place(B2["bottom"], transform_from_xyz_rpy([30, 0, 1 + 5]))
+        t = overlap_shift(face, small, 1.5)
+        assert np.allclose(t, [-(30 - 5 + 0.5), 0, 0])
+
     def test_too_small(self):
         """Two small discs cannot overlap by more than their diameters."""
         a = place(cylinder_features("A", 1, 2)["top"], np.eye(4))
