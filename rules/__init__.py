@@ -22,6 +22,7 @@ from rules.engine import DEFAULT_MAX_FIRINGS, Engine
 from rules.errors import (
     EvaluationError,
     ExpressionError,
+    FactError,
     FiringCapError,
     RuleError,
     RuleSetError,
@@ -32,7 +33,7 @@ from rules.errors import (
 from rules.expressions import parse
 from rules.functions import Function, FunctionRegistry, generic_functions
 from rules.loader import load_rule_set, load_rule_set_text
-from rules.memory import Fact, FactError, WorkingMemory
+from rules.memory import Fact, WorkingMemory
 from rules.model import FIELD_TYPES, Assert, Modify, Pattern, Retract, Rule, RuleSet, Term, Test
 from rules.program import Program, compile_rule_set
 from rules.trace import Firing, render_trace

@@ -13,7 +13,8 @@ strategy, :class:`SalienceRecency`, the order is exactly:
 
 **Refraction**: a rule fires at most once for the same facts (a modified fact is a new
 fact). An activation that a ``not:`` pattern blocked and a retraction then freed counts
-as new as that retraction: it is dated by a tick of the clock at the retraction.
+as new as that retraction: it is dated by a tick of the clock at the retraction. A rule
+with no positive pattern (only ``test:`` and ``not:``) is dated 0, older than any fact.
 
 :class:`SalienceOrder` swaps points 2 and 3 (the set's order before recency, as in
 rule systems that try rules top to bottom).

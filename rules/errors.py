@@ -8,6 +8,8 @@ Every class derives from :class:`RuleError`. ``str(err)`` is one problem per lin
 - :class:`RuleSetError` -- a rule file with problems; carries every problem found.
 - :class:`UnknownRuleSetError` -- a rule-set name that is neither shipped nor a file.
 - :class:`UnknownFunctionError` -- a function name missing from a registry.
+- :class:`FactError` -- a fact with an undeclared field, a value that is not plain, or a
+  value of the wrong declared type.
 - :class:`EvaluationError` -- an expression failed while a rule was matched or fired.
 - :class:`FiringCapError` -- a run exceeded its firing cap (a runaway rule set).
 """
@@ -23,6 +25,7 @@ __all__ = [
     "RuleSetError",
     "UnknownRuleSetError",
     "UnknownFunctionError",
+    "FactError",
     "EvaluationError",
     "FiringCapError",
 ]
@@ -65,6 +68,10 @@ class UnknownFunctionError(RuleError, KeyError):
 
     def __str__(self) -> str:
         return str(self.args[0]) if self.args else ""
+
+
+class FactError(RuleError, ValueError):
+    """A fact is malformed: an undeclared field, a value that is not plain, a wrong declared type."""
 
 
 class EvaluationError(RuleError):

@@ -14,10 +14,10 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
-from rules.errors import RuleError
+from rules.errors import FactError
 from rules.model import is_of_type
 
-__all__ = ["Fact", "WorkingMemory", "FactError", "key_function", "plain"]
+__all__ = ["Fact", "WorkingMemory", "key_function", "plain"]
 
 _PLAIN = (str, int, float, bool, type(None))
 _EXACT = frozenset(_PLAIN)
@@ -43,10 +43,6 @@ def key_function(parts: tuple[tuple[bool, Any], ...]) -> Callable[[Mapping[str, 
             return lambda d: (a, d.get(b))
         return lambda d: (a, b)
     return lambda d: tuple([d.get(part) if read else part for read, part in parts])
-
-
-class FactError(RuleError, ValueError):
-    """A fact is malformed: an undeclared field, a value that is not plain, a wrong type."""
 
 
 def plain(value: Any, type_name: str = "?", field: str = "?") -> Any:
@@ -180,7 +176,8 @@ class WorkingMemory:
         if types is not None:
             for name, kind in types.items():
                 if not is_of_type(values.get(name), kind):
-                    raise FactError(f"fact {type_name}: field {name!r} expected a {kind}, got {values.get(name)!r}")
+                    article = "an" if kind[0] in "aeiou" else "a"
+                    raise FactError(f"fact {type_name}: field {name!r} expected {article} {kind}, got {values.get(name)!r}")
         self.clock += 1
         tag = self.clock
         fact = Fact(type_name, values, tag)

@@ -600,3 +600,46 @@ def test_fires_each_match_exactly_once(facts, split):
     assert len(set((firing.matched[0].tag, firing.matched[1].tag) for firing in e.trace)) == len(e.trace)
     if split >= len(facts) - 1:  # one run at the end: exactly the brute-force set
         assert got == expected_final
+
+
+ORDERED = """\
+- name: one
+  description: single pattern, salience from the file
+  salience: {s1}
+  when: [{{n: {{v: "?x"}}}}]
+  then: [{{assert: {{log: {{}}}}}}]
+- name: two
+  description: single pattern
+  salience: {s2}
+  when: [{{n: {{v: "?x"}}}}, {{test: "?x % 2 == 0"}}]
+  then: [{{assert: {{log: {{}}}}}}]
+- name: pair
+  description: ordered pairs of different values
+  salience: {s3}
+  when: [{{n: {{v: "?x"}}}}, {{n: {{v: "?y"}}}}, {{test: "?x < ?y"}}]
+  then: [{{assert: {{log: {{}}}}}}]
+"""
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.integers(0, 5), min_size=1, max_size=7), st.tuples(*[st.integers(-1, 1)] * 3))
+def test_order_is_the_documented_one(values, saliences):
+    """Firings that change nothing the rules match come out exactly in the documented order:
+    salience, newest fact, rule order, that fact's pattern position, the other facts newest first."""
+    e = engine(ORDERED.format(s1=saliences[0], s2=saliences[1], s3=saliences[2]))
+    for v in values:
+        e.assert_fact("n", v=v)
+    e.run()
+    rules = {name: (rank, salience) for rank, (name, salience) in enumerate(zip(["one", "two", "pair"], saliences))}
+
+    def key(firing):
+        rank, salience = rules[firing.rule]
+        tags = [fact.tag for fact in firing.matched]
+        newest = max(tags)
+        position = tags.index(newest)
+        return (-salience, -newest, rank, position, [-t for i, t in enumerate(tags) if i != position])
+
+    keys = [key(firing) for firing in e.trace]
+    assert keys == sorted(keys)
+    expected = len(values) + sum(v % 2 == 0 for v in values) + sum(x < y for x in values for y in values)
+    assert len(keys) == expected

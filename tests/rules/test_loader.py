@@ -471,11 +471,13 @@ class TestExtends:
         assert str(rule_set.rules[1].mark).endswith("base.yaml:15:5")
 
     def test_extends_shipped_name(self):
-        """A shipped set's name works as a base."""
-        from kr.rule_functions import rule_functions
-
+        """A shipped set's name works as a base (its functions stood in for by toy ones)."""
+        registry = functions()
+        registry.register("perpendicular", lambda u, v: sum(a * b for a, b in zip(u, v)) == 0, "toy: zero dot product")
+        registry.register("cross", lambda u, v: (0, 0, 0), "toy: zero vector")
+        registry.register("unit", lambda u: u, "toy: the vector itself")
         rule_set = load_rule_set_text(
-            "name: mine\ndescription: paper minus rule 9\nextends: paper\ndrop: [rule-9-free]\n", "mine.yaml", rule_functions()
+            "name: mine\ndescription: paper minus rule 9\nextends: paper\ndrop: [rule-9-free]\n", "mine.yaml", registry
         )
         names = [rule.name for rule in rule_set.rules]
         assert "rule-9-free" not in names and "rule-1-tpr-tpr-crossed" in names

@@ -7,7 +7,8 @@ from enum import IntEnum
 import numpy as np
 import pytest
 
-from rules.memory import Fact, FactError, WorkingMemory, key_function
+from rules.errors import FactError
+from rules.memory import Fact, WorkingMemory, key_function
 
 
 def memory() -> WorkingMemory:
@@ -69,7 +70,7 @@ def test_typed_fields():
     m = WorkingMemory([], {"c": ("n", "cv")}, {"c": {"n": "integer", "cv": "vector"}})
     assert m.add("c", {"n": 2, "cv": [1, 2]}).fields == {"n": 2, "cv": (1, 2)}
     assert m.add("c", {}).fields == {"n": None, "cv": None}
-    with pytest.raises(FactError, match="field 'n' expected a integer, got True"):
+    with pytest.raises(FactError, match="field 'n' expected an integer, got True"):
         m.add("c", {"n": True})
 
 
