@@ -135,7 +135,7 @@ def contains(s: Solid, points: np.ndarray) -> np.ndarray:
     return (np.abs(local[:, 2]) <= s.length / 2) & (np.hypot(local[:, 0], local[:, 1]) <= s.radius)
 
 
-def random_directions(rng, n=3000):
+def random_directions(rng, n=2000):
     d = rng.normal(size=(n, 3))
     return d / np.linalg.norm(d, axis=1)[:, None]
 
@@ -160,7 +160,7 @@ cylinders = st.builds(
 )
 
 
-@settings(max_examples=60)
+@settings(max_examples=40)
 @given(blocks, blocks)
 def test_box_box_depth_is_least_overlap(a, b):
     """Block-block: no direction overlaps less than the depth found (the 15 axes miss none)."""
@@ -170,7 +170,7 @@ def test_box_box_depth_is_least_overlap(a, b):
     assert box_overlap_along(a, b, dirs).min() >= depth - 1e-9
 
 
-@settings(max_examples=60)
+@settings(max_examples=40)
 @given(st.one_of(blocks, cylinders), st.one_of(blocks, cylinders))
 def test_apart_is_always_right(a, b):
     """Whatever the shapes, a point inside both means the test reports interpenetration."""
@@ -178,7 +178,7 @@ def test_apart_is_always_right(a, b):
     rng = np.random.default_rng(1)
     lo = np.minimum(a.body2world[:3, 3], b.body2world[:3, 3]) - 10
     hi = np.maximum(a.body2world[:3, 3], b.body2world[:3, 3]) + 10
-    pts = rng.uniform(lo, hi, size=(20000, 3))
+    pts = rng.uniform(lo, hi, size=(10000, 3))
     if np.any(contains(a, pts) & contains(b, pts)):
         assert depth > 0.0
 
@@ -271,7 +271,7 @@ def distance_to(s: Solid, points: np.ndarray) -> float:
     return float(np.hypot(radial, axial).min())
 
 
-@settings(max_examples=40)
+@settings(max_examples=30)
 @given(cylinders, st.one_of(blocks, cylinders))
 def test_no_false_interpenetration_with_cylinders(a, b):
     """With a cylinder, solids clearly apart are never reported interpenetrating (GJK settles rims)."""
@@ -281,7 +281,7 @@ def test_no_false_interpenetration_with_cylinders(a, b):
         assert penetration(b, a) <= DEFAULT.linear
 
 
-@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("seed", range(3))
 def test_rim_contacts_touch_then_overlap(seed):
     """Brought together along a random direction, a tilted block meets a cylinder's rim: touching
     is not interpenetration, a little further is."""

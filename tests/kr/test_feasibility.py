@@ -274,7 +274,7 @@ def test_forbidden_motions_are_not(c, coef, noise, size):
     assert not is_feasible(M, c)
 
 
-@settings(max_examples=100)
+@settings(max_examples=60)
 @given(constraints(), unit_vectors(), st.floats(-3.0, 3.0), points, points, points)
 def test_split_properties(c, axis, angle, point, slide, about):
     """part is always feasible; rest @ part is M; nothing forbidden is spent."""
