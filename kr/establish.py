@@ -292,12 +292,14 @@ def loop_error(rel_kind: str, first: PlacedFeature, second: PlacedFeature,
 
 
 def is_smaller(a: Measure, b: Measure, tol: Tolerance = DEFAULT) -> bool:
-    """Is measure ``a`` smaller than ``b`` by more than the tolerance, in the lexicographic order?
+    """Is measure ``a`` below ``b`` by more than the tolerance, in the order of measures?
 
-    The order compares angles first and distances only between angles within
-    ``tol.angular`` of each other: a rotation cannot be traded for a translation (no
-    length scale converts one into the other), and the angle does not depend on the
-    point the distance is measured at.
+    Measures (distance, angle) are ordered lexicographically, angle first, then
+    distance: a total order on the pairs, chosen because a rotation cannot be traded
+    for a translation (no length scale converts one into the other) and the angle does
+    not depend on the point the distance is measured at. With the tolerance: ``a`` is
+    smaller when its angle is less by more than ``tol.angular``, or the angles are within
+    ``tol.angular`` and its distance is less by more than ``tol.linear``.
     """
     if a[1] < b[1] - tol.angular:
         return True
