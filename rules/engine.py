@@ -98,7 +98,7 @@ class Engine:
             An undeclared field, a value that is not plain, or a wrong declared type.
         """
         if fields is None:
-            return self._add(type_name, more)
+            return self._add(type_name, more, owned=True)
         return self._add(type_name, {**fields, **more} if more else fields)
 
     def retract(self, fact: Fact) -> bool:
@@ -112,9 +112,9 @@ class Engine:
         """The live facts (of one type), oldest first."""
         return self.memory.facts(type_name)
 
-    def _add(self, type_name: str, values: Mapping[str, Any], complete: bool = False) -> Fact:
+    def _add(self, type_name: str, values: Mapping[str, Any], complete: bool = False, owned: bool = False) -> Fact:
         memory = self.memory
-        fact = memory.add(type_name, values, complete=complete)
+        fact = memory.add(type_name, values, complete=complete, owned=owned)
         table = self.program.anchors.get(type_name)
         if table is None:
             return fact

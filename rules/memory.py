@@ -134,13 +134,14 @@ class WorkingMemory:
         self.clock += 1
         return self.clock
 
-    def add(self, type_name: str, fields: Mapping[str, Any], *, complete: bool = False) -> Fact:
+    def add(self, type_name: str, fields: Mapping[str, Any], *, complete: bool = False, owned: bool = False) -> Fact:
         """Add a fact and return it.
 
         ``complete`` says that ``fields`` is a new dict the memory may keep, of plain
         values, holding (for a declared type) every declared field in order: the
         engine's own asserts are built so, and skip the copy and the checks but that
-        of declared types.
+        of declared types. ``owned`` says only that ``fields`` is a new dict the memory
+        may keep (a caller's keyword arguments) when it already has the declared order.
 
         Raises
         ------
@@ -152,7 +153,9 @@ class WorkingMemory:
             values = fields  # type: ignore[assignment]
         else:
             declared = self.schema.get(type_name)
-            if declared is not None:
+            if owned and declared is not None and tuple(fields) == declared:
+                values = fields  # type: ignore[assignment]
+            elif declared is not None:
                 if not fields.keys() <= self._declared[type_name]:
                     unknown = next(name for name in fields if name not in self._declared[type_name])
                     raise FactError(f"fact {type_name}: expected fields among {', '.join(declared)}, got {unknown!r}")

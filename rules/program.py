@@ -147,8 +147,16 @@ def _field_check(key: str, name: str, fn: Check) -> Check:
     return lambda b: b[key].fields.get(name) == fn(b)
 
 
+def _compiled(node: ex.Node, registry: FunctionRegistry, cache: dict[int, Check]) -> Check:
+    """The closure of ``node``, made once per rule (every plan of the rule shares it)."""
+    found = cache.get(id(node))
+    if found is None:
+        found = cache[id(node)] = ex.compile_node(node, registry)
+    return found
+
+
 def _step(
-    pattern: Pattern, position: int, bound: set[str], registry: FunctionRegistry
+    pattern: Pattern, position: int, bound: set[str], registry: FunctionRegistry, cache: dict[int, Check]
 ) -> tuple[Step, list[tuple[set[str], Check, Mark | None, str]]]:
     """A step for ``pattern`` given the variables bound before it; also its expression terms."""
     keyed: dict[str, tuple[bool, Any]] = {}
@@ -170,7 +178,10 @@ def _step(
                 binds.append((name, term.value))
                 local.add(term.value)
         elif term.node is not None:
-            check = _field_check(fact_key(position), name, ex.compile_node(term.node, registry))
+            key = id(term)
+            check = cache.get(key)
+            if check is None:
+                check = cache[key] = _field_check(fact_key(position), name, _compiled(term.node, registry, cache))
             exprs.append((ex.variables(term.node), check, term.mark, f"{name}: {term.text()}"))
     fields = tuple(sorted(keyed))
     step = Step(
@@ -186,17 +197,17 @@ def _step(
     return step, exprs
 
 
-def _plan(rule: Rule, order: list[int], registry: FunctionRegistry) -> tuple[list[Step], list[Any]]:
+def _plan(rule: Rule, order: list[int], registry: FunctionRegistry, cache: dict[int, Check]) -> tuple[list[Step], list[Any]]:
     patterns = rule.patterns
     pending: list[tuple[set[str], Check, Mark | None, str]] = [
-        (ex.variables(t.node), ex.compile_node(t.node, registry), t.mark, f"test: {t}")
+        (ex.variables(t.node), _compiled(t.node, registry, cache), t.mark, f"test: {t}")
         for t in rule.conditions
         if isinstance(t, Test)
     ]
     bound: set[str] = set()
     steps = []
     for position in order:
-        step, exprs = _step(patterns[position], position, bound, registry)
+        step, exprs = _step(patterns[position], position, bound, registry, cache)
         bound |= {var for _, var in step.binds}
         pending.extend(exprs)
         ready = [item for item in pending if item[0] <= bound]
@@ -257,16 +268,17 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
         count = len(rule.patterns)
         plans = []
         leftover: list[Any] = []
+        cache: dict[int, Check] = {}
         for k in range(count):
-            steps, leftover = _plan(rule, [k] + [i for i in range(count) if i != k], registry)
+            steps, leftover = _plan(rule, [k] + [i for i in range(count) if i != k], registry, cache)
             plans.append(steps)
         if count == 0:
-            _, leftover = _plan(rule, [], registry)
+            _, leftover = _plan(rule, [], registry, cache)
         bound = {term.value for p in rule.patterns for _, term in p.fields if term.kind == "var"}
         negatives = []
         for condition in rule.conditions:
             if isinstance(condition, Pattern) and condition.negated:
-                step, exprs = _step(condition, -1, bound, registry)
+                step, exprs = _step(condition, -1, bound, registry, cache)
                 step.checks = [item[1] for item in exprs]
                 step.places = {id(item[1]): (item[2], item[3]) for item in exprs}
                 negatives.append(step)

@@ -193,11 +193,14 @@ class _Builder:
     def value(self) -> Any:
         stack: list[_Open] = []
         get = self.loader.get_event
+        file = self.file
+        new = tuple.__new__  # a Mark per scalar: skip the named tuple's Python-level __new__
         while True:
             event = get()
             kind = type(event)
             if kind is yaml.ScalarEvent:
-                value, size, mark = self.scalar(event), 1, Mark.of(event, self.file)
+                start = event.start_mark
+                value, size, mark = self.scalar(event), 1, new(Mark, (file, start.line + 1, start.column + 1))
             elif kind is yaml.AliasEvent:
                 value, size = self.alias(event)
                 mark = Mark.of(event, self.file)
