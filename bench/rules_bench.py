@@ -12,7 +12,7 @@ Times are the best of ``--repeat`` runs, as CPU time of this process (on a share
 machine, wall time swings with the other processes' load; the wall time of the best
 run is printed too).
 
-Run by hand: ``python3 -m bench.rules_bench [--repeat N]``.
+Run by hand: ``python3 -m bench.rules_bench [--repeat N] [--scaling]``.
 """
 
 from __future__ import annotations
@@ -58,6 +58,7 @@ rules:
 """
 
 SIZES = ((1000, 2), (1000, 4), (1000, 8), (1, 200))
+SCALING = ((100, 4), (1000, 4), (10_000, 4))
 
 Facts = list[tuple[str, str, tuple[float, ...]]]
 Result = list[tuple[str, str, Any]]
@@ -145,12 +146,13 @@ def measure(bodies: int, per_body: int, repeat: int) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeat", type=int, default=7, help="best of N runs per size (default 7)")
+    parser.add_argument("--scaling", action="store_true", help="also 100, 1,000 and 10,000 bodies of 4 facts")
     args = parser.parse_args()
     print("| bodies x facts | engine ms (CPU) | wall ms | firings | firings/s | loop ms | engine/loop | us/firing | same result |")
     print("|---|---|---|---|---|---|---|---|---|")
-    for bodies, per_body in SIZES:
+    for bodies, per_body in SIZES + (SCALING if args.scaling else ()):
         print(measure(bodies, per_body, args.repeat))
-    print("linearity: compare us/firing across the 1000-body rows (2, 4, 8 facts a body)")
+    print("linearity: us/firing should stay flat across the 1000-body rows (and the --scaling rows)")
 
 
 if __name__ == "__main__":

@@ -495,7 +495,13 @@ def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
         name = node.name
         return lambda b: b[name]
     if isinstance(node, Unary):
-        operand = compile_node(node.operand, registry)
+        inner = node.operand
+        if node.op == "not" and isinstance(inner, Call) and len(inner.args) == 2 and all(isinstance(a, Var) for a in inner.args):
+            # 'not f(?a, ?b)' is the commonest test of a pairwise rule set: one closure, not two
+            call = registry[inner.name].call
+            n0, n1 = (arg.name for arg in inner.args)  # type: ignore[attr-defined]
+            return lambda b: not call(b[n0], b[n1])
+        operand = compile_node(inner, registry)
         if node.op == "not":
             return lambda b: not operand(b)
         return _negation(operand)
