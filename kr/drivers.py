@@ -23,14 +23,15 @@ is not related to; otherwise the task is refused.
 establish-against and insert compute the minimal motion (:mod:`kr.establish`), carry it
 out, and iterate (paper Fig. 15, 16): when the motion also carried the other body, the
 relation may still not hold; the motion still needed is computed again and compared with
-the previous one (:func:`kr.establish.is_progress`: angle first, then distance); no
-progress means refusal. Then the new relation is added (its demons map it to
-constraints). ``break`` removes a relation; nothing else ever does.
+the previous one, both measured at the moving feature (:func:`kr.establish.is_progress`:
+angle first, then distance); no progress means refusal. Then the new relation is added,
+checked against the poses (the loop equation) first, and its demons map it to
+constraints. ``break`` removes a relation; nothing else ever does.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import networkx as nx
@@ -42,7 +43,7 @@ from kr.constraints import NAMED_DOF, Constraint
 from kr.cooperative import cooperative_order
 from kr.domain import group_members, world_constraints
 from kr.errors import KRError
-from kr.establish import RefusedError, against_motion, insert_motion, is_progress, loop_error
+from kr.establish import RefusedError, against_motion, insert_motion, is_progress, motion_measure
 from kr.feasibility import is_feasible, split_motion
 from kr.geometry import axis_angle_point_from_transform, invert_transform
 from kr.kb import KnowledgeBase
@@ -144,7 +145,7 @@ class _Driver:
         if not primitives:
             return
         graph = self.kb.neighbourhood_graph(body, SEARCH_RADIUS)
-        stationary = [n for n in graph if self.is_stationary(n)]
+        stationary = [n for n in graph if self.kb.is_stationary(n)]
         seen = {own}
         for bodies in cooperative_order(graph, primitives[0], stationary, max_size=SEARCH_RADIUS + 1,
                                         limit=MAX_SETS):
@@ -153,22 +154,13 @@ class _Driver:
                 seen.add(members)
                 yield members
 
-    def is_stationary(self, name: str) -> bool:
-        """Is ``name``, or an assembly it is a part of, declared stationary?"""
-        objects = self.kb.model.objects
-        while name is not None:
-            if self.net.get1(name, "stationary"):
-                return True
-            name = objects[name].parent
-        return False
-
     def allowed(self, members: frozenset[str]) -> tuple[Constraint, np.ndarray | Constraint]:
         """What ``members`` may do together: the rule set's answer, and the space to split with."""
-        constraints = world_constraints(self.net, members)
         result = self.kb.dof(tuple(sorted(members))).result
         if result.code in NAMED_DOF and result.code != "STATIONARY":
             return result, result
         # A rule set that cannot name the answer: use the exact intersection itself.
+        constraints = world_constraints(self.net, members)
         return result, intersect([twist_basis(c, self.tol) for c in constraints], self.tol)
 
     def carry_out(self, body: str, M: np.ndarray, what: str) -> list[Motion]:
@@ -269,17 +261,19 @@ class _Driver:
         self.check_collisions()
 
     # -- establishing ----------------------------------------------------------------
-    def establish(self, kind: str, first: str, second: str, motion, what: str) -> list[Motion]:
-        """Move ``first``'s body until the relation holds, iterating while it makes progress."""
+    def establish(self, first: str, second: str, motion: Callable[[], np.ndarray], what: str) -> list[Motion]:
+        """Move ``first``'s body by ``motion()`` until none is needed, iterating while it makes progress."""
         body = first.split(".")[0]
         self.pending.add(frozenset((body, second.split(".")[0])))
         motions: list[Motion] = []
         previous = None
         for _ in range(MAX_ITERATIONS):
             M = motion()
-            size = loop_error(kind, self.kb.placed(first), self.kb.placed(second), self.tol)
-            if self.is_identity(M) and size[0] <= self.tol.linear and size[1] <= self.tol.angular:
+            if self.is_identity(M):
                 break
+            # The size of the motion still needed, measured at the moving feature (the
+            # tip of a shaft, the centre of a face): angle first, then distance.
+            size = motion_measure(M, about=self.kb.placed(first).origin)
             if previous is not None and not is_progress(previous, size, self.tol):
                 other = second.split(".")[0]
                 how = "is attached to it" if other in group_members(self.net, (body,)) else "moved with it"
@@ -307,7 +301,7 @@ def _establish_against(d: _Driver, task: Task) -> list[Motion]:
     what = f"establish {task.first} against {task.second}"
     if _relation_between(d.kb, task.first, task.second) is not None:
         return []  # it holds already: nothing to do
-    motions = d.establish("against", task.first, task.second,
+    motions = d.establish(task.first, task.second,
                           lambda: against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol), what)
     d.kb.add_relation(Relation("against", task.first, task.second))
     return motions
@@ -321,7 +315,7 @@ def _insert(d: _Driver, task: Task) -> list[Motion]:
         motions = d.carry_out(task.first.split(".")[0], M, what)
         d.finish()
         return motions
-    motions = d.establish("fit", task.first, task.second,
+    motions = d.establish(task.first, task.second,
                           lambda: insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol),
                           what)
     fit = "key" if d.kb.model.feature(task.second).profile == "rect" else "circular"

@@ -56,19 +56,28 @@ class UnknownRelationError(KRError, KeyError):
         return str(self.args[0])
 
 
+#: Above this many new objects, a loaded knowledge base is moved out of the collector's sight.
+_FREEZE_ABOVE = 200_000
+
+
 @contextmanager
 def _collector_paused() -> Iterator[None]:
     """Pause the cyclic garbage collector while a file becomes frames.
 
     Loading allocates hundreds of thousands of small tuples that all stay alive; each
     automatic collection would scan them all again, which doubled the load time of a
-    10,000-body file. Nothing is lost: the collector runs as usual afterwards.
+    10,000-body file, and the first collection after loading would still scan them all
+    once (a second at 10,000 bodies). So a large load ends with ``gc.freeze()``: what
+    it built is long-lived by nature and later collections skip it. (Frozen objects are
+    still freed by reference counting; only cyclic garbage among them would stay.)
     """
     was_enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
+        if gc.get_count()[0] > _FREEZE_ABOVE:
+            gc.freeze()
         if was_enabled:
             gc.enable()
 
@@ -322,6 +331,15 @@ class KnowledgeBase:
         get1 = self.net.get1
         return np.array([[p[0][3], p[1][3], p[2][3]] for p in (get1(n, "pose") for n in names)], dtype=np.float64)
 
+    def is_stationary(self, name: str) -> bool:
+        """Is object ``name``, or an assembly it is a part of, declared stationary?"""
+        objects = self.model.objects
+        while name is not None:
+            if self.net.get1(name, "stationary"):
+                return True
+            name = objects[name].parent
+        return False
+
     def stationary(self) -> tuple[str, ...]:
         """The objects declared stationary."""
         return tuple(n for n in self.model.objects if self.net.get1(n, "stationary"))
@@ -347,8 +365,9 @@ class KnowledgeBase:
 
         Found by walking the semantic network (each body's relation frames are the
         frames linking to it by ``bodies``), so its cost depends on the neighbourhood,
-        not on the assembly. Every connected set of at most ``radius + 1`` nodes
-        containing ``body`` lies in it, with the contacts among its members.
+        not on the assembly. Stationary bodies are reached but not walked through (the
+        cooperative search ends there, and a floor touches everything). Every connected
+        set of at most ``radius + 1`` movable nodes containing ``body`` lies in it.
         """
         self.check_body(body)
         graph = nx.MultiGraph()
@@ -361,6 +380,8 @@ class KnowledgeBase:
             reached: list[str] = []
             walked.update(frontier)
             for primitive in frontier:
+                if self.is_stationary(primitive) and primitive not in self._primitives_of(body):
+                    continue
                 for holder in (primitive, *self._ancestors(primitive)):
                     for rel, _, key in self.net.graph.in_edges(holder, keys=True):
                         if key == "bodies" and rel not in done_relations:
