@@ -25,6 +25,7 @@ import numpy as np
 
 from frames import Network
 from kr.assembly_file import AssemblyModel, ObjectModel, Relation, load_assembly, parse_assembly
+from kr.collision import solid_from_object
 from kr.constraints import Constraint
 from kr.domain import (
     RELATION_FRAMES,
@@ -320,9 +321,8 @@ class KnowledgeBase:
         """
         if self._radii is None:
             names = tuple(n for n, o in self.model.objects.items() if not o.is_assembly)
-            radii = np.array([float(np.linalg.norm(o.size)) / 2.0 if o.shape == "block"
-                              else float(np.hypot(o.radius, o.length / 2.0))
-                              for o in (self.model.objects[n] for n in names)])
+            identity = np.eye(4)
+            radii = np.array([solid_from_object(self.model.objects[n], identity).bounding_radius for n in names])
             self._radii = (names, radii)
         return self._radii
 
