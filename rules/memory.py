@@ -200,9 +200,11 @@ class WorkingMemory:
         return fact
 
     def remove(self, fact: Fact) -> bool:
-        """Remove a live fact; False if it was already gone."""
-        if self.alive.pop(fact.tag, None) is None:
+        """Remove a live fact; False if it was already gone (or is another memory's)."""
+        alive = self.alive
+        if alive.get(fact.tag) is not fact:
             return False
+        del alive[fact.tag]
         del self.by_type[fact.type][fact.tag]
         values = fact.fields
         for key_of, table in self.indexes.get(fact.type, ()):

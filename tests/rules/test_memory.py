@@ -38,6 +38,12 @@ def test_remove_updates_indexes():
     assert m.remove(a) is True and m.remove(a) is False
     assert m.lookup("c", ("body",), ("B1",)) == {} and len(m) == 0 and a not in m
     assert m.tables[0] == {} and m.tables[1] == {}
+    other = memory()
+    twin = other.add("c", {"body": "B1"})
+    mine = m.add("c", {"body": "B1"})
+    assert twin.tag == 1 and mine.tag == 2 and other.remove(mine) is False
+    stranger = memory().add("c", {"body": "B1"})
+    assert other.remove(stranger) is False and twin in other
 
 
 def test_schema_fills_and_refuses():
