@@ -125,7 +125,9 @@ class Constraint:
             object.__setattr__(self, "point", _vector(self.point, "a point", code))
         elif self.point is not None:
             if code in VECTOR_CODES:
-                raise ConstraintError(f"constraint {code}: its axis position does not matter, so it takes no point, got {self.point!r}")
+                raise ConstraintError(
+                    f"constraint {code}: its axis position does not matter, so it takes no point, got {self.point!r}"
+                )
             object.__setattr__(self, "point", _vector(self.point, "a point", code))
         if code == "HEL":
             pitch = self.pitch

@@ -144,10 +144,12 @@ def _fact_fields(body: str, c: Constraint) -> dict[str, Any]:
 def _constraint_of(fact: Fact, rules: CompiledRules) -> Constraint:
     fields = fact.fields
     try:
-        return Constraint(fields.get("code"), fields.get("cv"), fields.get("point"), fields.get("pitch"), fields.get("source"))
+        get = fields.get
+        return Constraint(get("code"), get("cv"), get("point"), get("pitch"), get("source"))
     except ConstraintError as err:
         place = rules.rule_set.source or rules.name
-        raise ConstraintError(f"{place}: rule set {rules.name!r} left a fact that is no constraint, {fact}: {err}") from err
+        message = f"{place}: rule set {rules.name!r} left a fact that is no constraint, {fact}: {err}"
+        raise ConstraintError(message) from err
 
 
 def _label(fact: Fact) -> str:
@@ -420,7 +422,9 @@ class RuleCheck:
         return {"rules": self.rules, "cases": self.cases, "disagreements": [d.to_json() for d in self.disagreements]}
 
 
-def _disagrees(case: Sequence[Constraint], source: str | RuleSet, tol: Tolerance) -> tuple[Simplification, Constraint] | None:
+def _disagrees(
+    case: Sequence[Constraint], source: str | RuleSet, tol: Tolerance
+) -> tuple[Simplification, Constraint] | None:
     said = simplify(case, source, tol=tol)
     exact = exact_simplify(case, tol)
     if said.resolved and said.result.same_as(exact, tol):

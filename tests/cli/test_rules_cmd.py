@@ -92,6 +92,21 @@ def test_check_json_shape() -> None:
     assert agreed == {"rules": "default", "cases": 50, "disagreements": []}
 
 
+def test_check_a_wrong_file_finds_its_mistake(tmp_path: Path) -> None:
+    """A user's set that takes offset fits for coaxial (as the paper does) fails the check, exit 1."""
+    path = tmp_path / "mine.yaml"
+    path.write_text("name: mine\ndescription: default, but offset fits stay TLR\nextends: default\n"
+                    "drop: [tlr-tlr-offset]\nreplace:\n  - name: tlr-tlr-coaxial\n    description: parallel is enough\n"
+                    "    when:\n      - constraint: {body: '?b', code: TLR, cv: '?a1'}\n"
+                    "      - constraint: {body: '?b', code: TLR, cv: '?a2'}\n        as: ?f2\n"
+                    "      - test: parallel(?a1, ?a2)\n    then:\n      - retract: '?f2'\n", encoding="utf-8")
+    result = run("rules", "check", str(path), "--cases", "300", "--json")
+    assert result.exit_code == 1, result.output
+    data = json.loads(result.output)
+    assert data["rules"] == "mine"
+    assert [(d["rules_say"]["code"], d["exact"]["code"]) for d in data["disagreements"]] == [("TLR", "TL")]
+
+
 def test_unknown_set_is_bad_input() -> None:
     """An unknown name is exit 2 with one error line naming the shipped sets."""
     for command in ("show", "check"):

@@ -121,6 +121,10 @@ def test_the_table_covers_every_relation() -> None:
 
 _DIRECTIONS = [X, Y, Z, (1.0, 1.0, 0.0), (0.0, 0.6, 0.8), (-1.0, 0.0, 0.0), (0.0, 0.0, -1.0)]
 _POINTS = [(0.0, 0.0, 0.0), (0.0, 0.0, 7.0), (3.0, 0.0, 0.0), (0.0, 4.0, 0.0), (2.0, -1.5, 3.0)]
+# small whole numbers: every relation occurs, none within rounding of a tolerance threshold
+_small_int = st.integers(-2, 2).map(float)
+_int_direction = st.tuples(_small_int, _small_int, _small_int).filter(lambda v: any(v))
+_int_point = st.tuples(_small_int, _small_int, _small_int)
 
 
 @st.composite
@@ -128,10 +132,10 @@ def _constraint(draw: st.DrawFn) -> Constraint:
     code = draw(st.sampled_from(["FREE", "TPR", "TPR", "TLR", "TLR", "TL", "RL", "RL", "HEL", "FIX", "STATIONARY"]))
     if code in ("FREE", "FIX", "STATIONARY"):
         return C(code)
-    cv = draw(st.sampled_from(_DIRECTIONS))
+    cv = draw(st.sampled_from(_DIRECTIONS) | _int_direction)
     if code in ("TPR", "TL"):
         return C(code, cv)
-    point = draw(st.sampled_from(_POINTS))
+    point = draw(st.sampled_from(_POINTS) | _int_point)
     slide = draw(st.sampled_from([0.0, 5.0]))
     point = tuple(p + slide * c for p, c in zip(point, cv))
     return C(code, cv, point, draw(st.sampled_from([1.5, -2.0])) if code == "HEL" else None)
