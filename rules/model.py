@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Union
 
-from rules.expressions import Node, render
+from rules.expressions import Binary, Node, Unary, render
 from rules.yaml_source import Mark
 
 __all__ = [
@@ -93,10 +93,13 @@ class Term:
 
 
 def _fields_text(fields: tuple[tuple[str, Term], ...]) -> str:
-    return ", ".join(
-        f"{name}=({render(term.node)})" if term.kind == "expr" and term.node is not None else f"{name}={term.text()}"
-        for name, term in fields
-    )
+    def text(term: Term) -> str:
+        if term.kind != "expr" or term.node is None:
+            return term.text()
+        inner = render(term.node)
+        return f"({inner})" if isinstance(term.node, (Binary, Unary)) else inner
+
+    return ", ".join(f"{name}={text(term)}" for name, term in fields)
 
 
 def _fields_data(fields: tuple[tuple[str, Term], ...]) -> dict[str, Any]:

@@ -93,7 +93,7 @@ class TestWhatLoads:
               AND no note(body=?b, text=merged)
               THEN retract ?f2
               AND  assert note(body=?b, text=merged)
-              AND  modify ?f1 (cv=([0, 0, 1]))"""
+              AND  modify ?f1 (cv=[0, 0, 1])"""
         )
 
     def test_to_data_round_trip(self):
