@@ -169,7 +169,8 @@ class Simplification:
 
     ``result`` is the one constraint left (FREE for no constraints), or ``UNRESOLVED``
     when more than one is left (the paper's set has no rule for TL or RL) or none;
-    ``remaining`` holds what is left; ``trace`` the engine's firings in order.
+    ``remaining`` holds what is left (canonical); ``rules`` the set's name; ``trace`` the
+    engine's firings in order; ``given`` the constraints asked about.
     """
 
     result: Constraint
