@@ -9,7 +9,8 @@ together as one :class:`~rules.errors.RuleSetError`. The problems looked for: ba
 (a :class:`~rules.errors.SourceError`, raised alone), unknown keys (the allowed ones
 listed), missing or ill-typed parts, duplicate rule names, unknown functions (listed
 under ``functions:`` or called), wrong argument counts, variables used but bound by no
-pattern, fact variables (``as: ?f``) used as values, unknown fact types or fields when
+pattern, functions called but not listed (when ``functions:`` lists them; the generic
+ones need no listing), fact variables (``as: ?f``) used as values, unknown fact types or fields when
 ``facts:`` declares them, literals of the wrong type (in expressions, and against a
 typed ``facts:`` declaration), bad expressions (the column inside the expression), and
 bad ``extends``/``replace``/``drop`` targets, including ``extends`` cycles.
@@ -28,7 +29,7 @@ from typing import Any
 from rules import expressions as ex
 from rules.catalog import locate
 from rules.errors import ExpressionError, RuleError, RuleSetError, SourceError
-from rules.functions import FunctionRegistry
+from rules.functions import FunctionRegistry, generic_functions
 from rules.model import FIELD_TYPES, Action, Assert, Condition, Modify, Pattern, Retract, Rule, RuleSet, Term, Test
 from rules.model import is_of_type
 from rules.yaml_source import Mark, MarkedDict, MarkedList, load_yaml, mark_of
@@ -42,6 +43,7 @@ _SET_KEYS = ("name", "description", "extends", "functions", "facts", "rules", "r
 _RULE_KEYS = ("name", "description", "salience", "when", "then")
 _RESERVED_TYPES = ("test", "not", "as")
 _SCALARS = (str, int, float, bool, type(None))
+_GENERIC = frozenset(generic_functions())
 _FLOW_HINT = "(inside {...} write a variable in quotes, \"?x\": YAML reads a bare ?x there as a key)"
 
 
@@ -108,6 +110,7 @@ class _Loader:
         self.rule_name: str | None = None
         self.replaced: dict[str, Mark | None] = {}
         self.lenient = False
+        self.callable: set[str] | None = None  # with functions: given, the ones rules may call
 
     # -- reporting ------------------------------------------------------------
 
@@ -149,6 +152,8 @@ class _Loader:
         self.facts(data)
         functions = list(base.functions) if base is not None else []
         functions += [f for f in self.functions(data) if f not in functions]
+        if "functions" in data or (base is not None and base.functions):
+            self.callable = set(functions) | _GENERIC
         if "rules" not in data and "extends" not in data:
             self.problem(data.mark, "expected a rules: list, got none")
         own = self.rules(data, "rules")
@@ -551,6 +556,11 @@ class _Loader:
         problems = ex.check(node, self.registry, ex.variables(node) if self.lenient else values | set(facts))
         for column, message in problems:
             self.problem(self._shift(mark, offset + column - 1), message)
+        if self.callable is not None:
+            for call in ex.walk(node):
+                if isinstance(call, ex.Call) and call.name in self.registry and call.name not in self.callable:
+                    problems.append((call.column, f"function {call.name!r} is called but not listed under functions:"))
+                    self.problem(self._shift(mark, offset + call.column - 1), problems[-1][1])
         misused = [n for n in ex.walk(node) if isinstance(n, ex.Var) and n.name in facts]
         for var in misused:
             self.problem(self._shift(mark, offset + var.column - 1), f"?{var.name} names a fact (as:), not a value")

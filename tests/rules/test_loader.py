@@ -321,6 +321,13 @@ class TestRuleProblems:
             "r.yaml:13:31: rule 'r': fact type 'd' has no field 'y' (fields: x)",
         ]
 
+    def test_function_not_listed(self):
+        """With functions: given, a registered function the set calls must be listed (generic ones need not)."""
+        text = rule_with('- a: {x: "?x"}\n- test: "parallel(?x, ?x) and sqrt(?x) > 1"\n', "- assert: {b: {y: 1}}\n", "functions: []\n")
+        assert problems(text) == ["r.yaml:9:16: rule 'r': function 'parallel' is called but not listed under functions:"]
+        without = rule_with('- a: {x: "?x"}\n- test: "parallel(?x, ?x)"\n', "- assert: {b: {y: 1}}\n")
+        assert load(without).functions == ()
+
     def test_rule_shape_problems(self):
         """Unknown keys (allowed ones listed), salience type, description, empty when/then."""
         text = textwrap.dedent(
