@@ -34,9 +34,8 @@ import heapq
 import io
 import math
 import xml.etree.ElementTree as ET
-from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import networkx as nx
 import numpy as np

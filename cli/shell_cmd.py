@@ -1,0 +1,395 @@
+"""``kr shell``: an interactive session over one knowledge base (the paper's on-line, task-level debugging).
+
+- :class:`Session` -- a :class:`cmd.Cmd` whose commands ask and change one loaded
+  knowledge base: ``load``, ``show``, ``query``, ``find``, ``dof``, ``groups``, ``tree``,
+  ``do``, ``run``, ``tasks``, ``save``, ``help``, ``quit``. State persists between
+  commands: a done task changes the knowledge base, a refused one changes nothing and
+  says why. A bad command prints ``error: ...`` and the session goes on.
+- :func:`parse_task` -- one task written in the file format's YAML flow syntax, checked
+  by the assembly loader exactly as a task in a file is.
+- :class:`ShellError` -- a command line the session cannot understand.
+
+The commands call the same knowledge-base functions, and the same formatting helpers,
+as ``kr show``, ``kr dof``, ``kr run`` and the rest; only the file is loaded once.
+"""
+
+from __future__ import annotations
+
+import cmd
+import re
+import shlex
+from dataclasses import replace
+from typing import Any
+
+import click
+
+from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput, main
+from cli.common import open_kb, show_value
+from cli.dof_cmds import DEFAULT_TREE_DEPTH, _explain, describe
+from cli.kb_cmds import _frame_or_error, _kind_chain, _slot_rows, _where
+from cli.run_cmd import _task_text
+from kr.assembly_file import Task, parse_assembly
+from kr.assembly_writer import dump_assembly, write_assembly
+from kr.contact_tree import contact_tree, render_tree
+from kr.cooperative import cooperative_order
+from kr.drivers import Outcome, describe_motion, run_task
+from kr.errors import LoadError, Problem
+from kr.groups import attached_group
+from kr.kb import KnowledgeBase
+
+__all__ = ["shell", "Session", "ShellError", "parse_task", "TASK_PLACE"]
+
+#: How a task typed at the prompt is named in messages about it: ``<task>:1:COL``.
+TASK_PLACE = "<task>"
+_STATE = "<state>"
+_ITEM = "- "
+
+
+class ShellError(Exception):
+    """Raised for a command line the session cannot understand (its message is one line)."""
+
+
+# ---------------------------------------------------------------------- a typed task
+
+
+def _task_problem(problem: Problem, task_line: int, width: int) -> Problem:
+    """A loader problem placed in the typed task (``<task>:1:COL``) when it is there."""
+    line, column, message = getattr(problem.mark, "line", None), getattr(problem.mark, "column", None), problem.message
+    if problem.mark is None:  # a YAML syntax error carries its place in the message
+        m = re.match(rf"{re.escape(_STATE)}:(\d+):(\d+): (.*)", message, flags=re.S)
+        if m:
+            line, column, message = int(m[1]), int(m[2]), m[3]
+    if line is None or line < task_line:
+        return problem
+    column = column - len(_ITEM) if line == task_line and column is not None else width + 1
+    return Problem(f"{TASK_PLACE}:1:{max(column, 1)}", message)
+
+
+def parse_task(kb: KnowledgeBase, text: str) -> Task:
+    """The one task ``text`` (YAML flow syntax: ``move: {object: B2, by: {xyz: [5, 0, 0]}}``).
+
+    It is appended as ``tasks:`` to the current state written as an assembly file and read
+    by the loader, so it is checked exactly as a task in a file (names, keys, numbers).
+
+    Raises
+    ------
+    LoadError
+        Every problem found, placed ``<task>:1:COL``.
+    """
+    text = text.strip()
+    if text.startswith(_ITEM):
+        text = text[len(_ITEM):].lstrip()
+    if not text:
+        raise ShellError("expected a task, e.g. 'do move: {object: B2, by: {xyz: [5, 0, 0]}}'")
+    state = dump_assembly(replace(kb.to_model(), tasks=())).rstrip("\n")
+    task_line = state.count("\n") + 3  # the state's lines, then 'tasks:', then the task
+    try:
+        model = parse_assembly(f"{state}\ntasks:\n{_ITEM}{text}\n", _STATE)
+    except LoadError as err:
+        raise LoadError([_task_problem(p, task_line, len(text)) for p in err.problems]) from err
+    if len(model.tasks) != 1:
+        raise ShellError(f"expected one task, got {len(model.tasks)}")
+    return model.tasks[0]
+
+
+# ---------------------------------------------------------------------- the session
+
+
+def _options(words: list[str], flags: tuple[str, ...] = (), valued: tuple[str, ...] = (),
+             repeated: tuple[str, ...] = ()) -> tuple[list[str], dict[str, Any]]:
+    """Positional words and options (``--flag``, ``--name VALUE``, ``--name=VALUE``) of one command."""
+    positional: list[str] = []
+    options: dict[str, Any] = {name: [] for name in repeated}
+    known = ", ".join((*flags, *valued, *repeated)) or "none"
+    i = 0
+    while i < len(words):
+        word = words[i]
+        i += 1
+        if not word.startswith("--"):
+            positional.append(word)
+            continue
+        name, eq, value = word.partition("=")
+        if name in flags and not eq:
+            options[name] = True
+            continue
+        if name not in valued and name not in repeated:
+            raise ShellError(f"unknown option {name!r} (options here: {known})")
+        if not eq:
+            if i == len(words):
+                raise ShellError(f"option {name} needs a value")
+            value, i = words[i], i + 1
+        if name in repeated:
+            options[name].append(value)
+        else:
+            options[name] = value
+    return positional, options
+
+
+class Session(cmd.Cmd):
+    """One knowledge base, asked and changed command by command.
+
+    ``interactive`` sessions prompt and greet; otherwise commands are read from standard
+    input one a line, with nothing echoed but their answers. ``status`` is what the
+    session ends with: 2 if a command was bad input, else 1 if a task was refused, else 0.
+    """
+
+    def __init__(self, kb: KnowledgeBase | None = None, interactive: bool = True) -> None:
+        super().__init__()
+        self.kb = kb
+        self.next_task = 0  # the first of the file's tasks not yet done
+        self.typed = 0  # tasks typed with 'do' so far: they are numbered apart from the file's
+        self.status = 0
+        self.interactive = interactive
+        self.use_rawinput = interactive
+        self.prompt = "kr> " if interactive else ""
+        if interactive:
+            loaded = f"{kb.model.file} loaded ({kb.model.name!r}). " if kb is not None else ""
+            self.intro = f"kr shell: {loaded}'help' lists the commands, 'quit' ends."
+
+    # -------------------------------------------------------------- plumbing
+    def onecmd(self, line: str) -> bool:
+        """Run one command; any error is printed as ``error:`` lines and the session goes on."""
+        try:
+            return bool(super().onecmd(line))
+        except ShellError as err:
+            self._errors([str(err)])
+        except click.ClickException as err:
+            self._errors([err.format_message()])
+        except INPUT_ERRORS as err:
+            self._errors(BadInput(err).lines)
+        except Exception as err:  # a bug must not end the user's session either
+            self._errors([f"internal error: {type(err).__name__}: {err}"])
+        return False
+
+    def _errors(self, lines: list[str]) -> None:
+        self.status = BAD_INPUT
+        for line in lines:
+            click.echo(f"error: {line}", err=True)
+
+    def emptyline(self) -> bool:
+        return False  # not cmd's default of repeating the last command: that could redo a move
+
+    def default(self, line: str) -> bool:
+        if line.lstrip().startswith("#"):
+            return False  # a comment, for scripts
+        raise ShellError(f"unknown command {line.split()[0]!r} ('help' lists the commands)")
+
+    def _kb(self) -> KnowledgeBase:
+        if self.kb is None:
+            raise ShellError("no knowledge base loaded (load FILE)")
+        return self.kb
+
+    @staticmethod
+    def _words(arg: str) -> list[str]:
+        try:
+            return shlex.split(arg)
+        except ValueError as err:
+            raise ShellError(f"cannot split the command line: {err}") from err
+
+    @staticmethod
+    def _count(words: list[str], command: str, low: int, high: int | None, usage: str) -> None:
+        if len(words) < low or (high is not None and len(words) > high):
+            raise ShellError(f"usage: {command} {usage}")
+
+    # -------------------------------------------------------------- loading and saving
+    def do_load(self, arg: str) -> None:
+        """load FILE [--rules NAME|PATH] -- read an assembly file; it replaces the session's knowledge base."""
+        words, options = _options(self._words(arg), valued=("--rules",))
+        self._count(words, "load", 1, 1, "FILE [--rules NAME|PATH]")
+        self.kb = open_kb(words[0], options.get("--rules", "default"))
+        self.next_task = self.typed = 0
+        click.echo(f"{words[0]}: assembly {self.kb.model.name!r}, {len(self.kb.objects())} objects, "
+                   f"{len(self.kb.relations())} relations, {len(self.kb.model.tasks)} tasks")
+
+    def do_save(self, arg: str) -> None:
+        """save OUT.yaml -- write the knowledge base as an assembly file (with the file's tasks not yet run)."""
+        words = self._words(arg)
+        self._count(words, "save", 1, 1, "OUT.yaml")
+        kb = self._kb()
+        write_assembly(replace(kb.to_model(), tasks=kb.model.tasks[self.next_task:]), words[0])
+        click.echo(f"saved {words[0]}")
+
+    # -------------------------------------------------------------- frames
+    def do_show(self, arg: str) -> None:
+        """show [FRAME] -- every frame with its kind; or one frame's slots: value, where it comes from, demons."""
+        words = self._words(arg)
+        self._count(words, "show", 0, 1, "[FRAME]")
+        kb = self._kb()
+        net = kb.net
+        if not words:
+            names = [n for n in net if not net.is_generic(n)]
+            width = max(len(n) for n in names)
+            for name in names:
+                click.echo(f"{name:<{width}}  {_kind_chain(kb, name)}")
+            return
+        frame = words[0]
+        _frame_or_error(kb, frame)
+        click.echo(f"{frame}  ({'generic' if net.is_generic(frame) else 'instance'}; {_kind_chain(kb, frame)})")
+        for row in _slot_rows(kb, frame):
+            values = row["values"]
+            click.echo(f"  {row['slot']}: {', '.join(show_value(v) for v in values) if values else '-'}")
+            click.echo(f"      {row['where']}")
+            for event, names in row["demons"].items():
+                if event != "if_needed":
+                    click.echo(f"      {event}: {', '.join(names)}")
+
+    def do_query(self, arg: str) -> None:
+        """query FRAME SLOT -- one slot's values, running if-needed demons (e.g. query B2 dof)."""
+        words = self._words(arg)
+        self._count(words, "query", 2, 2, "FRAME SLOT")
+        kb = self._kb()
+        _frame_or_error(kb, words[0])
+        for value in kb.net.get(words[0], words[1]):
+            click.echo(show_value(value))
+
+    def do_find(self, arg: str) -> None:
+        """find [--ako KIND] [--where SLOT=VALUE ...] [--generic] -- the frames that match every condition."""
+        words, options = _options(self._words(arg), flags=("--generic",), valued=("--ako",), repeated=("--where",))
+        self._count(words, "find", 0, 0, "[--ako KIND] [--where SLOT=VALUE ...] [--generic]")
+        kb = self._kb()
+        net = kb.net
+        wanted = [_where(c) for c in options["--where"]]
+        kind = options.get("--ako")
+        if kind is not None:
+            _frame_or_error(kb, kind)
+        names = net.frames_of_kind(kind) if kind is not None else net
+        for name in names:
+            if net.is_generic(name) and not options.get("--generic"):
+                continue
+            if all(slot in net.slots(name) and value in net.get(name, slot) for slot, value in wanted):
+                click.echo(name)
+
+    # -------------------------------------------------------------- what bodies can do
+    def do_dof(self, arg: str) -> None:
+        """dof BODY [BODY ...] [--rules NAME|PATH] [--explain] -- the simplified constraint of bodies moving together."""
+        words, options = _options(self._words(arg), flags=("--explain",), valued=("--rules",))
+        self._count(words, "dof", 1, None, "BODY [BODY ...] [--rules NAME|PATH] [--explain]")
+        kb = self._kb()
+        answer = kb.dof(tuple(words), options.get("--rules"))
+        if options.get("--explain"):
+            _explain(kb, answer)
+        click.echo(f"{' + '.join(answer.bodies)}: {describe(answer.result)}")
+        if answer.result.code == "UNRESOLVED":
+            click.echo(f"  rule set {answer.simplification.rules!r} leaves these constraints unreduced:")
+            for c in answer.simplification.remaining:
+                click.echo(f"    {describe(c)}")
+
+    def do_groups(self, arg: str) -> None:
+        """groups BODY -- the attached group of BODY and the cooperative search order."""
+        words = self._words(arg)
+        self._count(words, "groups", 1, 1, "BODY")
+        kb = self._kb()
+        kb.check_body(words[0])
+        graph = kb.contact_graph()
+        (target,) = kb.primitives_of(words[:1])[:1]
+        click.echo(f"attached group of {words[0]}: {', '.join(sorted(attached_group(graph, target)))}")
+        order = cooperative_order(graph, target, kb.primitives_of(kb.stationary()))
+        if not order:
+            click.echo("cooperative order: none (the group is stationary)")
+            return
+        click.echo("cooperative order (tried in this order):")
+        for i, bodies in enumerate(order, 1):
+            click.echo(f"  {i:>3}. ({', '.join(bodies)})")
+
+    def do_tree(self, arg: str) -> None:
+        """tree BODY [--depth N] -- the contact graph from BODY expanded to a tree."""
+        words, options = _options(self._words(arg), valued=("--depth",))
+        self._count(words, "tree", 1, 1, "BODY [--depth N]")
+        depth_text = options.get("--depth", str(DEFAULT_TREE_DEPTH))
+        if not depth_text.isdigit():
+            raise ShellError(f"--depth: expected a whole number of at least 0, got {depth_text!r}")
+        kb = self._kb()
+        kb.check_body(words[0])
+        (target,) = kb.primitives_of(words[:1])[:1]
+        click.echo(render_tree(contact_tree(kb.contact_graph(), target, kb.primitives_of(kb.stationary()),
+                                            int(depth_text))))
+
+    # -------------------------------------------------------------- tasks
+    def _carry_out(self, task: Task, index: int, label: str) -> Outcome:
+        outcome = run_task(self._kb(), task, index)
+        mark = "done   " if outcome.status == "done" else "REFUSED"
+        click.echo(f"[{label}] {mark} {_task_text(task)}")
+        for motion in outcome.motions:
+            click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
+        if outcome.reason:
+            click.echo(f"          {outcome.reason}")
+        if outcome.status == "refused" and self.status == 0:
+            self.status = ANSWERED_NO
+        return outcome
+
+    def do_do(self, arg: str) -> None:
+        """do TASK -- carry out one task written as in a file: do move: {object: B2, by: {xyz: [5, 0, 0]}}
+
+        Also: do establish-against: [B2.bottom, B1.top]; do insert: [S1.shaft, B3.H1];
+        do break: [B2.bottom, B1.top]. A refused task changes nothing and says why.
+        Typed tasks are numbered [do 0], [do 1], ... apart from the file's tasks.
+        """
+        task = parse_task(self._kb(), arg)
+        self._carry_out(task, self.typed, f"do {self.typed}")
+        self.typed += 1
+
+    def do_run(self, arg: str) -> None:
+        """run -- the file's tasks not yet done, in order, stopping at the first refused (run again to retry it)."""
+        self._count(self._words(arg), "run", 0, 0, "")
+        kb = self._kb()
+        tasks = kb.model.tasks
+        if self.next_task >= len(tasks):
+            click.echo(f"{kb.model.file}: no tasks left" if tasks else f"{kb.model.file}: no tasks")
+            return
+        while self.next_task < len(tasks):
+            if self._carry_out(tasks[self.next_task], self.next_task, str(self.next_task)).status != "done":
+                return
+            self.next_task += 1
+
+    def do_tasks(self, arg: str) -> None:
+        """tasks -- the file's tasks, those done marked so, the next one marked '>'."""
+        self._count(self._words(arg), "tasks", 0, 0, "")
+        kb = self._kb()
+        if not kb.model.tasks:
+            click.echo(f"{kb.model.file}: no tasks")
+        for i, task in enumerate(kb.model.tasks):
+            mark = "done" if i < self.next_task else (">" if i == self.next_task else "")
+            click.echo(f"{mark:>4} [{i}] {_task_text(task)}")
+
+    # -------------------------------------------------------------- ending
+    def do_quit(self, arg: str) -> bool:
+        """quit -- end the session (so does end of input)."""
+        return True
+
+    do_exit = do_quit
+
+    def do_EOF(self, arg: str) -> bool:
+        if self.interactive:
+            click.echo("")
+        return True
+
+    def help_EOF(self) -> None:
+        click.echo("end of input (Ctrl-D) ends the session")
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False), required=False)
+@click.option("--rules", "rules", default="default", show_default=True, metavar="NAME|PATH",
+              help="Rule set to simplify with: a shipped name (kr rules list) or a rule file.")
+def shell(file: str | None, rules: str) -> None:
+    """An interactive session over FILE's knowledge base ('help' inside lists the commands).
+
+    Commands: load, show, query, find, dof, groups, tree, do TASK, run, tasks, save, quit.
+    Done tasks change the knowledge base for the commands that follow. When standard
+    input is not a terminal, commands are read from it one a line, without prompts.
+    Exit status: 2 if a command was bad input, else 1 if a task was refused, else 0.
+    """
+    kb = open_kb(file, rules) if file is not None else None
+    stdin = click.get_text_stream("stdin")
+    session = Session(kb, interactive=stdin.isatty())
+    session.stdin = stdin
+    session.stdout = click.get_text_stream("stdout")
+    while True:
+        try:
+            session.cmdloop()
+            break
+        except KeyboardInterrupt:
+            click.echo("^C")
+            session.intro = None
+    if session.status:
+        raise click.exceptions.Exit(session.status)
