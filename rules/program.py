@@ -20,7 +20,7 @@ from typing import Any
 from rules import expressions as ex
 from rules.functions import FunctionRegistry
 from rules.memory import key_function
-from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Test
+from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Term, Test
 from rules.yaml_source import Mark
 
 __all__ = ["Program", "CompiledRule", "Step", "CompiledAction", "AnchorTable", "compile_rule_set"]
@@ -49,7 +49,7 @@ class Step:
     same: tuple[tuple[str, str], ...]
     binds: tuple[tuple[str, str], ...]
     checks: list[Check] = field(default_factory=list)
-    places: dict[int, tuple[Mark | None, str]] = field(default_factory=dict)
+    places: dict[int, tuple[Mark | None, Text]] = field(default_factory=dict)
     fact_key: str = ""
     table: int = -1  # the working-memory index to look in (-1: all facts of the type)
     key: Callable[[dict[str, Any]], tuple[Any, ...]] | None = None  # bindings -> the index key
@@ -74,7 +74,7 @@ class CompiledAction:
     copies: tuple[tuple[str, str], ...]
     computed: tuple[tuple[str, Check], ...]
     mark: Mark | None
-    text: str
+    text: Text
 
 
 @dataclass
@@ -86,7 +86,7 @@ class CompiledRule:
     plans: list[list[Step]]
     negatives: list[Step]
     final_checks: list[Check]
-    final_places: dict[int, tuple[Mark | None, str]]
+    final_places: dict[int, tuple[Mark | None, Text]]
     actions: list[CompiledAction]
     fact_keys: tuple[str, ...] = ()
 
@@ -138,6 +138,20 @@ class Program:
         return self.rule_set.name
 
 
+class Text:
+    """A prefix and a rule part, written out only when an error message needs them (not at compile time)."""
+
+    __slots__ = ("prefix", "part")
+
+    def __init__(self, prefix: str, part: Any) -> None:
+        self.prefix = prefix
+        self.part = part
+
+    def __str__(self) -> str:
+        part = self.part
+        return self.prefix + (part.text() if isinstance(part, Term) else str(part))
+
+
 def fact_key(position: int) -> str:
     """Where the fact matched by pattern ``position`` is kept in the bindings (not a variable name)."""
     return f"#{position}"
@@ -157,7 +171,7 @@ def _compiled(node: ex.Node, registry: FunctionRegistry, cache: dict[int, Check]
 
 def _step(
     pattern: Pattern, position: int, bound: set[str], registry: FunctionRegistry, cache: dict[int, Check]
-) -> tuple[Step, list[tuple[set[str], Check, Mark | None, str]]]:
+) -> tuple[Step, list[tuple[set[str], Check, Mark | None, Text]]]:
     """A step for ``pattern`` given the variables bound before it; also its expression terms."""
     keyed: dict[str, tuple[bool, Any]] = {}
     consts: list[tuple[str, Any]] = []
@@ -182,7 +196,7 @@ def _step(
             check = cache.get(key)
             if check is None:
                 check = cache[key] = _field_check(fact_key(position), name, _compiled(term.node, registry, cache))
-            exprs.append((ex.variables(term.node), check, term.mark, f"{name}: {term.text()}"))
+            exprs.append((ex.variables(term.node), check, term.mark, Text(f"{name}: ", term)))
     fields = tuple(sorted(keyed))
     step = Step(
         pattern.type,
@@ -197,10 +211,11 @@ def _step(
     return step, exprs
 
 
-def _plan(rule: Rule, order: list[int], registry: FunctionRegistry, cache: dict[int, Check]) -> tuple[list[Step], list[Any]]:
-    patterns = rule.patterns
-    pending: list[tuple[set[str], Check, Mark | None, str]] = [
-        (ex.variables(t.node), _compiled(t.node, registry, cache), t.mark, f"test: {t}")
+def _plan(
+    rule: Rule, patterns: tuple[Pattern, ...], order: list[int], registry: FunctionRegistry, cache: dict[int, Check]
+) -> tuple[list[Step], list[Any]]:
+    pending: list[tuple[set[str], Check, Mark | None, Text]] = [
+        (ex.variables(t.node), _compiled(t.node, registry, cache), t.mark, Text("test: ", t))
         for t in rule.conditions
         if isinstance(t, Test)
     ]
@@ -222,7 +237,7 @@ def _actions(rule: Rule, registry: FunctionRegistry, schema: dict[str, tuple[str
     actions = []
     for action in rule.actions:
         if isinstance(action, Retract):
-            actions.append(CompiledAction("retract", action.bindings, {}, (), (), action.mark, str(action)))
+            actions.append(CompiledAction("retract", action.bindings, {}, (), (), action.mark, Text("", action)))
             continue
         declared = schema.get(action.type) if isinstance(action, Assert) else None
         consts: dict[str, Any] = dict.fromkeys(declared) if declared is not None else {}
@@ -237,7 +252,7 @@ def _actions(rule: Rule, registry: FunctionRegistry, schema: dict[str, tuple[str
                 computed.append((name, ex.compile_node(term.node, registry)))
         target = action.type if isinstance(action, Assert) else action.binding
         kind = "assert" if isinstance(action, Assert) else "modify"
-        actions.append(CompiledAction(kind, target, consts, tuple(copies), tuple(computed), action.mark, str(action)))
+        actions.append(CompiledAction(kind, target, consts, tuple(copies), tuple(computed), action.mark, Text("", action)))
     return actions
 
 
@@ -265,16 +280,17 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
     indexes: dict[tuple[str, tuple[str, ...]], int] = {}
     negative_types: dict[str, list[CompiledRule]] = {}
     for rank, rule in enumerate(rule_set.rules):
-        count = len(rule.patterns)
+        patterns = rule.patterns
+        count = len(patterns)
         plans = []
         leftover: list[Any] = []
         cache: dict[int, Check] = {}
         for k in range(count):
-            steps, leftover = _plan(rule, [k] + [i for i in range(count) if i != k], registry, cache)
+            steps, leftover = _plan(rule, patterns, [k] + [i for i in range(count) if i != k], registry, cache)
             plans.append(steps)
         if count == 0:
-            _, leftover = _plan(rule, [], registry, cache)
-        bound = {term.value for p in rule.patterns for _, term in p.fields if term.kind == "var"}
+            _, leftover = _plan(rule, patterns, [], registry, cache)
+        bound = {term.value for p in patterns for _, term in p.fields if term.kind == "var"}
         negatives = []
         for condition in rule.conditions:
             if isinstance(condition, Pattern) and condition.negated:
