@@ -34,7 +34,7 @@ import numpy as np
 
 from kr.errors import LoadError, Problem, UnknownNameError
 from kr.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
-from kr.geometry import check_transform, transform_from_axis_angle_point, transform_from_xyz_rpy
+from kr.geometry import check_transform, transform_from_axis_angle_point, transform_from_xyz_rpy, unit_direction
 from kr.relation_check import check_relation
 from kr.tolerance import DEFAULT, Tolerance, unit
 from rules.errors import SourceError
@@ -574,7 +574,7 @@ class _Parser:
             self.problem(mark, f"expected feature {ref} to be a mapping, got {_got(value)}")
             return None
         kind = value.get("kind")
-        if kind not in _FEATURE_KEYS:
+        if not isinstance(kind, str) or kind not in _FEATURE_KEYS:
             self.problem(mark_of(value, "kind") if "kind" in value else mark,
                          f"expected kind 'face', 'hole' or 'shaft' for feature {ref}, got {_got(kind)}")
             return None
@@ -589,7 +589,7 @@ class _Parser:
         if at is None or axis is None or ("xdir" in spec and xdir is None):
             return None
         try:
-            unit(axis, self.tol)
+            unit_direction(axis, self.tol)
         except ValueError as err:
             self.problem(mark_of(spec, axis_key), f"{axis_key} of {ref}: {err}")
             return None
@@ -943,7 +943,7 @@ class _Parser:
         if axis is None or angle is None or about is None or xyz is None:
             return None
         try:
-            unit(axis, self.tol)
+            unit_direction(axis, self.tol)
         except ValueError as err:
             self.problem(mark_of(rot, "axis"), f"the rotation axis: {err}")
             return None
@@ -965,7 +965,7 @@ def motion_from_rotation(axis: Any, angle: float, about: Any = (0.0, 0.0, 0.0),
     ValueError
         For a zero axis.
     """
-    return transform_from_axis_angle_point(unit(axis), float(np.radians(angle)), about, xyz)
+    return transform_from_axis_angle_point(unit_direction(axis), float(np.radians(angle)), about, xyz)
 
 
 def matrix_from_written(written: Mapping[str, Any]) -> np.ndarray:

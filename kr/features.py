@@ -21,8 +21,8 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.geometry import concat, transform_from
-from kr.tolerance import DEFAULT, Tolerance, is_parallel, is_perpendicular, unit
+from kr.geometry import concat, transform_from, unit_direction
+from kr.tolerance import DEFAULT, Tolerance, is_parallel, is_perpendicular
 
 __all__ = [
     "FEATURE_KINDS",
@@ -132,11 +132,11 @@ def feature_frame(
     ValueError
         For a zero vector, or an ``xdir`` not at right angles to ``axis``.
     """
-    z = unit(axis, tol)
+    z = unit_direction(axis, tol)
     if xdir is None:
         x0 = np.array([0.0, 1.0, 0.0]) if is_parallel(z, (1.0, 0.0, 0.0), tol) else np.array([1.0, 0.0, 0.0])
     else:
-        x0 = unit(xdir, tol)
+        x0 = unit_direction(xdir, tol)
         if not is_perpendicular(x0, z, tol):
             raise ValueError(f"expected xdir at right angles to the axis {z.tolist()!r}, got {x0.tolist()!r}")
     # Through cross products rather than subtracting the projection: exact to rounding

@@ -4,6 +4,7 @@ Glossary: ``A2B`` maps coordinates in frame A to frame B (``body2world``,
 ``feature2body``); ``R`` a 3x3 rotation; ``rpy`` roll, pitch, yaw in radians (URDF:
 R = Rz(yaw) Ry(pitch) Rx(roll)); ``axis`` a unit vector; ``angle`` radians.
 
+- :func:`unit_direction` -- a direction normalised without overflow, refusing zero.
 - :func:`matrix_from_rpy`, :func:`rpy_from_matrix` -- rotations and URDF angles.
 - :func:`matrix_from_axis_angle`, :func:`axis_angle_from_matrix` -- rotations and their
   axis and angle, stable near 0 and 180 degrees.
@@ -24,10 +25,11 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.tolerance import DEFAULT, Tolerance
+from kr.tolerance import DEFAULT, Tolerance, unit
 
 __all__ = [
     "IDENTITY",
+    "unit_direction",
     "matrix_from_rpy",
     "rpy_from_matrix",
     "matrix_from_axis_angle",
@@ -54,6 +56,24 @@ def _vec3(v: ArrayLike, what: str) -> np.ndarray:
     if arr.shape != (3,):
         raise ValueError(f"expected {what} of 3 numbers, got shape {arr.shape}")
     return arr
+
+
+def unit_direction(v: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
+    """``v`` scaled to length 1, also when its length overflows (components near 1e308).
+
+    Raises
+    ------
+    ValueError
+        For a vector that is not 3 finite numbers, or no longer than ``tol.linear``.
+    """
+    arr = _vec3(v, "a direction")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"expected a direction of finite numbers, got {arr.tolist()!r}")
+    with np.errstate(over="ignore"):
+        norm = float(np.linalg.norm(arr))
+    if not np.isfinite(norm):
+        arr = arr / float(np.max(np.abs(arr)))
+    return unit(arr, tol)
 
 
 def _cross_matrix(a: np.ndarray) -> np.ndarray:
@@ -160,8 +180,9 @@ def check_transform(m: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
     if last > tol.linear:
         raise ValueError(f"expected last row [0, 0, 0, 1], got {arr[3].tolist()!r}")
     R = arr[:3, :3]
-    off = float(np.max(np.abs(R.T @ R - np.eye(3))))
-    if off > tol.angular:
+    with np.errstate(over="ignore", invalid="ignore"):
+        off = float(np.max(np.abs(R.T @ R - np.eye(3))))
+    if not off <= tol.angular:
         raise ValueError(f"expected an orthonormal rotation part, got one off by {off:.3g} (R^T R - I)")
     det = float(np.linalg.det(R))
     if det < 0.0:

@@ -31,6 +31,7 @@ __all__ = [
     "insertion_depth",
     "check_thread",
     "check_relation",
+    "UNCOMPUTABLE",
 ]
 
 
@@ -69,7 +70,9 @@ def _segment_distances(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
     edge = np.roll(poly, -1, axis=0) - poly
     rel = points[:, None, :] - start[None, :, :]
     length2 = np.einsum("ij,ij->i", edge, edge)
-    t = np.clip(np.einsum("nij,ij->ni", rel, edge) / length2, 0.0, 1.0)
+    along = np.einsum("nij,ij->ni", rel, edge)
+    # A zero-length edge (a degenerate outline) is its start point.
+    t = np.clip(np.divide(along, length2, out=np.zeros_like(along), where=length2 > 0.0), 0.0, 1.0)
     closest = start[None, :, :] + t[:, :, None] * edge[None, :, :]
     return np.linalg.norm(points[:, None, :] - closest, axis=2)
 
@@ -77,7 +80,9 @@ def _segment_distances(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
 def _edge_normals(poly: np.ndarray) -> np.ndarray:
     edge = np.roll(poly, -1, axis=0) - poly
     normals = np.column_stack((edge[:, 1], -edge[:, 0]))
-    return normals / np.linalg.norm(normals, axis=1)[:, None]
+    norms = np.linalg.norm(normals, axis=1)
+    keep = norms > 0.0
+    return normals[keep] / norms[keep][:, None]
 
 
 def _inside(point: np.ndarray, poly: np.ndarray) -> bool:
@@ -89,6 +94,8 @@ def _inside(point: np.ndarray, poly: np.ndarray) -> bool:
 
 def _polygon_separation(p: np.ndarray, q: np.ndarray) -> float:
     axes = np.vstack((_edge_normals(p), _edge_normals(q)))
+    if len(axes) == 0:  # two points
+        return float(np.linalg.norm(p[0] - q[0]))
     pp, qq = p @ axes.T, q @ axes.T
     gaps = np.maximum(qq.min(axis=0) - pp.max(axis=0), pp.min(axis=0) - qq.max(axis=0))
     sep = float(gaps.max())
@@ -122,15 +129,26 @@ def face_separation(a: PlacedFeature, b: PlacedFeature) -> float:
     return _polygon_separation(shape_a, shape_b)
 
 
+#: The one miss of a relation whose numbers overflow (sizes near 1e308, say).
+UNCOMPUTABLE = "cannot be checked: its numbers are too large or too small to compute with"
+
+
+def _computable(*values: object) -> bool:
+    return all(bool(np.all(np.isfinite(v))) for v in values)
+
+
 def check_against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) -> list[str]:
     """The misses of "face ``a`` against face ``b``": coplanar, normals opposite, overlapping."""
     misses = []
-    gap = face_gap(a, b)
+    with np.errstate(all="ignore"):  # an overflow shows as inf or nan, refused just below
+        gap = face_gap(a, b)
+        sep = face_separation(a, b)
+    if not _computable(gap, a.feature2world, b.feature2world) or np.isnan(sep) or sep == np.inf:
+        return [UNCOMPUTABLE]
     if gap > tol.linear:
         misses.append(f"faces are {_num(gap)} apart (must touch)")
     if not is_opposite(a.axis, b.axis, tol):
         misses.append(f"normals {_deg(angle_between(a.axis, -b.axis))} from opposite")
-    sep = face_separation(a, b)
     if sep > tol.linear:
         misses.append(f"faces do not overlap (outlines {_num(sep)} apart in the contact plane)")
     elif sep > -tol.linear:
@@ -172,16 +190,19 @@ def _profile_misses(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -
 def check_fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance = DEFAULT) -> list[str]:
     """The misses of "shaft fits hole": coaxial, pointing in, matching profiles, depth in range."""
     misses = []
+    with np.errstate(all="ignore"):  # an overflow shows as inf or nan, refused just below
+        depth = insertion_depth(shaft, hole)
+        offset = max(
+            distance_point_to_line(shaft.origin, hole.origin, hole.axis),
+            distance_point_to_line(hole.origin, shaft.origin, shaft.axis),
+        )
+    if not _computable(depth, offset, shaft.feature2world, hole.feature2world):
+        return [UNCOMPUTABLE]
     if not is_opposite(shaft.axis, hole.axis, tol):
         misses.append(f"axes {_deg(angle_between(shaft.axis, -hole.axis))} from opposite (the shaft must point into the hole)")
-    offset = max(
-        distance_point_to_line(shaft.origin, hole.origin, hole.axis),
-        distance_point_to_line(hole.origin, shaft.origin, shaft.axis),
-    )
     if offset > tol.linear:
         misses.append(f"axes are {_num(offset)} apart")
     misses.extend(_profile_misses(shaft, hole, tol))
-    depth = insertion_depth(shaft, hole)
     s, h = shaft.feature, hole.feature
     if depth < -tol.linear:
         misses.append(f"the shaft's tip is {_num(-depth)} outside the hole's mouth")

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import copy
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from kr.assembly_file import (
     AssemblyModel,
@@ -386,6 +390,27 @@ def test_all_problems_in_a_file_are_reported_in_file_order():
     ]
 
 
+def test_numbers_too_large_to_compute_with():
+    """A relation whose numbers overflow is refused with that reason; a huge axis is still a direction."""
+    text = (
+        "assembly: t\n"
+        "objects:\n"
+        "  A: {shape: block, size: [10, 10, 10]}\n"
+        "  C: {shape: block, size: [10, 10, 10], pose: {xyz: [1.0e+308, 0, 10]}}\n"
+        "  D:\n"
+        "    shape: block\n"
+        "    size: [1, 1, 1]\n"
+        "    features:\n"
+        "      s: {kind: shaft, at: [0, 0, 0], axis: [1.0e+308, 1.0e+308, 0], radius: 1, length: 1}\n"
+        "relations:\n"
+        "  - against: [C.bottom, A.top]\n"
+    )
+    assert problems(text) == [
+        "f.yaml:11:5: C.bottom against A.top: cannot be checked: its numbers are too large or too small to compute with"]
+    model = parse_assembly(text.split("relations:")[0])
+    assert np.allclose(model.feature("D.s").axis, [np.sqrt(0.5), np.sqrt(0.5), 0])
+
+
 def test_no_cascade_from_a_wrong_object_or_feature():
     """A relation naming an object or feature already reported wrong is not a second problem."""
     text = (
@@ -647,3 +672,50 @@ class TestModel:
         assert parse_assembly(TOUR) == parse_assembly(TOUR, "other.yaml")
         assert parse_assembly(TOUR) != parse_assembly(TOUR.replace("[50, 0, 15]", "[50, 0, 16]").replace(
             "  - fit: [S1.shaft, B3.H1]\n", "").replace("  - insert: [S1.shaft, B3.H1]\n", ""))
+
+
+# -- robustness: whatever a file holds, the loader answers with a model or a LoadError --
+
+junk = st.one_of(
+    st.none(), st.booleans(), st.integers(-3, 3), st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from(["", "x", "A.top", "B1.top", "S1.shaft", "B3.H1", "block", "hole", "1e-3"]),
+    st.lists(st.integers(-2, 2), max_size=5), st.lists(st.lists(st.integers(0, 1), max_size=4), max_size=4),
+    st.dictionaries(st.sampled_from(["xyz", "rpy", "kind", "shape", "at", "radius", "x"]), st.integers(0, 2),
+                    max_size=3),
+)
+
+
+def _paths(node, path=()):
+    yield path
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from _paths(v, path + (k,))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _paths(v, path + (i,))
+
+
+_TOUR_DATA = yaml.safe_load(TOUR)
+_TOUR_PATHS = [p for p in _paths(_TOUR_DATA) if p]
+
+
+@settings(max_examples=60)
+@given(st.lists(st.tuples(st.sampled_from(_TOUR_PATHS), junk), min_size=1, max_size=3))
+def test_any_damage_gives_a_model_or_a_load_error(damage):
+    """Values replaced by junk anywhere in the tour: a model, or a LoadError whose every line has a place."""
+    data = copy.deepcopy(_TOUR_DATA)
+    for path, value in damage:
+        node = data
+        try:
+            for key in path[:-1]:
+                node = node[key]
+            node[path[-1]] = value
+        except (KeyError, IndexError, TypeError):
+            continue
+    text = yaml.safe_dump(data, sort_keys=False)
+    try:
+        parse_assembly(text, "d.yaml")
+    except LoadError as err:
+        assert err.problems
+        for line in str(err).splitlines():
+            assert line.startswith("d.yaml"), line

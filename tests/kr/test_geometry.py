@@ -23,6 +23,7 @@ from kr.geometry import (
     transform_from_xyz_rpy,
     transform_directions,
     transform_points,
+    unit_direction,
 )
 from kr.tolerance import Tolerance
 
@@ -105,6 +106,27 @@ class TestRpy:
         """rpy needs exactly three numbers."""
         with pytest.raises(ValueError, match=r"expected rpy of 3 numbers, got shape \(2,\)"):
             matrix_from_rpy([0, 1])
+
+
+class TestUnitDirection:
+    """Directions normalised without overflow."""
+
+    def test_normalises(self):
+        """Any finite non-zero vector, huge components too."""
+        assert np.allclose(unit_direction([0, 3, 4]), [0, 0.6, 0.8])
+        with np.errstate(over="raise", invalid="raise"):
+            assert np.allclose(unit_direction([1e308, 1e308, 0]), [np.sqrt(0.5), np.sqrt(0.5), 0])
+
+    @pytest.mark.parametrize("v, message", [
+        ([0, 0, 0], r"expected a non-zero vector, got \[0.0, 0.0, 0.0\]"),
+        ([1e-7, 0, 0], r"expected a non-zero vector"),
+        ([np.inf, 0, 0], r"expected a direction of finite numbers, got \[inf, 0.0, 0.0\]"),
+        ([1, 2], r"expected a direction of 3 numbers, got shape \(2,\)"),
+    ], ids=["zero", "tiny", "inf", "short"])
+    def test_refuses(self, v, message):
+        """Zero (within the linear tolerance), non-finite and wrong-length vectors are errors."""
+        with pytest.raises(ValueError, match=message):
+            unit_direction(v)
 
 
 class TestAxisAngle:

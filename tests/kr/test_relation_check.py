@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from kr.features import Feature, block_features, cylinder_features, feature_frame, place
 from kr.geometry import transform_from_xyz_rpy
 from kr.relation_check import (
+    UNCOMPUTABLE,
     check_against,
     check_fit,
     check_relation,
@@ -186,3 +187,26 @@ class TestThreadAndDispatch:
         assert check_relation("thread", shaft(), hole()) == ["expected a positive pitch, got 0.0"]
         with pytest.raises(ValueError, match=r"expected a relation kind among 'against', 'fit', 'thread', got 'attached'"):
             check_relation("attached", shaft(), hole())
+
+
+class TestOverflow:
+    """Numbers too large to compute with are one clear miss, never a silent pass."""
+
+    def test_against_far_away(self):
+        """A face at 1e308 overflows: the relation cannot be checked."""
+        assert check_against(bottom(at=(1e308, 0, 10)), top()) == [UNCOMPUTABLE]
+        assert check_against(bottom(at=(-1e308, 0, 10)), top(at=(1e308, 0, 0))) == [UNCOMPUTABLE]
+
+    def test_fit_far_away(self):
+        """A shaft at 1e308 overflows likewise."""
+        assert check_fit(shaft(tip=(1e308, 1e308, -3)), hole(at=(-1e308, 0, 0))) == [UNCOMPUTABLE]
+
+    def test_degenerate_outline(self):
+        """A face too small to have an area against a face is compared as a point, without nan."""
+        dot = place(Feature("P", "F", "face", feature_frame((0, 0, 5), (0, 0, -1)), extent=(1e-300, 1e-300)),
+                    np.eye(4))
+        far = place(Feature("P", "F", "face", feature_frame((20, 0, 5), (0, 0, -1)), extent=(1e-300, 1e-300)),
+                    np.eye(4))
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            assert face_separation(far, dot) == pytest.approx(20.0)
+            assert face_separation(top(), far) == pytest.approx(15.0)
