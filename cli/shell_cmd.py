@@ -24,7 +24,7 @@ from typing import Any
 import click
 
 from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput, main
-from cli.common import open_kb, show_value
+from cli.common import RULES_OPTION, open_kb, show_value
 from cli.dof_cmds import DEFAULT_TREE_DEPTH, _explain, describe
 from cli.kb_cmds import _frame_or_error, _kind_chain, _slot_rows, _where
 from cli.run_cmd import _task_text
@@ -165,6 +165,10 @@ class Session(cmd.Cmd):
         self.status = BAD_INPUT
         for line in lines:
             click.echo(f"error: {line}", err=True)
+
+    def completedefault(self, text: str, line: str, begidx: int, endidx: int) -> list[str]:
+        """Tab completes frame names (bodies, features, relations) after any command."""
+        return [] if self.kb is None else [n for n in self.kb.net if n.startswith(text)]
 
     def emptyline(self) -> bool:
         return False  # not cmd's default of repeating the last command: that could redo a move
@@ -369,8 +373,7 @@ class Session(cmd.Cmd):
 
 @main.command()
 @click.argument("file", type=click.Path(dir_okay=False), required=False)
-@click.option("--rules", "rules", default="default", show_default=True, metavar="NAME|PATH",
-              help="Rule set to simplify with: a shipped name (kr rules list) or a rule file.")
+@RULES_OPTION
 def shell(file: str | None, rules: str) -> None:
     """An interactive session over FILE's knowledge base ('help' inside lists the commands).
 

@@ -247,3 +247,8 @@ class TestInteractive:
         for name in ("load", "show", "query", "find", "dof", "groups", "tree", "do", "run", "save", "quit"):
             assert f" {name} " in f" {result.stdout.replace(chr(10), ' ')} "
         assert "do TASK -- carry out one task written as in a file" in result.stdout
+
+    def test_completion_of_frame_names(self):
+        s = Session(KnowledgeBase.load(FIG05), interactive=True)
+        assert s.completedefault("B2.b", "dof B2.b", 4, 8) == ["B2.back", "B2.bottom"]
+        assert Session(None, interactive=True).completedefault("B", "dof B", 4, 5) == []
