@@ -6,6 +6,8 @@ import textwrap
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from rules.errors import RuleSetError, SourceError, UnknownRuleSetError
 from rules.functions import FunctionRegistry, generic_functions
@@ -568,3 +570,87 @@ def test_test_condition_kept():
     rule_set = load(rule_with('- a: {x: "?x"}\n- test: ?x > 1\n', "- assert: {b: {y: 1}}\n"))
     test = rule_set.rules[0].conditions[1]
     assert isinstance(test, model.Test) and str(test) == "?x > 1" and str(test.mark) == "r.yaml:8:15"
+
+
+PLAIN = st.recursive(
+    st.none() | st.booleans() | st.integers(-3, 3) | st.floats(allow_nan=False, width=16)
+    | st.sampled_from(["?x", "?f1", "= ?x + 1", "= nope(", "TPR", "a", "test", "not", "as", "", "?"]),
+    lambda children: st.lists(children, max_size=3) | st.dictionaries(
+        st.sampled_from(["name", "description", "when", "then", "a", "b", "x", "test", "not", "as", "assert",
+                         "retract", "modify", "?f1", "salience", "facts", "rules", "extends", "drop", "replace"]),
+        children,
+        max_size=4,
+    ),
+    max_leaves=12,
+)
+
+
+def _paths(data, prefix=()):
+    yield prefix
+    if isinstance(data, dict):
+        for key, value in data.items():
+            yield from _paths(value, (*prefix, key))
+    elif isinstance(data, list):
+        for index, value in enumerate(data):
+            yield from _paths(value, (*prefix, index))
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.data())
+def test_mutated_files_only_raise_rule_errors(data):
+    """A good file with any part replaced by junk loads or raises a RuleError, never anything else."""
+    import yaml
+
+    from rules.errors import RuleError
+
+    document = yaml.safe_load(GOOD)
+    paths = list(_paths(document))[1:]
+    for _ in range(data.draw(st.integers(1, 3))):
+        path = data.draw(st.sampled_from(paths))
+        target = document
+        try:
+            for step in path[:-1]:
+                target = target[step]
+            target[path[-1]] = data.draw(PLAIN)
+        except (KeyError, IndexError, TypeError):
+            continue
+    text = yaml.safe_dump(document, sort_keys=False)
+    try:
+        load_rule_set_text(text, "m.yaml", functions())
+    except RuleError as err:
+        assert str(err)
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.data())
+def test_mutated_files_that_load_also_run(data):
+    """A mutated file that loads compiles and runs over some facts, failing only with a RuleError."""
+    import yaml
+
+    from rules import Engine, compile_rule_set
+    from rules.errors import RuleError
+
+    document = yaml.safe_load(GOOD)
+    document.pop("facts")
+    paths = [p for p in _paths(document) if p[:1] == ("rules",)][1:]
+    for _ in range(data.draw(st.integers(1, 3))):
+        path = data.draw(st.sampled_from(paths))
+        target = document
+        try:
+            for step in path[:-1]:
+                target = target[step]
+            target[path[-1]] = data.draw(PLAIN)
+        except (KeyError, IndexError, TypeError):
+            continue
+    try:
+        rule_set = load_rule_set_text(yaml.safe_dump(document, sort_keys=False), "m.yaml", functions())
+    except RuleError:
+        return
+    engine = Engine(compile_rule_set(rule_set, functions()), max_firings=200)
+    try:
+        for fact in data.draw(st.lists(st.tuples(st.sampled_from(["constraint", "note", "a", "b"]), PLAIN), max_size=6)):
+            fields = fact[1] if isinstance(fact[1], dict) else {"body": fact[1], "code": "TPR", "cv": fact[1]}
+            engine.assert_fact(fact[0], {str(k): v for k, v in fields.items()})
+        engine.run()
+    except RuleError as err:
+        assert str(err)
