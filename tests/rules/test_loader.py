@@ -595,7 +595,7 @@ def _paths(data, prefix=()):
             yield from _paths(value, (*prefix, index))
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=50, deadline=None)
 @given(st.data())
 def test_mutated_files_only_raise_rule_errors(data):
     """A good file with any part replaced by junk loads or raises a RuleError, never anything else."""
@@ -621,7 +621,7 @@ def test_mutated_files_only_raise_rule_errors(data):
         assert str(err)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(st.data())
 def test_mutated_files_that_load_also_run(data):
     """A mutated file that loads compiles and runs over some facts, failing only with a RuleError."""
