@@ -12,6 +12,9 @@ from pathlib import Path
 import networkx as nx
 import numpy as np
 import pytest
+import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from frames import from_json, to_data
 from kr.assembly_file import parse_assembly
@@ -26,9 +29,10 @@ from kr.export import (
     network_graph,
     urdf_text,
 )
-from kr.geometry import transform_from_xyz_rpy
+from kr.features import place
+from kr.geometry import matrix_from_axis_angle, transform_from_xyz_rpy
 from kr.kb import KnowledgeBase
-from kr.relation_check import insertion_depth
+from kr.relation_check import check_relation, insertion_depth
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 ALL_EXAMPLES = sorted(p.name for p in EXAMPLES.glob("*.yaml"))
@@ -476,3 +480,150 @@ relations:
     def test_bad_scale(self, scale):
         with pytest.raises(ExportError, match="expected a positive scale"):
             urdf_text(load("fig05.yaml"), scale)
+
+
+# ---------------------------------------------------------------------- joints that move as the relations allow
+
+
+def _motion(joint: ET.Element, q) -> np.ndarray:
+    """The joint's own motion at position ``q`` (planar: (u, v, angle)), in its frame."""
+    kind = joint.get("type")
+    if kind in ("fixed", "floating"):
+        return np.eye(4)
+    a = np.array([float(x) for x in joint.find("axis").get("xyz").split()])
+    m = np.eye(4)
+    if kind == "prismatic":
+        m[:3, 3] = q * a
+    elif kind == "continuous":
+        m[:3, :3] = matrix_from_axis_angle(a, q)
+    else:
+        e1 = np.cross(a, [1.0, 0, 0] if abs(a[0]) < 0.9 else [0, 1.0, 0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(a, e1)
+        m[:3, :3] = matrix_from_axis_angle(a, q[2])
+        m[:3, 3] = q[0] * e1 + q[1] * e2
+    return m
+
+
+def moved_poses(r: Robot, q: dict) -> dict[str, np.ndarray]:
+    """Every link's body pose with joints at ``q`` (others at 0), mimic joints following theirs."""
+    values = dict(q)
+    for name, joint in r.joints.items():
+        mimic = joint.find("mimic")
+        if mimic is not None and mimic.get("joint") in values:
+            values[name] = float(mimic.get("multiplier")) * values[mimic.get("joint")] + float(mimic.get("offset"))
+    frames: dict[str, np.ndarray] = {"world": np.eye(4)}
+
+    def frame(link: str) -> np.ndarray:
+        if link not in frames:
+            joint = r.by_child[link]
+            motion = _motion(joint, values[joint.get("name")]) if joint.get("name") in values else np.eye(4)
+            frames[link] = frame(joint.find("parent").get("link")) @ matrix(joint.find("origin")) @ motion
+        return frames[link]
+
+    return {link: frame(link) @ matrix(r.links[link].find("visual/origin"))
+            for link in r.links if r.links[link].find("visual") is not None}
+
+
+def relation_misses(kb: KnowledgeBase, rel: str, poses: dict[str, np.ndarray]) -> list[str]:
+    net = kb.net
+    kind = next(k for k in ("against", "thread", "fit") if net.isa(rel, k))
+    first, second = (kb.model.feature(net.get1(rel, s)) for s in ("first", "second"))
+    return check_relation(kind, place(first, poses[first.object]), place(second, poses[second.object]),
+                          kb.model.tolerance, net.get1(rel, "pitch") if kind == "thread" else None)
+
+
+def small_positions(joint: ET.Element) -> list:
+    kind = joint.get("type")
+    if kind == "prismatic":
+        limit = joint.find("limit")
+        lower, upper = float(limit.get("lower")), float(limit.get("upper"))
+        return [0.999 * lower, 0.5 * (lower + upper), 0.999 * upper]
+    if kind == "continuous":
+        return [1e-3, -0.5]
+    return [(1e-3, -1e-3, 1e-3)]
+
+
+def check_joint_motions(kb: KnowledgeBase) -> int:
+    """Each joint moved alone keeps the relations it was made from; past a prismatic limit one fails."""
+    r = Robot(urdf_text(kb))
+    tree = kinematic_tree(kb)
+    relations = {j.name: j.relations for j in tree.joints}
+    checked = 0
+    for name, joint in r.joints.items():
+        if joint.get("type") in ("fixed", "floating") or joint.find("mimic") is not None:
+            continue
+        rels = relations[name]
+        # a face turned far about an off-centre axis may leave its partner, and a screw turned
+        # far may run off its thread: those are turned a little only
+        followed = any(m.get("joint") == name for m in r.root.iter("mimic"))
+        big_turn_ok = not followed and not any(kb.net.isa(rel, "against") for rel in rels)
+        for q in small_positions(joint):
+            if joint.get("type") == "continuous" and abs(q) > 0.01 and not big_turn_ok:
+                continue
+            poses = moved_poses(r, {name: q})
+            for rel in rels:
+                assert relation_misses(kb, rel, poses) == [], (name, q, rel)
+            checked += 1
+        if joint.get("type") == "prismatic":
+            limit = joint.find("limit")
+            for end, sign in ((float(limit.get("lower")), -1.0), (float(limit.get("upper")), 1.0)):
+                past = end + sign * 0.01 * max(1.0, abs(end))
+                poses = moved_poses(r, {name: past})
+                assert any(relation_misses(kb, rel, poses) for rel in rels), (name, past)
+    return checked
+
+
+class TestJointMotions:
+    """A joint's motion is what its relations allow: moving it keeps them, within its limits."""
+
+    @pytest.mark.parametrize("name", ALL_EXAMPLES)
+    def test_examples(self, name):
+        check_joint_motions(load(name))
+
+    def test_something_is_checked(self):
+        assert check_joint_motions(load("bolt.yaml")) == 6  # bolt slide x3, bolt turn x2, nut turn x1 (its slide follows)
+
+    @settings(max_examples=30, deadline=None)
+    @given(data=st.data())
+    def test_generated(self, data):
+        kb = KnowledgeBase(parse_assembly(data.draw(peg_assemblies())))
+        r = Robot(urdf_text(kb))
+        for body in kb.model.objects:
+            if not kb.model.objects[body].is_assembly:
+                assert np.allclose(r.body2world(body), kb.pose(body), atol=1e-9)
+        check_joint_motions(kb)
+
+
+@st.composite
+def peg_assemblies(draw) -> str:
+    """A base (stationary or not), a block on it, a peg in that block (round, restricted or threaded),
+    all turned and placed at random as one group."""
+    angle = st.floats(-180, 180).map(lambda v: round(v, 3))
+    w, d, h = (draw(st.integers(10, 40)) for _ in range(3))
+    top_h = draw(st.integers(5, 20))
+    radius = draw(st.integers(1, 4))
+    depth, length = draw(st.integers(2, 15)), draw(st.integers(5, 30))
+    sink = draw(st.floats(0.1, 0.9)) * min(depth, length)
+    yaw = draw(angle)
+    dx, dy = (draw(st.floats(-0.3, 0.3)) * min(w, d) for _ in range(2))
+    kind = draw(st.sampled_from(["circular", "restricted", "thread"]))
+    fit = ({"thread": {"shaft": "PEG.shaft", "hole": "TOP.h", "pitch": draw(st.sampled_from([0.5, 1.5, 4.0]))}}
+           if kind == "thread" else {"fit": {"shaft": "PEG.shaft", "hole": "TOP.h", "kind": kind}})
+    doc = {
+        "assembly": "peg",
+        "objects": {"G": {
+            "pose": {"xyz": [draw(angle), draw(angle), draw(angle)], "rpy": [draw(angle), draw(angle), draw(angle)]},
+            "parts": {
+                "BASE": {"shape": "block", "size": [w, d, h], "stationary": draw(st.booleans())},
+                "TOP": {"shape": "block", "size": [w / 2, d / 2, top_h],
+                        "pose": {"xyz": [dx, dy, (h + top_h) / 2], "rpy": [0, 0, yaw]},
+                        "features": {"h": {"kind": "hole", "at": [0, 0, top_h / 2], "axis": [0, 0, 1],
+                                           "radius": radius, "depth": depth}}},
+                "PEG": {"shape": "cylinder", "radius": radius, "length": length,
+                        "pose": {"xyz": [dx, dy, h / 2 + top_h - sink + length / 2], "rpy": [0, 0, draw(angle)]}},
+            },
+            "relations": [{"against": ["TOP.bottom", "BASE.top"]}, fit],
+        }},
+    }
+    return yaml.safe_dump(doc, sort_keys=False)
