@@ -19,6 +19,7 @@ from kr.assembly_file import (
     motion_from_rotation,
     parse_assembly,
 )
+from kr.assembly_writer import dump_assembly
 from kr.errors import KRError, LoadError, Problem
 from kr.geometry import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.tolerance import DEFAULT, Tolerance
@@ -700,22 +701,33 @@ _TOUR_PATHS = [p for p in _paths(_TOUR_DATA) if p]
 
 
 @settings(max_examples=60)
-@given(st.lists(st.tuples(st.sampled_from(_TOUR_PATHS), junk), min_size=1, max_size=3))
+@given(st.lists(st.tuples(st.sampled_from(_TOUR_PATHS), junk, st.sampled_from(["set", "add", "delete"])),
+                min_size=1, max_size=3))
 def test_any_damage_gives_a_model_or_a_load_error(damage):
-    """Values replaced by junk anywhere in the tour: a model, or a LoadError whose every line has a place."""
+    """Values replaced by junk anywhere in the tour: a model that round-trips through the writer,
+    or a LoadError whose every line has a place."""
     data = copy.deepcopy(_TOUR_DATA)
-    for path, value in damage:
+    for path, value, how in damage:
         node = data
         try:
             for key in path[:-1]:
                 node = node[key]
-            node[path[-1]] = value
-        except (KeyError, IndexError, TypeError):
+            if how == "set":
+                node[path[-1]] = value
+            elif how == "delete":
+                del node[path[-1]]
+            elif isinstance(node, dict):
+                node[f"extra_{len(node)}"] = value
+            else:
+                node.append(value)
+        except (KeyError, IndexError, TypeError, AttributeError):
             continue
     text = yaml.safe_dump(data, sort_keys=False)
     try:
-        parse_assembly(text, "d.yaml")
+        model = parse_assembly(text, "d.yaml")
     except LoadError as err:
         assert err.problems
         for line in str(err).splitlines():
             assert line.startswith("d.yaml"), line
+    else:
+        assert parse_assembly(dump_assembly(model)) == model
