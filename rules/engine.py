@@ -20,6 +20,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterator, Mapping
 from heapq import heappop, heappush
+from itertools import chain
 from typing import Any
 
 from rules.agenda import Agenda, SalienceRecency, Strategy
@@ -324,7 +325,9 @@ class Engine:
         Raises
         ------
         FiringCapError
-            When more than ``max_firings`` (default: the engine's cap) would fire.
+            When more than ``max_firings`` (default: the engine's cap) would fire; the
+            activation that would have exceeded it stays first on the agenda, so a later
+            ``run`` goes on where this one stopped.
         EvaluationError
             When an expression raises while matching or firing (the rule, place and
             expression named); the engine is left as that firing found it.
@@ -358,6 +361,8 @@ class Engine:
                 continue
             rule = activation[0]
             if fired >= cap:
+                entry[4] = chain((activation,), activations)  # not lost: the next run fires it first
+                self.fired += fired
                 raise self._cap_error(cap, counts, rule)
             fired += 1
             counts[rule.rank] += 1

@@ -405,6 +405,17 @@ class TestQuiescenceAndCap:
         assert message.endswith("fix the rules or raise the cap")
         assert isinstance(info.value, RuntimeError)
 
+    def test_run_goes_on_after_the_cap(self):
+        """The activation stopped by the cap is not lost: the next run fires it first."""
+        e = engine(self.RUNAWAY)
+        e.assert_fact("n", v=0)
+        with pytest.raises(FiringCapError):
+            e.run(max_firings=5)
+        with pytest.raises(FiringCapError):
+            e.run(max_firings=3)
+        assert [(f.rule, f.matched[0]["v"]) for f in e.trace] == [("forever", v) for v in range(8)]
+        assert e.fired == 8
+
     def test_cap_per_call(self):
         """run(max_firings=) overrides the engine's cap for one call."""
         e = engine(self.RUNAWAY)
