@@ -7,7 +7,7 @@ from pathlib import Path
 import click
 
 from cli.app import main
-from cli.common import FILE_ARGUMENT, open_kb
+from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
 from kr.export import FORMATS, export_text
 
 __all__ = ["export"]
@@ -21,19 +21,20 @@ __all__ = ["export"]
               help="Write to OUT instead of standard output.")
 @click.option("--scale", type=click.FloatRange(min=0.0, min_open=True), default=1.0, show_default=True,
               help="URDF only: multiply lengths by this (0.001 turns a file in mm into URDF's metres).")
-def export(file: str, fmt: str, output: str | None, scale: float) -> None:
+@RULES_OPTION
+def export(file: str, fmt: str, output: str | None, scale: float, rules: str) -> None:
     """Write FILE's knowledge base in another tool's format.
 
     graphml, dot and json hold every frame (kind: its first ako; generic or not) and every
     frame-valued slot value (an edge labelled by the slot); json is exact and loads back
     with frames.from_json. urdf is a tree of links (one per primitive body) rooted at
     ``world``: stationary bodies fixed to it, each other body jointed to the neighbour that
-    constrains it most, by what their relations alone allow; contacts that would close a
-    loop are listed in a comment.
+    constrains it most, by what their relations alone allow (simplified with --rules);
+    contacts that would close a loop are listed in a comment.
     """
     if fmt is None:  # checked here, not by click, so that the message names the choices
         raise click.UsageError(f"missing option '--format' (one of {', '.join(FORMATS)})")
-    kb = open_kb(file)
+    kb = open_kb(file, rules)
     text = export_text(kb, fmt, scale)
     if output is None:
         click.echo(text, nl=False)

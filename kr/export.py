@@ -153,7 +153,8 @@ class Joint:
     """A URDF joint: ``origin`` is child link frame to parent link frame; ``axis`` in the joint frame.
 
     ``constraint`` is what the relations between the two bodies leave the child (None
-    for joints to ``world``); ``limits`` the travel of a prismatic joint (None: unbounded);
+    for joints to ``world``); ``limits`` the travel of a prismatic joint, infinite where nothing
+    bounds it (None for other joints);
     ``mimic`` the joint it follows and the multiplier (a thread).
     """
 
@@ -371,8 +372,10 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
         local_axis = None if axis is None else R.T @ axis
         joint2parent = invert_transform(parent_link.link2world) @ joint2world
         body2link = invert_transform(joint2world) @ body2world
+        limits = _travel(kb, body, relations, axis) if types[0] == "prismatic" else None
+        if limits is not None and not all(map(math.isfinite, limits)):
+            notes.append(f"{body} on {parent}: its travel is unbounded one way or both; written as +-1e9")
         if len(types) == 1:
-            limits = _travel(kb, body, relations, axis) if types[0] == "prismatic" else None
             joints.append(Joint(names.take(f"{parent}_to_{body}"), types[0], parent_link.name, link_of[body],
                                 joint2parent, local_axis, constraint, relations, limits))
         else:
@@ -383,8 +386,7 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
             if constraint.code == "HEL":
                 mimic = (turn_name, float(constraint.pitch) / (2.0 * math.pi))
             joints.append(Joint(names.take(f"{parent}_to_{slide}"), "prismatic", parent_link.name, slide,
-                                joint2parent, local_axis, constraint, relations,
-                                _travel(kb, body, relations, axis), mimic))
+                                joint2parent, local_axis, constraint, relations, limits, mimic))
             joints.append(Joint(turn_name, "continuous", slide, link_of[body], np.eye(4), local_axis,
                                 constraint, relations))
         links[link_of[body]] = Link(link_of[body], body, joint2world, body2link)

@@ -67,6 +67,13 @@ class TestOutput:
         assert result.output == ""
         assert out.read_text(encoding="utf-8") == run("export", example("hinge.yaml"), "--format", "urdf").output
 
+    def test_rules(self):
+        """--rules picks the rule set the pairs' joints are simplified with (the paper's: none for HEL)."""
+        text = run("export", example("bolt.yaml"), "--format", "urdf", "--rules", "paper").output
+        assert ET.fromstring(text).find("joint/mimic") is not None  # one thread alone is HEL whatever the rules
+        result = run("export", example("bolt.yaml"), "--format", "urdf", "--rules", "no-such-set")
+        assert result.exit_code == 2 and result.output.startswith("error: ")
+
     def test_scale(self):
         result = run("export", example("keyed.yaml"), "--format", "urdf", "--scale", "0.001")
         assert result.exit_code == 0, result.output

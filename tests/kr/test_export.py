@@ -400,6 +400,37 @@ relations:
         tol = kb.model.tolerance.linear
         assert ends == pytest.approx([-90.0 + tol, 30.0 - tol], abs=1e-9)
 
+    def test_unbounded_travel_is_said(self):
+        """Faces with no outline bound nothing: the slide's limits are written as +-1e9, with a note."""
+        text = """
+assembly: rail
+objects:
+  BASE:
+    shape: block
+    size: [100, 20, 10]
+    stationary: true
+    features:
+      floor: {kind: face, at: [0, 0, 5], normal: [0, 0, 1]}
+      rail: {kind: face, at: [0, 10, 10], normal: [0, -1, 0]}
+  CAR:
+    shape: block
+    size: [20, 10, 10]
+    pose: {xyz: [30, 5, 10]}
+    features:
+      skid: {kind: face, at: [0, 0, -5], normal: [0, 0, -1]}
+      side: {kind: face, at: [0, 5, 0], normal: [0, 1, 0]}
+relations:
+  - against: [CAR.skid, BASE.floor]
+  - against: [CAR.side, BASE.rail]
+"""
+        kb = KnowledgeBase(parse_assembly(text))
+        joint = next(j for j in kinematic_tree(kb).joints if j.child == "CAR")
+        assert joint.type == "prismatic" and joint.limits == (-math.inf, math.inf)
+        r = Robot(urdf_text(kb))
+        limit = r.joint_of("CAR").find("limit")
+        assert (limit.get("lower"), limit.get("upper")) == ("-1000000000", "1000000000")
+        assert "approximated: CAR on BASE: its travel is unbounded" in r.comments()
+
     def test_paper_rules_fall_back_to_the_exact_answer(self):
         """The paper's rules have nothing for TL with TPR; the pair's joint comes from the exact answer (FIX)."""
         text = """
