@@ -12,6 +12,8 @@ their distance when apart, minus their overlap depth when they overlap.
 - :func:`insertion_depth` -- from the hole's mouth to the shaft's tip, measured into the hole.
 - :func:`check_thread` -- a circular fit with a positive pitch.
 - :func:`check_relation` -- any of the above by relation kind.
+- :data:`UNCOMPUTABLE` -- the one miss of a relation whose numbers overflow: refused,
+  never passed by a comparison with nan.
 
 The drivers use these to confirm that a relation holds after a motion.
 """
