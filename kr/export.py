@@ -190,7 +190,8 @@ class KinematicTree:
 
 
 class _Names:
-    """Unique names: URDF needs unique link and joint names; we keep both sets apart from each other too."""
+    """Unique names: URDF needs unique link names and unique joint names; one set serves both,
+    so that no joint shares a link's name either (some tools key both in one table)."""
 
     def __init__(self) -> None:
         self.used: set[str] = set()
@@ -338,9 +339,8 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
     tree, stationary = _spanning_tree(kb, graph)
     parents = {body: entry[0] for body, entry in tree.items()}
     names = _Names()
-    link_of = {WORLD: names.take(WORLD)}
-    for body in graph.nodes:
-        link_of[body] = names.take(body)
+    names.take(WORLD)
+    link_of = {body: names.take(body) for body in graph.nodes}  # an object called "world" becomes "world_2"
     links: dict[str, Link] = {WORLD: Link(WORLD, None, np.eye(4))}
     joints: list[Joint] = []
     notes: list[str] = []
