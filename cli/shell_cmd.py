@@ -109,7 +109,9 @@ def _options(words: list[str], flags: tuple[str, ...] = (), valued: tuple[str, .
             positional.append(word)
             continue
         name, eq, value = word.partition("=")
-        if name in flags and not eq:
+        if name in flags:
+            if eq:
+                raise ShellError(f"option {name} takes no value, got {value!r}")
             options[name] = True
             continue
         if name not in valued and name not in repeated:

@@ -115,6 +115,7 @@ class TestErrors:
         ("dof B9", "unknown object 'B9' (objects: B3, B2, B1)"),
         ("dof B2 --fast", "error: unknown option '--fast' (options here: --explain, --rules)"),
         ("dof B2 --rules", "error: option --rules needs a value"),
+        ("dof B2 --explain=yes", "error: option --explain takes no value, got 'yes'"),
         ("dof B2 --rules nosuch", "error: "),
         ("show NOFRAME", "no frame 'NOFRAME'"),
         ("query B2", "error: usage: query FRAME SLOT"),
