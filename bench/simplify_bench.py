@@ -1,0 +1,50 @@
+"""Benchmark of kr.simplify (issue 3): simplify() per body for 10,000 bodies of 2-4 constraints.
+
+Bodies come from kr.simplify.generate_cases (random combinations, random frames). Prints the
+total for 10,000 bodies and microseconds per body for each shipped set, per size, and the
+ratio to the exact twist-space reference (kr.twists.exact_simplify, numpy SVDs) measured
+in the same run. Goal: 10,000 bodies in under 2 s with the default set.
+
+Run by hand: ``python3 -m bench.simplify_bench [--repeat N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from kr.simplify import generate_cases, simplify
+from kr.twists import exact_simplify
+
+
+def best(run, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--repeat", type=int, default=3, help="best of N runs")
+    args = parser.parse_args()
+    cases = generate_cases(10_504, seed=1)[504:]  # past the pair tables: random 2-4
+    sizes = {k: [c for c in cases if len(c) == k] for k in (2, 3, 4)}
+    sample = cases[:1000]
+    exact = best(lambda: [exact_simplify(c) for c in sample], args.repeat) / len(sample)
+    print(f"exact_simplify: {exact * 1e6:.0f} us/body (the baseline)")
+    for rules in ("default", "paper"):
+        simplify(cases[0], rules)  # load and compile once
+        total = best(lambda: [simplify(c, rules) for c in cases], args.repeat)
+        per = {k: best(lambda: [simplify(c, rules) for c in v], args.repeat) / len(v) for k, v in sizes.items()}
+        print(
+            f"{rules}: {total:.2f} s for {len(cases)} bodies, {total / len(cases) * 1e6:.0f} us/body "
+            f"(ratio to exact {total / len(cases) / exact:.2f}); "
+            + ", ".join(f"{k} constraints {u * 1e6:.0f} us" for k, u in per.items())
+        )
+
+
+if __name__ == "__main__":
+    main()
