@@ -330,7 +330,7 @@ class Engine:
             ``run`` goes on where this one stopped.
         EvaluationError
             When an expression raises while matching or firing (the rule, place and
-            expression named); the engine is left as that firing found it.
+            expression named); actions of that firing before the failing one stay done.
         """
         cap = self.max_firings if max_firings is None else max_firings
         self._debug = logger.isEnabledFor(logging.DEBUG)

@@ -90,7 +90,8 @@ def _identity(label: str) -> str:
 def _with_hint(message: str, file: str, text: str) -> str:
     match = re.match(re.escape(file) + r":(\d+):\d+:", message)
     lines = text.splitlines()
-    if match and 0 < int(match.group(1)) <= len(lines) and re.search(r"[{,]\s*\w+\s*:\s*\?\w", lines[int(match.group(1)) - 1]):
+    line = int(match.group(1)) if match else 0
+    if 0 < line <= len(lines) and re.search(r"[{,]\s*\w+\s*:\s*\?\w", lines[line - 1]):
         return f"{message} {_FLOW_HINT}"
     return message
 
@@ -138,11 +139,17 @@ class _Loader:
 
     def rule_set(self, data: Any) -> RuleSet | None:
         if not isinstance(data, MarkedDict):
-            self.problem(mark_of(data), f"expected a mapping with name, description and rules, got {_short(data)}")
+            self.problem(
+                mark_of(data),
+                f"expected a mapping with name, description and rules, got {_short(data)}",
+            )
             return None
         for key in data:
             if key not in _SET_KEYS:
-                self.problem(mark_of(data, key, of_key=True), f"unknown key {key!r} (expected one of {', '.join(_SET_KEYS)})")
+                self.problem(
+                    mark_of(data, key, of_key=True),
+                    f"unknown key {key!r} (expected one of {', '.join(_SET_KEYS)})",
+                )
         name = self.set_name(data)
         description = self.description(data, "the rule set")
         base, base_failed = self.base(data)
@@ -190,10 +197,16 @@ class _Loader:
             return ""
         description = data["description"]
         if not isinstance(description, str) or not description.strip():
-            self.problem(mark_of(data, "description"), f"expected a description string, got {_short(description)}")
+            self.problem(
+                mark_of(data, "description"),
+                f"expected a description string, got {_short(description)}",
+            )
             return ""
         if "\n" in description.strip():
-            self.problem(mark_of(data, "description"), "expected a one-line description (use >- to fold long text)")
+            self.problem(
+                mark_of(data, "description"),
+                "expected a one-line description (use >- to fold long text)",
+            )
         return description.strip()
 
     def check_names(self, data: MarkedDict, inherited: list[Rule], base: RuleSet | None, base_failed: bool) -> None:
@@ -202,7 +215,11 @@ class _Loader:
         for rule_name, mark in self.raw_names(data, "rules"):
             self.rule_name = rule_name
             if rule_name in inherited_names:
-                self.problem(mark, f"duplicate rule name {rule_name!r}: the base set has it (put the rule under replace: to change it)")
+                self.problem(
+                    mark,
+                    f"duplicate rule name {rule_name!r}: the base set has it "
+                    "(put the rule under replace: to change it)",
+                )
             elif rule_name in seen:
                 self.problem(mark, f"duplicate rule name {rule_name!r} (first given at {seen[rule_name]})")
             seen.setdefault(rule_name, mark)
@@ -210,14 +227,23 @@ class _Loader:
         for rule_name, mark in self.raw_names(data, "replace"):
             self.rule_name = rule_name
             if rule_name in replaced:
-                self.problem(mark, f"duplicate rule name {rule_name!r} under replace: (first given at {replaced[rule_name]})")
+                self.problem(
+                    mark,
+                    f"duplicate rule name {rule_name!r} under replace: (first given at {replaced[rule_name]})",
+                )
             elif base is not None and rule_name not in inherited_names:
-                self.problem(mark, f"replace: the base set {base.name!r} has no rule {rule_name!r} (it has: {_names(inherited)})")
+                self.problem(
+                    mark,
+                    f"replace: the base set {base.name!r} has no rule {rule_name!r} (it has: {_names(inherited)})",
+                )
             replaced.setdefault(rule_name, mark)
         self.rule_name = None
         for key in ("replace", "drop"):
             if key in data and base is None and not base_failed:
-                self.problem(mark_of(data, key, of_key=True), f"{key}: needs extends: (there is no base set to {key} rules of)")
+                self.problem(
+                    mark_of(data, key, of_key=True),
+                    f"{key}: needs extends: (there is no base set to {key} rules of)",
+                )
         self.replaced = replaced
 
     def base(self, data: MarkedDict) -> tuple[RuleSet | None, bool]:
@@ -227,7 +253,10 @@ class _Loader:
         source = data["extends"]
         mark = mark_of(data, "extends")
         if not isinstance(source, str) or not source.strip():
-            self.problem(mark, f"expected extends: to name a shipped rule set or a file, got {_short(source)}")
+            self.problem(
+                mark,
+                f"expected extends: to name a shipped rule set or a file, got {_short(source)}",
+            )
             return None, True
         try:
             label, text = locate(source, self.folder)
@@ -252,7 +281,10 @@ class _Loader:
             return
         facts = data["facts"]
         if not isinstance(facts, MarkedDict):
-            self.problem(mark_of(data, "facts"), f"expected facts: to map each fact type to its field names, got {_short(facts)}")
+            self.problem(
+                mark_of(data, "facts"),
+                f"expected facts: to map each fact type to its field names, got {_short(facts)}",
+            )
             return
         for type_name, fields in facts.items():
             mark = mark_of(facts, type_name)
@@ -266,7 +298,10 @@ class _Loader:
                 self.typed_fields(type_name, fields)
                 continue
             if not isinstance(fields, list) or not all(isinstance(f, str) and _IDENT.match(f) for f in fields):
-                self.problem(mark, f"expected a list of field names for fact type {type_name!r}, got {_short(fields)}")
+                self.problem(
+                    mark,
+                    f"expected a list of field names for fact type {type_name!r}, got {_short(fields)}",
+                )
                 continue
             if len(set(fields)) != len(fields):
                 self.problem(mark, f"fact type {type_name!r} names a field twice")
@@ -278,12 +313,16 @@ class _Loader:
         ok = True
         for field_name, type_text in fields.items():
             if not isinstance(field_name, str) or not _IDENT.match(field_name):
-                self.problem(mark_of(fields, field_name, of_key=True), f"expected a field name (an identifier), got {field_name!r}")
+                self.problem(
+                    mark_of(fields, field_name, of_key=True),
+                    f"expected a field name (an identifier), got {field_name!r}",
+                )
                 ok = False
             elif type_text not in FIELD_TYPES:
                 self.problem(
                     mark_of(fields, field_name),
-                    f"expected the type of field {field_name!r} to be one of {', '.join(FIELD_TYPES)}, got {_short(type_text)}",
+                    f"expected the type of field {field_name!r} to be one of {', '.join(FIELD_TYPES)}, "
+                    f"got {_short(type_text)}",
                 )
                 ok = False
         if ok:
@@ -295,7 +334,10 @@ class _Loader:
             return []
         names = data["functions"]
         if not isinstance(names, MarkedList):
-            self.problem(mark_of(data, "functions"), f"expected functions: to be a list of function names, got {_short(names)}")
+            self.problem(
+                mark_of(data, "functions"),
+                f"expected functions: to be a list of function names, got {_short(names)}",
+            )
             return []
         found = []
         for index, name in enumerate(names):
@@ -311,7 +353,10 @@ class _Loader:
             return set()
         names = data["drop"]
         if not isinstance(names, MarkedList):
-            self.problem(mark_of(data, "drop"), f"expected drop: to be a list of rule names, got {_short(names)}")
+            self.problem(
+                mark_of(data, "drop"),
+                f"expected drop: to be a list of rule names, got {_short(names)}",
+            )
             return set()
         inherited = [rule.name for rule in base.rules] if base is not None else []
         for index, name in enumerate(names):
@@ -319,7 +364,10 @@ class _Loader:
             if not isinstance(name, str):
                 self.problem(mark, f"expected a rule name to drop, got {_short(name)}")
             elif base is not None and name not in inherited:
-                self.problem(mark, f"drop: the base set {base.name!r} has no rule {name!r} (it has: {', '.join(inherited)})")
+                self.problem(
+                    mark,
+                    f"drop: the base set {base.name!r} has no rule {name!r} (it has: {', '.join(inherited)})",
+                )
             elif name in self.replaced:
                 self.problem(mark, f"drop: rule {name!r} is also under replace: (do one or the other)")
         return {name for name in names if isinstance(name, str)}
@@ -353,7 +401,10 @@ class _Loader:
 
     def rule(self, item: Any, mark: Mark | None) -> Rule | None:
         if not isinstance(item, MarkedDict):
-            self.problem(mark, f"expected a rule (a mapping with name, description, when, then), got {_short(item)}")
+            self.problem(
+                mark,
+                f"expected a rule (a mapping with name, description, when, then), got {_short(item)}",
+            )
             return None
         name = item.get("name")
         if not isinstance(name, str) or not _RULE_NAME.match(name):
@@ -365,7 +416,10 @@ class _Loader:
         self.rule_name = name
         for key in item:
             if key not in _RULE_KEYS:
-                self.problem(mark_of(item, key, of_key=True), f"unknown key {key!r} (expected one of {', '.join(_RULE_KEYS)})")
+                self.problem(
+                    mark_of(item, key, of_key=True),
+                    f"unknown key {key!r} (expected one of {', '.join(_RULE_KEYS)})",
+                )
         description = self.description(item, "the rule")
         salience = item.get("salience", 0)
         if not isinstance(salience, int) or isinstance(salience, bool):
@@ -387,17 +441,27 @@ class _Loader:
     def retracted_twice(self, actions: list[Action | None], then: MarkedList | None) -> None:
         gone: set[str] = set()
         for index, action in enumerate(actions):
-            names = action.bindings if isinstance(action, Retract) else (action.binding,) if isinstance(action, Modify) else ()
+            names: tuple[str, ...] = ()
+            if isinstance(action, Retract):
+                names = action.bindings
+            elif isinstance(action, Modify):
+                names = (action.binding,)
             for name in names:
                 if name in gone:
-                    self.problem(mark_of(then, index), f"?{name} is already retracted by an earlier action of the rule")
+                    self.problem(
+                        mark_of(then, index),
+                        f"?{name} is already retracted by an earlier action of the rule",
+                    )
             if isinstance(action, Retract):
                 gone.update(action.bindings)
 
     def listed(self, item: MarkedDict, key: str) -> MarkedList | None:
         value = item.get(key)
         if not isinstance(value, MarkedList) or not value:
-            self.problem(mark_of(item, key) if key in item else item.mark, f"expected {key}: to be a non-empty list, got {_short(value)}")
+            self.problem(
+                mark_of(item, key) if key in item else item.mark,
+                f"expected {key}: to be a non-empty list, got {_short(value)}",
+            )
             return None
         return value
 
@@ -424,11 +488,17 @@ class _Loader:
         entry = when[index]
         mark = mark_of(when, index)
         if not isinstance(entry, MarkedDict) or not entry:
-            self.problem(mark, f"expected a pattern ({{TYPE: {{field: value}}}}), a test: or a not:, got {_short(entry)}")
+            self.problem(
+                mark,
+                f"expected a pattern ({{TYPE: {{field: value}}}}), a test: or a not:, got {_short(entry)}",
+            )
             return None
         if "test" in entry:
             if len(entry) != 1:
-                self.problem(mark, f"expected test: alone in its entry, got keys {', '.join(map(str, entry))}")
+                self.problem(
+                    mark,
+                    f"expected test: alone in its entry, got keys {', '.join(map(str, entry))}",
+                )
                 return None
             node = self.expression(entry["test"], mark_of(entry, "test"), 0, values, facts)
             return Test(node, mark_of(entry, "test")) if node is not None else None
@@ -438,7 +508,10 @@ class _Loader:
                 return None
             inner = entry["not"]
             if not isinstance(inner, MarkedDict) or "as" in inner:
-                self.problem(mark_of(entry, "not"), f"expected not: to hold one pattern without as:, got {_short(inner)}")
+                self.problem(
+                    mark_of(entry, "not"),
+                    f"expected not: to hold one pattern without as:, got {_short(inner)}",
+                )
                 return None
             local = set(values)
             for value in inner.values():
@@ -447,10 +520,15 @@ class _Loader:
             return self.pattern(inner, mark_of(entry, "not"), local, facts, negated=True)
         return self.pattern(entry, mark, values, facts, negated=False)
 
-    def pattern(self, entry: MarkedDict, mark: Mark | None, values: set[str], facts: dict[str, str], *, negated: bool) -> Pattern | None:
+    def pattern(
+        self, entry: MarkedDict, mark: Mark | None, values: set[str], facts: dict[str, str], *, negated: bool
+    ) -> Pattern | None:
         types = [key for key in entry if key != "as"]
         if len(types) != 1:
-            self.problem(mark, f"expected one fact type in a pattern, got {', '.join(map(str, types)) or 'none'}")
+            self.problem(
+                mark,
+                f"expected one fact type in a pattern, got {', '.join(map(str, types)) or 'none'}",
+            )
             return None
         type_name = types[0]
         binding = None
@@ -461,17 +539,20 @@ class _Loader:
                 self.problem(mark_of(entry, "as"), f"expected as: to be a ?variable, got {_short(raw)}")
                 return None
             binding = match.group(1)
-        fields = self.fields(entry, type_name, type_name, values, facts, pattern=True)
+        fields = self.fields(entry, type_name, type_name, values, facts)
         if fields is None:
             return None
         return Pattern(type_name, fields, binding, negated, mark_of(entry, type_name, of_key=True))
 
     def fields(
-        self, entry: MarkedDict, key: Any, type_name: Any, values: set[str], facts: dict[str, str], *, pattern: bool
+        self, entry: MarkedDict, key: Any, type_name: Any, values: set[str], facts: dict[str, str]
     ) -> tuple[tuple[str, Term], ...] | None:
         type_mark = mark_of(entry, key, of_key=True)
         if not isinstance(type_name, str) or not _IDENT.match(type_name) or type_name in _RESERVED_TYPES:
-            self.problem(type_mark, f"expected a fact type name (an identifier, not test, not or as), got {type_name!r}")
+            self.problem(
+                type_mark,
+                f"expected a fact type name (an identifier, not test, not or as), got {type_name!r}",
+            )
             return None
         known = self.schema.get(type_name)
         if self.schema and known is None:
@@ -481,7 +562,10 @@ class _Loader:
         if raw is None:
             return ()
         if not isinstance(raw, MarkedDict):
-            self.problem(mark_of(entry, key), f"expected the fields of {type_name!r} as a mapping, got {_short(raw)}")
+            self.problem(
+                mark_of(entry, key),
+                f"expected the fields of {type_name!r} as a mapping, got {_short(raw)}",
+            )
             return None
         types = self.types.get(type_name, {})
         result = []
@@ -495,10 +579,13 @@ class _Loader:
                 ok = False
                 continue
             if not isinstance(field_name, str) or not _IDENT.match(field_name):
-                self.problem(mark_of(raw, field_name, of_key=True), f"expected a field name (an identifier), got {field_name!r}")
+                self.problem(
+                    mark_of(raw, field_name, of_key=True),
+                    f"expected a field name (an identifier), got {field_name!r}",
+                )
                 ok = False
                 continue
-            term = self.term(value, mark_of(raw, field_name), values, facts, pattern=pattern)
+            term = self.term(value, mark_of(raw, field_name), values, facts)
             if term is None:
                 ok = False
                 continue
@@ -513,7 +600,9 @@ class _Loader:
             result.append((field_name, term))
         return tuple(result) if ok else None
 
-    def term(self, value: Any, mark: Mark | None, values: set[str], facts: dict[str, str], *, pattern: bool) -> Term | None:
+    def term(
+        self, value: Any, mark: Mark | None, values: set[str], facts: dict[str, str]
+    ) -> Term | None:
         if isinstance(value, str):
             if value.startswith("?"):
                 match = _VAR.match(value)
@@ -535,23 +624,38 @@ class _Loader:
             return Term("literal", value, None, mark)
         if isinstance(value, list) and all(isinstance(v, _SCALARS) and not isinstance(v, MarkedDict) for v in value):
             if any(isinstance(v, str) and v.startswith(("?", "=")) for v in value):
-                self.problem(mark, f"a list holds literals only, got {_short(value)}; write '= [?a, ?b]' for a vector of values")
+                self.problem(
+                    mark,
+                    f"a list holds literals only, got {_short(value)}; write '= [?a, ?b]' for a vector of values",
+                )
                 return None
             return Term("literal", tuple(value), None, mark)
         if isinstance(value, list) and any(isinstance(v, dict) and len(v) == 1 and None in v.values() for v in value):
-            self.problem(mark, f"write each ?variable in quotes: inside [...] YAML reads ?x as a key {_short(value)}")
+            self.problem(
+                mark,
+                f"write each ?variable in quotes: inside [...] YAML reads ?x as a key {_short(value)}",
+            )
             return None
-        self.problem(mark, f"expected a literal (string, number, true/false, null, list of them), a ?variable or an '= expression', got {_short(value)}")
+        self.problem(
+            mark,
+            "expected a literal (string, number, true/false, null, list of them), a ?variable "
+            f"or an '= expression', got {_short(value)}",
+        )
         return None
 
-    def expression(self, text: Any, mark: Mark | None, offset: int, values: set[str], facts: dict[str, str]) -> ex.Node | None:
+    def expression(
+        self, text: Any, mark: Mark | None, offset: int, values: set[str], facts: dict[str, str]
+    ) -> ex.Node | None:
         if not isinstance(text, str):
             self.problem(mark, f"expected an expression (a string), got {_short(text)}")
             return None
         try:
             node = ex.parse(text)
         except ExpressionError as err:
-            self.problem(self._shift(mark, offset + err.column - 1), f"bad expression {text.strip()!r}: {err.message}")
+            self.problem(
+                self._shift(mark, offset + err.column - 1),
+                f"bad expression {text.strip()!r}: {err.message}",
+            )
             return None
         problems = ex.check(node, self.registry, ex.variables(node) if self.lenient else values | set(facts))
         for column, message in problems:
@@ -563,7 +667,10 @@ class _Loader:
                     self.problem(self._shift(mark, offset + call.column - 1), problems[-1][1])
         misused = [n for n in ex.walk(node) if isinstance(n, ex.Var) and n.name in facts]
         for var in misused:
-            self.problem(self._shift(mark, offset + var.column - 1), f"?{var.name} names a fact (as:), not a value")
+            self.problem(
+                self._shift(mark, offset + var.column - 1),
+                f"?{var.name} names a fact (as:), not a value",
+            )
         if problems or misused:
             return None
         return node
@@ -582,7 +689,7 @@ class _Loader:
                 self.problem(body_mark, f"expected assert: {{TYPE: {{field: value}}}}, got {_short(body)}")
                 return None
             (type_name,) = body
-            fields = self.fields(body, type_name, type_name, values, facts, pattern=False)
+            fields = self.fields(body, type_name, type_name, values, facts)
             return Assert(type_name, fields, body_mark) if fields is not None else None
         if verb == "retract":
             return self.retract(body, body_mark, facts)
@@ -593,16 +700,25 @@ class _Loader:
             (raw,) = body
             match = _VAR.match(raw) if isinstance(raw, str) else None
             if match is None or (match.group(1) not in facts and not self.lenient):
-                self.problem(mark_of(body, raw, of_key=True), f"expected modify: to name a fact matched with as: ?f, got {_short(raw)}")
+                self.problem(
+                    mark_of(body, raw, of_key=True),
+                    f"expected modify: to name a fact matched with as: ?f, got {_short(raw)}",
+                )
                 return None
             if not isinstance(body[raw], MarkedDict) or not body[raw]:
-                self.problem(mark_of(body, raw), f"expected the fields to change as a non-empty mapping, got {_short(body[raw])}")
+                self.problem(
+                    mark_of(body, raw),
+                    f"expected the fields to change as a non-empty mapping, got {_short(body[raw])}",
+                )
                 return None
             if match.group(1) not in facts:  # lenient: no pattern to say the fact's type
                 return None
-            fields = self.fields(body, raw, facts[match.group(1)], values, facts, pattern=False)
+            fields = self.fields(body, raw, facts[match.group(1)], values, facts)
             return Modify(match.group(1), fields, body_mark) if fields is not None else None
-        self.problem(mark_of(entry, verb, of_key=True), f"unknown action {verb!r} (expected assert, retract or modify)")
+        self.problem(
+            mark_of(entry, verb, of_key=True),
+            f"unknown action {verb!r} (expected assert, retract or modify)",
+        )
         return None
 
     def retract(self, body: Any, body_mark: Mark | None, facts: dict[str, str]) -> Retract | None:
@@ -611,7 +727,10 @@ class _Loader:
         for position, raw in enumerate(items):
             place = mark_of(body, position) if isinstance(body, MarkedList) else body_mark
             if isinstance(raw, dict) and len(raw) == 1 and None in raw.values():
-                self.problem(place, f"write '?{next(iter(raw))}' in quotes: inside [...] YAML reads ?x as a key")
+                self.problem(
+                    place,
+                    f"write '?{next(iter(raw))}' in quotes: inside [...] YAML reads ?x as a key",
+                )
                 return None
             match = _VAR.match(raw) if isinstance(raw, str) else None
             if match is None or (match.group(1) not in facts and not self.lenient):
