@@ -63,3 +63,21 @@ def test_real_shipped_sets():
     assert "paper" in listing and all(listing.values())
     assert sets_folder().is_dir() and (sets_folder() / "paper.yaml").is_file()
     assert locate("paper")[0] == str(sets_folder() / "paper.yaml")
+
+
+def test_every_shipped_set_loads_and_round_trips():
+    """Each shipped set loads (its functions stood in for by stubs) and its data loads back equal."""
+    import yaml
+
+    from rules import generic_functions, load_rule_set, load_rule_set_text
+    from rules.yaml_source import load_yaml
+
+    for name in shipped_names():
+        label, text = locate(name)
+        registry = generic_functions()
+        for function in load_yaml(text, label).get("functions", []):
+            registry.register(function, lambda *args: None, "a stub")
+        rule_set = load_rule_set(name, registry)
+        assert rule_set.name == name and rule_set.rules
+        again = load_rule_set_text(yaml.safe_dump(rule_set.to_data(), sort_keys=False), "again.yaml", registry)
+        assert again == rule_set
