@@ -72,11 +72,12 @@ def test_every_shipped_set_loads_and_round_trips():
     from rules import generic_functions, load_rule_set, load_rule_set_text
     from rules.yaml_source import load_yaml
 
-    for name in shipped_names():
+    registry = generic_functions()
+    for name in shipped_names():  # a set's base may be another shipped set: stub them all
         label, text = locate(name)
-        registry = generic_functions()
         for function in load_yaml(text, label).get("functions", []):
             registry.register(function, lambda *args: None, "a stub")
+    for name in shipped_names():
         rule_set = load_rule_set(name, registry)
         assert rule_set.name == name and rule_set.rules
         again = load_rule_set_text(yaml.safe_dump(rule_set.to_data(), sort_keys=False), "again.yaml", registry)
