@@ -6,7 +6,10 @@
 #       (B1,B2,B5), (B1,B2,B3,B4), (B1,B2,B3,B5), (B1,B2,B4,B5), (B1,B2,B3,B4,B5)
 #   (the paper's list leaves out (B1,B2,B4,B5); it is in its place here)
 #   kr dof fig17.yaml B1     ->  TPR, cv (0, 0, 1)
-# Counts: objects=5 relations=4 tasks=0
+#   kr run fig17.yaml        ->  move B1 by (10, 0, 5): B1 alone slides (10, 0, 0) on B2 (its
+#       TPR z); lifting it needs every body (each smaller set keeps a contact with normal z),
+#       so (B1,...,B5) together do (0, 0, 5): partly by B1 alone, partly with its neighbours
+# Counts: objects=5 relations=4 tasks=1
 assembly: fig17
 objects:
   B4: {shape: block, size: [20, 20, 20], pose: {xyz: [-30, 0, 10]}}
@@ -19,3 +22,5 @@ relations:
   - against: [B3.bottom, B1.top]
   - against: [B2.bottom, B4.top]
   - against: [B2.bottom, B5.top]
+tasks:
+  - move: {object: B1, by: {xyz: [10, 0, 5]}}

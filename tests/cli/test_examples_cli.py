@@ -55,4 +55,6 @@ def test_cooperative_order(case):
 def test_tasks(case):
     code, data = run_json("run", str(EXAMPLES / case["file"]), "--keep-going")
     assert [t["status"] for t in data["tasks"]] == case["statuses"], case["note"]
+    if "motions" in case:
+        assert [[m["bodies"] for m in t["motions"]] for t in data["tasks"]] == case["motions"], case["note"]
     assert code == (1 if "refused" in case["statuses"] else 0)

@@ -11,7 +11,8 @@ Pure data for the CLI tests (nothing here is computed by the code under test).
   either of two constraints (rule 4's "TLR CV1 or TLR CV2" on offset parallel axes), the
   other axes that are equally the rule's answer; a point on any of them is right.
 - :data:`GROUP_ORDERS` -- ``kr groups FILE BODY --json``: the cooperative search order.
-- :data:`TASK_OUTCOMES` -- ``kr run FILE --json``: each task's status.
+- :data:`TASK_OUTCOMES` -- ``kr run FILE --json``: each task's status (and, where given, the
+  bodies of each motion it sent).
 
 Semantics (the brief): against -> TPR along the face normal; circular fit -> TLR along
 the axis through the axis point; restricted fit -> RL; key -> TL; thread -> HEL with the
@@ -153,6 +154,9 @@ GROUP_ORDERS: list[dict] = [
 ]
 
 TASK_OUTCOMES: list[dict] = [
+    dict(file="fig17.yaml", statuses=["done"], motions=[[["B1"], ["B1", "B2", "B3", "B4", "B5"]]],
+         note="B1 alone slides (10, 0, 0) in its TPR z; the lift (0, 0, 5) needs all five: each smaller "
+              "set keeps a contact with normal z (paper Fig. 17: partly alone, partly with neighbours)"),
     dict(file="fig15.yaml", statuses=["refused"],
          note="B2 against B1 while B1 is attached to B2: B1 moves along, no progress, never possible"),
     dict(file="drawer.yaml", statuses=["done"],
