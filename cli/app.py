@@ -65,7 +65,7 @@ class KRGroup(click.Group):
         except click.UsageError as err:
             if isinstance(err, _UsageError):
                 raise
-            raise _UsageError(err.message, err.ctx) from err
+            raise _UsageError(err.format_message(), err.ctx) from err
         except INPUT_ERRORS as err:
             raise BadInput(err) from err
 
@@ -73,7 +73,7 @@ class KRGroup(click.Group):
         try:
             return super().main(*args, **kwargs)
         except click.UsageError as err:  # only reached outside standalone mode
-            raise _UsageError(err.message, err.ctx) from err
+            raise _UsageError(err.format_message(), err.ctx) from err
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         try:
@@ -81,7 +81,7 @@ class KRGroup(click.Group):
         except click.UsageError as err:
             if isinstance(err, _UsageError):
                 raise
-            raise _UsageError(err.message, err.ctx) from err
+            raise _UsageError(err.format_message(), err.ctx) from err
 
 
 def answered_no() -> NoReturn:

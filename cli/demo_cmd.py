@@ -12,6 +12,6 @@ __all__ = ["demo"]
 
 @main.command()
 def demo() -> None:
-    """Run the built-in example (paper Fig. 5) end to end, narrating each step."""
+    """Run the built-in example end to end, narrating each step (paper figure 5)."""
     for line in demo_story():
         click.echo(line)

@@ -123,7 +123,7 @@ def groups(file: str, body: str, max_size: int | None, limit: int | None, as_jso
 @click.option("--depth", type=click.IntRange(min=0), default=DEFAULT_TREE_DEPTH, show_default=True,
               help="Deepest level drawn (the root is 0); deeper branches end in '...'.")
 def tree(file: str, body: str, depth: int) -> None:
-    """The contact graph from BODY expanded to a tree (paper Fig. 18).
+    """The contact graph from BODY expanded to a tree (paper figure 18).
 
     Attached groups are one node; a node reachable along several paths is repeated;
     stationary bodies are leaves.

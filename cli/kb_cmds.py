@@ -137,7 +137,7 @@ def show(file: str, frame: str | None, as_json: bool) -> None:
 @click.argument("slot")
 @JSON_OPTION
 def query(file: str, frame: str, slot: str, as_json: bool) -> None:
-    """One slot's values, running if-needed demons (e.g. a body's dof)."""
+    """One slot's values, running if-needed demons (a body's dof, say)."""
     kb = open_kb(file)
     _frame_or_error(kb, frame)
     source = kb.net.source(frame, slot)  # before get: an if-needed value is cached by it
