@@ -371,7 +371,8 @@ class Engine:
         return fired
 
     def _cap_error(self, cap: int, counts: list[int], upcoming: CompiledRule) -> FiringCapError:
-        ranked = sorted(((count, rule.name) for count, rule in zip(counts, self.program.rules) if count), key=lambda item: -item[0])
+        fired = [(count, rule.name) for count, rule in zip(counts, self.program.rules) if count]
+        ranked = sorted(fired, key=lambda item: -item[0])
         most = ", ".join(f"{name} ({count})" for count, name in ranked[:3])
         return FiringCapError(
             f"rule set {self.program.name!r}: expected the rules to quiesce within {cap} firings, got more "

@@ -151,7 +151,13 @@ def _tokenize(text: str) -> list[_Token]:
 
 # -- parser (precedence climbing, Pratt style) ---------------------------------------
 
-_BINARY = {"or": 1, "and": 2, "==": 4, "!=": 4, "<": 4, "<=": 4, ">": 4, ">=": 4, "+": 5, "-": 5, "*": 6, "/": 6, "%": 6}
+_BINARY = {
+    "or": 1,
+    "and": 2,
+    **dict.fromkeys(("==", "!=", "<", "<=", ">", ">="), 4),
+    **dict.fromkeys(("+", "-"), 5),
+    **dict.fromkeys(("*", "/", "%"), 6),
+}
 _COMPARISON_POWER = 4
 _NOT_POWER = 3
 _NEG_POWER = 7
@@ -194,7 +200,8 @@ class _Parser:
     def expression(self, min_power: int) -> Node:
         self.depth += 1
         if self.depth > MAX_NESTING:
-            raise ExpressionError(f"expected at most {MAX_NESTING} levels of nesting, got more", self.peek().column)
+            message = f"expected at most {MAX_NESTING} levels of nesting, got more"
+            raise ExpressionError(message, self.peek().column)
         left = self.prefix()
         while True:
             token = self.peek()
@@ -241,7 +248,8 @@ class _Parser:
         if text in _KEYWORDS:
             raise ExpressionError(f"expected a value, got the keyword {text!r}", token.column)
         if text.startswith("_"):
-            raise ExpressionError(f"expected a function name, got {text!r} (names may not start with '_')", token.column)
+            message = f"expected a function name, got {text!r} (names may not start with '_')"
+            raise ExpressionError(message, token.column)
         if self.peek().text != "(":
             raise ExpressionError(
                 f"expected a call such as {text}(...), a ?variable or a quoted string, got the bare name {text!r}",
@@ -282,7 +290,8 @@ def _number(token: _Token) -> int | float:
     try:
         return float(text) if any(c in text for c in ".eE") else int(text)
     except ValueError as err:  # more digits than int() accepts
-        raise ExpressionError(f"expected a number of at most 4300 digits, got {len(text)} digits", token.column) from err
+        message = f"expected a number of at most 4300 digits, got {len(text)} digits"
+        raise ExpressionError(message, token.column) from err
 
 
 def parse(text: str) -> Node:
@@ -421,7 +430,9 @@ def _arithmetic(op: str, left: Compiled, right: Compiled) -> Compiled:
             return apply(x, y)
         if _is_number(x) and _is_number(y):
             return apply(x, y)
-        raise TypeError(f"operator {op!r} expected numbers, got {x!r} ({_type_name(x)}) and {y!r} ({_type_name(y)})")
+        raise TypeError(
+            f"operator {op!r} expected numbers, got {x!r} ({_type_name(x)}) and {y!r} ({_type_name(y)})"
+        )
 
     return compute
 
@@ -496,7 +507,8 @@ def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
         return lambda b: b[name]
     if isinstance(node, Unary):
         inner = node.operand
-        if node.op == "not" and isinstance(inner, Call) and len(inner.args) == 2 and all(isinstance(a, Var) for a in inner.args):
+        pairwise = isinstance(inner, Call) and len(inner.args) == 2 and all(isinstance(a, Var) for a in inner.args)
+        if node.op == "not" and pairwise:
             # 'not f(?a, ?b)' is the commonest test of a pairwise rule set: one closure, not two
             call = registry[inner.name].call
             n0, n1 = (arg.name for arg in inner.args)  # type: ignore[attr-defined]

@@ -252,7 +252,8 @@ def _actions(rule: Rule, registry: FunctionRegistry, schema: dict[str, tuple[str
                 computed.append((name, ex.compile_node(term.node, registry)))
         target = action.type if isinstance(action, Assert) else action.binding
         kind = "assert" if isinstance(action, Assert) else "modify"
-        actions.append(CompiledAction(kind, target, consts, tuple(copies), tuple(computed), action.mark, Text("", action)))
+        compiled = CompiledAction(kind, target, consts, tuple(copies), tuple(computed), action.mark, Text("", action))
+        actions.append(compiled)
     return actions
 
 
@@ -356,5 +357,6 @@ def _anchor_tables(rules: list[CompiledRule]) -> dict[str, AnchorTable]:
                 for (kind, table, recipe), anchors in groups.items()
             ]
 
-        tables[type_name] = AnchorTable(split, {value: finish(groups) for value, groups in grouped.items()}, finish(rest))
+        by_value = {value: finish(groups) for value, groups in grouped.items()}
+        tables[type_name] = AnchorTable(split, by_value, finish(rest))
     return tables
