@@ -52,7 +52,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.errors import KRError
+from kr.errors import SolidError
 from kr.tolerance import DEFAULT, Tolerance
 
 __all__ = [
@@ -73,9 +73,6 @@ _ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
 # GJK iterations before giving up (then the candidate axes' answer stands).
 _GJK_STEPS = 100
 
-
-class SolidError(KRError, ValueError):
-    """Raised for a solid that cannot be: unknown kind, missing or non-positive dimensions."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from kr.errors import KRError
+from kr.errors import ConstraintError
 from kr.tolerance import DEFAULT, Tolerance, is_parallel, is_point_on_line
 
 __all__ = [
@@ -65,9 +65,6 @@ VECTOR_CODES = frozenset({"TPR", "TLR", "TL", "RL", "HEL"})
 #: Codes whose axis position matters, so that need a point on the axis.
 AXIS_CODES = frozenset({"TLR", "RL", "HEL"})
 
-
-class ConstraintError(KRError, ValueError):
-    """Raised when a constraint's fields do not make a constraint (the message says which and why)."""
 
 
 def _vector(value: Any, what: str, code: str) -> Vec3:

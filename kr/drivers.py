@@ -6,7 +6,7 @@
   transaction, rolled back).
 - :class:`Motion` -- one world-frame rigid motion of listed bodies, as the
   manipulator-level program records it.
-- :class:`Refusal` -- raised inside a task to refuse it; the reason names what blocks.
+- :class:`~kr.errors.RefusedError` -- raised inside a task to refuse it; the reason names what blocks.
 
 How a motion ``M`` (world frame, ``new body2world = M @ old``) is carried out
 (paper 8.2): the body's attached group tries first, then the cooperative order's sets,
@@ -42,15 +42,15 @@ from kr.collision import Solid, penetrations, solid_from_object
 from kr.constraints import NAMED_DOF, Constraint
 from kr.cooperative import cooperative_order
 from kr.domain import group_members, world_constraints
-from kr.errors import KRError
-from kr.establish import RefusedError, against_motion, insert_motion, is_progress, motion_measure
+from kr.errors import RefusedError
+from kr.establish import against_motion, insert_motion, is_progress, motion_measure
 from kr.feasibility import is_feasible, split_motion
 from kr.geometry import axis_angle_point_from_transform, invert_transform
 from kr.kb import KnowledgeBase
 from kr.relation_check import check_relation
 from kr.twists import intersect, twist_basis
 
-__all__ = ["Motion", "Outcome", "Refusal", "run_task", "MAX_SETS", "MAX_ITERATIONS"]
+__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS"]
 
 #: How many cooperative sets a motion may try before it is refused.
 MAX_SETS = 64
@@ -60,9 +60,6 @@ SEARCH_RADIUS = 6
 #: How many times establish-against and insert recompute the motion (Fig. 15, 16).
 MAX_ITERATIONS = 8
 
-
-class Refusal(KRError):
-    """Raised to refuse a task: ``str()`` says which relation or body blocks it and what motion was needed."""
 
 
 @dataclass(frozen=True)
@@ -120,7 +117,7 @@ def run_task(kb: KnowledgeBase, task: Task, index: int = 0) -> Outcome:
     try:
         with kb.net.transaction():
             motions = _TASKS[task.op](_Driver(kb), task)
-    except (Refusal, RefusedError) as err:
+    except RefusedError as err:
         return Outcome(index, task.op, "refused", str(err))
     return Outcome(index, task.op, "done", None, tuple(motions))
 
@@ -164,7 +161,7 @@ class _Driver:
         return result, intersect([twist_basis(c, self.tol) for c in constraints], self.tol)
 
     def carry_out(self, body: str, M: np.ndarray, what: str) -> list[Motion]:
-        """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`Refusal` if no set can."""
+        """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`RefusedError` if no set can."""
         if self.is_identity(M):
             return []
         motions: list[Motion] = []
@@ -185,7 +182,7 @@ class _Driver:
                 motions.append(Motion(tuple(sorted(members)), part))
             if self.is_identity(rest):
                 return motions
-        raise Refusal(self.blocked_reason(body, M, rest, what, first_result, tried))
+        raise RefusedError(self.blocked_reason(body, M, rest, what, first_result, tried))
 
     def blocked_reason(self, body: str, M: np.ndarray, rest: np.ndarray, what: str,
                        result: Constraint | None, tried: int) -> str:
@@ -225,7 +222,7 @@ class _Driver:
             pitch = self.net.get1(rel, "pitch") if kind == "thread" else None
             misses = check_relation(kind, self.kb.placed(first), self.kb.placed(second), self.tol, pitch)
             if misses:
-                raise Refusal(f"the motion would break {rel}: " + "; ".join(misses))
+                raise RefusedError(f"the motion would break {rel}: " + "; ".join(misses))
 
     def check_collisions(self) -> None:
         """No moved body interpenetrates a body it has no relation with."""
@@ -251,7 +248,7 @@ class _Driver:
         depths = penetrations([solids[m] for m, _ in near], [solids[o] for _, o in near])
         for (m, o), depth in zip(near, depths):
             if depth > self.tol.linear:
-                raise Refusal(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
+                raise RefusedError(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
 
     def solid(self, name: str) -> Solid:
         return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))
@@ -277,13 +274,13 @@ class _Driver:
             if previous is not None and not is_progress(previous, size, self.tol):
                 other = second.split(".")[0]
                 how = "is attached to it" if other in group_members(self.net, (body,)) else "moved with it"
-                raise Refusal(f"{what}: no progress: moving {body} also moves {other}, which {how} "
+                raise RefusedError(f"{what}: no progress: moving {body} also moves {other}, which {how} "
                               f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the relation "
                               "cannot be established under the existing relations")
             previous = size
             motions.extend(self.carry_out(body, M, what))
         else:
-            raise Refusal(f"{what}: the relation still does not hold after {MAX_ITERATIONS} tries")
+            raise RefusedError(f"{what}: the relation still does not hold after {MAX_ITERATIONS} tries")
         self.finish()
         return motions
 
@@ -326,7 +323,7 @@ def _insert(d: _Driver, task: Task) -> list[Motion]:
 def _break(d: _Driver, task: Task) -> list[Motion]:
     rel = _relation_between(d.kb, task.first, task.second)
     if rel is None:
-        raise Refusal(f"break {task.first}, {task.second}: no such relation")
+        raise RefusedError(f"break {task.first}, {task.second}: no such relation")
     d.kb.remove_relation(rel)
     return []
 

@@ -11,6 +11,14 @@ Every class derives from :class:`KRError`. The CLI reports any of them as bad in
 - :class:`UnknownBodyError` -- a body named to the contact-graph functions is not in the graph.
 - :class:`ContactGraphError` -- a contact graph that is directed or has an edge without a kind.
 - :class:`BoundError` -- a size, depth or count bound that is not a whole number in range.
+- :class:`ConstraintError` -- constraint fields that do not make a constraint.
+- :class:`RelationError` -- a relation added that does not hold in the current poses.
+- :class:`UnknownRelationError` -- a relation asked for that the knowledge base does not hold.
+- :class:`RefusedError` -- a task refused: what blocks it and what motion was needed
+  (the CLI reports it as a "no", exit status 1, not as bad input).
+- :class:`NoOverlapError` -- faces that no in-plane shift can make overlap as asked.
+- :class:`SolidError` -- a solid that cannot be (unknown kind, bad dimensions).
+- :class:`ExportError` -- an export format that does not exist, or a bad scale.
 """
 
 from __future__ import annotations
@@ -19,7 +27,22 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["KRError", "Problem", "LoadError", "UnknownNameError", "UnknownBodyError", "ContactGraphError", "BoundError"]
+__all__ = [
+    "KRError",
+    "Problem",
+    "LoadError",
+    "UnknownNameError",
+    "UnknownBodyError",
+    "ContactGraphError",
+    "BoundError",
+    "ConstraintError",
+    "RelationError",
+    "UnknownRelationError",
+    "RefusedError",
+    "NoOverlapError",
+    "SolidError",
+    "ExportError",
+]
 
 
 class KRError(Exception):
@@ -69,3 +92,43 @@ class ContactGraphError(KRError, ValueError):
 
 class BoundError(KRError, ValueError):
     """Raised when a size, depth or count bound is not a whole number in range."""
+
+
+class ConstraintError(KRError, ValueError):
+    """Raised when a constraint's fields do not make a constraint (the message says which and why)."""
+
+
+class RelationError(KRError, ValueError):
+    """Raised when a relation added to the knowledge base does not hold in the current poses."""
+
+
+class UnknownRelationError(KRError, KeyError):
+    """Raised when a relation asked for is not in the knowledge base."""
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
+class RefusedError(KRError, ValueError):
+    """Raised when a task or a relation cannot be carried out: which relation or body blocks
+    it and what motion was needed (wrong feature kinds, profiles that do not match, a depth
+    outside the hole or the shaft, a motion no set of bodies can make, no progress).
+
+    ``reasons`` lists each thing that stands in the way, in the checker's words.
+    """
+
+    def __init__(self, message: str, reasons: list[str] | None = None) -> None:
+        super().__init__(message)
+        self.reasons: list[str] = list(reasons) if reasons is not None else [message]
+
+
+class NoOverlapError(KRError, ValueError):
+    """Raised when no in-plane shift can make the faces overlap as deeply as asked."""
+
+
+class SolidError(KRError, ValueError):
+    """Raised for a solid that cannot be: unknown kind, missing or non-positive dimensions."""
+
+
+class ExportError(KRError, ValueError):
+    """Raised when asked for a format that does not exist or a scale that is not positive."""

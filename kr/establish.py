@@ -37,7 +37,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.errors import KRError
+from kr.errors import KRError, RefusedError
 from kr.features import PlacedFeature
 from kr.geometry import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
 from kr.overlap import overlap_shift
@@ -59,17 +59,6 @@ __all__ = [
 #: A motion's size: (distance a point moves, angle turned in radians).
 Measure = tuple[float, float]
 
-
-class RefusedError(KRError, ValueError):
-    """Raised when a relation cannot be established by moving the body: wrong feature kinds,
-    profiles that do not match, a depth outside the hole or the shaft.
-
-    ``reasons`` lists each thing that stands in the way, in the checker's words.
-    """
-
-    def __init__(self, message: str, reasons: list[str] | None = None) -> None:
-        super().__init__(message)
-        self.reasons: list[str] = list(reasons) if reasons is not None else [message]
 
 
 def _require(feature: PlacedFeature, kind: str, role: str) -> None:

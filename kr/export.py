@@ -43,7 +43,7 @@ import numpy as np
 from frames import AKO, Network, to_json
 from kr.constraints import AXIS_CODES, Constraint
 from kr.domain import rules_of, tolerance_of, world_constraints
-from kr.errors import KRError
+from kr.errors import ExportError
 from kr.features import PlacedFeature, place
 from kr.geometry import invert_transform, rpy_from_matrix, transform_from
 from kr.kb import KnowledgeBase
@@ -78,9 +78,6 @@ JOINT_TYPES = {"FIX": ("fixed",), "TPR": ("planar",), "TL": ("prismatic",), "RL"
 #: Bisection steps when finding how far a face can slide before it leaves the other.
 _BISECTIONS = 60
 
-
-class ExportError(KRError, ValueError):
-    """Raised when asked for a format that does not exist or a scale that is not positive."""
 
 
 # ---------------------------------------------------------------------- the semantic network

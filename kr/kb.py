@@ -37,24 +37,14 @@ from kr.domain import (
     relation_name,
     world_constraints,
 )
-from kr.errors import KRError, UnknownBodyError
+from kr.errors import RelationError, UnknownBodyError, UnknownRelationError
 from kr.features import Feature, PlacedFeature, place
 from kr.geometry import invert_transform
 from kr.relation_check import check_relation
 from kr.simplify import Simplification, simplify
 
-__all__ = ["KnowledgeBase", "DofAnswer", "RelationError", "UnknownRelationError"]
+__all__ = ["KnowledgeBase", "DofAnswer"]
 
-
-class RelationError(KRError, ValueError):
-    """Raised when a relation added to the knowledge base does not hold in the current poses."""
-
-
-class UnknownRelationError(KRError, KeyError):
-    """Raised when a relation asked for is not in the knowledge base."""
-
-    def __str__(self) -> str:
-        return str(self.args[0])
 
 
 #: Above this many new objects, a loaded knowledge base is moved out of the collector's sight.

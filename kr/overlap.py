@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from kr.errors import KRError
+from kr.errors import NoOverlapError
 from kr.features import PlacedFeature
 
 __all__ = ["overlap_shift", "NoOverlapError"]
@@ -30,9 +30,6 @@ __all__ = ["overlap_shift", "NoOverlapError"]
 # to the size of the problem; it is not a geometric tolerance (kr.tolerance has those).
 _ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
 
-
-class NoOverlapError(KRError, ValueError):
-    """Raised when no in-plane shift can make the faces overlap as deeply as asked."""
 
 
 def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray, np.ndarray, np.ndarray | float]:

@@ -26,7 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from kr.constraints import CODES, Constraint, ConstraintError
+from kr.constraints import CODES, Constraint
+from kr.errors import ConstraintError
 from kr.rule_functions import rule_functions
 from kr.tolerance import DEFAULT, Tolerance, is_coaxial, is_parallel, is_perpendicular
 from kr.twists import exact_simplify

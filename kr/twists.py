@@ -31,7 +31,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.constraints import AXIS_CODES, Constraint, ConstraintError
+from kr.constraints import AXIS_CODES, Constraint
+from kr.errors import ConstraintError
 from kr.tolerance import DEFAULT, Tolerance
 
 __all__ = ["twist_basis", "intersect", "constraint_from_twists", "exact_simplify", "FREE_BASIS"]

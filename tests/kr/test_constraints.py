@@ -8,7 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.constraints import CODE_MEANINGS, CODES, NAMED_DOF, Constraint, ConstraintError
+from kr.constraints import CODE_MEANINGS, CODES, NAMED_DOF, Constraint
+from kr.errors import ConstraintError
 from kr.errors import KRError
 from kr.tolerance import DEFAULT, Tolerance
 

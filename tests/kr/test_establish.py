@@ -20,7 +20,8 @@ from kr.establish import (
 )
 from kr.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
 from kr.geometry import axis_angle_from_matrix, transform_from_axis_angle_point, transform_from_xyz_rpy
-from kr.overlap import NoOverlapError, overlap_shift
+from kr.errors import NoOverlapError
+from kr.overlap import overlap_shift
 from kr.relation_check import check_against, check_fit, face_separation, insertion_depth
 from kr.tolerance import DEFAULT, Tolerance, angle_between
 

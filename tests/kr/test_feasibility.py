@@ -9,7 +9,8 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from kr.constraints import Constraint, ConstraintError
+from kr.constraints import Constraint
+from kr.errors import ConstraintError
 from kr.establish import against_motion, insert_motion, loop_error
 from kr.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform, twist_residual
 from kr.features import Feature, block_features, feature_frame, place

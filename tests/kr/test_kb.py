@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 from kr.assembly_file import Relation, parse_assembly
 from kr.assembly_writer import dump_assembly
 from kr.errors import UnknownBodyError
-from kr.kb import KnowledgeBase, RelationError
+from kr.errors import RelationError
+from kr.kb import KnowledgeBase
 
 FIG5 = """\
 assembly: fig5

@@ -8,7 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.constraints import Constraint, ConstraintError
+from kr.constraints import Constraint
+from kr.errors import ConstraintError
 from kr.simplify import (
     RELATIONS,
     check_rules,

@@ -9,7 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.constraints import Constraint, ConstraintError
+from kr.constraints import Constraint
+from kr.errors import ConstraintError
 from kr.geometry import matrix_from_rpy
 from kr.tolerance import Tolerance
 from kr.twists import FREE_BASIS, constraint_from_twists, exact_simplify, intersect, twist_basis
