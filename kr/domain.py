@@ -9,14 +9,17 @@ This is the paper's frame network (Fig. 19b) on :mod:`frames`:
 - putting ``holds: true`` on a relation fires ``map-relation``, which makes one
   constraint frame on each of the two bodies (paper Fig. 3: against -> TPR along the
   body's own face normal, circular fit -> TLR, restricted -> RL, key -> TL, thread ->
-  HEL); removing that value fires ``unmap-relation``, which deletes them (a relation
-  is dissolved so, before its frame is deleted: ``KnowledgeBase.remove_relation``). ``attached`` maps to no constraint: it links the two bodies' ``attached_to``;
+  HEL); removing that value fires ``unmap-relation``, which deletes them
+  (``KnowledgeBase.remove_relation`` removes it before deleting the frame).
+  ``attached`` maps to no constraint: it links the two bodies' ``attached_to``;
 - ``stationary: true`` on an object fires ``map-stationary`` (a STATIONARY constraint);
+  on an assembly it holds every part still;
 - a body's ``dof`` slot is an if-needed demon (``compute-dof``) that simplifies the
   constraints of the body's attached group with the knowledge base's rule set, in world
   coordinates, and caches the answer as the body's own value; any change to a member's
-  ``constraints``, ``pose`` or ``attached_to`` removes the cached answers of the whole
-  group (``group-changed``), so the next ``get`` recomputes it and nothing else does.
+  ``constraints``, ``pose`` or ``attached_to`` removes the cached answers of the group
+  and of the assemblies its members belong to (``group-changed``), so the next ``get``
+  recomputes them; no other cached answer is touched.
 
 Constraint frames keep their vectors in the body's own coordinates, as the paper does:
 they do not change when the body moves, and are turned into world coordinates when
@@ -32,7 +35,7 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 from frames import ALL, DemonCall, DemonRegistry, Network
-from kr.constraints import AXIS_CODES, Constraint
+from kr.constraints import AXIS_CODES, NAMED_DOF, Constraint
 from kr.features import block_features, cylinder_features
 from kr.simplify import Simplification, simplify
 from kr.tolerance import Tolerance
@@ -49,6 +52,10 @@ __all__ = [
     "tolerance_of",
     "rules_of",
     "group_members",
+    "relation_kind",
+    "ancestors",
+    "is_stationary",
+    "dof_value",
     "world_constraints",
     "simplify_members",
 ]
@@ -70,7 +77,6 @@ RELATION_FRAMES = {
 CONSTRAINT_OF_FIT = {"circular": "TLR", "restricted": "RL", "key": "TL"}
 
 _FRAME = {"type": "frame"}
-_CONSTRAINT_CODES = ("FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL")
 
 
 def relation_name(kind: str, first: str, second: str) -> str:
@@ -138,7 +144,7 @@ def define_domain(net: Network) -> None:
         "code": {}, "cv": {}, "point": {}, "pitch": {},
         "body": _FRAME, "partner": _FRAME, "relation": _FRAME,
     })
-    for code in _CONSTRAINT_CODES:
+    for code in NAMED_DOF:
         net.generic(code, ("constraint",), {"code": {"default": code}})
     net.generic("settings", ("thing",), {
         "rules": {}, "linear": {}, "angular": {}, "file": {}, "name": {}, "next_order": {"default": 0},
@@ -146,6 +152,30 @@ def define_domain(net: Network) -> None:
 
 
 # ---------------------------------------------------------------------- reading helpers
+
+
+#: The file's relation kinds, most specific first, as :func:`relation_kind` tells them.
+_RELATION_KINDS = ("attached", "thread", "fit", "against")
+
+
+def relation_kind(net: Network, rel: str) -> str:
+    """The file's kind of the relation frame ``rel``: against, fit, thread or attached."""
+    return next(kind for kind in _RELATION_KINDS if net.isa(rel, kind))
+
+
+def ancestors(net: Network, name: str) -> list[str]:
+    """The assemblies ``name`` is a part of, innermost first."""
+    out = []
+    parents = net.get(name, "part_of")
+    while parents:
+        out.append(parents[0])
+        parents = net.get(parents[0], "part_of")
+    return out
+
+
+def is_stationary(net: Network, name: str) -> bool:
+    """Is object ``name``, or an assembly it is a part of, declared stationary?"""
+    return bool(net.get1(name, "stationary")) or any(net.get1(a, "stationary") for a in ancestors(net, name))
 
 
 def tolerance_of(net: Network) -> Tolerance:
@@ -188,9 +218,13 @@ def world_constraints(net: Network, members: frozenset[str]) -> list[Constraint]
     """The constraints on ``members`` from outside them, in world coordinates.
 
     A constraint whose partner is a member is internal to the set (no relative motion)
-    and left out; STATIONARY has no partner and always counts.
+    and left out; STATIONARY has no partner and always counts, also for a part of a
+    stationary assembly that is not itself among the members.
     """
     out: list[Constraint] = []
+    held = sorted({a for body in members for a in ancestors(net, body)
+                   if a not in members and net.get1(a, "stationary")})
+    out += [Constraint("STATIONARY", source="stationary") for _ in held[:1]]
     for body in sorted(members):
         names = net.get(body, "constraints")
         if not names:
@@ -290,12 +324,16 @@ def _group_changed(call: DemonCall) -> None:
     changed = [call.frame]
     if call.slot == "attached_to" and call.value in net:
         changed.append(call.value)  # an attachment changes the groups on both sides
-    for member in group_members(net, changed):
-        net.remove(member, "dof", ALL)
+    members = group_members(net, changed)
+    # An assembly's answer depends on its parts, so theirs changing changes it.
+    for name in members | {a for member in members for a in ancestors(net, member)}:
+        net.remove(name, "dof", ALL)
 
 
 def _compute_dof(call: DemonCall) -> Sequence[object]:
     net, body = call.network, call.frame
+    if net.is_generic(body):
+        return []  # a kind has no pose and no relations: nothing to answer, nothing to inherit
     result = simplify_members(net, group_members(net, (body,))).result
     return [dof_value(result, rules_of(net))]
 
@@ -310,6 +348,8 @@ def dof_value(result: Constraint, rules: str) -> dict[str, object]:
 
 def _world_at(call: DemonCall) -> Sequence[object]:
     net, feature = call.network, call.frame
+    if net.is_generic(feature):
+        return []
     pose = _pose(net, net.get1(feature, "of"))
     local = np.asarray(net.get1(feature, "at"), dtype=np.float64)
     return [tuple(float(x) for x in pose[:3, :3] @ local + pose[:3, 3])]
@@ -317,6 +357,8 @@ def _world_at(call: DemonCall) -> Sequence[object]:
 
 def _world_axis(call: DemonCall) -> Sequence[object]:
     net, feature = call.network, call.frame
+    if net.is_generic(feature):
+        return []
     pose = _pose(net, net.get1(feature, "of"))
     return [tuple(float(x) for x in pose[:3, :3] @ np.asarray(net.get1(feature, "axis"), dtype=np.float64))]
 

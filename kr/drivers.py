@@ -41,7 +41,7 @@ from kr.assembly_file import Relation, Task
 from kr.collision import Solid, penetrations, solid_from_object
 from kr.constraints import NAMED_DOF, Constraint
 from kr.cooperative import cooperative_order
-from kr.domain import group_members, world_constraints
+from kr.domain import group_members, relation_kind, world_constraints
 from kr.errors import RefusedError
 from kr.establish import against_motion, insert_motion, is_progress, motion_measure
 from kr.feasibility import is_feasible, split_motion
@@ -218,7 +218,7 @@ class _Driver:
             if self.net.isa(rel, "attached"):
                 continue
             first, second = self.net.get1(rel, "first"), self.net.get1(rel, "second")
-            kind = "against" if self.net.isa(rel, "against") else "thread" if self.net.isa(rel, "thread") else "fit"
+            kind = relation_kind(self.net, rel)
             pitch = self.net.get1(rel, "pitch") if kind == "thread" else None
             misses = check_relation(kind, self.kb.placed(first), self.kb.placed(second), self.tol, pitch)
             if misses:

@@ -33,8 +33,13 @@ from kr.domain import (
     builtin_kind,
     define_domain,
     domain_registry,
+    ancestors,
     group_members,
+    is_stationary,
+    relation_kind,
     relation_name,
+    rules_of,
+    tolerance_of,
     world_constraints,
 )
 from kr.errors import RelationError, UnknownBodyError, UnknownRelationError
@@ -250,7 +255,7 @@ class KnowledgeBase:
     @property
     def rules(self) -> str:
         """The rule set ``dof`` uses."""
-        return self.net.get1(SETTINGS, "rules")
+        return rules_of(self.net)
 
     def objects(self) -> tuple[str, ...]:
         """Every object, in file order (assemblies before their parts)."""
@@ -294,8 +299,8 @@ class KnowledgeBase:
             self.check_body(name)
         members = group_members(self.net, asked)
         constraints = tuple(world_constraints(self.net, members))
-        simplification = simplify(constraints, rules if rules is not None else self.rules,
-                                  tol=self.model.tolerance)
+        simplification = simplify(constraints, rules if rules is not None else rules_of(self.net),
+                                  tol=tolerance_of(self.net))
         relations = tuple(dict.fromkeys(c.source for c in constraints if c.source != "stationary"))
         return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification)
 
@@ -323,12 +328,8 @@ class KnowledgeBase:
 
     def is_stationary(self, name: str) -> bool:
         """Is object ``name``, or an assembly it is a part of, declared stationary?"""
-        objects = self.model.objects
-        while name is not None:
-            if self.net.get1(name, "stationary"):
-                return True
-            name = objects[name].parent
-        return False
+        self.check_body(name)
+        return is_stationary(self.net, name)
 
     def stationary(self) -> tuple[str, ...]:
         """The objects declared stationary."""
@@ -372,7 +373,7 @@ class KnowledgeBase:
             for primitive in frontier:
                 if self.is_stationary(primitive) and primitive not in self._primitives_of(body):
                     continue
-                for holder in (primitive, *self._ancestors(primitive)):
+                for holder in (primitive, *ancestors(self.net, primitive)):
                     for rel, _, key in self.net.graph.in_edges(holder, keys=True):
                         if key == "bodies" and rel not in done_relations:
                             done_relations.add(rel)
@@ -388,20 +389,12 @@ class KnowledgeBase:
     def _add_relation_edges(self, graph: nx.MultiGraph, rel: str) -> list[str]:
         net = self.net
         a, b = net.get(rel, "bodies")
-        kind = next(k for k in ("attached", "fit", "thread", "against") if net.isa(rel, k))
+        kind = relation_kind(net, rel)
         xs, ys = self._primitives_of(a), self._primitives_of(b)
         for x in xs:
             for y in ys:
                 graph.add_edge(x, y, kind=kind, relation=rel)
         return [*xs, *ys]
-
-    def _ancestors(self, name: str) -> list[str]:
-        out = []
-        parent = self.model.objects[name].parent
-        while parent is not None:
-            out.append(parent)
-            parent = self.model.objects[parent].parent
-        return out
 
     def _primitives_of(self, name: str) -> list[str]:
         obj = self.model.objects[name]
@@ -433,7 +426,7 @@ class KnowledgeBase:
     def _relation_model(self, rel: str) -> Relation:
         net = self.net
         first, second = net.get1(rel, "first"), net.get1(rel, "second")
-        kind = next(k for k in ("against", "attached", "thread", "fit") if net.isa(rel, k))
+        kind = relation_kind(net, rel)
         return Relation(kind, first, second, fit=net.get1(rel, "fit_kind") if kind == "fit" else None,
                         pitch=net.get1(rel, "pitch") if kind == "thread" else None, owner=net.get1(rel, "owner", None),
                         listed_in=net.get1(rel, "listed_in", None))

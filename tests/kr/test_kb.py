@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from kr.assembly_file import Relation, parse_assembly
 from kr.assembly_writer import dump_assembly
+from kr.geometry import transform_from_xyz_rpy
 from kr.errors import UnknownBodyError
 from kr.errors import RelationError
 from kr.kb import KnowledgeBase
@@ -239,3 +240,53 @@ def test_cached_dof_always_equals_a_fresh_answer(steps):
         assert cached["code"] == fresh.code
         if fresh.cv is not None:
             assert same_direction_up_to_sign(cached["cv"], fresh.cv)
+
+
+MECHANISM = """\
+assembly: mech
+objects:
+  FLOOR: {shape: block, size: [200, 200, 10], pose: {xyz: [0, 0, -5]}}
+  M:
+    pose: {xyz: [0, 0, 20]}
+    parts:
+      P1: {shape: block, size: [10, 10, 10]}
+      P2: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 10]}}
+    relations:
+      - against: [P2.bottom, P1.top]
+  OTHER: {shape: block, size: [10, 10, 10], pose: {xyz: [50, 0, 5]}}
+relations:
+  - against: [OTHER.bottom, FLOOR.top]
+"""
+
+
+class TestAssemblies:
+    """Mechanisms and stationary assemblies: cached answers and stillness follow the parts."""
+
+    def test_a_part_changing_drops_the_assembly_answer_and_no_other(self):
+        kb = kb_of(MECHANISM)
+        assert kb.dof_slot("M")["code"] == "FREE"
+        kb.dof_slot("OTHER")
+        kb.net.set("P1", "pose", [tuple(tuple(r) for r in transform_from_xyz_rpy([1, 0, 20]))])
+        assert kb.net.source("M", "dof").kind != "own"  # the mechanism's answer was dropped
+        assert kb.net.source("OTHER", "dof").kind == "own"  # an unrelated body's was not
+
+    def test_mechanism_answer_follows_a_new_relation(self):
+        kb = kb_of(MECHANISM)
+        kb.net.set("P1", "pose", [tuple(tuple(r) for r in transform_from_xyz_rpy([0, 0, 5]))])
+        kb.net.set("P2", "pose", [tuple(tuple(r) for r in transform_from_xyz_rpy([0, 0, 15]))])
+        assert kb.dof_slot("M")["code"] == "FREE"
+        kb.add_relation(Relation("against", "P1.bottom", "FLOOR.top"))
+        assert kb.dof_slot("M")["code"] == kb.dof("M").result.code == "TPR"
+
+    def test_parts_of_a_stationary_assembly_never_move(self):
+        kb = kb_of(MECHANISM.replace("    pose: {xyz: [0, 0, 20]}\n", "    pose: {xyz: [0, 0, 20]}\n    stationary: true\n"))
+        assert kb.dof("P2").result.code == "STATIONARY"
+        assert kb.dof_slot("P2")["code"] == "STATIONARY"
+        assert kb.is_stationary("P2") and not kb.is_stationary("OTHER")
+
+    def test_kinds_answer_no_computed_slots(self):
+        """If-needed demons on generic frames give nothing, so no instance inherits a kind's answer."""
+        kb = kb_of(FIG5)
+        assert kb.net.get("block", "dof") == ()
+        assert kb.net.get("block-top", "world_axis") == ()
+        assert kb.dof_slot("B2")["code"] == "TL"
