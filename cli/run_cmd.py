@@ -62,7 +62,9 @@ def run(file: str, rules: str, save: str | None, program: str | None, keep_going
         if outcome.status == "refused" and not keep_going:
             break
     if save is not None:
-        write_assembly(kb.to_model(), save)
+        # The saved state has the tasks that were carried out done: keep only the others.
+        done = {o.index for o in outcomes if o.status == "done"}
+        write_assembly(kb.to_model(tuple(t for i, t in enumerate(kb.model.tasks) if i not in done)), save)
     if program is not None:
         Path(program).write_text(_program(outcomes))
     if as_json:

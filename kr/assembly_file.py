@@ -38,7 +38,7 @@ from kr.geometry import check_transform, transform_from_axis_angle_point, transf
 from kr.relation_check import check_relation
 from kr.tolerance import DEFAULT, Tolerance, unit
 from rules.errors import SourceError
-from rules.yaml_source import MarkedDict, load_yaml, mark_of
+from rules.yaml_source import Mark, MarkedDict, load_yaml, mark_of
 
 __all__ = [
     "SHAPES",
@@ -96,7 +96,8 @@ class ObjectModel(_ValueEq):
     """One object: ``shape`` block, cylinder or assembly, posed by ``body2parent``.
 
     ``parent`` is the assembly it is a part of (None at the top). Assemblies list
-    their direct ``parts``; an assembly is ``rigid`` when no relation is owned by it.
+    their direct ``parts``; an assembly is ``rigid`` when its ``rigid:`` key says so, or,
+    without the key, when no relation is owned by it.
     ``pose_written`` is the pose as the file wrote it (see :func:`matrix_from_written`),
     so that writing the file back keeps the user's form.
     """
@@ -304,7 +305,7 @@ _VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attach
 _OBJECT_KEYS = {
     "block": ("shape", "size", "pose", "stationary", "features"),
     "cylinder": ("shape", "radius", "length", "pose", "stationary", "features"),
-    "assembly": ("shape", "pose", "stationary", "parts", "relations"),
+    "assembly": ("shape", "pose", "stationary", "rigid", "parts", "relations"),
 }
 _FEATURE_KEYS = {
     "face": ("kind", "at", "normal", "xdir", "extent", "radius"),
@@ -422,7 +423,7 @@ class _Parser:
         objects = {}
         for obj_name, kwargs in self.objects.items():
             if kwargs["shape"] == "assembly":
-                kwargs["rigid"] = obj_name not in owners
+                kwargs.setdefault("rigid", obj_name not in owners)  # stated, or: no relations of its own
             objects[obj_name] = ObjectModel(**kwargs)
         world = {n: _frozen(m) for n, m in self.world.items()}
         return AssemblyModel(name or "", self.tol, objects, relations, tasks, world, self.file)
@@ -518,6 +519,10 @@ class _Parser:
         body2world = parent2world @ (body2parent if body2parent is not None else np.eye(4))
         kwargs: dict[str, Any] = {"name": name, "shape": shape, "body2parent": body2parent, "parent": parent,
                                   "stationary": bool(stationary), "pose_written": written, "mark": mark_of(spec)}
+        if "rigid" in spec:
+            rigid = self.flag(spec["rigid"], mark_of(spec, "rigid"), f"rigid of {name}")
+            if rigid is not None:
+                kwargs["rigid"] = bool(rigid)
         # Registered before its parts, so that objects run parents first.
         self.objects[name] = kwargs
         self.world[name] = body2world
@@ -727,10 +732,22 @@ class _Parser:
         # Top-level relations first, then each assembly's in object order.
         order = {None: -1, **{n: i for i, n in enumerate(self.objects)}}
         raw = sorted(self.raw_relations, key=lambda r: order.get(r[2], len(order)))
+        seen: dict[frozenset[str], Relation] = {}
         for item, mark, listed_in in raw:
             rel = self.relation(item, mark, listed_in)
-            if rel is not None:
-                out.append(rel)
+            if rel is None:
+                continue
+            pair = frozenset((rel.first, rel.second))
+            if pair in seen:
+                # A second relation between the same two features (or objects) says nothing
+                # new, and breaking one would leave the other holding with no effect.
+                first = seen[pair]
+                where = f" (first stated at line {first.mark.line}, column {first.mark.column})" \
+                    if isinstance(first.mark, Mark) else ""
+                self.problem(mark, f"{rel}: a second relation between {rel.first} and {rel.second}{where}")
+                continue
+            seen[pair] = rel
+            out.append(rel)
         return tuple(out)
 
     def relation(self, item: Any, mark: Any, listed_in: str | None) -> Relation | None:

@@ -199,6 +199,8 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
         out["features"] = extra
     if obj.shape != "assembly":
         return out if extra else _Flow(out)
+    if obj.rigid != (obj.name not in {r.owner for r in model.relations}):
+        out["rigid"] = obj.rigid  # not what its relations alone would say: state it
     out["parts"] = {p: _object(model, model.objects[p], listed) for p in obj.parts}
     if listed.get(obj.name):
         out["relations"] = [_relation(r) for r in listed[obj.name]]

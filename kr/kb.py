@@ -24,7 +24,7 @@ import networkx as nx
 import numpy as np
 
 from frames import Network
-from kr.assembly_file import AssemblyModel, ObjectModel, Relation, load_assembly, parse_assembly
+from kr.assembly_file import AssemblyModel, ObjectModel, Relation, Task, load_assembly, parse_assembly
 from kr.collision import solid_from_object
 from kr.constraints import Constraint
 from kr.domain import (
@@ -226,8 +226,9 @@ class KnowledgeBase:
             "bodies": {"value": [a, b]},
             "order": {"value": [self._next_order() if order is None else order]},
         }
-        if relation.owner is not None:
-            slots["owner"] = {"value": [relation.owner]}
+        owner = relation.owner if relation.owner is not None else self._owner(a, b)
+        if owner is not None:
+            slots["owner"] = {"value": [owner]}
         if relation.listed_in is not None:
             slots["listed_in"] = {"value": [relation.listed_in]}
         if relation.pitch is not None:
@@ -236,6 +237,11 @@ class KnowledgeBase:
             net.instance(name, (RELATION_FRAMES[kind],), slots)
             net.put(name, "holds", True)
         return name
+
+    def _owner(self, a: str, b: str) -> str | None:
+        """The innermost assembly holding both objects: a relation between its parts is its own."""
+        around_b = set(ancestors(self.net, b))
+        return next((x for x in ancestors(self.net, a) if x in around_b), None)
 
     def _next_order(self) -> int:
         """The next relation's place in the order relations are listed and saved."""
@@ -411,17 +417,23 @@ class KnowledgeBase:
         return tuple(out)
 
     # ------------------------------------------------------------------ writing back
-    def to_model(self) -> AssemblyModel:
-        """The knowledge base as a model: the file's geometry, the frames' poses and relations."""
+    def to_model(self, tasks: tuple[Task, ...] | None = None) -> AssemblyModel:
+        """The knowledge base as a model: the file's geometry, the frames' poses and relations.
+
+        ``tasks`` are the tasks to keep (default: the file's, as loaded); a caller that ran
+        some passes the ones not carried out, so the saved file does not run them again.
+        """
         net, model = self.net, self.model
         world = {name: np.array(net.get1(name, "pose"), dtype=np.float64) for name in model.objects}
         objects = {}
         for name, obj in model.objects.items():
             parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
             objects[name] = replace(obj, body2parent=invert_transform(parent2world) @ world[name],
-                                    stationary=bool(net.get1(name, "stationary")))
+                                    stationary=bool(net.get1(name, "stationary")),
+                                    rigid=bool(net.get1(name, "rigid")) if obj.is_assembly else obj.rigid)
         relations = tuple(self._relation_model(rel) for rel in self.relations())
-        return replace(model, objects=objects, relations=relations, body2world=world)
+        return replace(model, objects=objects, relations=relations, body2world=world,
+                       tasks=model.tasks if tasks is None else tuple(tasks))
 
     def _relation_model(self, rel: str) -> Relation:
         net = self.net

@@ -92,3 +92,59 @@ def test_program_replays_the_poses(tmp_path):
 def test_bad_file(tmp_path):
     result = run("run", write(tmp_path, "assembly: x\nobjects: {}\ntasks:\n  - move: {object: B9, by: {xyz: [1, 0, 0]}}\n"))
     assert result.exit_code == 2 and result.output.startswith("error: ") and ":4:" in result.output
+
+
+def full_state(kb: KnowledgeBase) -> dict:
+    """Everything a saved file must give back: poses, relations, each body's dof, rigidity."""
+    return {
+        "poses": {n: np.round(kb.pose(n), 9).tolist() for n in kb.objects()},
+        "relations": sorted(kb.relations()),
+        "dof": {n: (kb.dof(n).result.code, tuple(kb.dof(n).members)) for n in kb.objects()},
+        "rigid": {n: kb.net.get1(n, "rigid") for n in kb.objects() if kb.model.objects[n].is_assembly},
+    }
+
+
+RIGIDITY = """\
+assembly: rigidity
+objects:
+  FLOOR: {shape: block, size: [200, 200, 10], pose: {xyz: [0, 0, -5]}}
+  RIG:
+    parts:
+      R1: {shape: block, size: [10, 10, 10], pose: {xyz: [50, 0, 5]}}
+      R2: {shape: block, size: [10, 10, 10], pose: {xyz: [50, 0, 15]}}
+  MECH:
+    parts:
+      P1: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 5]}}
+      P2: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 15]}}
+    relations:
+      - against: [P2.bottom, P1.top]
+relations:
+  - against: [P1.bottom, FLOOR.top]
+tasks:
+  - establish-against: [R2.bottom, R1.top]
+  - break: [P2.bottom, P1.top]
+  - move: {object: P1, by: {xyz: [5, 0, 0]}}
+"""
+
+
+def test_saved_state_loads_back_the_same_and_does_not_run_again(tmp_path):
+    """A break, a relation inside a rigid assembly, the last relation of a mechanism: all survive a save."""
+    path, out = write(tmp_path, RIGIDITY), tmp_path / "out.yaml"
+    result = run("run", path, "--save", str(out))
+    assert result.exit_code == 0, result.output
+    kb = KnowledgeBase(load_assembly(path))
+    from kr.drivers import run_task
+
+    for task in kb.model.tasks:
+        assert run_task(kb, task).status == "done"
+    saved = KnowledgeBase(load_assembly(out))
+    assert saved.model.tasks == ()
+    assert full_state(saved) == full_state(kb)
+    assert run("run", str(out)).exit_code == 0
+
+
+def test_save_keeps_the_tasks_not_carried_out(tmp_path):
+    out = tmp_path / "out.yaml"
+    assert run("run", write(tmp_path), "--save", str(out)).exit_code == 1
+    kept = load_assembly(out).tasks
+    assert [t.op for t in kept] == ["move", "move"]  # the refused one and the one never run

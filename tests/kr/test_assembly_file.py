@@ -166,7 +166,7 @@ EXPECTED = {
     ],
     'assembly-keys': [
         "f.yaml:3:6: missing key 'parts' in object G (assembly)",
-        "f.yaml:3:24: unknown key 'size' in object G (assembly) (allowed: shape, pose, stationary, parts, relations)",
+        "f.yaml:3:24: unknown key 'size' in object G (assembly) (allowed: shape, pose, stationary, rigid, parts, relations)",
     ],
     'assembly-lists': [
         'f.yaml:3:14: expected the parts of G to be a mapping of names to objects, got a list of 1 items',
@@ -731,3 +731,30 @@ def test_any_damage_gives_a_model_or_a_load_error(damage):
             assert line.startswith("d.yaml"), line
     else:
         assert parse_assembly(dump_assembly(model)) == model
+
+
+def test_a_repeated_relation_is_refused_in_either_order():
+    """Two relations between the same features (or objects) are refused at the second, naming the first."""
+    text = ("assembly: d\nobjects:\n  B1: {shape: block, size: [10, 10, 10]}\n"
+            "  B2: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 10]}}\n"
+            "relations:\n  - against: [B2.bottom, B1.top]\n  - attached: [B1, B2]\n"
+            "  - against: [B1.top, B2.bottom]\n  - attached: [B2, B1]\n")
+    with pytest.raises(LoadError) as info:
+        parse_assembly(text, "d.yaml")
+    assert str(info.value).splitlines() == [
+        "d.yaml:8:5: B1.top against B2.bottom: a second relation between B1.top and B2.bottom "
+        "(first stated at line 6, column 5)",
+        "d.yaml:9:5: B2 attached to B1: a second relation between B2 and B1 (first stated at line 7, column 5)",
+    ]
+
+
+def test_rigid_key_overrides_what_the_relations_say():
+    text = ("assembly: r\nobjects:\n  A:\n    rigid: false\n    parts:\n"
+            "      P: {shape: block, size: [1, 1, 1]}\n      Q: {shape: block, size: [1, 1, 1], pose: {xyz: [5, 0, 0]}}\n"
+            "  M:\n    rigid: true\n    parts:\n      S: {shape: block, size: [1, 1, 1], pose: {xyz: [0, 5, 0]}}\n"
+            "      T: {shape: block, size: [1, 1, 1], pose: {xyz: [0, 5, 1]}}\n"
+            "    relations:\n      - against: [T.bottom, S.top]\n")
+    model = parse_assembly(text, "r.yaml")
+    assert model.objects["A"].rigid is False and model.objects["M"].rigid is True
+    with pytest.raises(LoadError, match="r.yaml:4:12: .*rigid"):
+        parse_assembly(text.replace("rigid: false", "rigid: maybe"), "r.yaml")
