@@ -7,12 +7,10 @@ import click
 from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, number, open_kb
 from kr.constraints import CODE_MEANINGS, Constraint
-from kr.contact_tree import contact_tree, render_tree
-from kr.cooperative import cooperative_order
-from kr.groups import attached_group
+from kr.contact_tree import render_tree
 from kr.kb import DofAnswer, KnowledgeBase
 
-__all__ = ["dof", "groups", "tree", "describe"]
+__all__ = ["dof", "groups", "tree", "describe", "explain_answer", "echo_dof", "echo_groups", "DEFAULT_TREE_DEPTH"]
 
 #: How deep ``kr tree`` draws unless told: the expansion repeats nodes and grows fast.
 DEFAULT_TREE_DEPTH = 6
@@ -35,7 +33,8 @@ def describe(c: Constraint) -> str:
     return " ".join(parts) + (f"  -- {meaning}" if meaning else "")
 
 
-def _explain(kb: KnowledgeBase, answer: DofAnswer) -> None:
+def explain_answer(kb: KnowledgeBase, answer: DofAnswer) -> None:
+    """Print what ``--explain`` shows: the set, its outside relations and constraints, each firing."""
     net = kb.net
     click.echo(f"moving together: {', '.join(answer.members)}")
     click.echo("relations with bodies outside the set, and the constraints they map to:")
@@ -76,10 +75,14 @@ def dof(file: str, bodies: tuple[str, ...], rules: str, explain: bool, as_json: 
             data["explain"] = answer.simplification.explain()
         echo_json(data)
         return
+    echo_dof(kb, answer, explain)
+
+
+def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> None:
+    """Print a DOF answer (with its explanation first when asked)."""
     if explain:
-        _explain(kb, answer)
-    names = " + ".join(answer.bodies)
-    click.echo(f"{names}: {describe(answer.result)}")
+        explain_answer(kb, answer)
+    click.echo(f"{' + '.join(answer.bodies)}: {describe(answer.result)}")
     if answer.result.code == "UNRESOLVED":
         click.echo(f"  rule set {answer.simplification.rules!r} leaves these constraints unreduced:")
         for c in answer.simplification.remaining:
@@ -100,14 +103,16 @@ def groups(file: str, body: str, max_size: int | None, limit: int | None, as_jso
     distance from BODY; stationary bodies end the search along their path.
     """
     kb = open_kb(file)
-    kb.check_body(body)
-    graph = kb.contact_graph()
-    (target,) = kb.primitives_of([body])[:1]
-    group = sorted(attached_group(graph, target))
-    order = [list(s) for s in cooperative_order(graph, target, kb.primitives_of(kb.stationary()), max_size, limit)]
+    group = sorted(kb.moving_with(body))
+    order = [list(s) for s in kb.cooperative_order(body, max_size=max_size, limit=limit)]
     if as_json:
         echo_json({"body": body, "attached": group, "order": order})
         return
+    echo_groups(body, group, order)
+
+
+def echo_groups(body: str, group: list[str], order: list[list[str]]) -> None:
+    """Print an attached group and a cooperative order."""
     click.echo(f"attached group of {body}: {', '.join(group)}")
     if not order:
         click.echo("cooperative order: none (the group is stationary)")
@@ -129,8 +134,5 @@ def tree(file: str, body: str, depth: int) -> None:
     stationary bodies are leaves.
     """
     kb = open_kb(file)
-    kb.check_body(body)
-    (target,) = kb.primitives_of([body])[:1]
-    root = contact_tree(kb.contact_graph(), target, kb.primitives_of(kb.stationary()), depth)
-    click.echo(render_tree(root))
+    click.echo(render_tree(kb.contact_tree(body, depth)))
 

@@ -17,7 +17,8 @@ from frames import AKO, INSTANCE
 from frames.errors import UnknownFrameError
 from kr.kb import KnowledgeBase
 
-__all__ = ["check", "show", "query", "find"]
+__all__ = ["check", "show", "query", "find", "check_frame", "kind_chain", "slot_rows", "parse_where",
+           "echo_frames", "echo_frame", "find_frames"]
 
 
 def _summary(kb: KnowledgeBase) -> dict[str, object]:
@@ -62,18 +63,21 @@ def check(file: str, as_json: bool) -> None:
     click.echo(f"  frames:     {data['frames']} in the semantic network")
 
 
-def _kind_chain(kb: KnowledgeBase, frame: str) -> str:
+def kind_chain(kb: KnowledgeBase, frame: str) -> str:
+    """The frame's kinds in inheritance order: ``block < primitive < physical-object < thing``."""
     return " < ".join(kb.net.linearisation(frame)[1:])
 
 
-def _frame_or_error(kb: KnowledgeBase, frame: str) -> None:
+def check_frame(kb: KnowledgeBase, frame: str) -> None:
+    """Raise :class:`UnknownFrameError` (naming similar frames) unless ``frame`` exists."""
     if frame not in kb.net:
         near = sorted(n for n in kb.net if n.split(".")[0] == frame.split(".")[0] and not kb.net.is_generic(n))
         hint = f" (frames starting so: {', '.join(near[:8])})" if near else " (kr show FILE lists them)"
         raise UnknownFrameError(f"{kb.model.file}: no frame {frame!r}{hint}")
 
 
-def _slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, object]]:
+def slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, object]]:
+    """Each slot of ``frame``: its values, where they come from, the demons that apply."""
     net = kb.net
     rows = []
     for slot in net.slots(frame):
@@ -106,22 +110,33 @@ def show(file: str, frame: str | None, as_json: bool) -> None:
     kb = open_kb(file)
     net = kb.net
     if frame is None:
-        names = [n for n in net if not net.is_generic(n)]
         if as_json:
+            names = [n for n in net if not net.is_generic(n)]
             echo_json({"frames": [{"name": n, "ako": list(net.linearisation(n)[1:])} for n in names]})
-            return
-        width = max(len(n) for n in names)
-        for name in names:
-            click.echo(f"{name:<{width}}  {_kind_chain(kb, name)}")
+        else:
+            echo_frames(kb)
         return
-    _frame_or_error(kb, frame)
-    rows = _slot_rows(kb, frame)
+    check_frame(kb, frame)
     if as_json:
         echo_json({"frame": frame, "generic": net.is_generic(frame), "ako": list(net.linearisation(frame)[1:]),
-                   "slots": rows})
+                   "slots": slot_rows(kb, frame)})
         return
-    click.echo(f"{frame}  ({'generic' if net.is_generic(frame) else 'instance'}; {_kind_chain(kb, frame)})")
-    for row in rows:
+    echo_frame(kb, frame)
+
+
+def echo_frames(kb: KnowledgeBase) -> None:
+    """Print every instance frame with its kinds, one a line."""
+    names = [n for n in kb.net if not kb.net.is_generic(n)]
+    width = max(len(n) for n in names)
+    for name in names:
+        click.echo(f"{name:<{width}}  {kind_chain(kb, name)}")
+
+
+def echo_frame(kb: KnowledgeBase, frame: str) -> None:
+    """Print one frame's slots: values, where they come from, demons."""
+    net = kb.net
+    click.echo(f"{frame}  ({'generic' if net.is_generic(frame) else 'instance'}; {kind_chain(kb, frame)})")
+    for row in slot_rows(kb, frame):
         values = row["values"]
         text = ", ".join(show_value(v) for v in values) if values else "-"
         click.echo(f"  {row['slot']}: {text}")
@@ -139,7 +154,7 @@ def show(file: str, frame: str | None, as_json: bool) -> None:
 def query(file: str, frame: str, slot: str, as_json: bool) -> None:
     """One slot's values, running if-needed demons (a body's dof, say)."""
     kb = open_kb(file)
-    _frame_or_error(kb, frame)
+    check_frame(kb, frame)
     source = kb.net.source(frame, slot)  # before get: an if-needed value is cached by it
     values = kb.net.get(frame, slot)
     if as_json:
@@ -150,7 +165,17 @@ def query(file: str, frame: str, slot: str, as_json: bool) -> None:
         click.echo(show_value(value))
 
 
-def _where(spec: str) -> tuple[str, object]:
+def _tuples(value: object) -> object:
+    """Lists as tuples all the way down, as the frames store them."""
+    if isinstance(value, list):
+        return tuple(_tuples(v) for v in value)
+    if isinstance(value, dict):
+        return {k: _tuples(v) for k, v in value.items()}
+    return value
+
+
+def parse_where(spec: str) -> tuple[str, object]:
+    """``SLOT=VALUE`` as (slot, value), the value read as YAML (``true``, ``3``, ``[0, 0, 1]``)."""
     slot, sep, text = spec.partition("=")
     if not sep or not slot:
         raise click.BadParameter(f"expected SLOT=VALUE, got {spec!r}", param_hint="--where")
@@ -158,9 +183,7 @@ def _where(spec: str) -> tuple[str, object]:
         value = yaml.safe_load(text) if text else ""
     except yaml.YAMLError:
         value = text
-    if isinstance(value, list):
-        value = tuple(value)
-    return slot, value
+    return slot, _tuples(value)
 
 
 @main.command()
@@ -173,21 +196,22 @@ def _where(spec: str) -> tuple[str, object]:
 def find(file: str, kind: str | None, conditions: tuple[str, ...], generic: bool, as_json: bool) -> None:
     """Frames that match every condition given (no condition: every instance)."""
     kb = open_kb(file)
-    net = kb.net
-    wanted = [_where(c) for c in conditions]
-    if kind is not None:
-        _frame_or_error(kb, kind)
-        names = list(net.frames_of_kind(kind))
-    else:
-        names = list(net)
-    found = []
-    for name in names:
-        if net.is_generic(name) and not generic:
-            continue
-        if all(slot in net.slots(name) and value in net.get(name, slot) for slot, value in wanted):
-            found.append(name)
+    found = find_frames(kb, kind, conditions, generic)
     if as_json:
         echo_json({"frames": found})
         return
     for name in found:
         click.echo(name)
+
+
+def find_frames(kb: KnowledgeBase, kind: str | None, conditions: tuple[str, ...] | list[str],
+                generic: bool = False) -> list[str]:
+    """The frames of ``kind`` (any, if None) whose slots hold every ``SLOT=VALUE`` given."""
+    net = kb.net
+    wanted = [parse_where(c) for c in conditions]
+    if kind is not None:
+        check_frame(kb, kind)
+    names = net.frames_of_kind(kind) if kind is not None else tuple(net)
+    return [name for name in names
+            if (generic or not net.is_generic(name))
+            and all(slot in net.slots(name) and value in net.get(name, slot) for slot, value in wanted)]

@@ -10,12 +10,14 @@ import yaml
 from cli.app import answered_no, main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.assembly_writer import write_assembly
+from kr.assembly_file import Task
 from kr.drivers import Outcome, describe_motion, run_task
 
-__all__ = ["run"]
+__all__ = ["run", "task_text"]
 
 
-def _task_text(task) -> str:
+def task_text(task: Task) -> str:
+    """A task as a short line: ``establish B2.bottom against B1.top``."""
     if task.op == "move":
         return f"move {task.object}"
     if task.op == "insert" and task.depth is not None:
@@ -54,7 +56,7 @@ def run(file: str, rules: str, save: str | None, program: str | None, keep_going
         outcomes.append(outcome)
         if not as_json:
             mark = "done   " if outcome.status == "done" else "REFUSED"
-            click.echo(f"[{index}] {mark} {_task_text(task)}")
+            click.echo(f"[{index}] {mark} {task_text(task)}")
             for motion in outcome.motions:
                 click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
             if outcome.reason:

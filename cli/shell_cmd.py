@@ -25,16 +25,14 @@ import click
 
 from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput, main
 from cli.common import RULES_OPTION, open_kb, show_value
-from cli.dof_cmds import DEFAULT_TREE_DEPTH, _explain, describe
-from cli.kb_cmds import _frame_or_error, _kind_chain, _slot_rows, _where
-from cli.run_cmd import _task_text
+from cli.dof_cmds import DEFAULT_TREE_DEPTH, echo_dof, echo_groups
+from cli.kb_cmds import check_frame, echo_frame, echo_frames, find_frames
+from cli.run_cmd import task_text
 from kr.assembly_file import Task, parse_assembly
 from kr.assembly_writer import dump_assembly, write_assembly
-from kr.contact_tree import contact_tree, render_tree
-from kr.cooperative import cooperative_order
+from kr.contact_tree import render_tree
 from kr.drivers import Outcome, describe_motion, run_task
 from kr.errors import LoadError, Problem
-from kr.groups import attached_group
 from kr.kb import KnowledgeBase
 
 __all__ = ["shell", "Session", "ShellError", "parse_task", "TASK_PLACE"]
@@ -221,30 +219,18 @@ class Session(cmd.Cmd):
         words = self._words(arg)
         self._count(words, "show", 0, 1, "[FRAME]")
         kb = self._kb()
-        net = kb.net
         if not words:
-            names = [n for n in net if not net.is_generic(n)]
-            width = max(len(n) for n in names)
-            for name in names:
-                click.echo(f"{name:<{width}}  {_kind_chain(kb, name)}")
+            echo_frames(kb)
             return
-        frame = words[0]
-        _frame_or_error(kb, frame)
-        click.echo(f"{frame}  ({'generic' if net.is_generic(frame) else 'instance'}; {_kind_chain(kb, frame)})")
-        for row in _slot_rows(kb, frame):
-            values = row["values"]
-            click.echo(f"  {row['slot']}: {', '.join(show_value(v) for v in values) if values else '-'}")
-            click.echo(f"      {row['where']}")
-            for event, names in row["demons"].items():
-                if event != "if_needed":
-                    click.echo(f"      {event}: {', '.join(names)}")
+        check_frame(kb, words[0])
+        echo_frame(kb, words[0])
 
     def do_query(self, arg: str) -> None:
-        """query FRAME SLOT -- one slot's values, running if-needed demons (e.g. query B2 dof)."""
+        """query FRAME SLOT -- one slot's values, running if-needed demons (query B2 dof, say)."""
         words = self._words(arg)
         self._count(words, "query", 2, 2, "FRAME SLOT")
         kb = self._kb()
-        _frame_or_error(kb, words[0])
+        check_frame(kb, words[0])
         for value in kb.net.get(words[0], words[1]):
             click.echo(show_value(value))
 
@@ -252,18 +238,8 @@ class Session(cmd.Cmd):
         """find [--ako KIND] [--where SLOT=VALUE ...] [--generic] -- the frames that match every condition."""
         words, options = _options(self._words(arg), flags=("--generic",), valued=("--ako",), repeated=("--where",))
         self._count(words, "find", 0, 0, "[--ako KIND] [--where SLOT=VALUE ...] [--generic]")
-        kb = self._kb()
-        net = kb.net
-        wanted = [_where(c) for c in options["--where"]]
-        kind = options.get("--ako")
-        if kind is not None:
-            _frame_or_error(kb, kind)
-        names = net.frames_of_kind(kind) if kind is not None else net
-        for name in names:
-            if net.is_generic(name) and not options.get("--generic"):
-                continue
-            if all(slot in net.slots(name) and value in net.get(name, slot) for slot, value in wanted):
-                click.echo(name)
+        for name in find_frames(self._kb(), options.get("--ako"), options["--where"], bool(options.get("--generic"))):
+            click.echo(name)
 
     # -------------------------------------------------------------- what bodies can do
     def do_dof(self, arg: str) -> None:
@@ -271,31 +247,15 @@ class Session(cmd.Cmd):
         words, options = _options(self._words(arg), flags=("--explain",), valued=("--rules",))
         self._count(words, "dof", 1, None, "BODY [BODY ...] [--rules NAME|PATH] [--explain]")
         kb = self._kb()
-        answer = kb.dof(tuple(words), options.get("--rules"))
-        if options.get("--explain"):
-            _explain(kb, answer)
-        click.echo(f"{' + '.join(answer.bodies)}: {describe(answer.result)}")
-        if answer.result.code == "UNRESOLVED":
-            click.echo(f"  rule set {answer.simplification.rules!r} leaves these constraints unreduced:")
-            for c in answer.simplification.remaining:
-                click.echo(f"    {describe(c)}")
+        echo_dof(kb, kb.dof(tuple(words), options.get("--rules")), bool(options.get("--explain")))
 
     def do_groups(self, arg: str) -> None:
         """groups BODY -- the attached group of BODY and the cooperative search order."""
         words = self._words(arg)
         self._count(words, "groups", 1, 1, "BODY")
         kb = self._kb()
-        kb.check_body(words[0])
-        graph = kb.contact_graph()
-        (target,) = kb.primitives_of(words[:1])[:1]
-        click.echo(f"attached group of {words[0]}: {', '.join(sorted(attached_group(graph, target)))}")
-        order = cooperative_order(graph, target, kb.primitives_of(kb.stationary()))
-        if not order:
-            click.echo("cooperative order: none (the group is stationary)")
-            return
-        click.echo("cooperative order (tried in this order):")
-        for i, bodies in enumerate(order, 1):
-            click.echo(f"  {i:>3}. ({', '.join(bodies)})")
+        body = words[0]
+        echo_groups(body, sorted(kb.moving_with(body)), [list(b) for b in kb.cooperative_order(body)])
 
     def do_tree(self, arg: str) -> None:
         """tree BODY [--depth N] -- the contact graph from BODY expanded to a tree."""
@@ -304,17 +264,13 @@ class Session(cmd.Cmd):
         depth_text = options.get("--depth", str(DEFAULT_TREE_DEPTH))
         if not depth_text.isdigit():
             raise ShellError(f"--depth: expected a whole number of at least 0, got {depth_text!r}")
-        kb = self._kb()
-        kb.check_body(words[0])
-        (target,) = kb.primitives_of(words[:1])[:1]
-        click.echo(render_tree(contact_tree(kb.contact_graph(), target, kb.primitives_of(kb.stationary()),
-                                            int(depth_text))))
+        click.echo(render_tree(self._kb().contact_tree(words[0], int(depth_text))))
 
     # -------------------------------------------------------------- tasks
     def _carry_out(self, task: Task, index: int, label: str) -> Outcome:
         outcome = run_task(self._kb(), task, index)
         mark = "done   " if outcome.status == "done" else "REFUSED"
-        click.echo(f"[{label}] {mark} {_task_text(task)}")
+        click.echo(f"[{label}] {mark} {task_text(task)}")
         for motion in outcome.motions:
             click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
         if outcome.reason:
@@ -355,7 +311,7 @@ class Session(cmd.Cmd):
             click.echo(f"{kb.model.file}: no tasks")
         for i, task in enumerate(kb.model.tasks):
             mark = "done" if i < self.next_task else (">" if i == self.next_task else "")
-            click.echo(f"{mark:>4} [{i}] {_task_text(task)}")
+            click.echo(f"{mark:>4} [{i}] {task_text(task)}")
 
     # -------------------------------------------------------------- ending
     def do_quit(self, arg: str) -> bool:

@@ -36,7 +36,7 @@ from kr.errors import LoadError, Problem, UnknownNameError
 from kr.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
 from kr.geometry import check_transform, transform_from_axis_angle_point, transform_from_xyz_rpy, unit_direction
 from kr.relation_check import check_relation
-from kr.tolerance import DEFAULT, Tolerance, unit
+from kr.tolerance import DEFAULT, Tolerance
 from rules.errors import SourceError
 from rules.yaml_source import Mark, MarkedDict, load_yaml, mark_of
 

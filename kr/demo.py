@@ -12,7 +12,6 @@ from collections.abc import Iterator
 
 from kr.assembly_file import Task, parse_assembly
 from kr.constraints import Constraint
-from kr.cooperative import cooperative_order
 from kr.drivers import describe_motion, run_task
 from kr.geometry import transform_from_xyz_rpy
 from kr.kb import KnowledgeBase
@@ -110,7 +109,7 @@ def demo_story() -> Iterator[str]:
     yield ""
     yield "4. The cooperative order (paper 8.2): every connected set containing B2, fewest bodies"
     yield "   first, stationary bodies excluded:"
-    for bodies in cooperative_order(kb.contact_graph(), "B2", kb.stationary()):
+    for bodies in kb.cooperative_order("B2"):
         yield f"     ({', '.join(bodies)}) -> {_text(kb.dof(bodies).result)}"
     yield "   So 'move B2 by (0, 5, 0)' is done by B2 and B4 together:"
     yield from _task(kb, Task("move", object="B2", by=transform_from_xyz_rpy([0, 5, 0])))

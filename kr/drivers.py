@@ -40,7 +40,6 @@ import numpy as np
 from kr.assembly_file import Relation, Task
 from kr.collision import Solid, penetrations, solid_from_object
 from kr.constraints import NAMED_DOF, Constraint
-from kr.cooperative import cooperative_order
 from kr.domain import group_members, relation_kind, world_constraints
 from kr.errors import RefusedError
 from kr.establish import against_motion, insert_motion, is_progress, motion_measure
@@ -138,14 +137,9 @@ class _Driver:
         """The sets to try moving ``body`` with: its own group, then the cooperative order."""
         own = group_members(self.net, (body,))
         yield own
-        primitives = self.kb.primitives_of([body])
-        if not primitives:
-            return
-        graph = self.kb.neighbourhood_graph(body, SEARCH_RADIUS)
-        stationary = [n for n in graph if self.kb.is_stationary(n)]
         seen = {own}
-        for bodies in cooperative_order(graph, primitives[0], stationary, max_size=SEARCH_RADIUS + 1,
-                                        limit=MAX_SETS):
+        for bodies in self.kb.cooperative_order(body, max_size=SEARCH_RADIUS + 1, limit=MAX_SETS,
+                                                radius=SEARCH_RADIUS):
             members = group_members(self.net, (*bodies, body))
             if members not in seen:
                 seen.add(members)

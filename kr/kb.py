@@ -27,6 +27,8 @@ from frames import Network
 from kr.assembly_file import AssemblyModel, ObjectModel, Relation, Task, load_assembly, parse_assembly
 from kr.collision import solid_from_object
 from kr.constraints import Constraint
+from kr.contact_tree import TreeNode, contact_tree
+from kr.cooperative import cooperative_order
 from kr.domain import (
     RELATION_FRAMES,
     SETTINGS,
@@ -357,40 +359,93 @@ class KnowledgeBase:
                 graph.add_edges_from(zip(parts, parts[1:]), kind="rigid", relation=name)
         return graph
 
+    def search_graph(self, body: str, radius: int | None = None) -> nx.MultiGraph:
+        """The contact graph the cooperative search from ``body`` runs on.
+
+        The whole graph (``radius`` None) or the neighbourhood within ``radius`` steps
+        (:meth:`neighbourhood_graph`); either way everything that moves with ``body``,
+        the parts of a mechanism named as one body included, is joined into one group
+        (``rigid`` edges), so the search treats it as one node, as ``dof`` does.
+        """
+        graph = self.contact_graph() if radius is None else self.neighbourhood_graph(body, radius)
+        own = self.moving_with(body)
+        graph.add_edges_from(zip(own, own[1:]), kind="rigid", relation=body)
+        return graph
+
+    def cooperative_order(self, body: str, *, max_size: int | None = None, limit: int | None = None,
+                          radius: int | None = None) -> Iterator[tuple[str, ...]]:
+        """The sets of bodies to try moving with ``body``, fewest first (paper 8.2, Fig. 17).
+
+        ``radius`` bounds the search to that neighbourhood (the drivers' bounded search);
+        stationary bodies end the search along their path.
+        """
+        graph = self.search_graph(body, radius)
+        stationary = [n for n in graph if self.is_stationary(n)]
+        return cooperative_order(graph, self.moving_with(body)[0], stationary, max_size, limit)
+
+    def contact_tree(self, body: str, max_depth: int | None = None) -> TreeNode:
+        """The contact graph from ``body`` expanded to a tree (paper Fig. 18)."""
+        graph = self.search_graph(body)
+        stationary = [n for n in graph if self.is_stationary(n)]
+        return contact_tree(graph, self.moving_with(body)[0], stationary, max_depth)
+
+    def moving_with(self, body: str) -> tuple[str, ...]:
+        """The primitive bodies that move when ``body`` moves, ``body``'s own first."""
+        self.check_body(body)
+        first = self._primitives_of(body)
+        others = sorted(n for n in group_members(self.net, (body,))
+                        if not self.model.objects[n].is_assembly and n not in first)
+        return (*first, *others)
+
     def neighbourhood_graph(self, body: str, radius: int) -> nx.MultiGraph:
-        """The contact graph of the primitives within ``radius`` contacts of ``body``'s primitives.
+        """The contact graph of the primitives within ``radius`` steps of ``body``.
 
         Found by walking the semantic network (each body's relation frames are the
         frames linking to it by ``bodies``), so its cost depends on the neighbourhood,
-        not on the assembly. Stationary bodies are reached but not walked through (the
-        cooperative search ends there, and a floor touches everything). Every connected
-        set of at most ``radius + 1`` movable nodes containing ``body`` lies in it.
+        not on the assembly. A step goes from an attached group (bodies attached to each
+        other, parts of a rigid assembly: one node of the cooperative search) to the
+        groups in contact with it; stationary bodies are reached but not walked through
+        (the search ends there, and a floor touches everything). So every connected set
+        of at most ``radius + 1`` groups containing ``body``'s lies in it, with the
+        contacts among its members.
         """
-        self.check_body(body)
+        start = self.moving_with(body)
         graph = nx.MultiGraph()
-        frontier = list(self._primitives_of(body))
-        graph.add_nodes_from(frontier)
-        done_relations: set[str] = set()
-        done_rigid: set[str] = set()
-        walked: set[str] = set()
-        for _ in range(radius + 1):
+        graph.add_nodes_from(start)
+        seen: set[str] = set(start)
+        done: set[str] = set()  # relation frames and rigid assemblies whose edges are in
+        level = list(start)
+        for step in range(radius + 2):
             reached: list[str] = []
-            walked.update(frontier)
-            for primitive in frontier:
-                if self.is_stationary(primitive) and primitive not in self._primitives_of(body):
-                    continue
-                for holder in (primitive, *ancestors(self.net, primitive)):
-                    for rel, _, key in self.net.graph.in_edges(holder, keys=True):
-                        if key == "bodies" and rel not in done_relations:
-                            done_relations.add(rel)
-                            reached += self._add_relation_edges(graph, rel)
-                    if holder != primitive and holder not in done_rigid and self.net.get1(holder, "rigid"):
-                        done_rigid.add(holder)
-                        parts = self._primitives_of(holder)
-                        graph.add_edges_from(zip(parts, parts[1:]), kind="rigid", relation=holder)
-                        reached += parts
-            frontier = [n for n in dict.fromkeys(reached) if n not in walked]
+            for primitive in level:
+                walk = step <= radius and not (self.is_stationary(primitive) and primitive not in start)
+                reached += self._edges_of(graph, primitive, done, contacts=walk)
+            # A group reached is reached whole: its members join the same level.
+            grown: list[str] = []
+            for name in dict.fromkeys(reached):
+                for member in (name, *group_members(self.net, (name,))):
+                    if member not in seen and not self.model.objects[member].is_assembly:
+                        seen.add(member)
+                        grown.append(member)
+            graph.add_nodes_from(grown)
+            level = grown
         return graph
+
+    def _edges_of(self, graph: nx.MultiGraph, primitive: str, done: set[str], *, contacts: bool) -> list[str]:
+        """Add the edges of ``primitive``'s relations (only attached ones unless ``contacts``)
+        and of its rigid assemblies to ``graph``; return the bodies at their other ends."""
+        reached: list[str] = []
+        for holder in (primitive, *ancestors(self.net, primitive)):
+            for rel, _, key in self.net.graph.in_edges(holder, keys=True):
+                if key == "bodies" and rel not in done and (contacts or self.net.isa(rel, "attached")):
+                    done.add(rel)
+                    reached += self._add_relation_edges(graph, rel)
+            if holder != primitive and holder not in done and self.net.get1(holder, "rigid"):
+                done.add(holder)
+                parts = self._primitives_of(holder)
+                graph.add_edges_from(zip(parts, parts[1:]), kind="rigid", relation=holder)
+                reached += parts
+        return reached
 
     def _add_relation_edges(self, graph: nx.MultiGraph, rel: str) -> list[str]:
         net = self.net
