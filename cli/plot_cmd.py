@@ -1,0 +1,51 @@
+"""``kr plot``: an orthographic picture of the assembly and its relations, as PNG or SVG."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from cli.app import main
+from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
+from kr.plot import VIEWS, parse_size, render, to_png, to_svg
+
+__all__ = ["plot"]
+
+_SUFFIXES = (".png", ".svg")
+
+
+@main.command()
+@FILE_ARGUMENT
+@click.option("-o", "--output", "output", type=click.Path(dir_okay=False), metavar="OUT.png|OUT.svg",
+              help="Where to write the picture (default: FILE's stem + .png here); .svg writes SVG.")
+@click.option("--view", type=click.Choice(list(VIEWS)), default="iso", show_default=True,
+              help="top: down z; front: along +y; side: along -x; iso: from (1, -1, 1).")
+@click.option("--size", "size", default="800x600", show_default=True, metavar="WxH",
+              help="The image's width and height in pixels.")
+@click.option("--labels/--no-labels", default=True, show_default=True,
+              help="Label each body with its name and DOF code.")
+@RULES_OPTION
+def plot(file: str, output: str | None, view: str, size: str, labels: bool, rules: str) -> None:
+    """Draw FILE's assembly and its relations; print the path written.
+
+    Blocks are drawn as their 12 edges, cylinders as their end circles and silhouette
+    lines, stationary bodies darker and hatched. Each relation is a segment between its
+    two features' origins (attached: the two bodies' origins), coloured by kind: against,
+    fit, thread, attached (see the legend). Each body is labelled with its name and the
+    code of what it can do alone (as kr dof, simplified with --rules).
+    """
+    out = Path(output) if output is not None else Path(Path(file).stem + ".png")
+    if out.suffix.lower() not in _SUFFIXES:
+        raise click.BadParameter(f"expected OUT ending in .png or .svg, got {str(out)!r}",
+                                 param_hint="'-o' / '--output'")
+    try:
+        pixels = parse_size(size)
+    except ValueError as err:
+        raise click.BadParameter(str(err), param_hint="'--size'") from err
+    drawing = render(open_kb(file, rules), view, pixels, labels)
+    if out.suffix.lower() == ".svg":
+        out.write_text(to_svg(drawing), encoding="utf-8")
+    else:
+        out.write_bytes(to_png(drawing))
+    click.echo(str(out))

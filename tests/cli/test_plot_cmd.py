@@ -1,0 +1,116 @@
+"""``kr plot`` through click's runner: the file written, its format and size, bad input as exit 2."""
+
+from __future__ import annotations
+
+import struct
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+import cli.plot_cmd  # noqa: F401  (adds the command to the group)
+from cli.app import main
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+SVG = "{http://www.w3.org/2000/svg}"
+
+
+def run(*args: str):
+    return CliRunner().invoke(main, list(args), prog_name="kr")
+
+
+def example(name: str) -> str:
+    return str(EXAMPLES / name)
+
+
+def png_size(data: bytes) -> tuple[int, int]:
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    return struct.unpack(">II", data[16:24])
+
+
+class TestOutput:
+    """Where the picture goes, in which format, and what is printed."""
+
+    def test_default_output(self, tmp_path, monkeypatch):
+        """Without -o: FILE's stem + .png in the current directory, its path printed."""
+        monkeypatch.chdir(tmp_path)
+        result = run("plot", example("fig17.yaml"))
+        assert result.exit_code == 0, result.output
+        assert result.output == "fig17.png\n"
+        assert png_size((tmp_path / "fig17.png").read_bytes()) == (800, 600)
+
+    def test_png_size_and_view(self, tmp_path):
+        out = tmp_path / "hinge.png"
+        result = run("plot", example("hinge.yaml"), "-o", str(out), "--view", "top", "--size", "320x240")
+        assert result.exit_code == 0, result.output
+        assert result.output == f"{out}\n" and png_size(out.read_bytes()) == (320, 240)
+
+    def test_svg(self, tmp_path):
+        """OUT ending in .svg writes SVG: a group per body with its label."""
+        out = tmp_path / "piston.svg"
+        result = run("plot", example("piston.yaml"), "-o", str(out), "--view", "side")
+        assert result.exit_code == 0, result.output
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        groups = root.findall(f"{SVG}g[@class='body']")
+        assert [g.get("id") for g in groups] == ["ENGINE", "PISTON", "ROD", "CRANK"]
+        assert [g.find(f"{SVG}text").text for g in groups] == ["ENGINE STATIONARY", "PISTON FIX", "ROD TL", "CRANK TL"]
+
+    def test_no_labels(self, tmp_path):
+        out = tmp_path / "bolt.svg"
+        assert run("plot", example("bolt.yaml"), "-o", str(out), "--no-labels").exit_code == 0
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        assert root.findall(f"{SVG}g[@class='body']") and not root.findall(f"{SVG}g[@class='body']/{SVG}text")
+
+    def test_rules(self, tmp_path):
+        """The DOF codes in the labels are simplified with --rules."""
+        out = tmp_path / "hinge.svg"
+        assert run("plot", example("hinge.yaml"), "-o", str(out), "--rules", "paper").exit_code == 0
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        assert root.find(f"{SVG}g[@id='PIN']/{SVG}text").text == "PIN UNRESOLVED"
+
+    @pytest.mark.parametrize("view", ["iso", "top", "front", "side"])
+    @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.yaml")), ids=lambda p: p.stem)
+    def test_every_example(self, tmp_path, path, view):
+        out = tmp_path / f"{path.stem}.png"
+        result = run("plot", str(path), "-o", str(out), "--view", view, "--size", "200x150")
+        assert result.exit_code == 0, result.output
+        assert png_size(out.read_bytes()) == (200, 150)
+
+
+class TestBadInput:
+    """Bad options, files and output paths: exit 2 with one ``error:`` line, no traceback."""
+
+    @pytest.mark.parametrize("args, message", [
+        (["--view", "back"], "'--view'"),
+        (["--size", "800"], "expected an image size WxH"),
+        (["--size", "10x10"], "expected an image size WxH"),
+        (["--size", "0x600"], "expected an image size WxH"),
+        (["-o", "picture.jpg"], "expected OUT ending in .png or .svg"),
+    ], ids=["view", "size-form", "size-small", "size-zero", "suffix"])
+    def test_options(self, args, message):
+        result = run("plot", example("fig05.yaml"), *args)
+        assert result.exit_code == 2
+        assert result.output.startswith("error: ") and message in result.output
+        assert "Traceback" not in result.output and len(result.output.splitlines()) == 1
+
+    def test_unwritable_output(self, tmp_path):
+        result = run("plot", example("fig05.yaml"), "-o", str(tmp_path / "no" / "x.png"))
+        assert result.exit_code == 2 and result.output.startswith("error: ")
+        assert "x.png" in result.output and not (tmp_path / "no").exists()
+
+    def test_output_is_a_directory(self, tmp_path):
+        (tmp_path / "d.png").mkdir()
+        result = run("plot", example("fig05.yaml"), "-o", str(tmp_path / "d.png"))
+        assert result.exit_code == 2 and result.output.startswith("error: ")
+
+    def test_missing_file(self):
+        result = run("plot", example("no-such.yaml"))
+        assert result.exit_code == 2
+        assert result.output.startswith("error: ") and "no-such.yaml" in result.output
+
+    def test_invalid_assembly(self, tmp_path):
+        bad = tmp_path / "bad.yaml"
+        bad.write_text("assembly: x\nobjects:\n  B1: {shape: sphere}\n")
+        result = run("plot", str(bad), "-o", str(tmp_path / "bad.png"))
+        assert result.exit_code == 2 and result.output.startswith(f"error: {bad}:3:")
