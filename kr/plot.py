@@ -70,6 +70,7 @@ _INK = "#000000"
 _CIRCLE_POINTS = 48
 _HATCH_SPACING = 8.0
 _MARKER = 4.0  # half-size of a relation end's diamond, pixels
+_LABEL_TRIES = 12
 
 
 @dataclass(frozen=True)
@@ -452,8 +453,11 @@ def render(kb: KnowledgeBase, view: str = "iso", size: Sequence[int] = (800, 600
             text = f"{body.name} {kb.dof(body.name).result.code}"
             x, y = drawing.project(body.centre)
             w, h = Text((0, 0), text, _INK, scale_text).size
-            x, y = x + 2 * scale_text, y - h - 2 * scale_text
-            while _overlaps((x, y, x + w, y + h), placed) and y < height:
+            x = max(0.0, min(x + 2 * scale_text, width - w - 1))  # kept inside the image
+            y = max(0.0, min(y - h - 2 * scale_text, height - h - 1))
+            for _ in range(_LABEL_TRIES):  # a label over another moves down a line
+                if not _overlaps((x, y, x + w, y + h), placed):
+                    break
                 y += h + 2
             placed.append((x, y, x + w, y + h))
             colour = _STATIONARY if body.stationary else _INK

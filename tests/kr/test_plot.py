@@ -241,6 +241,13 @@ class TestGeometry:
         assert not [p for p in render(kb, "top", labels=False).primitives
                     if isinstance(p, Text) and p.group != "legend"]
 
+    def test_labels_inside(self):
+        """drawer's BACK sits at the right edge; its label is moved left to stay in the image."""
+        drawing = render(load("drawer.yaml"), "top")
+        for p in drawing.primitives:
+            if isinstance(p, Text):
+                assert 0 <= p.at[0] and p.at[0] + p.size[0] <= drawing.width, p.text
+
     def test_labels_do_not_overlap(self):
         """fig17's stacked bodies share a centre in the top view; their labels are moved apart."""
         boxes = [(p.at[0], p.at[1], p.at[0] + p.size[0], p.at[1] + p.size[1])
