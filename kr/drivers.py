@@ -162,6 +162,7 @@ class _Driver:
         rest = M
         first_result: Constraint | None = None
         tried = 0
+        out_of_range: str | None = None
         for members in self.candidates(body):
             tried += 1
             result, space = self.allowed(members)
@@ -170,45 +171,58 @@ class _Driver:
             if result.code == "STATIONARY":
                 continue
             about = self.kb.pose(body)[:3, 3]
-            part, rest = split_motion(rest, space, self.tol, about=about)
+            part, left = split_motion(rest, space, self.tol, about=about)
             if not self.is_identity(part):
-                self.apply(members, part)
+                try:
+                    # Free by the constraints, but maybe not by the range of motion (a face
+                    # slid off its partner): then undo this share and let a larger set try.
+                    with self.net.transaction():
+                        self.apply(members, part)
+                        self.check_relations(members)
+                except RefusedError as err:
+                    out_of_range = out_of_range or str(err)
+                    continue
+                self.moved.update(members)
                 motions.append(Motion(tuple(sorted(members)), part))
+            rest = left
             if self.is_identity(rest):
                 return motions
-        raise RefusedError(self.blocked_reason(body, M, rest, what, first_result, tried))
+        raise RefusedError(self.blocked_reason(body, M, rest, what, first_result, tried, out_of_range))
 
     def blocked_reason(self, body: str, M: np.ndarray, rest: np.ndarray, what: str,
-                       result: Constraint | None, tried: int) -> str:
+                       result: Constraint | None, tried: int, out_of_range: str | None) -> str:
+        """Why ``M`` cannot be done: a stationary body, or the relations that forbid what is left."""
         members = group_members(self.net, (body,))
         stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
         if stationary:
             whose = "is" if stationary == [body] else f"moves with {', '.join(stationary)}, which is"
             return f"{what} needs {describe_motion(M)}, but {body} {whose} stationary"
         blockers = [c.source for c in world_constraints(self.net, members)
-                    if c.code not in ("FREE",) and not is_feasible(rest, c, self.tol)]
+                    if c.code != "FREE" and not is_feasible(rest, c, self.tol)]
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
         if tried > 1:
             help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {describe_motion(rest)}"
         else:
             help_ = f"no neighbour can move with it to do {describe_motion(rest)}"
-        return f"{what} needs {describe_motion(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
+        reason = f"{what} needs {describe_motion(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
+        return reason + (f" ({out_of_range})" if out_of_range else "")
 
     def apply(self, members: frozenset[str], M: np.ndarray) -> None:
+        """Move every member by ``M`` (new pose = ``M`` @ old)."""
         for name in sorted(members):
             pose = M @ np.array(self.net.get1(name, "pose"), dtype=np.float64)
             self.net.set(name, "pose", [tuple(tuple(float(x) for x in row) for row in pose)])
-            self.moved.add(name)
 
     def is_identity(self, M: np.ndarray) -> bool:
         screw = axis_angle_point_from_transform(M, self.tol)
         return screw.axis is None and float(np.linalg.norm(screw.translation)) <= self.tol.linear
 
     # -- checking ------------------------------------------------------------------
-    def check_relations(self) -> None:
-        """Every relation of a moved body still holds (loop equation, range of motion)."""
-        for rel in dict.fromkeys(r for body in sorted(self.moved) for r in self.kb.relations_of(body)):
+    def check_relations(self, bodies: frozenset[str] | set[str] | None = None) -> None:
+        """Every relation of the moved bodies (or ``bodies``) still holds: loop equation, range of motion."""
+        for rel in dict.fromkeys(r for body in sorted(self.moved if bodies is None else bodies)
+                                 for r in self.kb.relations_of(body)):
             if self.net.isa(rel, "attached"):
                 continue
             first, second = self.net.get1(rel, "first"), self.net.get1(rel, "second")

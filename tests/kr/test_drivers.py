@@ -69,8 +69,16 @@ class TestMove:
 
     def test_turn_about_the_normal_anywhere(self):
         kb = kb_of(BLOCKS)
+        M = transform_from_axis_angle_point((0, 0, 1), np.radians(30), (5, 5, 0))
+        start = kb.pose("B1")
         outcome = run_task(kb, moved(axis=(0, 0, 1), angle=30, about=(5, 5, 0)))
         assert outcome.status == "done", outcome.reason
+        assert np.allclose(kb.pose("B1"), M @ start)
+
+    def test_turn_about_a_tilted_axis_is_refused(self):
+        kb = kb_of(BLOCKS)
+        outcome = run_task(kb, moved(axis=(1, 0, 0), angle=10, about=(0, 0, 0)))
+        assert outcome.status == "refused" and "against:B1.bottom:FLOOR.top" in outcome.reason
 
     def test_lift_is_refused_and_changes_nothing(self):
         kb = kb_of(BLOCKS)
@@ -94,8 +102,11 @@ class TestMove:
 
     def test_collision_is_refused_naming_both(self):
         kb = kb_of(BLOCKS)
+        before = kb.net.to_data()
         outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([55, 0, 0])))
-        assert outcome.status == "refused" and "B1" in outcome.reason and "BASE" in outcome.reason
+        assert outcome.status == "refused"
+        assert "the motion would make B1 interpenetrate BASE" in outcome.reason
+        assert kb.net.to_data() == before
 
 
 class TestEstablish:
@@ -274,3 +285,81 @@ def test_laws_on_random_assemblies(case):
                 poses[body] = motion.matrix @ poses[body]
     for name in kb.objects():
         assert np.allclose(poses[name], kb.pose(name), atol=1e-7), name
+
+
+class TestSearchAndRange:
+    """The cooperative search reaches whole attached groups, and a share out of range lets a larger set try."""
+
+    def test_a_slide_off_the_supporting_face_takes_the_body_on_top_along(self):
+        kb = kb_of(BLOCKS)
+        assert run_task(kb, Task("establish-against", first="B2.bottom", second="B1.top")).status == "done"
+        outcome = run_task(kb, moved(xyz=(-5, 0, 0)))
+        assert outcome.status == "done", outcome.reason
+        assert [m.bodies for m in outcome.motions] == [("B1", "B2")]  # B1 alone would slide out from under B2
+        assert every_relation_holds(kb) == []
+
+    def test_a_long_attached_chain_is_one_node_of_the_search(self):
+        n = 9
+        text = ["assembly: chain", "objects:"]
+        text += [f"  A{i}: {{shape: block, size: [10, 10, 10], pose: {{xyz: [{10 * i}, 0, 0]}}}}" for i in range(n)]
+        text += [f"  C: {{shape: block, size: [10, 10, 10], pose: {{xyz: [{10 * n}, 0, 0]}}}}", "relations:"]
+        text += [f"  - attached: [A{i}, A{i + 1}]" for i in range(n - 1)]
+        text += [f"  - against: [A{n - 1}.right, C.left]"]
+        kb = kb_of("\n".join(text) + "\n")
+        outcome = run_task(kb, Task("move", object="A0", by=transform_from_xyz_rpy([5, 0, 0])))
+        assert outcome.status == "done", outcome.reason
+        assert set(outcome.motions[-1].bodies) == {*(f"A{i}" for i in range(n)), "C"}
+
+    def test_neighbourhood_holds_every_set_the_whole_graph_gives(self):
+        """Law (the neighbourhood's docstring): its cooperative order is the whole graph's, up to the radius."""
+        kb = KnowledgeBase(load_assembly(EXAMPLES / "fig17.yaml"))
+        for radius in range(0, 4):
+            near = list(kb.cooperative_order("B1", max_size=radius + 1, radius=radius))
+            whole = list(kb.cooperative_order("B1", max_size=radius + 1))
+            assert near == whole, radius
+
+
+RIGID = """\
+assembly: rigid
+objects:
+  FLOOR: {shape: block, size: [200, 200, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  CART:
+    pose: {xyz: [0, 0, 5]}
+    parts:
+      BODY: {shape: block, size: [20, 10, 10]}
+      LID: {shape: block, size: [20, 10, 2], pose: {xyz: [0, 0, 6]}}
+  MECH:
+    pose: {xyz: [60, 0, 5]}
+    parts:
+      BASE: {shape: block, size: [10, 10, 10]}
+      TOP: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 10]}}
+    relations:
+      - against: [TOP.bottom, BASE.top]
+relations:
+  - against: [BODY.bottom, FLOOR.top]
+  - against: [BASE.bottom, FLOOR.top]
+"""
+
+
+class TestAssemblies:
+    """Rigid assemblies move whole; an assembly named in a move moves with all its parts."""
+
+    def test_a_rigid_part_takes_its_assembly_along(self):
+        kb = kb_of(RIGID)
+        outcome = run_task(kb, Task("move", object="LID", by=transform_from_xyz_rpy([5, 0, 0])))
+        assert outcome.status == "done", outcome.reason
+        assert set(outcome.motions[0].bodies) == {"CART", "BODY", "LID"}
+        assert np.allclose(kb.pose("CART")[:3, 3], [5, 0, 5]) and np.allclose(kb.pose("BODY")[:3, 3], [5, 0, 5])
+
+    def test_moving_a_mechanism_moves_every_part(self):
+        kb = kb_of(RIGID)
+        outcome = run_task(kb, Task("move", object="MECH", by=transform_from_xyz_rpy([0, 7, 0])))
+        assert outcome.status == "done", outcome.reason
+        assert set(outcome.motions[0].bodies) == {"MECH", "BASE", "TOP"}
+        assert np.allclose(kb.pose("TOP")[:3, 3], [60, 7, 15])
+
+    def test_a_mechanism_part_moves_alone(self):
+        kb = kb_of(RIGID)
+        outcome = run_task(kb, Task("move", object="TOP", by=transform_from_xyz_rpy([2, 0, 0])))
+        assert outcome.status == "done", outcome.reason
+        assert outcome.motions[0].bodies == ("TOP",) and np.allclose(kb.pose("BASE")[:3, 3], [60, 0, 5])
