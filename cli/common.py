@@ -16,6 +16,7 @@ from typing import Any
 import click
 
 from kr.kb import KnowledgeBase
+from kr.simplify import EXACT, compiled_rules
 
 __all__ = ["open_kb", "show_value", "number", "echo_json", "FILE_ARGUMENT", "RULES_OPTION", "JSON_OPTION"]
 
@@ -26,7 +27,13 @@ JSON_OPTION = click.option("--json", "as_json", is_flag=True, help="Print one JS
 
 
 def open_kb(file: str, rules: str = "default") -> KnowledgeBase:
-    """Load ``file`` into a knowledge base that simplifies with ``rules``."""
+    """Load ``file`` into a knowledge base that simplifies with ``rules``.
+
+    The rule set is loaded first, so a bad name or a broken rule file is reported even
+    when nothing would have asked it a question.
+    """
+    if rules != EXACT:
+        compiled_rules(rules)
     return KnowledgeBase.load(file, rules)
 
 

@@ -10,6 +10,7 @@ import cli.demo_cmd  # noqa: F401
 import cli.dof_cmds  # noqa: F401
 import cli.export_cmd  # noqa: F401
 import cli.kb_cmds  # noqa: F401
+import cli.plot_cmd  # noqa: F401
 import cli.rules_cmd  # noqa: F401
 import cli.run_cmd  # noqa: F401
 import cli.shell_cmd  # noqa: F401

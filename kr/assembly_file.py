@@ -547,6 +547,8 @@ class _Parser:
         kwargs["features"] = features
         if shape == "assembly":
             parts = self.object_table(spec["parts"], mark_of(spec, "parts"), name, body2world) if "parts" in spec else []
+            if "parts" in spec and isinstance(spec["parts"], dict) and not spec["parts"]:
+                self.problem(mark_of(spec, "parts"), f"expected assembly {name} to have at least one part, got none")
             kwargs["parts"] = tuple(parts)
             if "relations" in spec:
                 self.relation_list(spec["relations"], mark_of(spec, "relations"), name)

@@ -80,7 +80,7 @@ class UnknownNameError(KRError, KeyError):
 
 
 class UnknownBodyError(KRError, KeyError):
-    """Raised when a body named as the target or as stationary is not in the graph."""
+    """Raised when a body named (a target, a stationary body, an object asked about) does not exist."""
 
     def __str__(self) -> str:
         return str(self.args[0]) if self.args else ""
