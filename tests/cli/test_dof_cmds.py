@@ -99,3 +99,30 @@ class TestDemo:
         assert "done: PEG moved: translate (0, 0, -38)" in out  # insert
         assert "refused: move PEG" in out and "blocked by fit:PEG.shaft:B3.H1" in out
         assert "(the knowledge base is exactly as before: True)" in out
+
+
+class TestAssemblyNames:
+    """An assembly named as a body stands for all its parts, in dof, groups and tree alike."""
+
+    def test_groups_and_tree_of_a_mechanism(self):
+        data = json.loads(run("groups", example("hinge.yaml"), "HINGE", "--json").output)
+        assert data["attached"] == ["FRAME", "LEAF1", "LEAF2", "PIN"]
+        assert data["order"] == []  # LEAF1 is attached to the stationary FRAME
+        dof = json.loads(run("dof", example("hinge.yaml"), "HINGE", "--json").output)
+        assert set(dof["members"]) >= {"LEAF1", "LEAF2", "PIN"} and dof["code"] == "STATIONARY"
+
+    def test_groups_of_a_free_mechanism(self, tmp_path):
+        path = tmp_path / "m.yaml"
+        path.write_text("assembly: m\nobjects:\n  M:\n    parts:\n      P1: {shape: block, size: [10, 10, 10]}\n"
+                        "      P2: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 10]}}\n"
+                        "    relations:\n      - against: [P2.bottom, P1.top]\n"
+                        "  N: {shape: block, size: [10, 10, 10], pose: {xyz: [10, 0, 0]}}\n"
+                        "relations:\n  - against: [N.left, P1.right]\n")
+        data = json.loads(run("groups", str(path), "M", "--json").output)
+        assert data["attached"] == ["P1", "P2"] and data["order"] == [["P1", "P2"], ["P1", "P2", "N"]]
+        assert run("tree", str(path), "M").output.strip().splitlines() == ["P1+P2", "└── N"]
+
+
+def test_rules_are_checked_even_when_no_question_needs_them():
+    result = run("run", example("fig05.yaml"), "--rules", "nonsense")
+    assert result.exit_code == 2 and "nonsense" in result.output

@@ -101,3 +101,27 @@ class TestQueryFind:
     def test_find_bad_input(self, args):
         result = run("find", FIG5, *args)
         assert result.exit_code == 2 and result.output.startswith("error: ")
+
+
+class TestKinds:
+    """Generic frames can be shown and queried; their computed slots are empty, not errors."""
+
+    def test_show_a_kind(self):
+        result = run("show", FIG5, "block-top")
+        assert result.exit_code == 0, result.output
+        assert "axis: (0, 0, 1)" in result.output and "(generic; face < feature < thing)" in result.output
+
+    def test_query_a_kind_computes_nothing_that_instances_would_inherit(self):
+        assert run("query", FIG5, "block", "dof").output == ""
+        assert json.loads(run("query", FIG5, "B2", "dof", "--json").output)["values"][0]["code"] == "TL"
+
+    def test_find_with_a_nested_value(self):
+        out = run("find", FIG5, "--where", "pose=[[1,0,0,0],[0,1,0,0],[0,0,1,10],[0,0,0,1]]").output.split()
+        assert out == ["B2"]
+
+
+def test_an_empty_assembly_is_refused(tmp_path):
+    path = tmp_path / "e.yaml"
+    path.write_text("assembly: e\nobjects:\n  A: {parts: {}}\n")
+    result = run("check", str(path))
+    assert result.exit_code == 2 and "expected assembly A to have at least one part" in result.output
