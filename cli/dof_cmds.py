@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 
 from cli.app import main
-from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, number, open_kb
+from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.constraints import CODE_MEANINGS, Constraint
 from kr.contact_tree import render_tree
 from kr.kb import DofAnswer, KnowledgeBase
@@ -16,21 +16,10 @@ __all__ = ["dof", "groups", "tree", "describe", "explain_answer", "echo_dof", "e
 DEFAULT_TREE_DEPTH = 6
 
 
-def _vec(v: tuple[float, ...] | None) -> str:
-    return "(" + ", ".join(number(round(x, 12) + 0.0) for x in v) + ")" if v is not None else "-"
-
-
 def describe(c: Constraint) -> str:
     """A constraint as one line: code, vector, point, pitch and the code's meaning."""
-    parts = [c.code]
-    if c.cv is not None:
-        parts.append(f"cv {_vec(c.cv)}")
-    if c.point is not None:
-        parts.append(f"through {_vec(c.point)}")
-    if c.pitch is not None:
-        parts.append(f"pitch {number(c.pitch)}")
     meaning = CODE_MEANINGS.get(c.code)
-    return " ".join(parts) + (f"  -- {meaning}" if meaning else "")
+    return f"{c}" + (f"  -- {meaning}" if meaning else "")
 
 
 def explain_answer(kb: KnowledgeBase, answer: DofAnswer) -> None:

@@ -37,6 +37,7 @@ __all__ = [
     "Constraint",
     "ConstraintError",
     "Vec3",
+    "vector_text",
 ]
 
 Vec3 = tuple[float, float, float]
@@ -65,6 +66,11 @@ VECTOR_CODES = frozenset({"TPR", "TLR", "TL", "RL", "HEL"})
 #: Codes whose axis position matters, so that need a point on the axis.
 AXIS_CODES = frozenset({"TLR", "RL", "HEL"})
 
+
+
+def vector_text(v: Sequence[float]) -> str:
+    """A vector for reading: ``(0, 1, 0)``; rounded to 9 places, so noise like 6e-21 prints as 0."""
+    return "(" + ", ".join(f"{round(float(x), 9) + 0.0:.6g}" for x in v) + ")"
 
 
 def _vector(value: Any, what: str, code: str) -> Vec3:
@@ -207,10 +213,7 @@ class Constraint:
         )
 
     def __str__(self) -> str:
-        def text(v: Sequence[float]) -> str:
-            # rounded for reading only: rounding noise such as 6e-21 prints as 0
-            return "(" + ", ".join(f"{round(x, 9) + 0.0:.6g}" for x in v) + ")"
-
+        text = vector_text
         parts = [self.code]
         if self.cv is not None:
             parts.append(f"cv={text(self.cv)}")

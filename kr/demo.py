@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from kr.assembly_file import Task, parse_assembly
-from kr.constraints import Constraint
+from kr.constraints import vector_text
 from kr.drivers import describe_motion, run_task
 from kr.geometry import transform_from_xyz_rpy
 from kr.kb import KnowledgeBase
@@ -60,19 +60,6 @@ relations:
 """
 
 
-def _text(c: Constraint) -> str:
-    def vec(v: tuple[float, ...]) -> str:
-        return "(" + ", ".join(f"{x + 0.0:g}" for x in v) + ")"
-
-    out = c.code
-    if c.cv is not None:
-        out += f" along {vec(c.cv)}" if c.code in ("TL", "TLR") else f" about {vec(c.cv)}" \
-            if c.code == "RL" else f" normal {vec(c.cv)}"
-    if c.point is not None:
-        out += f" through {vec(c.point)}"
-    return out
-
-
 def demo_story() -> Iterator[str]:
     """The narration of ``kr demo``, each answer computed by the knowledge base as it goes."""
     kb = KnowledgeBase(parse_assembly(FIG5, "<figure-5>"))
@@ -88,35 +75,35 @@ def demo_story() -> Iterator[str]:
     for name in net.get("B2", "constraints"):
         yield f"     B2.constraints: {name}  ({net.get1(name, 'code')}, from {net.get1(name, 'relation')})"
     yield ""
-    yield "2. What can B2 still do? Its dof slot is computed by an if-needed demon that runs"
-    yield f"   the rule set '{kb.rules}' over B2's constraints in world coordinates:"
-    answer = kb.dof("B2")
-    for line in answer.simplification.explain():
+    yield "2. What can B2 still do? Ask its dof slot. Nothing is stored there yet:"
+    yield f"     B2.dof comes from: {_source(kb, 'B2')}"
+    yield f"   The demon runs the rule set '{kb.rules}' over B2's constraints in world coordinates:"
+    for line in kb.dof("B2").simplification.explain():
         yield f"     {line}"
-    yield f"   B2: {_text(answer.result)}: it can only slide in and out of the page."
+    yield f"     B2.dof = {_slot_text(kb.dof_slot('B2'))}: it can only slide in and out of the page."
+    yield f"   and keeps the answer: B2.dof now comes from: {_source(kb, 'B2')}"
     yield ""
     yield "3. A task-level command: 'establish B4.front against B2.back'. The driver computes the"
     yield "   least motion that makes the relation hold, checks it against every relation, does it:"
     yield from _task(kb, Task("establish-against", first="B4.front", second="B2.back"))
-    cached = net.source("B2", "dof").kind == "own"
-    yield f"   The new relation's constraint frames dropped B2's cached dof (still cached: {cached})."
-    answer = kb.dof("B2")
-    yield f"   B2: {_text(answer.result)}: it cannot move by itself any more."
+    yield "   The new relation's constraint frames dropped B2's kept answer:"
+    yield f"     B2.dof comes from: {_source(kb, 'B2')}"
+    yield f"     B2.dof = {_slot_text(kb.dof_slot('B2'))}: it cannot move by itself any more."
     yield "   But moving together with one neighbour, relations inside the pair are ignored:"
     for partner in ("B4", "B1", "B3"):
         pair = kb.dof(("B2", partner))
-        yield f"     B2 with {partner}: {_text(pair.result)}"
+        yield f"     B2 with {partner}: {pair.result}"
     yield ""
     yield "4. The cooperative order (paper 8.2): every connected set containing B2, fewest bodies"
     yield "   first, stationary bodies excluded:"
     for bodies in kb.cooperative_order("B2"):
-        yield f"     ({', '.join(bodies)}) -> {_text(kb.dof(bodies).result)}"
+        yield f"     ({', '.join(bodies)}) -> {kb.dof(bodies).result}"
     yield "   So 'move B2 by (0, 5, 0)' is done by B2 and B4 together:"
     yield from _task(kb, Task("move", object="B2", by=transform_from_xyz_rpy([0, 5, 0])))
     yield ""
     yield "5. 'insert PEG.shaft into B3.H1': line the axes up, push in to the hole's depth:"
     yield from _task(kb, Task("insert", first="PEG.shaft", second="B3.H1"))
-    yield f"   PEG: {_text(kb.dof('PEG').result)}"
+    yield f"   PEG: {kb.dof('PEG').result}"
     yield "   And a command that would break a relation is refused, changing nothing:"
     before = net.to_data()
     yield from _task(kb, Task("move", object="PEG", by=transform_from_xyz_rpy([5, 0, 0])))
@@ -127,11 +114,23 @@ def demo_story() -> Iterator[str]:
     drawer = KnowledgeBase(parse_assembly(DRAWER, "<drawer>"))
     paper = drawer.dof("DRAWER", "paper").result
     exact = drawer.dof("DRAWER").result
-    yield f"   paper rule set:   DRAWER: {_text(paper)}  (it would let the drawer spin about a rod)"
-    yield f"   default rule set: DRAWER: {_text(exact)}  (axis positions used: it only slides)"
+    yield f"   paper rule set:   DRAWER: {paper}  (it would let the drawer spin about a rod)"
+    yield f"   default rule set: DRAWER: {exact}  (axis positions used: it only slides)"
     yield ""
     yield "Next: kr check examples/fig05.yaml; kr dof examples/fig05-b4.yaml B2 --explain;"
     yield "kr groups examples/fig17.yaml B1; kr run examples/fig15.yaml; kr rules list; kr --help."
+
+
+def _source(kb: KnowledgeBase, body: str) -> str:
+    source = kb.net.source(body, "dof")
+    if source.kind == "own":
+        return "its own value (kept by the if-needed demon)"
+    return f"the if-needed demon of {source.frame}" if source.kind == "if_needed" else source.kind
+
+
+def _slot_text(value: dict) -> str:
+    cv = value.get("cv")
+    return value["code"] + (f" cv={vector_text(cv)}" if cv is not None else "")
 
 
 def _task(kb: KnowledgeBase, task: Task) -> Iterator[str]:

@@ -39,7 +39,7 @@ import numpy as np
 
 from kr.assembly_file import Relation, Task
 from kr.collision import Solid, penetrations, solid_from_object
-from kr.constraints import NAMED_DOF, Constraint
+from kr.constraints import NAMED_DOF, Constraint, vector_text
 from kr.domain import group_members, relation_kind, world_constraints
 from kr.errors import RefusedError
 from kr.establish import against_motion, insert_motion, is_progress, motion_measure
@@ -96,10 +96,7 @@ class Outcome:
 def describe_motion(M: np.ndarray) -> str:
     """A motion as short text: the turn (degrees about an axis through a point) and the translation."""
     screw = axis_angle_point_from_transform(M)
-
-    def vec(v: np.ndarray) -> str:
-        return "(" + ", ".join(f"{round(float(x), 6) + 0.0:g}" for x in v) + ")"
-
+    vec = vector_text
     parts = []
     if screw.axis is not None:
         parts.append(f"turn {np.degrees(screw.angle):.4g} deg about {vec(screw.axis)} through {vec(screw.point)}")

@@ -38,7 +38,7 @@ class TestDof:
         out = result.output
         assert "against B1.right B2.left -> TPR" in out
         assert "rule firings (default):" in out
-        assert out.strip().splitlines()[-1].startswith("B2: TL cv (0, 1, 0)")
+        assert out.strip().splitlines()[-1].startswith("B2: TL cv=(0, 1, 0)")
 
     def test_several_bodies(self):
         data = json.loads(run("dof", example("fig05-b4.yaml"), "B2", "B4", "--json").output)
@@ -90,8 +90,10 @@ class TestDemo:
         result = run("demo")
         assert result.exit_code == 0, result.output
         out = result.output
-        assert "B2: TL along (0, 1, 0)" in out
-        assert "B2: FIX" in out
+        assert "B2.dof comes from: the if-needed demon of physical-object" in out
+        assert "B2.dof = TL cv=(0, 1, 0)" in out
+        assert "B2.dof now comes from: its own value" in out
+        assert "B2.dof = FIX" in out
         assert "paper rule set:   DRAWER: TLR" in out
         assert "default rule set: DRAWER: TL" in out
         assert "done: B4 moved: translate (0, -20, 0)" in out  # establish-against

@@ -49,7 +49,7 @@ class TestFullSession:
         assert result.exit_code == 1, result.output  # a task was refused: the answer was "no"
         assert result.stderr == ""
         lines = result.stdout.splitlines()
-        assert lines[0].startswith("B2: TL cv (0, 1, 0)")
+        assert lines[0].startswith("B2: TL cv=(0, 1, 0)")
         assert lines[1] == "[do 0] done    move B2" and lines[2].strip() == "B2: translate (0, 5, 0)"
         assert lines[3] == pose_line((0, 5, 10))
         assert lines[4] == "[do 1] REFUSED move B1"
@@ -58,7 +58,7 @@ class TestFullSession:
         assert lines[7] == f"saved {out}"
         assert lines[8] == f"{out}: assembly 'fig05', 3 objects, 2 relations, 0 tasks"
         assert lines[9] == pose_line((0, 5, 10))  # the saved state loads back
-        assert lines[10].startswith("B2: TL cv (0, 1, 0)")
+        assert lines[10].startswith("B2: TL cv=(0, 1, 0)")
         assert len(lines) == 11
         saved = KnowledgeBase.load(out)
         assert np.allclose(saved.pose("B2")[:3, 3], [0, 5, 10])
@@ -69,7 +69,7 @@ class TestFullSession:
         assert result.exit_code == 0, result.output
         lines = result.stdout.splitlines()
         assert lines[0].startswith("B2: TL") and lines[1] == "[do 0] done    break B1.right and B2.left"
-        assert lines[2].startswith("B2: TPR cv (0, 0, 1)")
+        assert lines[2].startswith("B2: TPR cv=(0, 0, 1)")
 
     def test_no_prompt_noise(self):
         """From a pipe: no prompt, no greeting, nothing but the answers."""
@@ -140,7 +140,7 @@ class TestErrors:
     def test_no_file_yet(self):
         result = session("dof B2", f"load {FIG05}", "dof B2", file=None)
         assert result.stderr == "error: no knowledge base loaded (load FILE)\n"
-        assert result.stdout.splitlines()[-1].startswith("B2: TL cv (0, 1, 0)")
+        assert result.stdout.splitlines()[-1].startswith("B2: TL cv=(0, 1, 0)")
 
     def test_bad_file_argument(self):
         """The FILE given on the command line is bad input for the command itself (exit 2, no session)."""
