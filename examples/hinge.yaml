@@ -14,7 +14,7 @@
 assembly: hinge
 tolerance: {linear: 1.0e-5, angular: 1.0e-4}
 objects:
-  FRAME: {shape: block, size: [10, 40, 80], pose: {xyz: [90, 0, 30]}, stationary: true}
+  FRAME: {shape: block, size: [10, 40, 80], pose: {xyz: [85, 0, 30]}, stationary: true}
   HINGE:
     pose: {xyz: [100, 0, 0]}
     parts:

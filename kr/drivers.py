@@ -43,19 +43,22 @@ from kr.constraints import NAMED_DOF, Constraint, vector_text
 from kr.domain import group_members, relation_kind, world_constraints
 from kr.errors import RefusedError
 from kr.establish import against_motion, insert_motion, is_progress, motion_measure
-from kr.feasibility import is_feasible, split_motion
+from kr.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform
 from kr.geometry import axis_angle_point_from_transform, invert_transform
 from kr.kb import KnowledgeBase
 from kr.relation_check import check_relation
 from kr.twists import intersect, twist_basis
 
-__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS"]
+__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS",
+           "SWEEP_SAMPLES"]
 
 #: How many cooperative sets a motion may try before it is refused.
 MAX_SETS = 64
 #: How far (in contacts) from the body the cooperative search looks; sets have at most
 #: one node more than this.
 SEARCH_RADIUS = 6
+#: How many poses along each motion are tested for passing through another body.
+SWEEP_SAMPLES = 16
 #: How many times establish-against and insert recompute the motion (Fig. 15, 16).
 MAX_ITERATIONS = 8
 
@@ -174,8 +177,10 @@ class _Driver:
                     # Free by the constraints, but maybe not by the range of motion (a face
                     # slid off its partner): then undo this share and let a larger set try.
                     with self.net.transaction():
+                        starts = {name: self.kb.pose(name) for name in members}
                         self.apply(members, part)
                         self.check_relations(members)
+                        self.check_sweep(members, part, starts)
                 except RefusedError as err:
                     out_of_range = out_of_range or str(err)
                     continue
@@ -196,6 +201,8 @@ class _Driver:
             return f"{what} needs {describe_motion(M)}, but {body} {whose} stationary"
         blockers = [c.source for c in world_constraints(self.net, members)
                     if c.code != "FREE" and not is_feasible(rest, c, self.tol)]
+        if out_of_range and not blockers:
+            return f"{what} needs {describe_motion(M)}, but {out_of_range}"
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
         if tried > 1:
@@ -234,10 +241,7 @@ class _Driver:
         moved = [n for n in sorted(self.moved) if not self.kb.model.objects[n].is_assembly]
         if not moved:
             return
-        graph = self.kb.neighbourhood_graph(moved[0], 0)
-        for name in moved[1:]:
-            graph = nx.compose(graph, self.kb.neighbourhood_graph(name, 0))
-        related = {frozenset(e) for e in graph.edges()} | self.pending
+        related = self.related(moved)
         names, reach = self.kb.primitive_radii()
         centres = self.kb.centres(names)
         index = {n: i for i, n in enumerate(names)}
@@ -254,6 +258,45 @@ class _Driver:
         for (m, o), depth in zip(near, depths):
             if depth > self.tol.linear:
                 raise RefusedError(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
+
+    def check_sweep(self, members: frozenset[str], M: np.ndarray, starts: dict[str, np.ndarray]) -> None:
+        """No member passes through a body it has no relation with on its way (sampled).
+
+        The motion is followed along its screw, ``exp(t log M)``, at :data:`SWEEP_SAMPLES`
+        values of ``t``; the bodies that do not move in this share stay where they are.
+        """
+        moving = sorted(n for n in members if not self.kb.model.objects[n].is_assembly)
+        if not moving:
+            return
+        related = self.related(moving) | {frozenset((a, b)) for a in moving for b in moving}
+        names, reach = self.kb.primitive_radii()
+        index = {n: i for i, n in enumerate(names)}
+        centres = self.kb.centres(names)
+        xi = twist_from_transform(M)
+        for t in np.linspace(0.0, 1.0, SWEEP_SAMPLES + 1)[1:]:
+            step = transform_from_twist(t * xi)
+            for m in moving:
+                pose = step @ starts[m]
+                i = index[m]
+                close = np.flatnonzero(np.linalg.norm(centres - pose[:3, 3], axis=1)
+                                       <= reach + reach[i] + self.tol.linear)
+                others = [names[j] for j in close.tolist() if frozenset((m, names[j])) not in related]
+                if not others:
+                    continue
+                solid = solid_from_object(self.kb.model.objects[m], pose)
+                depths = penetrations([solid] * len(others), [self.solid(o) for o in others])
+                for other, depth in zip(others, depths):
+                    if depth > self.tol.linear:
+                        where = "on the way" if t < 1.0 else "at the end"
+                        raise RefusedError(f"the motion would make {m} interpenetrate {other} by {depth:.6g} {where}"
+                                           f" ({t:.0%} of {describe_motion(M)})")
+
+    def related(self, bodies: list[str]) -> set[frozenset[str]]:
+        """The pairs of bodies joined by a relation (or about to be), which may touch or overlap."""
+        graph = nx.MultiGraph()
+        for name in bodies:
+            graph = nx.compose(graph, self.kb.neighbourhood_graph(name, 0))
+        return {frozenset(e) for e in graph.edges()} | self.pending
 
     def solid(self, name: str) -> Solid:
         return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))

@@ -38,7 +38,7 @@ class TestFullSession:
             "dof B2",
             "do move: {object: B2, by: {xyz: [0, 5, 0]}}",
             "query B2 pose",
-            "do move: {object: B1, by: {xyz: [0, 0, -10]}}",
+            "do establish-against: [B2.top, B1.bottom]",
             "query B1 pose",
             f"save {out}",
             f"load {out}",
@@ -52,8 +52,8 @@ class TestFullSession:
         assert lines[0].startswith("B2: TL cv=(0, 1, 0)")
         assert lines[1] == "[do 0] done    move B2" and lines[2].strip() == "B2: translate (0, 5, 0)"
         assert lines[3] == pose_line((0, 5, 10))
-        assert lines[4] == "[do 1] REFUSED move B1"
-        assert "interpenetrate B3" in lines[5]
+        assert lines[4] == "[do 1] REFUSED establish B2.top against B1.bottom"
+        assert "no progress" in lines[5]
         assert lines[6] == pose_line((-15, 0, 25))  # the refused move changed nothing
         assert lines[7] == f"saved {out}"
         assert lines[8] == f"{out}: assembly 'fig05', 3 objects, 2 relations, 0 tasks"

@@ -93,6 +93,15 @@ class TestMove:
         outcome = run_task(kb, Task("move", object="FLOOR", by=transform_from_xyz_rpy([1, 0, 0])))
         assert outcome.status == "refused" and "stationary" in outcome.reason
 
+    def test_passing_through_a_body_on_the_way_is_refused(self):
+        """WALL stands between B1 and where it is sent: the end pose is clear, the way is not."""
+        kb = kb_of(BLOCKS)
+        before = kb.net.to_data()
+        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([-120, 0, 0])))
+        assert outcome.status == "refused"
+        assert "the motion would make B1 interpenetrate WALL" in outcome.reason and "on the way" in outcome.reason
+        assert kb.net.to_data() == before
+
     def test_move_to_a_destination(self):
         kb = kb_of(BLOCKS)
         target = transform_from_xyz_rpy([20, 0, 10], np.radians([0, 0, 90]))
