@@ -97,7 +97,7 @@ class TestMove:
         """WALL stands between B1 and where it is sent: the end pose is clear, the way is not."""
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
-        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([-120, 0, 0])))
+        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([-80, 0, 0])))
         assert outcome.status == "refused"
         assert "the motion would make B1 interpenetrate WALL" in outcome.reason and "on the way" in outcome.reason
         assert kb.net.to_data() == before
