@@ -19,7 +19,7 @@ from importlib import resources
 from pathlib import Path
 
 from rules.errors import RuleError, SourceError, UnknownRuleSetError
-from rules.yaml_source import load_yaml
+from rules.yaml_source import load_yaml, read_text
 
 __all__ = ["shipped", "shipped_names", "locate", "sets_folder"]
 
@@ -63,8 +63,8 @@ def _read_catalog(folder: Path, signature: tuple[tuple[str, int, int], ...]) -> 
     for file_name, _, _ in signature:
         path = folder / file_name
         try:
-            data = load_yaml(path.read_text(encoding="utf-8"), str(path))
-        except (SourceError, OSError, UnicodeDecodeError) as err:
+            data = load_yaml(read_text(path), str(path))
+        except (SourceError, OSError) as err:
             name, description = path.stem, f"(cannot be read: {err})"
         else:
             data = data if isinstance(data, dict) else {}
@@ -98,17 +98,19 @@ def locate(source: str | Path, base: Path | None = None, *, folder: Path | None 
     ------
     UnknownRuleSetError
         When ``source`` is neither a shipped name nor an existing file.
+    SourceError
+        When the file is not UTF-8 text.
     OSError
         When the file exists but cannot be read.
     """
     catalog = _catalog(folder or sets_folder())
     if isinstance(source, str) and source in catalog:
         path = catalog[source][0]
-        return str(path), path.read_text(encoding="utf-8")
+        return str(path), read_text(path)
     path = Path(source)
     if base is not None and not path.is_absolute():
         path = base / path
     if path.is_file():
-        return str(path), path.read_text(encoding="utf-8")
+        return str(path), read_text(path)
     names = ", ".join(sorted(catalog)) or "none"
     raise UnknownRuleSetError(f"expected a shipped rule set ({names}) or a rule file, got {str(source)!r}")

@@ -11,6 +11,7 @@
   :data:`MAX_DEPTH` (libyaml's own composer recurses in C and crashes the process on a
   few thousand ``[``; the event parser does not).
 - :func:`mark_of` -- the mark of a value inside a marked container, or of the container.
+- :func:`read_text` -- a file's UTF-8 text, or a :class:`~rules.errors.SourceError`.
 
 Merge keys (``<<: *base``) work as in YAML 1.1: keys written in the mapping win over
 merged ones, and of several merged mappings the earlier wins.
@@ -33,6 +34,7 @@ __all__ = [
     "MarkedList",
     "load_yaml",
     "load_yaml_file",
+    "read_text",
     "mark_of",
     "MAX_EXPANSION",
     "MAX_DEPTH",
@@ -112,8 +114,25 @@ def load_yaml_file(
 ) -> Any:
     """Load the YAML file at ``path``; marks name the path as given."""
     path = Path(path)
-    text = path.read_text(encoding="utf-8")
-    return load_yaml(text, str(path), max_expansion=max_expansion, max_depth=max_depth)
+    return load_yaml(read_text(path), str(path), max_expansion=max_expansion, max_depth=max_depth)
+
+
+def read_text(path: str | Path) -> str:
+    """The UTF-8 text of the file at ``path``.
+
+    Raises
+    ------
+    SourceError
+        When the file is not UTF-8 text (naming the first bad byte and its offset).
+    OSError
+        When the file cannot be read.
+    """
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise SourceError(
+            f"{path}: expected UTF-8 text, got byte 0x{err.object[err.start]:02x} at offset {err.start}"
+        ) from err
 
 
 def load_yaml(
@@ -140,6 +159,14 @@ def load_yaml(
     except yaml.MarkedYAMLError as err:
         place = Mark.of(err.problem_mark, file) if err.problem_mark is not None else file
         raise SourceError(f"{place}: invalid YAML: {err.problem or err}") from err
+    except yaml.reader.ReaderError as err:
+        position = err.position
+        if _Loader is not yaml.SafeLoader:  # libyaml counts bytes of the UTF-8 text
+            position = len(text.encode("utf-8")[:position].decode("utf-8", "ignore"))
+        line = text.count("\n", 0, position) + 1
+        column = position - text.rfind("\n", 0, position)
+        character = chr(err.character) if isinstance(err.character, int) else err.character
+        raise SourceError(f"{file}:{line}:{column}: invalid YAML: the character {character!r} is not allowed") from err
     except yaml.YAMLError as err:
         raise SourceError(f"{file}: invalid YAML: {err}") from err
     finally:

@@ -82,3 +82,15 @@ def test_every_shipped_set_loads_and_round_trips():
         assert rule_set.name == name and rule_set.rules
         again = load_rule_set_text(yaml.safe_dump(rule_set.to_data(), sort_keys=False), "again.yaml", registry)
         assert again == rule_set
+
+
+def test_file_not_utf8(tmp_path):
+    """A rule file that is not UTF-8 text is a SourceError naming the first bad byte."""
+    from rules.errors import SourceError
+
+    path = tmp_path / "bin.yaml"
+    path.write_bytes(b"name: x\n\xff\xfe\x00")
+    with pytest.raises(SourceError, match=r"bin\.yaml: expected UTF-8 text, got byte 0xff at offset 8$"):
+        locate(str(path))
+    listing = shipped(tmp_path)
+    assert listing["bin"].startswith("(cannot be read: ") and "expected UTF-8 text" in listing["bin"]

@@ -550,6 +550,13 @@ class TestExtends:
             f"{folder}/y.yaml:3:10: extends: {back!r} makes a cycle ({x} -> {y} -> {x})",
         )
 
+    def test_base_not_utf8(self, folder):
+        """A base file that is not UTF-8 text is reported at the extends line."""
+        (folder / "bin.yaml").write_bytes(b"\xff")
+        assert problems("name: t\ndescription: d\nextends: bin.yaml\n", str(folder / "c.yaml")) == [
+            f"{folder}/c.yaml:3:10: extends: {folder}/bin.yaml: expected UTF-8 text, got byte 0xff at offset 0"
+        ]
+
     def test_broken_base(self, folder):
         """A base with problems reports them, in its own file, after the extends line."""
         (folder / "broken.yaml").write_text("name: b\ndescription: d\nrules: 3\n", encoding="utf-8")

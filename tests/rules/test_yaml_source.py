@@ -182,3 +182,21 @@ def test_arbitrary_text_only_source_errors(text):
         load_yaml(text)
     except SourceError:
         pass
+
+
+class TestText:
+    """Files that are not UTF-8 text, and characters YAML does not allow."""
+
+    def test_not_utf8(self, tmp_path):
+        """load_yaml_file names the first bad byte."""
+        path = tmp_path / "bin.yaml"
+        path.write_bytes(b"a: 1\n\x80")
+        with pytest.raises(SourceError, match=r"bin\.yaml: expected UTF-8 text, got byte 0x80 at offset 5$"):
+            load_yaml_file(path)
+
+    def test_control_character(self):
+        """A control character is a SourceError with its place."""
+        with pytest.raises(SourceError, match=r"^f\.yaml:2:4: invalid YAML: the character '\\x07' is not allowed$"):
+            load_yaml("a: 1\nb: \x07", "f.yaml")
+        with pytest.raises(SourceError, match=r"^f\.yaml:2:5: invalid YAML"):
+            load_yaml("é: 1\néé: \x00", "f.yaml")
