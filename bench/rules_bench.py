@@ -8,9 +8,9 @@ assert, run), the firings, firings per second, and the ratio to a hand-written P
 loop doing the same combination with the same functions, measured in the same run, and
 checks that both end with the same facts.
 
-Times are the best of ``--repeat`` runs, as CPU time of this process (on a shared
-machine, wall time swings with the other processes' load; the wall time of the best
-run is printed too).
+Times are the best of ``--repeat`` runs (more for a short size, so that each takes at
+least ~0.3 s in all), as CPU time of this process (on a shared machine, wall time swings
+with the other processes' load; the wall time of the best run is printed too).
 
 Run by hand: ``python3 -m bench.rules_bench [--repeat N] [--scaling]``.
 """
@@ -116,7 +116,11 @@ def run_loop(facts: Facts) -> tuple[int, Result]:
 
 
 def best(function: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
-    """The least CPU time over ``repeat`` calls, the wall time of that call, and its result."""
+    """The least CPU time over ``repeat`` calls (more for a short run: at least ~0.3 s in all),
+    the wall time of that call, and its result."""
+    start = time.process_time()
+    function()
+    repeat = max(repeat, min(200, int(0.3 / max(time.process_time() - start, 1e-6))))
     least, wall, result = float("inf"), 0.0, None
     for _ in range(repeat):
         start_cpu, start_wall = time.process_time(), time.perf_counter()
