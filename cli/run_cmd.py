@@ -13,7 +13,7 @@ from kr.assembly_writer import write_assembly
 from kr.assembly_file import Task
 from kr.drivers import Outcome, describe_motion, run_task
 
-__all__ = ["run", "task_text"]
+__all__ = ["run", "task_text", "echo_outcome"]
 
 
 def task_text(task: Task) -> str:
@@ -25,6 +25,16 @@ def task_text(task: Task) -> str:
     joiner = {"insert": "into", "establish-against": "against"}.get(task.op, "and")
     verb = "establish" if task.op == "establish-against" else task.op
     return f"{verb} {task.first} {joiner} {task.second}"
+
+
+def echo_outcome(outcome: Outcome, task: Task, label: str) -> None:
+    """Print what became of a task: done (with each motion) or refused (with the reason)."""
+    mark = "done   " if outcome.status == "done" else "REFUSED"
+    click.echo(f"[{label}] {mark} {task_text(task)}")
+    for motion in outcome.motions:
+        click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
+    if outcome.reason:
+        click.echo(f"          {outcome.reason}")
 
 
 def _program(outcomes: list[Outcome]) -> str:
@@ -55,12 +65,7 @@ def run(file: str, rules: str, save: str | None, program: str | None, keep_going
         outcome = run_task(kb, task, index)
         outcomes.append(outcome)
         if not as_json:
-            mark = "done   " if outcome.status == "done" else "REFUSED"
-            click.echo(f"[{index}] {mark} {task_text(task)}")
-            for motion in outcome.motions:
-                click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
-            if outcome.reason:
-                click.echo(f"          {outcome.reason}")
+            echo_outcome(outcome, task, str(index))
         if outcome.status == "refused" and not keep_going:
             break
     if save is not None:

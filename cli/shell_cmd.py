@@ -27,11 +27,11 @@ from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput, main
 from cli.common import RULES_OPTION, open_kb, show_value
 from cli.dof_cmds import DEFAULT_TREE_DEPTH, echo_dof, echo_groups
 from cli.kb_cmds import check_frame, echo_frame, echo_frames, find_frames
-from cli.run_cmd import task_text
+from cli.run_cmd import echo_outcome, task_text
 from kr.assembly_file import Task, parse_assembly
 from kr.assembly_writer import dump_assembly, write_assembly
 from kr.contact_tree import render_tree
-from kr.drivers import Outcome, describe_motion, run_task
+from kr.drivers import Outcome, run_task
 from kr.errors import LoadError, Problem
 from kr.kb import KnowledgeBase
 
@@ -269,12 +269,7 @@ class Session(cmd.Cmd):
     # -------------------------------------------------------------- tasks
     def _carry_out(self, task: Task, index: int, label: str) -> Outcome:
         outcome = run_task(self._kb(), task, index)
-        mark = "done   " if outcome.status == "done" else "REFUSED"
-        click.echo(f"[{label}] {mark} {task_text(task)}")
-        for motion in outcome.motions:
-            click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
-        if outcome.reason:
-            click.echo(f"          {outcome.reason}")
+        echo_outcome(outcome, task, label)
         if outcome.status == "refused" and self.status == 0:
             self.status = ANSWERED_NO
         return outcome
