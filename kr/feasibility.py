@@ -66,6 +66,9 @@ __all__ = [
 
 Allowed = Constraint | np.ndarray
 
+#: Relative size below which a singular value is rounding, not a direction.
+_NUMERICAL_RANK = 1e-12
+
 
 def twist_from_transform(M: ArrayLike) -> np.ndarray:
     """The principal logarithm of a rigid motion as a twist (6,): rotation angle in [0, pi].
@@ -118,8 +121,11 @@ class _Space:
         self.tol = tol
         local = self.local(basis)
         if local.shape[0]:
+            # The basis rows are independent; the change to local coordinates only skews
+            # them (by up to the square of |about| / length), so keep every direction that
+            # is numerically there: a tolerance-sized cut would drop one far from the origin.
             _, s, vt = np.linalg.svd(local, full_matrices=False)
-            local = vt[s > tol.angular * max(1.0, s[0])]
+            local = vt[s > _NUMERICAL_RANK * s[0]]
         self.rows = local
 
     def local(self, xi: np.ndarray) -> np.ndarray:

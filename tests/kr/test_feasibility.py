@@ -334,3 +334,16 @@ class TestPaperFigures:
         assert is_feasible(rot(Z, 2.0, hole.origin), dof)
         assert not is_feasible(rot(Z, 2.0, hole.origin + [1, 0, 0]), dof)
         assert not is_feasible(shift(0, 0, -1), dof)
+
+
+def test_far_from_the_origin_nothing_allowed_is_lost():
+    """Regression: with the reference point 1,000 away, FREE and TPR still allow what they allow
+    (a tolerance-sized rank cut once dropped a direction of the skewed local basis)."""
+    M = transform_from_xyz_rpy([0, 0, -34])
+    for about in ([0, 1020, 40], [0, 1e5, 40]):
+        ref = np.array(about, dtype=float)
+        assert is_feasible(M, Constraint("FREE"), about=ref)
+        assert is_feasible(M, Constraint("TPR", (1, 0, 0)), about=ref)
+        assert not is_feasible(M, Constraint("TPR", (0, 0, 1)), about=ref)
+        part, rest = split_motion(M, Constraint("FREE"), about=ref)
+        assert np.allclose(part, M) and np.allclose(rest, np.eye(4))
