@@ -229,27 +229,34 @@ def world_constraints(net: Network, members: frozenset[str]) -> list[Constraint]
         names = net.get(body, "constraints")
         if not names:
             continue
-        pose = None
+        pose = net.get1(body, "pose")
         for name in names:
-            partner = net.get1(name, "partner", None)
-            if partner is not None and partner in members:
+            if net.get1(name, "ako") != "STATIONARY" and net.get1(name, "partner") in members:
                 continue
-            if pose is None:
-                pose = _pose(net, body)
             out.append(_to_world(net, name, pose))
     return out
 
 
-def _to_world(net: Network, name: str, pose: np.ndarray) -> Constraint:
-    code = net.get1(name, "code")
-    cv = net.get1(name, "cv", None)
-    point = net.get1(name, "point", None)
-    R = pose[:3, :3]
-    world_cv = None if cv is None else tuple(float(x) for x in R @ np.asarray(cv, dtype=np.float64))
-    world_point = None if point is None else tuple(
-        float(x) for x in R @ np.asarray(point, dtype=np.float64) + pose[:3, 3])
-    return Constraint(code, world_cv, world_point, net.get1(name, "pitch", None),
-                      net.get1(name, "relation", None) or "stationary")
+def _rotate(pose: Sequence[Sequence[float]], v: Sequence[float]) -> tuple[float, float, float]:
+    # Plain arithmetic: for one 3-vector it is several times faster than numpy's call.
+    r0, r1, r2 = pose[0], pose[1], pose[2]
+    return (r0[0] * v[0] + r0[1] * v[1] + r0[2] * v[2],
+            r1[0] * v[0] + r1[1] * v[1] + r1[2] * v[2],
+            r2[0] * v[0] + r2[1] * v[1] + r2[2] * v[2])
+
+
+def _to_world(net: Network, name: str, pose: Sequence[Sequence[float]]) -> Constraint:
+    code = net.get1(name, "ako")  # a constraint frame is an instance of its code's frame
+    if code == "STATIONARY":
+        return Constraint(code, source="stationary")
+    cv = _rotate(pose, net.get1(name, "cv"))
+    point = pitch = None
+    if code in AXIS_CODES:
+        x, y, z = _rotate(pose, net.get1(name, "point"))
+        point = (x + pose[0][3], y + pose[1][3], z + pose[2][3])
+    if code == "HEL":
+        pitch = net.get1(name, "pitch")
+    return Constraint(code, cv, point, pitch, net.get1(name, "relation"))
 
 
 def simplify_members(net: Network, members: frozenset[str], rules: str | None = None) -> Simplification:
