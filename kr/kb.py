@@ -158,20 +158,21 @@ class KnowledgeBase:
             "rules": {"value": [str(rules)]}, "linear": {"value": [tol.linear]},
             "angular": {"value": [tol.angular]}, "file": {"value": [model.file]}, "name": {"value": [model.name]},
         })
-        with net.transaction():
-            for obj in model.objects.values():
-                self._add_object(obj)
-            for obj in model.objects.values():
-                if obj.parent is not None:
-                    net.put(obj.name, "part_of", obj.parent)
-                    net.put(obj.parent, "parts", obj.name)
-                if obj.is_assembly and obj.rigid:
-                    net.put(obj.name, "rigid", True)
-            for relation in model.relations:
-                self.add_relation(relation, check=False)  # the loader checked it
-            for obj in model.objects.values():
-                if obj.stationary:
-                    net.put(obj.name, "stationary", True)
+        # No transaction around the whole build: a file that fails is thrown away, and
+        # an undo log of every change would only cost memory (and time, at 10,000 bodies).
+        for obj in model.objects.values():
+            self._add_object(obj)
+        for obj in model.objects.values():
+            if obj.parent is not None:
+                net.put(obj.name, "part_of", obj.parent)
+                net.put(obj.parent, "parts", obj.name)
+            if obj.is_assembly and obj.rigid:
+                net.put(obj.name, "rigid", True)
+        for relation in model.relations:
+            self.add_relation(relation, check=False)  # the loader checked it
+        for obj in model.objects.values():
+            if obj.stationary:
+                net.put(obj.name, "stationary", True)
 
     def _add_object(self, obj: ObjectModel) -> None:
         net = self.net
