@@ -16,6 +16,7 @@ extent and a key's width are measured (paper section 2; the format spec).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
+from functools import lru_cache
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -148,11 +149,26 @@ def feature_frame(
     return transform_from(np.column_stack((x, y, z)), at)
 
 
+@lru_cache(maxsize=None)
+def _builtin_frame(axis: tuple[float, float, float], xdir: tuple[float, float, float]) -> np.ndarray:
+    # The built-in features' directions are the same on every object of a shape: build
+    # each frame's rotation once (a file of 10,000 blocks has 60,000 built-in faces).
+    frame = feature_frame((0.0, 0.0, 0.0), axis, xdir)
+    frame.setflags(write=False)
+    return frame
+
+
+def _builtin(at: tuple[float, float, float], axis: tuple[float, float, float],
+             xdir: tuple[float, float, float]) -> np.ndarray:
+    frame = _builtin_frame(axis, xdir).copy()
+    frame[:3, 3] = at
+    return frame
+
+
 def _face(obj: str, name: str, at: tuple[float, float, float], normal: tuple[float, float, float],
           xdir: tuple[float, float, float], extent: tuple[float, float] | None = None,
           radius: float | None = None) -> Feature:
-    frame = feature_frame(at, normal, xdir)
-    return Feature(obj, name, "face", frame, extent=extent, radius=radius, builtin=True)
+    return Feature(obj, name, "face", _builtin(at, normal, xdir), extent=extent, radius=radius, builtin=True)
 
 
 def block_features(obj: str, size: ArrayLike) -> dict[str, Feature]:
@@ -179,7 +195,7 @@ def cylinder_features(obj: str, radius: float, length: float) -> dict[str, Featu
     x = (1.0, 0.0, 0.0)
     top = _face(obj, "top", (0.0, 0.0, half), (0.0, 0.0, 1.0), x, radius=r)
     bottom = _face(obj, "bottom", (0.0, 0.0, -half), (0.0, 0.0, -1.0), x, radius=r)
-    shaft = Feature(obj, "shaft", "shaft", feature_frame((0.0, 0.0, -half), (0.0, 0.0, -1.0), x),
+    shaft = Feature(obj, "shaft", "shaft", _builtin((0.0, 0.0, -half), (0.0, 0.0, -1.0), x),
                     radius=r, length=float(length), builtin=True)
     return {"top": top, "bottom": bottom, "shaft": shaft}
 
