@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.geometry import concat, transform_from, unit_direction
-from kr.tolerance import DEFAULT, Tolerance, is_parallel, is_perpendicular
+from kr.tolerance import DEFAULT, Tolerance, cross3, is_parallel, is_perpendicular
 
 __all__ = [
     "FEATURE_KINDS",
@@ -143,9 +143,9 @@ def feature_frame(
     # Through cross products rather than subtracting the projection: exact to rounding
     # even when x0 is nearly along the axis (x = x0 less its part along z, normalised).
     # Its length is the sine of the angle from the axis, known to be above tol.angular.
-    y = np.cross(z, x0)
+    y = cross3(z, x0)
     y /= np.linalg.norm(y)
-    x = np.cross(y, z)
+    x = cross3(y, z)
     return transform_from(np.column_stack((x, y, z)), at)
 
 

@@ -22,6 +22,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -38,6 +40,7 @@ __all__ = [
     "is_coaxial",
     "distance_point_to_line",
     "angle_between",
+    "cross3",
 ]
 
 
@@ -80,16 +83,24 @@ def is_zero(v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
     return float(np.linalg.norm(_vec(v))) <= tol.linear
 
 
+def cross3(a: ArrayLike, b: ArrayLike) -> np.ndarray:
+    """The cross product of two 3-vectors (numpy's general ``cross`` costs ten times more for one pair)."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0))
+
+
 def _sin_cos(u: ArrayLike, v: ArrayLike) -> tuple[float, float]:
     a = _vec(u)
     b = _vec(v)
-    na = np.linalg.norm(a)
-    nb = np.linalg.norm(b)
+    na = math.sqrt(float(a @ a))
+    nb = math.sqrt(float(b @ b))
     if na == 0.0 or nb == 0.0:
         raise ValueError("direction vectors must not be zero")
     a = a / na
     b = b / nb
-    return float(np.linalg.norm(np.cross(a, b))), float(np.dot(a, b))
+    c = cross3(a, b)
+    return math.sqrt(float(c @ c)), float(a @ b)
 
 
 def is_parallel(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
