@@ -26,7 +26,7 @@ Tracing: logger ``"frames"`` at DEBUG level, one line per put, remove and demon 
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
 import networkx as nx
@@ -97,7 +97,8 @@ class Network(Queries):
         self._values: dict[str, dict[str, tuple]] = {}  # name -> that frame's values dict
         self._graph = nx.MultiDiGraph()
         self._view = self._graph.copy(as_view=True)
-        self._log = UndoLog(self._kinds_changed)
+        self._log = UndoLog(self._rolled_back)
+        self._rollback_listeners: list[Callable[[], None]] = []
         self._mro: dict[str, tuple[str, ...]] = {}  # generic frames only
         self._tail_frames: dict[tuple[str, ...], tuple[Frame, ...]] = {}
         self._tails: dict[tuple[tuple[str, ...], str], SlotInfo] = {}
@@ -508,6 +509,17 @@ class Network(Queries):
         if mro is None:
             mro = self._mro[name] = c3(name, self._frames[name].values.get(AKO, ()), self._mro_of)
         return mro
+
+    def on_rollback(self, listener: Callable[[], None]) -> None:
+        """Call ``listener()`` after every rollback: a rollback restores values without
+        firing demons, so whoever keeps something derived from them outside the network
+        learns here that it may be stale."""
+        self._rollback_listeners.append(listener)
+
+    def _rolled_back(self) -> None:
+        self._kinds_changed()
+        for listener in self._rollback_listeners:
+            listener()
 
     def _kinds_changed(self) -> None:
         self._mro.clear()

@@ -30,7 +30,7 @@ simplified. The settings the demons need (rule set, tolerance) are slots of the 
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import numpy as np
 
@@ -106,6 +106,8 @@ def define_domain(net: Network) -> None:
         "attached_to": {"type": "frame", "if_added": "group-changed", "if_removed": "group-changed"},
         "dof": {"if_needed": "compute-dof", "cache": True},
     })
+    net.put_facet("physical-object", "pose", "if_added", "pose-moved")
+    net.put_facet("physical-object", "pose", "if_removed", "pose-moved")
     net.generic("primitive", ("physical-object",))
     net.generic("block", ("primitive",), {"size": {}})
     net.generic("cylinder", ("primitive",), {"radius": {}, "length": {}})
@@ -370,9 +372,19 @@ def _world_axis(call: DemonCall) -> Sequence[object]:
     return [tuple(float(x) for x in pose[:3, :3] @ np.asarray(net.get1(feature, "axis"), dtype=np.float64))]
 
 
-def domain_registry() -> DemonRegistry:
-    """A registry holding the domain's demons, by the names the generic frames use."""
+def domain_registry(on_moved: Callable[[str], None] | None = None) -> DemonRegistry:
+    """A registry holding the domain's demons, by the names the generic frames use.
+
+    ``on_moved(name)`` is told of every pose change (the ``pose-moved`` demon), for a
+    caller that keeps something derived from poses outside the network.
+    """
     registry = DemonRegistry()
+
+    def pose_moved(call: DemonCall) -> None:
+        if on_moved is not None:
+            on_moved(call.frame)
+
+    registry.add("pose-moved", pose_moved)
     registry.add("map-relation", _map_relation)
     registry.add("unmap-relation", _unmap_relation)
     registry.add("map-stationary", _map_stationary)

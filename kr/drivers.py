@@ -243,7 +243,7 @@ class _Driver:
             return
         related = self.related(moved)
         names, reach = self.kb.primitive_radii()
-        centres = self.kb.centres(names)
+        centres = self.kb.primitive_centres()
         index = {n: i for i, n in enumerate(names)}
         near = []
         for m in moved:
@@ -271,7 +271,7 @@ class _Driver:
         related = self.related(moving) | {frozenset((a, b)) for a in moving for b in moving}
         names, reach = self.kb.primitive_radii()
         index = {n: i for i, n in enumerate(names)}
-        centres = self.kb.centres(names)
+        centres = self.kb.primitive_centres()
         xi = twist_from_transform(M)
         for t in np.linspace(0.0, 1.0, SWEEP_SAMPLES + 1)[1:]:
             step = transform_from_twist(t * xi)

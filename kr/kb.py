@@ -134,7 +134,11 @@ class KnowledgeBase:
     def __init__(self, model: AssemblyModel, rules: str = "default") -> None:
         self.model = model
         self._radii: tuple[tuple[str, ...], np.ndarray] | None = None
-        self.net = Network(domain_registry())
+        self._centres: np.ndarray | None = None  # rows as primitive_radii() names them
+        self._index: dict[str, int] | None = None
+        self._moved: set[str] = set()  # bodies whose row may be stale
+        self.net = Network(domain_registry(self._moved.add))
+        self.net.on_rollback(self._forget_centres)
         define_domain(self.net)
         self._build(rules)
 
@@ -330,10 +334,35 @@ class KnowledgeBase:
             self._radii = (names, radii)
         return self._radii
 
-    def centres(self, names: tuple[str, ...]) -> np.ndarray:
-        """The world positions of the reference points of ``names``, shape (n, 3)."""
+    def primitive_centres(self) -> np.ndarray:
+        """The world positions of the primitives' reference points, rows as :meth:`primitive_radii` names them.
+
+        Kept between calls: the ``pose-moved`` demon notes each body that moves, and only
+        those rows are read again (a rollback, which restores poses without demons,
+        makes every row be read again). So the drivers' broad phase costs what moved.
+        """
+        names, _ = self.primitive_radii()
         get1 = self.net.get1
-        return np.array([[p[0][3], p[1][3], p[2][3]] for p in (get1(n, "pose") for n in names)], dtype=np.float64)
+        if self._centres is None:
+            self._centres = np.array([[p[0][3], p[1][3], p[2][3]] for p in (get1(n, "pose") for n in names)],
+                                     dtype=np.float64)
+        elif self._moved:
+            index = self._primitive_index()
+            for name in self._moved:
+                if name in index:
+                    p = get1(name, "pose")
+                    self._centres[index[name]] = (p[0][3], p[1][3], p[2][3])
+        self._moved.clear()
+        return self._centres
+
+    def _primitive_index(self) -> dict[str, int]:
+        if self._index is None:
+            self._index = {n: i for i, n in enumerate(self.primitive_radii()[0])}
+        return self._index
+
+    def _forget_centres(self) -> None:
+        self._centres = None
+        self._moved.clear()
 
     def is_stationary(self, name: str) -> bool:
         """Is object ``name``, or an assembly it is a part of, declared stationary?"""

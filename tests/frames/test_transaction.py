@@ -83,3 +83,23 @@ def test_transaction_context_commits() -> None:
         state.append(2)
         log.record(state.pop)
     assert state == [1, 2]
+
+
+def test_rollback_listeners_are_told() -> None:
+    """A rollback restores values without demons, so listeners are called after it."""
+    from frames import Network
+
+    net = Network()
+    net.generic("thing", slots={"s": {}})
+    net.instance("x", ("thing",))
+    told = []
+    net.on_rollback(lambda: told.append(net.get("x", "s")))
+    try:
+        with net.transaction():
+            net.put("x", "s", 1)
+            raise RuntimeError("undo")
+    except RuntimeError:
+        pass
+    assert told == [()]
+    net.put("x", "s", 2)
+    assert told == [()]  # no rollback, no call
