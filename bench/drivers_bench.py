@@ -26,7 +26,7 @@ import math
 import time
 
 from bench.kb_bench import grid
-from kr.assembly_file import Task, parse_assembly
+from kr.assembly_file import Task
 from kr.drivers import run_task
 from kr.geometry import transform_from_xyz_rpy
 from kr.kb import KnowledgeBase
@@ -64,8 +64,11 @@ def _timed(fn, repeat: int = 1):
 def measure(n: int) -> dict[str, float]:
     """Time each task once on a fresh copy of the assembly (a refused one must change nothing)."""
     text, side = _assembly(n)
-    kb = KnowledgeBase(parse_assembly(text, "<bench>"))
+    kb = KnowledgeBase.from_text(text, "<bench>")
     mid = f"B{side // 2}_{side // 2}"
+    # Once per knowledge base, like loading: the bodies' radii and centres for the
+    # collision broad phase (kept afterwards, only moved bodies re-read).
+    warm_s, _ = _timed(kb.primitive_centres)
     dof_s, _ = _timed(lambda: kb.dof(mid), 5)
     tasks = {
         "insert": (Task("insert", first="PEG.shaft", second="SOCKET.H"), "done"),
@@ -73,7 +76,7 @@ def measure(n: int) -> dict[str, float]:
         "group of 3": (Task("move", object="R0", by=transform_from_xyz_rpy([5, 0, 0])), "done"),
         "refused": (Task("move", object=mid, by=transform_from_xyz_rpy([0, 0, 5])), "refused"),
     }
-    times: dict[str, float] = {"bodies": len(kb.objects()), "dof": dof_s}
+    times: dict[str, float] = {"bodies": len(kb.objects()), "dof": dof_s, "warm": warm_s}
     for name, (task, expected) in tasks.items():
         before = kb.net.to_data() if expected == "refused" else None
         t, outcome = _timed(lambda task=task: run_task(kb, task))
@@ -100,7 +103,7 @@ def main() -> None:
         rows.append(r)
         base = r["dof"]
         cells = " ".join(f"{1e3 * r[k]:.1f} x{r[k] / base:.0f}".rjust(16) for k in names)
-        print(f"{r['bodies']:>7.0f} {1e3 * r['dof']:>10.2f} {cells}")
+        print(f"{r['bodies']:>7.0f} {1e3 * r['dof']:>10.2f} {cells}   (once per knowledge base: {1e3 * r['warm']:.0f} ms)")
     if len(rows) >= 2:
         a, b = rows[0], rows[-1]
         growth = ", ".join(f"{k} x{b[k] / a[k]:.2f}" for k in ("insert", "against", "group of 3", "refused"))

@@ -466,8 +466,16 @@ class KnowledgeBase:
         and of its rigid assemblies to ``graph``; return the bodies at their other ends."""
         reached: list[str] = []
         for holder in (primitive, *ancestors(self.net, primitive)):
-            for rel, _, key in self.net.graph.in_edges(holder, keys=True):
-                if key == "bodies" and rel not in done and (contacts or self.net.isa(rel, "attached")):
+            if contacts:
+                rels = [rel for rel, _, key in self.net.graph.in_edges(holder, keys=True) if key == "bodies"]
+            else:
+                # Only the attachments, found from the body's side: a stationary floor may
+                # have thousands of contacts, which are not walked.
+                rels = [name for other in self.net.get(holder, "attached_to")
+                        for name in (relation_name("attached", holder, other), relation_name("attached", other, holder))
+                        if name in self.net]
+            for rel in rels:
+                if rel not in done:
                     done.add(rel)
                     reached += self._add_relation_edges(graph, rel)
             if holder != primitive and holder not in done and self.net.get1(holder, "rigid"):
