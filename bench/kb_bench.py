@@ -83,8 +83,7 @@ def _timed(fn):
 def measure(kind: str, n: int) -> dict[str, float]:
     """Time every operation on one generated assembly."""
     text, middle = (stack if kind == "stack" else grid)(n)
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    parse_s, _ = _timed(lambda: yaml.load(text, Loader=loader))
+    parse_s, _ = _timed(lambda: yaml.load(text, Loader=yaml.CSafeLoader))
     load_s, kb = _timed(lambda: KnowledgeBase.from_text(text, f"<{kind}>"))
     bodies = [name for name in kb.objects()]
     dof_s, answers = _timed(lambda: [kb.dof_slot(b)["code"] for b in bodies])

@@ -35,7 +35,7 @@ __all__ = ["to_data", "from_data", "to_yaml", "from_yaml", "to_json", "from_json
 VERSION = 1
 
 _Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_SafeLoader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def to_data(net: Network) -> dict[str, Any]:
@@ -234,7 +234,7 @@ def to_yaml(net: Network) -> str:
 def from_yaml(text: str, registry: DemonRegistry | None = None, file: str = "<yaml>") -> Network:
     """A network from :func:`to_yaml` text; syntax errors are :class:`DataError` with the place."""
     try:
-        data = yaml.load(text, Loader=_Loader)
+        data = yaml.load(text, Loader=_SafeLoader)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark
         place = f"{file}:{mark.line + 1}:{mark.column + 1}" if mark is not None else file
