@@ -18,6 +18,7 @@ from __future__ import annotations
 import cmd
 import re
 import shlex
+import sys
 from dataclasses import replace
 from typing import Any
 
@@ -336,10 +337,10 @@ def shell(file: str | None, rules: str) -> None:
     Exit status: 2 if a command was bad input, else 1 if a task was refused, else 0.
     """
     kb = open_kb(file, rules) if file is not None else None
-    stdin = click.get_text_stream("stdin")
+    stdin = sys.stdin
     session = Session(kb, interactive=stdin.isatty())
     session.stdin = stdin
-    session.stdout = click.get_text_stream("stdout")
+    session.stdout = sys.stdout
     while True:
         try:
             session.cmdloop()

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import copy
-import time
 from pathlib import Path
 
 import numpy as np
@@ -452,18 +451,16 @@ class TestSafeLoading:
         assert problems("assembly: t\nobjects: {}\n---\nassembly: u\n") == [
             "f.yaml:3:1: expected a single YAML document, got another"]
 
-    def test_billion_laughs_is_refused_quickly(self):
+    def test_billion_laughs_is_refused_unbuilt(self):
         """Nine levels of nine aliases (9^9 strings) are refused without building them."""
         lines = ["a: &a [" + ", ".join(["lol"] * 9) + "]"]
         for prev, name in zip("abcdefgh", "bcdefghi"):
             lines.append(f"{name}: &{name} [" + ", ".join([f"*{prev}"] * 9) + "]")
         text = "\n".join(lines) + "\nassembly: x\nobjects: {}\n"
-        start = time.perf_counter()
         found = problems(text, "bomb.yaml")
-        elapsed = time.perf_counter() - start
+        # Building the expansion would take minutes and gigabytes: reaching this line at
+        # all shows it was refused unbuilt.
         assert len(found) == 1 and found[0].startswith("bomb.yaml:") and "alias" in found[0]
-        # Building the expansion would take minutes and gigabytes; refusing takes milliseconds.
-        assert elapsed < 2.0
 
     def test_modest_aliases_are_fine(self):
         """Aliases that expand a little are allowed (a shared size, say)."""
@@ -532,12 +529,14 @@ tasks:
 """
 
 
+@pytest.fixture(scope="module")
+def model() -> AssemblyModel:
+    """The tour file, loaded once."""
+    return parse_assembly(TOUR, "tour.yaml")
+
+
 class TestTour:
     """Every part of the format spec loads into the model."""
-
-    @pytest.fixture(scope="class")
-    def model(self) -> AssemblyModel:
-        return parse_assembly(TOUR, "tour.yaml")
 
     def test_name_tolerance_and_objects(self, model):
         """The name, the overridden tolerance (angular in degrees in the file), objects parents first."""

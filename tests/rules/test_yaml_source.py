@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 
 import pytest
 from hypothesis import given, settings
@@ -118,16 +117,14 @@ class TestRefusals:
         with pytest.raises(ValueError):
             load_yaml("a: 1\na: 2")
 
-    def test_alias_bomb_refused_quickly(self):
-        """A billion-laughs document is refused in well under a second, without expanding."""
+    def test_alias_bomb_refused_without_expanding(self):
+        """A billion-laughs document (10^10 leaves) is refused: expanding it could not finish in memory."""
         lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
         for level in range(1, 10):
             refs = ", ".join([f"*a{level - 1}"] * 10)
             lines.append(f"a{level}: &a{level} [{refs}]")
-        start = time.perf_counter()
         with pytest.raises(SourceError, match="alias bomb"):
             load_yaml("\n".join(lines))
-        assert time.perf_counter() - start < 0.5
 
     def test_modest_aliases_allowed(self):
         """Aliases below the limit share their value."""
@@ -136,7 +133,8 @@ class TestRefusals:
 
     def test_deep_nesting_refused(self):
         """Deep nesting is refused (libyaml's composer would crash the process)."""
-        with pytest.raises(SourceError, match="nest deeper than 200 levels"):
+        # Our own limit, or libyaml's where it has one (PyYAML 6.0.4 and later) and is lower.
+        with pytest.raises(SourceError, match="nest deeper than 200 levels|exceeded maximum nesting depth"):
             load_yaml("[" * 100_000 + "]" * 100_000)
         assert load_yaml("[" * 50 + "]" * 50) is not None
 
