@@ -32,10 +32,10 @@ from kr.cooperative import cooperative_order
 from kr.domain import (
     RELATION_FRAMES,
     SETTINGS,
+    ancestors,
     builtin_kind,
     define_domain,
     domain_registry,
-    ancestors,
     group_members,
     is_stationary,
     relation_kind,
@@ -51,8 +51,6 @@ from kr.relation_check import check_relation
 from kr.simplify import Simplification, simplify
 
 __all__ = ["KnowledgeBase", "DofAnswer"]
-
-
 
 #: Above this many new objects, a loaded knowledge base is moved out of the collector's sight.
 _FREEZE_ABOVE = 200_000
