@@ -261,10 +261,11 @@ def _to_world(net: Network, name: str, pose: Sequence[Sequence[float]]) -> Const
     return Constraint(code, cv, point, pitch, net.get1(name, "relation"))
 
 
-def simplify_members(net: Network, members: frozenset[str], rules: str | None = None) -> Simplification:
+def simplify_members(net: Network, members: frozenset[str], rules: str | None = None, *,
+                     trace: bool = True) -> Simplification:
     """Simplify the outside constraints of ``members`` with ``rules`` (default: the KB's set)."""
     return simplify(world_constraints(net, members), rules if rules is not None else rules_of(net),
-                    tol=tolerance_of(net))
+                    tol=tolerance_of(net), trace=trace)
 
 
 # ---------------------------------------------------------------------- demons
@@ -343,7 +344,7 @@ def _compute_dof(call: DemonCall) -> Sequence[object]:
     net, body = call.network, call.frame
     if net.is_generic(body):
         return []  # a kind has no pose and no relations: nothing to answer, nothing to inherit
-    result = simplify_members(net, group_members(net, (body,))).result
+    result = simplify_members(net, group_members(net, (body,)), trace=False).result
     return [dof_value(result, rules_of(net))]
 
 

@@ -147,7 +147,7 @@ class _Driver:
 
     def allowed(self, members: frozenset[str]) -> tuple[Constraint, np.ndarray | Constraint]:
         """What ``members`` may do together: the rule set's answer, and the space to split with."""
-        result = self.kb.dof(tuple(sorted(members))).result
+        result = self.kb.dof(tuple(sorted(members)), trace=False).result
         if result.code in NAMED_DOF and result.code != "STATIONARY":
             return result, result
         # A rule set that cannot name the answer: use the exact intersection itself.

@@ -299,11 +299,13 @@ class KnowledgeBase:
         feature = self.model.feature(ref)
         return place(feature, self.pose(feature.object))
 
-    def dof(self, bodies: str | tuple[str, ...] | list[str], rules: str | None = None) -> DofAnswer:
+    def dof(self, bodies: str | tuple[str, ...] | list[str], rules: str | None = None, *,
+            trace: bool = True) -> DofAnswer:
         """What ``bodies`` moving together can still do, simplified with ``rules`` (default: the KB's set).
 
-        Computed on the spot, with everything ``kr dof --explain`` shows; a body's
-        ``dof`` slot (:meth:`dof_slot`) holds the same answer cached by the frames.
+        Computed on the spot, with everything ``kr dof --explain`` shows (the firings only
+        with ``trace``); a body's ``dof`` slot (:meth:`dof_slot`) holds the same answer
+        cached by the frames.
         """
         asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
         for name in asked:
@@ -311,7 +313,7 @@ class KnowledgeBase:
         members = group_members(self.net, asked)
         constraints = tuple(world_constraints(self.net, members))
         simplification = simplify(constraints, rules if rules is not None else rules_of(self.net),
-                                  tol=tolerance_of(self.net))
+                                  tol=tolerance_of(self.net), trace=trace)
         relations = tuple(dict.fromkeys(c.source for c in constraints if c.source != "stationary"))
         return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification)
 
