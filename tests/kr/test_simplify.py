@@ -297,3 +297,11 @@ def test_generated_cases_are_reproducible_and_sized() -> None:
     with pytest.raises(ValueError, match="number of cases"):
         generate_cases(-1)
     assert len(generate_cases(3)) == 3
+
+
+def test_without_the_trace_the_answer_is_the_same():
+    """trace=False keeps no firings and changes nothing else."""
+    given = [Constraint("TPR", (0, 0, 1)), Constraint("TPR", (1, 0, 0)), Constraint("TLR", (0, 1, 0), (0, 0, 5))]
+    full, bare = simplify(given), simplify(given, trace=False)
+    assert bare.result == full.result and bare.remaining == full.remaining
+    assert full.trace and not bare.trace
