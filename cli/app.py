@@ -13,6 +13,8 @@ A traceback is never shown for bad input.
 
 from __future__ import annotations
 
+import os
+import sys
 from typing import IO, Any, NoReturn
 
 import click
@@ -66,6 +68,10 @@ class KRGroup(click.Group):
             if isinstance(err, _UsageError):
                 raise
             raise _UsageError(err.format_message(), err.ctx) from err
+        except BrokenPipeError:
+            # The reader went away (``kr ... | head``): nothing is wrong with the input.
+            _quiet_stdout()
+            raise click.exceptions.Exit(0) from None
         except INPUT_ERRORS as err:
             raise BadInput(err) from err
 
@@ -82,6 +88,15 @@ class KRGroup(click.Group):
             if isinstance(err, _UsageError):
                 raise
             raise _UsageError(err.format_message(), err.ctx) from err
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at nowhere, so that flushing it at exit does not raise again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def answered_no() -> NoReturn:

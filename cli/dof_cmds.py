@@ -123,5 +123,5 @@ def tree(file: str, body: str, depth: int) -> None:
     stationary bodies are leaves.
     """
     kb = open_kb(file)
-    click.echo(render_tree(kb.contact_tree(body, depth)))
+    click.echo(render_tree(kb.contact_tree(body, depth)), nl=False)
 

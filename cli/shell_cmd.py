@@ -265,7 +265,7 @@ class Session(cmd.Cmd):
         depth_text = options.get("--depth", str(DEFAULT_TREE_DEPTH))
         if not depth_text.isdigit():
             raise ShellError(f"--depth: expected a whole number of at least 0, got {depth_text!r}")
-        click.echo(render_tree(self._kb().contact_tree(words[0], int(depth_text))))
+        click.echo(render_tree(self._kb().contact_tree(words[0], int(depth_text))), nl=False)
 
     # -------------------------------------------------------------- tasks
     def _carry_out(self, task: Task, index: int, label: str) -> Outcome:

@@ -882,8 +882,19 @@ class _Parser:
             self.problem(vmark, f"expected break to name two features or two objects, got {pair!r}")
             return None
         if frozenset(pair) not in known:
-            self.problem(vmark, f"break {pair[0]}, {pair[1]}: no such relation in the file or made by an earlier task")
-            return None
+            # Not a relation of the file nor made by an earlier task: it may still be one
+            # the knowledge base held when this file was saved (a later task broke it), so
+            # the names must exist, and the task is refused when run if no relation joins them.
+            owners = [v.split(".")[0] for v in pair]
+            if owners[0] == owners[1]:
+                self.problem(vmark, f"break {pair[0]}, {pair[1]}: expected the features (or objects) of a relation, "
+                                    f"which joins two different objects")
+                return None
+            features = all("." in v for v in pair)
+            refs = [self.feature_ref(v, mark_of(value, i), ("face", "hole", "shaft"), "a feature") if features
+                    else self.object_ref(v, mark_of(value, i)) for i, v in enumerate(pair)]
+            if None in refs:
+                return None
         return Task(op, pair[0], pair[1], mark=mark)
 
     def distinct(self, a: str, b: str, mark: Any) -> bool:

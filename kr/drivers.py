@@ -31,10 +31,10 @@ constraints. ``break`` removes a relation; nothing else ever does.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
-import networkx as nx
 import numpy as np
 
 from kr.assembly_file import Relation, Task
@@ -50,15 +50,17 @@ from kr.relation_check import check_relation
 from kr.twists import intersect, twist_basis
 
 __all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS",
-           "SWEEP_SAMPLES"]
+           "SWEEP_SAMPLES", "MAX_SWEEP_SAMPLES"]
 
 #: How many cooperative sets a motion may try before it is refused.
 MAX_SETS = 64
 #: How far (in contacts) from the body the cooperative search looks; sets have at most
 #: one node more than this.
 SEARCH_RADIUS = 6
-#: How many poses along each motion are tested for passing through another body.
+#: How many poses along each motion are tested for passing through another body, at the
+#: least and at the most (in between: steps of half the smallest half-extent moving).
 SWEEP_SAMPLES = 16
+MAX_SWEEP_SAMPLES = 512
 #: How many times establish-against and insert recompute the motion (Fig. 15, 16).
 MAX_ITERATIONS = 8
 
@@ -129,8 +131,8 @@ class _Driver:
         self.net = kb.net
         self.tol = kb.model.tolerance
         self.moved: set[str] = set()
-        #: Pairs of bodies a relation being established will relate (not collisions).
-        self.pending: set[frozenset[str]] = set()
+        #: Pairs of bodies a fit being made will relate (their solids overlap by design).
+        self.pending_fits: set[frozenset[str]] = set()
 
     # -- moving --------------------------------------------------------------------
     def candidates(self, body: str) -> Iterator[frozenset[str]]:
@@ -236,86 +238,102 @@ class _Driver:
             if misses:
                 raise RefusedError(f"the motion would break {rel}: " + "; ".join(misses))
 
-    def check_collisions(self) -> None:
-        """No moved body interpenetrates a body it has no relation with."""
-        moved = [n for n in sorted(self.moved) if not self.kb.model.objects[n].is_assembly]
-        if not moved:
-            return
-        related = self.related(moved)
-        names, reach = self.kb.primitive_radii()
-        centres = self.kb.primitive_centres()
-        index = {n: i for i, n in enumerate(names)}
-        near = []
-        for m in moved:
-            i = index[m]
-            close = np.flatnonzero(np.linalg.norm(centres - centres[i], axis=1) <= reach + reach[i] + self.tol.linear)
-            near += [(m, names[j]) for j in close.tolist() if names[j] != m
-                     and frozenset((m, names[j])) not in related and not (names[j] in self.moved and names[j] < m)]
-        if not near:
-            return
-        solids = {n: self.solid(n) for pair in near for n in pair}
-        depths = penetrations([solids[m] for m, _ in near], [solids[o] for _, o in near])
-        for (m, o), depth in zip(near, depths):
-            if depth > self.tol.linear:
-                raise RefusedError(f"the motion would make {m} interpenetrate {o} by {depth:.6g}")
 
     def check_sweep(self, members: frozenset[str], M: np.ndarray, starts: dict[str, np.ndarray]) -> None:
-        """No member passes through a body it has no relation with on its way (sampled).
+        """No member passes into a body on its way (sampled along the screw of ``M``).
 
-        The motion is followed along its screw, ``exp(t log M)``, at :data:`SWEEP_SAMPLES`
-        values of ``t``; the bodies that do not move in this share stay where they are.
+        The poses ``exp(t log M)`` are tested at enough values of ``t`` that no point of
+        a moving body goes further between two than half its smallest half-extent
+        (at least :data:`SWEEP_SAMPLES`, at most :data:`MAX_SWEEP_SAMPLES`); the bodies
+        that do not move in this share stay where they are. A pair is refused when it
+        interpenetrates deeper than it did at the start of the share (so a shaft whose fit
+        was broken may be drawn out); pairs in a fit (made or being made) are not tested,
+        as holes are not cut out of the solids; faces in contact touch, which is allowed.
         """
         moving = sorted(n for n in members if not self.kb.model.objects[n].is_assembly)
         if not moving:
             return
-        related = self.related(moving) | {frozenset((a, b)) for a in moving for b in moving}
+        exempt = self.fitted(moving) | {frozenset((a, b)) for a in moving for b in moving}
         names, reach = self.kb.primitive_radii()
         index = {n: i for i, n in enumerate(names)}
         centres = self.kb.primitive_centres()
         xi = twist_from_transform(M)
-        for t in np.linspace(0.0, 1.0, SWEEP_SAMPLES + 1)[1:]:
+        solids0 = {m: solid_from_object(self.kb.model.objects[m], starts[m]) for m in moving}
+        start_depth: dict[tuple[str, str], float] = {}
+        for t in np.linspace(0.0, 1.0, self.samples(M, starts, moving) + 1)[1:]:
             step = transform_from_twist(t * xi)
             for m in moving:
                 pose = step @ starts[m]
                 i = index[m]
                 close = np.flatnonzero(np.linalg.norm(centres - pose[:3, 3], axis=1)
                                        <= reach + reach[i] + self.tol.linear)
-                others = [names[j] for j in close.tolist() if frozenset((m, names[j])) not in related]
+                others = [names[j] for j in close.tolist() if frozenset((m, names[j])) not in exempt]
                 if not others:
                     continue
                 solid = solid_from_object(self.kb.model.objects[m], pose)
                 depths = penetrations([solid] * len(others), [self.solid(o) for o in others])
                 for other, depth in zip(others, depths):
-                    if depth > self.tol.linear:
+                    if depth <= self.tol.linear:
+                        continue
+                    key = (m, other)
+                    if key not in start_depth:
+                        start_depth[key] = float(penetrations([solids0[m]], [self.solid(other)])[0])
+                    if depth > start_depth[key] + self.tol.linear:
                         where = "on the way" if t < 1.0 else "at the end"
                         raise RefusedError(f"the motion would make {m} interpenetrate {other} by {depth:.6g} {where}"
                                            f" ({t:.0%} of {describe_motion(M)})")
 
-    def related(self, bodies: list[str]) -> set[frozenset[str]]:
-        """The pairs of bodies joined by a relation (or about to be), which may touch or overlap."""
-        graph = nx.MultiGraph()
-        for name in bodies:
-            graph = nx.compose(graph, self.kb.neighbourhood_graph(name, 0))
-        return {frozenset(e) for e in graph.edges()} | self.pending
+    def samples(self, M: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
+        """How many poses to test along ``M``: steps no longer than half the smallest half-extent."""
+        screw = axis_angle_point_from_transform(M)
+        _, reach = self.kb.primitive_radii()
+        index = self.kb._primitive_index()
+        travel = 0.0
+        finest = math.inf
+        for m in moving:
+            centre = starts[m][:3, 3]
+            far = float(np.linalg.norm(screw.translation))
+            if screw.axis is not None:
+                offset = centre - screw.point
+                off_axis = float(np.linalg.norm(offset - np.dot(offset, screw.axis) * screw.axis))
+                far += screw.angle * (off_axis + float(reach[index[m]]))
+            travel = max(travel, far)
+            obj = self.kb.model.objects[m]
+            half = min(obj.size) / 2.0 if obj.shape == "block" else min(obj.radius, obj.length / 2.0)
+            finest = min(finest, half / 2.0)
+        return int(min(MAX_SWEEP_SAMPLES, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
+
+    def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
+        """Pairs of bodies in a fit or thread (made, or being made): their solids overlap by design."""
+        pairs = set(self.pending_fits)
+        for body in bodies:
+            for rel in self.kb.relations_of(body):
+                if relation_kind(self.net, rel) in ("fit", "thread"):
+                    a, b = self.net.get(rel, "bodies")
+                    pairs.add(frozenset((a, b)))
+        return pairs
 
     def solid(self, name: str) -> Solid:
         return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))
 
     def finish(self) -> None:
+        """The last word: every relation of every moved body holds (each share was also swept)."""
         self.check_relations()
-        self.check_collisions()
 
     # -- establishing ----------------------------------------------------------------
     def establish(self, first: str, second: str, motion: Callable[[], np.ndarray], what: str) -> list[Motion]:
         """Move ``first``'s body by ``motion()`` until none is needed, iterating while it makes progress."""
         body = first.split(".")[0]
-        self.pending.add(frozenset((body, second.split(".")[0])))
+        if self.kb.model.feature(first).kind == "shaft":
+            self.pending_fits.add(frozenset((body, second.split(".")[0])))
         motions: list[Motion] = []
         previous = None
-        for _ in range(MAX_ITERATIONS):
+        for attempt in range(MAX_ITERATIONS + 1):
             M = motion()
             if self.is_identity(M):
                 break
+            if attempt == MAX_ITERATIONS:
+                raise RefusedError(f"{what}: the relation still does not hold after {MAX_ITERATIONS} tries")
             # The size of the motion still needed, measured at the moving feature (the
             # tip of a shaft, the centre of a face): angle first, then distance.
             size = motion_measure(M, about=self.kb.placed(first).origin)
@@ -323,12 +341,10 @@ class _Driver:
                 other = second.split(".")[0]
                 how = "is attached to it" if other in group_members(self.net, (body,)) else "moved with it"
                 raise RefusedError(f"{what}: no progress: moving {body} also moves {other}, which {how} "
-                              f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the relation "
-                              "cannot be established under the existing relations")
+                                   f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the "
+                                   "relation cannot be established under the existing relations")
             previous = size
             motions.extend(self.carry_out(body, M, what))
-        else:
-            raise RefusedError(f"{what}: the relation still does not hold after {MAX_ITERATIONS} tries")
         self.finish()
         return motions
 

@@ -13,6 +13,7 @@ import cli.shell_cmd  # noqa: F401  (adds the command to the group)
 from cli.app import main
 from cli.shell_cmd import TASK_PLACE, Session, ShellError, parse_task
 from kr.errors import LoadError
+from kr.drivers import run_task
 from kr.kb import KnowledgeBase
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -109,7 +110,7 @@ class TestErrors:
         ("do jump: [B2]", f"error: {TASK_PLACE}:1:1: expected a task: a mapping with one key among"),
         ("do insert: [B2.top, B1.bottom]", "expected the shaft to be a shaft, got B2.top (a face)"),
         ("do", "error: expected a task"),
-        ("do break: [B2.top, B1.bottom]", "no such relation"),
+        ("do break: [B2.top, B2.bottom]", "which joins two different objects"),
         ("bogus B2", "error: unknown command 'bogus'"),
         ("dof", "error: usage: dof BODY"),
         ("dof B9", "unknown object 'B9' (objects: B3, B2, B1)"),
@@ -230,8 +231,10 @@ class TestParseTask:
         s = Session(kb, interactive=False)
         s.onecmd("do break: [B1.right, B2.left]")
         assert kb.relations() == ("against:B2.bottom:B3.top",)
-        with pytest.raises(LoadError, match="no such relation"):
-            parse_task(kb, "break: [B1.right, B2.left]")
+        task = parse_task(kb, "break: [B1.right, B2.left]")  # the names exist: it parses
+        assert run_task(kb, task).reason == "break B1.right, B2.left: no such relation"
+        with pytest.raises(LoadError, match="unknown"):
+            parse_task(kb, "break: [B1.right, B2.nope]")
 
 
 class TestInteractive:

@@ -328,7 +328,7 @@ EXPECTED = {
         "f.yaml:10:36: the matrix of the destination ('to'): expected an orthonormal rotation part, got one off by 3 (R^T R - I)",
     ],
     'break': [
-        'f.yaml:9:12: break A.top, A.bottom: no such relation in the file or made by an earlier task',
+        'f.yaml:9:12: break A.top, A.bottom: expected the features (or objects) of a relation, which joins two different objects',
         "f.yaml:10:12: expected break to name two features or two objects, got ['A', 1]",
     ],
 }
@@ -757,3 +757,14 @@ def test_rigid_key_overrides_what_the_relations_say():
     assert model.objects["A"].rigid is False and model.objects["M"].rigid is True
     with pytest.raises(LoadError, match="r.yaml:4:12: .*rigid"):
         parse_assembly(text.replace("rigid: false", "rigid: maybe"), "r.yaml")
+
+
+def test_a_break_of_features_not_related_in_the_file_loads():
+    """A saved file may keep a break of a relation a done task broke: it loads, and is refused when run."""
+    text = (HEAD + AB + "tasks:\n  - break: [A.top, B.bottom]\n  - break: [A.top, B.nope]\n")
+    with pytest.raises(LoadError) as info:
+        parse_assembly(text, "f.yaml")
+    problems = [str(p) for p in info.value.problems]
+    assert len(problems) == 1 and problems[0].startswith("f.yaml:") and "B.nope" in problems[0]
+    model = parse_assembly(HEAD + AB + "tasks:\n  - break: [A.top, B.bottom]\n", "f.yaml")
+    assert model.tasks[0].op == "break"
