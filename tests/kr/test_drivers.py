@@ -372,3 +372,22 @@ class TestAssemblies:
         outcome = run_task(kb, Task("move", object="TOP", by=transform_from_xyz_rpy([2, 0, 0])))
         assert outcome.status == "done", outcome.reason
         assert outcome.motions[0].bodies == ("TOP",) and np.allclose(kb.pose("BASE")[:3, 3], [60, 0, 5])
+
+
+class TestSweep:
+    """The way to a pose is tested too: through the partner of an against no, out of a broken fit yes."""
+
+    def test_against_does_not_pass_through_its_partner(self):
+        kb = kb_of(BLOCKS)
+        before = kb.net.to_data()
+        # WALL's left face is its far side from B1: putting B1's right face there takes B1 through WALL.
+        outcome = run_task(kb, Task("establish-against", first="B1.right", second="WALL.left"))
+        assert outcome.status == "refused" and "interpenetrate WALL" in outcome.reason and "on the way" in outcome.reason
+        assert kb.net.to_data() == before
+
+    def test_a_broken_fit_can_be_drawn_out(self):
+        kb = kb_of(BLOCKS)
+        assert run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1")).status == "done"
+        assert run_task(kb, Task("break", first="PEG.shaft", second="BASE.H1")).status == "done"
+        outcome = run_task(kb, Task("move", object="PEG", by=transform_from_xyz_rpy([0, 0, 30])))
+        assert outcome.status == "done", outcome.reason
