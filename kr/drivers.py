@@ -255,7 +255,7 @@ class _Driver:
             return
         exempt = self.fitted(moving) | {frozenset((a, b)) for a in moving for b in moving}
         names, reach = self.kb.primitive_radii()
-        index = {n: i for i, n in enumerate(names)}
+        index = self.kb.primitive_index()
         centres = self.kb.primitive_centres()
         xi = twist_from_transform(M)
         solids0 = {m: solid_from_object(self.kb.model.objects[m], starts[m]) for m in moving}
@@ -287,7 +287,7 @@ class _Driver:
         """How many poses to test along ``M``: steps no longer than half the smallest half-extent."""
         screw = axis_angle_point_from_transform(M)
         _, reach = self.kb.primitive_radii()
-        index = self.kb._primitive_index()
+        index = self.kb.primitive_index()
         travel = 0.0
         finest = math.inf
         for m in moving:

@@ -347,7 +347,7 @@ class KnowledgeBase:
             self._centres = np.array([[p[0][3], p[1][3], p[2][3]] for p in (get1(n, "pose") for n in names)],
                                      dtype=np.float64)
         elif self._moved:
-            index = self._primitive_index()
+            index = self.primitive_index()
             for name in self._moved:
                 if name in index:
                     p = get1(name, "pose")
@@ -355,7 +355,8 @@ class KnowledgeBase:
         self._moved.clear()
         return self._centres
 
-    def _primitive_index(self) -> dict[str, int]:
+    def primitive_index(self) -> dict[str, int]:
+        """Each primitive's row in :meth:`primitive_radii` and :meth:`primitive_centres`."""
         if self._index is None:
             self._index = {n: i for i, n in enumerate(self.primitive_radii()[0])}
         return self._index
