@@ -4,8 +4,8 @@ An activation is a rule with one distinct fact per positive pattern. Under the d
 strategy, :class:`SalienceRecency`, the order is exactly:
 
 1. higher **salience** first;
-2. then **recency**: the activation whose newest fact is newer fires first (every
-   assert and every modify gives a fact a time tag larger than all before it);
+2. then **recency**: the activation whose newest fact is newer fires first (each
+   asserted or modified fact gets a time tag larger than all before it);
 3. then the rule that comes **earlier in the set** (after ``extends``, the base set's
    rules in their order, then the set's own);
 4. then the **pattern position** of that newest fact, earlier first;
