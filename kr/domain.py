@@ -58,6 +58,7 @@ __all__ = [
     "dof_value",
     "world_constraints",
     "simplify_members",
+    "simplify_constraints",
 ]
 
 #: The instance frame holding the knowledge base's settings (rule set, tolerance, file).
@@ -264,8 +265,13 @@ def _to_world(net: Network, name: str, pose: Sequence[Sequence[float]]) -> Const
 def simplify_members(net: Network, members: frozenset[str], rules: str | None = None, *,
                      trace: bool = True) -> Simplification:
     """Simplify the outside constraints of ``members`` with ``rules`` (default: the KB's set)."""
-    return simplify(world_constraints(net, members), rules if rules is not None else rules_of(net),
-                    tol=tolerance_of(net), trace=trace)
+    return simplify_constraints(net, world_constraints(net, members), rules, trace=trace)
+
+
+def simplify_constraints(net: Network, constraints: Sequence[Constraint], rules: str | None = None, *,
+                         trace: bool = True) -> Simplification:
+    """Simplify world ``constraints`` with ``rules`` (default: the KB's set) under the KB's tolerance."""
+    return simplify(constraints, rules if rules is not None else rules_of(net), tol=tolerance_of(net), trace=trace)
 
 
 # ---------------------------------------------------------------------- demons

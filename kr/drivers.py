@@ -46,7 +46,6 @@ from kr.establish import against_motion, insert_motion, is_progress, motion_meas
 from kr.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform
 from kr.geometry import axis_angle_point_from_transform, invert_transform
 from kr.kb import KnowledgeBase
-from kr.relation_check import check_relation
 from kr.twists import intersect, twist_basis
 
 __all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS",
@@ -229,15 +228,9 @@ class _Driver:
         """Every relation of the moved bodies (or ``bodies``) still holds: loop equation, range of motion."""
         for rel in dict.fromkeys(r for body in sorted(self.moved if bodies is None else bodies)
                                  for r in self.kb.relations_of(body)):
-            if self.net.isa(rel, "attached"):
-                continue
-            first, second = self.net.get1(rel, "first"), self.net.get1(rel, "second")
-            kind = relation_kind(self.net, rel)
-            pitch = self.net.get1(rel, "pitch") if kind == "thread" else None
-            misses = check_relation(kind, self.kb.placed(first), self.kb.placed(second), self.tol, pitch)
+            misses = self.kb.relation_misses(rel)
             if misses:
                 raise RefusedError(f"the motion would break {rel}: " + "; ".join(misses))
-
 
     def check_sweep(self, members: frozenset[str], M: np.ndarray, starts: dict[str, np.ndarray]) -> None:
         """No member passes into a body on its way (sampled along the screw of ``M``).

@@ -41,6 +41,7 @@ from kr.domain import (
     relation_kind,
     relation_name,
     rules_of,
+    simplify_constraints,
     tolerance_of,
     world_constraints,
 )
@@ -48,7 +49,7 @@ from kr.errors import RelationError, UnknownBodyError, UnknownRelationError
 from kr.features import Feature, PlacedFeature, place
 from kr.geometry import invert_transform
 from kr.relation_check import check_relation
-from kr.simplify import Simplification, simplify
+from kr.simplify import Simplification
 
 __all__ = ["KnowledgeBase", "DofAnswer"]
 
@@ -218,9 +219,8 @@ class KnowledgeBase:
         hold in the current poses, saying by how much it misses.
         """
         net = self.net
-        if check and relation.kind != "attached":
-            first, second = self.placed(relation.first), self.placed(relation.second)
-            misses = check_relation(relation.kind, first, second, self.model.tolerance, relation.pitch)
+        if check:
+            misses = self._misses(relation.kind, relation.first, relation.second, relation.pitch)
             if misses:
                 raise RelationError(f"{relation} does not hold: " + "; ".join(misses))
         kind = relation.fit if relation.kind == "fit" else relation.kind
@@ -283,6 +283,18 @@ class KnowledgeBase:
         found = [rel for rel, _, key in self.net.graph.in_edges(name, keys=True) if key == "bodies"]
         return tuple(sorted(found, key=lambda n: self.net.get1(n, "order")))
 
+    def relation_misses(self, rel: str) -> list[str]:
+        """By how much the relation frame ``rel`` misses in the current poses ([] when it holds)."""
+        net = self.net
+        kind = relation_kind(net, rel)
+        return self._misses(kind, net.get1(rel, "first"), net.get1(rel, "second"),
+                            net.get1(rel, "pitch") if kind == "thread" else None)
+
+    def _misses(self, kind: str, first: str, second: str, pitch: float | None) -> list[str]:
+        if kind == "attached":
+            return []  # no geometry to hold: attached bodies just move together
+        return check_relation(kind, self.placed(first), self.placed(second), tolerance_of(self.net), pitch)
+
     def check_body(self, name: str) -> None:
         """Raise :class:`UnknownBodyError` unless ``name`` is an object of the assembly."""
         if name not in self.model.objects:
@@ -312,8 +324,7 @@ class KnowledgeBase:
             self.check_body(name)
         members = group_members(self.net, asked)
         constraints = tuple(world_constraints(self.net, members))
-        simplification = simplify(constraints, rules if rules is not None else rules_of(self.net),
-                                  tol=tolerance_of(self.net), trace=trace)
+        simplification = simplify_constraints(self.net, constraints, rules, trace=trace)
         relations = tuple(dict.fromkeys(c.source for c in constraints if c.source != "stationary"))
         return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification)
 

@@ -12,7 +12,6 @@ from kr.assembly_file import Task, load_assembly, parse_assembly
 from kr.drivers import run_task
 from kr.geometry import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.kb import KnowledgeBase
-from kr.relation_check import check_relation
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
@@ -42,15 +41,7 @@ def kb_of(text: str) -> KnowledgeBase:
 
 
 def every_relation_holds(kb: KnowledgeBase) -> list[str]:
-    misses = []
-    for rel in kb.relations():
-        if kb.net.isa(rel, "attached"):
-            continue
-        kind = "against" if kb.net.isa(rel, "against") else "thread" if kb.net.isa(rel, "thread") else "fit"
-        pitch = kb.net.get1(rel, "pitch") if kind == "thread" else None
-        first, second = kb.net.get1(rel, "first"), kb.net.get1(rel, "second")
-        misses += check_relation(kind, kb.placed(first), kb.placed(second), kb.model.tolerance, pitch)
-    return misses
+    return [miss for rel in kb.relations() for miss in kb.relation_misses(rel)]
 
 
 def moved(xyz=(0, 0, 0), axis=None, angle=0.0, about=(0, 0, 0)) -> Task:
