@@ -23,7 +23,7 @@ from collections.abc import Callable
 
 import networkx as nx
 
-from kr.cooperative import cooperative_order
+from kr.search.cooperative import cooperative_order
 
 __all__ = ["stack", "grid", "measure", "main"]
 

@@ -4,7 +4,7 @@ Run by hand: ``python -m bench.drivers_bench`` (``--sizes 1000`` for a quick run
 
 The assembly is the grid of ``bench.kb_bench`` (blocks side by side on a stationary
 floor, against their neighbours) with a free peg and a free block beside it. Timed, each
-as a whole task through :func:`kr.drivers.run_task` (compute, check, execute or refuse):
+as a whole task through :func:`kr.motion.drivers.run_task` (compute, check, execute or refuse):
 
 - an insert (the peg into a hole of a grid block);
 - an establish-against (the free block onto a grid block's top);
@@ -26,10 +26,10 @@ import math
 import time
 
 from bench.kb_bench import grid
-from kr.assembly_file import Task
-from kr.drivers import run_task
-from kr.geometry import transform_from_xyz_rpy
-from kr.kb import KnowledgeBase
+from kr.model.assembly_file import Task
+from kr.motion.drivers import run_task
+from kr.geometry.transforms import transform_from_xyz_rpy
+from kr.kb.knowledge_base import KnowledgeBase
 
 
 def _assembly(n: int) -> tuple[str, int]:

@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from kr.rule_functions import rule_functions
+from kr.dof.rule_functions import rule_functions
 from rules import Engine, compile_rule_set, load_rule_set_text
 
 RULES = """

@@ -1,8 +1,8 @@
-"""Benchmark of kr.simplify (issue 3): simplify() per body for 10,000 bodies of 2-4 constraints.
+"""Benchmark of kr.dof.simplify (issue 3): simplify() per body for 10,000 bodies of 2-4 constraints.
 
-Bodies come from kr.simplify.generate_cases (random combinations, random frames). Prints the
+Bodies come from kr.dof.simplify.generate_cases (random combinations, random frames). Prints the
 total for 10,000 bodies and microseconds per body for each shipped set, per size, and the
-ratio to the exact twist-space reference (kr.twists.exact_simplify, numpy SVDs) measured
+ratio to the exact twist-space reference (kr.dof.twists.exact_simplify, numpy SVDs) measured
 in the same run. Goal: 10,000 bodies in under 2 s with the default set.
 
 Run by hand: ``python3 -m bench.simplify_bench [--repeat N]``.
@@ -13,8 +13,8 @@ from __future__ import annotations
 import argparse
 import time
 
-from kr.simplify import generate_cases, simplify
-from kr.twists import exact_simplify
+from kr.dof.simplify import generate_cases, simplify
+from kr.dof.twists import exact_simplify
 
 
 def best(run, repeat: int) -> float:

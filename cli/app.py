@@ -20,6 +20,7 @@ from typing import IO, Any, NoReturn
 import click
 
 from frames.errors import FrameError
+import marked_yaml
 from kr.errors import KRError
 from rules.errors import RuleError
 
@@ -29,7 +30,7 @@ ANSWERED_NO = 1
 BAD_INPUT = 2
 
 #: Library errors that mean "the input is wrong"; each one's str() is one problem a line.
-INPUT_ERRORS: tuple[type[BaseException], ...] = (FrameError, RuleError, KRError, OSError)
+INPUT_ERRORS: tuple[type[BaseException], ...] = (FrameError, RuleError, KRError, marked_yaml.SourceError, OSError)
 
 
 class BadInput(click.ClickException):

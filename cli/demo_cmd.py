@@ -5,7 +5,7 @@ from __future__ import annotations
 import click
 
 from cli.app import main
-from kr.demo import demo_story
+from cli.demo_story import demo_story
 
 __all__ = ["demo"]
 

@@ -8,7 +8,7 @@ import click
 
 from cli.app import main
 from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
-from kr.export import FORMATS, export_text
+from kr.io.export import FORMATS, export_text
 
 __all__ = ["export"]
 

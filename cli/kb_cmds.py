@@ -15,7 +15,7 @@ from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, open_kb, show_value
 from frames import AKO, INSTANCE
 from frames.errors import UnknownFrameError
-from kr.kb import KnowledgeBase
+from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = ["check", "show", "query", "find", "check_frame", "kind_chain", "slot_rows", "parse_where",
            "echo_frames", "echo_frame", "find_frames"]

@@ -8,7 +8,7 @@ import click
 
 from cli.app import main
 from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
-from kr.plot import VIEWS, parse_size, render, to_png, to_svg
+from kr.io.plot import VIEWS, parse_size, render, to_png, to_svg
 
 __all__ = ["plot"]
 

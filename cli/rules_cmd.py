@@ -1,6 +1,6 @@
 """The rule sets: ``kr rules list``, ``kr rules show NAME|PATH``, ``kr rules check NAME|PATH``.
 
-Parses, calls :mod:`rules` and :mod:`kr.simplify`, prints; a bad name or a broken rule
+Parses, calls :mod:`rules` and :mod:`kr.dof.simplify`, prints; a bad name or a broken rule
 file reaches the group's one error handler (exit status 2, ``error: FILE:LINE:COL: ...``).
 """
 
@@ -11,8 +11,8 @@ import yaml
 
 from cli.app import answered_no, main
 from cli.common import JSON_OPTION, echo_json
-from kr.rule_functions import rule_functions
-from kr.simplify import Disagreement, RuleCheck, check_rules, describe_relation
+from kr.dof.rule_functions import rule_functions
+from kr.dof.simplify import Disagreement, RuleCheck, check_rules, describe_relation
 from rules import load_rule_set, shipped
 
 __all__ = ["rules_group", "list_sets", "show", "check"]

@@ -9,9 +9,9 @@ import yaml
 
 from cli.app import answered_no, main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
-from kr.assembly_writer import write_assembly
-from kr.assembly_file import Task
-from kr.drivers import Outcome, describe_motion, run_task
+from kr.model.writer import write_assembly
+from kr.model.assembly_file import Task
+from kr.motion.drivers import Outcome, describe_motion, run_task
 
 __all__ = ["run", "task_text", "echo_outcome"]
 

@@ -1,1 +1,82 @@
-"""The assembly knowledge base, built on :mod:`frames` and :mod:`rules`."""
+"""The assembly knowledge base, built on :mod:`frames` and :mod:`rules`: the public map.
+
+A script imports what it needs from here; each name is loaded on first use, so
+``import kr`` costs nothing until then::
+
+    import kr
+    kb = kr.KnowledgeBase.load("examples/fig05.yaml")
+    print(kb.dof("B2").code)
+    outcome = kr.run_task(kb, kr.parse_task("{move: {object: B2, by: {xyz: [1, 0, 0]}}}"))
+
+The subpackages, lowest layer first (each imports only those above it in this list):
+
+- :mod:`kr.geometry` -- tolerance, transforms, features, relation checks, collisions.
+- :mod:`kr.dof` -- constraints, simplification with a rule set, the exact reference.
+- :mod:`kr.model` -- the assembly file: reader, model classes, writer.
+- :mod:`kr.search` -- attached groups, cooperative order, graph-to-tree.
+- :mod:`kr.kb` -- the knowledge base: generic frames, demons, queries.
+- :mod:`kr.motion` -- the task drivers, REL-ESTABLISH, feasibility.
+- :mod:`kr.io` -- export (GraphML, DOT, JSON, URDF) and drawings.
+- :mod:`kr.errors` -- every error the package raises, under :class:`KRError`.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Public name -> the module that defines it.
+_PUBLIC: dict[str, str] = {
+    # errors
+    "KRError": "kr.errors",
+    "LoadError": "kr.errors",
+    "RefusedError": "kr.errors",
+    "RelationError": "kr.errors",
+    # geometry
+    "Tolerance": "kr.geometry.tolerance",
+    "DEFAULT_TOLERANCE": "kr.geometry.tolerance",
+    "transform_from_xyz_rpy": "kr.geometry.transforms",
+    "check_transform": "kr.geometry.transforms",
+    # dof
+    "Constraint": "kr.dof.constraints",
+    "CODES": "kr.dof.constraints",
+    "simplify": "kr.dof.simplify",
+    "exact_simplify": "kr.dof.twists",
+    # model
+    "AssemblyModel": "kr.model.assembly_file",
+    "ObjectModel": "kr.model.assembly_file",
+    "Relation": "kr.model.assembly_file",
+    "Task": "kr.model.assembly_file",
+    "load_assembly": "kr.model.assembly_file",
+    "parse_assembly": "kr.model.assembly_file",
+    "dump_assembly": "kr.model.writer",
+    "write_assembly": "kr.model.writer",
+    # knowledge base and searches
+    "KnowledgeBase": "kr.kb.knowledge_base",
+    "DofAnswer": "kr.kb.knowledge_base",
+    "attached_groups": "kr.search.groups",
+    "cooperative_order": "kr.search.cooperative",
+    "contact_tree": "kr.search.contact_tree",
+    # motion
+    "run_task": "kr.motion.drivers",
+    "Outcome": "kr.motion.drivers",
+    "Motion": "kr.motion.drivers",
+    # io
+    "export_text": "kr.io.export",
+}
+
+__all__ = sorted(_PUBLIC)
+
+
+def __getattr__(name: str) -> Any:
+    module = _PUBLIC.get(name)
+    if module is None:
+        raise AttributeError(f"module 'kr' has no attribute {name!r}")
+    source_name = "DEFAULT" if name == "DEFAULT_TOLERANCE" else name
+    value = getattr(importlib.import_module(module), source_name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_PUBLIC))

@@ -19,7 +19,8 @@ from importlib import resources
 from pathlib import Path
 
 from rules.errors import RuleError, SourceError, UnknownRuleSetError
-from rules.yaml_source import load_yaml, read_text
+import marked_yaml
+from marked_yaml.reader import load_yaml, read_text
 
 __all__ = ["shipped", "shipped_names", "locate", "sets_folder"]
 
@@ -64,7 +65,7 @@ def _read_catalog(folder: Path, signature: tuple[tuple[str, int, int], ...]) -> 
         path = folder / file_name
         try:
             data = load_yaml(read_text(path), str(path))
-        except (SourceError, OSError) as err:
+        except (marked_yaml.SourceError, OSError) as err:
             name, description = path.stem, f"(cannot be read: {err})"
         else:
             data = data if isinstance(data, dict) else {}
@@ -106,11 +107,18 @@ def locate(source: str | Path, base: Path | None = None, *, folder: Path | None 
     catalog = _catalog(folder or sets_folder())
     if isinstance(source, str) and source in catalog:
         path = catalog[source][0]
-        return str(path), read_text(path)
+        return str(path), _read_rule_file(path)
     path = Path(source)
     if base is not None and not path.is_absolute():
         path = base / path
     if path.is_file():
-        return str(path), read_text(path)
+        return str(path), _read_rule_file(path)
     names = ", ".join(sorted(catalog)) or "none"
     raise UnknownRuleSetError(f"expected a shipped rule set ({names}) or a rule file, got {str(source)!r}")
+
+
+def _read_rule_file(path: Path) -> str:
+    try:
+        return read_text(path)
+    except marked_yaml.SourceError as err:
+        raise SourceError(str(err)) from err

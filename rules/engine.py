@@ -30,7 +30,7 @@ from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
 from rules.program import Check, CompiledRule, Program, Step, compile_rule_set
 from rules.trace import Firing
-from rules.yaml_source import Mark
+from marked_yaml.reader import Mark
 
 __all__ = ["Engine", "DEFAULT_MAX_FIRINGS"]
 

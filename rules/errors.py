@@ -18,6 +18,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+import marked_yaml
+
 __all__ = [
     "RuleError",
     "SourceError",
@@ -35,8 +37,8 @@ class RuleError(Exception):
     """Base class of the rule engine's errors."""
 
 
-class SourceError(RuleError, ValueError):
-    """A YAML source is malformed: bad syntax, a duplicate key, an alias bomb."""
+class SourceError(RuleError, marked_yaml.SourceError):
+    """A rule file is malformed YAML: bad syntax, a duplicate key, an alias bomb (a :class:`marked_yaml.SourceError` too)."""
 
 
 class ExpressionError(RuleError, ValueError):

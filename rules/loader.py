@@ -32,7 +32,8 @@ from rules.errors import ExpressionError, RuleError, RuleSetError, SourceError
 from rules.functions import FunctionRegistry, generic_functions
 from rules.model import FIELD_TYPES, Action, Assert, Condition, Modify, Pattern, Retract, Rule, RuleSet, Term, Test
 from rules.model import is_of_type
-from rules.yaml_source import Mark, MarkedDict, MarkedList, load_yaml, mark_of
+import marked_yaml
+from marked_yaml.reader import Mark, MarkedDict, MarkedList, load_yaml, mark_of
 
 __all__ = ["load_rule_set", "load_rule_set_text"]
 
@@ -72,7 +73,7 @@ def load_rule_set_text(
     """
     try:
         data = load_yaml(text, file)
-    except SourceError as err:
+    except marked_yaml.SourceError as err:
         raise SourceError(_with_hint(str(err), file, text)) from err
     folder = base if base is not None else Path(file).parent
     loader = _Loader(registry, file, text.splitlines(), folder, (*_chain, _identity(file)))

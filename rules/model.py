@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any, Union
 
 from rules.expressions import Binary, Node, Unary, render
-from rules.yaml_source import Mark
+from marked_yaml.reader import Mark
 
 __all__ = [
     "Term",

@@ -21,7 +21,7 @@ from rules import expressions as ex
 from rules.functions import FunctionRegistry
 from rules.memory import key_function
 from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Term, Test
-from rules.yaml_source import Mark
+from marked_yaml.reader import Mark
 
 __all__ = ["Program", "CompiledRule", "Step", "CompiledAction", "AnchorTable", "compile_rule_set"]
 

@@ -8,7 +8,7 @@ description: >-
 # asserting the result, or retracting the one that adds nothing). The codes are closed
 # under these pairings and each rule concludes exactly the intersection of the two
 # motion spaces, so applying the rules in any order to any number of constraints ends
-# with the one exact constraint (`kr rules check default` compares with kr.twists).
+# with the one exact constraint (`kr rules check default` compares with kr.dof.twists).
 facts:
   constraint: [body, code, cv, point, pitch, source]
 functions: [parallel, perpendicular, coaxial, cross, unit, close]

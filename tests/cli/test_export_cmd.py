@@ -13,8 +13,8 @@ from click.testing import CliRunner
 import cli.export_cmd  # noqa: F401  (adds the command to the group)
 from cli.app import main
 from frames import from_json, to_data
-from kr.domain import domain_registry
-from kr.kb import KnowledgeBase
+from kr.kb.domain import domain_registry
+from kr.kb.knowledge_base import KnowledgeBase
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 

@@ -9,8 +9,8 @@ import yaml
 from click.testing import CliRunner
 
 from cli.main import main
-from kr.assembly_file import load_assembly
-from kr.kb import KnowledgeBase
+from kr.model.assembly_file import load_assembly
+from kr.kb.knowledge_base import KnowledgeBase
 
 TASKS = """\
 assembly: tasks
@@ -78,7 +78,7 @@ def test_program_replays_the_poses(tmp_path):
     assert [s["task"] for s in steps] == [0, 2]
     kb = KnowledgeBase(load_assembly(path))
     poses = {n: kb.pose(n) for n in kb.objects()}
-    from kr.geometry import transform_from_axis_angle_point
+    from kr.geometry.transforms import transform_from_axis_angle_point
 
     for step in steps:
         for m in step["motions"]:
@@ -133,7 +133,7 @@ def test_saved_state_loads_back_the_same_and_does_not_run_again(tmp_path):
     result = run("run", path, "--save", str(out))
     assert result.exit_code == 0, result.output
     kb = KnowledgeBase(load_assembly(path))
-    from kr.drivers import run_task
+    from kr.motion.drivers import run_task
 
     for task in kb.model.tasks:
         assert run_task(kb, task).status == "done"

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kr.assembly_file import load_assembly, parse_assembly
-from kr.assembly_writer import dump_assembly
+from kr.model.assembly_file import load_assembly, parse_assembly
+from kr.model.writer import dump_assembly
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"

@@ -70,7 +70,7 @@ def test_every_shipped_set_loads_and_round_trips():
     import yaml
 
     from rules import generic_functions, load_rule_set, load_rule_set_text
-    from rules.yaml_source import load_yaml
+    from marked_yaml.reader import load_yaml
 
     registry = generic_functions()
     for name in shipped_names():  # a set's base may be another shipped set: stub them all

@@ -661,3 +661,16 @@ def test_mutated_files_that_load_also_run(data):
         engine.run()
     except RuleError as err:
         assert str(err)
+
+
+def test_malformed_rule_file_is_a_rule_error_and_a_yaml_source_error(tmp_path):
+    """A rule file's YAML problem is a RuleError (the rule layer's) and a marked_yaml.SourceError."""
+    import marked_yaml
+    from rules.errors import RuleError
+
+    path = tmp_path / "bad.yaml"
+    path.write_text("a: 1\na: 2\n")
+    with pytest.raises(RuleError) as caught:
+        load_rule_set(str(path), generic_functions())
+    assert isinstance(caught.value, marked_yaml.SourceError)
+    assert "bad.yaml:2:1" in str(caught.value)

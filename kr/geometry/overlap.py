@@ -1,0 +1,149 @@
+"""The smallest in-plane shift that makes two coplanar faces overlap (paper 8.4, face overlap).
+
+Glossary: *outline* a face's boundary in the contact plane: a rectangle (convex polygon),
+a disc or the whole plane; ``t`` a translation in the plane, in the fixed face's 2-D
+coordinates (its x and y axes); ``depth`` how deeply the outlines must overlap, the same
+measure as :func:`kr.geometry.relation_check.face_separation` (negated): the shortest in-plane
+translation that would pull them apart.
+
+- :func:`overlap_shift` -- the shortest world translation, in the fixed face's plane,
+  after which the moving face's outline overlaps the fixed one's by at least ``depth``.
+
+The set of translations ``t`` after which two convex outlines overlap by ``depth`` or
+more is convex: for two rectangles it is their Minkowski difference shrunk by ``depth``,
+an intersection of half-planes whose normals are the rectangles' edge normals; for a
+disc it is the other outline grown by the radius less ``depth``. The shortest ``t`` is
+the point of that set nearest the origin, found exactly (no iteration): for half-planes,
+among the projections of the origin on each line and the corners where two lines meet.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kr.errors import NoOverlapError
+from kr.geometry.features import PlacedFeature
+
+__all__ = ["overlap_shift", "NoOverlapError"]
+
+# Rounding allowance when testing a computed corner against the half-planes, relative
+# to the size of the problem; it is not a geometric tolerance (kr.geometry.tolerance has those).
+_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
+
+
+
+def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray, np.ndarray, np.ndarray | float]:
+    """(kind, centre (2,), axes (2, 2) rows, half extents (2,) or radius) in ``onto``'s plane."""
+    f = face.feature
+    basis = np.vstack((onto.xdir, onto.ydir))
+    centre = basis @ (face.origin - onto.origin)
+    if f.extent is not None:
+        axes = np.vstack((basis @ face.xdir, basis @ face.ydir))
+        axes /= np.linalg.norm(axes, axis=1)[:, None]
+        return "rect", centre, axes, np.asarray(f.extent, dtype=np.float64)
+    if f.radius is not None:
+        return "disc", centre, np.eye(2), float(f.radius)
+    return "plane", centre, np.eye(2), 0.0
+
+
+def _rect_support(centre: np.ndarray, axes: np.ndarray, half: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """max over the rectangle of n . x, for each row n of ``normals``."""
+    return normals @ centre + np.abs(normals @ axes.T) @ half
+
+
+def _nearest_in_halfplanes(normals: np.ndarray, bounds: np.ndarray) -> np.ndarray | None:
+    """The point nearest the origin of {t : normals @ t <= bounds}; None when empty."""
+    scale = 1.0 + float(np.max(np.abs(bounds)))
+    slack = _ROUNDING * scale
+
+    def feasible(points: np.ndarray) -> np.ndarray:
+        return np.all(points @ normals.T <= bounds + slack, axis=1)
+
+    candidates = [np.zeros((1, 2)), normals * bounds[:, None]]  # origin, then its projections on each line
+    i, j = np.triu_indices(len(normals), k=1)
+    a, b = normals[i], normals[j]
+    det = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    ok = np.abs(det) > _ROUNDING
+    if np.any(ok):
+        a, b, det = a[ok], b[ok], det[ok]
+        ha, hb = bounds[i][ok], bounds[j][ok]
+        corners = np.column_stack(((ha * b[:, 1] - hb * a[:, 1]) / det, (a[:, 0] * hb - b[:, 0] * ha) / det))
+        candidates.append(corners)
+    points = np.vstack(candidates)
+    points = points[feasible(points)]
+    if len(points) == 0:
+        return None
+    return points[int(np.argmin(np.einsum("ij,ij->i", points, points)))]
+
+
+def _polygon_nearest(point: np.ndarray, centre: np.ndarray, axes: np.ndarray, half: np.ndarray) -> np.ndarray:
+    """The point of the (filled) rectangle nearest ``point``."""
+    local = axes @ (point - centre)
+    return centre + np.clip(local, -half, half) @ axes
+
+
+def _disc_shift(point: np.ndarray, reach: float, centre: np.ndarray, axes: np.ndarray,
+                half: np.ndarray) -> np.ndarray | None:
+    """Shortest u with the rectangle's distance from ``point + u`` at most ``reach`` (may be < 0)."""
+    if reach >= 0.0:
+        q = _polygon_nearest(point, centre, axes, half)
+        gap = float(np.linalg.norm(point - q))
+        if gap <= reach:
+            return np.zeros(2)
+        return (q - point) * (1.0 - reach / gap)
+    normals = np.vstack((axes, -axes))
+    bounds = _rect_support(centre, axes, half, normals) + reach - normals @ point
+    return _nearest_in_halfplanes(normals, bounds)
+
+
+def overlap_shift(moving: PlacedFeature, fixed: PlacedFeature, depth: float) -> np.ndarray:
+    """The shortest world translation in ``fixed``'s plane after which the faces overlap by ``depth``.
+
+    Both faces are taken as lying in ``fixed``'s plane (the caller has already turned and
+    lifted ``moving`` there); zero when they already overlap that deeply.
+
+    Parameters
+    ----------
+    moving, fixed : PlacedFeature
+        Faces (rectangles, discs or unbounded planes).
+    depth : float
+        The overlap wanted, >= 0, in the measure of :func:`kr.geometry.relation_check.face_separation`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        A world vector at right angles to ``fixed``'s normal.
+
+    Raises
+    ------
+    NoOverlapError
+        When the outlines are too small to overlap by ``depth`` at all.
+    """
+    kind_a, ca, axes_a, size_a = _outline(fixed, fixed)
+    kind_b, cb, axes_b, size_b = _outline(moving, fixed)
+    t: np.ndarray | None
+    if kind_a == "plane" or kind_b == "plane":
+        t = np.zeros(2)
+    elif kind_a == "disc" and kind_b == "disc":
+        reach = float(size_a) + float(size_b) - depth
+        gap = float(np.linalg.norm(ca - cb))
+        if reach < 0.0:
+            t = None
+        elif gap <= reach:
+            t = np.zeros(2)
+        else:
+            t = (ca - cb) * (1.0 - reach / gap)
+    elif kind_b == "disc":
+        t = _disc_shift(cb, float(size_b) - depth, ca, axes_a, size_a)
+    elif kind_a == "disc":
+        u = _disc_shift(ca, float(size_a) - depth, cb, axes_b, size_b)
+        t = None if u is None else -u
+    else:
+        normals = np.vstack((axes_a, -axes_a, axes_b, -axes_b))
+        # Overlap along n of A and B + t: support_A(n) - (min over B of n.x) - n.t >= depth.
+        bounds = _rect_support(ca, axes_a, size_a, normals) + _rect_support(cb, axes_b, size_b, -normals) - depth
+        t = _nearest_in_halfplanes(normals, bounds)
+    if t is None:
+        raise NoOverlapError(
+            f"faces {moving.feature.ref} and {fixed.feature.ref} are too small to overlap by {depth:.6g}")
+    return t[0] * fixed.xdir + t[1] * fixed.ydir

@@ -1,0 +1,395 @@
+"""The task-level drivers: move, establish-against, insert, break (paper sections 5, 8).
+
+- :func:`run_task` -- carry out one :class:`~kr.model.assembly_file.Task` on a knowledge base,
+  completely or not at all: an :class:`Outcome` saying done (with the motions sent) or
+  refused (with the reason); a refused task changes nothing (one frame-system
+  transaction, rolled back).
+- :class:`Motion` -- one world-frame rigid motion of listed bodies, as the
+  manipulator-level program records it.
+- :class:`~kr.errors.RefusedError` -- raised inside a task to refuse it; the reason names what blocks.
+
+How a motion ``M`` (world frame, ``new body2world = M @ old``) is carried out
+(paper 8.2): the body's attached group tries first, then the cooperative order's sets,
+fewest bodies first. Each set's relations with bodies outside it are simplified (the
+knowledge base's rule set) into what the set may do; :func:`kr.motion.feasibility.split_motion`
+takes the share of what is left that the set can do (rotation only about an allowed
+axis at its place, translation in the allowed directions), and the set moves by it.
+The search ends when nothing is left, or refuses when the order is exhausted (bounded by
+:data:`MAX_SETS`). Stationary bodies never move. Afterwards every relation of every
+moved body must still hold (the loop equation, with range of motion: faces overlapping,
+insertion depths within hole and shaft) and no moved body may interpenetrate a body it
+is not related to; otherwise the task is refused.
+
+establish-against and insert compute the minimal motion (:mod:`kr.motion.establish`), carry it
+out, and iterate (paper Fig. 15, 16): when the motion also carried the other body, the
+relation may still not hold; the motion still needed is computed again and compared with
+the previous one, both measured at the moving feature (:func:`kr.motion.establish.is_progress`:
+angle first, then distance); no progress means refusal. Then the new relation is added,
+checked against the poses (the loop equation) first, and its demons map it to
+constraints. ``break`` removes a relation; nothing else ever does.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from kr.model.assembly_file import Relation, Task
+from kr.geometry.collision import Solid, penetrations, solid_from_object
+from kr.dof.constraints import NAMED_DOF, Constraint, vector_text
+from kr.kb.domain import group_members, relation_kind, world_constraints
+from kr.errors import RefusedError
+from kr.motion.establish import against_motion, insert_motion, is_progress, motion_measure
+from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform
+from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
+from kr.kb.knowledge_base import KnowledgeBase
+from kr.dof.twists import intersect, twist_basis
+
+__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS",
+           "SWEEP_SAMPLES", "MAX_SWEEP_SAMPLES"]
+
+#: How many cooperative sets a motion may try before it is refused.
+MAX_SETS = 64
+#: How far (in contacts) from the body the cooperative search looks; sets have at most
+#: one node more than this.
+SEARCH_RADIUS = 6
+#: How many poses along each motion are tested for passing through another body, at the
+#: least and at the most (in between: steps of half the smallest half-extent moving).
+SWEEP_SAMPLES = 16
+MAX_SWEEP_SAMPLES = 512
+#: How many times establish-against and insert recompute the motion (Fig. 15, 16).
+MAX_ITERATIONS = 8
+
+
+
+@dataclass(frozen=True)
+class Motion:
+    """One world-frame rigid motion applied to every body in ``bodies`` (new pose = matrix @ old)."""
+
+    bodies: tuple[str, ...]
+    matrix: np.ndarray
+
+    def to_json(self) -> dict[str, object]:
+        """The ``kr run --json`` form: rotate ``angle`` degrees about ``axis`` through ``point``, then translate."""
+        screw = axis_angle_point_from_transform(self.matrix)
+        axis = None if screw.axis is None else [float(x) for x in screw.axis]
+        point = None if screw.point is None else [float(x) for x in screw.point]
+        return {"bodies": list(self.bodies), "translation": [float(x) for x in screw.translation],
+                "axis": axis, "angle": float(np.degrees(screw.angle)), "point": point}
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What became of one task: ``status`` ``done`` or ``refused``; ``reason`` for a refusal."""
+
+    index: int
+    op: str
+    status: str
+    reason: str | None
+    motions: tuple[Motion, ...] = ()
+
+    def to_json(self) -> dict[str, object]:
+        """The ``kr run --json`` form of one task."""
+        return {"index": self.index, "op": self.op, "status": self.status, "reason": self.reason,
+                "motions": [m.to_json() for m in self.motions]}
+
+
+def describe_motion(M: np.ndarray) -> str:
+    """A motion as short text: the turn (degrees about an axis through a point) and the translation."""
+    screw = axis_angle_point_from_transform(M)
+    vec = vector_text
+    parts = []
+    if screw.axis is not None:
+        parts.append(f"turn {np.degrees(screw.angle):.4g} deg about {vec(screw.axis)} through {vec(screw.point)}")
+    if float(np.linalg.norm(screw.translation)) > 0.0:
+        parts.append(f"translate {vec(screw.translation)}")
+    return ", then ".join(parts) or "no motion"
+
+
+# ---------------------------------------------------------------------- the task loop
+
+
+def run_task(kb: KnowledgeBase, task: Task, index: int = 0) -> Outcome:
+    """Carry out ``task`` completely, or refuse it and leave the knowledge base as it was."""
+    try:
+        with kb.net.transaction():
+            motions = _TASKS[task.op](_Driver(kb), task)
+    except RefusedError as err:
+        return Outcome(index, task.op, "refused", str(err))
+    return Outcome(index, task.op, "done", None, tuple(motions))
+
+
+class _Driver:
+    """One task's work on a knowledge base: poses, feasibility, checks."""
+
+    def __init__(self, kb: KnowledgeBase) -> None:
+        self.kb = kb
+        self.net = kb.net
+        self.tol = kb.model.tolerance
+        self.moved: set[str] = set()
+        #: Pairs of bodies a fit being made will relate (their solids overlap by design).
+        self.pending_fits: set[frozenset[str]] = set()
+
+    # -- moving --------------------------------------------------------------------
+    def candidates(self, body: str) -> Iterator[frozenset[str]]:
+        """The sets to try moving ``body`` with: its own group, then the cooperative order."""
+        own = group_members(self.net, (body,))
+        yield own
+        seen = {own}
+        for bodies in self.kb.cooperative_order(body, max_size=SEARCH_RADIUS + 1, limit=MAX_SETS,
+                                                radius=SEARCH_RADIUS):
+            members = group_members(self.net, (*bodies, body))
+            if members not in seen:
+                seen.add(members)
+                yield members
+
+    def allowed(self, members: frozenset[str]) -> tuple[Constraint, np.ndarray | Constraint]:
+        """What ``members`` may do together: the rule set's answer, and the space to split with."""
+        result = self.kb.dof(tuple(sorted(members)), trace=False).result
+        if result.code in NAMED_DOF and result.code != "STATIONARY":
+            return result, result
+        # A rule set that cannot name the answer: use the exact intersection itself.
+        constraints = world_constraints(self.net, members)
+        return result, intersect([twist_basis(c, self.tol) for c in constraints], self.tol)
+
+    def carry_out(self, body: str, M: np.ndarray, what: str) -> list[Motion]:
+        """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`RefusedError` if no set can."""
+        if self.is_identity(M):
+            return []
+        motions: list[Motion] = []
+        rest = M
+        first_result: Constraint | None = None
+        tried = 0
+        out_of_range: str | None = None
+        for members in self.candidates(body):
+            tried += 1
+            result, space = self.allowed(members)
+            if first_result is None:
+                first_result = result
+            if result.code == "STATIONARY":
+                continue
+            about = self.kb.pose(body)[:3, 3]
+            part, left = split_motion(rest, space, self.tol, about=about)
+            if not self.is_identity(part):
+                try:
+                    # Free by the constraints, but maybe not by the range of motion (a face
+                    # slid off its partner): then undo this share and let a larger set try.
+                    with self.net.transaction():
+                        starts = {name: self.kb.pose(name) for name in members}
+                        self.apply(members, part)
+                        self.check_relations(members)
+                        self.check_sweep(members, part, starts)
+                except RefusedError as err:
+                    out_of_range = out_of_range or str(err)
+                    continue
+                self.moved.update(members)
+                motions.append(Motion(tuple(sorted(members)), part))
+            rest = left
+            if self.is_identity(rest):
+                return motions
+        raise RefusedError(self.blocked_reason(body, M, rest, what, first_result, tried, out_of_range))
+
+    def blocked_reason(self, body: str, M: np.ndarray, rest: np.ndarray, what: str,
+                       result: Constraint | None, tried: int, out_of_range: str | None) -> str:
+        """Why ``M`` cannot be done: a stationary body, or the relations that forbid what is left."""
+        members = group_members(self.net, (body,))
+        stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
+        if stationary:
+            whose = "is" if stationary == [body] else f"moves with {', '.join(stationary)}, which is"
+            return f"{what} needs {describe_motion(M)}, but {body} {whose} stationary"
+        blockers = [c.source for c in world_constraints(self.net, members)
+                    if c.code != "FREE" and not is_feasible(rest, c, self.tol)]
+        if out_of_range and not blockers:
+            return f"{what} needs {describe_motion(M)}, but {out_of_range}"
+        code = result.code if result is not None else "?"
+        names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
+        if tried > 1:
+            help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {describe_motion(rest)}"
+        else:
+            help_ = f"no neighbour can move with it to do {describe_motion(rest)}"
+        reason = f"{what} needs {describe_motion(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
+        return reason + (f" ({out_of_range})" if out_of_range else "")
+
+    def apply(self, members: frozenset[str], M: np.ndarray) -> None:
+        """Move every member by ``M`` (new pose = ``M`` @ old)."""
+        for name in sorted(members):
+            pose = M @ np.array(self.net.get1(name, "pose"), dtype=np.float64)
+            self.net.set(name, "pose", [tuple(tuple(float(x) for x in row) for row in pose)])
+
+    def is_identity(self, M: np.ndarray) -> bool:
+        screw = axis_angle_point_from_transform(M, self.tol)
+        return screw.axis is None and float(np.linalg.norm(screw.translation)) <= self.tol.linear
+
+    # -- checking ------------------------------------------------------------------
+    def check_relations(self, bodies: frozenset[str] | set[str] | None = None) -> None:
+        """Every relation of the moved bodies (or ``bodies``) still holds: loop equation, range of motion."""
+        for rel in dict.fromkeys(r for body in sorted(self.moved if bodies is None else bodies)
+                                 for r in self.kb.relations_of(body)):
+            misses = self.kb.relation_misses(rel)
+            if misses:
+                raise RefusedError(f"the motion would break {rel}: " + "; ".join(misses))
+
+    def check_sweep(self, members: frozenset[str], M: np.ndarray, starts: dict[str, np.ndarray]) -> None:
+        """No member passes into a body on its way (sampled along the screw of ``M``).
+
+        The poses ``exp(t log M)`` are tested at enough values of ``t`` that no point of
+        a moving body goes further between two than half its smallest half-extent
+        (at least :data:`SWEEP_SAMPLES`, at most :data:`MAX_SWEEP_SAMPLES`); the bodies
+        that do not move in this share stay where they are. A pair is refused when it
+        interpenetrates deeper than it did at the start of the share (so a shaft whose fit
+        was broken may be drawn out); pairs in a fit (made or being made) are not tested,
+        as holes are not cut out of the solids; faces in contact touch, which is allowed.
+        """
+        moving = sorted(n for n in members if not self.kb.model.objects[n].is_assembly)
+        if not moving:
+            return
+        exempt = self.fitted(moving) | {frozenset((a, b)) for a in moving for b in moving}
+        names, reach = self.kb.primitive_radii()
+        index = self.kb.primitive_index()
+        centres = self.kb.primitive_centres()
+        xi = twist_from_transform(M)
+        solids0 = {m: solid_from_object(self.kb.model.objects[m], starts[m]) for m in moving}
+        start_depth: dict[tuple[str, str], float] = {}
+        for t in np.linspace(0.0, 1.0, self.samples(M, starts, moving) + 1)[1:]:
+            step = transform_from_twist(t * xi)
+            for m in moving:
+                pose = step @ starts[m]
+                i = index[m]
+                close = np.flatnonzero(np.linalg.norm(centres - pose[:3, 3], axis=1)
+                                       <= reach + reach[i] + self.tol.linear)
+                others = [names[j] for j in close.tolist() if frozenset((m, names[j])) not in exempt]
+                if not others:
+                    continue
+                solid = solid_from_object(self.kb.model.objects[m], pose)
+                depths = penetrations([solid] * len(others), [self.solid(o) for o in others])
+                for other, depth in zip(others, depths):
+                    if depth <= self.tol.linear:
+                        continue
+                    key = (m, other)
+                    if key not in start_depth:
+                        start_depth[key] = float(penetrations([solids0[m]], [self.solid(other)])[0])
+                    if depth > start_depth[key] + self.tol.linear:
+                        where = "on the way" if t < 1.0 else "at the end"
+                        raise RefusedError(f"the motion would make {m} interpenetrate {other} by {depth:.6g} {where}"
+                                           f" ({t:.0%} of {describe_motion(M)})")
+
+    def samples(self, M: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
+        """How many poses to test along ``M``: steps no longer than half the smallest half-extent."""
+        screw = axis_angle_point_from_transform(M)
+        _, reach = self.kb.primitive_radii()
+        index = self.kb.primitive_index()
+        travel = 0.0
+        finest = math.inf
+        for m in moving:
+            centre = starts[m][:3, 3]
+            far = float(np.linalg.norm(screw.translation))
+            if screw.axis is not None:
+                offset = centre - screw.point
+                off_axis = float(np.linalg.norm(offset - np.dot(offset, screw.axis) * screw.axis))
+                far += screw.angle * (off_axis + float(reach[index[m]]))
+            travel = max(travel, far)
+            obj = self.kb.model.objects[m]
+            half = min(obj.size) / 2.0 if obj.shape == "block" else min(obj.radius, obj.length / 2.0)
+            finest = min(finest, half / 2.0)
+        return int(min(MAX_SWEEP_SAMPLES, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
+
+    def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
+        """Pairs of bodies in a fit or thread (made, or being made): their solids overlap by design."""
+        pairs = set(self.pending_fits)
+        for body in bodies:
+            for rel in self.kb.relations_of(body):
+                if relation_kind(self.net, rel) in ("fit", "thread"):
+                    a, b = self.net.get(rel, "bodies")
+                    pairs.add(frozenset((a, b)))
+        return pairs
+
+    def solid(self, name: str) -> Solid:
+        return solid_from_object(self.kb.model.objects[name], self.kb.pose(name))
+
+    def finish(self) -> None:
+        """The last word: every relation of every moved body holds (each share was also swept)."""
+        self.check_relations()
+
+    # -- establishing ----------------------------------------------------------------
+    def establish(self, first: str, second: str, motion: Callable[[], np.ndarray], what: str) -> list[Motion]:
+        """Move ``first``'s body by ``motion()`` until none is needed, iterating while it makes progress."""
+        body = first.split(".")[0]
+        if self.kb.model.feature(first).kind == "shaft":
+            self.pending_fits.add(frozenset((body, second.split(".")[0])))
+        motions: list[Motion] = []
+        previous = None
+        for attempt in range(MAX_ITERATIONS + 1):
+            M = motion()
+            if self.is_identity(M):
+                break
+            if attempt == MAX_ITERATIONS:
+                raise RefusedError(f"{what}: the relation still does not hold after {MAX_ITERATIONS} tries")
+            # The size of the motion still needed, measured at the moving feature (the
+            # tip of a shaft, the centre of a face): angle first, then distance.
+            size = motion_measure(M, about=self.kb.placed(first).origin)
+            if previous is not None and not is_progress(previous, size, self.tol):
+                other = second.split(".")[0]
+                how = "is attached to it" if other in group_members(self.net, (body,)) else "moved with it"
+                raise RefusedError(f"{what}: no progress: moving {body} also moves {other}, which {how} "
+                                   f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the "
+                                   "relation cannot be established under the existing relations")
+            previous = size
+            motions.extend(self.carry_out(body, M, what))
+        self.finish()
+        return motions
+
+
+def _move(d: _Driver, task: Task) -> list[Motion]:
+    body = task.object
+    old = d.kb.pose(body)
+    M = task.by if task.by is not None else task.to @ invert_transform(old)
+    motions = d.carry_out(body, np.asarray(M), f"move {body}")
+    d.finish()
+    return motions
+
+
+def _establish_against(d: _Driver, task: Task) -> list[Motion]:
+    what = f"establish {task.first} against {task.second}"
+    if _relation_between(d.kb, task.first, task.second) is not None:
+        return []  # it holds already: nothing to do
+    motions = d.establish(task.first, task.second,
+                          lambda: against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol), what)
+    d.kb.add_relation(Relation("against", task.first, task.second))
+    return motions
+
+
+def _insert(d: _Driver, task: Task) -> list[Motion]:
+    what = f"insert {task.first} into {task.second}"
+    if _relation_between(d.kb, task.first, task.second) is not None:
+        # In the hole already: slide it to the depth asked, keeping the fit.
+        M = insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol)
+        motions = d.carry_out(task.first.split(".")[0], M, what)
+        d.finish()
+        return motions
+    motions = d.establish(task.first, task.second,
+                          lambda: insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol),
+                          what)
+    fit = "key" if d.kb.model.feature(task.second).profile == "rect" else "circular"
+    d.kb.add_relation(Relation("fit", task.first, task.second, fit=fit))
+    return motions
+
+
+def _break(d: _Driver, task: Task) -> list[Motion]:
+    rel = _relation_between(d.kb, task.first, task.second)
+    if rel is None:
+        raise RefusedError(f"break {task.first}, {task.second}: no such relation")
+    d.kb.remove_relation(rel)
+    return []
+
+
+def _relation_between(kb: KnowledgeBase, a: str, b: str) -> str | None:
+    for rel in kb.relations_of(a.split(".")[0]):
+        if {kb.net.get1(rel, "first"), kb.net.get1(rel, "second")} == {a, b}:
+            return rel
+    return None
+
+
+_TASKS = {"move": _move, "establish-against": _establish_against, "insert": _insert, "break": _break}

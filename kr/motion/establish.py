@@ -1,0 +1,305 @@
+"""REL-ESTABLISH: the minimal world motion that makes a relation hold (paper section 6).
+
+Glossary: ``M`` a world-frame rigid motion, 4x4: ``new body2world = M @ old``; ``n1``,
+``n2`` the outward normals of the fixed and the moving face; ``tip``, ``mouth`` the
+origins of a shaft and of a hole; *measure* of a motion the pair (distance, angle): how
+far a chosen point moves and by how much the body turns.
+
+- :func:`against_motion` -- put a face against another: turn, lift, slide only if the
+  faces would not overlap.
+- :func:`insert_motion` -- put a shaft into a hole to a depth: line the axes up, turn a
+  key the least way into its slot, push in.
+- :func:`relation_motion` -- the minimal motion making an against, fit or thread hold,
+  keeping whatever already satisfies it (the loop equation's missing term).
+- :func:`loop_error` -- by how much the loop equation misses: the measure of
+  :func:`relation_motion`, zero (within tolerance) exactly when the relation holds.
+- :func:`motion_measure`, :func:`is_smaller`, :func:`is_progress` -- the order the
+  iteration of paper Fig. 15/16 uses to detect "no progress".
+- :class:`RefusedError` -- the relation cannot be established by moving this body.
+
+What is minimal: every motion turns about the moving feature's origin (face centre,
+shaft tip) by the smallest rotation that lines the directions up (``acos(-n1.n2)`` about
+``n1 x n2``; for directions that already point the same way, a half turn about the
+moving feature's own x axis, a fixed and deterministic choice), then translates that
+origin by the shortest vector that makes the relation hold. For against, that is the
+lift along ``n1`` into the fixed plane, plus, only when the outlines would not overlap,
+the shortest slide in the plane that makes them overlap by ``overlap`` (default twice
+the linear tolerance: the least the checker accepts, doubled against rounding; see
+:func:`kr.geometry.overlap.overlap_shift`). The rotation about the normal and any further slide
+are left unspent. For a fit, the translation brings the tip onto the hole's axis at
+the depth asked; the rotation about the axis is not spent, except for a key, which takes
+the smallest of the rotations onto the orientations its slot admits (two, up to a half
+turn; four when the key is square).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from kr.errors import KRError, RefusedError
+from kr.geometry.features import PlacedFeature
+from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
+from kr.geometry.overlap import overlap_shift
+from kr.geometry.relation_check import check_fit, insertion_depth
+from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
+
+__all__ = [
+    "RefusedError",
+    "Measure",
+    "against_motion",
+    "insert_motion",
+    "relation_motion",
+    "loop_error",
+    "motion_measure",
+    "is_smaller",
+    "is_progress",
+]
+
+#: A motion's size: (distance a point moves, angle turned in radians).
+Measure = tuple[float, float]
+
+
+
+def _require(feature: PlacedFeature, kind: str, role: str) -> None:
+    f = feature.feature
+    if f.kind != kind:
+        raise RefusedError(f"expected {role} to be a {kind}, got the {f.kind} {f.ref}")
+
+
+def _moved(M: np.ndarray, feature: PlacedFeature) -> PlacedFeature:
+    return PlacedFeature(feature.feature, M @ feature.feature2world)
+
+
+def _translation(t: ArrayLike) -> np.ndarray:
+    return transform_from(np.eye(3), t)
+
+
+def _turn_onto(u: np.ndarray, v: np.ndarray, flip_axis: np.ndarray, centre: np.ndarray,
+               tol: Tolerance) -> np.ndarray:
+    """The smallest rotation about an axis through ``centre`` taking direction ``u`` to ``v``.
+
+    Near a half turn the cross product no longer fixes the axis; there the rotation is a
+    half turn about ``flip_axis`` (at right angles to ``u``) followed by the small
+    rotation from ``-u`` to ``v``.
+    """
+    cross = np.cross(u, v)
+    sin = float(np.linalg.norm(cross))
+    if sin > tol.angular or float(np.dot(u, v)) > 0.0:
+        if sin == 0.0:
+            return np.eye(4)
+        return transform_from_axis_angle_point(cross / sin, angle_between(u, v), centre)
+    flip = transform_from_axis_angle_point(flip_axis, np.pi, centre)
+    return _turn_onto(-u, v, flip_axis, centre, tol) @ flip
+
+
+def _key_targets(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> list[np.ndarray]:
+    """The directions the key's x axis may take in the slot: up to a half turn, a quarter when sides swap."""
+    s, h = shaft.feature, hole.feature
+    if s.rect is None or h.rect is None:
+        return []
+    (ws, hs), (wh, hh) = s.rect, h.rect
+    targets = []
+    if abs(ws - wh) <= tol.linear and abs(hs - hh) <= tol.linear:
+        targets += [hole.xdir, -hole.xdir]
+    if abs(ws - hh) <= tol.linear and abs(hs - wh) <= tol.linear:
+        targets += [hole.ydir, -hole.ydir]
+    return targets
+
+
+def _about(R: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    return transform_from(R, centre - R @ centre)
+
+
+def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> np.ndarray:
+    """Turn the shaft about its tip so that it points into the hole, a key lined up with its slot.
+
+    A round shaft may end at any turn about the axis, so the least rotation is the one
+    taking its axis straight onto the hole's. A key may end in only two or four
+    orientations; the least rotation is the smallest of the rotations onto each.
+    """
+    targets = _key_targets(shaft, hole, tol)
+    if not targets:
+        return _turn_onto(shaft.axis, -hole.axis, shaft.xdir, shaft.origin, tol)
+    z = -hole.axis
+    frame = shaft.feature2world[:3, :3]
+    turns = [np.column_stack((x, np.cross(z, x), z)) @ frame.T for x in targets]
+    angles = [axis_angle_from_matrix(R)[1] for R in turns]
+    return _about(turns[int(np.argmin(angles))], shaft.origin)
+
+
+def _depth_limit(shaft: PlacedFeature, hole: PlacedFeature) -> float:
+    limit = float(shaft.feature.length) if shaft.feature.length is not None else np.inf
+    if hole.feature.depth is not None:
+        limit = min(limit, float(hole.feature.depth))
+    return limit
+
+
+def _push_in(turn: np.ndarray, shaft: PlacedFeature, hole: PlacedFeature, depth: float) -> np.ndarray:
+    tip = _moved(turn, shaft).origin
+    return _translation(hole.origin - depth * hole.axis - tip) @ turn
+
+
+def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance = DEFAULT,
+                   overlap: float | None = None) -> np.ndarray:
+    """The minimal world motion putting face ``moving`` against face ``fixed`` (paper Fig. 5, 6).
+
+    Parameters
+    ----------
+    moving, fixed : PlacedFeature
+        Faces; ``moving`` belongs to the body that moves.
+    tol : Tolerance
+    overlap : float, optional
+        How deeply the outlines must overlap when a slide is needed; default
+        ``2 * tol.linear``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ``M`` with ``new body2world = M @ old body2world``.
+
+    Raises
+    ------
+    RefusedError
+        When either feature is not a face, or the faces are too small to overlap.
+
+    Examples
+    --------
+    >>> from kr.geometry.features import block_features, place
+    >>> from kr.geometry.transforms import transform_from_xyz_rpy
+    >>> top = place(block_features("B1", [40, 40, 10])["top"], np.eye(4))
+    >>> bottom = place(block_features("B2", [10, 10, 10])["bottom"], transform_from_xyz_rpy([0, 0, 30]))
+    >>> against_motion(bottom, top)[:3, 3].tolist()
+    [0.0, 0.0, -20.0]
+    """
+    _require(moving, "face", "the moving feature")
+    _require(fixed, "face", "the fixed feature")
+    n1 = fixed.axis
+    turn = _turn_onto(moving.axis, -n1, moving.xdir, moving.origin, tol)
+    lift = _translation(-float(np.dot(n1, turn[:3, :3] @ moving.origin + turn[:3, 3] - fixed.origin)) * n1)
+    M = lift @ turn
+    depth = 2.0 * tol.linear if overlap is None else float(overlap)
+    try:
+        slide = overlap_shift(_moved(M, moving), fixed, depth)
+    except KRError as err:
+        raise RefusedError(str(err)) from err
+    return _translation(slide) @ M
+
+
+def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None = None,
+                  tol: Tolerance = DEFAULT) -> np.ndarray:
+    """The minimal world motion putting ``shaft`` into ``hole`` to ``depth`` (paper Fig. 10, 11).
+
+    Parameters
+    ----------
+    shaft, hole : PlacedFeature
+        The shaft moves with its body; the hole stays.
+    depth : float, optional
+        From the hole's mouth to the shaft's tip, into the hole; default the smaller of
+        the hole's depth and the shaft's length.
+    tol : Tolerance
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ``M`` with ``new body2world = M @ old body2world``; afterwards
+        :func:`kr.geometry.relation_check.check_fit` accepts the pair.
+
+    Raises
+    ------
+    RefusedError
+        When the features are not a shaft and a hole, the profiles do not match, or the
+        depth is negative or beyond the shaft's length or the (blind) hole's depth; its
+        ``reasons`` are the checker's misses, naming the mismatch.
+    """
+    _require(shaft, "shaft", "the first feature")
+    _require(hole, "hole", "the second feature")
+    if depth is None:
+        depth = _depth_limit(shaft, hole)
+    M = _push_in(_line_up(shaft, hole, tol), shaft, hole, float(depth))
+    misses = check_fit(_moved(M, shaft), hole, tol)
+    if misses:
+        raise RefusedError(f"cannot insert {shaft.feature.ref} into {hole.feature.ref}: " + "; ".join(misses),
+                           misses)
+    return M
+
+
+def relation_motion(kind: str, first: PlacedFeature, second: PlacedFeature,
+                    tol: Tolerance = DEFAULT, overlap: float | None = None) -> np.ndarray:
+    """The minimal motion of ``first``'s body that makes the relation hold, keeping what already does.
+
+    For against it is :func:`against_motion` (``overlap`` passed on). For a fit (or
+    thread) the tip keeps its depth when that is within range, else it goes to the
+    nearest end of the range; profile sizes are not a matter of pose and are not
+    reflected here (see :func:`kr.geometry.relation_check.check_fit`).
+
+    Raises
+    ------
+    ValueError
+        For a kind with no geometry (attached) or not known.
+    RefusedError
+        For features of the wrong kinds.
+    """
+    if kind == "against":
+        return against_motion(first, second, tol, overlap)
+    if kind in ("fit", "thread"):
+        _require(first, "shaft", "the first feature")
+        _require(second, "hole", "the second feature")
+        turn = _line_up(first, second, tol)
+        limit = _depth_limit(first, second)
+        if second.feature.through and first.feature.length is not None:
+            limit = float(first.feature.length)
+        depth = float(np.clip(insertion_depth(_moved(turn, first), second), 0.0, limit))
+        return _push_in(turn, first, second, depth)
+    raise ValueError(f"expected a relation kind among 'against', 'fit', 'thread', got {kind!r}")
+
+
+def motion_measure(M: ArrayLike, about: ArrayLike | None = None) -> Measure:
+    """(how far the point ``about`` moves, the rotation angle in [0, pi]) of a world motion.
+
+    ``about`` defaults to the world origin, so the distance is then the length of the
+    translation column.
+    """
+    m = np.asarray(M, dtype=np.float64)
+    p = np.zeros(3) if about is None else np.asarray(about, dtype=np.float64)
+    _, angle = axis_angle_from_matrix(m[:3, :3])
+    return float(np.linalg.norm(m[:3, :3] @ p + m[:3, 3] - p)), float(angle)
+
+
+def loop_error(rel_kind: str, first: PlacedFeature, second: PlacedFeature,
+               tol: Tolerance = DEFAULT) -> Measure:
+    """By how much the loop equation of a relation misses: (distance, angle).
+
+    The distance is how far ``first``'s origin (face centre, shaft tip) must move, the
+    angle how far its body must turn, in the minimal motion of :func:`relation_motion`
+    asking for the least overlap the checker accepts (``tol.linear``). So when
+    :func:`kr.geometry.relation_check.check_relation` accepts the relation both are within the
+    tolerance (the angle up to a factor sqrt(2) when a key is both tilted and turned by
+    the tolerance); after :func:`relation_motion` they are zero to rounding.
+    """
+    return motion_measure(relation_motion(rel_kind, first, second, tol, overlap=tol.linear), first.origin)
+
+
+def is_smaller(a: Measure, b: Measure, tol: Tolerance = DEFAULT) -> bool:
+    """Is measure ``a`` below ``b`` by more than the tolerance, in the order of measures?
+
+    Measures (distance, angle) are ordered lexicographically, angle first, then
+    distance: a total order on the pairs, chosen because a rotation cannot be traded
+    for a translation (no length scale converts one into the other) and the angle does
+    not depend on the point the distance is measured at. With the tolerance: ``a`` is
+    smaller when its angle is less by more than ``tol.angular``, or the angles are within
+    ``tol.angular`` and its distance is less by more than ``tol.linear``.
+    """
+    if a[1] < b[1] - tol.angular:
+        return True
+    return abs(a[1] - b[1]) <= tol.angular and a[0] < b[0] - tol.linear
+
+
+def is_progress(previous: Measure, current: Measure, tol: Tolerance = DEFAULT) -> bool:
+    """Did an iteration step help: is the motion still needed smaller than the one before? (Fig. 15, 16)
+
+    When it is not (equal within tolerance or larger), the relation cannot be
+    established under the existing relations, as when a body attached to the fixed one
+    is moved against it (Fig. 15). Callers should still cap the number of steps.
+    """
+    return is_smaller(current, previous, tol)

@@ -1,0 +1,351 @@
+"""YAML loaded safely, with the place of every value kept for error messages.
+
+- :class:`Mark` -- a place in a file: ``FILE:LINE:COL`` (1-based).
+- :class:`MarkedDict`, :class:`MarkedList` -- a ``dict`` / ``list`` that also knows where
+  it, each key and each value came from.
+- :func:`load_yaml`, :func:`load_yaml_file` -- parse one document with PyYAML's safe
+  (C, where available) parser and build plain values from its event stream; refuse
+  duplicate keys (a user's value would be silently lost), alias bombs ("billion
+  laughs": an alias shares the value it names, and the size the document would have
+  expanded is counted as it is read, so refusal is quick) and nesting deeper than
+  :data:`MAX_DEPTH` (libyaml's own composer recurses in C and crashes the process on a
+  few thousand ``[``; the event parser does not).
+- :func:`mark_of` -- the mark of a value inside a marked container, or of the container.
+- :func:`read_text` -- a file's UTF-8 text, or a :class:`~marked_yaml.errors.SourceError`.
+
+Merge keys (``<<: *base``) work as in YAML 1.1: keys written in the mapping win over
+merged ones, and of several merged mappings the earlier wins.
+
+Domain-free: the rule loader and the assembly loader both use it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import yaml
+
+from marked_yaml.errors import SourceError
+
+__all__ = [
+    "Mark",
+    "MarkedDict",
+    "MarkedList",
+    "load_yaml",
+    "load_yaml_file",
+    "read_text",
+    "mark_of",
+    "MAX_EXPANSION",
+    "MAX_DEPTH",
+]
+
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+_STR = "tag:yaml.org,2002:str"
+_SEQ = "tag:yaml.org,2002:seq"
+_MAP = "tag:yaml.org,2002:map"
+_MERGE = "tag:yaml.org,2002:merge"
+
+#: A document may expand (aliases followed) to at most this many nodes beyond its own.
+MAX_EXPANSION = 100_000
+
+#: Collections may nest at most this deep.
+MAX_DEPTH = 200
+
+
+class Mark(NamedTuple):
+    """A place in a source file; printed as ``FILE:LINE:COL`` with 1-based line and column.
+
+    A named tuple: one is made for every value of a file, and a tuple is made fastest.
+    """
+
+    file: str
+    line: int
+    column: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}"
+
+    @classmethod
+    def of(cls, node: Any, file: str) -> Mark:
+        """The mark of a PyYAML node, event or (0-based) mark, in ``file``."""
+        mark = getattr(node, "start_mark", node)
+        return cls(file, mark.line + 1, mark.column + 1)
+
+
+class MarkedDict(dict):
+    """A mapping from YAML that remembers its own mark and those of its keys and values."""
+
+    __slots__ = ("mark", "key_marks", "value_marks")
+
+    def __init__(self, mark: Mark) -> None:
+        super().__init__()
+        self.mark = mark
+        self.key_marks: dict[Any, Mark] = {}
+        self.value_marks: dict[Any, Mark] = {}
+
+
+class MarkedList(list):
+    """A sequence from YAML that remembers its own mark and those of its items."""
+
+    __slots__ = ("mark", "item_marks")
+
+    def __init__(self, mark: Mark) -> None:
+        super().__init__()
+        self.mark = mark
+        self.item_marks: list[Mark] = []
+
+
+def mark_of(container: Any, key: Any = None, *, of_key: bool = False) -> Mark | None:
+    """The mark of ``container[key]`` (or of the key itself), or of ``container`` when key is None."""
+    if key is None:
+        return getattr(container, "mark", None)
+    if isinstance(container, MarkedDict):
+        table = container.key_marks if of_key else container.value_marks
+        return table.get(key, container.mark)
+    if isinstance(container, MarkedList) and isinstance(key, int) and 0 <= key < len(container.item_marks):
+        return container.item_marks[key]
+    return getattr(container, "mark", None)
+
+
+def load_yaml_file(
+    path: str | Path, *, max_expansion: int = MAX_EXPANSION, max_depth: int = MAX_DEPTH
+) -> Any:
+    """Load the YAML file at ``path``; marks name the path as given."""
+    path = Path(path)
+    return load_yaml(read_text(path), str(path), max_expansion=max_expansion, max_depth=max_depth)
+
+
+def read_text(path: str | Path) -> str:
+    """The UTF-8 text of the file at ``path``.
+
+    Raises
+    ------
+    SourceError
+        When the file is not UTF-8 text (naming the first bad byte and its offset).
+    OSError
+        When the file cannot be read.
+    """
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise SourceError(
+            f"{path}: expected UTF-8 text, got byte 0x{err.object[err.start]:02x} at offset {err.start}"
+        ) from err
+
+
+def load_yaml(
+    text: str, file: str = "<string>", *, max_expansion: int = MAX_EXPANSION, max_depth: int = MAX_DEPTH
+) -> Any:
+    """Parse one YAML document from ``text`` into plain values in marked containers.
+
+    Raises
+    ------
+    SourceError
+        On a syntax error, more than one document, a duplicate key, a non-scalar key,
+        an unknown tag or alias, a recursive alias, aliases that expand past
+        ``max_expansion`` nodes, or collections nested deeper than ``max_depth``.
+
+    Example
+    -------
+    >>> data = load_yaml("a: 1\\nb: [x, y]\\n", "f.yaml")
+    >>> data["b"], str(mark_of(data, "b")), str(mark_of(data["b"], 1))
+    (['x', 'y'], 'f.yaml:2:4', 'f.yaml:2:8')
+    """
+    loader = _Loader(text)
+    try:
+        return _Builder(loader, file, max_expansion, max_depth).document()
+    except yaml.MarkedYAMLError as err:
+        place = Mark.of(err.problem_mark, file) if err.problem_mark is not None else file
+        raise SourceError(f"{place}: invalid YAML: {err.problem or err}") from err
+    except yaml.reader.ReaderError as err:
+        position = err.position
+        if _Loader is not yaml.SafeLoader:  # libyaml counts bytes of the UTF-8 text
+            position = len(text.encode("utf-8")[:position].decode("utf-8", "ignore"))
+        line = text.count("\n", 0, position) + 1
+        column = position - text.rfind("\n", 0, position)
+        character = chr(err.character) if isinstance(err.character, int) else err.character
+        raise SourceError(f"{file}:{line}:{column}: invalid YAML: the character {character!r} is not allowed") from err
+    except yaml.YAMLError as err:
+        raise SourceError(f"{file}: invalid YAML: {err}") from err
+    finally:
+        loader.dispose()
+
+
+class _Open:
+    """A collection being read: its value, expanded size, and for a mapping the pending key."""
+
+    __slots__ = ("value", "size", "anchor", "key", "key_mark", "has_key", "merges", "merge_mark")
+
+    def __init__(self, value: Any, anchor: str | None) -> None:
+        self.value = value
+        self.size = 1
+        self.anchor = anchor
+        self.key: Any = None
+        self.key_mark: Mark | None = None
+        self.has_key = False
+        self.merges: list[MarkedDict] = []
+        self.merge_mark: Mark | None = None
+
+
+class _Builder:
+    """Builds plain values from the parser's events, without recursion."""
+
+    def __init__(self, loader: Any, file: str, max_expansion: int, max_depth: int) -> None:
+        self.loader = loader
+        self.file = file
+        self.max_expansion = max_expansion
+        self.max_depth = max_depth
+        self.constructor = yaml.constructor.SafeConstructor()
+        self.anchors: dict[str, tuple[Any, int] | None] = {}  # None: still open (recursive if used)
+        self.tags: dict[tuple[str, Any], str] = {}  # (text, implicit) -> resolved tag
+        self.extra = 0  # nodes added by following aliases
+
+    def fail(self, event: Any, message: str) -> SourceError:
+        return SourceError(f"{Mark.of(event, self.file)}: {message}")
+
+    def document(self) -> Any:
+        loader = self.loader
+        loader.get_event()  # stream start
+        if loader.check_event(yaml.StreamEndEvent):
+            return None
+        loader.get_event()  # document start
+        value = self.value()
+        loader.get_event()  # document end
+        if not loader.check_event(yaml.StreamEndEvent):
+            raise self.fail(loader.peek_event(), "expected a single YAML document, got another")
+        return value
+
+    def value(self) -> Any:
+        stack: list[_Open] = []
+        get = self.loader.get_event
+        file = self.file
+        new = tuple.__new__  # a Mark per scalar: skip the named tuple's Python-level __new__
+        while True:
+            event = get()
+            kind = type(event)
+            if kind is yaml.ScalarEvent:
+                start = event.start_mark
+                value, size, mark = self.scalar(event), 1, new(Mark, (file, start.line + 1, start.column + 1))
+            elif kind is yaml.AliasEvent:
+                value, size = self.alias(event)
+                mark = Mark.of(event, self.file)
+            elif kind is yaml.SequenceStartEvent or kind is yaml.MappingStartEvent:
+                if stack and isinstance(stack[-1].value, MarkedDict) and not stack[-1].has_key:
+                    raise self.fail(event, "a mapping key must be a plain value")
+                if len(stack) >= self.max_depth:
+                    raise self.fail(event, f"collections nest deeper than {self.max_depth} levels")
+                is_seq = kind is yaml.SequenceStartEvent
+                if event.tag not in (None, "!", _SEQ if is_seq else _MAP):
+                    raise self.fail(event, f"unsupported tag {event.tag!r}")
+                mark = Mark.of(event, self.file)
+                opened = _Open(MarkedList(mark) if is_seq else MarkedDict(mark), event.anchor)
+                if event.anchor is not None:
+                    self.anchors[event.anchor] = None
+                stack.append(opened)
+                continue
+            else:  # the end of a collection
+                closed = stack.pop()
+                if closed.merges:
+                    self.merge(closed)
+                value, size, mark = closed.value, closed.size, closed.value.mark
+                if closed.anchor is not None:
+                    self.anchors[closed.anchor] = (value, size)
+            if not stack:
+                return "<<" if value is _MergeKey else value
+            self.add(stack[-1], value, size, mark)
+
+    def add(self, parent: _Open, value: Any, size: int, mark: Mark) -> None:
+        parent.size += size
+        container = parent.value
+        is_key = isinstance(container, MarkedDict) and not parent.has_key
+        if value is _MergeKey and not is_key:
+            value = "<<"
+        if isinstance(container, MarkedList):
+            container.append(value)
+            container.item_marks.append(mark)
+            return
+        if not parent.has_key:
+            if isinstance(value, (MarkedDict, MarkedList)):
+                raise SourceError(f"{mark}: a mapping key must be a plain value")
+            parent.key, parent.key_mark, parent.has_key = value, mark, True
+            return
+        key, parent.has_key = parent.key, False
+        if key is _MergeKey:
+            self.take_merge(parent, value, mark)
+            return
+        if key in container:
+            raise SourceError(f"{parent.key_mark}: duplicate key {key!r} (first given at {container.key_marks[key]})")
+        container[key] = value
+        container.key_marks[key] = parent.key_mark  # type: ignore[assignment]
+        container.value_marks[key] = mark
+
+    def take_merge(self, parent: _Open, value: Any, mark: Mark) -> None:
+        sources = value if isinstance(value, MarkedList) else [value]
+        if parent.merges:
+            raise SourceError(f"{parent.key_mark}: duplicate key '<<' (one merge per mapping)")
+        if not sources or not all(isinstance(source, MarkedDict) for source in sources):
+            raise SourceError(f"{mark}: expected << to merge a mapping or a list of mappings")
+        parent.merges = list(sources)
+
+    def merge(self, opened: _Open) -> None:
+        mapping = opened.value
+        for source in opened.merges:
+            for key, item in source.items():
+                if key not in mapping:
+                    mapping[key] = item
+                    mapping.key_marks[key] = source.key_marks[key]
+                    mapping.value_marks[key] = source.value_marks[key]
+
+    def alias(self, event: Any) -> tuple[Any, int]:
+        if event.anchor not in self.anchors:
+            raise self.fail(event, f"unknown alias *{event.anchor} (no anchor &{event.anchor} before it)")
+        found = self.anchors[event.anchor]
+        if found is None:
+            raise self.fail(event, "a recursive alias refers to its own anchor")
+        value, size = found
+        self.extra += size
+        if self.extra > self.max_expansion:
+            raise self.fail(
+                event,
+                f"aliases expand this document by more than {self.max_expansion} nodes (an alias bomb?)",
+            )
+        return value, size
+
+    def scalar(self, event: Any) -> Any:
+        tag = event.tag
+        if tag is None or tag == "!":
+            known = (event.value, event.implicit)
+            tag = self.tags.get(known)
+            if tag is None:
+                tag = self.tags[known] = self.loader.resolve(yaml.ScalarNode, event.value, event.implicit)
+        if tag == _STR:
+            value: Any = event.value
+        elif tag == _MERGE:
+            value = _MergeKey
+        else:
+            construct = self.constructor.yaml_constructors.get(tag)
+            if construct is None:
+                raise self.fail(event, f"unsupported tag {tag!r}")
+            node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
+            try:
+                value = construct(self.constructor, node)
+            except (yaml.constructor.ConstructorError, ValueError) as err:
+                problem = getattr(err, "problem", None) or str(err)
+                raise self.fail(event, f"expected a valid {tag.rsplit(':', 1)[-1]}, got {event.value!r}: {problem}") from err
+        if event.anchor is not None:
+            self.anchors[event.anchor] = (value, 1)
+        return value
+
+
+class _MergeKeyType:
+    """The ``<<`` key of a YAML merge (a sentinel, never a key of a built mapping)."""
+
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return "'<<'"
+
+
+_MergeKey = _MergeKeyType()

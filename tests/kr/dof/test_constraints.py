@@ -1,0 +1,149 @@
+"""Tests of kr.dof.constraints: validation, canonical form, comparison and JSON."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kr.dof.constraints import CODE_MEANINGS, CODES, NAMED_DOF, Constraint
+from kr.errors import ConstraintError
+from kr.errors import KRError
+from kr.geometry.tolerance import DEFAULT, Tolerance
+
+
+def test_codes_start_with_the_papers_and_each_has_a_meaning() -> None:
+    """CODES lists the paper's codes first, then HEL, OTHER, UNRESOLVED, each with a meaning."""
+    assert CODES[:7] == ("FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY")
+    assert CODES[7:] == ("HEL", "OTHER", "UNRESOLVED")
+    assert all(CODE_MEANINGS[code] for code in CODES)
+    assert set(NAMED_DOF) == set(CODES) - {"OTHER", "UNRESOLVED"}
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        ({"code": "TPX"}, "expected a constraint code among"),
+        ({"code": "TPR"}, "expected a constraint vector"),
+        ({"code": "TL", "cv": (0, 0, 0)}, "non-zero constraint vector"),
+        ({"code": "TL", "cv": (0, 1)}, "3 numbers"),
+        ({"code": "TL", "cv": (0, float("nan"), 1)}, "finite"),
+        ({"code": "FIX", "cv": (0, 0, 1)}, "takes no constraint vector"),
+        ({"code": "TLR", "cv": (0, 0, 1)}, "point on its axis"),
+        ({"code": "TPR", "cv": (0, 0, 1), "point": (1, 2, 3)}, "takes no point"),
+        ({"code": "HEL", "cv": (0, 0, 1), "point": (0, 0, 0)}, "expected a pitch"),
+        ({"code": "HEL", "cv": (0, 0, 1), "point": (0, 0, 0), "pitch": 0.0}, "non-zero pitch"),
+        ({"code": "RL", "cv": (0, 0, 1), "point": (0, 0, 0), "pitch": 1.0}, "only HEL takes a pitch"),
+        ({"code": "OTHER"}, "expected dof"),
+        ({"code": "OTHER", "dof": 7}, "expected dof"),
+        ({"code": "TL", "cv": (1, 0, 0), "dof": 2}, "leaves 1 freedoms"),
+        ({"code": "UNRESOLVED", "dof": 2}, "has no dof"),
+    ],
+    ids=lambda value: value if isinstance(value, str) else None,
+)
+def test_bad_constraints_are_refused_with_a_reason(kwargs: dict, match: str) -> None:
+    """Each malformed constraint raises ConstraintError (a KRError and a ValueError) saying why."""
+    with pytest.raises(ConstraintError, match=match) as info:
+        Constraint(**kwargs)
+    assert isinstance(info.value, KRError) and isinstance(info.value, ValueError)
+
+
+def test_cv_is_normalised_and_dof_filled_in() -> None:
+    """A constraint vector of any length is made unit; named codes get their dof."""
+    c = Constraint("TLR", (0, 0, 5), (1, 2, 3))
+    assert c.cv == (0.0, 0.0, 1.0)
+    assert c.dof == 2
+    assert Constraint("FREE").dof == 6 and Constraint("STATIONARY").dof == 0
+
+
+@pytest.mark.parametrize(
+    ("given_", "expected"),
+    [
+        (Constraint("TL", (0, -1, 0)), Constraint("TL", (0, 1, 0))),
+        (Constraint("TPR", (0, -1, -1)), Constraint("TPR", (0, 1, 1))),
+        (Constraint("RL", (0, 0, -1), (3, 4, 9)), Constraint("RL", (0, 0, 1), (3, 4, 0))),
+        (Constraint("HEL", (-1, 0, 0), (7, 1, 2), 1.5), Constraint("HEL", (1, 0, 0), (0, 1, 2), 1.5)),
+        (Constraint("TL", (1e-9, -1, 0)), Constraint("TL", (-1e-9, 1, 0))),
+        (Constraint("FIX"), Constraint("FIX")),
+    ],
+    ids=["tl-sign", "tpr-sign", "rl-foot", "hel-foot-pitch-kept", "sign-beyond-noise", "fix"],
+)
+def test_canonical_fixes_sign_and_foot_point(given_: Constraint, expected: Constraint) -> None:
+    """canonical(): first non-zero cv component positive, point nearest the origin."""
+    result = given_.canonical()
+    assert result.code == expected.code
+    assert result.cv == pytest.approx(expected.cv) if expected.cv else result.cv is None
+    assert result.point == pytest.approx(expected.point) if expected.point else result.point is None
+    assert result.pitch == expected.pitch
+
+
+def test_same_as_ignores_sign_and_position_along_the_axis() -> None:
+    """same_as: cv up to sign, points anywhere on the axis; offsets, pitch and code count."""
+    a = Constraint("TLR", (0, 0, 1), (1, 2, 0))
+    assert a.same_as(Constraint("TLR", (0, 0, -1), (1, 2, 40)))
+    assert not a.same_as(Constraint("TLR", (0, 0, 1), (1, 2.5, 0)))
+    assert not a.same_as(Constraint("RL", (0, 0, 1), (1, 2, 0)))
+    assert not a.same_as(Constraint("TLR", (0, 1, 0), (1, 2, 0)))
+    assert Constraint("TPR", (0, 0, 1)).same_as(Constraint("TPR", (0, 0, -1)))
+    h = Constraint("HEL", (0, 0, 1), (0, 0, 0), 1.5)
+    assert h.same_as(Constraint("HEL", (0, 0, -1), (0, 0, 3), 1.5))
+    assert not h.same_as(Constraint("HEL", (0, 0, 1), (0, 0, 0), -1.5))
+    assert Constraint("OTHER", dof=2).same_as(Constraint("OTHER", dof=2))
+    assert not Constraint("OTHER", dof=2).same_as(Constraint("OTHER", dof=3))
+
+
+def test_same_as_follows_the_tolerance() -> None:
+    """An offset just inside the linear tolerance is the same axis; a looser tolerance widens it."""
+    a = Constraint("RL", (0, 0, 1), (0, 0, 0))
+    near = Constraint("RL", (0, 0, 1), (0.5e-6, 0, 0))
+    far = Constraint("RL", (0, 0, 1), (1e-3, 0, 0))
+    assert a.same_as(near)
+    assert not a.same_as(far)
+    assert a.same_as(far, Tolerance(linear=1e-2))
+
+
+def test_to_json_and_back() -> None:
+    """to_json gives code, cv, point (pitch for HEL, dof for OTHER); from_json reads it back."""
+    assert Constraint("FIX").to_json() == {"code": "FIX", "cv": None, "point": None}
+    hel = Constraint("HEL", (0, 0, 1), (1, 0, 0), -2.0, source="BOLT.shaft thread NUT.H1")
+    data = hel.to_json()
+    assert data == {"code": "HEL", "cv": [0.0, 0.0, 1.0], "point": [1.0, 0.0, 0.0], "pitch": -2.0}
+    assert Constraint.from_json(data) == Constraint("HEL", (0, 0, 1), (1, 0, 0), -2.0)
+    assert Constraint("OTHER", dof=4).to_json()["dof"] == 4
+    assert Constraint.from_json(Constraint("OTHER", dof=4).to_json()).dof == 4
+    with pytest.raises(ConstraintError, match="mapping with a code"):
+        Constraint.from_json({"cv": [0, 0, 1]})
+
+
+def test_str_is_readable() -> None:
+    """str() names the code and the vectors a newcomer needs."""
+    assert str(Constraint("RL", (0, 0, 2), (1, 0, 0))) == "RL cv=(0, 0, 1) point=(1, 0, 0)"
+
+
+_coord = st.floats(-100, 100, allow_nan=False)
+_vec = st.tuples(_coord, _coord, _coord).filter(lambda v: math.sqrt(sum(x * x for x in v)) > 1e-3)
+_axis_constraints = st.builds(
+    Constraint,
+    st.sampled_from(["TLR", "RL"]),
+    _vec,
+    st.tuples(_coord, _coord, _coord),
+)
+
+
+@settings(max_examples=60)
+@given(_axis_constraints, st.floats(-50, 50))
+def test_canonical_is_idempotent_and_the_same_constraint(c: Constraint, slide: float) -> None:
+    """canonical() of any axis constraint is the same constraint, and canonical again is a no-op;
+    sliding the point along the axis or flipping cv gives the same canonical form."""
+    canon = c.canonical()
+    assert canon.same_as(c) and c.same_as(canon)
+    again = canon.canonical()
+    assert again.cv == pytest.approx(canon.cv) and again.point == pytest.approx(canon.point, abs=1e-9)
+    assert c.point is not None and c.cv is not None
+    moved = Constraint(c.code, tuple(-x for x in c.cv), tuple(p + slide * a for p, a in zip(c.point, c.cv)))
+    other = moved.canonical()
+    assert other.cv == pytest.approx(canon.cv, abs=1e-9)
+    assert other.point == pytest.approx(canon.point, abs=1e-6)
+    assert DEFAULT.linear > 0

@@ -1,0 +1,196 @@
+"""Tests of kr.dof.twists: twist bases per code, intersection, classification, the exact reference."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kr.dof.constraints import Constraint
+from kr.errors import ConstraintError
+from kr.geometry.transforms import matrix_from_rpy
+from kr.geometry.tolerance import Tolerance
+from kr.dof.twists import FREE_BASIS, constraint_from_twists, exact_simplify, intersect, twist_basis
+
+Z = (0.0, 0.0, 1.0)
+X = (1.0, 0.0, 0.0)
+EXAMPLES = {
+    "FREE": Constraint("FREE"),
+    "TPR": Constraint("TPR", (0, 1, 1)),
+    "TLR": Constraint("TLR", (1, 2, 2), (5, -3, 7)),
+    "TL": Constraint("TL", (3, 0, 4)),
+    "RL": Constraint("RL", (0, 0, 1), (10, 20, 30)),
+    "HEL": Constraint("HEL", (1, 1, 0), (1, -1, 4), 1.25),
+    "FIX": Constraint("FIX"),
+    "STATIONARY": Constraint("STATIONARY"),
+}
+DIMENSIONS = {"FREE": 6, "TPR": 3, "TLR": 2, "TL": 1, "RL": 1, "HEL": 1, "FIX": 0, "STATIONARY": 0}
+
+
+def _velocity(twist: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """The velocity of the body point at ``point`` under ``twist``."""
+    return twist[3:] + np.cross(twist[:3], point)
+
+
+def _same_span(a: np.ndarray, b: np.ndarray) -> bool:
+    if a.shape != b.shape:
+        return False
+    if a.shape[0] == 0:
+        return True
+    return bool(np.allclose(a.T @ a, b.T @ b, atol=1e-9))
+
+
+@pytest.mark.parametrize("code", list(EXAMPLES))
+def test_basis_dimension_and_orthonormal_rows(code: str) -> None:
+    """Each code's basis has its DOF as rows, orthonormal."""
+    basis = twist_basis(EXAMPLES[code])
+    assert basis.shape == (DIMENSIONS[code], 6)
+    assert np.allclose(basis @ basis.T, np.eye(DIMENSIONS[code]))
+
+
+def test_rl_fixes_its_axis_and_tl_has_no_rotation() -> None:
+    """RL leaves the points of its axis still; TL turns nothing; TPR's translations lie in its plane."""
+    rl = EXAMPLES["RL"]
+    (twist,) = twist_basis(rl)
+    for s in (-3.0, 0.0, 8.0):
+        assert np.allclose(_velocity(twist, np.asarray(rl.point) + s * np.asarray(rl.cv)), 0.0)
+    assert not np.allclose(_velocity(twist, np.asarray(rl.point) + np.asarray(X)), 0.0)
+    (translation,) = twist_basis(EXAMPLES["TL"])
+    assert np.allclose(translation[:3], 0.0)
+    tpr = twist_basis(EXAMPLES["TPR"])
+    n = np.asarray(EXAMPLES["TPR"].cv)
+    for row in tpr:
+        assert abs(float(np.dot(row[3:], n))) < 1e-12
+        assert np.linalg.norm(np.cross(row[:3], n)) < 1e-12
+
+
+def test_helix_advances_pitch_per_turn_along_its_axis() -> None:
+    """A HEL twist moves an axis point along the axis by pitch / (2 pi) per radian."""
+    hel = EXAMPLES["HEL"]
+    (twist,) = twist_basis(hel)
+    rate = float(np.linalg.norm(twist[:3]))
+    along = _velocity(twist, np.asarray(hel.point)) / rate
+    assert np.allclose(along, hel.pitch / (2 * math.pi) * np.asarray(hel.cv))
+
+
+@pytest.mark.parametrize("code", ["TPR", "TLR", "TL", "RL", "HEL"])
+def test_basis_ignores_cv_sign_and_point_along_axis(code: str) -> None:
+    """Flipping cv or sliding the point along the axis leaves the same subspace."""
+    c = EXAMPLES[code]
+    cv = tuple(-x for x in c.cv)
+    point = None if c.point is None else tuple(p + 4.0 * a for p, a in zip(c.point, c.cv))
+    moved = Constraint(code, cv, point, c.pitch)
+    assert _same_span(twist_basis(c), twist_basis(moved))
+
+
+def test_no_basis_for_other_or_unresolved() -> None:
+    """OTHER and UNRESOLVED carry no subspace."""
+    with pytest.raises(ConstraintError, match="no twist basis"):
+        twist_basis(Constraint("UNRESOLVED"))
+    with pytest.raises(ConstraintError):
+        twist_basis(Constraint("OTHER", dof=2))
+
+
+@pytest.mark.parametrize("code", [c for c in EXAMPLES if c != "STATIONARY"])
+def test_classification_round_trips(code: str) -> None:
+    """constraint_from_twists(twist_basis(c)) is c again (FIX for no motion)."""
+    c = EXAMPLES[code]
+    assert constraint_from_twists(twist_basis(c)).same_as(c)
+
+
+def test_unnamed_subspaces_are_other_with_their_dof() -> None:
+    """Planar translation without rotation, or a turn about a line plus a crossed translation, are OTHER."""
+    planar = FREE_BASIS[3:5]
+    assert constraint_from_twists(planar) == Constraint("OTHER", dof=2)
+    odd = np.array([[0, 0, 1, 0, 0, 0], [0, 0, 0, 1, 0, 0]], dtype=float)
+    assert constraint_from_twists(odd).dof == 2
+    assert constraint_from_twists(FREE_BASIS[:4]).code == "OTHER"
+
+
+def test_intersect_free_and_empty() -> None:
+    """Nothing to intersect allows everything; FREE is the identity; FIX absorbs."""
+    assert intersect([]).shape == (0 + 6, 6)
+    tpr = twist_basis(EXAMPLES["TPR"])
+    assert _same_span(intersect([tpr, FREE_BASIS]), tpr)
+    assert intersect([tpr, twist_basis(EXAMPLES["FIX"])]).shape == (0, 6)
+
+
+def test_intersect_two_planes_about_a_far_point() -> None:
+    """Two crossed planar contacts leave a translation, wherever the comparison is made."""
+    bases = [twist_basis(Constraint("TPR", Z)), twist_basis(Constraint("TPR", X))]
+    for about in (None, (500.0, -200.0, 40.0)):
+        result = intersect(bases, about=about)
+        assert constraint_from_twists(result).same_as(Constraint("TL", (0, 1, 0)))
+
+
+_unit = st.tuples(*[st.floats(-1, 1, allow_nan=False)] * 3).filter(lambda v: sum(x * x for x in v) > 0.05)
+_point = st.tuples(*[st.integers(-20, 20).map(float)] * 3)
+
+
+@st.composite
+def _constraint(draw: st.DrawFn) -> Constraint:
+    code = draw(st.sampled_from(["TPR", "TLR", "TL", "RL", "HEL", "FREE"]))
+    if code == "FREE":
+        return Constraint("FREE")
+    # vectors from a small set so that parallel, perpendicular and coaxial cases occur
+    cv = draw(st.sampled_from([X, (0.0, 1.0, 0.0), Z, (1.0, 1.0, 0.0), (1.0, 2.0, 2.0)]) | _unit)
+    point = draw(st.sampled_from([(0.0, 0.0, 0.0), (0.0, 0.0, 5.0), (3.0, 0.0, 0.0)]) | _point)
+    if code in ("TPR", "TL"):
+        return Constraint(code, cv)
+    pitch = draw(st.sampled_from([1.5, -2.0])) if code == "HEL" else None
+    return Constraint(code, cv, point, pitch)
+
+
+def _moved(c: Constraint, R: np.ndarray, t: np.ndarray) -> Constraint:
+    cv = None if c.cv is None else tuple((R @ np.asarray(c.cv)).tolist())
+    point = None if c.point is None else tuple((R @ np.asarray(c.point) + t).tolist())
+    return Constraint(c.code, cv, point, c.pitch, c.source, c.dof)
+
+
+@settings(max_examples=60)
+@given(
+    st.lists(_constraint(), min_size=1, max_size=4),
+    st.tuples(*[st.floats(-math.pi, math.pi)] * 3),
+    st.tuples(*[st.floats(-50, 50)] * 3),
+)
+def test_exact_simplify_commutes_with_rigid_motions(constraints: list[Constraint], rpy: tuple, t: tuple) -> None:
+    """Moving every constraint by one rigid motion moves the simplified constraint by it."""
+    R = matrix_from_rpy(np.asarray(rpy))
+    shift = np.asarray(t)
+    before = exact_simplify(constraints)
+    after = exact_simplify([_moved(c, R, shift) for c in constraints])
+    if before.code in ("OTHER",):
+        assert after.code == "OTHER" and after.dof == before.dof
+    else:
+        assert after.same_as(_moved(before, R, shift), _loose())
+
+
+def _loose() -> Tolerance:
+    """Comparison tolerance for results that went through rotations (rounding, not geometry)."""
+    return Tolerance(linear=1e-5, angular=1e-5)
+
+
+@settings(max_examples=60)
+@given(st.lists(_constraint(), min_size=1, max_size=4), st.randoms(use_true_random=False))
+def test_exact_simplify_ignores_order(constraints: list[Constraint], rnd) -> None:
+    """The intersection does not depend on the order of the constraints."""
+    shuffled = list(constraints)
+    rnd.shuffle(shuffled)
+    a, b = exact_simplify(constraints), exact_simplify(shuffled)
+    assert a.same_as(b, _loose()) or (a.code == b.code == "OTHER" and a.dof == b.dof)
+
+
+def test_exact_simplify_named_cases() -> None:
+    """A few cases by hand: offset fits leave TL, STATIONARY wins, nothing is FREE."""
+    offset = [Constraint("TLR", Z, (0, 0, 0)), Constraint("TLR", Z, (10, 0, 0))]
+    assert exact_simplify(offset).same_as(Constraint("TL", Z))
+    coaxial = [Constraint("TLR", Z, (0, 0, 0)), Constraint("TLR", (0, 0, -1), (0, 0, 9))]
+    assert exact_simplify(coaxial).same_as(Constraint("TLR", Z, (0, 0, 0)))
+    assert exact_simplify([Constraint("FREE"), Constraint("STATIONARY"), Constraint("TL", X)]).code == "STATIONARY"
+    assert exact_simplify([]).code == "FREE"
+    assert exact_simplify([Constraint("TL", X), Constraint("RL", X, (0, 0, 0))]).code == "FIX"
+    thread = [Constraint("HEL", Z, (1, 1, 0), 1.5), Constraint("TLR", Z, (1, 1, 7))]
+    assert exact_simplify(thread).same_as(Constraint("HEL", Z, (1, 1, 0), 1.5))
