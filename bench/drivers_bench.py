@@ -26,10 +26,10 @@ import math
 import time
 
 from bench.kb_bench import grid
-from kr.model.assembly_file import Task
-from kr.motion.drivers import run_task
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly_file import Task
+from kr.motion.drivers import run_task
 
 
 def _assembly(n: int) -> tuple[str, int]:

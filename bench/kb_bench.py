@@ -27,8 +27,8 @@ import time
 
 import yaml
 
-from kr.search.cooperative import cooperative_order
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.search.cooperative import cooperative_order
 
 _PIN = ("features: {{H: {{kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 1, depth: 4}}, "
         "S: {{kind: shaft, at: [0, 0, -8], axis: [0, 0, -1], radius: 1, length: 3}}}}")

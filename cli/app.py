@@ -19,8 +19,8 @@ from typing import IO, Any, NoReturn
 
 import click
 
-from frames.errors import FrameError
 import marked_yaml
+from frames.errors import FrameError
 from kr.errors import KRError
 from rules.errors import RuleError
 

@@ -15,8 +15,8 @@ from typing import Any
 
 import click
 
-from kr.kb.knowledge_base import KnowledgeBase
 from kr.dof.simplify import EXACT, compiled_rules
+from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = ["open_kb", "show_value", "number", "echo_json", "FILE_ARGUMENT", "RULES_OPTION", "JSON_OPTION"]
 

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from kr.model.assembly_file import Task, parse_assembly
 from kr.dof.constraints import vector_text
-from kr.motion.drivers import describe_motion, run_task
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly_file import Task, parse_assembly
+from kr.motion.drivers import describe_motion, run_task
 
 __all__ = ["FIG5", "DRAWER", "demo_story"]
 

@@ -7,8 +7,8 @@ import click
 from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.dof.constraints import CODE_MEANINGS, Constraint
-from kr.search.contact_tree import render_tree
 from kr.kb.knowledge_base import DofAnswer, KnowledgeBase
+from kr.search.contact_tree import render_tree
 
 __all__ = ["dof", "groups", "tree", "describe", "explain_answer", "echo_dof", "echo_groups", "DEFAULT_TREE_DEPTH"]
 

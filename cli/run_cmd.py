@@ -9,8 +9,8 @@ import yaml
 
 from cli.app import answered_no, main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
-from kr.model.writer import write_assembly
 from kr.model.assembly_file import Task
+from kr.model.writer import write_assembly
 from kr.motion.drivers import Outcome, describe_motion, run_task
 
 __all__ = ["run", "task_text", "echo_outcome"]

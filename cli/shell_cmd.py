@@ -29,12 +29,12 @@ from cli.common import RULES_OPTION, open_kb, show_value
 from cli.dof_cmds import DEFAULT_TREE_DEPTH, echo_dof, echo_groups
 from cli.kb_cmds import check_frame, echo_frame, echo_frames, find_frames
 from cli.run_cmd import echo_outcome, task_text
-from kr.model.assembly_file import Task, parse_assembly
-from kr.model.writer import dump_assembly, write_assembly
-from kr.search.contact_tree import render_tree
-from kr.motion.drivers import Outcome, run_task
 from kr.errors import LoadError, Problem
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly_file import Task, parse_assembly
+from kr.model.writer import dump_assembly, write_assembly
+from kr.motion.drivers import Outcome, run_task
+from kr.search.contact_tree import render_tree
 
 __all__ = ["shell", "Session", "ShellError", "parse_task", "TASK_PLACE"]
 

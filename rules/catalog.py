@@ -18,9 +18,9 @@ import os
 from importlib import resources
 from pathlib import Path
 
-from rules.errors import RuleError, SourceError, UnknownRuleSetError
 import marked_yaml
 from marked_yaml.reader import load_yaml, read_text
+from rules.errors import RuleError, SourceError, UnknownRuleSetError
 
 __all__ = ["shipped", "shipped_names", "locate", "sets_folder"]
 

@@ -23,6 +23,7 @@ from heapq import heappop, heappush
 from itertools import chain
 from typing import Any
 
+from marked_yaml.reader import Mark
 from rules.agenda import Agenda, SalienceRecency, Strategy
 from rules.errors import EvaluationError, FiringCapError, RuleError
 from rules.functions import FunctionRegistry
@@ -30,7 +31,6 @@ from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
 from rules.program import Check, CompiledRule, Program, Step, compile_rule_set
 from rules.trace import Firing
-from marked_yaml.reader import Mark
 
 __all__ = ["Engine", "DEFAULT_MAX_FIRINGS"]
 

@@ -26,14 +26,26 @@ import re
 from pathlib import Path
 from typing import Any
 
+import marked_yaml
+from marked_yaml.reader import Mark, MarkedDict, MarkedList, load_yaml, mark_of
 from rules import expressions as ex
 from rules.catalog import locate
 from rules.errors import ExpressionError, RuleError, RuleSetError, SourceError
 from rules.functions import FunctionRegistry, generic_functions
-from rules.model import FIELD_TYPES, Action, Assert, Condition, Modify, Pattern, Retract, Rule, RuleSet, Term, Test
-from rules.model import is_of_type
-import marked_yaml
-from marked_yaml.reader import Mark, MarkedDict, MarkedList, load_yaml, mark_of
+from rules.model import (
+    FIELD_TYPES,
+    Action,
+    Assert,
+    Condition,
+    Modify,
+    Pattern,
+    Retract,
+    Rule,
+    RuleSet,
+    Term,
+    Test,
+    is_of_type,
+)
 
 __all__ = ["load_rule_set", "load_rule_set_text"]
 

@@ -19,8 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Union
 
-from rules.expressions import Binary, Node, Unary, render
 from marked_yaml.reader import Mark
+from rules.expressions import Binary, Node, Unary, render
 
 __all__ = [
     "Term",

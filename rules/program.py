@@ -17,11 +17,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from marked_yaml.reader import Mark
 from rules import expressions as ex
 from rules.functions import FunctionRegistry
 from rules.memory import key_function
 from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Term, Test
-from marked_yaml.reader import Mark
 
 __all__ = ["Program", "CompiledRule", "Step", "CompiledAction", "AnchorTable", "compile_rule_set"]
 

@@ -27,10 +27,10 @@ from typing import Any
 import numpy as np
 
 from kr.dof.constraints import CODES, Constraint
-from kr.errors import ConstraintError
 from kr.dof.rule_functions import rule_functions
-from kr.geometry.tolerance import DEFAULT, Tolerance, is_coaxial, is_parallel, is_perpendicular
 from kr.dof.twists import exact_simplify
+from kr.errors import ConstraintError
+from kr.geometry.tolerance import DEFAULT, Tolerance, is_coaxial, is_parallel, is_perpendicular
 from rules import Engine, Fact, Firing, Program, RuleSet, RuleSetError, compile_rule_set, load_rule_set
 
 __all__ = [

@@ -16,14 +16,14 @@ extent and a key's width are measured (paper section 2; the format spec).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
-from functools import lru_cache
+from functools import cache
 from typing import Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.geometry.transforms import concat, transform_from, unit_direction
 from kr.geometry.tolerance import DEFAULT, Tolerance, cross3, is_parallel, is_perpendicular
+from kr.geometry.transforms import concat, transform_from, unit_direction
 
 __all__ = [
     "FEATURE_KINDS",
@@ -149,7 +149,7 @@ def feature_frame(
     return transform_from(np.column_stack((x, y, z)), at)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _builtin_frame(axis: tuple[float, float, float], xdir: tuple[float, float, float]) -> np.ndarray:
     # The built-in features' directions are the same on every object of a shape: build
     # each frame's rotation once (a file of 10,000 blocks has 60,000 built-in faces).

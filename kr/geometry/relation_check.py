@@ -23,7 +23,15 @@ from __future__ import annotations
 import numpy as np
 
 from kr.geometry.features import PlacedFeature
-from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between, distance_point_to_line, is_opposite, is_parallel, is_perpendicular
+from kr.geometry.tolerance import (
+    DEFAULT,
+    Tolerance,
+    angle_between,
+    distance_point_to_line,
+    is_opposite,
+    is_parallel,
+    is_perpendicular,
+)
 
 __all__ = [
     "check_against",

@@ -20,9 +20,8 @@ the policy (say, relative instead of absolute lengths) happens here and nowhere 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike

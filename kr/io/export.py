@@ -42,14 +42,14 @@ import numpy as np
 
 from frames import AKO, Network, to_json
 from kr.dof.constraints import AXIS_CODES, Constraint
-from kr.kb.domain import rules_of, tolerance_of, world_constraints
-from kr.errors import ExportError
-from kr.geometry.features import PlacedFeature, place
-from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
-from kr.kb.knowledge_base import KnowledgeBase
-from kr.geometry.relation_check import face_separation, insertion_depth
 from kr.dof.simplify import simplify
 from kr.dof.twists import exact_simplify
+from kr.errors import ExportError
+from kr.geometry.features import PlacedFeature, place
+from kr.geometry.relation_check import face_separation, insertion_depth
+from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
+from kr.kb.domain import rules_of, tolerance_of, world_constraints
+from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = [
     "FORMATS",

@@ -36,8 +36,8 @@ import numpy as np
 
 from frames import ALL, DemonCall, DemonRegistry, Network
 from kr.dof.constraints import AXIS_CODES, NAMED_DOF, Constraint
-from kr.geometry.features import block_features, cylinder_features
 from kr.dof.simplify import Simplification, simplify
+from kr.geometry.features import block_features, cylinder_features
 from kr.geometry.tolerance import Tolerance
 
 __all__ = [

@@ -24,11 +24,13 @@ import networkx as nx
 import numpy as np
 
 from frames import Network
-from kr.model.assembly_file import AssemblyModel, ObjectModel, Relation, Task, load_assembly, parse_assembly
-from kr.geometry.collision import solid_from_object
 from kr.dof.constraints import Constraint
-from kr.search.contact_tree import TreeNode, contact_tree
-from kr.search.cooperative import cooperative_order
+from kr.dof.simplify import Simplification
+from kr.errors import RelationError, UnknownBodyError, UnknownRelationError
+from kr.geometry.collision import solid_from_object
+from kr.geometry.features import Feature, PlacedFeature, place
+from kr.geometry.relation_check import check_relation
+from kr.geometry.transforms import invert_transform
 from kr.kb.domain import (
     RELATION_FRAMES,
     SETTINGS,
@@ -45,11 +47,9 @@ from kr.kb.domain import (
     tolerance_of,
     world_constraints,
 )
-from kr.errors import RelationError, UnknownBodyError, UnknownRelationError
-from kr.geometry.features import Feature, PlacedFeature, place
-from kr.geometry.transforms import invert_transform
-from kr.geometry.relation_check import check_relation
-from kr.dof.simplify import Simplification
+from kr.model.assembly_file import AssemblyModel, ObjectModel, Relation, Task, load_assembly, parse_assembly
+from kr.search.contact_tree import TreeNode, contact_tree
+from kr.search.cooperative import cooperative_order
 
 __all__ = ["KnowledgeBase", "DofAnswer"]
 

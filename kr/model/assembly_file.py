@@ -34,9 +34,14 @@ import numpy as np
 
 from kr.errors import LoadError, Problem, UnknownNameError
 from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
-from kr.geometry.transforms import check_transform, transform_from_axis_angle_point, transform_from_xyz_rpy, unit_direction
 from kr.geometry.relation_check import check_relation
 from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.transforms import (
+    check_transform,
+    transform_from_axis_angle_point,
+    transform_from_xyz_rpy,
+    unit_direction,
+)
 from marked_yaml import SourceError
 from marked_yaml.reader import Mark, MarkedDict, load_yaml, mark_of
 

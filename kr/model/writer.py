@@ -20,15 +20,15 @@ from typing import Any
 import numpy as np
 import yaml
 
-from kr.model.assembly_file import AssemblyModel, ObjectModel, Relation, Task, matrix_from_written
 from kr.geometry.features import Feature, feature_frame
+from kr.geometry.tolerance import DEFAULT
 from kr.geometry.transforms import (
     axis_angle_point_from_transform,
     rpy_from_matrix,
     transform_from_axis_angle_point,
     transform_from_xyz_rpy,
 )
-from kr.geometry.tolerance import DEFAULT
+from kr.model.assembly_file import AssemblyModel, ObjectModel, Relation, Task, matrix_from_written
 
 __all__ = ["dump_assembly", "write_assembly", "pose_to_yaml"]
 

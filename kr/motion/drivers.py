@@ -37,16 +37,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kr.model.assembly_file import Relation, Task
-from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.dof.constraints import NAMED_DOF, Constraint, vector_text
-from kr.kb.domain import group_members, relation_kind, world_constraints
+from kr.dof.twists import intersect, twist_basis
 from kr.errors import RefusedError
+from kr.geometry.collision import Solid, penetrations, solid_from_object
+from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
+from kr.kb.domain import group_members, relation_kind, world_constraints
+from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly_file import Relation, Task
 from kr.motion.establish import against_motion, insert_motion, is_progress, motion_measure
 from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform
-from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
-from kr.kb.knowledge_base import KnowledgeBase
-from kr.dof.twists import intersect, twist_basis
 
 __all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS",
            "SWEEP_SAMPLES", "MAX_SWEEP_SAMPLES"]

@@ -39,10 +39,10 @@ from numpy.typing import ArrayLike
 
 from kr.errors import KRError, RefusedError
 from kr.geometry.features import PlacedFeature
-from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
 from kr.geometry.overlap import overlap_shift
 from kr.geometry.relation_check import check_fit, insertion_depth
 from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
+from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
 
 __all__ = [
     "RefusedError",

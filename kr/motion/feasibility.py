@@ -52,9 +52,14 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.dof.constraints import Constraint
-from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform, transform_from, transform_from_axis_angle_point
-from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.dof.twists import twist_basis
+from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.transforms import (
+    axis_angle_point_from_transform,
+    invert_transform,
+    transform_from,
+    transform_from_axis_angle_point,
+)
 
 __all__ = [
     "twist_from_transform",

@@ -9,8 +9,8 @@ import yaml
 from click.testing import CliRunner
 
 from cli.main import main
-from kr.model.assembly_file import load_assembly
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly_file import load_assembly
 
 TASKS = """\
 assembly: tasks

@@ -13,8 +13,8 @@ import cli.shell_cmd  # noqa: F401  (adds the command to the group)
 from cli.app import main
 from cli.shell_cmd import TASK_PLACE, Session, ShellError, parse_task
 from kr.errors import LoadError
-from kr.motion.drivers import run_task
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.motion.drivers import run_task
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 FIG05 = str(EXAMPLES / "fig05.yaml")

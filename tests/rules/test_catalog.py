@@ -69,8 +69,8 @@ def test_every_shipped_set_loads_and_round_trips():
     """Each shipped set loads (its functions stood in for by stubs) and its data loads back equal."""
     import yaml
 
-    from rules import generic_functions, load_rule_set, load_rule_set_text
     from marked_yaml.reader import load_yaml
+    from rules import generic_functions, load_rule_set, load_rule_set_text
 
     registry = generic_functions()
     for name in shipped_names():  # a set's base may be another shipped set: stub them all

@@ -9,11 +9,7 @@ from hypothesis import strategies as st
 from rules.errors import ExpressionError
 from rules.expressions import (
     MAX_NESTING,
-    Binary,
-    Call,
-    Index,
     Literal,
-    Unary,
     Var,
     Vector,
     check,

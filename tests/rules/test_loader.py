@@ -9,11 +9,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from rules import model
 from rules.errors import RuleSetError, SourceError, UnknownRuleSetError
 from rules.functions import FunctionRegistry, generic_functions
 from rules.loader import load_rule_set, load_rule_set_text
 from rules.model import Assert, Modify, Pattern, Retract
-from rules import model
 
 
 def functions() -> FunctionRegistry:

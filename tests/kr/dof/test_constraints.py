@@ -9,8 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.dof.constraints import CODE_MEANINGS, CODES, NAMED_DOF, Constraint
-from kr.errors import ConstraintError
-from kr.errors import KRError
+from kr.errors import ConstraintError, KRError
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
 

@@ -9,7 +9,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.dof.constraints import Constraint
-from kr.errors import ConstraintError
 from kr.dof.simplify import (
     RELATIONS,
     check_rules,
@@ -18,8 +17,9 @@ from kr.dof.simplify import (
     generate_cases,
     simplify,
 )
-from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.dof.twists import exact_simplify
+from kr.errors import ConstraintError
+from kr.geometry.tolerance import DEFAULT, Tolerance
 from rules import RuleError, RuleSetError, UnknownRuleSetError
 
 X, Y, Z = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)

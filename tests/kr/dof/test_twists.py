@@ -10,10 +10,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.dof.constraints import Constraint
-from kr.errors import ConstraintError
-from kr.geometry.transforms import matrix_from_rpy
-from kr.geometry.tolerance import Tolerance
 from kr.dof.twists import FREE_BASIS, constraint_from_twists, exact_simplify, intersect, twist_basis
+from kr.errors import ConstraintError
+from kr.geometry.tolerance import Tolerance
+from kr.geometry.transforms import matrix_from_rpy
 
 Z = (0.0, 0.0, 1.0)
 X = (1.0, 0.0, 0.0)

@@ -9,7 +9,6 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from kr.model.assembly_file import parse_assembly
 from kr.geometry.collision import (
     Solid,
     SolidError,
@@ -19,8 +18,9 @@ from kr.geometry.collision import (
     solid_from_object,
     solids_from_model,
 )
-from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.geometry.tolerance import DEFAULT
+from kr.geometry.transforms import transform_from_xyz_rpy
+from kr.model.assembly_file import parse_assembly
 
 S2 = np.sqrt(2.0)
 

@@ -8,7 +8,6 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame, place
-from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.geometry.relation_check import (
     UNCOMPUTABLE,
     check_against,
@@ -20,6 +19,7 @@ from kr.geometry.relation_check import (
     insertion_depth,
 )
 from kr.geometry.tolerance import Tolerance
+from kr.geometry.transforms import transform_from_xyz_rpy
 
 
 def pose(xyz=(0, 0, 0), rpy_deg=(0, 0, 0)):

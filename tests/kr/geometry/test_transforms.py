@@ -7,6 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import (
     IDENTITY,
     Screw,
@@ -18,14 +19,13 @@ from kr.geometry.transforms import (
     matrix_from_axis_angle,
     matrix_from_rpy,
     rpy_from_matrix,
+    transform_directions,
     transform_from,
     transform_from_axis_angle_point,
     transform_from_xyz_rpy,
-    transform_directions,
     transform_points,
     unit_direction,
 )
-from kr.geometry.tolerance import Tolerance
 
 EPS = np.finfo(np.float64).eps
 

@@ -17,8 +17,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from frames import from_json, to_data
-from kr.model.assembly_file import parse_assembly
-from kr.kb.domain import domain_registry
+from kr.geometry.features import place
+from kr.geometry.relation_check import check_relation, insertion_depth
+from kr.geometry.transforms import matrix_from_axis_angle, transform_from_xyz_rpy
 from kr.io.export import (
     ExportError,
     dot_text,
@@ -29,10 +30,9 @@ from kr.io.export import (
     network_graph,
     urdf_text,
 )
-from kr.geometry.features import place
-from kr.geometry.transforms import matrix_from_axis_angle, transform_from_xyz_rpy
+from kr.kb.domain import domain_registry
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.geometry.relation_check import check_relation, insertion_depth
+from kr.model.assembly_file import parse_assembly
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 ALL_EXAMPLES = sorted(p.name for p in EXAMPLES.glob("*.yaml"))

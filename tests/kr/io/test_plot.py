@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from kr.errors import BoundError, ExportError
-from kr.kb.knowledge_base import KnowledgeBase
 from kr.io.plot import (
     RELATION_COLOURS,
     VIEWS,
@@ -25,6 +24,7 @@ from kr.io.plot import (
     to_png,
     to_svg,
 )
+from kr.kb.knowledge_base import KnowledgeBase
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 SVG = "{http://www.w3.org/2000/svg}"

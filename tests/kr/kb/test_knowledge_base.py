@@ -7,12 +7,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.errors import RelationError, UnknownBodyError
+from kr.geometry.transforms import transform_from_xyz_rpy
+from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly_file import Relation, parse_assembly
 from kr.model.writer import dump_assembly
-from kr.geometry.transforms import transform_from_xyz_rpy
-from kr.errors import UnknownBodyError
-from kr.errors import RelationError
-from kr.kb.knowledge_base import KnowledgeBase
 
 FIG5 = """\
 assembly: fig5

@@ -11,6 +11,9 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.errors import KRError, LoadError, Problem
+from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.model.assembly_file import (
     AssemblyModel,
     UnknownNameError,
@@ -19,9 +22,6 @@ from kr.model.assembly_file import (
     parse_assembly,
 )
 from kr.model.writer import dump_assembly
-from kr.errors import KRError, LoadError, Problem
-from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
-from kr.geometry.tolerance import DEFAULT, Tolerance
 
 HEAD = "assembly: t\nobjects:\n"
 AB = ("  A: {shape: block, size: [10, 10, 10]}\n"

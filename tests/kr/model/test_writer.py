@@ -3,20 +3,21 @@
 from __future__ import annotations
 
 import dataclasses
+
 import numpy as np
 import pytest
 import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.model.assembly_file import AssemblyModel, Task, parse_assembly
-from kr.model.writer import dump_assembly, pose_to_yaml, write_assembly
 from kr.geometry.transforms import (
     matrix_from_axis_angle,
     transform_from,
     transform_from_axis_angle_point,
     transform_from_xyz_rpy,
 )
+from kr.model.assembly_file import AssemblyModel, Task, parse_assembly
+from kr.model.writer import dump_assembly, pose_to_yaml, write_assembly
 from tests.kr.model.test_assembly_file import TOUR
 
 

@@ -8,10 +8,10 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.model.assembly_file import Task, load_assembly, parse_assembly
-from kr.motion.drivers import run_task
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly_file import Task, load_assembly, parse_assembly
+from kr.motion.drivers import run_task
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 

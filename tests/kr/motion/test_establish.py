@@ -7,7 +7,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.errors import KRError
+from kr.errors import KRError, NoOverlapError
+from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
+from kr.geometry.overlap import overlap_shift
+from kr.geometry.relation_check import check_against, check_fit, face_separation, insertion_depth
+from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
+from kr.geometry.transforms import axis_angle_from_matrix, transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.motion.establish import (
     RefusedError,
     against_motion,
@@ -18,12 +23,6 @@ from kr.motion.establish import (
     motion_measure,
     relation_motion,
 )
-from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame, place
-from kr.geometry.transforms import axis_angle_from_matrix, transform_from_axis_angle_point, transform_from_xyz_rpy
-from kr.errors import NoOverlapError
-from kr.geometry.overlap import overlap_shift
-from kr.geometry.relation_check import check_against, check_fit, face_separation, insertion_depth
-from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
 
 TOL = DEFAULT
 B1 = block_features("B1", [40, 40, 10])

@@ -10,14 +10,19 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from kr.dof.constraints import Constraint
+from kr.dof.twists import exact_simplify, twist_basis
 from kr.errors import ConstraintError
-from kr.motion.establish import against_motion, insert_motion, loop_error
-from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform, twist_residual
 from kr.geometry.features import Feature, block_features, feature_frame, place
-from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.geometry.relation_check import check_fit
 from kr.geometry.tolerance import DEFAULT
-from kr.dof.twists import exact_simplify, twist_basis
+from kr.geometry.transforms import (
+    axis_angle_from_matrix,
+    transform_from,
+    transform_from_axis_angle_point,
+    transform_from_xyz_rpy,
+)
+from kr.motion.establish import against_motion, insert_motion, loop_error
+from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform, twist_residual
 
 Z = (0.0, 0.0, 1.0)
 X = (1.0, 0.0, 0.0)
