@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from kr.dof.constraints import vector_text
+from kr.geometry.formatting import vector_text
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly_file import Task, parse_assembly

@@ -21,11 +21,11 @@ one (the paper's nine rules have nothing for TL or RL).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from kr.errors import ConstraintError
+from kr.geometry.formatting import vector_text
 from kr.geometry.tolerance import DEFAULT, Tolerance, is_parallel, is_point_on_line
 
 __all__ = [
@@ -37,7 +37,6 @@ __all__ = [
     "Constraint",
     "ConstraintError",
     "Vec3",
-    "vector_text",
 ]
 
 Vec3 = tuple[float, float, float]
@@ -66,11 +65,6 @@ VECTOR_CODES = frozenset({"TPR", "TLR", "TL", "RL", "HEL"})
 #: Codes whose axis position matters, so that need a point on the axis.
 AXIS_CODES = frozenset({"TLR", "RL", "HEL"})
 
-
-
-def vector_text(v: Sequence[float]) -> str:
-    """A vector for reading: ``(0, 1, 0)``; rounded to 9 places, so noise like 6e-21 prints as 0."""
-    return "(" + ", ".join(f"{round(float(x), 9) + 0.0:.6g}" for x in v) + ")"
 
 
 def _vector(value: Any, what: str, code: str) -> Vec3:

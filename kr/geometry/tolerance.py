@@ -13,6 +13,9 @@ Glossary: ``u``, ``v`` direction vectors (any length, not zero); ``p`` a point;
   (outward normals of faces in contact, a shaft pointing into a hole).
 - :func:`is_point_on_line`, :func:`is_coaxial` -- axis positions, which the paper
   ignores and we do not.
+- :data:`ROUNDING` -- the relative size below which a computed number is floating-point
+  rounding noise (a rank cut, a zero test on a computed length); the numeric thresholds
+  that are not the user's tolerance live here too, so that there is one place to look.
 
 Every geometric comparison in ``kr`` goes through these functions, so that changing
 the policy (say, relative instead of absolute lengths) happens here and nowhere else.
@@ -40,6 +43,7 @@ __all__ = [
     "distance_point_to_line",
     "angle_between",
     "cross3",
+    "ROUNDING",
 ]
 
 
@@ -62,6 +66,11 @@ class Tolerance:
 
 
 DEFAULT = Tolerance()
+
+#: Relative size below which a computed number is rounding noise, not a quantity:
+#: about 4500 ulps of 1.0, far below any tolerance a file may set (those are checked
+#: positive, and are in practice 1e-9 or more) and far above double rounding.
+ROUNDING = 1.0e-12
 
 
 def _vec(v: ArrayLike) -> np.ndarray:

@@ -37,10 +37,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kr.dof.constraints import NAMED_DOF, Constraint, vector_text
+from kr.dof.constraints import NAMED_DOF, Constraint
 from kr.dof.twists import intersect, twist_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
+from kr.geometry.formatting import vector_text
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
 from kr.kb.domain import group_members, relation_kind, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
