@@ -532,8 +532,14 @@ class KnowledgeBase:
         world = {name: np.array(net.get1(name, "pose"), dtype=np.float64) for name in model.objects}
         objects = {}
         for name, obj in model.objects.items():
-            parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
-            objects[name] = replace(obj, body2parent=invert_transform(parent2world) @ world[name],
+            body2parent = obj.body2parent
+            if not (np.array_equal(world[name], model.body2world[name])
+                    and (obj.parent is None or np.array_equal(world[obj.parent], model.body2world[obj.parent]))):
+                # Recomputed only for what moved: the product carries rounding noise, and a
+                # pose the file wrote must come back as written.
+                parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
+                body2parent = invert_transform(parent2world) @ world[name]
+            objects[name] = replace(obj, body2parent=body2parent,
                                     stationary=bool(net.get1(name, "stationary")),
                                     rigid=bool(net.get1(name, "rigid")) if obj.is_assembly else obj.rigid)
         relations = tuple(self._relation_model(rel) for rel in self.relations())

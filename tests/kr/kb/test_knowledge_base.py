@@ -205,6 +205,26 @@ class TestSave:
         assert again.relations() == kb.relations()
         assert again.dof("B2").result.code == "FIX"
 
+    def test_a_part_that_did_not_move_keeps_its_written_pose(self):
+        """Saving recomputes only the poses of what moved: a nested part's pose comes back as written."""
+        text = """\
+assembly: nested
+objects:
+  TABLE: {shape: block, size: [100, 100, 10], stationary: true}
+  CART:
+    shape: assembly
+    pose: {xyz: [3.3, -7.1, 12.9], rpy: [10, 20, 30]}
+    parts:
+      WHEEL: {shape: cylinder, radius: 2.2, length: 1.7, pose: {xyz: [1.1, 0.3, 0.7], rpy: [17, 0, 41]}}
+  LOOSE: {shape: block, size: [1, 1, 1], pose: {xyz: [60, 60, 60]}}
+"""
+        kb = kb_of(text)
+        with kb.net.transaction():
+            kb.net.set("LOOSE", "pose", [((1.0, 0.0, 0.0, 61.0), (0.0, 1.0, 0.0, 60.0), (0.0, 0.0, 1.0, 60.0), (0.0, 0.0, 0.0, 1.0))])
+        written = dump_assembly(kb.to_model())
+        assert "{xyz: [1.1, 0.3, 0.7], rpy: [17, 0, 41]}" in written
+        assert "{xyz: [3.3, -7.1, 12.9], rpy: [10, 20, 30]}" in written
+
     def test_contact_graph(self):
         graph = kb_of(PEG).contact_graph()
         kinds = sorted(d["kind"] for _, _, d in graph.edges(data=True))
