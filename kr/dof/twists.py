@@ -3,8 +3,9 @@
 Glossary: a *twist* is a 6-vector ``(w, v)``: the angular velocity ``w`` and the
 velocity ``v`` of the body point at the world origin, so a turn about the axis through
 ``p`` along ``a`` plus a translation ``t`` is ``(a, p x a + t)``; a *basis* is a
-``(k, 6)`` array of orthonormal rows spanning the twists a constraint allows; ``tol`` a
-:class:`~kr.geometry.tolerance.Tolerance`.
+``(k, 6)`` array of orthonormal rows spanning the twists a constraint allows; *local*
+twists are taken at a reference point ``about`` instead of the origin, with ``v`` in
+units of ``length``; ``tol`` a :class:`~kr.geometry.tolerance.Tolerance`.
 
 - :func:`twist_basis` -- the motions one constraint allows (FREE 6, TPR 3, TLR 2, TL,
   RL and HEL 1, FIX and STATIONARY 0).
@@ -12,14 +13,23 @@ velocity ``v`` of the body point at the world origin, so a turn about the axis t
 - :func:`constraint_from_twists` -- name a subspace by its code (``OTHER`` with ``dof``
   when no code names it).
 - :func:`exact_simplify` -- the simplified constraint of a body, as the rule sets should
-  find it (STATIONARY wins over everything; no motion left is FIX).
+  find it (STATIONARY wins over everything; no motion left is FIX);
+  :func:`exact_basis` -- the same intersection as a world basis.
+- :func:`local_twists`, :func:`world_twists` -- a subspace moved to a reference point and
+  back, keeping its dimension (for :mod:`kr.motion.feasibility` too).
 
 How tolerances enter: a subspace is decided by singular values, which mix angular and
 linear parts. Lengths are measured in units of ``tol.linear / tol.angular`` (so one
-threshold, ``tol.angular``, stands for both tolerances) and :func:`exact_simplify` moves
-the origin to the centroid of the axis points first (far from the origin a twist's
-``v`` dwarfs its ``w`` and an offset of an axis would look smaller than it is). The
-result is then exact up to the tolerances, and up to a factor of the spread of the axes
+threshold, ``tol.angular``, stands for both tolerances), and every decision is made in
+twists taken at a reference point near the axes concerned: :func:`exact_simplify` uses
+the centroid of the axis points and builds each constraint's basis there directly.
+Moving a world basis to such a point is exact in its span but skews the rows (by up to
+``(|about| / length) ** 2``), so a rank cut after the move would drop a direction far
+from the origin (a plane contact's rotation at x = 3000, say); the move keeps the
+dimension instead. Because the reference point moves with the constraints and a rigid
+motion acts on local twists as a rotation, which keeps singular values, every decision
+is the same for an assembly and for the assembly moved anywhere. The result is exact up
+to the tolerances, and up to a factor of the spread of the axes about their centroid
 for offsets near ``tol.linear``.
 """
 
@@ -33,16 +43,25 @@ from numpy.typing import ArrayLike
 
 from kr.dof.constraints import AXIS_CODES, Constraint
 from kr.errors import ConstraintError
-from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 
-__all__ = ["twist_basis", "intersect", "constraint_from_twists", "exact_simplify", "FREE_BASIS"]
+__all__ = [
+    "twist_basis",
+    "intersect",
+    "constraint_from_twists",
+    "exact_simplify",
+    "exact_basis",
+    "local_twists",
+    "world_twists",
+    "FREE_BASIS",
+]
 
 #: The basis of every motion (FREE), read-only.
 FREE_BASIS = np.eye(6)
 FREE_BASIS.setflags(write=False)
 
-_EMPTY = np.zeros((0, 6))
-_EMPTY.setflags(write=False)
+_ORIGIN = np.zeros(3)
+_ORIGIN.setflags(write=False)
 
 
 def _orthonormal(rows: np.ndarray, threshold: float) -> np.ndarray:
@@ -53,6 +72,14 @@ def _orthonormal(rows: np.ndarray, threshold: float) -> np.ndarray:
     return vt[s > threshold * max(1.0, s[0])]
 
 
+def _spanning(rows: np.ndarray, rank: int) -> np.ndarray:
+    """``rank`` orthonormal rows spanning ``rows``, whose rank is known (no cut to decide)."""
+    if rank == 0:
+        return np.zeros((0, 6))
+    _, _, vt = np.linalg.svd(rows, full_matrices=False)
+    return np.array(vt[:rank], dtype=np.float64)
+
+
 def _plane(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Two unit vectors spanning the plane normal to the unit vector ``n``."""
     helper = np.eye(3)[int(np.argmin(np.abs(n)))]
@@ -61,8 +88,12 @@ def _plane(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return e1, np.cross(n, e1)
 
 
-def _rows(c: Constraint) -> np.ndarray:
-    """Twists spanning what ``c`` allows (not yet orthonormal), world units."""
+def _rows(c: Constraint, about: np.ndarray, length: float) -> np.ndarray:
+    """Mutually orthogonal twists spanning what ``c`` allows, taken at ``about``, ``v`` in units of ``length``.
+
+    Built at ``about`` rather than moved there, so that no skew enters: the rows are
+    orthogonal by construction (an axis's moment is normal to its direction).
+    """
     code = c.code
     if code == "FREE":
         return FREE_BASIS.copy()
@@ -78,13 +109,20 @@ def _rows(c: Constraint) -> np.ndarray:
     if code == "TL":
         return np.array([np.r_[zero, a]])
     if code in AXIS_CODES:
-        moment = np.cross(np.asarray(c.point, dtype=np.float64), a)
+        moment = np.cross(np.asarray(c.point, dtype=np.float64) - about, a) / length
         if code == "TLR":
             return np.array([np.r_[zero, a], np.r_[a, moment]])
         if code == "RL":
             return np.array([np.r_[a, moment]])
-        return np.array([np.r_[a, moment + (c.pitch or 0.0) / (2.0 * math.pi) * a]])
+        lead = (c.pitch or 0.0) / (2.0 * math.pi) / length
+        return np.array([np.r_[a, moment + lead * a]])
     raise ConstraintError(f"constraint {code}: has no twist basis")
+
+
+def _unit_rows(rows: np.ndarray) -> np.ndarray:
+    if rows.shape[0] == 0:
+        return rows
+    return np.asarray(rows / np.linalg.norm(rows, axis=1, keepdims=True), dtype=np.float64)
 
 
 def twist_basis(c: Constraint, tol: Tolerance = DEFAULT) -> np.ndarray:
@@ -94,6 +132,8 @@ def twist_basis(c: Constraint, tol: Tolerance = DEFAULT) -> np.ndarray:
     ----------
     c : Constraint
         Any code but OTHER and UNRESOLVED.
+    tol : Tolerance
+        Taken for a uniform signature: one constraint's basis needs no rank decision.
 
     Returns
     -------
@@ -110,10 +150,7 @@ def twist_basis(c: Constraint, tol: Tolerance = DEFAULT) -> np.ndarray:
     >>> twist_basis(Constraint("TL", (0, 0, 2))).tolist()
     [[0.0, 0.0, 0.0, 0.0, 0.0, 1.0]]
     """
-    rows = _rows(c)
-    if c.code in ("TL", "RL", "HEL", "FREE") or rows.shape[0] == 0:
-        return rows / np.linalg.norm(rows, axis=1, keepdims=True) if rows.shape[0] else rows
-    return _orthonormal(rows, tol.angular)
+    return _unit_rows(_rows(c, _ORIGIN, 1.0))
 
 
 def _scale(tol: Tolerance) -> float:
@@ -121,26 +158,58 @@ def _scale(tol: Tolerance) -> float:
     return tol.linear / tol.angular
 
 
-def _shift(basis: np.ndarray, about: np.ndarray, length: float) -> np.ndarray:
-    """The twists expressed at the point ``about`` with lengths in units of ``length``."""
-    w = basis[:, :3]
-    v = basis[:, 3:] + np.cross(w, about)
-    return np.hstack([w, v / length])
+def _point(about: ArrayLike | None) -> np.ndarray:
+    return _ORIGIN if about is None else np.asarray(about, dtype=np.float64).reshape(3)
 
 
-def _unshift(basis: np.ndarray, about: np.ndarray, length: float) -> np.ndarray:
-    w = basis[:, :3]
-    v = basis[:, 3:] * length - np.cross(w, about)
-    return np.hstack([w, v])
+def local_twists(basis: ArrayLike, about: ArrayLike, length: float = 1.0) -> np.ndarray:
+    """The span of world twists ``basis`` as orthonormal rows taken at ``about``, ``v`` in units of ``length``.
+
+    The rows given are taken to be independent (as :func:`twist_basis` and
+    :func:`intersect` give them; dependent rows are dropped up to
+    :data:`~kr.geometry.tolerance.ROUNDING`); the move keeps their number, since it only
+    skews them.
+
+    Parameters
+    ----------
+    basis : array, shape (k, 6)
+        World twists.
+    about : 3 numbers
+        The reference point.
+    length : float
+        The length unit of the local ``v``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(k, 6)``.
+    """
+    rows = np.asarray(basis, dtype=np.float64).reshape(-1, 6)
+    if rows.shape[0] == 0:
+        return np.zeros((0, 6))
+    rank = _orthonormal(rows, ROUNDING).shape[0]
+    w = rows[:, :3]
+    moved = np.hstack([w, (rows[:, 3:] + np.cross(w, _point(about))) / length])
+    return _spanning(moved, rank)
+
+
+def world_twists(local: ArrayLike, about: ArrayLike, length: float = 1.0) -> np.ndarray:
+    """The inverse of :func:`local_twists`: orthonormal world rows spanning local twists."""
+    rows = np.asarray(local, dtype=np.float64).reshape(-1, 6)
+    if rows.shape[0] == 0:
+        return np.zeros((0, 6))
+    rank = _orthonormal(rows, ROUNDING).shape[0]
+    w = rows[:, :3]
+    moved = np.hstack([w, rows[:, 3:] * length - np.cross(w, _point(about))])
+    return _spanning(moved, rank)
 
 
 def _intersect_local(bases: Sequence[np.ndarray], threshold: float) -> np.ndarray:
-    """Twists allowed by every basis: the null space of the stacked complement projectors."""
-    current = FREE_BASIS
-    for basis in bases:
+    """Twists allowed by every orthonormal basis: the null space of the stacked complement projectors."""
+    current: np.ndarray = FREE_BASIS
+    for q in bases:
         if current.shape[0] == 0:
             break
-        q = _orthonormal(basis, threshold)
         complement = np.eye(6) - q.T @ q
         # only twists in `current` can survive: search its span
         m = complement @ current.T
@@ -157,23 +226,22 @@ def intersect(bases: Sequence[np.ndarray], tol: Tolerance = DEFAULT, *, about: A
     Parameters
     ----------
     bases : sequence of numpy.ndarray
-        Each of shape ``(k_i, 6)``, world units; an empty sequence allows everything.
+        Each of shape ``(k_i, 6)``, world units, independent rows; an empty sequence
+        allows everything.
     about : 3 numbers, optional
         The point about which the subspaces are compared (default the world origin);
-        a point near the axes concerned makes the decision sharper.
+        a point near the axes concerned makes the decision sharper (see the module, and
+        :func:`exact_basis`, which picks it).
 
     Returns
     -------
     numpy.ndarray
         Shape ``(m, 6)``, world units.
     """
-    centre = np.zeros(3) if about is None else np.asarray(about, dtype=np.float64).reshape(3)
+    centre = _point(about)
     length = _scale(tol)
-    local = [_shift(np.asarray(b, dtype=np.float64).reshape(-1, 6), centre, length) for b in bases]
-    result = _intersect_local(local, tol.angular)
-    if result.shape[0] == 0:
-        return np.zeros((0, 6))
-    return _orthonormal(_unshift(result, centre, length), tol.angular)
+    local = [local_twists(b, centre, length) for b in bases]
+    return world_twists(_intersect_local(local, tol.angular), centre, length)
 
 
 def _classify(local: np.ndarray, threshold: float) -> tuple[str, np.ndarray | None, np.ndarray | None, float | None]:
@@ -217,6 +285,24 @@ def _classify(local: np.ndarray, threshold: float) -> tuple[str, np.ndarray | No
     return "OTHER", None, None, None
 
 
+def _vec3(x: np.ndarray) -> tuple[float, float, float]:
+    return (float(x[0]), float(x[1]), float(x[2]))
+
+
+def _named(local: np.ndarray, centre: np.ndarray, tol: Tolerance, source: str | None = None) -> Constraint:
+    """The constraint of orthonormal local rows taken at ``centre``, in world units, canonical."""
+    length = _scale(tol)
+    code, cv, point, pitch = _classify(local, tol.angular)
+    return Constraint(
+        code,
+        None if cv is None else _vec3(cv),
+        None if point is None else _vec3(point * length + centre),
+        None if pitch is None else pitch * length,
+        source,
+        local.shape[0] if code == "OTHER" else None,
+    ).canonical(tol)
+
+
 def constraint_from_twists(
     basis: ArrayLike, tol: Tolerance = DEFAULT, *, about: ArrayLike | None = None, source: str | None = None
 ) -> Constraint:
@@ -225,35 +311,51 @@ def constraint_from_twists(
     ``about`` as for :func:`intersect`. An empty basis is FIX (STATIONARY is a
     declaration, never a subspace).
     """
-    centre = np.zeros(3) if about is None else np.asarray(about, dtype=np.float64).reshape(3)
-    length = _scale(tol)
-    rows = np.asarray(basis, dtype=np.float64).reshape(-1, 6)
-    local = _orthonormal(_shift(rows, centre, length), tol.angular)
-    code, cv, point, pitch = _classify(local, tol.angular)
-    world_point = None if point is None else tuple((point * length + centre).tolist())
-    world_pitch = None if pitch is None else pitch * length
-    dof = local.shape[0] if code == "OTHER" else None
-    return Constraint(
-        code,
-        None if cv is None else tuple(cv.tolist()),
-        world_point,  # type: ignore[arg-type]
-        world_pitch,
-        source,
-        dof,
-    ).canonical(tol)
+    centre = _point(about)
+    rows = _orthonormal(np.asarray(basis, dtype=np.float64).reshape(-1, 6), tol.angular)
+    return _named(local_twists(rows, centre, _scale(tol)), centre, tol, source)
 
 
 def _centre(constraints: Sequence[Constraint]) -> np.ndarray:
+    """The centroid of the axis points: it moves with the constraints, so the decisions do not."""
     points = [c.point for c in constraints if c.point is not None and c.code in AXIS_CODES]
     if not points:
         return np.zeros(3)
-    return np.mean(np.asarray(points, dtype=np.float64), axis=0)
+    return np.asarray(np.mean(np.asarray(points, dtype=np.float64), axis=0), dtype=np.float64)
+
+
+def _local_intersection(constraints: Sequence[Constraint], tol: Tolerance) -> tuple[np.ndarray, np.ndarray]:
+    """The intersection as orthonormal local rows, and the point they are taken at."""
+    centre = _centre(constraints)
+    length = _scale(tol)
+    local = [_unit_rows(_rows(c, centre, length)) for c in constraints]
+    return _intersect_local(local, tol.angular), centre
+
+
+def exact_basis(constraints: Sequence[Constraint], tol: Tolerance = DEFAULT) -> np.ndarray:
+    """The twists every constraint allows, as orthonormal world rows, decided as :func:`exact_simplify` decides.
+
+    Unlike :func:`intersect` on their :func:`twist_basis` rows (compared at the origin),
+    the comparison is made at the centroid of the axis points, wherever the assembly is.
+    STATIONARY allows nothing.
+
+    Raises
+    ------
+    ConstraintError
+        When a constraint is OTHER or UNRESOLVED (no subspace to intersect).
+    """
+    if any(c.code == "STATIONARY" for c in constraints):
+        return np.zeros((0, 6))
+    local, centre = _local_intersection(constraints, tol)
+    return world_twists(local, centre, _scale(tol))
 
 
 def exact_simplify(constraints: Sequence[Constraint], tol: Tolerance = DEFAULT) -> Constraint:
     """The simplified constraint of a body: the intersection of what each constraint allows.
 
-    STATIONARY wins over everything; no constraint is FREE; no motion left is FIX.
+    STATIONARY wins over everything; no constraint is FREE; no motion left is FIX. The
+    answer moves with the constraints: moved by a rigid motion (to anywhere up to 1e6
+    from the origin), they give the moved answer.
 
     Raises
     ------
@@ -267,16 +369,5 @@ def exact_simplify(constraints: Sequence[Constraint], tol: Tolerance = DEFAULT) 
     """
     if any(c.code == "STATIONARY" for c in constraints):
         return Constraint("STATIONARY")
-    centre = _centre(constraints)
-    length = _scale(tol)
-    local = [_shift(twist_basis(c, tol), centre, length) for c in constraints]
-    result = _intersect_local(local, tol.angular)
-    code, cv, point, pitch = _classify(result, tol.angular)
-    return Constraint(
-        code,
-        None if cv is None else tuple(cv.tolist()),  # type: ignore[arg-type]
-        None if point is None else tuple((point * length + centre).tolist()),  # type: ignore[arg-type]
-        None if pitch is None else pitch * length,
-        None,
-        result.shape[0] if code == "OTHER" else None,
-    ).canonical(tol)
+    local, centre = _local_intersection(constraints, tol)
+    return _named(local, centre, tol)

@@ -10,7 +10,16 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.dof.constraints import Constraint
-from kr.dof.twists import FREE_BASIS, constraint_from_twists, exact_simplify, intersect, twist_basis
+from kr.dof.twists import (
+    FREE_BASIS,
+    constraint_from_twists,
+    exact_basis,
+    exact_simplify,
+    intersect,
+    local_twists,
+    twist_basis,
+    world_twists,
+)
 from kr.errors import ConstraintError
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import matrix_from_rpy
@@ -150,22 +159,61 @@ def _moved(c: Constraint, R: np.ndarray, t: np.ndarray) -> Constraint:
     return Constraint(c.code, cv, point, c.pitch, c.source, c.dof)
 
 
-@settings(max_examples=60)
-@given(
-    st.lists(_constraint(), min_size=1, max_size=4),
-    st.tuples(*[st.floats(-math.pi, math.pi)] * 3),
-    st.tuples(*[st.floats(-50, 50)] * 3),
+_FAR = 1.0e6
+# translations up to 1e6, many of them far: a log-uniform size in each direction
+_far_offset = st.tuples(*[st.sampled_from([-1.0, 1.0])] * 3, st.floats(0.0, 6.0)).map(
+    lambda s: (s[0] * 10.0 ** s[3], s[1] * 10.0 ** s[3], s[2] * 10.0 ** s[3])
 )
-def test_exact_simplify_commutes_with_rigid_motions(constraints: list[Constraint], rpy: tuple, t: tuple) -> None:
-    """Moving every constraint by one rigid motion moves the simplified constraint by it."""
-    R = matrix_from_rpy(np.asarray(rpy))
-    shift = np.asarray(t)
+_offset = st.tuples(*[st.floats(-_FAR, _FAR)] * 3) | _far_offset
+
+
+def _assert_moved_answer(constraints: list[Constraint], R: np.ndarray, shift: np.ndarray) -> None:
     before = exact_simplify(constraints)
     after = exact_simplify([_moved(c, R, shift) for c in constraints])
-    if before.code in ("OTHER",):
-        assert after.code == "OTHER" and after.dof == before.dof
-    else:
-        assert after.same_as(_moved(before, R, shift), _loose())
+    assert after.code == before.code and after.dof == before.dof, (
+        [str(c) for c in constraints], str(before), str(after)
+    )
+    if before.code != "OTHER":
+        assert after.same_as(_moved(before, R, shift), _loose()), (str(_moved(before, R, shift)), str(after))
+
+
+@settings(max_examples=150)
+@given(st.lists(_constraint(), min_size=1, max_size=4), st.tuples(*[st.floats(-math.pi, math.pi)] * 3), _offset)
+def test_exact_simplify_commutes_with_rigid_motions(constraints: list[Constraint], rpy: tuple, t: tuple) -> None:
+    """Moving every constraint by one rigid motion, up to 1e6 away, moves the simplified
+    constraint by it: the same code, the axis and point moved."""
+    _assert_moved_answer(constraints, matrix_from_rpy(np.asarray(rpy)), np.asarray(t))
+
+
+PIN_IN_HOLE_WITH_LID = [Constraint("TLR", Z, (0.0, 0.0, 0.0), source="pin-hole"), Constraint("TPR", Z, source="lid")]
+
+
+@pytest.mark.parametrize("x", [0.0, 30.0, 3000.0, 1.0e6], ids=["origin", "30", "3000", "1e6"])
+def test_pin_in_a_hole_with_a_lid_turns_wherever_it_is(x: float) -> None:
+    """A pin in a hole with a lid on it only turns about the hole's axis, also at x = 3000
+    or 1e6 (the plane's rotation used to be cut as rounding there, leaving FIX)."""
+    moved = [_moved(c, np.eye(3), np.array([x, 0.0, 0.0])) for c in PIN_IN_HOLE_WITH_LID]
+    assert exact_simplify(moved).same_as(Constraint("RL", Z, (x, 0.0, 0.0)))
+    basis = exact_basis(moved)
+    assert constraint_from_twists(basis, about=(x, 0.0, 0.0)).same_as(Constraint("RL", Z, (x, 0.0, 0.0)))
+
+
+def test_offsets_are_seen_far_from_the_origin() -> None:
+    """Two parallel fits 1e-3 apart leave only the translation, near the origin and 1e6 away."""
+    offset = [Constraint("TLR", Z, (0.0, 0.0, 0.0)), Constraint("TLR", Z, (1e-3, 0.0, 0.0))]
+    for x in (0.0, 1.0e6):
+        moved = [_moved(c, np.eye(3), np.array([x, x, 0.0])) for c in offset]
+        assert exact_simplify(moved).same_as(Constraint("TL", Z))
+
+
+def test_far_subspaces_keep_their_dimension() -> None:
+    """A world basis compared about a far point keeps every direction (a plane contact's turn included)."""
+    tpr = twist_basis(Constraint("TPR", Z))
+    for about in ((3000.0, 0.0, 0.0), (1.0e6, -1.0e6, 5.0)):
+        local = local_twists(tpr, about, 1.0)
+        assert local.shape == (3, 6) and np.allclose(local @ local.T, np.eye(3))
+        assert _same_span(world_twists(local, about, 1.0), tpr)
+        assert constraint_from_twists(tpr, about=about).same_as(Constraint("TPR", Z))
 
 
 def _loose() -> Tolerance:
