@@ -1,6 +1,6 @@
 """Benchmark of kr.dof.simplify (issue 3): simplify() per body for 10,000 bodies of 2-4 constraints.
 
-Bodies come from kr.dof.simplify.generate_cases (random combinations, random frames). Prints the
+Bodies come from kr.dof.rule_check.generate_cases (random combinations, random frames). Prints the
 total for 10,000 bodies and microseconds per body for each shipped set, per size, and the
 ratio to the exact twist-space reference (kr.dof.twists.exact_simplify, numpy SVDs) measured
 in the same run. Goal: 10,000 bodies in under 2 s with the default set.
@@ -13,7 +13,8 @@ from __future__ import annotations
 import argparse
 import time
 
-from kr.dof.simplify import generate_cases, simplify
+from kr.dof.rule_check import TABLE_CASES, generate_cases
+from kr.dof.simplify import simplify
 from kr.dof.twists import exact_simplify
 
 
@@ -30,7 +31,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--repeat", type=int, default=3, help="best of N runs")
     args = parser.parse_args()
-    cases = generate_cases(10_504, seed=1)[504:]  # past the pair tables: random 2-4
+    cases = generate_cases(TABLE_CASES + 10_000, seed=1)[TABLE_CASES:]  # past the pair tables: random 2-4
     sizes = {k: [c for c in cases if len(c) == k] for k in (2, 3, 4)}
     sample = cases[:1000]
     exact = best(lambda: [exact_simplify(c) for c in sample], args.repeat) / len(sample)

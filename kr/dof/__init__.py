@@ -3,6 +3,7 @@
 - :mod:`~kr.dof.constraints` -- the constraint codes of paper Fig. 3 and :class:`Constraint`.
 - :mod:`~kr.dof.twists` -- the exact answer: each code's allowed twists, intersected.
 - :mod:`~kr.dof.rule_functions` -- the geometric functions rule files may call.
-- :mod:`~kr.dof.simplify` -- a body's constraints simplified by a rule set, and the
-  checker that compares a rule set with the exact reference (``kr rules check``).
+- :mod:`~kr.dof.simplify` -- a body's constraints simplified by a rule set.
+- :mod:`~kr.dof.rule_check` -- a rule set compared with the exact reference on generated
+  cases, near the origin and far from it (``kr rules check``).
 """

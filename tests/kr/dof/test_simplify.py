@@ -1,4 +1,4 @@
-"""Tests of kr.dof.simplify: the paper's worked cases, default == exact, explanations, checks."""
+"""Tests of kr.dof.simplify: the paper's worked cases, default == exact, explanations."""
 
 from __future__ import annotations
 
@@ -9,14 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.dof.constraints import Constraint
-from kr.dof.simplify import (
-    RELATIONS,
-    check_rules,
-    compiled_rules,
-    describe_relation,
-    generate_cases,
-    simplify,
-)
+from kr.dof.rule_check import RELATIONS, describe_relation, generate_cases
+from kr.dof.simplify import compiled_rules, simplify
 from kr.dof.twists import exact_simplify
 from kr.errors import ConstraintError
 from kr.geometry.tolerance import DEFAULT, Tolerance
@@ -83,6 +77,7 @@ def test_paper_rules_take_offset_fits_for_coaxial() -> None:
 PAIRS = 8 * 9 // 2 * len(RELATIONS)
 TABLE = generate_cases(PAIRS)  # every pair of codes in every relation, along the world axes
 TURNED = generate_cases(2 * PAIRS)[PAIRS:]  # the same pairs, each in a random frame
+FAR_AWAY = generate_cases(3 * PAIRS)[2 * PAIRS :]  # ... and in a random frame 1e3 to 1e6 away
 
 
 def _table_id(case: tuple[Constraint, ...]) -> str:
@@ -110,10 +105,17 @@ def test_default_agrees_with_exact_on_every_pair_in_random_frames() -> None:
         _agrees_in_one_firing(case)
 
 
+def test_default_agrees_with_exact_on_every_pair_far_from_the_origin() -> None:
+    """The same table in random frames 1e3 to 1e6 from the origin (where a reference that
+    mixes the scales of turns and shifts used to lose a plane's rotation)."""
+    for case in FAR_AWAY:
+        _agrees_in_one_firing(case)
+
+
 def test_the_table_covers_every_relation() -> None:
     """The pair table holds coaxial, offset, intersecting and skew axes and all three vector relations."""
     seen = {describe_relation(a, b) for a, b in TABLE}
-    assert seen == {describe_relation(a, b) for a, b in TURNED}
+    assert seen == {describe_relation(a, b) for a, b in TURNED} == {describe_relation(a, b) for a, b in FAR_AWAY}
     for relation in ("parallel, coaxial", "parallel, offset", "perpendicular, intersecting",
                      "perpendicular, skew", "oblique, intersecting", "oblique, skew", "parallel",
                      "perpendicular", "oblique"):
@@ -189,7 +191,6 @@ def test_exact_answers_through_the_same_signature() -> None:
     assert answer.rules == "exact" and answer.trace == () and answer.explain() == []
     assert answer.result == exact_simplify(fits) and answer.remaining == (answer.result,)
     assert simplify([], "exact").result == C("FREE")
-    assert check_rules("exact", cases=60).agrees
 
 
 def test_compiled_sets_are_cached_per_source_and_tolerance() -> None:
@@ -265,38 +266,6 @@ def test_a_runaway_set_hits_the_cap(tmp_path: Path) -> None:
                   "    then:\n      - retract: '?f'\n      - assert: {constraint: {body: '?b', code: FIX}}\n")
     with pytest.raises(RuleError, match="quiesce"):
         simplify([C("FIX")], path, max_firings=50)
-
-
-# -- checking a set -----------------------------------------------------------------------
-
-
-def test_check_default_agrees_and_paper_does_not() -> None:
-    """check_rules: default agrees with the exact reference; the paper's set is wrong on offset fits
-    and stuck on TL and RL, each kind reported once with a smallest example."""
-    assert check_rules("default", cases=300, seed=3).agrees
-    paper = check_rules("paper", cases=300, seed=3)
-    assert not paper.agrees and paper.rules == "paper" and paper.cases == 300
-    offset = [d for d in paper.disagreements if d.rules_say.result.code == "TLR" and d.exact.code == "TL"]
-    assert offset and len(offset[0].constraints) == 2
-    assert describe_relation(*offset[0].constraints) == "parallel, offset"
-    stuck = {tuple(sorted(c.code for c in d.rules_say.remaining)) for d in paper.disagreements if not d.rules_say.resolved}
-    assert ("TL", "TPR") in stuck and ("RL", "RL") in stuck
-    data = paper.to_json()
-    assert set(data) == {"rules", "cases", "disagreements"}
-    first = data["disagreements"][0]
-    assert {"constraints", "rules_say", "exact"} <= set(first)
-
-
-def test_generated_cases_are_reproducible_and_sized() -> None:
-    """generate_cases(n, seed) gives n cases of 2-4 constraints, the same for the same seed."""
-    a, b = generate_cases(800, 5), generate_cases(800, 5)
-    assert len(a) == 800 and [[c.to_json() for c in case] for case in a] == [[c.to_json() for c in case] for case in b]
-    assert all(2 <= len(case) <= 4 for case in a)
-    assert any(len(case) == 4 for case in a)
-    assert generate_cases(0) == []
-    with pytest.raises(ValueError, match="number of cases"):
-        generate_cases(-1)
-    assert len(generate_cases(3)) == 3
 
 
 def test_without_the_trace_the_answer_is_the_same():
