@@ -259,6 +259,17 @@ def test_a_set_that_concludes_no_constraint_is_an_error(tmp_path: Path) -> None:
         simplify([C("TPR", Z)], path)
 
 
+@pytest.mark.parametrize("code", ["[1, 2]", "7"], ids=["list", "number"])
+def test_a_set_that_concludes_a_code_that_is_no_name_is_an_error(tmp_path: Path, code: str) -> None:
+    """A rule asserting a list or a number as the code is reported like an unknown code
+    (a list used to escape as a TypeError: unhashable)."""
+    path = _write(tmp_path, "name: wrong\ndescription: x\nfacts:\n  constraint: [body, code, cv, point, pitch, source]\n"
+                  "rules:\n  - name: r\n    description: x\n    when:\n      - constraint: {body: '?b', code: TPR}\n        as: ?f\n"
+                  f"    then:\n      - retract: '?f'\n      - assert: {{constraint: {{body: '?b', code: {code}}}}}\n")
+    with pytest.raises(ConstraintError, match="rule set 'wrong' left a fact that is no constraint.*expected a constraint code"):
+        simplify([C("TPR", Z)], path)
+
+
 def test_a_runaway_set_hits_the_cap(tmp_path: Path) -> None:
     """A set that never quiesces stops at the firing cap with a RuleError."""
     path = _write(tmp_path, "name: loop\ndescription: x\nfacts:\n  constraint: [body, code, cv, point, pitch, source]\n"
