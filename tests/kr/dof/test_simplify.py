@@ -261,8 +261,7 @@ def test_a_set_that_concludes_no_constraint_is_an_error(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("code", ["[1, 2]", "7"], ids=["list", "number"])
 def test_a_set_that_concludes_a_code_that_is_no_name_is_an_error(tmp_path: Path, code: str) -> None:
-    """A rule asserting a list or a number as the code is reported like an unknown code
-    (a list used to escape as a TypeError: unhashable)."""
+    """A rule asserting a list or a number as the code is reported like an unknown code."""
     path = _write(tmp_path, "name: wrong\ndescription: x\nfacts:\n  constraint: [body, code, cv, point, pitch, source]\n"
                   "rules:\n  - name: r\n    description: x\n    when:\n      - constraint: {body: '?b', code: TPR}\n        as: ?f\n"
                   f"    then:\n      - retract: '?f'\n      - assert: {{constraint: {{body: '?b', code: {code}}}}}\n")
