@@ -3,30 +3,56 @@
 - :func:`open_kb` -- the knowledge base of an assembly file (errors go to the CLI's
   one error handler as exit status 2).
 - :func:`show_value` -- a slot value as compact human text.
-- :func:`echo_json` -- one JSON document on stdout.
-- :data:`FILE_ARGUMENT`, :data:`RULES_OPTION`, :data:`JSON_OPTION` -- shared parameters.
+- :func:`echo_json` -- one JSON document on stdout, numbers without rounding noise.
+- :data:`FILE_ARGUMENT`, :data:`RULES_OPTION`, :data:`JSON_OPTION` -- shared parameters;
+  :data:`DEFAULT_RULES` the set ``--rules`` names unless told.
+- :func:`note_file`, :func:`files_given` -- the file names a command was given, which the
+  error handler uses to read an error's place when a name contains ``:``.
 """
 
 from __future__ import annotations
 
 import json
 from collections.abc import Mapping
-from typing import Any
+from typing import IO, Any
 
 import click
 
 from kr.dof.simplify import EXACT, compiled_rules
+from kr.geometry.formatting import number_text, rounded
 from kr.kb.knowledge_base import KnowledgeBase
 
-__all__ = ["open_kb", "show_value", "number", "echo_json", "FILE_ARGUMENT", "RULES_OPTION", "JSON_OPTION"]
+__all__ = ["open_kb", "show_value", "number", "echo_json", "note_file", "files_given", "FILE_ARGUMENT",
+           "RULES_OPTION", "JSON_OPTION", "DEFAULT_RULES"]
 
-FILE_ARGUMENT = click.argument("file", type=click.Path(dir_okay=False))
-RULES_OPTION = click.option("--rules", "rules", default="default", show_default=True, metavar="NAME|PATH",
+#: The rule set ``--rules`` names unless told otherwise.
+DEFAULT_RULES = "default"
+
+# A key of click's ``Context.meta``, the dictionary every context of one invocation shares.
+_FILES_GIVEN = "kr.files-given"
+
+
+def note_file(ctx: click.Context, param: click.Parameter, value: Any) -> Any:
+    """Record ``value`` as a file name the command was given (a parameter callback); return it."""
+    if isinstance(value, str):
+        ctx.meta.setdefault(_FILES_GIVEN, []).append(value)
+    return value
+
+
+def files_given(ctx: click.Context) -> tuple[str, ...]:
+    """The file names (and rule-set names) the parameters of this invocation were given."""
+    return tuple(ctx.meta.get(_FILES_GIVEN, ()))
+
+
+FILE_ARGUMENT = click.argument("file", type=click.Path(dir_okay=False), callback=note_file)
+RULES_OPTION = click.option("--rules", "rules", default=DEFAULT_RULES, show_default=True, metavar="NAME|PATH",
+                            callback=note_file,
                             help="Rule set to simplify with: a shipped name (kr rules list) or a rule file.")
-JSON_OPTION = click.option("--json", "as_json", is_flag=True, help="Print one JSON document instead of text.")
+JSON_OPTION = click.option("--json", "as_json", is_flag=True,
+                           help="Print one JSON document instead of text (also for an error).")
 
 
-def open_kb(file: str, rules: str = "default") -> KnowledgeBase:
+def open_kb(file: str, rules: str = DEFAULT_RULES) -> KnowledgeBase:
     """Load ``file`` into a knowledge base that simplifies with ``rules``.
 
     The rule set is loaded first, so a bad name or a broken rule file is reported even
@@ -38,12 +64,8 @@ def open_kb(file: str, rules: str = "default") -> KnowledgeBase:
 
 
 def number(x: float) -> str:
-    """A float as short text: integers without a point, others to 6 significant digits."""
-    if x == 0:
-        return "0"
-    if float(x).is_integer() and abs(x) < 1e15:
-        return str(int(x))
-    return f"{x:.6g}"
+    """A float as short text without rounding noise (:func:`kr.geometry.formatting.number_text`)."""
+    return number_text(x)
 
 
 def show_value(value: Any) -> str:
@@ -60,6 +82,8 @@ def show_value(value: Any) -> str:
 
 
 def _plain(value: Any) -> Any:
+    if isinstance(value, float):
+        return rounded(value)
     if isinstance(value, (tuple, list)):
         return [_plain(v) for v in value]
     if isinstance(value, Mapping):
@@ -81,6 +105,7 @@ def _dumps(value: Any, level: int) -> str:
     return json.dumps(value)
 
 
-def echo_json(data: Any) -> None:
-    """Print ``data`` as one JSON document (tuples as lists), vectors on one line."""
-    click.echo(_dumps(_plain(data), 0))
+def echo_json(data: Any, file: IO[Any] | None = None) -> None:
+    """Print ``data`` as one JSON document on stdout (or ``file``): tuples as lists, vectors
+    on one line, every float without its rounding noise (``89.99999999999999`` is 90)."""
+    click.echo(_dumps(_plain(data), 0), file=file)

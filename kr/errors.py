@@ -23,6 +23,7 @@ Every class derives from :class:`KRError`. The CLI reports any of them as bad in
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -51,13 +52,55 @@ class KRError(Exception):
 
 @dataclass(frozen=True)
 class Problem:
-    """One problem in an input: ``mark`` is where (``FILE:LINE:COL`` when printed) or None."""
+    """One problem in an input: ``mark`` is where (``FILE:LINE:COL`` when printed) or None.
+
+    A mark is a :class:`marked_yaml.Mark` (``file``, ``line``, ``column``), a bare file
+    name, or None; :attr:`file`, :attr:`line` and :attr:`column` read the place from it
+    without parsing the printed text (None where the mark does not say).
+    """
 
     mark: Any
     message: str
 
     def __str__(self) -> str:
         return self.message if self.mark is None else f"{self.mark}: {self.message}"
+
+    @property
+    def file(self) -> str | None:
+        """The file of the place, or None."""
+        return self._place()[0]
+
+    @property
+    def line(self) -> int | None:
+        """The 1-based line of the place, or None."""
+        return self._place()[1]
+
+    @property
+    def column(self) -> int | None:
+        """The 1-based column of the place, or None."""
+        return self._place()[2]
+
+    def _place(self) -> tuple[str | None, int | None, int | None]:
+        mark = self.mark
+        if mark is None:
+            return None, None, None
+        if isinstance(mark, str):  # a place written out: FILE, FILE:LINE or FILE:LINE:COL
+            found = _WRITTEN_PLACE.fullmatch(mark)
+            if found is None:
+                return mark, None, None
+            line, column = found["line"], found["column"]
+            return found["file"], int(line) if line else None, int(column) if column else None
+        file = getattr(mark, "file", None)
+        return (str(file) if file is not None else None, _whole(getattr(mark, "line", None)),
+                _whole(getattr(mark, "column", None)))
+
+
+#: A place as text; the file is the shortest prefix that leaves ``:LINE`` or ``:LINE:COL``.
+_WRITTEN_PLACE = re.compile(r"(?P<file>.+?)(?::(?P<line>\d+)(?::(?P<column>\d+))?)?", re.S)
+
+
+def _whole(value: Any) -> int | None:
+    return value if isinstance(value, int) and not isinstance(value, bool) else None
 
 
 class LoadError(KRError, ValueError):
