@@ -53,7 +53,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.errors import SolidError
-from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.tolerance import DEFAULT, SOLVER_ROUNDING, Tolerance
 
 __all__ = [
     "SOLID_KINDS",
@@ -68,8 +68,6 @@ __all__ = [
 
 SOLID_KINDS = ("block", "cylinder")
 
-# Rounding allowance in the simplex solver, relative; not a geometric tolerance.
-_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
 # GJK iterations before giving up (then the candidate axes' answer stands).
 _GJK_STEPS = 100
 
@@ -283,15 +281,15 @@ def _nearest_on_simplex(W: list[np.ndarray]) -> tuple[np.ndarray, list[np.ndarra
                 lam = np.ones(1)
             else:
                 G = E @ E.T
-                if abs(float(np.linalg.det(G))) <= _ROUNDING * float(np.trace(G)) ** (size - 1):
+                if abs(float(np.linalg.det(G))) <= SOLVER_ROUNDING * float(np.trace(G)) ** (size - 1):
                     continue
                 mu = np.linalg.solve(G, -E @ P[0])
                 lam = np.r_[1.0 - mu.sum(), mu]
-            if np.any(lam < -_ROUNDING):
+            if np.any(lam < -SOLVER_ROUNDING):
                 continue
             point = lam @ P
             norm = float(point @ point)
-            if norm < best[0] * (1.0 - _ROUNDING):
+            if norm < best[0] * (1.0 - SOLVER_ROUNDING):
                 best = (norm, point, list(subset))
         if best[0] == 0.0:
             break

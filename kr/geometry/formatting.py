@@ -10,6 +10,10 @@ times the value's size for writing, where nothing measurable may be lost).
 - :func:`rounded` -- the value with the fewest decimal places within ``within`` of ``x``.
 - :func:`number_text` -- a number as short text (``21``, ``0.5``, ``1e+06``).
 - :func:`vector_text` -- a vector as ``(0, 1, 0)``.
+- :func:`measure_text` -- a measured quantity in a message: rounded within a tolerance,
+  but to :data:`~kr.geometry.tolerance.MEASURE_DIGITS` significant digits at least.
+- :func:`exact_text` -- a number that must read back exactly (URDF): the shortest
+  round-trip text, only a value within rounding of zero written ``0``.
 - :func:`noise_bound` -- the distance below which a number of this size is noise.
 """
 
@@ -18,11 +22,15 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-from kr.geometry.tolerance import ROUNDING
+from kr.geometry.tolerance import MEASURE_DIGITS, ROUNDING
 
-__all__ = ["rounded", "number_text", "vector_text", "noise_bound"]
+__all__ = ["rounded", "number_text", "vector_text", "measure_text", "exact_text", "noise_bound"]
 
+# Decimal places tried before a value is kept as it is (a double has at most 17 digits).
 _MAX_PLACES = 17
+# Whole numbers below this are written without a point or an exponent; it is below
+# 2 ** 53, so that every one of them is exact.
+_WHOLE_LIMIT = 1.0e15
 
 
 def noise_bound(x: float) -> float:
@@ -63,8 +71,11 @@ def number_text(x: float, within: float | None = None) -> str:
     >>> number_text(89.99999999999999), number_text(-0.25), number_text(2.807e-14)
     ('90', '-0.25', '0')
     """
-    value = rounded(x, within)
-    if value.is_integer() and abs(value) < 1e15:
+    return _text(rounded(x, within))
+
+
+def _text(value: float) -> str:
+    if value.is_integer() and abs(value) < _WHOLE_LIMIT:
         return str(int(value))
     return repr(value)
 
@@ -72,3 +83,35 @@ def number_text(x: float, within: float | None = None) -> str:
 def vector_text(v: Iterable[float], within: float | None = None) -> str:
     """A vector for reading: ``(0, 1, 0)``, each component by :func:`number_text`."""
     return "(" + ", ".join(number_text(float(x), within) for x in v) + ")"
+
+
+def measure_text(x: float, within: float = math.inf) -> str:
+    """A measured quantity as text: rounded within ``within`` (a tolerance, say), and to
+    :data:`~kr.geometry.tolerance.MEASURE_DIGITS` significant digits at least, so that a
+    value just past the tolerance does not print as the tolerance.
+
+    Example
+    -------
+    >>> measure_text(0.9289321881345, 1e-6), measure_text(1.4e-6, 1e-6), measure_text(0.0123456)
+    ('0.928932', '1.4e-06', '0.0123')
+    """
+    x = float(x)
+    if not math.isfinite(x) or x == 0.0:
+        return _text(x)
+    share = 10.0 ** -MEASURE_DIGITS
+    return number_text(x, min(float(within), abs(x) * share))
+
+
+def exact_text(x: float, zero: float = ROUNDING) -> str:
+    """A number as text that reads back as the same double: the shortest round-trip
+    decimal, a whole number without a point, and a value within ``zero`` of zero ``0``.
+
+    Example
+    -------
+    >>> exact_text(0.1 + 0.2), exact_text(2.0), exact_text(-3e-17)
+    ('0.30000000000000004', '2', '0')
+    """
+    x = float(x)
+    if abs(x) <= zero:
+        return "0"
+    return _text(x)

@@ -23,12 +23,11 @@ import numpy as np
 
 from kr.errors import NoOverlapError
 from kr.geometry.features import PlacedFeature
+from kr.geometry.formatting import measure_text
+from kr.geometry.tolerance import SOLVER_ROUNDING
 
 __all__ = ["overlap_shift", "NoOverlapError"]
 
-# Rounding allowance when testing a computed corner against the half-planes, relative
-# to the size of the problem; it is not a geometric tolerance (kr.geometry.tolerance has those).
-_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
 
 
 
@@ -54,7 +53,7 @@ def _rect_support(centre: np.ndarray, axes: np.ndarray, half: np.ndarray, normal
 def _nearest_in_halfplanes(normals: np.ndarray, bounds: np.ndarray) -> np.ndarray | None:
     """The point nearest the origin of {t : normals @ t <= bounds}; None when empty."""
     scale = 1.0 + float(np.max(np.abs(bounds)))
-    slack = _ROUNDING * scale
+    slack = SOLVER_ROUNDING * scale
 
     def feasible(points: np.ndarray) -> np.ndarray:
         return np.all(points @ normals.T <= bounds + slack, axis=1)
@@ -63,7 +62,7 @@ def _nearest_in_halfplanes(normals: np.ndarray, bounds: np.ndarray) -> np.ndarra
     i, j = np.triu_indices(len(normals), k=1)
     a, b = normals[i], normals[j]
     det = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    ok = np.abs(det) > _ROUNDING
+    ok = np.abs(det) > SOLVER_ROUNDING
     if np.any(ok):
         a, b, det = a[ok], b[ok], det[ok]
         ha, hb = bounds[i][ok], bounds[j][ok]
@@ -145,5 +144,5 @@ def overlap_shift(moving: PlacedFeature, fixed: PlacedFeature, depth: float) -> 
         t = _nearest_in_halfplanes(normals, bounds)
     if t is None:
         raise NoOverlapError(
-            f"faces {moving.feature.ref} and {fixed.feature.ref} are too small to overlap by {depth:.6g}")
+            f"faces {moving.feature.ref} and {fixed.feature.ref} are too small to overlap by {measure_text(depth)}")
     return t[0] * fixed.xdir + t[1] * fixed.ydir

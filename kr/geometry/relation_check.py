@@ -23,6 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from kr.geometry.features import PlacedFeature
+from kr.geometry.formatting import measure_text, number_text
 from kr.geometry.tolerance import (
     DEFAULT,
     Tolerance,
@@ -45,12 +46,14 @@ __all__ = [
 ]
 
 
-def _num(x: float) -> str:
-    return f"{x:.6g}"
+def _length(x: float, tol: Tolerance) -> str:
+    """A computed length in a miss, to the tolerance it misses."""
+    return measure_text(x, tol.linear)
 
 
-def _deg(rad: float) -> str:
-    return f"{np.degrees(rad):.6g} degrees"
+def _deg(rad: float, tol: Tolerance) -> str:
+    """A computed angle in a miss, in degrees, to the tolerance it misses."""
+    return f"{measure_text(float(np.degrees(rad)), float(np.degrees(tol.angular)))} degrees"
 
 
 def face_gap(a: PlacedFeature, b: PlacedFeature) -> float:
@@ -156,11 +159,11 @@ def check_against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) 
     if not _computable(gap, a.feature2world, b.feature2world) or np.isnan(sep) or sep == np.inf:
         return [UNCOMPUTABLE]
     if gap > tol.linear:
-        misses.append(f"faces are {_num(gap)} apart (must touch)")
+        misses.append(f"faces are {_length(gap, tol)} apart (must touch)")
     if not is_opposite(a.axis, b.axis, tol):
-        misses.append(f"normals {_deg(angle_between(a.axis, -b.axis))} from opposite")
+        misses.append(f"normals {_deg(angle_between(a.axis, -b.axis), tol)} from opposite")
     if sep > tol.linear:
-        misses.append(f"faces do not overlap (outlines {_num(sep)} apart in the contact plane)")
+        misses.append(f"faces do not overlap (outlines {_length(sep, tol)} apart in the contact plane)")
     elif sep > -tol.linear:
         misses.append("faces meet only along an edge (they must overlap)")
     return misses
@@ -179,13 +182,13 @@ def _profile_misses(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -
     if s.profile == "circle":
         diff = abs(s.radius - h.radius)
         if diff > tol.linear:
-            return [f"radii differ by {_num(diff)} (shaft {_num(s.radius)}, hole {_num(h.radius)})"]
+            return [f"radii differ by {_length(diff, tol)} (shaft {number_text(s.radius)}, hole {number_text(h.radius)})"]
         return []
     (ws, hs), (wh, hh) = s.rect, h.rect
     same = abs(ws - wh) <= tol.linear and abs(hs - hh) <= tol.linear
     turned = abs(ws - hh) <= tol.linear and abs(hs - wh) <= tol.linear
     if not (same or turned):
-        return [f"key profiles differ: shaft {[ws, hs]!r}, hole {[wh, hh]!r}"]
+        return [f"key profiles differ: shaft [{number_text(ws)}, {number_text(hs)}], hole [{number_text(wh)}, {number_text(hh)}]"]
     if (same and is_parallel(shaft.xdir, hole.xdir, tol)) or (turned and is_perpendicular(shaft.xdir, hole.xdir, tol)):
         return []
     angle = angle_between(shaft.xdir, hole.xdir)
@@ -194,7 +197,7 @@ def _profile_misses(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -
         off.append(min(angle, np.pi - angle))
     if turned:
         off.append(abs(np.pi / 2 - angle))
-    return [f"key profiles {_deg(min(off))} out of line"]
+    return [f"key profiles {_deg(min(off), tol)} out of line"]
 
 
 def check_fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance = DEFAULT) -> list[str]:
@@ -209,17 +212,18 @@ def check_fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance = DEFAUL
     if not _computable(depth, offset, shaft.feature2world, hole.feature2world):
         return [UNCOMPUTABLE]
     if not is_opposite(shaft.axis, hole.axis, tol):
-        misses.append(f"axes {_deg(angle_between(shaft.axis, -hole.axis))} from opposite (the shaft must point into the hole)")
+        angle = angle_between(shaft.axis, -hole.axis)
+        misses.append(f"axes {_deg(angle, tol)} from opposite (the shaft must point into the hole)")
     if offset > tol.linear:
-        misses.append(f"axes are {_num(offset)} apart")
+        misses.append(f"axes are {_length(offset, tol)} apart")
     misses.extend(_profile_misses(shaft, hole, tol))
     s, h = shaft.feature, hole.feature
     if depth < -tol.linear:
-        misses.append(f"the shaft's tip is {_num(-depth)} outside the hole's mouth")
+        misses.append(f"the shaft's tip is {_length(-depth, tol)} outside the hole's mouth")
     if s.length is not None and depth > s.length + tol.linear:
-        misses.append(f"insertion depth {_num(depth)} exceeds the shaft's length {_num(s.length)}")
+        misses.append(f"insertion depth {_length(depth, tol)} exceeds the shaft's length {number_text(s.length)}")
     if not h.through and h.depth is not None and depth > h.depth + tol.linear:
-        misses.append(f"insertion depth {_num(depth)} exceeds the hole's depth {_num(h.depth)}")
+        misses.append(f"insertion depth {_length(depth, tol)} exceeds the hole's depth {number_text(h.depth)}")
     return misses
 
 

@@ -14,8 +14,15 @@ Glossary: ``u``, ``v`` direction vectors (any length, not zero); ``p`` a point;
 - :func:`is_point_on_line`, :func:`is_coaxial` -- axis positions, which the paper
   ignores and we do not.
 - :data:`ROUNDING` -- the relative size below which a computed number is floating-point
-  rounding noise (a rank cut, a zero test on a computed length); the numeric thresholds
-  that are not the user's tolerance live here too, so that there is one place to look.
+  rounding noise (a rank cut, a zero test on a computed length, gimbal lock).
+- :data:`SOLVER_ROUNDING` -- the tighter allowance of the exact little solvers (the
+  collision simplex, the overlap's half-planes).
+- :data:`DRAWING_ROUNDING`, :data:`DRAWING_DECIMALS` -- what a drawing takes for nothing.
+- :data:`MEASURE_DIGITS` -- how many significant digits a printed measurement keeps at
+  least.
+
+The numeric thresholds that are not the user's tolerance live here too, so that there is
+one place to look; a module that needs one imports it by name.
 
 Every geometric comparison in ``kr`` goes through these functions, so that changing
 the policy (say, relative instead of absolute lengths) happens here and nowhere else.
@@ -44,6 +51,10 @@ __all__ = [
     "angle_between",
     "cross3",
     "ROUNDING",
+    "SOLVER_ROUNDING",
+    "DRAWING_ROUNDING",
+    "DRAWING_DECIMALS",
+    "MEASURE_DIGITS",
 ]
 
 
@@ -71,6 +82,24 @@ DEFAULT = Tolerance()
 #: about 4500 ulps of 1.0, far below any tolerance a file may set (those are checked
 #: positive, and are in practice 1e-9 or more) and far above double rounding.
 ROUNDING = 1.0e-12
+
+#: The rounding allowance of the exact little solvers, relative to the size of their
+#: problem (the simplex of :mod:`~kr.geometry.collision`, the half-plane corners of
+#: :mod:`~kr.geometry.overlap`): 64 ulps of 1.0, so that a corner a solver computed
+#: itself still counts as on its boundary; no geometric tolerance.
+SOLVER_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
+
+#: Drawings only: the decimal places to which outline points are snapped before their
+#: hull is taken, and the size below which a drawn quantity is nothing (the sine between
+#: a cylinder's axis and the line of sight when it is seen end on). Far below a pixel at
+#: any scale a drawing uses, far above the rounding of a projection.
+DRAWING_DECIMALS = 9
+DRAWING_ROUNDING = 10.0**-DRAWING_DECIMALS
+
+#: The significant digits a printed measurement keeps at least (a miss just past the
+#: tolerance must not print as the tolerance itself); see
+#: :func:`kr.geometry.formatting.measure_text`.
+MEASURE_DIGITS = 2
 
 
 def _vec(v: ArrayLike) -> np.ndarray:

@@ -25,7 +25,8 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.geometry.tolerance import DEFAULT, Tolerance, unit
+from kr.geometry.formatting import measure_text
+from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance, unit
 
 __all__ = [
     "IDENTITY",
@@ -103,7 +104,7 @@ def rpy_from_matrix(R: ArrayLike) -> np.ndarray:
     m = np.asarray(R, dtype=np.float64)[:3, :3]
     cp = float(np.hypot(m[0, 0], m[1, 0]))
     pitch = float(np.arctan2(-m[2, 0], cp))
-    if cp > 1e-12:
+    if cp > ROUNDING:
         roll = float(np.arctan2(m[2, 1], m[2, 2]))
         yaw = float(np.arctan2(m[1, 0], m[0, 0]))
     else:
@@ -183,10 +184,10 @@ def check_transform(m: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
     with np.errstate(over="ignore", invalid="ignore"):
         off = float(np.max(np.abs(R.T @ R - np.eye(3))))
     if not off <= tol.angular:
-        raise ValueError(f"expected an orthonormal rotation part, got one off by {off:.3g} (R^T R - I)")
+        raise ValueError(f"expected an orthonormal rotation part, got one off by {measure_text(off)} (R^T R - I)")
     det = float(np.linalg.det(R))
     if det < 0.0:
-        raise ValueError(f"expected a rotation (determinant +1), got a reflection (determinant {det:.6g})")
+        raise ValueError(f"expected a rotation (determinant +1), got a reflection (determinant {measure_text(det)})")
     arr[3] = (0.0, 0.0, 0.0, 1.0)
     return arr
 

@@ -46,6 +46,7 @@ from kr.dof.simplify import simplify
 from kr.dof.twists import exact_simplify
 from kr.errors import ExportError
 from kr.geometry.features import PlacedFeature, place
+from kr.geometry.formatting import exact_text
 from kr.geometry.relation_check import face_separation, insertion_depth
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
 from kr.kb.domain import rules_of, tolerance_of, world_constraints
@@ -371,7 +372,7 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
         body2link = invert_transform(joint2world) @ body2world
         limits = _travel(kb, body, relations, axis) if types[0] == "prismatic" else None
         if limits is not None and not all(map(math.isfinite, limits)):
-            notes.append(f"{body} on {parent}: its travel is unbounded one way or both; written as +-1e9")
+            notes.append(f"{body} on {parent}: its travel is unbounded one way or both; written as +-{_num(URDF_UNBOUNDED)}")
         if len(types) == 1:
             joints.append(Joint(names.take(f"{parent}_to_{body}"), types[0], parent_link.name, link_of[body],
                                 joint2parent, local_axis, constraint, relations, limits))
@@ -404,14 +405,13 @@ def _loops(graph: nx.MultiGraph, parents: dict[str, str | None], stationary: set
 # ---------------------------------------------------------------------- URDF
 
 
+#: The travel limit a URDF is given for a slide without an end (URDF has no infinity).
+URDF_UNBOUNDED = 1.0e9
+
+
 def _num(x: float) -> str:
-    """A number as URDF text: exact (shortest round-trip), rounding noise below 1e-12 written as 0."""
-    x = float(x)
-    if abs(x) < 1e-12:
-        return "0"
-    if x.is_integer() and abs(x) < 1e15:
-        return str(int(x))
-    return repr(x)
+    """A number as URDF text: exact (it must read back as the same pose), rounding noise about zero 0."""
+    return exact_text(x)
 
 
 def _nums(values: np.ndarray) -> str:
@@ -439,7 +439,7 @@ def _geometry(parent: ET.Element, kb: KnowledgeBase, body: str, scale: float) ->
 
 
 def _limit_text(x: float, scale: float) -> str:
-    return _num(x * scale) if math.isfinite(x) else _num(math.copysign(1e9, x))
+    return _num(x * scale) if math.isfinite(x) else _num(math.copysign(URDF_UNBOUNDED, x))
 
 
 def urdf_text(kb: KnowledgeBase, scale: float = 1.0) -> str:

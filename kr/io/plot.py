@@ -33,6 +33,8 @@ from xml.sax.saxutils import escape, quoteattr
 import numpy as np
 
 from kr.errors import BoundError, ExportError
+from kr.geometry.formatting import number_text
+from kr.geometry.tolerance import DRAWING_DECIMALS, DRAWING_ROUNDING, ROUNDING
 
 if TYPE_CHECKING:
     from kr.kb.knowledge_base import KnowledgeBase
@@ -241,7 +243,7 @@ def _cylinder_outline(radius: float, length: float, body2world: np.ndarray,
     circles = [ring + end for end in ends]
     side = np.cross(axis, towards_viewer)
     norm = np.linalg.norm(side)
-    if norm < 1e-9:  # seen along its axis: the circles are the outline
+    if norm < DRAWING_ROUNDING:  # seen along its axis: the circles are the outline
         return circles, []
     side *= radius / norm
     return circles, [np.array([ends[0] + s, ends[1] + s]) for s in (side, -side)]
@@ -293,7 +295,7 @@ def _fit(uv: np.ndarray, size: tuple[int, int], top: float, margin: float) -> tu
     lo, hi = (uv.min(axis=0), uv.max(axis=0)) if len(uv) else (np.zeros(2), np.zeros(2))
     extent = hi - lo
     room = np.array([width - 2 * margin, height - top - 2 * margin], dtype=np.float64).clip(1.0)
-    ratios = [room[i] / extent[i] for i in (0, 1) if extent[i] > 1e-12]
+    ratios = [room[i] / extent[i] for i in (0, 1) if extent[i] > ROUNDING]
     scale = min(ratios) if ratios else 1.0
     middle = (lo + hi) / 2
     centre = np.array([width / 2, top + margin + room[1] / 2])
@@ -358,7 +360,7 @@ def _hatch(hull: np.ndarray, colour: str, group: str) -> list[Line]:
 
 def _convex_hull(points: np.ndarray) -> np.ndarray:
     """The convex hull of 2-D points, counter-clockwise (positive cross products), shape (k, 2)."""
-    pts = sorted(set(map(tuple, np.round(points, 9))))
+    pts = sorted(set(map(tuple, np.round(points, DRAWING_DECIMALS))))
     if len(pts) < 3:
         return np.array(pts, dtype=np.float64).reshape(-1, 2)
 
@@ -586,8 +588,12 @@ def to_png(drawing: Drawing) -> bytes:
     return png_from_pixels(_raster(drawing))
 
 
+#: How far an SVG coordinate may be off, in pixels: a hundredth of a pixel, rounded.
+_SVG_WITHIN = 0.005
+
+
 def _num(x: float) -> str:
-    return f"{x:.2f}".rstrip("0").rstrip(".")
+    return number_text(x, _SVG_WITHIN)
 
 
 def _svg_element(prim: Primitive) -> str:

@@ -52,7 +52,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.dof.constraints import Constraint
-from kr.dof.twists import twist_basis
+from kr.dof.twists import local_twists, twist_basis
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import (
     axis_angle_point_from_transform,
@@ -70,10 +70,6 @@ __all__ = [
 ]
 
 Allowed = Constraint | np.ndarray
-
-#: Relative size below which a singular value is rounding, not a direction.
-_NUMERICAL_RANK = 1e-12
-
 
 def twist_from_transform(M: ArrayLike) -> np.ndarray:
     """The principal logarithm of a rigid motion as a twist (6,): rotation angle in [0, pi].
@@ -124,14 +120,10 @@ class _Space:
         self.about = about
         self.length = tol.linear / tol.angular
         self.tol = tol
-        local = self.local(basis)
-        if local.shape[0]:
-            # The basis rows are independent; the change to local coordinates only skews
-            # them (by up to the square of |about| / length), so keep every direction that
-            # is numerically there: a tolerance-sized cut would drop one far from the origin.
-            _, s, vt = np.linalg.svd(local, full_matrices=False)
-            local = vt[s > _NUMERICAL_RANK * s[0]]
-        self.rows = local
+        # The change to local coordinates only skews the rows (by up to the square of
+        # |about| / length): local_twists keeps their number, where any cut after the
+        # change would drop a direction far from the origin.
+        self.rows = local_twists(basis, about, self.length)
 
     def local(self, xi: np.ndarray) -> np.ndarray:
         xi = np.atleast_2d(xi)

@@ -58,7 +58,7 @@ class TestAgainst:
         (place(block_features("B", (10, 10, 10))["top"], pose((0, 0, 0))),
          ["normals 180 degrees from opposite"]),
         (bottom(at=(0, 0, 10), rpy=(3, 0, 0)),
-         ["faces are 0.00685233 apart (must touch)", "normals 3 degrees from opposite"]),  # 5 (1 - cos 3)
+         ["faces are 0.006852 apart (must touch)", "normals 3 degrees from opposite"]),  # 5 (1 - cos 3)
         (bottom(at=(13, 0, 10)), ["faces do not overlap (outlines 3 apart in the contact plane)"]),
         (bottom(at=(13, 14, 10)), ["faces do not overlap (outlines 5 apart in the contact plane)"]),
         (bottom(at=(10, 0, 10)), ["faces meet only along an edge (they must overlap)"]),
@@ -66,6 +66,12 @@ class TestAgainst:
     def test_misses_say_by_how_much(self, b, misses):
         """Each failed condition is one sentence with its distance or angle."""
         assert check_against(b, top()) == misses
+
+    def test_misses_are_printed_to_the_tolerance_but_never_as_it(self):
+        """A miss is rounded to the file's tolerance, yet one just past it does not print as the tolerance."""
+        loose = Tolerance(linear=0.01)
+        assert check_against(bottom(at=(0, 0, 10.0143)), top(), loose) == ["faces are 0.0143 apart (must touch)"]
+        assert check_against(bottom(at=(0, 0, 10.123456789)), top(), loose) == ["faces are 0.123 apart (must touch)"]
 
     def test_face_gap_is_symmetric_in_the_worst_case(self):
         """The gap is the larger distance of either centre from the other's plane."""
@@ -159,7 +165,7 @@ class TestFit:
 
     def test_key_sizes_differ(self):
         """Different rectangles cannot fit in any orientation."""
-        assert check_fit(shaft(rect=(4.0, 3.0)), hole(rect=(4.0, 2.0))) == ["key profiles differ: shaft [4.0, 3.0], hole [4.0, 2.0]"]
+        assert check_fit(shaft(rect=(4.0, 3.0)), hole(rect=(4.0, 2.0))) == ["key profiles differ: shaft [4, 3], hole [4, 2]"]
 
     def test_in_a_moved_body(self):
         """The check uses world frames: a hole in a turned, moved body."""

@@ -219,7 +219,7 @@ class TestInsert:
         [
             (dict(radius=3.0), dict(rect=(4.0, 2.0)), "profiles differ: the shaft is circular, the hole rectangular"),
             (dict(radius=2.0), dict(radius=3.0), "radii differ by 1"),
-            (dict(rect=(4.0, 3.0)), dict(rect=(4.0, 2.0)), r"key profiles differ: shaft \[4.0, 3.0\], hole \[4.0, 2.0\]"),
+            (dict(rect=(4.0, 3.0)), dict(rect=(4.0, 2.0)), r"key profiles differ: shaft \[4, 3\], hole \[4, 2\]"),
         ],
         ids=["circle-rect", "radius", "key-size"],
     )

@@ -352,3 +352,16 @@ def test_far_from_the_origin_nothing_allowed_is_lost():
         assert not is_feasible(M, Constraint("TPR", (0, 0, 1)), about=ref)
         part, rest = split_motion(M, Constraint("FREE"), about=ref)
         assert np.allclose(part, M) and np.allclose(rest, np.eye(4))
+
+
+@pytest.mark.parametrize("x", [3e3, 1e6, 1e7], ids=["3e3", "1e6", "1e7"])
+def test_a_plane_contact_turns_about_a_far_reference_point(x):
+    """Regression: a turn about a plane's normal through a point 1e6 away, measured there, is
+    allowed by TPR (the skew of the local basis reached the relative rank cut of 1e-12 and the
+    plane's rotation was dropped); a turn about a tilted axis is still refused."""
+    about = np.array([x, 0.5 * x, 0.0])
+    tpr = Constraint("TPR", (0, 0, 1))
+    assert is_feasible(transform_from_axis_angle_point([0, 0, 1], 0.3, about), tpr, about=about)
+    assert not is_feasible(transform_from_axis_angle_point([1, 0, 0], 0.3, about), tpr, about=about)
+    part, rest = split_motion(transform_from_axis_angle_point([0, 0, 1], 0.3, about), tpr, about=about)
+    assert np.allclose(rest, np.eye(4), atol=1e-6)
