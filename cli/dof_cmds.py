@@ -1,46 +1,95 @@
-"""What bodies can still do: ``kr dof``, ``kr groups``, ``kr tree``."""
+"""What bodies can still do: ``kr dof``, ``kr groups``, ``kr tree``.
+
+- :func:`describe` -- a constraint as one line, with what its code lets a body do.
+- :func:`explain_answer`, :func:`echo_dof` -- ``kr dof``'s text (the shell prints it too).
+- :func:`dof_json` -- the ``kr dof --json`` document.
+- :func:`echo_groups` -- ``kr groups``'s text.
+- :func:`tree_json` -- the ``kr tree --json`` document: the nodes depth first, each with
+  its parent's index, so that a deep tree needs no deep nesting.
+"""
 
 from __future__ import annotations
+
+from typing import Any
 
 import click
 
 from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
+from cli.dof_sources import STATIONARY_SOURCE, gloss, relation_text, sources_json, stationary_chain
 from kr.dof.constraints import CODE_MEANINGS, Constraint
 from kr.kb.knowledge_base import DofAnswer, KnowledgeBase
-from kr.search.contact_tree import render_tree
+from kr.search.contact_tree import TreeNode, render_tree, walk
 
-__all__ = ["dof", "groups", "tree", "describe", "explain_answer", "echo_dof", "echo_groups", "DEFAULT_TREE_DEPTH"]
+__all__ = ["dof", "groups", "tree", "describe", "explain_answer", "echo_dof", "echo_groups", "dof_json",
+           "tree_json", "DEFAULT_TREE_DEPTH"]
 
 #: How deep ``kr tree`` draws unless told: the expansion repeats nodes and grows fast.
 DEFAULT_TREE_DEPTH = 6
 
 
 def describe(c: Constraint) -> str:
-    """A constraint as one line: code, vector, point, pitch and the code's meaning."""
+    """A constraint as one line: code, vector, point, pitch and what the code lets a body do."""
     meaning = CODE_MEANINGS.get(c.code)
     return f"{c}" + (f"  -- {meaning}" if meaning else "")
 
 
+def _held_text(kb: KnowledgeBase, answer: DofAnswer) -> str:
+    """Who is declared stationary among the set or the assemblies holding it: ``FRAME``."""
+    found = stationary_chain(kb.net, answer.members)
+    return f"{found[0]} declared stationary" if found is not None else "declared stationary"
+
+
 def explain_answer(kb: KnowledgeBase, answer: DofAnswer) -> None:
-    """Print what ``--explain`` shows: the set, its outside relations and constraints, each firing."""
+    """Print what ``--explain`` shows: the set, its outside relations and constraints, each firing.
+
+    Every constraint is printed in its canonical form (:meth:`Constraint.canonical`), as
+    the firings print them, so that one axis reads the same everywhere.
+    """
     net = kb.net
     click.echo(f"moving together: {', '.join(answer.members)}")
     click.echo("relations with bodies outside the set, and the constraints they map to:")
     if not answer.constraints:
         click.echo("  none")
     for c in answer.constraints:
-        if c.source == "stationary":
-            click.echo(f"  (declared stationary) -> {describe(c)}")
-        else:
-            first, second = net.get1(c.source, "first"), net.get1(c.source, "second")
-            kind = net.linearisation(c.source)[1]
-            click.echo(f"  {kind} {first} {second} -> {describe(c)}")
+        where = f"({_held_text(kb, answer)})" if c.source == STATIONARY_SOURCE else \
+            relation_text(net, c.source or "")
+        click.echo(f"  {where} -> {describe(c.canonical())}")
     lines = answer.simplification.explain()
     click.echo(f"rule firings ({answer.simplification.rules}):" if lines else
                f"rule firings ({answer.simplification.rules}): none")
     for line in lines:
         click.echo(f"  {line}")
+
+
+def dof_json(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> dict[str, Any]:
+    """The ``kr dof --json`` document (docs/cli.md): the answer, where it came from, and with
+    ``explain`` the constraints given and each firing as data."""
+    data: dict[str, Any] = answer.to_json()
+    data.update(sources_json(kb.net, answer))
+    if explain:
+        data["explain"] = answer.simplification.explain()
+        data["constraints"] = [_constraint_json(c.canonical()) for c in answer.constraints]
+        data["firings"] = [
+            {"rule": f.rule, "matched": [_fact_json(x) for x in f.matched],
+             "asserted": [_fact_json(x) for x in f.asserted], "retracted": [_fact_json(x) for x in f.retracted]}
+            for f in answer.simplification.trace
+        ]
+    return data
+
+
+def _constraint_json(c: Constraint) -> dict[str, Any]:
+    return {**c.to_json(), "source": c.source}
+
+
+def _fact_json(fact: Any) -> dict[str, Any]:
+    fields = fact.fields
+    try:
+        c = Constraint(fields.get("code"), fields.get("cv"), fields.get("point"), fields.get("pitch"),
+                       fields.get("source"), fields.get("dof") if fields.get("code") == "OTHER" else None)
+    except ValueError:  # a rule set's own fact, not a constraint: its fields as they are
+        return {k: v for k, v in fields.items() if k != "body"}
+    return _constraint_json(c.canonical())
 
 
 @main.command()
@@ -59,10 +108,7 @@ def dof(file: str, bodies: tuple[str, ...], rules: str, explain: bool, as_json: 
     kb = open_kb(file, rules)
     answer = kb.dof(bodies, rules)
     if as_json:
-        data = answer.to_json()
-        if explain:
-            data["explain"] = answer.simplification.explain()
-        echo_json(data)
+        echo_json(dof_json(kb, answer, explain))
         return
     echo_dof(kb, answer, explain)
 
@@ -71,7 +117,8 @@ def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> Non
     """Print a DOF answer (with its explanation first when asked)."""
     if explain:
         explain_answer(kb, answer)
-    click.echo(f"{' + '.join(answer.bodies)}: {describe(answer.result)}")
+    said = gloss(kb.net, answer)
+    click.echo(f"{' + '.join(answer.bodies)}: {answer.result}" + (f"  -- {said}" if said else ""))
     if answer.result.code == "UNRESOLVED":
         click.echo(f"  rule set {answer.simplification.rules!r} leaves these constraints unreduced:")
         for c in answer.simplification.remaining:
@@ -116,12 +163,33 @@ def echo_groups(body: str, group: list[str], order: list[list[str]]) -> None:
 @click.argument("body")
 @click.option("--depth", type=click.IntRange(min=0), default=DEFAULT_TREE_DEPTH, show_default=True,
               help="Deepest level drawn (the root is 0); deeper branches end in '...'.")
-def tree(file: str, body: str, depth: int) -> None:
+@JSON_OPTION
+def tree(file: str, body: str, depth: int, as_json: bool) -> None:
     """The contact graph from BODY expanded to a tree (paper figure 18).
 
     Attached groups are one node; a node reachable along several paths is repeated;
     stationary bodies are leaves.
     """
     kb = open_kb(file)
-    click.echo(render_tree(kb.contact_tree(body, depth)), nl=False)
+    root = kb.contact_tree(body, depth)
+    if as_json:
+        echo_json(tree_json(body, depth, root))
+        return
+    click.echo(render_tree(root), nl=False)
 
+
+def tree_json(body: str, depth: int, root: TreeNode) -> dict[str, Any]:
+    """``{"body", "depth", "nodes": [{"index", "parent", "depth", "group", "stationary", "cut"}]}``.
+
+    The nodes come depth first, children in the order the text draws them; ``parent`` is
+    the index of the node one level up (null for the root); ``group`` the attached
+    group's bodies, sorted; ``cut`` is true where ``--depth`` hides children.
+    """
+    nodes: list[dict[str, Any]] = []
+    last_at: list[int] = []  # the index of the latest node at each depth
+    for node in walk(root):
+        del last_at[node.depth:]
+        nodes.append({"index": len(nodes), "parent": last_at[-1] if last_at else None, "depth": node.depth,
+                      "group": sorted(node.group), "stationary": node.stationary, "cut": node.is_cut})
+        last_at.append(len(nodes) - 1)
+    return {"body": body, "depth": depth, "nodes": nodes}

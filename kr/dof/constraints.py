@@ -4,7 +4,8 @@ Glossary: ``cv`` the constraint vector (unit, world frame, sign meaningless); ``
 a point on the constraint's axis; ``pitch`` a thread's translation per full turn;
 ``tol`` a :class:`~kr.geometry.tolerance.Tolerance`.
 
-- :data:`CODES` -- every code, in a fixed order; :data:`CODE_MEANINGS` -- a line on each.
+- :data:`CODES` -- every code, in a fixed order; :data:`CODE_MEANINGS` -- what each lets a
+  body do (not what produced it).
 - :data:`NAMED_DOF` -- the degrees of freedom each named code leaves.
 - :class:`Constraint` -- one constraint, validated on construction; ``canonical``,
   ``same_as`` and ``to_json`` for comparing and printing.
@@ -41,15 +42,19 @@ __all__ = [
 
 Vec3 = tuple[float, float, float]
 
+#: What each code lets a body do, and nothing about what produced it: one code comes from
+#: different relations (an RL from a restricted fit, or from a plane against a plane and a
+#: round fit along the plane's normal), so where an answer came from is said apart
+#: (``kr dof`` names the relations).
 CODE_MEANINGS: dict[str, str] = {
     "FREE": "unconstrained: any motion",
-    "TPR": "translate in the plane normal to CV, rotate about CV (plane against plane)",
-    "TLR": "translate along the axis CV through POINT and rotate about it (round fit)",
-    "TL": "translate along CV only (key, or crossed planar contacts)",
-    "RL": "rotate about the axis CV through POINT only (restricted fit)",
+    "TPR": "translate in the plane normal to CV and rotate about CV",
+    "TLR": "translate along and rotate about the axis CV through POINT",
+    "TL": "translate along CV only",
+    "RL": "rotate about the axis CV through POINT only",
     "FIX": "no motion alone, but it may move together with a neighbour",
-    "STATIONARY": "declared by the user: never moves",
-    "HEL": "screw about the axis CV through POINT, PITCH translation per full turn (thread)",
+    "STATIONARY": "never moves",
+    "HEL": "screw about the axis CV through POINT, PITCH translation per full turn",
     "OTHER": "a motion space no code names; DOF says how many freedoms it leaves",
     "UNRESOLVED": "the rule set could not reduce the constraints to one",
 }
@@ -156,7 +161,7 @@ class Constraint:
                 cv = (-cv[0] + 0.0, -cv[1] + 0.0, -cv[2] + 0.0)
         if point is not None and cv is not None and self.code in AXIS_CODES:
             t = point[0] * cv[0] + point[1] * cv[1] + point[2] * cv[2]
-            point = tuple(p - t * c + 0.0 for p, c in zip(point, cv))  # type: ignore[assignment]
+            point = tuple(p - t * c + 0.0 for p, c in zip(point, cv, strict=True))  # type: ignore[assignment]
         if cv == self.cv and point == self.point:
             return self
         return Constraint(self.code, cv, point, self.pitch, self.source, self.dof)

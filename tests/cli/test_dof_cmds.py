@@ -60,6 +60,65 @@ class TestDof:
         assert result.output.startswith("error: ") and message in result.output
 
 
+class TestGloss:
+    """The line after ``--`` says what is true of this answer: the code's meaning, then where it came from."""
+
+    @pytest.mark.parametrize("file, body, line", [
+        ("hinge.yaml", "LEAF1", "LEAF1: STATIONARY  -- never moves; attached to FRAME, which is declared stationary"),
+        ("hinge.yaml", "FRAME", "FRAME: STATIONARY  -- never moves; declared stationary"),
+        ("hinge.yaml", "HINGE", "HINGE: STATIONARY  -- never moves; has the part LEAF1, which is attached to FRAME, "
+                                "which is declared stationary"),
+        ("hinge.yaml", "LEAF2", "LEAF2: RL cv=(0, 0, 1) point=(100, 0, 0)  -- rotate about the axis CV through "
+                                "POINT only; from circular-fit PIN.shaft LEAF2.H and against LEAF2.bottom LEAF1.top"),
+        ("hinge.yaml", "PIN", "PIN: RL cv=(0, 0, 1) point=(100, 0, 0)  -- rotate about the axis CV through POINT "
+                              "only; from restricted-fit PIN.shaft LEAF1.H (circular-fit PIN.shaft LEAF2.H adds nothing)"),
+        ("fig05.yaml", "B2", "B2: TL cv=(0, 1, 0)  -- translate along CV only; from against B1.right B2.left and "
+                             "against B2.bottom B3.top"),
+        ("keyed.yaml", "BAR", "BAR: TL cv=(0, 0, 1)  -- translate along CV only; from key-fit BAR.tenon BASE.slot"),
+    ], ids=["attached", "declared", "assembly-part-attached", "rl-from-plane-and-round-fit", "rl-from-restricted-fit",
+            "tl-from-crossed-planes", "tl-from-key"])
+    def test_one_body(self, file, body, line):
+        result = run("dof", example(file), body)
+        assert result.exit_code == 0, result.output
+        assert result.output == line + "\n"
+
+    def test_several_bodies_name_where_the_chain_starts(self):
+        out = run("dof", example("hinge.yaml"), "LEAF1", "LEAF2").output
+        assert out.endswith("-- never moves; LEAF1 is attached to FRAME, which is declared stationary\n")
+
+    def test_a_free_body(self, tmp_path):
+        path = tmp_path / "free.yaml"
+        path.write_text("assembly: f\nobjects:\n  B: {shape: block, size: [1, 1, 1]}\n")
+        assert run("dof", str(path), "B").output == "B: FREE  -- unconstrained: any motion; no relation constrains it\n"
+
+    def test_explain_prints_each_axis_one_way(self):
+        """The constraints listed read as the firings and the answer read them (canonical cv and point)."""
+        out = run("dof", example("hinge.yaml"), "PIN", "--explain").output
+        assert "cv=(0, 0, -1)" not in out and out.count("point=(100, 0, 0)") >= 3
+        assert "restricted-fit PIN.shaft LEAF1.H -> RL cv=(0, 0, 1) point=(100, 0, 0)" in out
+
+    def test_explain_names_who_is_declared_stationary(self):
+        out = run("dof", example("hinge.yaml"), "LEAF1", "--explain").output
+        assert "(FRAME declared stationary) -> STATIONARY" in out
+
+    def test_json_says_where_from(self):
+        pin = json.loads(run("dof", example("hinge.yaml"), "PIN", "--json").output)
+        assert pin["sources"] == ["fit:PIN.shaft:LEAF1.H"] and pin["redundant"] == ["fit:PIN.shaft:LEAF2.H"]
+        assert pin["held_by"] is None
+        hinge = json.loads(run("dof", example("hinge.yaml"), "HINGE", "--json").output)
+        assert hinge["sources"] == [] and hinge["held_by"] == {"body": "FRAME", "links": [
+            {"body": "HINGE", "link": "has-part", "to": "LEAF1"},
+            {"body": "LEAF1", "link": "attached-to", "to": "FRAME"}]}
+
+    def test_json_explain_has_the_firings_as_data(self):
+        data = json.loads(run("dof", example("fig05.yaml"), "B2", "--json", "--explain").output)
+        assert isinstance(data["explain"], list)
+        assert [c["source"] for c in data["constraints"]] == ["against:B1.right:B2.left", "against:B2.bottom:B3.top"]
+        (firing,) = data["firings"]
+        assert firing["rule"] == "tpr-tpr-crossed" and len(firing["matched"]) == 2
+        assert firing["asserted"][0]["code"] == "TL" and firing["asserted"][0]["source"] is None
+
+
 class TestGroupsTree:
     """``kr groups`` and ``kr tree``."""
 
@@ -76,6 +135,20 @@ class TestGroupsTree:
         result = run("tree", example("fig05.yaml"), "B2")
         assert result.exit_code == 0, result.output
         assert result.output.strip().splitlines() == ["B2", "├── B1", "└── B3"]
+
+    def test_tree_json(self):
+        """Nodes depth first with their parent's index, as the text draws them."""
+        data = json.loads(run("tree", example("fig17.yaml"), "B1", "--depth", "2", "--json").output)
+        assert data["body"] == "B1" and data["depth"] == 2
+        assert [(n["index"], n["parent"], n["depth"], n["group"]) for n in data["nodes"]] == [
+            (0, None, 0, ["B1"]), (1, 0, 1, ["B2"]), (2, 1, 2, ["B4"]), (3, 1, 2, ["B5"]), (4, 0, 1, ["B3"])]
+        assert all(set(n) == {"index", "parent", "depth", "group", "stationary", "cut"} for n in data["nodes"])
+
+    def test_tree_json_marks_stationary_and_cut_nodes(self):
+        nodes = json.loads(run("tree", example("piston.yaml"), "PISTON", "--json").output)["nodes"]
+        assert any(n["group"] == ["ENGINE"] and n["stationary"] for n in nodes)
+        cut = json.loads(run("tree", example("fig17.yaml"), "B1", "--depth", "0", "--json").output)["nodes"]
+        assert cut == [{"index": 0, "parent": None, "depth": 0, "group": ["B1"], "stationary": False, "cut": True}]
 
     def test_tree_stops_at_stationary_bodies(self):
         result = run("tree", example("piston.yaml"), "PISTON")

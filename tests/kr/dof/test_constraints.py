@@ -21,6 +21,15 @@ def test_codes_start_with_the_papers_and_each_has_a_meaning() -> None:
     assert set(NAMED_DOF) == set(CODES) - {"OTHER", "UNRESOLVED"}
 
 
+@pytest.mark.parametrize("code", CODES)
+def test_meanings_say_what_a_code_allows_not_what_made_it(code: str) -> None:
+    """A meaning names no relation or declaration: an RL also comes from a plane and a
+    round fit, a TL from two crossed planes, a STATIONARY from an attachment."""
+    words = ("fit", "key", "contact", "thread", "against", "declared", "user", "(")
+    meaning = CODE_MEANINGS[code].lower()
+    assert not [w for w in words if w in meaning], meaning
+
+
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [
@@ -141,7 +150,7 @@ def test_canonical_is_idempotent_and_the_same_constraint(c: Constraint, slide: f
     again = canon.canonical()
     assert again.cv == pytest.approx(canon.cv) and again.point == pytest.approx(canon.point, abs=1e-9)
     assert c.point is not None and c.cv is not None
-    moved = Constraint(c.code, tuple(-x for x in c.cv), tuple(p + slide * a for p, a in zip(c.point, c.cv)))
+    moved = Constraint(c.code, tuple(-x for x in c.cv), tuple(p + slide * a for p, a in zip(c.point, c.cv, strict=True)))
     other = moved.canonical()
     assert other.cv == pytest.approx(canon.cv, abs=1e-9)
     assert other.point == pytest.approx(canon.point, abs=1e-6)
