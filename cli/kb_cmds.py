@@ -7,6 +7,7 @@ slot's value comes from, which frames match.
 from __future__ import annotations
 
 from collections import Counter
+from typing import Any
 
 import click
 import yaml
@@ -21,21 +22,31 @@ __all__ = ["check", "show", "query", "find", "check_frame", "kind_chain", "slot_
            "echo_frames", "echo_frame", "find_frames"]
 
 
-def _summary(kb: KnowledgeBase) -> dict[str, object]:
+def _summary(kb: KnowledgeBase) -> dict[str, Any]:
+    """The ``kr check --json`` document: counts keyed by identifiers (shape and relation
+    kinds, fit kinds apart), never by display labels."""
     model = kb.model
     shapes = Counter(o.shape for o in model.objects.values())
-    kinds = Counter(("fit (" + r.fit + ")") if r.kind == "fit" else r.kind for r in model.relations)
+    kinds = Counter(r.kind for r in model.relations)
+    fits = Counter(r.fit for r in model.relations if r.kind == "fit" and r.fit is not None)
     return {
         "assembly": model.name,
         "file": model.file,
         "objects": {"total": len(model.objects), **dict(sorted(shapes.items()))},
         "features": sum(len(o.features) for o in model.objects.values()),
         "relations": {"total": len(model.relations), **dict(sorted(kinds.items()))},
+        "fits": dict(sorted(fits.items())),
         "assemblies": [n for n, o in model.objects.items() if o.is_assembly],
         "stationary": list(kb.stationary()),
         "tasks": len(model.tasks),
         "frames": len(kb.net),
     }
+
+
+def _counts(total: int, parts: list[tuple[str, int]]) -> str:
+    """``4 (1 against, 2 fit (circular))``: the total, then each kind for reading."""
+    rest = ", ".join(f"{n} {label}" for label, n in parts)
+    return f"{total}" + (f" ({rest})" if rest else "")
 
 
 @main.command()
@@ -48,15 +59,13 @@ def check(file: str, as_json: bool) -> None:
     if as_json:
         echo_json(data)
         return
-
-    def counts(table: dict[str, int]) -> str:
-        rest = ", ".join(f"{n} {k}" for k, n in table.items() if k != "total")
-        return f"{table['total']}" + (f" ({rest})" if rest else "")
-
+    objects, relations = data["objects"], data["relations"]
+    kinds = [(k, n) for k, n in relations.items() if k not in ("total", "fit")]
+    kinds += [(f"fit ({fit})", n) for fit, n in data["fits"].items()]
     click.echo(f"{file}: assembly {data['assembly']!r} is valid; every relation holds in the poses given.")
-    click.echo(f"  objects:    {counts(data['objects'])}")
+    click.echo(f"  objects:    {_counts(objects['total'], [(k, n) for k, n in objects.items() if k != 'total'])}")
     click.echo(f"  features:   {data['features']}")
-    click.echo(f"  relations:  {counts(data['relations'])}")
+    click.echo(f"  relations:  {_counts(relations['total'], sorted(kinds))}")
     click.echo(f"  assemblies: {', '.join(data['assemblies']) or 'none'}")
     click.echo(f"  stationary: {', '.join(data['stationary']) or 'none'}")
     click.echo(f"  tasks:      {data['tasks']}")
@@ -76,7 +85,7 @@ def check_frame(kb: KnowledgeBase, frame: str) -> None:
         raise UnknownFrameError(f"{kb.model.file}: no frame {frame!r}{hint}")
 
 
-def slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, object]]:
+def slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, Any]]:
     """Each slot of ``frame``: its values, where they come from, the demons that apply."""
     net = kb.net
     rows = []
@@ -86,7 +95,7 @@ def slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, object]]:
         source = net.source(frame, slot)
         info = net.slot_info(frame, slot) if slot not in (AKO, INSTANCE) else None
         values = net.get(frame, slot)
-        demons: dict[str, object] = {}
+        demons: dict[str, Any] = {}
         if info is not None:
             for event in ("if_added", "if_removed", "require"):
                 if getattr(info, event):

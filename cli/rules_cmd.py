@@ -6,18 +6,20 @@ file reaches the group's one error handler (exit status 2, ``error: FILE:LINE:CO
 
 from __future__ import annotations
 
+from typing import Any
+
 import click
 import yaml
 
 from cli.app import answered_no, main
-from cli.common import JSON_OPTION, echo_json
+from cli.common import DEFAULT_RULES, JSON_OPTION, echo_json, note_file
 from kr.dof.rule_functions import rule_functions
 from kr.dof.simplify import Disagreement, RuleCheck, check_rules, describe_relation
 from rules import load_rule_set, shipped
 
-__all__ = ["rules_group", "list_sets", "show", "check"]
+__all__ = ["rules_group", "list_sets", "show", "check", "check_json"]
 
-SET_ARGUMENT = click.argument("source", metavar="NAME|PATH")
+SET_ARGUMENT = click.argument("source", metavar="NAME|PATH", callback=note_file)
 
 
 @main.group("rules")
@@ -26,9 +28,14 @@ def rules_group() -> None:
 
 
 @rules_group.command("list")
-def list_sets() -> None:
+@JSON_OPTION
+def list_sets(as_json: bool) -> None:
     """The rule sets that ship, a line on each."""
     sets = shipped()
+    if as_json:
+        echo_json({"rule_sets": [{"name": name, "description": text} for name, text in sets.items()],
+                   "default": DEFAULT_RULES})
+        return
     width = max((len(name) for name in sets), default=0)
     for name, description in sets.items():
         click.echo(f"{name:<{width}}  {description}")
@@ -74,6 +81,16 @@ def _report(result: RuleCheck) -> None:
         click.echo(f"   exact:     {d.exact}")
 
 
+def check_json(result: RuleCheck) -> dict[str, Any]:
+    """The ``kr rules check --json`` document: :meth:`RuleCheck.to_json` with, for each
+    disagreement of two constraints, how they sit (``relation``, null otherwise)."""
+    data = result.to_json()
+    for entry, d in zip(data["disagreements"], result.disagreements, strict=True):
+        how = describe_relation(*d.constraints).split(", ") if len(d.constraints) == 2 else [""]
+        entry["relation"] = {"direction": how[0], "axes": how[1] if len(how) > 1 else None} if how[0] else None
+    return data
+
+
 @rules_group.command("check")
 @SET_ARGUMENT
 @click.option("--cases", type=click.IntRange(min=1), default=1000, show_default=True,
@@ -88,7 +105,7 @@ def check(source: str, cases: int, seed: int, as_json: bool) -> None:
     """
     result = check_rules(source, cases=cases, seed=seed)
     if as_json:
-        echo_json(result.to_json())
+        echo_json(check_json(result))
     else:
         _report(result)
     if not result.agrees:

@@ -34,6 +34,14 @@ class TestCheck:
         assert data["stationary"] == []
         assert json.loads(run("check", str(EXAMPLES / "piston.yaml"), "--json").output)["stationary"] == ["ENGINE"]
 
+    def test_json_keys_are_identifiers(self):
+        """Relation kinds are keys as written in files; fit kinds have a table of their own."""
+        data = json.loads(run("check", str(EXAMPLES / "hinge.yaml"), "--json").output)
+        assert data["relations"] == {"total": 4, "against": 1, "attached": 1, "fit": 2}
+        assert data["fits"] == {"circular": 1, "restricted": 1}
+        text = run("check", str(EXAMPLES / "hinge.yaml")).output
+        assert "relations:  4 (1 against, 1 attached, 1 fit (circular), 1 fit (restricted))" in text
+
     def test_errors_have_places_and_exit_2(self, tmp_path):
         bad = tmp_path / "bad.yaml"
         bad.write_text("assembly: x\nobjects:\n  B1: {shape: block, size: [1, 1, 1], colour: red}\n"

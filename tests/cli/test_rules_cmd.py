@@ -25,6 +25,17 @@ def test_list_names_each_shipped_set_on_a_line() -> None:
     assert "nine" in lines["paper"] and "Exact" in lines["default"]
 
 
+def test_list_json() -> None:
+    """``kr rules list --json``: each set's name and description, and the default's name."""
+    result = run("rules", "list", "--json")
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert set(data) == {"rule_sets", "default"} and data["default"] == "default"
+    names = [s["name"] for s in data["rule_sets"]]
+    assert {"paper", "default"} <= set(names) and names == sorted(names)
+    assert all(set(s) == {"name", "description"} and s["description"] for s in data["rule_sets"])
+
+
 def test_show_prints_the_rules_as_yaml_by_default() -> None:
     """``kr rules show paper``: YAML that reads back to the set's data, ten rules (rule 6 in two)."""
     result = run("rules", "show", "paper")
@@ -85,7 +96,8 @@ def test_check_json_shape() -> None:
         assert all({"code", "cv", "point"} <= set(c) for c in d["constraints"])
         assert d["rules_say"]["code"] in ("UNRESOLVED", "TLR", "TL", "FIX", "RL", "TPR")
     offset = [d for d in data["disagreements"] if d["rules_say"]["code"] == "TLR" and d["exact"]["code"] == "TL"]
-    assert offset
+    assert offset and offset[0]["relation"] == {"direction": "parallel", "axes": "offset"}
+    assert all(d["relation"] is None or set(d["relation"]) == {"direction", "axes"} for d in data["disagreements"])
     stuck = [d for d in data["disagreements"] if d["rules_say"]["code"] == "UNRESOLVED"]
     assert stuck and all(len(d["rules_say"]["remaining"]) >= 2 for d in stuck)
     agreed = json.loads(run("rules", "check", "default", "--cases", "50", "--json").output)
