@@ -13,7 +13,8 @@ from collections.abc import Iterator
 from kr.geometry.formatting import vector_text
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Task, parse_assembly
+from kr.model.loader import parse_assembly
+from kr.model.tasks import EstablishAgainst, Insert, Move, Task
 from kr.motion.drivers import describe_motion, run_task
 
 __all__ = ["FIG5", "DRAWER", "demo_story"]
@@ -85,7 +86,7 @@ def demo_story() -> Iterator[str]:
     yield ""
     yield "3. A task-level command: 'establish B4.front against B2.back'. The driver computes the"
     yield "   least motion that makes the relation hold, checks it against every relation, does it:"
-    yield from _task(kb, Task("establish-against", first="B4.front", second="B2.back"))
+    yield from _task(kb, EstablishAgainst("B4.front", "B2.back"))
     yield "   The new relation's constraint frames dropped B2's kept answer:"
     yield f"     B2.dof comes from: {_source(kb, 'B2')}"
     yield f"     B2.dof = {_slot_text(kb.dof_slot('B2'))}: it cannot move by itself any more."
@@ -99,14 +100,14 @@ def demo_story() -> Iterator[str]:
     for bodies in kb.cooperative_order("B2"):
         yield f"     ({', '.join(bodies)}) -> {kb.dof(bodies).result}"
     yield "   So 'move B2 by (0, 5, 0)' is done by B2 and B4 together:"
-    yield from _task(kb, Task("move", object="B2", by=transform_from_xyz_rpy([0, 5, 0])))
+    yield from _task(kb, Move("B2", by=transform_from_xyz_rpy([0, 5, 0])))
     yield ""
     yield "5. 'insert PEG.shaft into B3.H1': line the axes up, push in to the hole's depth:"
-    yield from _task(kb, Task("insert", first="PEG.shaft", second="B3.H1"))
+    yield from _task(kb, Insert("PEG.shaft", "B3.H1"))
     yield f"   PEG: {kb.dof('PEG').result}"
     yield "   And a command that would break a relation is refused, changing nothing:"
     before = net.to_data()
-    yield from _task(kb, Task("move", object="PEG", by=transform_from_xyz_rpy([5, 0, 0])))
+    yield from _task(kb, Move("PEG", by=transform_from_xyz_rpy([5, 0, 0])))
     yield f"   (the knowledge base is exactly as before: {net.to_data() == before})"
     yield ""
     yield "6. Where the paper's nine rules go wrong: a drawer on two parallel rods whose axes"
@@ -139,6 +140,6 @@ def _task(kb: KnowledgeBase, task: Task) -> Iterator[str]:
         yield f"     refused: {outcome.reason}"
         return
     for motion in outcome.motions:
-        yield f"     done: {', '.join(motion.bodies)} moved: {describe_motion(motion.matrix)}"
+        yield f"     done: {', '.join(motion.bodies)} moved: {describe_motion(motion.matrix, kb.model.tolerance)}"
     if not outcome.motions:
         yield "     done: no motion needed"

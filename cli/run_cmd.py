@@ -1,4 +1,11 @@
-"""``kr run``: the file's task-level program, run in a constraint-enforcing knowledge base."""
+"""``kr run``: the file's task-level program, run in a constraint-enforcing knowledge base.
+
+- :func:`run` -- the command: each task done or refused in order, ``--save`` the state
+  (with the tasks not carried out), ``--program`` the manipulator-level motions, ``--json``.
+- :func:`echo_outcome` -- what became of one task, as ``kr run`` and ``kr shell`` print it.
+
+Numbers are printed and written without rounding noise (:mod:`kr.geometry.formatting`).
+"""
 
 from __future__ import annotations
 
@@ -9,30 +16,21 @@ import yaml
 
 from cli.app import answered_no, main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
-from kr.model.assembly_file import Task
+from kr.geometry.formatting import rounded
+from kr.geometry.tolerance import Tolerance
+from kr.model.tasks import Task
 from kr.model.writer import write_assembly
 from kr.motion.drivers import Outcome, describe_motion, run_task
 
-__all__ = ["run", "task_text", "echo_outcome"]
+__all__ = ["run", "echo_outcome"]
 
 
-def task_text(task: Task) -> str:
-    """A task as a short line: ``establish B2.bottom against B1.top``."""
-    if task.op == "move":
-        return f"move {task.object}"
-    if task.op == "insert" and task.depth is not None:
-        return f"insert {task.first} into {task.second} to depth {task.depth:g}"
-    joiner = {"insert": "into", "establish-against": "against"}.get(task.op, "and")
-    verb = "establish" if task.op == "establish-against" else task.op
-    return f"{verb} {task.first} {joiner} {task.second}"
-
-
-def echo_outcome(outcome: Outcome, task: Task, label: str) -> None:
-    """Print what became of a task: done (with each motion) or refused (with the reason)."""
+def echo_outcome(outcome: Outcome, task: Task, label: str, tol: Tolerance) -> None:
+    """Print what became of a task: done (with each motion, to ``tol``) or refused (with the reason)."""
     mark = "done   " if outcome.status == "done" else "REFUSED"
-    click.echo(f"[{label}] {mark} {task_text(task)}")
+    click.echo(f"[{label}] {mark} {task}")
     for motion in outcome.motions:
-        click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix)}")
+        click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix, tol)}")
     if outcome.reason:
         click.echo(f"          {outcome.reason}")
 
@@ -60,12 +58,13 @@ def run(file: str, rules: str, save: str | None, program: str | None, keep_going
     Each task is carried out completely or refused with the reason, changing nothing.
     """
     kb = open_kb(file, rules)
+    tol = kb.model.tolerance
     outcomes: list[Outcome] = []
     for index, task in enumerate(kb.model.tasks):
         outcome = run_task(kb, task, index)
         outcomes.append(outcome)
         if not as_json:
-            echo_outcome(outcome, task, str(index))
+            echo_outcome(outcome, task, str(index), tol)
         if outcome.status == "refused" and not keep_going:
             break
     if save is not None:
@@ -73,10 +72,11 @@ def run(file: str, rules: str, save: str | None, program: str | None, keep_going
         done = {o.index for o in outcomes if o.status == "done"}
         write_assembly(kb.to_model(tuple(t for i, t in enumerate(kb.model.tasks) if i not in done)), save)
     if program is not None:
-        Path(program).write_text(_program(outcomes))
+        Path(program).write_text(_program(outcomes), encoding="utf-8")
     if as_json:
         echo_json({"tasks": [o.to_json() for o in outcomes],
-                   "poses": {name: kb.pose(name).tolist() for name in kb.objects()}})
+                   "poses": {name: [[rounded(x) for x in row] for row in kb.pose(name).tolist()]
+                             for name in kb.objects()}})
     elif not kb.model.tasks:
         click.echo(f"{file}: no tasks")
     if any(o.status == "refused" for o in outcomes):

@@ -5,8 +5,8 @@
   ``do``, ``run``, ``tasks``, ``save``, ``help``, ``quit``. State persists between
   commands: a done task changes the knowledge base, a refused one changes nothing and
   says why. A bad command prints ``error: ...`` and the session goes on.
-- :func:`parse_task` -- one task written in the file format's YAML flow syntax, checked
-  by the assembly loader exactly as a task in a file is.
+- :func:`typed_task` -- the task of a ``do`` line, read by :func:`kr.model.loader.parse_task`
+  against the knowledge base's names, exactly as a task in a file is.
 - :class:`ShellError` -- a command line the session cannot understand.
 
 The commands call the same knowledge-base functions, and the same formatting helpers,
@@ -19,7 +19,6 @@ import cmd
 import re
 import shlex
 import sys
-from dataclasses import replace
 from typing import Any
 
 import click
@@ -28,19 +27,19 @@ from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput, main
 from cli.common import RULES_OPTION, open_kb, show_value
 from cli.dof_cmds import DEFAULT_TREE_DEPTH, echo_dof, echo_groups
 from cli.kb_cmds import check_frame, echo_frame, echo_frames, find_frames
-from cli.run_cmd import echo_outcome, task_text
+from cli.run_cmd import echo_outcome
 from kr.errors import LoadError, Problem
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Task, parse_assembly
-from kr.model.writer import dump_assembly, write_assembly
+from kr.model.loader import parse_task
+from kr.model.tasks import Task
+from kr.model.writer import write_assembly
 from kr.motion.drivers import Outcome, run_task
 from kr.search.contact_tree import render_tree
 
-__all__ = ["shell", "Session", "ShellError", "parse_task", "TASK_PLACE"]
+__all__ = ["shell", "Session", "ShellError", "typed_task", "TASK_PLACE"]
 
 #: How a task typed at the prompt is named in messages about it: ``<task>:1:COL``.
 TASK_PLACE = "<task>"
-_STATE = "<state>"
 _ITEM = "- "
 
 
@@ -51,27 +50,13 @@ class ShellError(Exception):
 # ---------------------------------------------------------------------- a typed task
 
 
-def _task_problem(problem: Problem, task_line: int, width: int) -> Problem:
-    """A loader problem placed in the typed task (``<task>:1:COL``) when it is there."""
-    line, column, message = getattr(problem.mark, "line", None), getattr(problem.mark, "column", None), problem.message
-    if problem.mark is None:  # a YAML syntax error carries its place in the message
-        m = re.match(rf"{re.escape(_STATE)}:(\d+):(\d+): (.*)", message, flags=re.S)
-        if m:
-            line, column, message = int(m[1]), int(m[2]), m[3]
-    if line is None or line < task_line:
-        return problem
-    column = column - len(_ITEM) if line == task_line and column is not None else width + 1
-    return Problem(f"{TASK_PLACE}:1:{max(column, 1)}", message)
-
-
-def parse_task(kb: KnowledgeBase, text: str) -> Task:
-    """The one task ``text`` (YAML flow syntax: ``move: {object: B2, by: {xyz: [5, 0, 0]}}``).
-
-    It is appended as ``tasks:`` to the current state written as an assembly file and read
-    by the loader, so it is checked exactly as a task in a file (names, keys, numbers).
+def typed_task(kb: KnowledgeBase, text: str) -> Task:
+    """The one task of a ``do`` line: ``move: {object: B2, by: {xyz: [5, 0, 0]}}`` (a leading ``- `` allowed).
 
     Raises
     ------
+    ShellError
+        For an empty line.
     LoadError
         Every problem found, placed ``<task>:1:COL``.
     """
@@ -80,15 +65,18 @@ def parse_task(kb: KnowledgeBase, text: str) -> Task:
         text = text[len(_ITEM):].lstrip()
     if not text:
         raise ShellError("expected a task, e.g. 'do move: {object: B2, by: {xyz: [5, 0, 0]}}'")
-    state = dump_assembly(replace(kb.to_model(), tasks=())).rstrip("\n")
-    task_line = state.count("\n") + 3  # the state's lines, then 'tasks:', then the task
     try:
-        model = parse_assembly(f"{state}\ntasks:\n{_ITEM}{text}\n", _STATE)
+        return parse_task(text, kb.model, TASK_PLACE)
     except LoadError as err:
-        raise LoadError([_task_problem(p, task_line, len(text)) for p in err.problems]) from err
-    if len(model.tasks) != 1:
-        raise ShellError(f"expected one task, got {len(model.tasks)}")
-    return model.tasks[0]
+        raise LoadError([_on_the_line(p, len(text)) for p in err.problems]) from err
+
+
+def _on_the_line(problem: Problem, width: int) -> Problem:
+    """A problem the YAML parser placed past the end of the typed line, placed at its end instead."""
+    m = re.match(rf"{re.escape(TASK_PLACE)}:(\d+):\d+: (.*)", problem.message, flags=re.S)
+    if problem.mark is None and m and int(m[1]) > 1:
+        return Problem(f"{TASK_PLACE}:1:{width + 1}", m[2])
+    return problem
 
 
 # ---------------------------------------------------------------------- the session
@@ -174,9 +162,9 @@ class Session(cmd.Cmd):
     def emptyline(self) -> bool:
         return False  # not cmd's default of repeating the last command: that could redo a move
 
-    def default(self, line: str) -> bool:
+    def default(self, line: str) -> None:
         if line.lstrip().startswith("#"):
-            return False  # a comment, for scripts
+            return  # a comment, for scripts
         raise ShellError(f"unknown command {line.split()[0]!r} ('help' lists the commands)")
 
     def _kb(self) -> KnowledgeBase:
@@ -211,7 +199,7 @@ class Session(cmd.Cmd):
         words = self._words(arg)
         self._count(words, "save", 1, 1, "OUT.yaml")
         kb = self._kb()
-        write_assembly(replace(kb.to_model(), tasks=kb.model.tasks[self.next_task:]), words[0])
+        write_assembly(kb.to_model(kb.model.tasks[self.next_task:]), words[0])
         click.echo(f"saved {words[0]}")
 
     # -------------------------------------------------------------- frames
@@ -244,7 +232,8 @@ class Session(cmd.Cmd):
 
     # -------------------------------------------------------------- what bodies can do
     def do_dof(self, arg: str) -> None:
-        """dof BODY [BODY ...] [--rules NAME|PATH] [--explain] -- the simplified constraint of bodies moving together."""
+        """dof BODY [BODY ...] [--rules NAME|PATH] [--explain] -- the simplified constraint of
+        bodies moving together."""
         words, options = _options(self._words(arg), flags=("--explain",), valued=("--rules",))
         self._count(words, "dof", 1, None, "BODY [BODY ...] [--rules NAME|PATH] [--explain]")
         kb = self._kb()
@@ -269,8 +258,9 @@ class Session(cmd.Cmd):
 
     # -------------------------------------------------------------- tasks
     def _carry_out(self, task: Task, index: int, label: str) -> Outcome:
-        outcome = run_task(self._kb(), task, index)
-        echo_outcome(outcome, task, label)
+        kb = self._kb()
+        outcome = run_task(kb, task, index)
+        echo_outcome(outcome, task, label, kb.model.tolerance)
         if outcome.status == "refused" and self.status == 0:
             self.status = ANSWERED_NO
         return outcome
@@ -282,7 +272,7 @@ class Session(cmd.Cmd):
         do break: [B2.bottom, B1.top]. A refused task changes nothing and says why.
         Typed tasks are numbered [do 0], [do 1], ... apart from the file's tasks.
         """
-        task = parse_task(self._kb(), arg)
+        task = typed_task(self._kb(), arg)
         self._carry_out(task, self.typed, f"do {self.typed}")
         self.typed += 1
 
@@ -307,7 +297,7 @@ class Session(cmd.Cmd):
             click.echo(f"{kb.model.file}: no tasks")
         for i, task in enumerate(kb.model.tasks):
             mark = "done" if i < self.next_task else (">" if i == self.next_task else "")
-            click.echo(f"{mark:>4} [{i}] {task_text(task)}")
+            click.echo(f"{mark:>4} [{i}] {task}")
 
     # -------------------------------------------------------------- ending
     def do_quit(self, arg: str) -> bool:

@@ -1,15 +1,17 @@
-"""An assembly model written back as an assembly file (YAML) that loads to an equal model.
+"""An assembly model written back as an assembly file (docs/format.md) that loads to an equal model.
 
-- :func:`dump_assembly` -- the model as YAML text in the format spec's layout.
+- :func:`dump_assembly` -- the model as YAML text in the format's layout, ``format: 1`` first.
 - :func:`write_assembly` -- the same, written to a file.
-- :func:`pose_to_yaml` -- a pose as ``{xyz, rpy}`` (degrees) when that reproduces the
-  matrix bit for bit, else as ``{matrix}``: readable where exact, exact always.
+- :func:`pose_to_yaml` -- a computed pose in file form: ``{xyz, rpy}`` (degrees), or
+  ``{matrix}`` should rpy not give the matrix back within the tolerance.
 
-Poses, motions and feature frames loaded from a file are written back in the form the
-file gave them (the model keeps it) whenever that form still gives the model's matrix.
-
-Whole numbers are written without a decimal point; every other float is written with
-``repr`` precision, so nothing is lost on the way back.
+What the file wrote is written back as it wrote it: poses, motions and feature frames
+in their written form (the model keeps it) whenever that form still gives the model's
+matrix, and every number the file gave as given (whole numbers without a decimal point).
+What was computed (the pose of a body that moved, a motion built in code) is written
+with :func:`kr.geometry.formatting.rounded`: floating-point noise (``1.5e-17``,
+``21.000000000000025``) is gone, nothing measurable is lost, and the file loads to a
+model equal to the one written within its tolerance.
 """
 
 from __future__ import annotations
@@ -19,22 +21,25 @@ from typing import Any
 
 import numpy as np
 import yaml
+from numpy.typing import ArrayLike
 
 from kr.geometry.features import Feature, feature_frame
-from kr.geometry.tolerance import DEFAULT
+from kr.geometry.formatting import rounded
+from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import (
     axis_angle_point_from_transform,
     rpy_from_matrix,
-    transform_from_axis_angle_point,
     transform_from_xyz_rpy,
 )
-from kr.model.assembly_file import AssemblyModel, ObjectModel, Relation, Task, matrix_from_written
+from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel, ObjectModel, Relation
+from kr.model.poses import Written, matrix_from_written
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
 
 __all__ = ["dump_assembly", "write_assembly", "pose_to_yaml"]
 
 
 class _Flow(dict):
-    """A mapping written on one line (``{a: 1, b: [2, 3]}``), as the spec's examples are."""
+    """A mapping written on one line (``{a: 1, b: [2, 3]}``), as the format's examples are."""
 
 
 class _Dumper(yaml.SafeDumper):
@@ -47,18 +52,34 @@ _Dumper.add_representer(
 
 
 def _n(x: float) -> float | int:
+    """A number as the file gave it; whole numbers without a decimal point."""
     x = float(x)
     return int(x) if x.is_integer() and abs(x) < 1e15 else x
 
 
-def _v(values: Any) -> list[float | int]:
+def _v(values: ArrayLike) -> list[float | int]:
     return [_n(x) for x in np.asarray(values, dtype=np.float64).ravel()]
+
+
+def _r(x: float) -> float | int:
+    """A computed number, its rounding noise dropped."""
+    return _n(rounded(x))
+
+
+def _rv(values: ArrayLike) -> list[float | int]:
+    return [_r(x) for x in np.asarray(values, dtype=np.float64).ravel()]
+
+
+def _is_close(a: np.ndarray, b: np.ndarray, tol: Tolerance) -> bool:
+    """Are two rigid transforms the same within ``tol`` (rotation entries by the angular, translation by the linear)?"""
+    return bool(np.max(np.abs(a[:3, :3] - b[:3, :3])) <= tol.angular
+                and np.max(np.abs(a[:3, 3] - b[:3, 3])) <= tol.linear)
 
 
 def _degrees_exact(rad: float) -> float | int:
     """Degrees that convert back to exactly ``rad``: the rounded value if it does, else nearby floats."""
     deg = float(np.degrees(rad))
-    candidates = [round(deg, 9), round(deg, 12), deg]
+    candidates = [rounded(deg), deg]
     lo = hi = deg
     for _ in range(4):
         lo, hi = float(np.nextafter(lo, -np.inf)), float(np.nextafter(hi, np.inf))
@@ -69,23 +90,26 @@ def _degrees_exact(rad: float) -> float | int:
     return _n(deg)
 
 
-def pose_to_yaml(m: np.ndarray) -> dict[str, Any]:
-    """A pose mapping that loads back to exactly ``m``: ``{xyz, rpy}`` if exact, else ``{matrix}``."""
+def pose_to_yaml(m: ArrayLike, tol: Tolerance = DEFAULT) -> dict[str, Any]:
+    """A computed pose as the file writes it: ``{xyz, rpy}`` in degrees, zeros left out, noise rounded away.
+
+    Should rpy not give ``m`` back within ``tol`` (it always does but for rounding at
+    gimbal lock), ``{matrix}`` with its entries rounded.
+    """
     m = np.asarray(m, dtype=np.float64)
-    xyz = m[:3, 3]
-    rpy = np.degrees(rpy_from_matrix(m))
-    for candidate in (np.round(rpy, 9), np.round(rpy, 12), rpy):
-        if np.array_equal(transform_from_xyz_rpy(xyz, np.radians(candidate)), m):
-            out: dict[str, Any] = {}
-            if np.any(xyz != 0.0):
-                out["xyz"] = _v(xyz)
-            if np.any(candidate != 0.0):
-                out["rpy"] = _v(candidate + 0.0)
-            return out
-    return {"matrix": [_v(row) for row in m]}
+    xyz = _rv(m[:3, 3])
+    rpy = _rv(np.degrees(rpy_from_matrix(m)))
+    if _is_close(transform_from_xyz_rpy(xyz, np.radians(rpy)), m, tol):
+        out: dict[str, Any] = {}
+        if any(xyz):
+            out["xyz"] = xyz
+        if any(rpy):
+            out["rpy"] = rpy
+        return out
+    return {"matrix": [_rv(row) for row in m]}
 
 
-def _as_written(m: np.ndarray, written: Any) -> dict[str, Any] | None:
+def _as_written(m: np.ndarray, written: Written | None) -> dict[str, Any] | None:
     """The pose or motion in the form the file gave it, if that still gives exactly ``m``."""
     if written is None or not np.array_equal(matrix_from_written(written), m):
         return None
@@ -100,44 +124,41 @@ def _as_written(m: np.ndarray, written: Any) -> dict[str, Any] | None:
     return out
 
 
-def _pose(m: np.ndarray, written: Any = None) -> dict[str, Any]:
-    """A pose as the file wrote it, else the readable-if-exact form of :func:`pose_to_yaml`."""
-    return _as_written(m, written) or _Flow(pose_to_yaml(m))
+def _pose(m: np.ndarray, written: Written | None, tol: Tolerance) -> dict[str, Any]:
+    """A pose as the file wrote it, else as :func:`pose_to_yaml` writes a computed one."""
+    return _as_written(m, written) or _Flow(pose_to_yaml(m, tol))
 
 
-def _motion(m: np.ndarray, written: Any = None) -> dict[str, Any]:
-    """A task's motion: as the file wrote it, else as a pose or a ``rotate`` if exact, else a matrix."""
+def _motion(m: np.ndarray, written: Written | None, tol: Tolerance) -> dict[str, Any]:
+    """A task's motion: as the file wrote it, else ``{xyz}`` or a ``rotate`` (rounded), else as a pose."""
     as_written = _as_written(m, written)
     if as_written is not None:
         return as_written
-    out = pose_to_yaml(m)
-    if "matrix" not in out:
-        return _Flow(out)
     screw = axis_angle_point_from_transform(m)
-    if screw.axis is not None:
-        rotate = {"axis": _v(screw.axis), "angle": _degrees_exact(screw.angle), "about": _v(screw.point)}
-        back = transform_from_axis_angle_point(
-            screw.axis, float(np.radians(rotate["angle"])), screw.point, screw.translation)
-        if np.array_equal(back, m):
-            by = _Flow(rotate=_Flow(rotate))
-            if np.any(screw.translation != 0.0):
-                by["xyz"] = _v(screw.translation)
-            return by
-    return out
+    angle = 0.0 if screw.axis is None else rounded(float(np.degrees(screw.angle)))
+    if screw.axis is None or screw.point is None or angle == 0.0:
+        by = _Flow(xyz=_rv(m[:3, 3]))
+        back = transform_from_xyz_rpy(by["xyz"], np.zeros(3))
+    else:
+        by = _Flow(rotate=_Flow(axis=_rv(screw.axis), angle=_n(angle), about=_rv(screw.point)))
+        if any(_rv(screw.translation)):
+            by["xyz"] = _rv(screw.translation)
+        back = matrix_from_written(by)
+    return by if _is_close(back, m, tol) else _Flow(pose_to_yaml(m, tol))
 
 
-def _feature(f: Feature) -> dict[str, Any]:
+def _feature(f: Feature, tol: Tolerance) -> dict[str, Any]:
     out: dict[str, Any] = _Flow(kind=f.kind)
     if f.source is not None:
-        at, axis, xdir = f.source
-    else:
-        at, axis, xdir = f.origin, f.axis, f.xdir
-        if np.array_equal(feature_frame(at, axis), f.feature2body):
+        at, axis, xdir = _v(f.source[0]), _v(f.source[1]), None if f.source[2] is None else _v(f.source[2])
+    else:  # made in code: computed numbers
+        at, axis, xdir = _rv(f.origin), _rv(f.axis), _rv(f.xdir)
+        if _is_close(feature_frame(at, axis), f.feature2body, tol):
             xdir = None
-    out["at"] = _v(at)
-    out["normal" if f.kind == "face" else "axis"] = _v(axis)
+    out["at"] = at
+    out["normal" if f.kind == "face" else "axis"] = axis
     if xdir is not None:
-        out["xdir"] = _v(xdir)
+        out["xdir"] = xdir
     if f.kind == "face":
         if f.extent is not None:
             out["extent"] = [_n(2.0 * f.extent[0]), _n(2.0 * f.extent[1])]
@@ -146,14 +167,14 @@ def _feature(f: Feature) -> dict[str, Any]:
         return out
     if f.rect is not None:
         out["profile"] = _Flow(rect=_v(f.rect))
-    else:
+    elif f.radius is not None:
         out["radius"] = _n(f.radius)
     if f.kind == "hole":
         if f.depth is not None:
             out["depth"] = _n(f.depth)
         if f.through:
             out["through"] = True
-    else:
+    elif f.length is not None:
         out["length"] = _n(f.length)
     return out
 
@@ -162,39 +183,44 @@ def _relation(r: Relation) -> dict[str, Any]:
     if r.kind in ("against", "attached"):
         return {r.kind: [r.first, r.second]}
     if r.kind == "thread":
-        return {"thread": _Flow(shaft=r.first, hole=r.second, pitch=_n(r.pitch))}
+        return {"thread": _Flow(shaft=r.first, hole=r.second, pitch=None if r.pitch is None else _n(r.pitch))}
     if r.fit == "restricted":
         return {"fit": _Flow(shaft=r.first, hole=r.second, kind="restricted")}
     return {"fit": [r.first, r.second]}
 
 
-def _task(t: Task) -> dict[str, Any]:
-    if t.op == "move":
+def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
+    if isinstance(t, Move):
         spec: dict[str, Any] = _Flow(object=t.object)
         if t.by is not None:
-            spec["by"] = _motion(t.by, t.written)
-        else:
-            spec["to"] = _pose(t.to, t.written)
+            spec["by"] = _motion(t.by, t.written, tol)
+        elif t.to is not None:
+            spec["to"] = _pose(t.to, t.written, tol)
         return {"move": spec}
-    if t.op == "insert" and t.depth is not None:
-        return {"insert": _Flow(shaft=t.first, hole=t.second, depth=_n(t.depth))}
-    return {t.op: [t.first, t.second]}
+    if isinstance(t, Insert):
+        if t.depth is not None:
+            return {"insert": _Flow(shaft=t.shaft, hole=t.hole, depth=_n(t.depth))}
+        return {"insert": [t.shaft, t.hole]}
+    if isinstance(t, (EstablishAgainst, Break)):
+        return {t.op: [t.first, t.second]}
+    raise TypeError(f"expected a Move, Insert, EstablishAgainst or Break task, got {type(t).__name__}")
 
 
 def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, list[Relation]]) -> dict[str, Any]:
+    tol = model.tolerance
     out: dict[str, Any] = {}
     if obj.shape != "assembly":
         out["shape"] = obj.shape
-    if obj.shape == "block":
+    if obj.shape == "block" and obj.size is not None:
         out["size"] = _v(obj.size)
-    elif obj.shape == "cylinder":
+    elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
         out["radius"] = _n(obj.radius)
         out["length"] = _n(obj.length)
     if obj.pose_written is not None or not np.array_equal(obj.body2parent, np.eye(4)):
-        out["pose"] = _pose(obj.body2parent, obj.pose_written)
+        out["pose"] = _pose(obj.body2parent, obj.pose_written, tol)
     if obj.stationary:
         out["stationary"] = True
-    extra = {name: _feature(f) for name, f in obj.features.items() if not f.builtin}
+    extra = {name: _feature(f, tol) for name, f in obj.features.items() if not f.builtin}
     if extra:
         out["features"] = extra
     if obj.shape != "assembly":
@@ -208,7 +234,7 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
 
 
 def dump_assembly(model: AssemblyModel) -> str:
-    """The model as assembly-file YAML; :func:`kr.model.assembly_file.parse_assembly` gives it back equal.
+    """The model as assembly-file YAML; :func:`kr.model.loader.parse_assembly` gives it back equal.
 
     Each relation is written in the ``relations:`` list it was read from (``listed_in``;
     the file's own list when None); the default tolerance is left out.
@@ -216,14 +242,15 @@ def dump_assembly(model: AssemblyModel) -> str:
     listed: dict[str | None, list[Relation]] = {}
     for r in model.relations:
         listed.setdefault(r.listed_in if r.listed_in in model.objects else None, []).append(r)
-    doc: dict[str, Any] = {"assembly": model.name}
+    doc: dict[str, Any] = {"format": FORMAT_VERSIONS[-1], "assembly": model.name}
     if model.tolerance != DEFAULT:
-        doc["tolerance"] = _Flow({"linear": _n(model.tolerance.linear), "angular": _degrees_exact(model.tolerance.angular)})
+        doc["tolerance"] = _Flow({"linear": _n(model.tolerance.linear),
+                                  "angular": _degrees_exact(model.tolerance.angular)})
     doc["objects"] = {name: _object(model, model.objects[name], listed) for name in model.roots}
     if listed.get(None):
         doc["relations"] = [_relation(r) for r in listed[None]]
     if model.tasks:
-        doc["tasks"] = [_task(t) for t in model.tasks]
+        doc["tasks"] = [_task(t, model.tolerance) for t in model.tasks]
     return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=120, allow_unicode=True)
 
 

@@ -1,11 +1,15 @@
 """The task-level drivers: move, establish-against, insert, break (paper sections 5, 8).
 
-- :func:`run_task` -- carry out one :class:`~kr.model.assembly_file.Task` on a knowledge base,
+- :func:`run_task` -- carry out one task (:mod:`kr.model.tasks`: :class:`~kr.model.tasks.Move`,
+  :class:`~kr.model.tasks.EstablishAgainst`, :class:`~kr.model.tasks.Insert`,
+  :class:`~kr.model.tasks.Break`; dispatched on the class) on a knowledge base,
   completely or not at all: an :class:`Outcome` saying done (with the motions sent) or
   refused (with the reason); a refused task changes nothing (one frame-system
   transaction, rolled back).
 - :class:`Motion` -- one world-frame rigid motion of listed bodies, as the
   manipulator-level program records it.
+- :func:`describe_motion` -- a motion as text for people: no rounding noise, no turn
+  that is zero within the tolerance.
 - :class:`~kr.errors.RefusedError` -- raised inside a task to refuse it; the reason names what blocks.
 
 How a motion ``M`` (world frame, ``new body2world = M @ old``) is carried out
@@ -41,11 +45,13 @@ from kr.dof.constraints import NAMED_DOF, Constraint
 from kr.dof.twists import intersect, twist_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
-from kr.geometry.formatting import vector_text
+from kr.geometry.formatting import number_text, rounded, vector_text
+from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
 from kr.kb.domain import group_members, relation_kind, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Relation, Task
+from kr.model.assembly import ObjectModel, Relation
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
 from kr.motion.establish import against_motion, insert_motion, is_progress, motion_measure
 from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform
 
@@ -65,7 +71,6 @@ MAX_SWEEP_SAMPLES = 512
 MAX_ITERATIONS = 8
 
 
-
 @dataclass(frozen=True)
 class Motion:
     """One world-frame rigid motion applied to every body in ``bodies`` (new pose = matrix @ old)."""
@@ -74,12 +79,15 @@ class Motion:
     matrix: np.ndarray
 
     def to_json(self) -> dict[str, object]:
-        """The ``kr run --json`` form: rotate ``angle`` degrees about ``axis`` through ``point``, then translate."""
+        """The ``kr run --json`` form: rotate ``angle`` degrees about ``axis`` through ``point``, then translate.
+
+        Numbers are :func:`~kr.geometry.formatting.rounded`: rounding noise dropped, nothing measurable lost.
+        """
         screw = axis_angle_point_from_transform(self.matrix)
-        axis = None if screw.axis is None else [float(x) for x in screw.axis]
-        point = None if screw.point is None else [float(x) for x in screw.point]
-        return {"bodies": list(self.bodies), "translation": [float(x) for x in screw.translation],
-                "axis": axis, "angle": float(np.degrees(screw.angle)), "point": point}
+        axis = None if screw.axis is None else [rounded(x) for x in screw.axis]
+        point = None if screw.point is None else [rounded(x) for x in screw.point]
+        return {"bodies": list(self.bodies), "translation": [rounded(x) for x in screw.translation],
+                "axis": axis, "angle": rounded(float(np.degrees(screw.angle))), "point": point}
 
 
 @dataclass(frozen=True)
@@ -98,15 +106,27 @@ class Outcome:
                 "motions": [m.to_json() for m in self.motions]}
 
 
-def describe_motion(M: np.ndarray) -> str:
-    """A motion as short text: the turn (degrees about an axis through a point) and the translation."""
-    screw = axis_angle_point_from_transform(M)
-    vec = vector_text
+def describe_motion(M: np.ndarray, tol: Tolerance = DEFAULT) -> str:
+    """A motion as short text: the turn (degrees about an axis through a point) and the translation.
+
+    Numbers are shown to the tolerance (lengths to ``tol.linear``, directions and angles
+    to ``tol.angular``); a turn of at most ``tol.angular`` or a translation of at most
+    ``tol.linear`` is not shown, being none within the tolerance.
+
+    Example
+    -------
+    >>> from kr.geometry.transforms import transform_from_xyz_rpy
+    >>> describe_motion(transform_from_xyz_rpy([21.000000000000025, 0, 0], [2.8e-16, 0, 0]))
+    'translate (21, 0, 0)'
+    """
+    screw = axis_angle_point_from_transform(M, tol)
+    angular = float(np.degrees(tol.angular))
     parts = []
-    if screw.axis is not None:
-        parts.append(f"turn {np.degrees(screw.angle):.4g} deg about {vec(screw.axis)} through {vec(screw.point)}")
-    if float(np.linalg.norm(screw.translation)) > 0.0:
-        parts.append(f"translate {vec(screw.translation)}")
+    if screw.axis is not None and screw.point is not None:
+        parts.append(f"turn {number_text(float(np.degrees(screw.angle)), angular)} deg about "
+                     f"{vector_text(screw.axis, tol.angular)} through {vector_text(screw.point, tol.linear)}")
+    if float(np.linalg.norm(screw.translation)) > tol.linear:
+        parts.append(f"translate {vector_text(screw.translation, tol.linear)}")
     return ", then ".join(parts) or "no motion"
 
 
@@ -117,7 +137,7 @@ def run_task(kb: KnowledgeBase, task: Task, index: int = 0) -> Outcome:
     """Carry out ``task`` completely, or refuse it and leave the knowledge base as it was."""
     try:
         with kb.net.transaction():
-            motions = _TASKS[task.op](_Driver(kb), task)
+            motions = _carry_out(_Driver(kb), task)
     except RefusedError as err:
         return Outcome(index, task.op, "refused", str(err))
     return Outcome(index, task.op, "done", None, tuple(motions))
@@ -200,18 +220,18 @@ class _Driver:
         stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
         if stationary:
             whose = "is" if stationary == [body] else f"moves with {', '.join(stationary)}, which is"
-            return f"{what} needs {describe_motion(M)}, but {body} {whose} stationary"
+            return f"{what} needs {self.describe(M)}, but {body} {whose} stationary"
         blockers = [c.source for c in world_constraints(self.net, members)
-                    if c.code != "FREE" and not is_feasible(rest, c, self.tol)]
+                    if c.code != "FREE" and c.source is not None and not is_feasible(rest, c, self.tol)]
         if out_of_range and not blockers:
-            return f"{what} needs {describe_motion(M)}, but {out_of_range}"
+            return f"{what} needs {self.describe(M)}, but {out_of_range}"
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
         if tried > 1:
-            help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {describe_motion(rest)}"
+            help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {self.describe(rest)}"
         else:
-            help_ = f"no neighbour can move with it to do {describe_motion(rest)}"
-        reason = f"{what} needs {describe_motion(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
+            help_ = f"no neighbour can move with it to do {self.describe(rest)}"
+        reason = f"{what} needs {self.describe(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
         return reason + (f" ({out_of_range})" if out_of_range else "")
 
     def apply(self, members: frozenset[str], M: np.ndarray) -> None:
@@ -219,6 +239,10 @@ class _Driver:
         for name in sorted(members):
             pose = M @ np.array(self.net.get1(name, "pose"), dtype=np.float64)
             self.net.set(name, "pose", [tuple(tuple(float(x) for x in row) for row in pose)])
+
+    def describe(self, M: np.ndarray) -> str:
+        """``M`` as text, to the file's tolerance."""
+        return describe_motion(M, self.tol)
 
     def is_identity(self, M: np.ndarray) -> bool:
         screw = axis_angle_point_from_transform(M, self.tol)
@@ -266,7 +290,7 @@ class _Driver:
                     continue
                 solid = solid_from_object(self.kb.model.objects[m], pose)
                 depths = penetrations([solid] * len(others), [self.solid(o) for o in others])
-                for other, depth in zip(others, depths):
+                for other, depth in zip(others, depths, strict=True):
                     if depth <= self.tol.linear:
                         continue
                     key = (m, other)
@@ -274,8 +298,9 @@ class _Driver:
                         start_depth[key] = float(penetrations([solids0[m]], [self.solid(other)])[0])
                     if depth > start_depth[key] + self.tol.linear:
                         where = "on the way" if t < 1.0 else "at the end"
-                        raise RefusedError(f"the motion would make {m} interpenetrate {other} by {depth:.6g} {where}"
-                                           f" ({t:.0%} of {describe_motion(M)})")
+                        raise RefusedError(f"the motion would make {m} interpenetrate {other} by "
+                                           f"{number_text(depth, self.tol.linear)} {where}"
+                                           f" ({t:.0%} of {self.describe(M)})")
 
     def samples(self, M: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
         """How many poses to test along ``M``: steps no longer than half the smallest half-extent."""
@@ -292,9 +317,7 @@ class _Driver:
                 off_axis = float(np.linalg.norm(offset - np.dot(offset, screw.axis) * screw.axis))
                 far += screw.angle * (off_axis + float(reach[index[m]]))
             travel = max(travel, far)
-            obj = self.kb.model.objects[m]
-            half = min(obj.size) / 2.0 if obj.shape == "block" else min(obj.radius, obj.length / 2.0)
-            finest = min(finest, half / 2.0)
+            finest = min(finest, _half_extent(self.kb.model.objects[m]) / 2.0)
         return int(min(MAX_SWEEP_SAMPLES, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
 
     def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
@@ -334,8 +357,10 @@ class _Driver:
             if previous is not None and not is_progress(previous, size, self.tol):
                 other = second.split(".")[0]
                 how = "is attached to it" if other in group_members(self.net, (body,)) else "moved with it"
+                away = number_text(size[0], self.tol.linear)
+                off = number_text(float(np.degrees(size[1])), float(np.degrees(self.tol.angular)))
                 raise RefusedError(f"{what}: no progress: moving {body} also moves {other}, which {how} "
-                                   f"(still {size[0]:.6g} away and {np.degrees(size[1]):.4g} deg off), so the "
+                                   f"(still {away} away and {off} deg off), so the "
                                    "relation cannot be established under the existing relations")
             previous = size
             motions.extend(self.carry_out(body, M, what))
@@ -343,16 +368,43 @@ class _Driver:
         return motions
 
 
-def _move(d: _Driver, task: Task) -> list[Motion]:
+def _half_extent(obj: ObjectModel) -> float:
+    """The smallest half-extent of a block or cylinder (how far it may step between two sweep samples)."""
+    if obj.size is not None:
+        return min(obj.size) / 2.0
+    if obj.radius is not None and obj.length is not None:
+        return min(obj.radius, obj.length / 2.0)
+    raise ValueError(f"expected a block or a cylinder, got {obj.name} ({obj.shape})")
+
+
+def _carry_out(d: _Driver, task: Task) -> list[Motion]:
+    """The motions of ``task``, by its class; :class:`RefusedError` when it cannot be done."""
+    match task:
+        case Move():
+            return _move(d, task)
+        case EstablishAgainst():
+            return _establish_against(d, task)
+        case Insert():
+            return _insert(d, task)
+        case Break():
+            return _break(d, task)
+    raise TypeError(f"expected a Move, EstablishAgainst, Insert or Break task, got {type(task).__name__}")
+
+
+def _move(d: _Driver, task: Move) -> list[Motion]:
     body = task.object
-    old = d.kb.pose(body)
-    M = task.by if task.by is not None else task.to @ invert_transform(old)
+    if task.by is not None:
+        M = task.by
+    elif task.to is not None:
+        M = task.to @ invert_transform(d.kb.pose(body))
+    else:  # not reached: a Move has one of the two
+        raise TypeError(f"expected 'by' or 'to' in move {body}, got neither")
     motions = d.carry_out(body, np.asarray(M), f"move {body}")
     d.finish()
     return motions
 
 
-def _establish_against(d: _Driver, task: Task) -> list[Motion]:
+def _establish_against(d: _Driver, task: EstablishAgainst) -> list[Motion]:
     what = f"establish {task.first} against {task.second}"
     if _relation_between(d.kb, task.first, task.second) is not None:
         return []  # it holds already: nothing to do
@@ -362,23 +414,24 @@ def _establish_against(d: _Driver, task: Task) -> list[Motion]:
     return motions
 
 
-def _insert(d: _Driver, task: Task) -> list[Motion]:
-    what = f"insert {task.first} into {task.second}"
-    if _relation_between(d.kb, task.first, task.second) is not None:
+def _insert(d: _Driver, task: Insert) -> list[Motion]:
+    what = f"insert {task.shaft} into {task.hole}"
+
+    def needed() -> np.ndarray:
+        return insert_motion(d.kb.placed(task.shaft), d.kb.placed(task.hole), task.depth, d.tol)
+
+    if _relation_between(d.kb, task.shaft, task.hole) is not None:
         # In the hole already: slide it to the depth asked, keeping the fit.
-        M = insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol)
-        motions = d.carry_out(task.first.split(".")[0], M, what)
+        motions = d.carry_out(task.shaft.split(".")[0], needed(), what)
         d.finish()
         return motions
-    motions = d.establish(task.first, task.second,
-                          lambda: insert_motion(d.kb.placed(task.first), d.kb.placed(task.second), task.depth, d.tol),
-                          what)
-    fit = "key" if d.kb.model.feature(task.second).profile == "rect" else "circular"
-    d.kb.add_relation(Relation("fit", task.first, task.second, fit=fit))
+    motions = d.establish(task.shaft, task.hole, needed, what)
+    fit = "key" if d.kb.model.feature(task.hole).profile == "rect" else "circular"
+    d.kb.add_relation(Relation("fit", task.shaft, task.hole, fit=fit))
     return motions
 
 
-def _break(d: _Driver, task: Task) -> list[Motion]:
+def _break(d: _Driver, task: Break) -> list[Motion]:
     rel = _relation_between(d.kb, task.first, task.second)
     if rel is None:
         raise RefusedError(f"break {task.first}, {task.second}: no such relation")
@@ -391,6 +444,3 @@ def _relation_between(kb: KnowledgeBase, a: str, b: str) -> str | None:
         if {kb.net.get1(rel, "first"), kb.net.get1(rel, "second")} == {a, b}:
             return rel
     return None
-
-
-_TASKS = {"move": _move, "establish-against": _establish_against, "insert": _insert, "break": _break}

@@ -10,7 +10,7 @@ from click.testing import CliRunner
 
 from cli.main import main
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import load_assembly
+from kr.model.loader import load_assembly
 
 TASKS = """\
 assembly: tasks

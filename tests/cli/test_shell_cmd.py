@@ -11,9 +11,10 @@ from click.testing import CliRunner
 
 import cli.shell_cmd  # noqa: F401  (adds the command to the group)
 from cli.app import main
-from cli.shell_cmd import TASK_PLACE, Session, ShellError, parse_task
+from cli.shell_cmd import TASK_PLACE, Session, ShellError, typed_task
 from kr.errors import LoadError
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.tasks import EstablishAgainst, Move
 from kr.motion.drivers import run_task
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -205,36 +206,41 @@ class TestRun:
         assert result.stdout == f"{FIG05}: no tasks\n{FIG05}: no tasks\n"
 
 
-class TestParseTask:
-    """A typed task is checked by the assembly loader, exactly as in a file."""
+class TestTypedTask:
+    """A typed task is read by the assembly loader against the knowledge base's names, exactly as in a file."""
 
     def test_forms(self):
         kb = KnowledgeBase.load(FIG05)
-        move = parse_task(kb, "move: {object: B2, by: {xyz: [5, 0, 0]}}")
-        assert move.op == "move" and move.object == "B2" and np.allclose(move.by[:3, 3], [5, 0, 0])
-        assert parse_task(kb, "- establish-against: [B2.bottom, B3.top]").op == "establish-against"
-        turn = parse_task(kb, "move: {object: B2, by: {rotate: {axis: [0, 0, 1], angle: 90, about: [0, 0, 10]}}}")
+        move = typed_task(kb, "move: {object: B2, by: {xyz: [5, 0, 0]}}")
+        assert isinstance(move, Move) and move.object == "B2" and np.allclose(move.by[:3, 3], [5, 0, 0])
+        assert typed_task(kb, "- establish-against: [B2.bottom, B3.top]") == EstablishAgainst("B2.bottom", "B3.top")
+        turn = typed_task(kb, "move: {object: B2, by: {rotate: {axis: [0, 0, 1], angle: 90, about: [0, 0, 10]}}}")
         assert np.allclose(turn.by[:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]])
 
     def test_problems_placed_in_the_task(self):
         kb = KnowledgeBase.load(FIG05)
         with pytest.raises(LoadError) as info:
-            parse_task(kb, "move: {object: B2, by: {xyz: [5, 0, 0]}, extra: 1}")
-        assert all(str(p).startswith(f"{TASK_PLACE}:1:") for p in info.value.problems)
-        assert "extra" in str(info.value)
+            typed_task(kb, "move: {object: B2, by: {xyz: [5, 0, 0]}, extra: 1}")
+        assert [str(p) for p in info.value.problems] == [
+            f"{TASK_PLACE}:1:42: unknown key 'extra' in move (allowed: object, by, to)"]
         with pytest.raises(ShellError, match="expected a task"):
-            parse_task(kb, "   ")
+            typed_task(kb, "   ")
 
-    def test_after_a_move_the_state_is_what_is_checked(self):
-        """A task typed after a move is checked against the moved state (establish needs the faces to exist)."""
+    def test_a_syntax_error_at_the_end_is_placed_on_the_line(self):
+        """The YAML parser places an unclosed bracket past the line; it is reported just after its end."""
+        with pytest.raises(LoadError, match=rf"^{TASK_PLACE}:1:15: invalid YAML"):
+            typed_task(KnowledgeBase.load(FIG05), "- break: [B1, B2")
+
+    def test_a_break_names_what_exists(self):
+        """A break of a relation already broken parses (the names exist) and is refused when run; bad names do not."""
         kb = KnowledgeBase.load(FIG05)
         s = Session(kb, interactive=False)
         s.onecmd("do break: [B1.right, B2.left]")
         assert kb.relations() == ("against:B2.bottom:B3.top",)
-        task = parse_task(kb, "break: [B1.right, B2.left]")  # the names exist: it parses
+        task = typed_task(kb, "break: [B1.right, B2.left]")
         assert run_task(kb, task).reason == "break B1.right, B2.left: no such relation"
         with pytest.raises(LoadError, match="unknown"):
-            parse_task(kb, "break: [B1.right, B2.nope]")
+            typed_task(kb, "break: [B1.right, B2.nope]")
 
 
 class TestInteractive:

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from kr.model.assembly_file import load_assembly, parse_assembly
+from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
 

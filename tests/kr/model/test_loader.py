@@ -1,4 +1,4 @@
-"""Tests of kr.model.assembly_file: every part of the format loads; every problem has its message and place."""
+"""Tests of kr.model.loader: every part of the format loads; every problem has its message and place."""
 
 from __future__ import annotations
 
@@ -11,16 +11,13 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.errors import KRError, LoadError, Problem
+from kr.errors import KRError, LoadError, Problem, UnknownNameError
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
-from kr.model.assembly_file import (
-    AssemblyModel,
-    UnknownNameError,
-    load_assembly,
-    motion_from_rotation,
-    parse_assembly,
-)
+from kr.model.assembly import AssemblyModel
+from kr.model.loader import load_assembly, parse_assembly
+from kr.model.poses import motion_from_rotation
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move
 from kr.model.writer import dump_assembly
 
 HEAD = "assembly: t\nobjects:\n"
@@ -113,7 +110,7 @@ EXPECTED = {
     ],
     'top-keys': [
         "f.yaml:1:1: missing key 'objects' in the assembly file",
-        "f.yaml:2:1: unknown key 'object' in the assembly file (allowed: assembly, tolerance, objects, relations, tasks)",
+        "f.yaml:2:1: unknown key 'object' in the assembly file (allowed: format, assembly, tolerance, objects, relations, tasks)",
     ],
     'name': [
         "f.yaml:1:11: expected the assembly name to be a non-empty string, got the string ''",
@@ -454,7 +451,7 @@ class TestSafeLoading:
     def test_billion_laughs_is_refused_unbuilt(self):
         """Nine levels of nine aliases (9^9 strings) are refused without building them."""
         lines = ["a: &a [" + ", ".join(["lol"] * 9) + "]"]
-        for prev, name in zip("abcdefgh", "bcdefghi"):
+        for prev, name in zip("abcdefgh", "bcdefghi", strict=True):
             lines.append(f"{name}: &{name} [" + ", ".join([f"*{prev}"] * 9) + "]")
         text = "\n".join(lines) + "\nassembly: x\nobjects: {}\n"
         found = problems(text, "bomb.yaml")
@@ -597,13 +594,14 @@ class TestTour:
         assert model.relations[0].objects == ("B2", "B1")
 
     def test_tasks(self, model):
-        """Each task form, its motion as a world 4x4 (angles in degrees in the file)."""
+        """Each task form as its class, its motion as a world 4x4 (angles in degrees in the file)."""
         ops = [t.op for t in model.tasks]
         assert ops == ["establish-against", "insert", "insert", "move", "move", "move", "break"]
+        assert [type(t) for t in model.tasks] == [EstablishAgainst, Insert, Insert, Move, Move, Move, Break]
         t = model.tasks
-        assert (t[0].first, t[0].second) == ("B2.bottom", "B1.top")
-        assert (t[1].first, t[1].second, t[1].depth) == ("S1.shaft", "B3.H1", None)
-        assert t[2].depth == 10.0
+        assert t[0] == EstablishAgainst("B2.bottom", "B1.top")
+        assert t[1] == Insert("S1.shaft", "B3.H1") and t[1].depth is None
+        assert t[2] == Insert("S1.shaft", "B3.H1", 10.0)
         assert t[3].object == "B2" and np.array_equal(t[3].by, transform_from_xyz_rpy([5, 0, 0]))
         assert np.allclose(t[4].by, transform_from_axis_angle_point([0, 0, 1], np.pi / 2, [0, 0, 10]))
         assert np.array_equal(t[4].by, motion_from_rotation([0, 0, 1], 90, [0, 0, 10]))

@@ -10,15 +10,18 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import (
     matrix_from_axis_angle,
     transform_from,
     transform_from_axis_angle_point,
     transform_from_xyz_rpy,
 )
-from kr.model.assembly_file import AssemblyModel, Task, parse_assembly
+from kr.model.assembly import AssemblyModel
+from kr.model.loader import parse_assembly
+from kr.model.tasks import Move
 from kr.model.writer import dump_assembly, pose_to_yaml, write_assembly
-from tests.kr.model.test_assembly_file import TOUR
+from tests.kr.model.test_loader import TOUR
 
 
 def round_trip(text: str) -> tuple[AssemblyModel, AssemblyModel, str]:
@@ -92,13 +95,17 @@ class TestRoundTrip:
             "rotate": {"axis": [1, 1, 0], "angle": 33.3, "about": [1, 2, 3]}, "xyz": [0, 0, 4]}
 
     def test_a_motion_made_in_code(self):
-        """A task built without a file form is written as a pose, a rotation or a matrix, exactly."""
+        """A task built without a file form is written as a translation or a rotation, giving it back within tolerance."""
         model = parse_assembly("assembly: t\nobjects: {A: {shape: block, size: [1, 1, 1]}}\n")
         odd = transform_from_axis_angle_point([1, 2, 3], 0.123456789, [4, 5, 6], [0.1, 0.2, 0.3])
-        tasks = (Task("move", object="A", by=odd), Task("move", object="A", by=transform_from_xyz_rpy([1, 0, 0])))
+        tasks = (Move("A", by=odd), Move("A", by=transform_from_xyz_rpy([1, 0, 0])))
         built = AssemblyModel(model.name, model.tolerance, model.objects, (), tasks, model.body2world)
-        again = parse_assembly(dump_assembly(built))
-        assert [np.array_equal(a.by, b.by) for a, b in zip(again.tasks, tasks)] == [True, True]
+        dumped = dump_assembly(built)
+        again = parse_assembly(dumped)
+        written = [t["move"]["by"] for t in yaml.safe_load(dumped)["tasks"]]
+        assert list(written[0]) == ["rotate", "xyz"] and written[1] == {"xyz": [1, 0, 0]}
+        for a, b in zip(again.tasks, tasks, strict=True):
+            assert np.allclose(a.by, b.by, rtol=0, atol=model.tolerance.linear)
 
     def test_features_keep_their_written_form(self):
         """at, the axis as written (not normalised) and xdir come back as the file gave them."""
@@ -149,12 +156,19 @@ class TestPoseToYaml:
         assert "matrix" not in out
         assert out.get("xyz", [0, 0, 0]) == xyz and out.get("rpy", [0, 0, 0]) == rpy
 
-    def test_matrix_otherwise(self):
-        """A rotation no rpy in degrees reproduces exactly is written as its matrix."""
+    def test_any_rotation_as_rpy_within_the_tolerance(self):
+        """A rotation no rpy in degrees reproduces exactly is still written as rpy: it gives it back within tolerance."""
         m = transform_from(matrix_from_axis_angle(np.array([1.0, 2.0, 3.0]) / np.sqrt(14), 0.7), [1, 2, 3])
         out = pose_to_yaml(m)
+        assert list(out) == ["xyz", "rpy"] and out["xyz"] == [1, 2, 3]
+        assert np.allclose(transform_from_xyz_rpy(out["xyz"], np.radians(out["rpy"])), m, rtol=0, atol=1e-12)
+
+    def test_matrix_when_rpy_is_not_close_enough(self):
+        """Should rpy not give the matrix back within the tolerance, the matrix is written (rounded)."""
+        m = transform_from(matrix_from_axis_angle(np.array([1.0, 2.0, 3.0]) / np.sqrt(14), 0.7), [1, 2, 3])
+        out = pose_to_yaml(m, Tolerance(1e-300, 1e-300))
         assert list(out) == ["matrix"]
-        assert np.array_equal(np.array(out["matrix"], dtype=float), m)
+        assert np.allclose(np.array(out["matrix"], dtype=float), m, rtol=0, atol=1e-12)
 
 
 # -- generated assemblies -----------------------------------------------------------
@@ -174,7 +188,7 @@ def generated_files(draw):
     maybe a floor under it posed by a matrix, relations listed inside or at the top, tasks."""
     n = draw(st.integers(1, 4))
     sizes = [[draw(dims), draw(dims), draw(dims)] for _ in range(n)]
-    parts, inner, top, listed = {}, [], [], []
+    parts, inner, top = {}, [], []
     x = y = 0.0
     z_top = 0.0
     for i, size in enumerate(sizes):

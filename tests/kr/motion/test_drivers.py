@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Task, load_assembly, parse_assembly
+from kr.model.loader import load_assembly, parse_assembly
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
 from kr.motion.drivers import run_task
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
@@ -44,8 +45,8 @@ def every_relation_holds(kb: KnowledgeBase) -> list[str]:
     return [miss for rel in kb.relations() for miss in kb.relation_misses(rel)]
 
 
-def moved(xyz=(0, 0, 0), axis=None, angle=0.0, about=(0, 0, 0)) -> Task:
-    return Task("move", object="B1", by=transform_from_axis_angle_point(axis, np.radians(angle), about, xyz))
+def moved(xyz=(0, 0, 0), axis=None, angle=0.0, about=(0, 0, 0)) -> Move:
+    return Move("B1", by=transform_from_axis_angle_point(axis, np.radians(angle), about, xyz))
 
 
 class TestMove:
@@ -53,7 +54,7 @@ class TestMove:
 
     def test_slide_on_the_floor(self):
         kb = kb_of(BLOCKS)
-        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([10, -5, 0])))
+        outcome = run_task(kb, Move("B1", by=transform_from_xyz_rpy([10, -5, 0])))
         assert outcome.status == "done", outcome.reason
         assert np.allclose(kb.pose("B1")[:3, 3], [10, -5, 10])
         assert [m.bodies for m in outcome.motions] == [("B1",)]
@@ -81,14 +82,14 @@ class TestMove:
 
     def test_stationary_body_never_moves(self):
         kb = kb_of(BLOCKS)
-        outcome = run_task(kb, Task("move", object="FLOOR", by=transform_from_xyz_rpy([1, 0, 0])))
+        outcome = run_task(kb, Move("FLOOR", by=transform_from_xyz_rpy([1, 0, 0])))
         assert outcome.status == "refused" and "stationary" in outcome.reason
 
     def test_passing_through_a_body_on_the_way_is_refused(self):
         """WALL stands between B1 and where it is sent: the end pose is clear, the way is not."""
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
-        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([-80, 0, 0])))
+        outcome = run_task(kb, Move("B1", by=transform_from_xyz_rpy([-80, 0, 0])))
         assert outcome.status == "refused"
         assert "the motion would make B1 interpenetrate WALL" in outcome.reason and "on the way" in outcome.reason
         assert kb.net.to_data() == before
@@ -96,14 +97,14 @@ class TestMove:
     def test_move_to_a_destination(self):
         kb = kb_of(BLOCKS)
         target = transform_from_xyz_rpy([20, 0, 10], np.radians([0, 0, 90]))
-        outcome = run_task(kb, Task("move", object="B1", to=target))
+        outcome = run_task(kb, Move("B1", to=target))
         assert outcome.status == "done", outcome.reason
         assert np.allclose(kb.pose("B1"), target)
 
     def test_collision_is_refused_naming_both(self):
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
-        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([55, 0, 0])))
+        outcome = run_task(kb, Move("B1", by=transform_from_xyz_rpy([55, 0, 0])))
         assert outcome.status == "refused"
         assert "the motion would make B1 interpenetrate BASE" in outcome.reason
         assert kb.net.to_data() == before
@@ -114,7 +115,7 @@ class TestEstablish:
 
     def test_against(self):
         kb = kb_of(BLOCKS)
-        outcome = run_task(kb, Task("establish-against", first="B2.bottom", second="B1.top"))
+        outcome = run_task(kb, EstablishAgainst("B2.bottom", "B1.top"))
         assert outcome.status == "done", outcome.reason
         assert "against:B2.bottom:B1.top" in kb.relations()
         assert every_relation_holds(kb) == []
@@ -122,7 +123,7 @@ class TestEstablish:
 
     def test_insert(self):
         kb = kb_of(BLOCKS)
-        outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1"))
+        outcome = run_task(kb, Insert("PEG.shaft", "BASE.H1"))
         assert outcome.status == "done", outcome.reason
         assert "fit:PEG.shaft:BASE.H1" in kb.relations()
         tip = kb.placed("PEG.shaft").origin
@@ -131,28 +132,28 @@ class TestEstablish:
 
     def test_insert_again_slides_to_the_new_depth(self):
         kb = kb_of(BLOCKS)
-        assert run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1")).status == "done"
-        outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1", depth=5))
+        assert run_task(kb, Insert("PEG.shaft", "BASE.H1")).status == "done"
+        outcome = run_task(kb, Insert("PEG.shaft", "BASE.H1", depth=5))
         assert outcome.status == "done", outcome.reason
         assert np.allclose(kb.placed("PEG.shaft").origin, [60, 0, 15])
         assert kb.relations().count("fit:PEG.shaft:BASE.H1") == 1
 
     def test_against_that_holds_is_done_without_motion(self):
         kb = kb_of(BLOCKS)
-        outcome = run_task(kb, Task("establish-against", first="B1.bottom", second="FLOOR.top"))
+        outcome = run_task(kb, EstablishAgainst("B1.bottom", "FLOOR.top"))
         assert outcome.status == "done" and outcome.motions == ()
 
     def test_insert_too_deep_is_refused(self):
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
-        outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1", depth=15))
+        outcome = run_task(kb, Insert("PEG.shaft", "BASE.H1", depth=15))
         assert outcome.status == "refused" and "depth 15 exceeds the hole's depth 12" in outcome.reason
         assert kb.net.to_data() == before
 
     def test_profiles_must_match(self):
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
-        outcome = run_task(kb, Task("insert", first="PEG.shaft", second="BASE.K1"))
+        outcome = run_task(kb, Insert("PEG.shaft", "BASE.K1"))
         assert outcome.status == "refused" and "profile" in outcome.reason, outcome.reason
         assert kb.net.to_data() == before
 
@@ -166,7 +167,7 @@ class TestEstablish:
 
     def test_break_then_the_body_is_free(self):
         kb = kb_of(BLOCKS)
-        outcome = run_task(kb, Task("break", first="B1.bottom", second="FLOOR.top"))
+        outcome = run_task(kb, Break("B1.bottom", "FLOOR.top"))
         assert outcome.status == "done"
         assert kb.dof("B1").result.code == "FREE"
         assert run_task(kb, moved(xyz=(0, 0, 5))).status == "done"
@@ -177,7 +178,7 @@ class TestCooperation:
 
     def test_fig17_partly_alone_partly_together(self):
         kb = KnowledgeBase(load_assembly(EXAMPLES / "fig17.yaml"))
-        outcome = run_task(kb, Task("move", object="B1", by=transform_from_xyz_rpy([10, 0, 5])))
+        outcome = run_task(kb, Move("B1", by=transform_from_xyz_rpy([10, 0, 5])))
         assert outcome.status == "done", outcome.reason
         assert [m.bodies for m in outcome.motions] == [("B1",), ("B1", "B2", "B3", "B4", "B5")]
         assert np.allclose(outcome.motions[0].matrix[:3, 3], [10, 0, 0])
@@ -196,13 +197,13 @@ MOVES = st.one_of(
 
 def _task(kind, body, arg) -> Task:
     if kind == "slide":
-        return Task("move", object=body, by=transform_from_xyz_rpy(arg))
+        return Move(body, by=transform_from_xyz_rpy(arg))
     if kind == "turn":
         angle, x = arg
-        return Task("move", object=body, by=transform_from_axis_angle_point((0, 0, 1), np.radians(angle), (x, 0, 0)))
+        return Move(body, by=transform_from_axis_angle_point((0, 0, 1), np.radians(angle), (x, 0, 0)))
     if kind == "against":
-        return Task("establish-against", first="B2.bottom", second="B1.top")
-    return Task("break", first="B2.bottom", second="B1.top")
+        return EstablishAgainst("B2.bottom", "B1.top")
+    return Break("B2.bottom", "B1.top")
 
 
 @settings(max_examples=30, deadline=None)
@@ -251,14 +252,14 @@ def small_assemblies(draw):
     text = "\n".join(lines + ["relations:"] + relations) + "\n"
     bodies = [f"B{i}" for i in range(n)]
     task = st.one_of(
-        st.builds(lambda b, v: Task("move", object=b, by=transform_from_xyz_rpy(v)),
+        st.builds(lambda b, v: Move(b, by=transform_from_xyz_rpy(v)),
                   st.sampled_from(bodies), st.tuples(*[st.integers(-15, 15)] * 3)),
-        st.builds(lambda b, a, p, axis: Task("move", object=b, by=transform_from_axis_angle_point(
+        st.builds(lambda b, a, p, axis: Move(b, by=transform_from_axis_angle_point(
             axis, np.radians(a), (p, 0, 0))), st.sampled_from(bodies), st.integers(-120, 120),
             st.integers(-20, 20), st.sampled_from([(0, 0, 1), (1, 0, 0)])),
-        st.builds(lambda a, b: Task("establish-against", first=f"{a}.bottom", second=f"{b}.top"),
+        st.builds(lambda a, b: EstablishAgainst(f"{a}.bottom", f"{b}.top"),
                   st.sampled_from(bodies), st.sampled_from(bodies + ["FLOOR"])),
-        st.builds(lambda a, b: Task("break", first=f"{a}.bottom", second=f"{b}.top"),
+        st.builds(lambda a, b: Break(f"{a}.bottom", f"{b}.top"),
                   st.sampled_from(bodies), st.sampled_from(bodies + ["FLOOR"])),
     )
     return text, draw(st.lists(task, min_size=1, max_size=5))
@@ -272,7 +273,7 @@ def test_laws_on_random_assemblies(case):
     kb = kb_of(text)
     poses = {name: kb.pose(name) for name in kb.objects()}
     for task in tasks:
-        if task.op == "establish-against" and task.first.split(".")[0] == task.second.split(".")[0]:
+        if isinstance(task, EstablishAgainst) and task.first.split(".")[0] == task.second.split(".")[0]:
             continue
         before = kb.net.to_data()
         outcome = run_task(kb, task)
@@ -292,7 +293,7 @@ class TestSearchAndRange:
 
     def test_a_slide_off_the_supporting_face_takes_the_body_on_top_along(self):
         kb = kb_of(BLOCKS)
-        assert run_task(kb, Task("establish-against", first="B2.bottom", second="B1.top")).status == "done"
+        assert run_task(kb, EstablishAgainst("B2.bottom", "B1.top")).status == "done"
         outcome = run_task(kb, moved(xyz=(-5, 0, 0)))
         assert outcome.status == "done", outcome.reason
         assert [m.bodies for m in outcome.motions] == [("B1", "B2")]  # B1 alone would slide out from under B2
@@ -306,7 +307,7 @@ class TestSearchAndRange:
         text += [f"  - attached: [A{i}, A{i + 1}]" for i in range(n - 1)]
         text += [f"  - against: [A{n - 1}.right, C.left]"]
         kb = kb_of("\n".join(text) + "\n")
-        outcome = run_task(kb, Task("move", object="A0", by=transform_from_xyz_rpy([5, 0, 0])))
+        outcome = run_task(kb, Move("A0", by=transform_from_xyz_rpy([5, 0, 0])))
         assert outcome.status == "done", outcome.reason
         assert set(outcome.motions[-1].bodies) == {*(f"A{i}" for i in range(n)), "C"}
 
@@ -346,21 +347,21 @@ class TestAssemblies:
 
     def test_a_rigid_part_takes_its_assembly_along(self):
         kb = kb_of(RIGID)
-        outcome = run_task(kb, Task("move", object="LID", by=transform_from_xyz_rpy([5, 0, 0])))
+        outcome = run_task(kb, Move("LID", by=transform_from_xyz_rpy([5, 0, 0])))
         assert outcome.status == "done", outcome.reason
         assert set(outcome.motions[0].bodies) == {"CART", "BODY", "LID"}
         assert np.allclose(kb.pose("CART")[:3, 3], [5, 0, 5]) and np.allclose(kb.pose("BODY")[:3, 3], [5, 0, 5])
 
     def test_moving_a_mechanism_moves_every_part(self):
         kb = kb_of(RIGID)
-        outcome = run_task(kb, Task("move", object="MECH", by=transform_from_xyz_rpy([0, 7, 0])))
+        outcome = run_task(kb, Move("MECH", by=transform_from_xyz_rpy([0, 7, 0])))
         assert outcome.status == "done", outcome.reason
         assert set(outcome.motions[0].bodies) == {"MECH", "BASE", "TOP"}
         assert np.allclose(kb.pose("TOP")[:3, 3], [60, 7, 15])
 
     def test_a_mechanism_part_moves_alone(self):
         kb = kb_of(RIGID)
-        outcome = run_task(kb, Task("move", object="TOP", by=transform_from_xyz_rpy([2, 0, 0])))
+        outcome = run_task(kb, Move("TOP", by=transform_from_xyz_rpy([2, 0, 0])))
         assert outcome.status == "done", outcome.reason
         assert outcome.motions[0].bodies == ("TOP",) and np.allclose(kb.pose("BASE")[:3, 3], [60, 0, 5])
 
@@ -372,13 +373,13 @@ class TestSweep:
         kb = kb_of(BLOCKS)
         before = kb.net.to_data()
         # WALL's left face is its far side from B1: putting B1's right face there takes B1 through WALL.
-        outcome = run_task(kb, Task("establish-against", first="B1.right", second="WALL.left"))
+        outcome = run_task(kb, EstablishAgainst("B1.right", "WALL.left"))
         assert outcome.status == "refused" and "interpenetrate WALL" in outcome.reason and "on the way" in outcome.reason
         assert kb.net.to_data() == before
 
     def test_a_broken_fit_can_be_drawn_out(self):
         kb = kb_of(BLOCKS)
-        assert run_task(kb, Task("insert", first="PEG.shaft", second="BASE.H1")).status == "done"
-        assert run_task(kb, Task("break", first="PEG.shaft", second="BASE.H1")).status == "done"
-        outcome = run_task(kb, Task("move", object="PEG", by=transform_from_xyz_rpy([0, 0, 30])))
+        assert run_task(kb, Insert("PEG.shaft", "BASE.H1")).status == "done"
+        assert run_task(kb, Break("PEG.shaft", "BASE.H1")).status == "done"
+        outcome = run_task(kb, Move("PEG", by=transform_from_xyz_rpy([0, 0, 30])))
         assert outcome.status == "done", outcome.reason

@@ -1,0 +1,175 @@
+"""The model of an assembly file (docs/format.md): what the loader builds and the writer writes.
+
+- :class:`AssemblyModel` -- the whole file: name, tolerance, every object (nested
+  assemblies flattened, parents first), relations, tasks, and each object's world pose.
+- :class:`ObjectModel` -- a block, cylinder or assembly: dimensions, pose relative to
+  its parent assembly, stationary, features; for assemblies their parts and ``rigid``.
+- :class:`Relation` -- against, fit (circular, restricted, key), attached, thread; its
+  ``owner`` is the innermost assembly holding both objects (None: the file itself).
+- :data:`SHAPES`, :data:`RELATION_KINDS`, :data:`FIT_KINDS`, :data:`NAME_PATTERN`,
+  :data:`FORMAT_VERSIONS` -- the words and versions of the format.
+
+Angles are radians in the model (degrees in the file). The tasks are in
+:mod:`kr.model.tasks`. Every model compares by value (:class:`~kr.model.values.ValueEq`);
+marks and written forms are not compared.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from kr.errors import UnknownNameError
+from kr.geometry.features import Feature, PlacedFeature, place
+from kr.geometry.formatting import number_text
+from kr.geometry.tolerance import Tolerance
+from kr.model.poses import Written
+from kr.model.tasks import Task
+from kr.model.values import ValueEq, frozen_array
+
+__all__ = [
+    "SHAPES",
+    "RELATION_KINDS",
+    "FIT_KINDS",
+    "NAME_PATTERN",
+    "FORMAT_VERSIONS",
+    "ObjectModel",
+    "Relation",
+    "AssemblyModel",
+]
+
+SHAPES = ("block", "cylinder", "assembly")
+RELATION_KINDS = ("against", "fit", "attached", "thread")
+FIT_KINDS = ("circular", "restricted", "key")
+#: Object and feature names: letters, digits, ``_`` and ``-``.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_-]+\Z")
+#: The versions of the format this kr reads (``format:`` at the top of a file, optional);
+#: the writer writes the last.
+FORMAT_VERSIONS = (1,)
+
+
+@dataclass(frozen=True, eq=False)
+class ObjectModel(ValueEq):
+    """One object: ``shape`` block, cylinder or assembly, posed by ``body2parent``.
+
+    ``parent`` is the assembly it is a part of (None at the top). Assemblies list
+    their direct ``parts``; an assembly is ``rigid`` when its ``rigid:`` key says so, or,
+    without the key, when no relation is owned by it.
+    ``pose_written`` is the pose as the file wrote it, so that writing the file back
+    keeps the user's form.
+    """
+
+    name: str
+    shape: str
+    body2parent: np.ndarray
+    parent: str | None = None
+    size: tuple[float, float, float] | None = None
+    radius: float | None = None
+    length: float | None = None
+    stationary: bool = False
+    features: Mapping[str, Feature] = field(default_factory=dict)
+    parts: tuple[str, ...] = ()
+    rigid: bool = False
+    pose_written: Written | None = field(default=None, compare=False)
+    mark: Any = field(default=None, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "body2parent", frozen_array(self.body2parent))
+
+    @property
+    def is_assembly(self) -> bool:
+        """Is this an object made of objects?"""
+        return self.shape == "assembly"
+
+
+@dataclass(frozen=True, eq=False)
+class Relation(ValueEq):
+    """A relation that holds in the poses; ``first``/``second`` are features (objects for attached).
+
+    For fit and thread ``first`` is the shaft and ``second`` the hole; ``fit`` is the
+    fit kind (circular, restricted, key); ``pitch`` the thread's lead per turn.
+    ``listed_in`` is the assembly whose ``relations:`` list held it (None: the file's).
+    """
+
+    kind: str
+    first: str
+    second: str
+    fit: str | None = None
+    pitch: float | None = None
+    owner: str | None = None
+    listed_in: str | None = None
+    mark: Any = field(default=None, compare=False)
+
+    @property
+    def objects(self) -> tuple[str, str]:
+        """The two objects related."""
+        return (self.first.split(".")[0], self.second.split(".")[0])
+
+    def __str__(self) -> str:
+        if self.kind == "attached":
+            return f"{self.first} attached to {self.second}"
+        if self.kind == "fit":
+            return f"{self.first} fits {self.second} ({self.fit})"
+        if self.kind == "thread":
+            pitch = "?" if self.pitch is None else number_text(self.pitch)
+            return f"{self.first} threads into {self.second} (pitch {pitch})"
+        return f"{self.first} against {self.second}"
+
+
+@dataclass(frozen=True, eq=False)
+class AssemblyModel(ValueEq):
+    """A whole assembly file, validated: every relation in it holds in its poses.
+
+    ``objects`` holds every object of the file (parts of assemblies too), an assembly
+    before its parts; ``body2world`` each one's world pose, derived from the poses.
+    """
+
+    name: str
+    tolerance: Tolerance
+    objects: Mapping[str, ObjectModel]
+    relations: tuple[Relation, ...] = ()
+    tasks: tuple[Task, ...] = ()
+    body2world: Mapping[str, np.ndarray] = field(default_factory=dict, compare=False)
+    file: str = field(default="<string>", compare=False)
+
+    @property
+    def roots(self) -> tuple[str, ...]:
+        """The objects at the top of the file (not part of any assembly)."""
+        return tuple(n for n, o in self.objects.items() if o.parent is None)
+
+    def object(self, name: str) -> ObjectModel:
+        """The object called ``name``; :class:`UnknownNameError` if there is none."""
+        try:
+            return self.objects[name]
+        except KeyError:
+            raise UnknownNameError(f"{self.file}: unknown object {name!r}") from None
+
+    def feature(self, ref: str) -> Feature:
+        """The feature ``OBJECT.FEATURE``; :class:`UnknownNameError` if there is none."""
+        obj_name, _, feat_name = ref.partition(".")
+        obj = self.object(obj_name)
+        try:
+            return obj.features[feat_name]
+        except KeyError:
+            raise UnknownNameError(
+                f"{self.file}: unknown feature {ref!r} (expected one of {sorted(obj.features)!r})"
+            ) from None
+
+    def placed(self, ref: str) -> PlacedFeature:
+        """The feature ``OBJECT.FEATURE`` with its world frame."""
+        feature = self.feature(ref)
+        return place(feature, self.body2world[feature.object])
+
+    def members(self, assembly: str) -> tuple[str, ...]:
+        """Every object inside ``assembly``, at any depth, parents first."""
+        out: list[str] = []
+        stack = list(reversed(self.object(assembly).parts))
+        while stack:
+            name = stack.pop()
+            out.append(name)
+            stack.extend(reversed(self.objects[name].parts))
+        return tuple(out)

@@ -1,0 +1,156 @@
+"""Loading an assembly file (docs/format.md) into a model, and one task against a model.
+
+- :func:`load_assembly`, :func:`parse_assembly` -- read a file or text into an
+  :class:`~kr.model.assembly.AssemblyModel`; raise :class:`kr.errors.LoadError` with
+  every problem in the file, each with its place, in file order (a reference to
+  something already reported wrong is not reported again).
+- :func:`parse_task` -- one task (text, or data already loaded) read against the names
+  of an existing model, exactly as a task in a file is; the typed
+  :class:`~kr.model.tasks.Task` or a LoadError with places.
+
+A file is read in one pass, top to bottom: ``format`` (optional; the versions are
+:data:`~kr.model.assembly.FORMAT_VERSIONS`), ``assembly`` (its name), ``tolerance``,
+``objects`` (:mod:`kr.model.objects`), ``relations`` (:mod:`kr.model.relations`, once
+every object is known), ``tasks`` (:mod:`kr.model.task_reader`). Each step returns what
+it read; the problems gather in one :class:`~kr.model.readers.Reader`.
+YAML is read by :func:`marked_yaml.reader.load_yaml`: safe, one document, no duplicate
+keys, alias bombs refused before anything is built.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from kr.errors import LoadError, Problem
+from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel
+from kr.model.objects import ObjectTable, read_objects, relation_entries
+from kr.model.readers import Reader, got
+from kr.model.references import References
+from kr.model.relations import read_relations
+from kr.model.task_reader import TaskReader
+from kr.model.tasks import Task
+from kr.model.values import frozen_array
+from marked_yaml import SourceError
+from marked_yaml.reader import load_yaml, mark_of
+
+__all__ = ["load_assembly", "parse_assembly", "parse_task", "TOP_KEYS", "TASK_FILE"]
+
+#: The keys of an assembly file, in the order the writer writes them.
+TOP_KEYS = ("format", "assembly", "tolerance", "objects", "relations", "tasks")
+#: How a task given as text is named in its marks unless the caller says otherwise.
+TASK_FILE = "<task>"
+
+
+def load_assembly(path: str | Path) -> AssemblyModel:
+    """Load and validate the assembly file at ``path``.
+
+    Raises
+    ------
+    LoadError
+        With every problem in the file, each ``FILE:LINE:COL: what is wrong``; also
+        for a file that is not UTF-8 text.
+    OSError
+        When the file cannot be read.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise LoadError([Problem(None, f"{path}: expected UTF-8 text, got byte "
+                                       f"0x{err.object[err.start]:02x} at offset {err.start}")]) from err
+    return parse_assembly(text, str(path))
+
+
+def parse_assembly(text: str, file: str = "<string>") -> AssemblyModel:
+    """Parse and validate an assembly file's text; marks name ``file``.
+
+    Raises
+    ------
+    LoadError
+        With every problem found, not only the first.
+    """
+    return _read_file(_yaml(text, file), file)
+
+
+def parse_task(source: Any, model: AssemblyModel, file: str = TASK_FILE) -> Task:
+    """One task, checked against ``model``'s objects, features and tolerance as a task in its file is.
+
+    Parameters
+    ----------
+    source : str or data
+        The task as YAML text (``move: {object: B2, by: {xyz: [5, 0, 0]}}``), placed
+        ``FILE:LINE:COL`` in ``file``; or data already loaded (a mapping with one key,
+        marked if it came from :mod:`marked_yaml`).
+    model : AssemblyModel
+        The model (say a knowledge base's ``model``) whose names the task may use; a
+        ``break`` of a pair its relations do not join must name existing features or objects.
+
+    Raises
+    ------
+    LoadError
+        Every problem found, each with its place.
+
+    Example
+    -------
+    >>> model = parse_assembly("assembly: t\\nobjects: {A: {shape: block, size: [1, 1, 1]}}\\n")
+    >>> str(parse_task("move: {object: A, by: {xyz: [5, 0, 0]}}", model))
+    'move A'
+    """
+    data = _yaml(source, file) if isinstance(source, str) else source
+    reader = Reader(file, model.tolerance)
+    known = {frozenset((r.first, r.second)) for r in model.relations}
+    task = TaskReader(reader, References.of_model(reader, model), known).task(data, mark_of(data))
+    if task is None or reader.problems:
+        raise LoadError(_in_file_order(reader.problems))
+    return task
+
+
+def _yaml(text: str, file: str) -> Any:
+    try:
+        return load_yaml(text, file)
+    except SourceError as err:
+        raise LoadError([Problem(None, str(err))]) from err
+
+
+def _read_file(data: Any, file: str) -> AssemblyModel:
+    """The model of a file's loaded data, or a LoadError with every problem in it."""
+    reader = Reader(file)
+    top = reader.mapping(data, mark_of(data), "the assembly file", TOP_KEYS, ("assembly", "objects"))
+    if top is None:
+        raise LoadError(reader.problems)
+    if "format" in top and not _is_format(reader, top["format"], mark_of(top, "format")):
+        # Another version's file may mean other things by the same keys: read no further.
+        raise LoadError(reader.problems)
+    name = reader.title(top["assembly"], mark_of(top, "assembly")) if "assembly" in top else None
+    if "tolerance" in top:
+        reader.tol = reader.tolerance(top["tolerance"], mark_of(top, "tolerance")) or reader.tol
+    table = read_objects(reader, top["objects"], mark_of(top, "objects")) if "objects" in top else ObjectTable()
+    if "relations" in top:
+        table.relation_lists.extend(relation_entries(reader, top["relations"], mark_of(top, "relations"), None))
+    refs = References(reader, table.features(), failed_objects=table.failed_objects,
+                      failed_features=table.failed_features, incomplete=table.incomplete)
+    relations, named_pairs = read_relations(reader, table, refs)
+    tasks: tuple[Task, ...] = ()
+    if "tasks" in top:
+        known = {frozenset((r.first, r.second)) for r in relations} | named_pairs
+        tasks = TaskReader(reader, refs, known).tasks(top["tasks"], mark_of(top, "tasks"))
+    if reader.problems:
+        raise LoadError(_in_file_order(reader.problems))
+    objects = table.models({r.owner for r in relations})
+    world = {n: frozen_array(m) for n, m in table.world.items()}
+    return AssemblyModel(name or "", reader.tol, objects, relations, tasks, world, file)
+
+
+def _is_format(reader: Reader, value: Any, mark: Any) -> bool:
+    """Is ``value`` a format version this kr reads? (A problem if not.)"""
+    if type(value) is int and value in FORMAT_VERSIONS:
+        return True
+    versions = ", ".join(str(v) for v in FORMAT_VERSIONS)
+    reader.problem(mark, f"expected format {versions} (the versions this kr reads), got {got(value)}")
+    return False
+
+
+def _in_file_order(problems: list[Problem]) -> list[Problem]:
+    """The problems in file order; those without a line first."""
+    return sorted(problems, key=lambda p: (getattr(p.mark, "line", 0), getattr(p.mark, "column", 0)))

@@ -1,0 +1,189 @@
+"""The relations of an assembly file, read once every object is known, and checked in the poses.
+
+- :func:`read_relations` -- every ``relations:`` list (the file's first, then each
+  assembly's in object order) into :class:`~kr.model.assembly.Relation` values: the
+  kind's form (``against: [A.f, B.g]``, ``fit: [S.shaft, H.h]`` or ``{shaft, hole,
+  kind}``, ``thread: {shaft, hole, pitch}``, ``attached: [A, B]``), the features' kinds,
+  the owner (the innermost assembly holding both objects), and whether it holds in the
+  poses (:func:`kr.geometry.relation_check.check_relation`, the file's tolerance).
+- :class:`RelationsRead` -- the relations, and the pairs named by relations that did
+  not hold (a task of the file may still break them).
+
+A second relation between the same two features (or objects) is refused: it says
+nothing new, and breaking one would leave the other holding.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+from kr.geometry.features import Feature, place
+from kr.geometry.relation_check import check_relation
+from kr.model.assembly import FIT_KINDS, RELATION_KINDS, Relation
+from kr.model.objects import ObjectTable
+from kr.model.readers import Reader, got
+from kr.model.references import References
+from marked_yaml.reader import Mark, mark_of
+
+__all__ = ["read_relations", "RelationsRead", "VERBS"]
+
+#: How a relation of each kind reads in a message: ``A.f fits B.g``.
+VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to"}
+
+
+class RelationsRead(NamedTuple):
+    """The relations read, in order, and the feature (or object) pairs of those that did not hold."""
+
+    relations: tuple[Relation, ...]
+    named_pairs: set[frozenset[str]]
+
+
+def read_relations(reader: Reader, table: ObjectTable, refs: References) -> RelationsRead:
+    """Read every relation list ``table`` collected (the file's first, then each assembly's in object order)."""
+    return _RelationReader(reader, table, refs).read()
+
+
+class _Shape(NamedTuple):
+    """A fit's or thread's item taken apart: the spec (list or mapping), shaft and hole values and marks."""
+
+    spec: Any
+    shaft: Any
+    hole: Any
+    marks: tuple[Any, Any]
+
+
+class _RelationReader:
+    """One pass over the relation lists of a file."""
+
+    def __init__(self, reader: Reader, table: ObjectTable, refs: References) -> None:
+        self.reader = reader
+        self.table = table
+        self.refs = refs
+        self.named_pairs: set[frozenset[str]] = set()
+
+    def read(self) -> RelationsRead:
+        out = []
+        # Top-level relations first, then each assembly's in object order.
+        order: dict[str | None, int] = {None: -1, **{n: i for i, n in enumerate(self.table.fields)}}
+        entries = sorted(self.table.relation_lists, key=lambda e: order.get(e.listed_in, len(order)))
+        seen: dict[frozenset[str], Relation] = {}
+        for entry in entries:
+            rel = self.relation(entry.item, entry.mark, entry.listed_in)
+            if rel is None:
+                continue
+            pair = frozenset((rel.first, rel.second))
+            if pair in seen:
+                first = seen[pair]
+                where = f" (first stated at line {first.mark.line}, column {first.mark.column})" \
+                    if isinstance(first.mark, Mark) else ""
+                self.reader.problem(entry.mark, f"{rel}: a second relation between {rel.first} and {rel.second}{where}")
+                continue
+            seen[pair] = rel
+            out.append(rel)
+        return RelationsRead(tuple(out), self.named_pairs)
+
+    def relation(self, item: Any, mark: Any, listed_in: str | None) -> Relation | None:
+        reader = self.reader
+        if not isinstance(item, dict) or len(item) != 1 or next(iter(item)) not in RELATION_KINDS:
+            reader.problem(mark, f"expected a relation: a mapping with one key among {', '.join(RELATION_KINDS)}, "
+                                 f"got {got(item) if not isinstance(item, dict) else 'keys ' + repr(list(item))}")
+            return None
+        kind = next(iter(item))
+        value, vmark = item[kind], mark_of(item, kind)
+        if kind == "attached":
+            return self.attached(value, vmark, mark, listed_in)
+        fit_kind = pitch = None
+        if kind == "against":
+            pair = reader.pair(value, vmark, "against")
+            if pair is None:
+                return None
+            a = self.refs.feature(pair[0], mark_of(value, 0), ("face",), "the first feature")
+            b = self.refs.feature(pair[1], mark_of(value, 1), ("face",), "the second feature")
+        else:
+            shape = self.shaft_hole(kind, value, vmark)
+            if shape is None:
+                return None
+            a = self.refs.feature(shape.shaft, shape.marks[0], ("shaft",), "the shaft")
+            b = self.refs.feature(shape.hole, shape.marks[1], ("hole",), "the hole")
+            if kind == "thread":
+                spec = shape.spec
+                pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "pitch", positive=True) \
+                    if "pitch" in spec else None
+                if pitch is None:
+                    return None
+            if a is not None and b is not None:
+                fit_kind = self.fit_kind(kind, shape.spec, a, b)
+                if kind == "fit" and fit_kind is None:
+                    return None
+        if a is None or b is None:
+            return None
+        ok, owner = self.owner(a.object, b.object, mark, listed_in)
+        if not ok:
+            return None
+        rel = Relation(kind, a.ref, b.ref, fit_kind if kind == "fit" else None, pitch, owner, listed_in, mark)
+        if not ({a.object, b.object} & self.table.broken):
+            misses = check_relation(kind, place(a, self.table.world[a.object]), place(b, self.table.world[b.object]),
+                                    reader.tol, pitch)
+            if misses:
+                reader.problem(mark, f"{a.ref} {VERBS[kind]} {b.ref}: " + ", ".join(misses))
+                self.named_pairs.add(frozenset((a.ref, b.ref)))
+                return None
+        return rel
+
+    def attached(self, value: Any, vmark: Any, mark: Any, listed_in: str | None) -> Relation | None:
+        pair = self.reader.pair(value, vmark, "attached")
+        if pair is None:
+            return None
+        first, second = (self.refs.object(v, mark_of(value, i)) for i, v in enumerate(pair))
+        if first is None or second is None:
+            return None
+        ok, owner = self.owner(first, second, mark, listed_in)
+        return Relation("attached", first, second, owner=owner, listed_in=listed_in, mark=mark) if ok else None
+
+    def shaft_hole(self, kind: str, value: Any, mark: Any) -> _Shape | None:
+        if isinstance(value, list) and kind == "fit":
+            if self.reader.pair(value, mark, kind) is None:
+                return None
+            return _Shape(value, value[0], value[1], (mark_of(value, 0), mark_of(value, 1)))
+        if kind == "thread" and isinstance(value, list):
+            self.reader.problem(mark, "expected thread as a mapping {shaft, hole, pitch}, got a list")
+            return None
+        allowed = ("shaft", "hole", "kind") if kind == "fit" else ("shaft", "hole", "pitch")
+        required = ("shaft", "hole") if kind == "fit" else ("shaft", "hole", "pitch")
+        spec = self.reader.mapping(value, mark, kind, allowed, required)
+        if spec is None or "shaft" not in spec or "hole" not in spec:
+            return None
+        return _Shape(spec, spec["shaft"], spec["hole"], (mark_of(spec, "shaft"), mark_of(spec, "hole")))
+
+    def fit_kind(self, kind: str, spec: Any, shaft: Feature, hole: Feature) -> str | None:
+        decided = "key" if shaft.profile == "rect" and hole.profile == "rect" else "circular"
+        if kind == "thread" or not isinstance(spec, dict) or "kind" not in spec:
+            return decided
+        given = spec["kind"]
+        kmark = mark_of(spec, "kind")
+        if given not in FIT_KINDS:
+            self.reader.problem(kmark, f"expected fit kind 'circular', 'restricted' or 'key', got {got(given)}")
+            return None
+        if (given == "key") != (decided == "key"):
+            profiles = "rectangular" if decided == "key" else "circular"
+            self.reader.problem(kmark, f"fit kind {given!r} does not suit {profiles} profiles")
+            return None
+        return str(given)
+
+    def owner(self, a: str, b: str, mark: Any, listed_in: str | None) -> tuple[bool, str | None]:
+        """Whether ``a`` and ``b`` may be related (listed where they are), and the assembly owning the relation."""
+        if a == b:
+            self.reader.problem(mark, f"expected two different objects in a relation, got {a} twice")
+            return False, None
+        ca, cb = self.table.chain(a), self.table.chain(b)
+        if a in cb or b in ca:
+            inner, outer = (b, a) if a in cb else (a, b)
+            self.reader.problem(mark,
+                                f"a relation between {inner} and the assembly {outer} it belongs to is not allowed")
+            return False, None
+        if listed_in is not None:
+            for o in (a, b):
+                if listed_in not in self.table.chain(o):
+                    self.reader.problem(mark, f"{o} is not a part of {listed_in}, whose relations list names it")
+                    return False, None
+        return True, next((p for p in ca if p in cb), None)

@@ -1,0 +1,189 @@
+"""The tasks of an assembly file (or one task typed by a user), read into typed tasks.
+
+- :class:`TaskReader` -- reads a ``tasks:`` list (:meth:`~TaskReader.tasks`) or one
+  task (:meth:`~TaskReader.task`) into :mod:`kr.model.tasks` classes: the operation's
+  form, the features' kinds, an insert's profiles and depth, a move's motion or
+  destination. Problems go to the :class:`~kr.model.readers.Reader`.
+
+A ``break`` may name a pair that no relation of the file joins and no earlier task
+makes: the file may have been saved after a later task broke it. Its names must still
+exist, and the task is refused when run if no relation joins them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+from kr.geometry.features import Feature
+from kr.geometry.formatting import number_text
+from kr.geometry.tolerance import Tolerance
+from kr.model.readers import Reader, got
+from kr.model.references import References
+from kr.model.tasks import TASK_OPS, Break, EstablishAgainst, Insert, Move, Task
+from marked_yaml.reader import mark_of
+
+__all__ = ["TaskReader"]
+
+
+class TaskReader:
+    """Reads tasks naming the objects and features of ``refs``.
+
+    ``known`` are the pairs (features, or objects) that relations join or joined: the
+    file's relations, those that did not hold, and those earlier tasks make.
+    """
+
+    def __init__(self, reader: Reader, refs: References, known: Iterable[frozenset[str]] = ()) -> None:
+        self.reader = reader
+        self.refs = refs
+        self.known = set(known)
+
+    def tasks(self, value: Any, mark: Any) -> tuple[Task, ...]:
+        """The ``tasks:`` list, in order; a relation an earlier task makes may be broken by a later one."""
+        if not isinstance(value, list):
+            self.reader.problem(mark, f"expected tasks to be a list, got {got(value)}")
+            return ()
+        out = []
+        for i, item in enumerate(value):
+            task = self.task(item, mark_of(value, i))
+            if task is not None:
+                out.append(task)
+                if isinstance(task, EstablishAgainst):
+                    self.known.add(frozenset((task.first, task.second)))
+                elif isinstance(task, Insert):
+                    self.known.add(frozenset((task.shaft, task.hole)))
+        return tuple(out)
+
+    def task(self, item: Any, mark: Any) -> Task | None:
+        """One task: a mapping with one key, the operation."""
+        if not isinstance(item, dict) or len(item) != 1 or next(iter(item)) not in TASK_OPS:
+            self.reader.problem(mark, f"expected a task: a mapping with one key among {', '.join(TASK_OPS)}, "
+                                      f"got {got(item) if not isinstance(item, dict) else 'keys ' + repr(list(item))}")
+            return None
+        op = next(iter(item))
+        value, vmark = item[op], mark_of(item, op)
+        if vmark is None:
+            vmark = mark
+        if op == "establish-against":
+            return self.establish_against(value, vmark, mark)
+        if op == "insert":
+            return self.insert(value, vmark, mark)
+        if op == "move":
+            return self.move(value, vmark, mark)
+        return self.break_(value, vmark, mark)
+
+    def establish_against(self, value: Any, vmark: Any, mark: Any) -> EstablishAgainst | None:
+        pair = self.reader.pair(value, vmark, "establish-against")
+        if pair is None:
+            return None
+        a = self.refs.feature(pair[0], mark_of(value, 0), ("face",), "the first feature")
+        b = self.refs.feature(pair[1], mark_of(value, 1), ("face",), "the second feature")
+        if a is None or b is None or not self.distinct(a.object, b.object, vmark):
+            return None
+        return EstablishAgainst(a.ref, b.ref, mark=mark)
+
+    def insert(self, value: Any, vmark: Any, mark: Any) -> Insert | None:
+        reader = self.reader
+        depth = None
+        depth_mark = None
+        if isinstance(value, list):
+            if reader.pair(value, vmark, "insert") is None:
+                return None
+            s_val, h_val, marks = value[0], value[1], (mark_of(value, 0), mark_of(value, 1))
+        else:
+            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth"), ("shaft", "hole"))
+            if spec is None or "shaft" not in spec or "hole" not in spec:
+                return None
+            s_val, h_val, marks = spec["shaft"], spec["hole"], (mark_of(spec, "shaft"), mark_of(spec, "hole"))
+            if "depth" in spec:
+                depth_mark = mark_of(spec, "depth")
+                depth = reader.number(spec["depth"], depth_mark, "the insertion depth", nonnegative=True)
+                if depth is None:
+                    return None
+        shaft = self.refs.feature(s_val, marks[0], ("shaft",), "the shaft")
+        hole = self.refs.feature(h_val, marks[1], ("hole",), "the hole")
+        if shaft is None or hole is None or not self.distinct(shaft.object, hole.object, vmark):
+            return None
+        mismatch = _profile_mismatch(shaft, hole, reader.tol)
+        if mismatch:
+            reader.problem(vmark, f"insert {shaft.ref} into {hole.ref}: {mismatch}")
+            return None
+        if depth is not None:
+            length = shaft.length or 0.0
+            limit = length if hole.through or hole.depth is None else min(length, hole.depth)
+            if depth > limit + reader.tol.linear:
+                why = "the hole goes through" if hole.through or hole.depth is None \
+                    else f"hole depth {number_text(hole.depth)}"
+                reader.problem(depth_mark, f"expected an insertion depth of at most {number_text(limit)} "
+                                           f"(shaft length {number_text(length)}, {why}), got {number_text(depth)}")
+                return None
+        return Insert(shaft.ref, hole.ref, depth, mark=mark)
+
+    def move(self, value: Any, vmark: Any, mark: Any) -> Move | None:
+        reader = self.reader
+        spec = reader.mapping(value, vmark, "move", ("object", "by", "to"), ("object",))
+        if spec is None or "object" not in spec:
+            return None
+        obj = self.refs.object(spec["object"], mark_of(spec, "object"))
+        if ("by" in spec) == ("to" in spec):
+            reader.problem(vmark, "expected exactly one of 'by' and 'to' in move, got "
+                                  f"{'both' if 'by' in spec else 'neither'}")
+            return None
+        if "to" in spec:
+            to = reader.pose(spec["to"], mark_of(spec, "to"), "the destination ('to')")
+            if obj is None or to is None:
+                return None
+            return Move(obj, to=to.matrix, written=to.written, mark=mark)
+        by = reader.motion(spec["by"], mark_of(spec, "by"))
+        if obj is None or by is None:
+            return None
+        return Move(obj, by=by.matrix, written=by.written, mark=mark)
+
+    def break_(self, value: Any, vmark: Any, mark: Any) -> Break | None:
+        reader = self.reader
+        pair = reader.pair(value, vmark, "break")
+        if pair is None:
+            return None
+        first, second = pair
+        if not isinstance(first, str) or not isinstance(second, str):
+            reader.problem(vmark, f"expected break to name two features or two objects, got {pair!r}")
+            return None
+        if frozenset(pair) not in self.known:
+            # Not a relation of the file nor made by an earlier task: the names must exist.
+            if first.split(".")[0] == second.split(".")[0]:
+                reader.problem(vmark, f"break {first}, {second}: expected the features (or objects) of a relation, "
+                                      f"which joins two different objects")
+                return None
+            if "." in first and "." in second:
+                kinds = ("face", "hole", "shaft")
+                refs: list[Any] = [self.refs.feature(v, mark_of(value, i), kinds, "a feature")
+                                   for i, v in enumerate(pair)]
+            else:
+                refs = [self.refs.object(v, mark_of(value, i)) for i, v in enumerate(pair)]
+            if None in refs:
+                return None
+        return Break(first, second, mark=mark)
+
+    def distinct(self, a: str, b: str, mark: Any) -> bool:
+        if a == b:
+            self.reader.problem(mark, f"expected features of two different objects, got {a} twice")
+            return False
+        return True
+
+
+def _profile_mismatch(shaft: Feature, hole: Feature, tol: Tolerance) -> str | None:
+    """Why a shaft's and a hole's profiles cannot fit, whatever the poses; None when they match."""
+    if shaft.profile != hole.profile:
+        return f"profiles differ (shaft {shaft.profile}, hole {hole.profile})"
+    if shaft.rect is not None and hole.rect is not None:
+        (ws, hs), (wh, hh) = shaft.rect, hole.rect
+
+        def close(p: float, q: float) -> bool:
+            return abs(p - q) <= tol.linear
+
+        if not ((close(ws, wh) and close(hs, hh)) or (close(ws, hh) and close(hs, wh))):
+            return f"key profiles differ (shaft [{number_text(ws)}, {number_text(hs)}], " \
+                   f"hole [{number_text(wh)}, {number_text(hh)}])"
+    elif shaft.radius is not None and hole.radius is not None and abs(shaft.radius - hole.radius) > tol.linear:
+        return f"radii differ (shaft {number_text(shaft.radius)}, hole {number_text(hole.radius)})"
+    return None

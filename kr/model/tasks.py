@@ -1,0 +1,106 @@
+"""The steps of a task-level program (paper section 5): one class per operation.
+
+- :class:`Task` -- the common base: ``op`` (the file's word for the operation) and
+  ``mark`` (where the file wrote it); ``str(task)`` is a short line for people.
+- :class:`EstablishAgainst` -- bring face ``first`` against face ``second``
+  (``first``'s body moves).
+- :class:`Insert` -- put ``shaft`` into ``hole``, to ``depth`` or as deep as both allow.
+- :class:`Move` -- move ``object`` ``by`` a world-frame motion (new body2world =
+  by @ old) or ``to`` a world pose; exactly one of the two.
+- :class:`Break` -- remove the relation between two features or two objects.
+- :data:`TASK_CLASSES`, :data:`TASK_OPS` -- the operations, in the format's order.
+
+The drivers (:mod:`kr.motion.drivers`) dispatch on these classes; the task reader
+(:mod:`kr.model.task_reader`) builds them; the writer writes each back in its form.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+import numpy as np
+
+from kr.geometry.formatting import number_text
+from kr.model.poses import Written
+from kr.model.values import ValueEq, frozen_array
+
+__all__ = ["Task", "EstablishAgainst", "Insert", "Move", "Break", "TASK_CLASSES", "TASK_OPS"]
+
+
+@dataclass(frozen=True, eq=False)
+class Task(ValueEq):
+    """One step of the task-level program; each operation is a subclass with its own fields."""
+
+    op: ClassVar[str] = ""
+    mark: Any = field(default=None, compare=False, kw_only=True)
+
+
+@dataclass(frozen=True, eq=False)
+class EstablishAgainst(Task):
+    """Bring face ``first`` (its body moves) against face ``second``; both ``OBJECT.FEATURE``."""
+
+    op: ClassVar[str] = "establish-against"
+    first: str
+    second: str
+
+    def __str__(self) -> str:
+        return f"establish {self.first} against {self.second}"
+
+
+@dataclass(frozen=True, eq=False)
+class Insert(Task):
+    """Put ``shaft`` into ``hole`` (both ``OBJECT.FEATURE``), to ``depth`` (None: as deep as both allow)."""
+
+    op: ClassVar[str] = "insert"
+    shaft: str
+    hole: str
+    depth: float | None = None
+
+    def __str__(self) -> str:
+        depth = "" if self.depth is None else f" to depth {number_text(self.depth)}"
+        return f"insert {self.shaft} into {self.hole}{depth}"
+
+
+@dataclass(frozen=True, eq=False)
+class Move(Task):
+    """Move ``object`` ``by`` a world motion (new body2world = by @ old) or ``to`` a world pose.
+
+    Exactly one of ``by`` and ``to`` is given (``ValueError`` otherwise). ``written``
+    keeps it as the file wrote it, so that writing the file back keeps the user's form.
+    """
+
+    op: ClassVar[str] = "move"
+    object: str
+    by: np.ndarray | None = None
+    to: np.ndarray | None = None
+    written: Written | None = field(default=None, compare=False)
+
+    def __post_init__(self) -> None:
+        if (self.by is None) == (self.to is None):
+            raise ValueError(f"expected exactly one of 'by' and 'to' in move {self.object}, "
+                             f"got {'neither' if self.by is None else 'both'}")
+        for name in ("by", "to"):
+            if getattr(self, name) is not None:
+                object.__setattr__(self, name, frozen_array(getattr(self, name)))
+
+    def __str__(self) -> str:
+        return f"move {self.object}"
+
+
+@dataclass(frozen=True, eq=False)
+class Break(Task):
+    """Remove the relation between ``first`` and ``second``: two features, or two objects (attached)."""
+
+    op: ClassVar[str] = "break"
+    first: str
+    second: str
+
+    def __str__(self) -> str:
+        return f"break {self.first} and {self.second}"
+
+
+#: The task classes in the format's order of operations.
+TASK_CLASSES: tuple[type[Task], ...] = (EstablishAgainst, Insert, Move, Break)
+#: The file's words for the operations.
+TASK_OPS: tuple[str, ...] = tuple(cls.op for cls in TASK_CLASSES)
