@@ -16,6 +16,7 @@ Run by hand from the repository root:
 from __future__ import annotations
 
 import argparse
+import functools
 import itertools
 import math
 import time
@@ -33,7 +34,7 @@ def stack(n: int) -> tuple[nx.MultiGraph, str, set[str]]:
     graph = nx.MultiGraph()
     names = [f"B{i}" for i in range(n)]
     graph.add_nodes_from(names)
-    graph.add_edges_from(zip(names, names[1:]), kind="against")
+    graph.add_edges_from(itertools.pairwise(names), kind="against")
     return graph, names[n // 2], {names[0]}
 
 
@@ -64,6 +65,14 @@ def measure(action: Callable[[], object], repeat: int) -> float:
     return best
 
 
+def _first_sets(graph: nx.MultiGraph, body: str, stationary: set[str], limit: int) -> list[tuple[str, ...]]:
+    return list(cooperative_order(graph, body, stationary, limit=limit))
+
+
+def _bfs(graph: nx.MultiGraph, body: str) -> list[tuple[str, str]]:
+    return list(nx.bfs_edges(graph, body))
+
+
 def main() -> None:
     """Time the first sets of the cooperative order against a whole-graph BFS."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -76,13 +85,10 @@ def main() -> None:
     for shape, build in (("stack", stack), ("grid", grid)):
         for n in (1_000, 10_000):
             graph, body, stationary = build(n)
-
-            def first_sets() -> list[tuple[str, ...]]:
-                return list(cooperative_order(graph, body, stationary, limit=args.sets))
-
+            first_sets = functools.partial(_first_sets, graph, body, stationary, args.sets)
             got = len(first_sets())
             order = measure(first_sets, args.repeat)
-            bfs = measure(lambda: list(nx.bfs_edges(graph, body)), args.repeat)
+            bfs = measure(functools.partial(_bfs, graph, body), args.repeat)
             times[shape, n] = order
             print(
                 f"{shape:<14}{graph.number_of_nodes():>8}{order * 1e3:>15.2f}"

@@ -103,7 +103,8 @@ def main() -> None:
         rows.append(r)
         base = r["dof"]
         cells = " ".join(f"{1e3 * r[k]:.1f} x{r[k] / base:.0f}".rjust(16) for k in names)
-        print(f"{r['bodies']:>7.0f} {1e3 * r['dof']:>10.2f} {cells}   (once per knowledge base: {1e3 * r['warm']:.0f} ms)")
+        warm = f"(once per knowledge base: {1e3 * r['warm']:.0f} ms)"
+        print(f"{r['bodies']:>7.0f} {1e3 * r['dof']:>10.2f} {cells}   {warm}")
     if len(rows) >= 2:
         a, b = rows[0], rows[-1]
         growth = ", ".join(f"{k} x{b[k] / a[k]:.2f}" for k in ("insert", "against", "group of 3", "refused"))

@@ -113,7 +113,9 @@ def main(n: int = 100_000) -> None:
     rows.append(("inherited get", _best(inh_net), _best(inh_dict)))
     assert get(names[-1], "top") == _dict_inherited(d, names[-1], "top")  # noqa: S101 -- a bench self-check
 
-    rows.append(("frames of a kind", _best(lambda: net.frames_of_kind("level0")), _best(lambda: _dict_kind(d, "level0"))))
+    rows.append(
+        ("frames of a kind", _best(lambda: net.frames_of_kind("level0")), _best(lambda: _dict_kind(d, "level0")))
+    )
 
     print(f"frames benchmark: {n:,} instances under a {LEVELS}-level ako chain")
     print(f"{'operation':<18}{'frames s':>12}{'dicts s':>12}{'ratio':>8}")

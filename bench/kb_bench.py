@@ -53,7 +53,8 @@ def grid(n: int) -> tuple[str, str]:
     side = max(2, round(math.sqrt(n)))
     size = 10 * side
     lines = ["assembly: grid", "objects:",
-             f"  FLOOR: {{shape: block, size: [{size}, {size}, 10], pose: {{xyz: [{size / 2 - 5}, {size / 2 - 5}, -10]}},"
+             f"  FLOOR: {{shape: block, size: [{size}, {size}, 10], "
+             f"pose: {{xyz: [{size / 2 - 5}, {size / 2 - 5}, -10]}},"
              " stationary: true, features: {"
              + ", ".join(f"H{i}_{j}: {{kind: hole, at: [{10 * i - size / 2 + 5}, {10 * j - size / 2 + 5}, 5], "
                          "axis: [0, 0, 1], radius: 1, depth: 4}"

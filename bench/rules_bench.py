@@ -152,7 +152,10 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=7, help="best of N runs per size (default 7)")
     parser.add_argument("--scaling", action="store_true", help="also 100, 1,000 and 10,000 bodies of 4 facts")
     args = parser.parse_args()
-    print("| bodies x facts | engine ms (CPU) | wall ms | firings | firings/s | loop ms | engine/loop | us/firing | same result |")
+    print(
+        "| bodies x facts | engine ms (CPU) | wall ms | firings | firings/s | loop ms | engine/loop | us/firing "
+        "| same result |"
+    )
     print("|---|---|---|---|---|---|---|---|---|")
     for bodies, per_body in SIZES + (SCALING if args.scaling else ()):
         print(measure(bodies, per_body, args.repeat))

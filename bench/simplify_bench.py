@@ -11,10 +11,12 @@ Run by hand: ``python3 -m bench.simplify_bench [--repeat N]``.
 from __future__ import annotations
 
 import argparse
+import functools
 import time
 
+from kr.dof.constraints import Constraint
 from kr.dof.rule_check import TABLE_CASES, generate_cases
-from kr.dof.simplify import simplify
+from kr.dof.simplify import Simplification, simplify
 from kr.dof.twists import exact_simplify
 
 
@@ -25,6 +27,10 @@ def best(run, repeat: int) -> float:
         run()
         times.append(time.perf_counter() - start)
     return min(times)
+
+
+def _simplify_all(cases: list[tuple[Constraint, ...]], rules: str) -> list[Simplification]:
+    return [simplify(c, rules) for c in cases]
 
 
 def main() -> None:
@@ -38,8 +44,8 @@ def main() -> None:
     print(f"exact_simplify: {exact * 1e6:.0f} us/body (the baseline)")
     for rules in ("default", "paper"):
         simplify(cases[0], rules)  # load and compile once
-        total = best(lambda: [simplify(c, rules) for c in cases], args.repeat)
-        per = {k: best(lambda: [simplify(c, rules) for c in v], args.repeat) / len(v) for k, v in sizes.items()}
+        total = best(functools.partial(_simplify_all, cases, rules), args.repeat)
+        per = {k: best(functools.partial(_simplify_all, v, rules), args.repeat) / len(v) for k, v in sizes.items()}
         print(
             f"{rules}: {total:.2f} s for {len(cases)} bodies, {total / len(cases) * 1e6:.0f} us/body "
             f"(ratio to exact {total / len(cases) / exact:.2f}); "

@@ -13,8 +13,9 @@ direction; ``tol`` a :class:`~kr.geometry.tolerance.Tolerance`.
 The predicates implement exactly the definitions of :mod:`kr.geometry.tolerance` (sine of the
 angle at most ``tol.angular``; distances at most ``tol.linear``), in scalar arithmetic:
 rule tests run on every match, and on 3-vectors numpy's per-call cost dwarfs the
-arithmetic (measured: ``parallel`` 2 us here against 70 us for ``is_parallel``). ``tests/kr/test_rule_functions.py`` checks, as a law,
-that every predicate agrees with its :mod:`kr.geometry.tolerance` counterpart.
+arithmetic (measured: ``parallel`` 2 us here against 70 us for ``is_parallel``).
+``tests/kr/dof/test_rule_functions.py`` checks, as a law, that every predicate agrees
+with its :mod:`kr.geometry.tolerance` counterpart.
 """
 
 from __future__ import annotations

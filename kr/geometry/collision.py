@@ -73,6 +73,13 @@ _GJK_STEPS = 100
 
 
 
+def _given(dimension: float | None) -> float:
+    """A cylinder's radius or length, which construction checked is there."""
+    if dimension is None:
+        raise SolidError("expected a cylinder's radius and length, got none")
+    return float(dimension)
+
+
 @dataclass(frozen=True, eq=False)
 class Solid:
     """A block of ``size`` (sx, sy, sz) or a cylinder of ``radius`` and ``length`` (local z), at ``body2world``."""
@@ -101,12 +108,12 @@ class Solid:
         """Half-extents along the local axes (a cylinder: 0, 0, half its length)."""
         if self.kind == "block":
             return np.asarray(self.size, dtype=np.float64) / 2.0
-        return np.array([0.0, 0.0, float(self.length) / 2.0])
+        return np.array([0.0, 0.0, _given(self.length) / 2.0])
 
     @property
     def round_radius(self) -> float:
         """The radius swept about the local z axis (0 for a block)."""
-        return float(self.radius) if self.kind == "cylinder" else 0.0
+        return _given(self.radius) if self.kind == "cylinder" else 0.0
 
     @property
     def bounding_radius(self) -> float:
@@ -339,7 +346,7 @@ def penetrations(first: list[Solid], second: list[Solid], tol: Tolerance = DEFAU
     out = np.empty(len(first))
     if not first:
         return out
-    kinds = np.array([(s.kind == "cylinder") + 2 * (t.kind == "cylinder") for s, t in zip(first, second)])
+    kinds = np.array([(s.kind == "cylinder") + 2 * (t.kind == "cylinder") for s, t in zip(first, second, strict=True)])
     a, b = _Batch(first), _Batch(second)
     for kind in np.unique(kinds):
         idx = np.nonzero(kinds == kind)[0]
@@ -412,9 +419,9 @@ def colliding_pairs(solids: Mapping[str, Solid], in_contact: set[frozenset[str]]
     batch = _Batch([solids[k] for k in names])
     radius = np.array([solids[k].bounding_radius for k in names])
     i, j = _sweep_pairs(batch.centre, radius + tol.linear)
-    pairs = sorted(tuple(sorted((names[x], names[y]))) for x, y in zip(i.tolist(), j.tolist())
+    pairs = sorted(tuple(sorted((names[x], names[y]))) for x, y in zip(i.tolist(), j.tolist(), strict=True)
                    if frozenset((names[x], names[y])) not in in_contact)
     if not pairs:
         return []
     depth = penetrations([solids[p] for p, _ in pairs], [solids[q] for _, q in pairs], tol)
-    return [(p, q, float(d)) for (p, q), d in zip(pairs, depth) if d > tol.linear]
+    return [(p, q, float(d)) for (p, q), d in zip(pairs, depth, strict=True) if d > tol.linear]

@@ -15,6 +15,7 @@ extent and a key's width are measured (paper section 2; the format spec).
 
 from __future__ import annotations
 
+import builtins
 from dataclasses import dataclass, field, fields
 from functools import cache
 from typing import Any, NamedTuple
@@ -75,7 +76,7 @@ class Feature:
     def __post_init__(self) -> None:
         object.__setattr__(self, "feature2body", _frozen(self.feature2body))
 
-    def __eq__(self, other: object) -> bool:
+    def __eq__(self, other: builtins.object) -> bool:  # a field is called object
         if not isinstance(other, Feature):
             return NotImplemented
         for f in fields(self):

@@ -31,18 +31,21 @@ __all__ = ["overlap_shift", "NoOverlapError"]
 
 
 
-def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray, np.ndarray, np.ndarray | float]:
-    """(kind, centre (2,), axes (2, 2) rows, half extents (2,) or radius) in ``onto``'s plane."""
+def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray, np.ndarray, np.ndarray, float]:
+    """(kind, centre (2,), axes (2, 2) rows, half extents (2,), radius) in ``onto``'s plane.
+
+    A rectangle has half extents (radius 0), a disc a radius (half extents 0), a plane neither.
+    """
     f = face.feature
     basis = np.vstack((onto.xdir, onto.ydir))
     centre = basis @ (face.origin - onto.origin)
     if f.extent is not None:
         axes = np.vstack((basis @ face.xdir, basis @ face.ydir))
         axes /= np.linalg.norm(axes, axis=1)[:, None]
-        return "rect", centre, axes, np.asarray(f.extent, dtype=np.float64)
+        return "rect", centre, axes, np.asarray(f.extent, dtype=np.float64), 0.0
     if f.radius is not None:
-        return "disc", centre, np.eye(2), float(f.radius)
-    return "plane", centre, np.eye(2), 0.0
+        return "disc", centre, np.eye(2), np.zeros(2), float(f.radius)
+    return "plane", centre, np.eye(2), np.zeros(2), 0.0
 
 
 def _rect_support(centre: np.ndarray, axes: np.ndarray, half: np.ndarray, normals: np.ndarray) -> np.ndarray:
@@ -118,13 +121,13 @@ def overlap_shift(moving: PlacedFeature, fixed: PlacedFeature, depth: float) -> 
     NoOverlapError
         When the outlines are too small to overlap by ``depth`` at all.
     """
-    kind_a, ca, axes_a, size_a = _outline(fixed, fixed)
-    kind_b, cb, axes_b, size_b = _outline(moving, fixed)
+    kind_a, ca, axes_a, size_a, radius_a = _outline(fixed, fixed)
+    kind_b, cb, axes_b, size_b, radius_b = _outline(moving, fixed)
     t: np.ndarray | None
     if kind_a == "plane" or kind_b == "plane":
         t = np.zeros(2)
     elif kind_a == "disc" and kind_b == "disc":
-        reach = float(size_a) + float(size_b) - depth
+        reach = radius_a + radius_b - depth
         gap = float(np.linalg.norm(ca - cb))
         if reach < 0.0:
             t = None
@@ -133,9 +136,9 @@ def overlap_shift(moving: PlacedFeature, fixed: PlacedFeature, depth: float) -> 
         else:
             t = (ca - cb) * (1.0 - reach / gap)
     elif kind_b == "disc":
-        t = _disc_shift(cb, float(size_b) - depth, ca, axes_a, size_a)
+        t = _disc_shift(cb, radius_b - depth, ca, axes_a, size_a)
     elif kind_a == "disc":
-        u = _disc_shift(ca, float(size_a) - depth, cb, axes_b, size_b)
+        u = _disc_shift(ca, radius_a - depth, cb, axes_b, size_b)
         t = None if u is None else -u
     else:
         normals = np.vstack((axes_a, -axes_a, axes_b, -axes_b))

@@ -62,19 +62,20 @@ def face_gap(a: PlacedFeature, b: PlacedFeature) -> float:
     return max(abs(float(np.dot(a.axis, w))), abs(float(np.dot(b.axis, w))))
 
 
-def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray | None, float]:
-    """A face's outline in the 2-D coordinates of ``onto``'s plane: polygon, disc or unbounded."""
+def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray, float] | None:
+    """A face's outline in the 2-D coordinates of ``onto``'s plane: polygon or disc; None when unbounded."""
     f = face.feature
     origin, x, y = onto.origin, onto.xdir, onto.ydir
     if f.extent is not None:
         hx, hy = f.extent
-        corners = face.origin + np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]]) @ np.vstack((face.xdir, face.ydir))
+        signs = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])
+        corners = face.origin + (signs * (hx, hy)) @ np.vstack((face.xdir, face.ydir))
         rel = corners - origin
         return "polygon", np.column_stack((rel @ x, rel @ y)), 0.0
     if f.radius is not None:
         rel = face.origin - origin
         return "disc", np.array([rel @ x, rel @ y]), float(f.radius)
-    return "plane", None, 0.0
+    return None
 
 
 def _segment_distances(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
@@ -129,10 +130,11 @@ def face_separation(a: PlacedFeature, b: PlacedFeature) -> float:
     Rectangles are exact convex polygons, discs exact circles; an unbounded face
     overlaps everything (returns ``-inf``).
     """
-    kind_a, shape_a, ra = _outline(a, a)
-    kind_b, shape_b, rb = _outline(b, a)
-    if kind_a == "plane" or kind_b == "plane":
+    outline_a, outline_b = _outline(a, a), _outline(b, a)
+    if outline_a is None or outline_b is None:
         return float("-inf")
+    kind_a, shape_a, ra = outline_a
+    kind_b, shape_b, rb = outline_b
     if kind_a == "disc" and kind_b == "disc":
         return float(np.linalg.norm(shape_a - shape_b)) - ra - rb
     if kind_a == "disc":
@@ -146,7 +148,7 @@ def face_separation(a: PlacedFeature, b: PlacedFeature) -> float:
 UNCOMPUTABLE = "cannot be checked: its numbers are too large or too small to compute with"
 
 
-def _computable(*values: object) -> bool:
+def _computable(*values: float | np.ndarray) -> bool:
     return all(bool(np.all(np.isfinite(v))) for v in values)
 
 
@@ -178,17 +180,22 @@ def _profile_misses(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -
     s, h = shaft.feature, hole.feature
     if s.profile != h.profile:
         names = {"circle": "circular", "rect": "rectangular"}
-        return [f"profiles differ: the shaft is {names[s.profile]}, the hole {names[h.profile]}"]
-    if s.profile == "circle":
+        return [f"profiles differ: the shaft is {names.get(str(s.profile), s.profile)}, "
+                f"the hole {names.get(str(h.profile), h.profile)}"]
+    if s.rect is None or h.rect is None:  # both circular
+        if s.radius is None or h.radius is None:
+            return []
         diff = abs(s.radius - h.radius)
         if diff > tol.linear:
-            return [f"radii differ by {_length(diff, tol)} (shaft {number_text(s.radius)}, hole {number_text(h.radius)})"]
+            sizes = f"shaft {number_text(s.radius)}, hole {number_text(h.radius)}"
+            return [f"radii differ by {_length(diff, tol)} ({sizes})"]
         return []
     (ws, hs), (wh, hh) = s.rect, h.rect
     same = abs(ws - wh) <= tol.linear and abs(hs - hh) <= tol.linear
     turned = abs(ws - hh) <= tol.linear and abs(hs - wh) <= tol.linear
     if not (same or turned):
-        return [f"key profiles differ: shaft [{number_text(ws)}, {number_text(hs)}], hole [{number_text(wh)}, {number_text(hh)}]"]
+        sizes = f"shaft [{number_text(ws)}, {number_text(hs)}], hole [{number_text(wh)}, {number_text(hh)}]"
+        return [f"key profiles differ: {sizes}"]
     if (same and is_parallel(shaft.xdir, hole.xdir, tol)) or (turned and is_perpendicular(shaft.xdir, hole.xdir, tol)):
         return []
     angle = angle_between(shaft.xdir, hole.xdir)

@@ -31,6 +31,7 @@ the policy (say, relative instead of absolute lengths) happens here and nowhere 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -120,7 +121,7 @@ def is_zero(v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
     return float(np.linalg.norm(_vec(v))) <= tol.linear
 
 
-def cross3(a: ArrayLike, b: ArrayLike) -> np.ndarray:
+def cross3(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -> np.ndarray:
     """The cross product of two 3-vectors (numpy's general ``cross`` costs ten times more for one pair)."""
     a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
     b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])

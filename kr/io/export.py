@@ -36,6 +36,7 @@ import math
 import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import networkx as nx
 import numpy as np
@@ -370,9 +371,10 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
         local_axis = None if axis is None else R.T @ axis
         joint2parent = invert_transform(parent_link.link2world) @ joint2world
         body2link = invert_transform(joint2world) @ body2world
-        limits = _travel(kb, body, relations, axis) if types[0] == "prismatic" else None
+        limits = _travel(kb, body, relations, axis) if types[0] == "prismatic" and axis is not None else None
         if limits is not None and not all(map(math.isfinite, limits)):
-            notes.append(f"{body} on {parent}: its travel is unbounded one way or both; written as +-{_num(URDF_UNBOUNDED)}")
+            unbounded = _num(URDF_UNBOUNDED)
+            notes.append(f"{body} on {parent}: its travel is unbounded one way or both; written as +-{unbounded}")
         if len(types) == 1:
             joints.append(Joint(names.take(f"{parent}_to_{body}"), types[0], parent_link.name, link_of[body],
                                 joint2parent, local_axis, constraint, relations, limits))
@@ -393,7 +395,7 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
 
 
 def _loops(graph: nx.MultiGraph, parents: dict[str, str | None], stationary: set[str]) -> tuple[Loop, ...]:
-    """Contacts between bodies that are not parent and child; those between two stationary bodies world already holds."""
+    """Contacts between bodies that are not parent and child (world already holds those of two stationary bodies)."""
     seen: dict[str, Loop] = {}
     for a, b, data in graph.edges(data=True):
         if parents.get(a) == b or parents.get(b) == a or (a in stationary and b in stationary):
@@ -418,7 +420,7 @@ def _nums(values: np.ndarray) -> str:
     return " ".join(_num(v) for v in values)
 
 
-def _comment(text: str) -> ET.Element:
+def _comment(text: str) -> ET.Element[Any]:
     """An XML comment; '--' may not appear in one, and names may hold it."""
     while "--" in text:
         text = text.replace("--", "- -")
@@ -432,10 +434,12 @@ def _origin(parent: ET.Element, m: np.ndarray, scale: float) -> None:
 def _geometry(parent: ET.Element, kb: KnowledgeBase, body: str, scale: float) -> None:
     obj = kb.model.objects[body]
     geometry = ET.SubElement(parent, "geometry")
-    if obj.shape == "block":
+    if obj.shape == "block" and obj.size is not None:
         ET.SubElement(geometry, "box", size=_nums(np.asarray(obj.size, dtype=np.float64) * scale))
-    else:
+    elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
         ET.SubElement(geometry, "cylinder", radius=_num(obj.radius * scale), length=_num(obj.length * scale))
+    else:  # the loader gives every solid its dimensions
+        raise ExportError(f"object {body}: expected a block with a size or a cylinder with radius and length")
 
 
 def _limit_text(x: float, scale: float) -> str:
@@ -457,7 +461,7 @@ def urdf_text(kb: KnowledgeBase, scale: float = 1.0) -> str:
         "relations hold; effort and velocity are unknown to the knowledge base (0)."))
     for link in tree.links:
         element = ET.SubElement(robot, "link", name=link.name)
-        if link.body is not None:
+        if link.body is not None and link.body2link is not None:
             for tag in ("visual", "collision"):
                 part = ET.SubElement(element, tag)
                 _origin(part, link.body2link, scale)

@@ -267,10 +267,14 @@ def _bodies(kb: KnowledgeBase, rot: np.ndarray) -> list[_Body]:
         if obj.is_assembly:
             continue
         pose = kb.pose(name)
-        if obj.shape == "block":
+        segments: list[np.ndarray]
+        loops: list[np.ndarray]
+        if obj.shape == "block" and obj.size is not None:
             segments, loops = list(_block_edges(obj.size, pose)), []
-        else:
+        elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
             loops, segments = _cylinder_outline(obj.radius, obj.length, pose, rot[2])
+        else:  # the loader gives every solid its dimensions
+            raise ExportError(f"object {name}: expected a block with a size or a cylinder with radius and length")
         found.append(_Body(name, kb.is_stationary(name), pose[:3, 3], segments, loops))
     return found
 
@@ -355,7 +359,7 @@ def _hatch(hull: np.ndarray, colour: str, group: str) -> list[Line]:
     outside = ((den == 0) & (num < 0)).any(axis=1)
     keep = (hi > lo) & ~outside
     return [Line(tuple(p + lo_ * d), tuple(p + hi_ * d), colour, 1.0, group)
-            for p, lo_, hi_ in zip(p0[keep], lo[keep], hi[keep])]
+            for p, lo_, hi_ in zip(p0[keep], lo[keep], hi[keep], strict=True)]
 
 
 def _convex_hull(points: np.ndarray) -> np.ndarray:

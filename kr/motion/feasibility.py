@@ -81,7 +81,7 @@ def twist_from_transform(M: ArrayLike) -> np.ndarray:
     [0.0, 0.0, 1.570796326795, 0.0, -1.570796326795, 0.0]
     """
     screw = axis_angle_point_from_transform(M)
-    if screw.axis is None:
+    if screw.axis is None or screw.point is None:  # a screw has both or neither
         return np.r_[np.zeros(3), screw.translation]
     w = screw.angle * screw.axis
     return np.r_[w, np.cross(screw.point, w) + screw.translation]

@@ -86,10 +86,10 @@ def test_direction_predicates_agree_with_the_tolerance_policy(
     and near perpendicular directions included."""
     functions = {name: f.call for name, f in rule_functions(tol).items()}
     sign = -1.0 if flip else 1.0
-    near_parallel = tuple(sign * x + d for x, d in zip(u, (dx, dy, dz)))
+    near_parallel = tuple(sign * x + d for x, d in zip(u, (dx, dy, dz), strict=True))
     helper = (1.0, 0.0, 0.0) if abs(u[0]) < 0.9 * math.sqrt(sum(x * x for x in u)) else (0.0, 1.0, 0.0)
     normal = tuple(np.cross(u, helper))
-    near_perpendicular = tuple(x + d for x, d in zip(normal, (dx, dy, dz)))
+    near_perpendicular = tuple(x + d for x, d in zip(normal, (dx, dy, dz), strict=True))
     for v in (near_parallel, near_perpendicular):
         assume(math.sqrt(sum(x * x for x in v)) > 1e-3)
         assume(_clear(_sin(u, v), tol.angular) and _clear(abs(_cos(u, v)), tol.angular))

@@ -140,7 +140,7 @@ def _constraint(draw: st.DrawFn) -> Constraint:
         return C(code, cv)
     point = draw(st.sampled_from(_POINTS) | _int_point)
     slide = draw(st.sampled_from([0.0, 5.0]))
-    point = tuple(p + slide * c for p, c in zip(point, cv))
+    point = tuple(p + slide * c for p, c in zip(point, cv, strict=True))
     return C(code, cv, point, draw(st.sampled_from([1.5, -2.0])) if code == "HEL" else None)
 
 

@@ -90,7 +90,7 @@ def test_basis_ignores_cv_sign_and_point_along_axis(code: str) -> None:
     """Flipping cv or sliding the point along the axis leaves the same subspace."""
     c = EXAMPLES[code]
     cv = tuple(-x for x in c.cv)
-    point = None if c.point is None else tuple(p + 4.0 * a for p, a in zip(c.point, c.cv))
+    point = None if c.point is None else tuple(p + 4.0 * a for p, a in zip(c.point, c.cv, strict=True))
     moved = Constraint(code, cv, point, c.pitch)
     assert _same_span(twist_basis(c), twist_basis(moved))
 

@@ -77,7 +77,7 @@ def test_batch_matches_single():
     a = [c[0] for c in CASES]
     b = [c[1] for c in CASES]
     batch = penetrations(a, b)
-    assert np.allclose(batch, [penetration(x, y) for x, y in zip(a, b)])
+    assert np.allclose(batch, [penetration(x, y) for x, y in zip(a, b, strict=True)])
     with pytest.raises(ValueError, match="as many"):
         penetrations(a, b[:-1])
     assert penetrations([], []).shape == (0,)
@@ -203,7 +203,7 @@ def test_colliding_pairs_matches_all_pairs(seed):
     names = sorted(solids)
     every = list(itertools.combinations(names, 2))
     depths = penetrations([solids[p] for p, _ in every], [solids[q] for _, q in every])
-    expected = [(p, q, d) for (p, q), d in zip(every, depths) if d > DEFAULT.linear]
+    expected = [(p, q, d) for (p, q), d in zip(every, depths, strict=True) if d > DEFAULT.linear]
     found = colliding_pairs(solids, set())
     assert [(p, q) for p, q, _ in found] == [(p, q) for p, q, _ in expected]
     assert np.allclose([d for *_, d in found], [d for *_, d in expected])

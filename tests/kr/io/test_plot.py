@@ -197,7 +197,7 @@ class TestGeometry:
         drawing = render(kb, "iso")
         segments = [p for p in drawing.in_group("relations") if isinstance(p, Line)]
         assert len(segments) == len(kb.relations())
-        for rel, seg in zip(kb.relations(), segments):
+        for rel, seg in zip(kb.relations(), segments, strict=True):
             first, second = kb.net.get1(rel, "first"), kb.net.get1(rel, "second")
             kind = next(k for k in RELATION_COLOURS if kb.net.isa(rel, k))
             if kind == "attached":
