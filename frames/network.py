@@ -94,7 +94,7 @@ class Network(Queries):
         self.registry = registry if registry is not None else DemonRegistry()
         self.max_demon_depth = max_demon_depth
         self._frames: dict[str, Frame] = {}
-        self._values: dict[str, dict[str, tuple]] = {}  # name -> that frame's values dict
+        self._values: dict[str, dict[str, tuple[Value, ...]]] = {}  # name -> that frame's values dict
         self._graph = nx.MultiDiGraph()
         self._view = self._graph.copy(as_view=True)
         self._log = UndoLog(self._rolled_back)
@@ -154,7 +154,9 @@ class Network(Queries):
         """Define an instance frame (an individual); return its name. See :meth:`generic`."""
         return self._define(name, False, ako, slots)
 
-    def _define(self, name: str, generic: bool, ako: Iterable[str], slots: Mapping[str, Mapping[str, Any]] | None) -> str:
+    def _define(
+        self, name: str, generic: bool, ako: Iterable[str], slots: Mapping[str, Mapping[str, Any]] | None
+    ) -> str:
         check_name(name, "a frame name")
         if name in self._frames:
             raise DuplicateNameError(f"frame {name!r} is already defined")
@@ -208,13 +210,14 @@ class Network(Queries):
         old = f.values.get(slot, ())
         if index_of(old, v) >= 0:
             return False
+        ref: str | None = None  # the frame v names, for ako and frame-valued slots
         if slot == AKO:
             info = EMPTY
-            self._check_ako(f, v)
+            ref = self._check_ako(f, v)
         else:
             info = self._info(f, slot)
             if info.type == FRAME_TYPE:
-                self._check_ref(frame, slot, v)
+                ref = self._check_ref(frame, slot, v)
             for predicate in info.require:
                 if not self._fire(predicate, "require", f, slot, v):
                     raise RequireError(
@@ -223,10 +226,10 @@ class Network(Queries):
         mark = self._log.begin()
         try:
             self._write(f, slot, old + (v,))
-            if slot == AKO:
-                self._link(f, v)
-            elif info.type == FRAME_TYPE:
-                self._add_edge(frame, v, slot)
+            if ref is not None and slot == AKO:
+                self._link(f, ref)
+            elif ref is not None:
+                self._add_edge(frame, ref, slot)
             if _trace.isEnabledFor(_DEBUG):
                 _trace.debug("put %s.%s %r", frame, slot, to_plain(v))
             for demon in info.if_added:
@@ -297,7 +300,9 @@ class Network(Queries):
         """
         f = self._frame(frame)
         if slot == INSTANCE:
-            raise InvalidValueError(f"{frame}.{slot}: expected a settable slot, got the inverse of ako (set ako instead)")
+            raise InvalidValueError(
+                f"{frame}.{slot}: expected a settable slot, got the inverse of ako (set ako instead)"
+            )
         if isinstance(values, (str, bytes, Mapping)) or not isinstance(values, Iterable):
             raise InvalidValueError(f"{frame}.{slot}: expected a list of values, got {values!r}")
         wanted: list[Value] = []
@@ -314,7 +319,7 @@ class Network(Queries):
             for v in new:
                 changed = self.put(frame, slot, v) or changed
             current = f.values.get(slot, ())
-            if len(current) != len(new) or not all(same(a, b) for a, b in zip(current, new)):
+            if len(current) != len(new) or not all(same(a, b) for a, b in zip(current, new, strict=True)):
                 self._write(f, slot, new)
                 if slot == AKO:
                     self._kinds_reordered(f)
@@ -537,17 +542,23 @@ class Network(Queries):
         return list(seen.values())
 
     # ------------------------------------------------------------------ internals: checks
-    def _check_ref(self, frame: str, slot: str, v: Value) -> None:
+    def _check_ref(self, frame: str, slot: str, v: Value) -> str:
+        """The frame name ``v`` is; InvalidValueError when it names no frame."""
         if type(v) is not str or v not in self._frames:
-            raise InvalidValueError(f"{frame}.{slot}: expected the name of a frame (slot type 'frame'), got {to_plain(v)!r}")
+            got = to_plain(v)
+            raise InvalidValueError(f"{frame}.{slot}: expected the name of a frame (slot type 'frame'), got {got!r}")
+        return v
 
-    def _check_ako(self, f: Frame, v: Value) -> None:
-        self._check_ref(f.name, AKO, v)
-        target = self._frames[v]
-        if not target.generic:
-            raise InvalidValueError(f"{f.name}.ako: expected a generic frame, got instance {v!r}")
-        if v == f.name or f.name in self._mro_of(v):
-            raise AkoCycleError(f"{f.name}.ako: expected a frame that is not a kind of {f.name!r}, got {v!r} (a cycle)")
+    def _check_ako(self, f: Frame, v: Value) -> str:
+        """The generic frame ``v`` names, which must not be ``f`` or below it."""
+        name = self._check_ref(f.name, AKO, v)
+        if not self._frames[name].generic:
+            raise InvalidValueError(f"{f.name}.ako: expected a generic frame, got instance {name!r}")
+        if name == f.name or f.name in self._mro_of(name):
+            raise AkoCycleError(
+                f"{f.name}.ako: expected a frame that is not a kind of {f.name!r}, got {name!r} (a cycle)"
+            )
+        return name
 
     def _check_demon(self, name: Any, where: str, facet: str) -> str:
         check_name(name, f"the demon of facet {facet!r} of {where}")

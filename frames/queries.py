@@ -15,11 +15,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from frames.errors import UnknownSlotError
-from frames.frame import AKO, INSTANCE, Source
-from frames.values import ANY, index_of, plain
+from frames.frame import AKO, INSTANCE, Frame, SlotInfo, Source
+from frames.values import ANY, Value, index_of, plain
 
 if TYPE_CHECKING:
-    from frames.network import Network
+    import networkx as nx
 
 __all__ = ["Queries"]
 
@@ -27,11 +27,25 @@ __all__ = ["Queries"]
 class Queries:
     """The read-only half of a :class:`~frames.network.Network`."""
 
-    def is_generic(self: Network, frame: str) -> bool:
+    # What the network holds and how it looks a frame up; Network defines them.
+    _frames: dict[str, Frame]
+    _values: dict[str, dict[str, tuple[Value, ...]]]
+    _graph: nx.MultiDiGraph
+
+    def _frame(self, name: str) -> Frame:
+        raise NotImplementedError
+
+    def _info(self, f: Frame, slot: str) -> SlotInfo:
+        raise NotImplementedError
+
+    def _tail_of(self, name: str, parents: tuple[str, ...]) -> tuple[Frame, ...]:
+        raise NotImplementedError
+
+    def is_generic(self, frame: str) -> bool:
         """Is ``frame`` a generic frame (a kind) rather than an instance?"""
         return self._frame(frame).generic
 
-    def own_slots(self: Network, frame: str) -> tuple[str, ...]:
+    def own_slots(self, frame: str) -> tuple[str, ...]:
         """Names of the slots the frame itself holds (values or facets), ``instance`` too."""
         f = self._frame(frame)
         names = dict.fromkeys(f.values)
@@ -40,7 +54,7 @@ class Queries:
             names[INSTANCE] = None
         return tuple(names)
 
-    def slots(self: Network, frame: str) -> tuple[str, ...]:
+    def slots(self, frame: str) -> tuple[str, ...]:
         """Own slot names, then those of its kinds in linearisation order (no ``ako``/``instance`` of kinds)."""
         names = dict.fromkeys(self.own_slots(frame))
         for kind in self.linearisation(frame)[1:]:
@@ -50,11 +64,11 @@ class Queries:
                     names[slot] = None
         return tuple(names)
 
-    def own_facets(self: Network, frame: str, slot: str) -> dict[str, Any]:
+    def own_facets(self, frame: str, slot: str) -> dict[str, Any]:
         """A copy of the facets the frame itself gives the slot (``value`` not included)."""
         return dict(self._frame(frame).facets.get(slot, {}))
 
-    def linearisation(self: Network, frame: str) -> tuple[str, ...]:
+    def linearisation(self, frame: str) -> tuple[str, ...]:
         """The frame and its kinds in inheritance (C3) order, the frame first."""
         f = self._frame(frame)
         parents = f.values.get(AKO, ())
@@ -62,7 +76,7 @@ class Queries:
             return (frame,)
         return (frame, *(k.name for k in self._tail_of(frame, parents)))
 
-    def isa(self: Network, frame: str, kind: str) -> bool:
+    def isa(self, frame: str, kind: str) -> bool:
         """Is ``frame`` the frame ``kind`` or, through ``ako`` links, a kind of it?"""
         self._frame(kind)
         f = self._frame(frame)
@@ -71,7 +85,7 @@ class Queries:
         parents = f.values.get(AKO, ())
         return bool(parents) and any(k.name == kind for k in self._tail_of(frame, parents))
 
-    def frames_of_kind(self: Network, kind: str) -> tuple[str, ...]:
+    def frames_of_kind(self, kind: str) -> tuple[str, ...]:
         """Every frame below ``kind`` through ``ako`` (generic and instance), breadth first."""
         seen: dict[str, None] = {}
         todo = [self._frame(kind)]
@@ -86,19 +100,19 @@ class Queries:
             todo = nxt
         return tuple(seen)
 
-    def instances_of(self: Network, kind: str) -> tuple[str, ...]:
+    def instances_of(self, kind: str) -> tuple[str, ...]:
         """The instance frames (not generic ones) below ``kind``, breadth first."""
         frames = self._frames
         return tuple(name for name in self.frames_of_kind(kind) if not frames[name].generic)
 
-    def frames_where(self: Network, slot: str, value: Any = ANY) -> tuple[str, ...]:
+    def frames_where(self, slot: str, value: Any = ANY) -> tuple[str, ...]:
         """Frames whose own slot holds ``value`` (or any value: :data:`~frames.values.ANY`)."""
         if value is ANY:
             return tuple(name for name, values in self._values.items() if values.get(slot))
         v = plain(value, f"frames_where({slot!r})")
         return tuple(name for name, values in self._values.items() if index_of(values.get(slot, ()), v) >= 0)
 
-    def neighbours(self: Network, frame: str, slot: str | None = None) -> tuple[str, ...]:
+    def neighbours(self, frame: str, slot: str | None = None) -> tuple[str, ...]:
         """Frames the frame's frame-valued slots name (all slots, or only ``slot``), once each."""
         self._frame(frame)
         found = dict.fromkeys(
@@ -106,7 +120,7 @@ class Queries:
         )
         return tuple(found)
 
-    def source(self: Network, frame: str, slot: str) -> Source:
+    def source(self, frame: str, slot: str) -> Source:
         """Where :meth:`~frames.network.Network.get` finds the slot's values; no demon fires."""
         f = self._frame(frame)
         if slot in (AKO, INSTANCE):

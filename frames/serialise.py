@@ -173,7 +173,8 @@ def _check_and_link(net: Network, instances: dict[str, tuple], problems: list[st
     for name, listed in instances.items():
         if sorted(listed) != sorted(derived[name]):
             problems.append(
-                f"frames.{name}.slots.instance: expected the frames ako {name!r}, {derived[name]!r}, got {list(listed)!r}"
+                f"frames.{name}.slots.instance: expected the frames ako {name!r}, {derived[name]!r}, "
+                f"got {list(listed)!r}"
             )
     for name, children in derived.items():
         if children and name not in instances:
@@ -202,7 +203,8 @@ def _check_and_link(net: Network, instances: dict[str, tuple], problems: list[st
                 if type(v) is str and v in frames:
                     graph.add_edge(name, v, key=slot)
                 else:
-                    problems.append(f"frames.{name}.slots.{slot}.value: expected the name of a frame, got {to_plain(v)!r}")
+                    got = to_plain(v)
+                    problems.append(f"frames.{name}.slots.{slot}.value: expected the name of a frame, got {got!r}")
 
 
 def _acyclic(net: Network, name: str) -> None:

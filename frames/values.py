@@ -17,13 +17,13 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from types import MappingProxyType
-from typing import Any, Union
+from typing import Any, TypeAlias
 
 from frames.errors import InvalidValueError
 
 __all__ = ["Value", "plain", "to_plain", "same", "index_of", "check_name", "ALL", "ANY"]
 
-Value = Union[str, int, float, bool, None, tuple, Mapping]
+Value: TypeAlias = str | int | float | bool | None | tuple[Any, ...] | Mapping[str, Any]
 
 
 class _Sentinel:
@@ -93,9 +93,9 @@ def same(a: Value, b: Value) -> bool:
     """Are two stored values equal and of the same types all the way down?"""
     if type(a) is not type(b):
         return False
-    if isinstance(a, tuple):
-        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b))
-    if isinstance(a, Mapping):
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(same(x, y) for x, y in zip(a, b, strict=True))
+    if isinstance(a, Mapping) and isinstance(b, Mapping):
         return a.keys() == b.keys() and all(same(a[key], b[key]) for key in a)
     return a == b
 
