@@ -77,6 +77,7 @@ def test_a_file_only_place():
 
 
 def test_missing_file():
+    """A file that is not there: its name in ``file``, the OS error's class as ``type``."""
     doc = json.loads(run("check", "no/such.yaml", "--json").stdout)
     assert doc["error"]["file"] == "no/such.yaml" and doc["error"]["type"] == "FileNotFoundError"
 
@@ -96,6 +97,7 @@ def test_usage_errors_answer_in_json_too(args):
 
 
 def test_without_json_stdout_stays_empty(broken):
+    """Without --json a refused command prints nothing on stdout."""
     result = run("check", broken)
     assert result.exit_code == 2 and result.stdout == ""
 

@@ -78,15 +78,18 @@ class TestGloss:
     ], ids=["attached", "declared", "assembly-part-attached", "rl-from-plane-and-round-fit", "rl-from-restricted-fit",
             "tl-from-crossed-planes", "tl-from-key"])
     def test_one_body(self, file, body, line):
+        """Each answer names what made it, not what its code usually comes from."""
         result = run("dof", example(file), body)
         assert result.exit_code == 0, result.output
         assert result.output == line + "\n"
 
     def test_several_bodies_name_where_the_chain_starts(self):
+        """With several bodies the chain names the body it starts from."""
         out = run("dof", example("hinge.yaml"), "LEAF1", "LEAF2").output
         assert out.endswith("-- never moves; LEAF1 is attached to FRAME, which is declared stationary\n")
 
     def test_a_free_body(self, tmp_path):
+        """A body with no relation is FREE, and the gloss says nothing constrains it."""
         path = tmp_path / "free.yaml"
         path.write_text("assembly: f\nobjects:\n  B: {shape: block, size: [1, 1, 1]}\n")
         assert run("dof", str(path), "B").output == "B: FREE  -- unconstrained: any motion; no relation constrains it\n"
@@ -98,10 +101,12 @@ class TestGloss:
         assert "restricted-fit PIN.shaft LEAF1.H -> RL cv=(0, 0, 1) point=(100, 0, 0)" in out
 
     def test_explain_names_who_is_declared_stationary(self):
+        """The STATIONARY constraint is listed with the body declared stationary."""
         out = run("dof", example("hinge.yaml"), "LEAF1", "--explain").output
         assert "(FRAME declared stationary) -> STATIONARY" in out
 
     def test_json_says_where_from(self):
+        """The JSON names the relations used, those that add nothing, and what holds a body still."""
         pin = json.loads(run("dof", example("hinge.yaml"), "PIN", "--json").output)
         assert pin["sources"] == ["fit:PIN.shaft:LEAF1.H"] and pin["redundant"] == ["fit:PIN.shaft:LEAF2.H"]
         assert pin["held_by"] is None
@@ -111,6 +116,7 @@ class TestGloss:
             {"body": "LEAF1", "link": "attached-to", "to": "FRAME"}]}
 
     def test_json_explain_has_the_firings_as_data(self):
+        """With --explain the JSON has the constraints given and each firing as data."""
         data = json.loads(run("dof", example("fig05.yaml"), "B2", "--json", "--explain").output)
         assert isinstance(data["explain"], list)
         assert [c["source"] for c in data["constraints"]] == ["against:B1.right:B2.left", "against:B2.bottom:B3.top"]
@@ -145,6 +151,7 @@ class TestGroupsTree:
         assert all(set(n) == {"index", "parent", "depth", "group", "stationary", "cut"} for n in data["nodes"])
 
     def test_tree_json_marks_stationary_and_cut_nodes(self):
+        """Stationary leaves and nodes cut by --depth are marked."""
         nodes = json.loads(run("tree", example("piston.yaml"), "PISTON", "--json").output)["nodes"]
         assert any(n["group"] == ["ENGINE"] and n["stationary"] for n in nodes)
         cut = json.loads(run("tree", example("fig17.yaml"), "B1", "--depth", "0", "--json").output)["nodes"]

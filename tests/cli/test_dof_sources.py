@@ -50,6 +50,7 @@ def test_without_firings_every_relation_counts():
 
 
 def test_a_chain_of_attachments():
+    """Two attachments lead to the stationary body, each step named."""
     kb = KnowledgeBase.from_text(CHAIN)
     assert stationary_chain(kb.net, ("A",)) == ("C", (Link("A", "attached-to", "B"), Link("B", "attached-to", "C")))
     assert gloss(kb.net, kb.dof("A")) == ("never moves; attached to B, which is attached to C, "
@@ -57,5 +58,6 @@ def test_a_chain_of_attachments():
 
 
 def test_nothing_stationary():
+    """No chain when nothing reached is declared stationary."""
     kb = KnowledgeBase.from_text(CHAIN.replace(", stationary: true", ""))
     assert stationary_chain(kb.net, ("A",)) is None

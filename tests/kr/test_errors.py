@@ -24,5 +24,6 @@ def test_problem_place(mark, place, text):
 
 
 def test_load_error_text_is_one_problem_a_line():
+    """``str()`` of a load error prints each problem on its own line, its place first."""
     err = LoadError([Problem(Mark("f.yaml", 1, 2), "one"), Problem(None, "two")])
     assert str(err) == "f.yaml:1:2: one\ntwo"
