@@ -22,14 +22,19 @@ assembly (compare the two sizes).
 from __future__ import annotations
 
 import argparse
+import functools
 import math
 import time
+from collections.abc import Callable
+from typing import TypeVar
 
 from bench.kb_bench import grid
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Task
+from kr.model.tasks import EstablishAgainst, Insert, Move
 from kr.motion.drivers import run_task
+
+T = TypeVar("T")
 
 
 def _assembly(n: int) -> tuple[str, int]:
@@ -51,10 +56,12 @@ def _assembly(n: int) -> tuple[str, int]:
     return head + extra + "relations:\n" + relations + rows, side
 
 
-def _timed(fn, repeat: int = 1):
-    best = math.inf
-    value = None
-    for _ in range(repeat):
+def _timed(fn: Callable[[], T], repeat: int = 1) -> tuple[float, T]:
+    """The best of ``repeat`` runs (at least one) in seconds, and the last run's value."""
+    start = time.perf_counter()
+    value = fn()
+    best = time.perf_counter() - start
+    for _ in range(repeat - 1):
         start = time.perf_counter()
         value = fn()
         best = min(best, time.perf_counter() - start)
@@ -71,15 +78,15 @@ def measure(n: int) -> dict[str, float]:
     warm_s, _ = _timed(kb.primitive_centres)
     dof_s, _ = _timed(lambda: kb.dof(mid), 5)
     tasks = {
-        "insert": (Task("insert", first="PEG.shaft", second="SOCKET.H"), "done"),
-        "against": (Task("establish-against", first="LOOSE.bottom", second=f"{mid}.top"), "done"),
-        "group of 3": (Task("move", object="R0", by=transform_from_xyz_rpy([5, 0, 0])), "done"),
-        "refused": (Task("move", object=mid, by=transform_from_xyz_rpy([0, 0, 5])), "refused"),
+        "insert": (Insert("PEG.shaft", "SOCKET.H"), "done"),
+        "against": (EstablishAgainst("LOOSE.bottom", f"{mid}.top"), "done"),
+        "group of 3": (Move("R0", by=transform_from_xyz_rpy([5, 0, 0])), "done"),
+        "refused": (Move(mid, by=transform_from_xyz_rpy([0, 0, 5])), "refused"),
     }
     times: dict[str, float] = {"bodies": len(kb.objects()), "dof": dof_s, "warm": warm_s}
     for name, (task, expected) in tasks.items():
         before = kb.net.to_data() if expected == "refused" else None
-        t, outcome = _timed(lambda task=task: run_task(kb, task))
+        t, outcome = _timed(functools.partial(run_task, kb, task))
         if outcome.status != expected:
             raise SystemExit(f"{name}: expected {expected}, got {outcome.status}: {outcome.reason}")
         if before is not None and kb.net.to_data() != before:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import functools
 import time
+from collections.abc import Callable
 
 from kr.dof.constraints import Constraint
 from kr.dof.rule_check import TABLE_CASES, generate_cases
@@ -20,7 +21,7 @@ from kr.dof.simplify import Simplification, simplify
 from kr.dof.twists import exact_simplify
 
 
-def best(run, repeat: int) -> float:
+def best(run: Callable[[], object], repeat: int) -> float:
     times = []
     for _ in range(repeat):
         start = time.perf_counter()

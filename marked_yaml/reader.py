@@ -278,7 +278,7 @@ class _Builder:
         if key in container:
             raise SourceError(f"{parent.key_mark}: duplicate key {key!r} (first given at {container.key_marks[key]})")
         container[key] = value
-        container.key_marks[key] = parent.key_mark  # type: ignore[assignment]
+        container.key_marks[key] = parent.key_mark
         container.value_marks[key] = mark
 
     def take_merge(self, parent: _Open, value: Any, mark: Mark) -> None:
@@ -333,7 +333,8 @@ class _Builder:
                 value = construct(self.constructor, node)
             except (yaml.constructor.ConstructorError, ValueError) as err:
                 problem = getattr(err, "problem", None) or str(err)
-                raise self.fail(event, f"expected a valid {tag.rsplit(':', 1)[-1]}, got {event.value!r}: {problem}") from err
+                kind = tag.rsplit(":", 1)[-1]
+                raise self.fail(event, f"expected a valid {kind}, got {event.value!r}: {problem}") from err
         if event.anchor is not None:
             self.anchors[event.anchor] = (value, 1)
         return value

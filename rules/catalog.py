@@ -69,7 +69,8 @@ def _read_catalog(folder: Path, signature: tuple[tuple[str, int, int], ...]) -> 
             name, description = path.stem, f"(cannot be read: {err})"
         else:
             data = data if isinstance(data, dict) else {}
-            name = data.get("name") if isinstance(data.get("name"), str) else path.stem
+            given = data.get("name")
+            name = given if isinstance(given, str) else path.stem
             text = data.get("description")
             description = text.strip().split("\n")[0] if isinstance(text, str) else ""
         if name in found:

@@ -29,7 +29,7 @@ from rules.errors import EvaluationError, FiringCapError, RuleError
 from rules.functions import FunctionRegistry
 from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
-from rules.program import Check, CompiledRule, Program, Step, compile_rule_set
+from rules.program import Check, CompiledRule, Program, Step, Text, compile_rule_set
 from rules.trace import Firing
 
 __all__ = ["Engine", "DEFAULT_MAX_FIRINGS"]
@@ -371,7 +371,7 @@ class Engine:
         return fired
 
     def _cap_error(self, cap: int, counts: list[int], upcoming: CompiledRule) -> FiringCapError:
-        fired = [(count, rule.name) for count, rule in zip(counts, self.program.rules) if count]
+        fired = [(count, rule.name) for count, rule in zip(counts, self.program.rules, strict=True) if count]
         ranked = sorted(fired, key=lambda item: -item[0])
         most = ", ".join(f"{name} ({count})" for count, name in ranked[:3])
         return FiringCapError(
@@ -426,7 +426,7 @@ class Engine:
             logger.debug("%s", firing)
 
 
-def _evaluation_error(rule: CompiledRule, mark: Mark | None, text: str, err: BaseException) -> EvaluationError:
+def _evaluation_error(rule: CompiledRule, mark: Mark | None, text: str | Text, err: BaseException) -> EvaluationError:
     place = f"{mark}: " if mark is not None else ""
     detail = str(err) if isinstance(err, RuleError) else f"{type(err).__name__}: {err}"
     return EvaluationError(f"{place}rule {rule.name!r}: cannot evaluate {text}: {detail}")

@@ -38,7 +38,10 @@ class RuleError(Exception):
 
 
 class SourceError(RuleError, marked_yaml.SourceError):
-    """A rule file is malformed YAML: bad syntax, a duplicate key, an alias bomb (a :class:`marked_yaml.SourceError` too)."""
+    """A rule file is malformed YAML: bad syntax, a duplicate key, an alias bomb.
+
+    It is a :class:`marked_yaml.SourceError` too.
+    """
 
 
 class ExpressionError(RuleError, ValueError):

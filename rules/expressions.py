@@ -384,12 +384,9 @@ def check(node: Node, registry: FunctionRegistry, bound: Collection[str]) -> lis
                 known = ", ".join(registry) or "none"
                 problems.append((current.column, f"unknown function {current.name!r} (known: {known})"))
             elif not registry[current.name].accepts(len(current.args)):
-                function = registry[current.name]
+                wanted = registry[current.name].arity_text()
                 problems.append(
-                    (
-                        current.column,
-                        f"function {current.name!r} expected {function.arity_text()} arguments, got {len(current.args)}",
-                    )
+                    (current.column, f"function {current.name!r} expected {wanted} arguments, got {len(current.args)}")
                 )
         elif isinstance(current, Binary) and current.op in _NUMERIC:
             for side in (current.left, current.right):
@@ -398,7 +395,8 @@ def check(node: Node, registry: FunctionRegistry, bound: Collection[str]) -> lis
                     problems.append((side.column, f"operator {current.op!r} expected a number, got {got}"))
         elif isinstance(current, Unary) and current.op == "-":
             operand = current.operand
-            if isinstance(operand, (Literal, Vector)) and not (isinstance(operand, Literal) and _is_number(operand.value)):
+            number = isinstance(operand, Literal) and _is_number(operand.value)
+            if isinstance(operand, (Literal, Vector)) and not number:
                 problems.append((operand.column, f"operator '-' expected a number, got {render(operand)}"))
         stack.extend(_children(current))
     problems.sort()
@@ -507,12 +505,13 @@ def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
         return lambda b: b[name]
     if isinstance(node, Unary):
         inner = node.operand
-        pairwise = isinstance(inner, Call) and len(inner.args) == 2 and all(isinstance(a, Var) for a in inner.args)
-        if node.op == "not" and pairwise:
-            # 'not f(?a, ?b)' is the commonest test of a pairwise rule set: one closure, not two
-            call = registry[inner.name].call
-            n0, n1 = (arg.name for arg in inner.args)  # type: ignore[attr-defined]
-            return lambda b: not call(b[n0], b[n1])
+        if node.op == "not" and isinstance(inner, Call) and len(inner.args) == 2:
+            first, second = inner.args
+            if isinstance(first, Var) and isinstance(second, Var):
+                # 'not f(?a, ?b)' is the commonest test of a pairwise rule set: one closure, not two
+                call = registry[inner.name].call
+                n0, n1 = first.name, second.name
+                return lambda b: not call(b[n0], b[n1])
         operand = compile_node(inner, registry)
         if node.op == "not":
             return lambda b: not operand(b)

@@ -57,7 +57,8 @@ def _arity(call: Callable[..., Any]) -> tuple[int, int | None]:
         signature = inspect.signature(call)
     except (TypeError, ValueError):
         return 0, None
-    low, high = 0, 0
+    low = 0
+    high: int | None = 0
     for parameter in signature.parameters.values():
         if parameter.kind is parameter.VAR_POSITIONAL:
             high = None

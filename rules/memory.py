@@ -12,7 +12,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
-from typing import Any
+from typing import Any, cast
 
 from rules.errors import FactError
 from rules.model import is_of_type
@@ -21,11 +21,16 @@ __all__ = ["Fact", "WorkingMemory", "key_function", "plain"]
 
 _PLAIN = (str, int, float, bool, type(None))
 _EXACT = frozenset(_PLAIN)
+# The plain types a subclass value is converted to (bool and None have no subclasses).
+_CONVERTIBLE: tuple[type[str] | type[int] | type[float], ...] = (str, int, float)
 EXACT_TYPES = _EXACT  # the types a fact value may have as it is (tuples: of these)
 _EMPTY: dict[int, Any] = {}
 
+#: A function of a fact's fields giving an index key.
+KeyFunction = Callable[[Mapping[str, Any]], tuple[Any, ...]]
 
-def key_function(parts: tuple[tuple[bool, Any], ...]) -> Callable[[Mapping[str, Any]], tuple[Any, ...]]:
+
+def key_function(parts: tuple[tuple[bool, Any], ...]) -> KeyFunction:
     """A function of a mapping giving a key tuple: ``(True, name)`` reads ``d.get(name)``, ``(False, v)`` is ``v``.
 
     The common shapes are written out (a list comprehension per key costs twice as much).
@@ -56,17 +61,16 @@ def plain(value: Any, type_name: str = "?", field: str = "?") -> Any:
                 break
         else:
             return value
-    if isinstance(value, _PLAIN):  # a subclass (an IntEnum, a str subclass): its plain value
-        for base in _PLAIN:
+    if isinstance(value, _CONVERTIBLE):  # a subclass (an IntEnum, a str subclass): its plain value
+        for base in _CONVERTIBLE:
             if isinstance(value, base):
                 return base(value)
     if isinstance(value, (list, tuple)):
         return tuple(plain(item, type_name, field) for item in value)
     if hasattr(value, "tolist"):  # a numpy array or scalar, from a registered function
         return plain(value.tolist(), type_name, field)
-    raise FactError(
-        f"fact {type_name}: field {field!r} expected a plain value (string, number, boolean, null, vector), got {value!r}"
-    )
+    kinds = "string, number, boolean, null, vector"
+    raise FactError(f"fact {type_name}: field {field!r} expected a plain value ({kinds}), got {value!r}")
 
 
 class Fact:
@@ -115,7 +119,7 @@ class WorkingMemory:
     ) -> None:
         self.tables: list[dict[tuple[Any, ...], dict[int, Fact]]] = []
         self._ids: dict[tuple[str, tuple[str, ...]], int] = {}
-        by_type: dict[str, list[tuple[tuple[str, ...], dict[tuple[Any, ...], dict[int, Fact]]]]] = {}
+        by_type: dict[str, list[tuple[KeyFunction, dict[tuple[Any, ...], dict[int, Fact]]]]] = {}
         for type_name, fields in indexes:
             table: dict[tuple[Any, ...], dict[int, Fact]] = {}
             self._ids[(type_name, tuple(fields))] = len(self.tables)
@@ -149,12 +153,13 @@ class WorkingMemory:
             A field the schema does not declare, a value that is not plain, or one of
             the wrong declared type.
         """
+        values: dict[str, Any]
         if complete:
-            values = fields  # type: ignore[assignment]
+            values = cast(dict[str, Any], fields)  # the docstring's contract: a new dict
         else:
             declared = self.schema.get(type_name)
             if owned and declared is not None and tuple(fields) == declared:
-                values = fields  # type: ignore[assignment]
+                values = cast(dict[str, Any], fields)
             elif declared is not None:
                 if not fields.keys() <= self._declared[type_name]:
                     unknown = next(name for name in fields if name not in self._declared[type_name])
@@ -177,10 +182,11 @@ class WorkingMemory:
                 values[name] = plain(value, type_name, name)
         types = self.types.get(type_name)
         if types is not None:
-            for name, kind in types.items():
-                if not is_of_type(values.get(name), kind):
-                    article = "an" if kind[0] in "aeiou" else "a"
-                    raise FactError(f"fact {type_name}: field {name!r} expected {article} {kind}, got {values.get(name)!r}")
+            for name, wanted in types.items():
+                if not is_of_type(values.get(name), wanted):
+                    article = "an" if wanted[0] in "aeiou" else "a"
+                    got = values.get(name)
+                    raise FactError(f"fact {type_name}: field {name!r} expected {article} {wanted}, got {got!r}")
         self.clock += 1
         tag = self.clock
         fact = Fact(type_name, values, tag)

@@ -17,7 +17,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Union
+from typing import Any, TypeAlias
 
 from marked_yaml.reader import Mark
 from rules.expressions import Binary, Node, Unary, render
@@ -190,8 +190,8 @@ class Modify:
         return {"modify": {f"?{self.binding}": _fields_data(self.fields)}}
 
 
-Condition = Union[Pattern, Test]
-Action = Union[Assert, Retract, Modify]
+Condition: TypeAlias = Pattern | Test
+Action: TypeAlias = Assert | Retract | Modify
 
 
 @dataclass(frozen=True)
