@@ -9,7 +9,8 @@ Public map
   :data:`FRAME_TYPE` (:mod:`frames.frame`).
 - :data:`ALL`, :data:`ANY`, :data:`MISSING` -- sentinels for remove, frames_where, get1.
 - :func:`to_data`, :func:`from_data`, :func:`to_yaml`, :func:`from_yaml`,
-  :func:`to_json`, :func:`from_json` (:mod:`frames.serialise`).
+  :func:`to_json`, :func:`from_json` (:mod:`frames.serialise`; the plain-data shape in
+  :mod:`frames.snapshot`).
 - The errors (:mod:`frames.errors`), all under :class:`FrameError`.
 
 The contract, and where it departs from FRL

@@ -5,8 +5,8 @@
   :meth:`~Network.remove`, :meth:`~Network.set`, :meth:`~Network.put_facet`,
   :meth:`~Network.remove_facet`, :meth:`~Network.delete`), reads them
   (:meth:`~Network.get`, :meth:`~Network.get1`; more in :mod:`frames.queries`), and
-  groups changes (:meth:`~Network.transaction`). Serialisation is in
-  :mod:`frames.serialise`.
+  groups changes (:meth:`~Network.transaction`). Its plain-data form is in
+  :mod:`frames.snapshot`, text forms in :mod:`frames.serialise`.
 
 Rules the network keeps (see the package docstring for the full contract):
 
@@ -31,6 +31,7 @@ from typing import Any
 
 import networkx as nx
 
+from frames import snapshot
 from frames.demons import DemonCall, DemonRegistry
 from frames.errors import (
     AkoCycleError,
@@ -129,17 +130,13 @@ class Network(Queries):
         return f"<Network of {len(self._frames)} frames>"
 
     def to_data(self) -> dict[str, Any]:
-        """The whole network as plain data; see :func:`frames.serialise.to_data`."""
-        from frames.serialise import to_data  # serialise builds on this module
-
-        return to_data(self)
+        """The whole network as plain data; see :func:`frames.snapshot.to_data`."""
+        return snapshot.to_data(self)
 
     @classmethod
     def from_data(cls, data: Any, registry: DemonRegistry | None = None) -> Network:
-        """A network from :meth:`to_data`'s output; see :func:`frames.serialise.from_data`."""
-        from frames.serialise import from_data
-
-        return from_data(data, registry)
+        """A network from :meth:`to_data`'s output; see :func:`frames.snapshot.load_into`."""
+        return snapshot.load_into(cls(registry), data)
 
     # ------------------------------------------------------------------ defining
     def generic(self, name: str, ako: Iterable[str] = (), slots: Mapping[str, Mapping[str, Any]] | None = None) -> str:

@@ -122,3 +122,15 @@ def test_random_values_round_trip(plain_values, data):
         net.put("x", "s", v)
     for dump, load in ((to_yaml, from_yaml), (to_json, from_json)):
         same_network(net, load(dump(net)))
+
+
+def test_the_data_form_loads_only_into_an_empty_network() -> None:
+    """load_into fills a new network (Network.from_data uses it); one that holds frames is refused."""
+    from frames.snapshot import load_into
+
+    net = Network()
+    net.generic("thing")
+    data = to_data(net)
+    assert Network.from_data(data).to_data() == data
+    with pytest.raises(ValueError, match="expected an empty network"):
+        load_into(net, data)
