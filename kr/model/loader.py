@@ -146,8 +146,9 @@ def _is_format(reader: Reader, value: Any, mark: Any) -> bool:
     """Is ``value`` a format version this kr reads? (A problem if not.)"""
     if type(value) is int and value in FORMAT_VERSIONS:
         return True
-    versions = ", ".join(str(v) for v in FORMAT_VERSIONS)
-    reader.problem(mark, f"expected format {versions} (the versions this kr reads), got {got(value)}")
+    versions = " or ".join(str(v) for v in FORMAT_VERSIONS)
+    which = "the only version" if len(FORMAT_VERSIONS) == 1 else "the versions"
+    reader.problem(mark, f"expected format {versions} ({which} this kr reads), got {got(value)}")
     return False
 
 

@@ -11,6 +11,8 @@ from click.testing import CliRunner
 from cli.main import main
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly
+from kr.motion.drivers import run_task
+from tests.kr.model.test_writer import assert_same_within_tolerance, noisy_numbers
 
 TASKS = """\
 assembly: tasks
@@ -133,8 +135,6 @@ def test_saved_state_loads_back_the_same_and_does_not_run_again(tmp_path):
     result = run("run", path, "--save", str(out))
     assert result.exit_code == 0, result.output
     kb = KnowledgeBase(load_assembly(path))
-    from kr.motion.drivers import run_task
-
     for task in kb.model.tasks:
         assert run_task(kb, task).status == "done"
     saved = KnowledgeBase(load_assembly(out))
@@ -148,3 +148,71 @@ def test_save_keeps_the_tasks_not_carried_out(tmp_path):
     assert run("run", write(tmp_path), "--save", str(out)).exit_code == 1
     kept = load_assembly(out).tasks
     assert [t.op for t in kept] == ["move", "move"]  # the refused one and the one never run
+
+
+REPLAY = """\
+assembly: replay
+objects:
+  FLOOR: {shape: block, size: [300, 300, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  B1: {shape: block, size: [20, 20, 20], pose: {xyz: [0.1, 0.2, 10], rpy: [0, 0, 30]}}
+  B2: {shape: block, size: [10, 10, 10], pose: {xyz: [50, 30, 5], rpy: [0, 0, 10]}}
+  B3: {shape: block, size: [10, 10, 10], pose: {xyz: [-60, 4, 40], rpy: [10, 20, 33.3]}}
+  B4: {shape: block, size: [20, 20, 20], pose: {xyz: [-60, 0, 10], rpy: [0, 0, 45]}}
+relations:
+  - against: [B1.bottom, FLOOR.top]
+  - against: [B2.bottom, FLOOR.top]
+  - against: [B4.bottom, FLOOR.top]
+tasks:
+  - establish-against: [B3.bottom, B4.top]
+  - move: {object: B2, by: {rotate: {axis: [0, 0, 1], angle: 90, about: [50, 30, 0]}}}
+  - move: {object: B1, by: {xyz: [0, 0, 5]}}
+  - move: {object: B1, to: {xyz: [20.3, 0.1, 10], rpy: [0, 0, 30]}}
+  - move: {object: B2, by: {rotate: {axis: [0, 0, 1], angle: 33.3, about: [50, 30, 0]}}}
+"""
+
+
+class TestNoNoise:
+    """Turned and tilted bodies: what kr run prints, saves and writes as a program has no rounding noise."""
+
+    def test_printed_motions_are_round_to_the_tolerance(self, tmp_path):
+        result = run("run", write(tmp_path, REPLAY), "--keep-going")
+        lines = result.output.splitlines()
+        assert lines[1].strip() == ("B3: turn 22.2687 deg about (0.104994, -0.994473, 0) "
+                                    "through (-21.966884, -2.319213, 27.686459)")
+        assert lines[3].strip() == "B2: turn 90 deg about (0, 0, 1) through (50, 30, 0)"
+        assert lines[7].strip() == "B1: translate (20.2, -0.1, 0)"  # the noise of the rotation 'to' kept is no turn
+        assert noisy_numbers(result.output, 1e-6) == []
+
+    def test_the_saved_file_and_the_program_have_no_noise(self, tmp_path):
+        out, program = tmp_path / "out.yaml", tmp_path / "program.yaml"
+        assert run("run", write(tmp_path, REPLAY), "--keep-going", "--save", str(out),
+                   "--program", str(program)).exit_code == 1
+        assert noisy_numbers(out.read_text()) == [] and noisy_numbers(program.read_text()) == []
+        objects = yaml.safe_load(out.read_text())["objects"]
+        assert objects["B2"]["pose"] == {"xyz": [50, 30, 5], "rpy": [0, 0, 133.3]}
+        assert objects["B4"]["pose"] == {"xyz": [-60, 0, 10], "rpy": [0, 0, 45]}  # unmoved: as written
+        steps = yaml.safe_load(program.read_text())["program"]
+        assert steps[1]["motions"] == [{"bodies": ["B2"], "translation": [0, 0, 0], "axis": [0, 0, 1],
+                                        "angle": 90, "point": [50, 30, 0]}]
+
+    def test_json_has_no_noise(self, tmp_path):
+        data = json.loads(run("run", write(tmp_path, REPLAY), "--keep-going", "--json").output)
+        assert data["tasks"][1]["motions"][0]["angle"] == 90.0
+        assert noisy_numbers(json.dumps(data)) == []
+
+    def test_the_saved_state_loads_back_within_tolerance_and_its_tasks_replay(self, tmp_path):
+        """Saved at the refusal, the rest of the program replays from the file to the same state."""
+        path, out, end = write(tmp_path, REPLAY), tmp_path / "out.yaml", tmp_path / "end.yaml"
+        assert run("run", path, "--save", str(out)).exit_code == 1
+        kb = KnowledgeBase(load_assembly(path))
+        for task in kb.model.tasks[:2]:
+            assert run_task(kb, task).status == "done"
+        saved = load_assembly(out)
+        assert_same_within_tolerance(kb.to_model(kb.model.tasks[2:]), saved)
+        assert [str(t) for t in saved.tasks] == ["move B1", "move B1", "move B2"]
+        replayed = run("run", str(out), "--keep-going", "--save", str(end))
+        assert replayed.exit_code == 1 and [line[:12] for line in replayed.output.splitlines() if line[0] == "["] == [
+            "[0] REFUSED ", "[1] done    ", "[2] done    "]
+        for task in kb.model.tasks[3:]:
+            assert run_task(kb, task).status == "done"
+        assert_same_within_tolerance(kb.to_model(kb.model.tasks[2:3]), load_assembly(end))

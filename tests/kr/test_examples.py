@@ -8,9 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
+from kr.motion.drivers import run_task
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
+from tests.kr.model.test_writer import assert_same_within_tolerance, noisy_numbers
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 FILES = sorted(EXAMPLES.glob("*.yaml"))
@@ -47,6 +50,19 @@ def test_example_round_trips_through_the_writer(path):
     assert [r.listed_in for r in again.relations] == [r.listed_in for r in model.relations]
     for name in model.objects:
         assert np.array_equal(again.body2world[name], model.body2world[name])
+    assert dump_assembly(again) == text
+
+
+@pytest.mark.parametrize("path", [f for f in FILES if load_assembly(f).tasks], ids=lambda f: f.name)
+def test_example_run_saves_without_noise_and_loads_back(path):
+    """After its tasks, the state saved (tasks not done kept) has round numbers and loads back within tolerance."""
+    kb = KnowledgeBase(load_assembly(path))
+    left = tuple(task for task in kb.model.tasks if run_task(kb, task).status != "done")
+    model = kb.to_model(left)
+    text = dump_assembly(model)
+    assert noisy_numbers(text) == []
+    again = parse_assembly(text, "saved.yaml")
+    assert_same_within_tolerance(model, again)
     assert dump_assembly(again) == text
 
 

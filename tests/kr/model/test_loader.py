@@ -15,7 +15,7 @@ from kr.errors import KRError, LoadError, Problem, UnknownNameError
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.model.assembly import AssemblyModel
-from kr.model.loader import load_assembly, parse_assembly
+from kr.model.loader import load_assembly, parse_assembly, parse_task
 from kr.model.poses import motion_from_rotation
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move
 from kr.model.writer import dump_assembly
@@ -37,6 +37,9 @@ CASES = {
  "syntax": "assembly: [\n",
  "duplicate-key": "assembly: t\nassembly: u\nobjects: {}\n",
  "top-keys": "assembly: t\nobject: {}\n",
+ "format-other": "format: 2\nassembly: t\nobjects: {A: 3}\n",
+ "format-text": "format: '1'\nassembly: t\nobjects: {}\n",
+ "format-flag": "assembly: t\nformat: true\nobjects: {}\n",
  "name": "assembly: ''\nobjects: {}\n",
  "tolerance-not-mapping": "assembly: t\ntolerance: 1\nobjects: {}\n",
  "tolerance-values": "assembly: t\ntolerance: {linear: 0, angular: x, relative: 1}\nobjects: {}\n",
@@ -90,6 +93,7 @@ CASES = {
  "establish-against": HEAD + AB + PEG + "tasks:\n  - establish-against: [A.top, A.bottom]\n  - establish-against: [S.shaft, A.top]\n  - establish-against: [A.top]\n",
  "insert": HEAD + PEG + "tasks:\n  - insert: [S.shaft, H.k]\n  - insert: {shaft: S.shaft, hole: H.h, depth: 6}\n  - insert: {shaft: S.shaft, hole: H.h, depth: -1}\n  - insert: {shaft: S.shaft, hole: H.h, deep: 1}\n  - insert: [H.h, S.shaft]\n",
  "move": HEAD + AB + "tasks:\n  - move: {object: A}\n  - move: {object: A, by: {xyz: [1, 0, 0]}, to: {xyz: [1, 0, 0]}}\n  - move: {object: Z, by: {xyz: [1, 0, 0]}}\n  - move: {by: {xyz: [1, 0, 0]}}\n",
+ "move-by-unknown-key": HEAD + AB + "tasks:\n  - move: {object: A, by: {xyx: [1, 0, 0]}}\n  - move: {object: A, by: {xyz: [1, 0, 0], turn: 1}}\n",
  "move-motion": HEAD + AB + "tasks:\n  - move: {object: A, by: {rotate: {axis: [0, 0, 1], angle: 90}, rpy: [0, 0, 1]}}\n  - move: {object: A, by: {rotate: {axis: [0, 0, 1]}}}\n  - move: {object: A, by: {rotate: {axis: [0, 0, 0], angle: 90}}}\n  - move: {object: A, by: {rotate: {axis: [0, 0, 1], angle: 90, about: [1, 2]}}}\n  - move: {object: A, to: {matrix: [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}}\n",
  "break": HEAD + AB + "relations:\n  - against: [B.bottom, A.top]\ntasks:\n  - break: [A.top, B.bottom]\n  - break: [A.top, A.bottom]\n  - break: [A, 1]\n  - establish-against: [A.bottom, B.top]\n  - break: [B.top, A.bottom]\n",
 }
@@ -111,6 +115,15 @@ EXPECTED = {
     'top-keys': [
         "f.yaml:1:1: missing key 'objects' in the assembly file",
         "f.yaml:2:1: unknown key 'object' in the assembly file (allowed: format, assembly, tolerance, objects, relations, tasks)",
+    ],
+    'format-other': [  # another version's file is not read further (its keys may mean other things)
+        'f.yaml:1:9: expected format 1 (the only version this kr reads), got 2',
+    ],
+    'format-text': [
+        "f.yaml:1:9: expected format 1 (the only version this kr reads), got the string '1'",
+    ],
+    'format-flag': [
+        'f.yaml:2:9: expected format 1 (the only version this kr reads), got True',
     ],
     'name': [
         "f.yaml:1:11: expected the assembly name to be a non-empty string, got the string ''",
@@ -316,6 +329,10 @@ EXPECTED = {
         "f.yaml:7:11: expected exactly one of 'by' and 'to' in move, got both",
         "f.yaml:8:20: unknown object 'Z'",
         "f.yaml:9:11: missing key 'object' in move",
+    ],
+    'move-by-unknown-key': [  # one problem each, naming every key a motion allows
+        "f.yaml:6:28: unknown key 'xyx' in the motion ('by') (allowed: xyz, rpy, matrix, rotate)",
+        "f.yaml:7:44: unknown key 'turn' in the motion ('by') (allowed: xyz, rpy, matrix, rotate)",
     ],
     'move-motion': [
         "f.yaml:6:27: expected 'rotate' or 'rpy'/'matrix' in the motion ('by'), got both",
@@ -766,3 +783,71 @@ def test_a_break_of_features_not_related_in_the_file_loads():
     assert len(problems) == 1 and problems[0].startswith("f.yaml:") and "B.nope" in problems[0]
     model = parse_assembly(HEAD + AB + "tasks:\n  - break: [A.top, B.bottom]\n", "f.yaml")
     assert model.tasks[0].op == "break"
+
+
+def test_format_1_is_read_and_may_be_left_out():
+    """``format: 1`` at the top is this kr's format; a file without it is read as format 1."""
+    with_version = parse_assembly("format: 1\nassembly: t\nobjects: {A: {shape: block, size: [1, 1, 1]}}\n")
+    assert with_version == parse_assembly("assembly: t\nobjects: {A: {shape: block, size: [1, 1, 1]}}\n")
+
+
+PARSE_TASK_MODEL = HEAD + AB + PEG + "relations:\n  - against: [B.bottom, A.top]\n"
+
+
+class TestParseTask:
+    """One task read against an existing model's names and tolerance, exactly as in a file."""
+
+    @pytest.fixture(scope="class")
+    def model(self) -> AssemblyModel:
+        return parse_assembly(PARSE_TASK_MODEL, "m.yaml")
+
+    @pytest.mark.parametrize("text, task", [
+        ("establish-against: [A.top, B.bottom]", EstablishAgainst("A.top", "B.bottom")),
+        ("insert: {shaft: S.shaft, hole: H.h, depth: 5}", Insert("S.shaft", "H.h", 5.0)),
+        ("break: [B.bottom, A.top]", Break("B.bottom", "A.top")),
+        ("{break: [A, B]}", Break("A", "B")),
+    ], ids=["establish", "insert", "break-a-relation", "break-objects"])
+    def test_text(self, model, text, task):
+        assert parse_task(text, model) == task
+
+    def test_a_move_keeps_its_written_form(self, model):
+        move = parse_task("move: {object: B, by: {rotate: {axis: [0, 0, 1], angle: 90}}}", model)
+        assert isinstance(move, Move) and move.to is None
+        assert np.array_equal(move.by, motion_from_rotation([0, 0, 1], 90))
+        assert move.written == {"rotate": {"axis": (0.0, 0.0, 1.0), "angle": 90.0}}
+
+    def test_data_already_loaded(self, model):
+        """Plain data (no marks) is read the same; its problems are placed at the name given."""
+        assert parse_task({"move": {"object": "A", "to": {"xyz": [1, 2, 3]}}}, model) == \
+            Move("A", to=transform_from_xyz_rpy([1, 2, 3]))
+        with pytest.raises(LoadError) as info:
+            parse_task({"move": {"object": "Z", "by": {"xyz": [1, 2]}}}, model, "request.json")
+        assert [str(p) for p in info.value.problems] == [
+            "request.json: unknown object 'Z'",
+            "request.json: expected the motion ('by') xyz to be a list of 3 numbers, got a list of 2 items"]
+
+    @pytest.mark.parametrize("text, message", [
+        ("move: {object: B, by: {xyx: [1, 0, 0]}}",
+         "<task>:1:24: unknown key 'xyx' in the motion ('by') (allowed: xyz, rpy, matrix, rotate)"),
+        ("insert: {shaft: S.shaft, hole: H.h, depth: 6}",
+         "<task>:1:44: expected an insertion depth of at most 5 (shaft length 10, hole depth 5), got 6"),
+        ("insert: [S.shaft, H.k]", "<task>:1:9: insert S.shaft into H.k: profiles differ (shaft circle, hole rect)"),
+        ("break: [A.top, B.nope]", "<task>:1:16: unknown feature 'nope' of B in 'B.nope' (it has: right, left, "
+                                   "back, front, top, bottom)"),
+        ("fly: A", "<task>:1:1: expected a task: a mapping with one key among establish-against, insert, move, "
+                   "break, got keys ['fly']"),
+        ("move", "<task>: expected a task: a mapping with one key among establish-against, insert, move, break, "
+                 "got the string 'move'"),
+        ("move: {object: A", "<task>:2:1: invalid YAML: did not find expected ',' or '}'"),
+    ], ids=["motion-key", "depth", "profiles", "break-names", "op", "not-a-mapping", "syntax"])
+    def test_problems_have_their_places(self, model, text, message):
+        with pytest.raises(LoadError) as info:
+            parse_task(text, model)
+        assert [str(p) for p in info.value.problems] == [message]
+
+    def test_the_models_tolerance_is_used(self):
+        """A depth just past the hole is allowed within the model's linear tolerance, not beyond."""
+        loose = parse_assembly("tolerance: {linear: 0.01}\n" + PARSE_TASK_MODEL)
+        assert parse_task("insert: {shaft: S.shaft, hole: H.h, depth: 5.005}", loose).depth == 5.005
+        with pytest.raises(LoadError, match="at most 5 "):
+            parse_task("insert: {shaft: S.shaft, hole: H.h, depth: 5.02}", loose)

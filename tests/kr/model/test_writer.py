@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import re
 
 import numpy as np
 import pytest
@@ -10,6 +11,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.geometry.formatting import rounded
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import (
     matrix_from_axis_angle,
@@ -22,6 +24,30 @@ from kr.model.loader import parse_assembly
 from kr.model.tasks import Move
 from kr.model.writer import dump_assembly, pose_to_yaml, write_assembly
 from tests.kr.model.test_loader import TOUR
+
+#: A number as YAML (or a printed line) writes it: not part of a name such as B1.
+NUMBER = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?(?![\w.])")
+
+
+def noisy_numbers(text: str, within: float | None = None) -> list[str]:
+    """The numbers in ``text`` that carry noise: :func:`rounded` (``within``) takes more than their last digit off."""
+    return [n for n in NUMBER.findall(text) if len(repr(rounded(float(n), within))) < len(repr(float(n))) - 1]
+
+
+def assert_same_within_tolerance(a: AssemblyModel, b: AssemblyModel) -> None:
+    """Two models alike but for poses and motions, which agree within ``a``'s tolerance."""
+    tol = a.tolerance
+    assert a.tolerance == b.tolerance and a.relations == b.relations and list(a.objects) == list(b.objects)
+    for name, obj in a.objects.items():
+        other = b.objects[name]
+        assert dataclasses.replace(obj, body2parent=other.body2parent) == other, name
+        assert np.allclose(a.body2world[name][:3, :3], b.body2world[name][:3, :3], rtol=0, atol=tol.angular), name
+        assert np.allclose(a.body2world[name][:3, 3], b.body2world[name][:3, 3], rtol=0, atol=tol.linear), name
+    assert [type(t) for t in a.tasks] == [type(t) for t in b.tasks]
+    for s, t in zip(a.tasks, b.tasks, strict=True):
+        for f in dataclasses.fields(s):
+            x, y = getattr(s, f.name), getattr(t, f.name)
+            assert np.allclose(x, y, rtol=0, atol=tol.linear) if isinstance(x, np.ndarray) else x == y or not f.compare
 
 
 def round_trip(text: str) -> tuple[AssemblyModel, AssemblyModel, str]:
@@ -136,12 +162,83 @@ class TestRoundTrip:
         built = AssemblyModel(model.name, model.tolerance, {"A": moved})
         assert yaml.safe_load(dump_assembly(built))["objects"]["A"]["pose"] == {"xyz": [1, 0, 0]}
 
+    def test_the_format_version_comes_first(self):
+        """The writer says which format it writes: ``format: 1``, before the assembly's name."""
+        assert dump_assembly(parse_assembly(TOUR)).startswith("format: 1\nassembly: format tour\n")
+
     def test_write_assembly(self, tmp_path):
         """write_assembly puts the same text in a file."""
         model = parse_assembly(TOUR)
         path = tmp_path / "out.yaml"
         write_assembly(model, path)
         assert path.read_text(encoding="utf-8") == dump_assembly(model)
+
+
+MOVED = """\
+assembly: moved
+tolerance: {linear: 1.0e-5, angular: 0.01}
+objects:
+  FLOOR: {shape: block, size: [300, 300, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  B1: {shape: block, size: [20, 20, 20], pose: {xyz: [0.1, 0.2, 10], rpy: [0, 0, 30]}}
+  B2: {shape: block, size: [10, 10, 10], pose: {matrix: [[1, 0, 0, 50], [0, 1, 0, 30], [0, 0, 1, 5], [0, 0, 0, 1]]}}
+  G:
+    pose: {xyz: [-60, 0, 0]}
+    parts:
+      P: {shape: cylinder, radius: 2, length: 10, pose: {xyz: [0, 0, 5]}}
+relations:
+  - against: [B2.bottom, FLOOR.top]
+"""
+
+
+class TestComputedNumbers:
+    """What was computed is written round; what the file wrote is written as it wrote it."""
+
+    @staticmethod
+    def moved(model: AssemblyModel, **motions: np.ndarray) -> AssemblyModel:
+        """``model`` with some objects moved by a world motion, their poses carrying the product's rounding noise."""
+        objects = dict(model.objects)
+        for name, M in motions.items():
+            objects[name] = dataclasses.replace(objects[name], body2parent=M @ objects[name].body2parent)
+        return dataclasses.replace(model, objects=objects)
+
+    def test_a_moved_pose_is_written_without_noise(self):
+        """A turn of 90 and of 33.3 degrees and a slide: the saved text has no 2.2e-16, no 29.999999999999996."""
+        model = parse_assembly(MOVED)
+        turn = transform_from_axis_angle_point([0, 0, 1], np.radians(90), [50, 30, 0])
+        tilt = transform_from_axis_angle_point([1, 1, 0], np.radians(33.3), [0.1, 0.2, 0])
+        slide = transform_from_xyz_rpy([0.1, 0.2, 0]) @ transform_from_xyz_rpy([0.2, 0.1, 0])
+        moved = self.moved(model, B2=turn, B1=tilt, P=slide)
+        assert not np.array_equal(moved.objects["B2"].body2parent[:3, :3].round(), moved.objects["B2"].body2parent[:3, :3])
+        text = dump_assembly(moved)
+        assert noisy_numbers(text) == []
+        objects = yaml.safe_load(text)["objects"]
+        assert objects["B2"]["pose"] == {"xyz": [50, 30, 5], "rpy": [0, 0, 90]}
+        assert objects["G"]["parts"]["P"]["pose"] == {"xyz": [0.3, 0.3, 5]}
+        assert objects["FLOOR"]["pose"] == {"xyz": [0, 0, -5]}  # not moved: as written
+        again = parse_assembly(text)
+        assert_same_within_tolerance(dataclasses.replace(moved, body2world={
+            n: again.body2world[n] for n in moved.objects}), again)
+        assert dump_assembly(again) == text  # and writing again changes nothing
+
+    def test_the_saved_poses_give_back_the_moved_ones(self):
+        """Each saved pose is within the tolerance of the pose computed."""
+        model = parse_assembly(MOVED)
+        turn = transform_from_axis_angle_point([0.3, -0.2, 0.9], np.radians(71.7), [5, 6, 7], [0.1, 0, 0])
+        moved = self.moved(model, B1=turn, P=turn)
+        again = parse_assembly(dump_assembly(moved))
+        for name in ("B1", "P"):
+            a, b = moved.objects[name].body2parent, again.objects[name].body2parent
+            assert np.allclose(a, b, rtol=0, atol=1e-9), name
+
+    def test_a_motion_made_in_code_is_written_without_noise(self):
+        """A motion composed in code (noise in every entry) is written as its round rotation."""
+        model = parse_assembly(MOVED)
+        quarter = transform_from_axis_angle_point([0, 0, 1], np.radians(45), [50, 30, 0])
+        built = dataclasses.replace(model, tasks=(Move("B2", by=quarter @ quarter),))
+        text = dump_assembly(built)
+        assert noisy_numbers(text) == []
+        assert yaml.safe_load(text)["tasks"] == [
+            {"move": {"object": "B2", "by": {"rotate": {"axis": [0, 0, 1], "angle": 90, "about": [50, 30, 0]}}}}]
 
 
 class TestPoseToYaml:

@@ -5,14 +5,17 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
-from kr.motion.drivers import run_task
+from kr.motion.drivers import describe_motion, run_task
+from tests.kr.model.test_writer import noisy_numbers
 
 EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 
@@ -383,3 +386,52 @@ class TestSweep:
         assert run_task(kb, Break("PEG.shaft", "BASE.H1")).status == "done"
         outcome = run_task(kb, Move("PEG", by=transform_from_xyz_rpy([0, 0, 30])))
         assert outcome.status == "done", outcome.reason
+
+
+class TestDescribeMotion:
+    """Motions are printed to the tolerance: no rounding noise, no turn that is none within it."""
+
+    @pytest.mark.parametrize("angle, xyz, text", [
+        (4.9e-16, (21.000000000000025, 1.5e-17, 0), "translate (21, 0, 0)"),
+        (5e-7, (0, 0, 5), "translate (0, -5e-06, 5)"),  # the turn's shift of the origin stays
+        (np.radians(89.99999999999999), (0, 0, 0), "turn 90 deg about (0, 0, 1) through (10, 0, 0)"),
+        (np.radians(22.26874449529688), (0, 0, 2.2e-16),
+         "turn 22.2687 deg about (0, 0, 1) through (10, 0, 0)"),
+        (0.0, (1e-9, 0, 0), "no motion"),
+    ], ids=["noise-turn", "turn-within-tolerance", "quarter-turn", "noise-translation", "none"])
+    def test_text(self, angle, xyz, text):
+        M = transform_from_axis_angle_point((0, 0, 1), angle, (10, 0, 0), xyz)
+        assert describe_motion(M) == text
+
+    def test_the_files_tolerance_decides(self):
+        """A coarser tolerance shows fewer digits and drops larger turns."""
+        M = transform_from_axis_angle_point((0, 0, 1), 1e-4, (10, 0, 0), (1.23456, 0, 0))
+        assert describe_motion(M).startswith("turn 0.0057 deg about (0, 0, 1)")
+        assert describe_motion(M, Tolerance(1e-3, 1e-3)) == "translate (1.235, 0, 0)"
+
+    def test_the_outcomes_of_the_tasks_print_no_noise(self):
+        """Establishing a tilted block on a turned one: its motions and the refusal after it are round."""
+        kb = kb_of(TILTED)
+        texts = []
+        for task in kb.model.tasks:
+            outcome = run_task(kb, task)
+            texts += [describe_motion(m.matrix, kb.model.tolerance) for m in outcome.motions]
+            texts.append(outcome.reason or "")
+        assert texts[0] == ("turn 22.2687 deg about (0.104994, -0.994473, 0) through (-21.966884, -2.319213, 27.686459)")
+        assert noisy_numbers(" ".join(texts), kb.model.tolerance.linear) == []
+
+
+TILTED = """\
+assembly: tilted
+objects:
+  FLOOR: {shape: block, size: [300, 300, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  B3: {shape: block, size: [10, 10, 10], pose: {xyz: [-60, 4, 40], rpy: [10, 20, 33.3]}}
+  B4: {shape: block, size: [20, 20, 20], pose: {xyz: [-60, 0, 10], rpy: [0, 0, 45]}}
+  B5: {shape: block, size: [10, 10, 10], pose: {xyz: [-20, 4, 5], rpy: [0, 0, 33.3]}}
+relations:
+  - against: [B4.bottom, FLOOR.top]
+  - against: [B5.bottom, FLOOR.top]
+tasks:
+  - establish-against: [B3.bottom, B4.top]
+  - establish-against: [B3.left, B5.right]
+"""
