@@ -641,7 +641,7 @@ def test_order_is_the_documented_one(values, saliences):
     for v in values:
         e.assert_fact("n", v=v)
     e.run()
-    rules = {name: (rank, salience) for rank, (name, salience) in enumerate(zip(["one", "two", "pair"], saliences))}
+    rules = {name: (rank, salience) for rank, (name, salience) in enumerate(zip(["one", "two", "pair"], saliences, strict=True))}
 
     def key(firing):
         rank, salience = rules[firing.rule]

@@ -482,7 +482,7 @@ class TestExtends:
     def test_extends_shipped_name(self):
         """A shipped set's name works as a base (its functions stood in for by toy ones)."""
         registry = functions()
-        registry.register("perpendicular", lambda u, v: sum(a * b for a, b in zip(u, v)) == 0, "toy: zero dot product")
+        registry.register("perpendicular", lambda u, v: sum(a * b for a, b in zip(u, v, strict=True)) == 0, "toy: zero dot product")
         registry.register("cross", lambda u, v: (0, 0, 0), "toy: zero vector")
         registry.register("unit", lambda u: u, "toy: the vector itself")
         rule_set = load_rule_set_text(
