@@ -1,7 +1,19 @@
 """The knowledge base: the assembly as a network of frames with demons.
 
+- :mod:`~kr.kb.knowledge_base` -- :class:`KnowledgeBase`, the facade the rest of ``kr``
+  and the CLI hold; each of its questions is answered by one of the modules below.
 - :mod:`~kr.kb.domain` -- the generic frames and the demons that map relations to
   constraints and compute a body's DOF on demand.
-- :mod:`~kr.kb.knowledge_base` -- :class:`KnowledgeBase`: built from a model; its
-  queries (DOF, contact graph, groups) and its way back to a model.
+- :mod:`~kr.kb.build` -- the frames built from a model; the collector held off while
+  loading, nothing frozen.
+- :mod:`~kr.kb.relations` -- adding, dissolving, listing and checking relation frames.
+- :mod:`~kr.kb.bodies` -- object names checked, poses, placed features, parts.
+- :mod:`~kr.kb.dof_query` -- :class:`~kr.kb.dof_query.DofAnswer`: what bodies can
+  still do, on the spot or from the cached ``dof`` slot.
+- :mod:`~kr.kb.contact_graph` -- the contact graph, neighbourhoods, and the searches of
+  :mod:`kr.search` run on them (paper 8.2).
+- :mod:`~kr.kb.broad_phase` -- the bodies' bounding spheres, kept between tasks.
+- :mod:`~kr.kb.write_back` -- the knowledge base as a model again.
+
+How it all fits together is told in docs/knowledge-base.md.
 """

@@ -1,0 +1,128 @@
+"""Relation frames: adding, dissolving, listing and checking the relations of a knowledge base.
+
+A relation is an instance frame of its kind (``against``, ``circular-fit``, ...,
+``attached``) named by :func:`~kr.kb.domain.relation_name`. Putting ``holds: true`` on
+it fires the ``map-relation`` demon, which makes its constraint frames; removing that
+value fires ``unmap-relation``, which deletes them. Both happen inside a transaction, so
+a relation refused half-way leaves the network as it was.
+
+- :func:`add_relation` -- check a relation in the current poses, then add its frame.
+- :func:`remove_relation` -- dissolve a relation frame: its constraints go, then the frame.
+- :func:`relation_names` -- every relation frame, in the order they were added.
+- :func:`relations_of` -- the relation frames involving one object.
+- :func:`relation_misses` -- by how much a relation frame misses in the current poses.
+- :func:`misses` -- the same for a relation given by kind and features.
+"""
+
+from __future__ import annotations
+
+from frames import Network
+from kr.errors import RelationError, UnknownRelationError
+from kr.geometry.relation_check import check_relation
+from kr.kb.bodies import check_body, placed
+from kr.kb.domain import RELATION_FRAMES, SETTINGS, ancestors, relation_kind, relation_name, tolerance_of
+from kr.model.assembly_file import AssemblyModel, Relation
+
+__all__ = ["add_relation", "remove_relation", "relation_names", "relations_of", "relation_misses", "misses"]
+
+
+def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: int | None = None, *,
+                 check: bool = True) -> str:
+    """Add ``relation`` as a frame and map it to constraints; return the frame's name.
+
+    ``order`` is its place in the order relations are listed and saved (default: after
+    every other). With ``check``, a relation that does not hold in the current poses is
+    refused before anything changes.
+
+    Raises
+    ------
+    RelationError
+        If ``check`` and the relation misses (the message says by how much), or if a fit
+        names no fit kind.
+    """
+    if check:
+        missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch)
+        if missed:
+            raise RelationError(f"{relation} does not hold: " + "; ".join(missed))
+    if relation.kind == "fit":
+        if relation.fit is None:
+            raise RelationError(f"{relation.first} fits {relation.second}: expected a fit kind "
+                                f"(circular, restricted or key), got None")
+        kind = relation.fit
+    else:
+        kind = relation.kind
+    name = relation_name(relation.kind, relation.first, relation.second)
+    a, b = relation.objects
+    slots: dict[str, dict[str, object]] = {
+        "first": {"value": [relation.first]}, "second": {"value": [relation.second]},
+        "bodies": {"value": [a, b]},
+        "order": {"value": [_next_order(net) if order is None else order]},
+    }
+    owner = relation.owner if relation.owner is not None else _owner(net, a, b)
+    if owner is not None:
+        slots["owner"] = {"value": [owner]}
+    if relation.listed_in is not None:
+        slots["listed_in"] = {"value": [relation.listed_in]}
+    if relation.pitch is not None:
+        slots["pitch"] = {"value": [relation.pitch]}
+    with net.transaction():
+        net.instance(name, (RELATION_FRAMES[kind],), slots)
+        net.put(name, "holds", True)
+    return name
+
+
+def _owner(net: Network, a: str, b: str) -> str | None:
+    """The innermost assembly holding both objects: a relation between its parts is its own."""
+    around_b = set(ancestors(net, b))
+    return next((x for x in ancestors(net, a) if x in around_b), None)
+
+
+def _next_order(net: Network) -> int:
+    """The next relation's place in the order relations are listed and saved."""
+    order = net.get1(SETTINGS, "next_order")
+    net.set(SETTINGS, "next_order", [order + 1])
+    return order
+
+
+def remove_relation(net: Network, model: AssemblyModel, name: str) -> None:
+    """Dissolve the relation frame ``name``: its constraints go (``unmap-relation``), then the frame.
+
+    Raises
+    ------
+    UnknownRelationError
+        If ``name`` is not a relation frame of the knowledge base.
+    """
+    if name not in net or not net.isa(name, "relation") or net.is_generic(name):
+        known = ", ".join(relation_names(net))
+        raise UnknownRelationError(f"{model.file}: no relation {name!r} (relations: {known})")
+    with net.transaction():
+        net.remove(name, "holds", True)
+        net.delete(name)
+
+
+def relation_names(net: Network) -> tuple[str, ...]:
+    """Every relation frame, in the order they were added."""
+    found = [n for n in net.frames_of_kind("relation") if not net.is_generic(n)]
+    return tuple(sorted(found, key=lambda n: net.get1(n, "order")))
+
+
+def relations_of(net: Network, model: AssemblyModel, name: str) -> tuple[str, ...]:
+    """The relation frames involving object ``name`` (those linking to it by ``bodies``), oldest first."""
+    check_body(model, name)
+    found = [rel for rel, _, key in net.graph.in_edges(name, keys=True) if key == "bodies"]
+    return tuple(sorted(found, key=lambda n: net.get1(n, "order")))
+
+
+def relation_misses(net: Network, model: AssemblyModel, rel: str) -> list[str]:
+    """By how much the relation frame ``rel`` misses in the current poses ([] when it holds)."""
+    kind = relation_kind(net, rel)
+    return misses(net, model, kind, net.get1(rel, "first"), net.get1(rel, "second"),
+                  net.get1(rel, "pitch") if kind == "thread" else None)
+
+
+def misses(net: Network, model: AssemblyModel, kind: str, first: str, second: str,
+           pitch: float | None) -> list[str]:
+    """By how much a relation of ``kind`` between features ``first`` and ``second`` misses now ([] when it holds)."""
+    if kind == "attached":
+        return []  # no geometry to hold: attached bodies just move together
+    return check_relation(kind, placed(net, model, first), placed(net, model, second), tolerance_of(net), pitch)
