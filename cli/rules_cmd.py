@@ -13,8 +13,8 @@ import yaml
 
 from cli.app import answered_no, main
 from cli.common import DEFAULT_RULES, JSON_OPTION, echo_json, note_file
+from kr.dof.rule_check import Disagreement, RuleCheck, check_rules, describe_relation
 from kr.dof.rule_functions import rule_functions
-from kr.dof.simplify import Disagreement, RuleCheck, check_rules, describe_relation
 from rules import load_rule_set, shipped
 
 __all__ = ["rules_group", "list_sets", "show", "check", "check_json"]

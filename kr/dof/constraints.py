@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from kr.errors import ConstraintError
-from kr.geometry.formatting import vector_text
+from kr.geometry.formatting import number_text, vector_text
 from kr.geometry.tolerance import DEFAULT, Tolerance, is_parallel, is_point_on_line
 
 __all__ = [
@@ -219,7 +219,7 @@ class Constraint:
         if self.point is not None:
             parts.append(f"point={text(self.point)}")
         if self.pitch is not None:
-            parts.append(f"pitch={self.pitch:.6g}")
+            parts.append(f"pitch={number_text(self.pitch)}")
         if self.code == "OTHER":
             parts.append(f"dof={self.dof}")
         return " ".join(parts)

@@ -17,7 +17,6 @@ Checking a set against the exact reference (``kr rules check``) lives in
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -290,18 +289,3 @@ def simplify(
     engine.run()
     left = [_constraint_of(fact, compiled) for fact in engine.facts(FACT_TYPE)]
     return _conclude(given, left, compiled, tuple(engine.trace))
-
-
-# -- the checker's names, moved to kr.dof.rule_check ------------------------------------
-
-#: Names that moved to :mod:`kr.dof.rule_check`, still found here (``cli/rules_cmd.py``
-#: imports them from this module); looked up on use, since rule_check builds on this module.
-_MOVED = frozenset(
-    {"CHECK_CODES", "RELATIONS", "Disagreement", "RuleCheck", "check_rules", "describe_relation", "generate_cases"}
-)
-
-
-def __getattr__(name: str) -> Any:
-    if name in _MOVED:
-        return getattr(importlib.import_module("kr.dof.rule_check"), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

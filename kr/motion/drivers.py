@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from kr.dof.constraints import NAMED_DOF, Constraint
-from kr.dof.twists import intersect, twist_basis
+from kr.dof.twists import exact_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.formatting import number_text, rounded, vector_text
@@ -174,7 +174,7 @@ class _Driver:
             return result, result
         # A rule set that cannot name the answer: use the exact intersection itself.
         constraints = world_constraints(self.net, members)
-        return result, intersect([twist_basis(c, self.tol) for c in constraints], self.tol)
+        return result, exact_basis(constraints, self.tol)
 
     def carry_out(self, body: str, M: np.ndarray, what: str) -> list[Motion]:
         """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`RefusedError` if no set can."""

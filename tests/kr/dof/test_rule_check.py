@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import kr.dof.simplify
 from kr.dof.constraints import Constraint
 from kr.dof.rule_check import (
     CHECK_CODES,
@@ -104,13 +103,3 @@ def test_generated_cases_go_far_from_the_origin() -> None:
 def test_describe_relation(a: Constraint, b: Constraint, expected: str) -> None:
     """How two constraints sit, in the words of RELATIONS."""
     assert describe_relation(a, b) == expected
-
-
-def test_the_checker_is_still_found_in_simplify() -> None:
-    """kr.dof.simplify still gives the checker's names (cli/rules_cmd.py imports them there)."""
-    from kr.dof import rule_check
-
-    for name in ("check_rules", "generate_cases", "describe_relation", "Disagreement", "RuleCheck", "RELATIONS"):
-        assert getattr(kr.dof.simplify, name) is getattr(rule_check, name)
-    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
-        kr.dof.simplify.nothing  # noqa: B018

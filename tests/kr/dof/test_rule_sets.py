@@ -8,8 +8,9 @@ import re
 import pytest
 
 from kr.dof.constraints import CODES
+from kr.dof.rule_check import CHECK_CODES
 from kr.dof.rule_functions import rule_functions
-from kr.dof.simplify import CHECK_CODES, FACT_FIELDS, FACT_TYPE
+from kr.dof.simplify import FACT_FIELDS, FACT_TYPE
 from rules import Assert, Pattern, load_rule_set, shipped, shipped_names
 
 # paper section 7 as restated in the project's notes
