@@ -5,10 +5,12 @@ A script imports what it needs from here; each name is loaded on first use, so
 
     import kr
     kb = kr.KnowledgeBase.load("examples/fig05.yaml")
-    print(kb.dof("B2").code)
-    outcome = kr.run_task(kb, kr.parse_task("{move: {object: B2, by: {xyz: [1, 0, 0]}}}"))
+    print(kb.dof("B2").result.code)
+    task = kr.parse_task("{move: {object: B2, by: {xyz: [1, 0, 0]}}}", kb.model)
+    print(kr.run_task(kb, task).status)
 
-The subpackages, lowest layer first (each imports only those above it in this list):
+The subpackages, lowest layer first (each imports only those above it in this list;
+``tests/test_layout.py`` holds the code to it):
 
 - :mod:`kr.geometry` -- tolerance, transforms, features, relation checks, collisions.
 - :mod:`kr.dof` -- constraints, simplification with a rule set, the exact reference.
@@ -42,6 +44,7 @@ _PUBLIC: dict[str, str] = {
     "CODES": "kr.dof.constraints",
     "simplify": "kr.dof.simplify",
     "exact_simplify": "kr.dof.twists",
+    "exact_basis": "kr.dof.twists",
     # model
     "AssemblyModel": "kr.model.assembly",
     "ObjectModel": "kr.model.assembly",
