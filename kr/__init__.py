@@ -1,13 +1,15 @@
 """The assembly knowledge base, built on :mod:`frames` and :mod:`rules`: the public map.
 
 A script imports what it needs from here; each name is loaded on first use, so
-``import kr`` costs nothing until then::
+``import kr`` costs nothing until then (run from the repository root):
 
-    import kr
-    kb = kr.KnowledgeBase.load("examples/fig05.yaml")
-    print(kb.dof("B2").result.code)
-    task = kr.parse_task("{move: {object: B2, by: {xyz: [1, 0, 0]}}}", kb.model)
-    print(kr.run_task(kb, task).status)
+>>> import kr
+>>> kb = kr.KnowledgeBase.load("examples/fig05.yaml")
+>>> kb.dof("B2").result.code
+'TL'
+>>> task = kr.parse_task("{move: {object: B2, by: {xyz: [1, 0, 0]}}}", kb.model)
+>>> kr.run_task(kb, task).status
+'done'
 
 The subpackages, lowest layer first (each imports only those above it in this list;
 ``tests/test_layout.py`` holds the code to it):
