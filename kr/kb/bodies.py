@@ -18,7 +18,7 @@ import numpy as np
 from frames import Network
 from kr.errors import UnknownBodyError
 from kr.geometry.features import PlacedFeature, place
-from kr.model.assembly_file import AssemblyModel
+from kr.model.assembly import AssemblyModel
 
 __all__ = ["check_body", "pose_of", "placed", "primitives_in", "stationary_objects"]
 

@@ -23,7 +23,7 @@ import numpy as np
 
 from frames import Network
 from kr.geometry.collision import solid_from_object
-from kr.model.assembly_file import AssemblyModel
+from kr.model.assembly import AssemblyModel
 
 __all__ = ["BroadPhase"]
 

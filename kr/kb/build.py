@@ -31,7 +31,7 @@ from frames import Network
 from kr.geometry.features import Feature
 from kr.kb.domain import SETTINGS, builtin_kind
 from kr.kb.relations import add_relation
-from kr.model.assembly_file import AssemblyModel, ObjectModel
+from kr.model.assembly import AssemblyModel, ObjectModel
 
 __all__ = ["build_frames", "collector_paused", "COLLECT_AFTER"]
 

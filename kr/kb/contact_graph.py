@@ -28,7 +28,7 @@ from frames import Network
 from kr.kb.bodies import check_body, primitives_in
 from kr.kb.domain import ancestors, group_members, is_stationary, relation_kind, relation_name
 from kr.kb.relations import relation_names
-from kr.model.assembly_file import AssemblyModel
+from kr.model.assembly import AssemblyModel
 from kr.search.contact_tree import TreeNode, contact_tree
 from kr.search.cooperative import cooperative_order
 

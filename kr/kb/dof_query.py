@@ -21,7 +21,7 @@ from kr.dof.constraints import Constraint
 from kr.dof.simplify import Simplification
 from kr.kb.bodies import check_body
 from kr.kb.domain import group_members, simplify_constraints, world_constraints
-from kr.model.assembly_file import AssemblyModel
+from kr.model.assembly import AssemblyModel
 
 __all__ = ["DofAnswer", "dof_answer", "dof_slot"]
 

@@ -1,7 +1,7 @@
 """The assembly knowledge base: a loaded assembly file as a network of frames.
 
 - :class:`KnowledgeBase` -- the one object the rest of ``kr`` and the CLI hold: built
-  from an :class:`~kr.model.assembly_file.AssemblyModel` (``KnowledgeBase(model)``,
+  from an :class:`~kr.model.assembly.AssemblyModel` (``KnowledgeBase(model)``,
   :meth:`KnowledgeBase.load`, :meth:`KnowledgeBase.from_text`), it keeps the network
   ``net`` and the ``model`` and hands each question to the module whose job it is:
 
@@ -42,7 +42,9 @@ from kr.kb.broad_phase import BroadPhase
 from kr.kb.build import build_frames, collector_paused
 from kr.kb.dof_query import DofAnswer
 from kr.kb.domain import define_domain, domain_registry, is_stationary, rules_of
-from kr.model.assembly_file import AssemblyModel, Relation, Task, load_assembly, parse_assembly
+from kr.model.assembly import AssemblyModel, Relation
+from kr.model.loader import load_assembly, parse_assembly
+from kr.model.tasks import Task
 from kr.search.contact_tree import TreeNode
 
 __all__ = ["KnowledgeBase", "DofAnswer"]

@@ -21,7 +21,7 @@ from kr.errors import RelationError, UnknownRelationError
 from kr.geometry.relation_check import check_relation
 from kr.kb.bodies import check_body, placed
 from kr.kb.domain import RELATION_FRAMES, SETTINGS, ancestors, relation_kind, relation_name, tolerance_of
-from kr.model.assembly_file import AssemblyModel, Relation
+from kr.model.assembly import FIT_KINDS, AssemblyModel, Relation
 
 __all__ = ["add_relation", "remove_relation", "relation_names", "relations_of", "relation_misses", "misses"]
 
@@ -38,17 +38,17 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
     ------
     RelationError
         If ``check`` and the relation misses (the message says by how much), or if a fit
-        names no fit kind.
+        names no fit kind of :data:`~kr.model.assembly.FIT_KINDS`.
     """
     if check:
         missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch)
         if missed:
             raise RelationError(f"{relation} does not hold: " + "; ".join(missed))
     if relation.kind == "fit":
-        if relation.fit is None:
+        if relation.fit not in FIT_KINDS:
             raise RelationError(f"{relation.first} fits {relation.second}: expected a fit kind "
-                                f"(circular, restricted or key), got None")
-        kind = relation.fit
+                                f"({', '.join(FIT_KINDS)}), got {relation.fit!r}")
+        kind = str(relation.fit)
     else:
         kind = relation.kind
     name = relation_name(relation.kind, relation.first, relation.second)

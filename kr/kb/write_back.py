@@ -1,11 +1,11 @@
 """Writing a knowledge base back as a model: the file's geometry with the frames' state.
 
-- :func:`to_model` -- the :class:`~kr.model.assembly_file.AssemblyModel` that
+- :func:`to_model` -- the :class:`~kr.model.assembly.AssemblyModel` that
   :func:`kr.model.writer.dump_assembly` writes and that loads to the same state: the
   poses, stationary and rigid flags and relations from the frames, everything else
   (shapes, sizes, features) from the model the knowledge base was built from.
 - :func:`relation_model` -- one relation frame as a
-  :class:`~kr.model.assembly_file.Relation`.
+  :class:`~kr.model.assembly.Relation`.
 """
 
 from __future__ import annotations
@@ -19,7 +19,8 @@ from frames import Network
 from kr.geometry.transforms import invert_transform
 from kr.kb.domain import relation_kind
 from kr.kb.relations import relation_names
-from kr.model.assembly_file import AssemblyModel, ObjectModel, Relation, Task
+from kr.model.assembly import AssemblyModel, ObjectModel, Relation
+from kr.model.tasks import Task
 
 __all__ = ["to_model", "relation_model"]
 
@@ -49,7 +50,7 @@ def to_model(net: Network, model: AssemblyModel, tasks: Iterable[Task] | None = 
 
 
 def relation_model(net: Network, rel: str) -> Relation:
-    """The relation frame ``rel`` as the model's :class:`~kr.model.assembly_file.Relation`."""
+    """The relation frame ``rel`` as the model's :class:`~kr.model.assembly.Relation`."""
     first, second = net.get1(rel, "first"), net.get1(rel, "second")
     kind = relation_kind(net, rel)
     return Relation(kind, first, second, fit=net.get1(rel, "fit_kind") if kind == "fit" else None,

@@ -11,7 +11,7 @@ import pytest
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.broad_phase import BroadPhase
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import parse_assembly
+from kr.model.loader import parse_assembly
 from tests.kr.kb.assemblies import CHAIN
 
 

@@ -14,7 +14,7 @@ from frames import Network
 from kr.kb.build import COLLECT_AFTER, build_frames, collector_paused
 from kr.kb.domain import SETTINGS, define_domain, domain_registry
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import parse_assembly
+from kr.model.loader import parse_assembly
 
 
 def grid_on_floor(side: int) -> str:

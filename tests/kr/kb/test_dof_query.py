@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Relation
+from kr.model.assembly import Relation
 from tests.kr.kb.assemblies import CHAIN
 
 

@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 from kr.errors import RelationError, UnknownBodyError
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Relation, parse_assembly
+from kr.model.assembly import Relation
+from kr.model.loader import parse_assembly
 from kr.model.writer import dump_assembly
 
 FIG5 = """\

@@ -6,7 +6,7 @@ import pytest
 
 from kr.errors import RelationError, UnknownBodyError, UnknownRelationError
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import Relation
+from kr.model.assembly import Relation
 from tests.kr.kb.assemblies import CHAIN, MECHANISM
 
 
@@ -31,10 +31,12 @@ class TestAdd:
             kb.add_relation(Relation("against", "D.right", "E.left"))
         assert kb.net.to_data() == before
 
-    def test_a_fit_without_a_kind_is_refused(self):
+    @pytest.mark.parametrize("fit, got", [(None, "None"), ("loose", "'loose'")], ids=["none", "unknown"])
+    def test_a_fit_without_a_known_kind_is_refused(self, fit, got):
         kb = KnowledgeBase.from_text(CHAIN)
-        with pytest.raises(RelationError, match="expected a fit kind .*, got None"):
-            kb.add_relation(Relation("fit", "A.top", "B.top"), check=False)
+        with pytest.raises(RelationError, match=f"expected a fit kind \\(circular, restricted, key\\), got {got}"):
+            kb.add_relation(Relation("fit", "A.top", "B.top", fit=fit), check=False)
+        assert kb.relations() == KnowledgeBase.from_text(CHAIN).relations()
 
     def test_a_relation_between_parts_is_owned_by_their_assembly(self):
         kb = KnowledgeBase.from_text(MECHANISM)
