@@ -81,6 +81,6 @@ def dof_answer(net: Network, model: AssemblyModel, bodies: str | tuple[str, ...]
 
 
 def dof_slot(net: Network, model: AssemblyModel, body: str) -> dict[str, object]:
-    """The body's ``dof`` slot (computed by its if-needed demon, then cached by the frames)."""
+    """A copy of the body's ``dof`` slot (computed by its if-needed demon, then cached by the frames)."""
     check_body(model, body)
-    return net.get1(body, "dof")
+    return dict(net.get1(body, "dof"))  # the frames hold a read-only mapping

@@ -155,7 +155,7 @@ class KnowledgeBase:
         return _dof.dof_answer(self.net, self.model, bodies, rules, trace=trace)
 
     def dof_slot(self, body: str) -> dict[str, object]:
-        """The body's ``dof`` slot (computed by its if-needed demon, then cached)."""
+        """A copy of the body's ``dof`` slot (computed by its if-needed demon, then cached)."""
         return _dof.dof_slot(self.net, self.model, body)
 
     # ------------------------------------------------------------------ broad phase

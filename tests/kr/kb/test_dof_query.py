@@ -32,3 +32,12 @@ def test_an_unresolved_answer_lists_what_remains():
     kb.add_relation(Relation("against", "B.bottom", "FLOOR.top"))
     data = kb.dof("B").to_json()
     assert data["code"] == "UNRESOLVED" and len(data["remaining"]) == 2
+
+
+def test_the_slot_is_a_plain_dict_and_changing_it_changes_no_cache():
+    """The frames hold the cached answer read-only; callers get their own dict."""
+    kb = KnowledgeBase.from_text(CHAIN)
+    slot = kb.dof_slot("A")
+    assert type(slot) is dict
+    slot["code"] = "FREE"
+    assert kb.dof_slot("A")["code"] == kb.dof("A").result.code != "FREE"
