@@ -14,7 +14,7 @@ from pathlib import Path
 import networkx as nx
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+from tests.conftest import ROOT
 
 #: Each layer and the layers it may import (besides itself).
 ALLOWED: dict[str, set[str]] = {

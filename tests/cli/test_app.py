@@ -2,13 +2,7 @@
 
 from __future__ import annotations
 
-from click.testing import CliRunner
-
-from cli.main import main
-
-
-def run(*args: str):
-    return CliRunner().invoke(main, list(args), prog_name="kr")
+from tests.cli.conftest import run
 
 
 def test_missing_option_keeps_its_message():

@@ -4,20 +4,16 @@ from __future__ import annotations
 
 import importlib.metadata
 import json
-from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
-from cli.main import main
+from tests.cli.conftest import run
+from tests.conftest import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 FIG5 = str(EXAMPLES / "fig05.yaml")
 KEYS = {"message", "file", "line", "column"}
 
 
-def run(*args: str):
-    return CliRunner().invoke(main, list(args), prog_name="kr")
 
 
 @pytest.fixture()

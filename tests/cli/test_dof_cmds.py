@@ -3,19 +3,12 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
-from click.testing import CliRunner
 
-from cli.main import main
-
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-
-
-def run(*args: str):
-    return CliRunner().invoke(main, list(args))
+from tests.cli.conftest import run
+from tests.conftest import EXAMPLES
 
 
 def example(name: str) -> str:

@@ -3,16 +3,14 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
 from click.testing import CliRunner
 
 from cli.main import main
+from tests.conftest import EXAMPLES
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
-
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def run_json(*args: str) -> tuple[int, dict]:

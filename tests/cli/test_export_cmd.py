@@ -4,23 +4,16 @@ from __future__ import annotations
 
 import io
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import networkx as nx
 import pytest
-from click.testing import CliRunner
 
 import cli.export_cmd  # noqa: F401  (adds the command to the group)
-from cli.app import main
 from frames import from_json, to_data
 from kr.kb.domain import domain_registry
 from kr.kb.knowledge_base import KnowledgeBase
-
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
-
-
-def run(*args: str):
-    return CliRunner().invoke(main, list(args))
+from tests.cli.conftest import run
+from tests.conftest import EXAMPLES
 
 
 def example(name: str) -> str:

@@ -3,19 +3,15 @@
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
-from cli.main import main
+from tests.cli.conftest import run
+from tests.conftest import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 FIG5 = str(EXAMPLES / "fig05.yaml")
 
 
-def run(*args: str):
-    return CliRunner().invoke(main, list(args))
 
 
 class TestCheck:

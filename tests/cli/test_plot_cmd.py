@@ -4,20 +4,16 @@ from __future__ import annotations
 
 import struct
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import pytest
-from click.testing import CliRunner
 
 import cli.plot_cmd  # noqa: F401  (adds the command to the group)
-from cli.app import main
+from tests.cli.conftest import run
+from tests.conftest import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SVG = "{http://www.w3.org/2000/svg}"
 
 
-def run(*args: str):
-    return CliRunner().invoke(main, list(args), prog_name="kr")
 
 
 def example(name: str) -> str:

@@ -6,14 +6,9 @@ import json
 from pathlib import Path
 
 import yaml
-from click.testing import CliRunner
 
 import cli.rules_cmd  # noqa: F401  (adds the commands to the group)
-from cli.app import main
-
-
-def run(*args: str):
-    return CliRunner().invoke(main, list(args))
+from tests.cli.conftest import run
 
 
 def test_list_names_each_shipped_set_on_a_line() -> None:

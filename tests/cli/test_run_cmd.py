@@ -6,31 +6,12 @@ import json
 
 import numpy as np
 import yaml
-from click.testing import CliRunner
 
-from cli.main import main
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly
 from kr.motion.drivers import run_task
-from tests.kr.model.test_writer import assert_same_within_tolerance, noisy_numbers
-
-TASKS = """\
-assembly: tasks
-objects:
-  FLOOR: {shape: block, size: [200, 200, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
-  B1: {shape: block, size: [20, 20, 20], pose: {xyz: [0, 0, 10]}}
-  B2: {shape: block, size: [10, 10, 10], pose: {xyz: [30, 30, 40]}}
-relations:
-  - against: [B1.bottom, FLOOR.top]
-tasks:
-  - establish-against: [B2.bottom, B1.top]
-  - move: {object: B1, by: {xyz: [0, 0, 5]}}
-  - move: {object: B1, by: {xyz: [5, 0, 0]}}
-"""
-
-
-def run(*args: str):
-    return CliRunner().invoke(main, list(args))
+from tests.cli.conftest import TASKS, run
+from tests.conftest import assert_same_within_tolerance, noisy_numbers
 
 
 def write(tmp_path, text=TASKS):

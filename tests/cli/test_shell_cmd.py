@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 import yaml
@@ -16,8 +14,9 @@ from kr.errors import LoadError
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.tasks import EstablishAgainst, Move
 from kr.motion.drivers import run_task
+from tests.cli.conftest import TASKS
+from tests.conftest import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 FIG05 = str(EXAMPLES / "fig05.yaml")
 
 
@@ -156,19 +155,6 @@ class TestErrors:
         assert result.stdout.splitlines()[-1] == pose_line((0, 5, 10))
 
 
-TASKS = """\
-assembly: tasks
-objects:
-  FLOOR: {shape: block, size: [200, 200, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
-  B1: {shape: block, size: [20, 20, 20], pose: {xyz: [0, 0, 10]}}
-  B2: {shape: block, size: [10, 10, 10], pose: {xyz: [30, 30, 40]}}
-relations:
-  - against: [B1.bottom, FLOOR.top]
-tasks:
-  - establish-against: [B2.bottom, B1.top]
-  - move: {object: B1, by: {xyz: [0, 0, 5]}}
-  - move: {object: B1, by: {xyz: [5, 0, 0]}}
-"""
 
 
 class TestRun:

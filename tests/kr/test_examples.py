@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -12,10 +11,9 @@ from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from kr.motion.drivers import run_task
+from tests.conftest import EXAMPLES, assert_same_within_tolerance, noisy_numbers
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
-from tests.kr.model.test_writer import assert_same_within_tolerance, noisy_numbers
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 FILES = sorted(EXAMPLES.glob("*.yaml"))
 COUNTS = re.compile(r"^# Counts: objects=(\d+) relations=(\d+) tasks=(\d+)$", re.MULTILINE)
 CODES = {"FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL", "UNRESOLVED"}

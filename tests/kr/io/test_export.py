@@ -7,7 +7,6 @@ import math
 import re
 import xml.etree.ElementTree as ET
 from collections import Counter
-from pathlib import Path
 
 import networkx as nx
 import numpy as np
@@ -33,8 +32,8 @@ from kr.io.export import (
 from kr.kb.domain import domain_registry
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly_file import parse_assembly
+from tests.conftest import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 ALL_EXAMPLES = sorted(p.name for p in EXAMPLES.glob("*.yaml"))
 
 

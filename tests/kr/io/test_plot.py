@@ -5,7 +5,6 @@ from __future__ import annotations
 import struct
 import xml.etree.ElementTree as ET
 import zlib
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,8 +24,8 @@ from kr.io.plot import (
     to_svg,
 )
 from kr.kb.knowledge_base import KnowledgeBase
+from tests.conftest import EXAMPLES
 
-EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
 SVG = "{http://www.w3.org/2000/svg}"
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import re
 
 import numpy as np
 import pytest
@@ -11,7 +10,6 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.geometry.formatting import rounded
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import (
     matrix_from_axis_angle,
@@ -23,31 +21,8 @@ from kr.model.assembly import AssemblyModel
 from kr.model.loader import parse_assembly
 from kr.model.tasks import Move
 from kr.model.writer import dump_assembly, pose_to_yaml, write_assembly
+from tests.conftest import assert_same_within_tolerance, noisy_numbers
 from tests.kr.model.test_loader import TOUR
-
-#: A number as YAML (or a printed line) writes it: not part of a name such as B1.
-NUMBER = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?(?![\w.])")
-
-
-def noisy_numbers(text: str, within: float | None = None) -> list[str]:
-    """The numbers in ``text`` that carry noise: :func:`rounded` (``within``) takes more than their last digit off."""
-    return [n for n in NUMBER.findall(text) if len(repr(rounded(float(n), within))) < len(repr(float(n))) - 1]
-
-
-def assert_same_within_tolerance(a: AssemblyModel, b: AssemblyModel) -> None:
-    """Two models alike but for poses and motions, which agree within ``a``'s tolerance."""
-    tol = a.tolerance
-    assert a.tolerance == b.tolerance and a.relations == b.relations and list(a.objects) == list(b.objects)
-    for name, obj in a.objects.items():
-        other = b.objects[name]
-        assert dataclasses.replace(obj, body2parent=other.body2parent) == other, name
-        assert np.allclose(a.body2world[name][:3, :3], b.body2world[name][:3, :3], rtol=0, atol=tol.angular), name
-        assert np.allclose(a.body2world[name][:3, 3], b.body2world[name][:3, 3], rtol=0, atol=tol.linear), name
-    assert [type(t) for t in a.tasks] == [type(t) for t in b.tasks]
-    for s, t in zip(a.tasks, b.tasks, strict=True):
-        for f in dataclasses.fields(s):
-            x, y = getattr(s, f.name), getattr(t, f.name)
-            assert np.allclose(x, y, rtol=0, atol=tol.linear) if isinstance(x, np.ndarray) else x == y or not f.compare
 
 
 def round_trip(text: str) -> tuple[AssemblyModel, AssemblyModel, str]:

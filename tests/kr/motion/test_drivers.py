@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -15,9 +13,7 @@ from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
 from kr.motion.drivers import describe_motion, run_task
-from tests.kr.model.test_writer import noisy_numbers
-
-EXAMPLES = Path(__file__).resolve().parents[3] / "examples"
+from tests.conftest import EXAMPLES, noisy_numbers
 
 BLOCKS = """\
 assembly: blocks

@@ -5,13 +5,11 @@ from __future__ import annotations
 import networkx as nx
 import pytest
 from hypothesis import given
-from hypothesis import strategies as st
 
 from kr.search.contact_tree import breadth_first, contact_tree, render_tree, walk
 from kr.search.cooperative import breadth_first_groups
 from kr.search.groups import BoundError, ContactGraphError, UnknownBodyError, contracted_graph
-
-KINDS = ["against", "fit", "thread", "attached", "rigid"]
+from tests.kr.search.conftest import contact_problems
 
 
 def fig18() -> nx.MultiGraph:
@@ -125,21 +123,6 @@ def test_errors(kwargs, error, match):
         contact_tree(fig18(), **{"body": "B1", **kwargs})
 
 
-@st.composite
-def problems(draw):
-    """A small random contact MultiGraph, a stationary set and a root body."""
-    n = draw(st.integers(1, 6))
-    names = [f"B{i}" for i in range(n)]
-    graph = nx.MultiGraph()
-    graph.add_nodes_from(names)
-    pairs = st.tuples(st.sampled_from(names), st.sampled_from(names), st.sampled_from(KINDS))
-    for u, v, kind in draw(st.lists(pairs, max_size=12)):
-        if u != v:
-            graph.add_edge(u, v, kind=kind)
-    stationary = draw(st.sets(st.sampled_from(names), max_size=2))
-    return graph, draw(st.sampled_from(names)), stationary
-
-
 def simple_paths(contracted, path):
     """Every simple path extending ``path``, stopping at stationary nodes (reference)."""
     yield path
@@ -150,7 +133,7 @@ def simple_paths(contracted, path):
             yield from simple_paths(contracted, path + (other,))
 
 
-@given(problems())
+@given(contact_problems(max_bodies=6, max_edges=12))
 def test_nodes_are_the_simple_paths(problem):
     """The tree's nodes are exactly the simple paths from the root ending at stationary nodes."""
     graph, body, stationary = problem
@@ -164,7 +147,7 @@ def test_nodes_are_the_simple_paths(problem):
     assert found == expected
 
 
-@given(problems())
+@given(contact_problems(max_bodies=6, max_edges=12))
 def test_first_appearances_are_the_breadth_first_ranks(problem):
     """Groups first appear in a breadth-first walk of the tree in cooperative rank order."""
     graph, body, stationary = problem

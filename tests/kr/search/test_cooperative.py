@@ -11,8 +11,8 @@ from hypothesis import strategies as st
 
 from kr.search.cooperative import breadth_first_groups, cooperative_order, set_order_key
 from kr.search.groups import BoundError, ContactGraphError, UnknownBodyError
+from tests.kr.search.conftest import KINDS, contact_problems
 
-KINDS = ["against", "fit", "thread", "attached", "rigid"]
 JOINING = {"attached", "rigid"}
 
 
@@ -145,22 +145,6 @@ def test_set_order_key():
     assert keys == [(2, (0, 2)), (1, (0,)), (2, (0, 1)), (3, (0, 1, 2))]
 
 
-@st.composite
-def problems(draw):
-    """A small random contact MultiGraph, a stationary set and a target body."""
-    n = draw(st.integers(1, 7))
-    names = [f"B{i}" for i in range(n)]
-    graph = nx.MultiGraph()
-    graph.add_nodes_from(names)
-    kinds = st.sampled_from(KINDS[:3] * 3 + KINDS[3:])
-    pairs = st.tuples(st.sampled_from(names), st.sampled_from(names), kinds)
-    for u, v, kind in draw(st.lists(pairs, max_size=14)):
-        if u != v:
-            graph.add_edge(u, v, kind=kind)
-    stationary = draw(st.sets(st.sampled_from(names), max_size=2))
-    return graph, draw(st.sampled_from(names)), stationary
-
-
 def reference_order(graph, body, stationary):
     """All subsets of the contracted graph, filtered connected, sorted by the stated rule."""
     joining = nx.Graph()
@@ -199,7 +183,7 @@ def reference_order(graph, body, stationary):
     return result
 
 
-@given(problems())
+@given(contact_problems(kinds=KINDS[:3] * 3 + KINDS[3:]))
 def test_order_matches_brute_force(problem):
     """On random small graphs the lazy order equals the brute-force sorted subsets."""
     graph, body, stationary = problem
@@ -208,7 +192,7 @@ def test_order_matches_brute_force(problem):
     )
 
 
-@given(problems(), st.integers(1, 4), st.integers(0, 12))
+@given(contact_problems(kinds=KINDS[:3] * 3 + KINDS[3:]), st.integers(1, 4), st.integers(0, 12))
 def test_bounds_cut_the_full_order(problem, max_size, limit):
     """Bounded orders are the full order filtered by size, then cut to the limit."""
     graph, body, stationary = problem
@@ -222,7 +206,7 @@ def test_bounds_cut_the_full_order(problem, max_size, limit):
     assert bounded == [s for s in full if nodes(s) <= max_size][:limit]
 
 
-@given(problems())
+@given(contact_problems(kinds=KINDS[:3] * 3 + KINDS[3:]))
 def test_each_set_once_and_whole_groups(problem):
     """No set repeats, and each holds whole attached groups without stationary bodies."""
     graph, body, stationary = problem

@@ -5,7 +5,6 @@ from __future__ import annotations
 import networkx as nx
 import pytest
 from hypothesis import given
-from hypothesis import strategies as st
 
 from kr.errors import KRError
 from kr.search.groups import (
@@ -21,22 +20,7 @@ from kr.search.groups import (
     group_key,
     group_label,
 )
-
-KINDS = ["against", "fit", "thread", "attached", "rigid"]
-
-
-@st.composite
-def contact_graphs(draw):
-    """A small random MultiGraph of bodies B0.. with kinded edges, parallel ones allowed."""
-    n = draw(st.integers(1, 8))
-    names = [f"B{i}" for i in range(n)]
-    graph = nx.MultiGraph()
-    graph.add_nodes_from(names)
-    pairs = st.tuples(st.sampled_from(names), st.sampled_from(names), st.sampled_from(KINDS))
-    for u, v, kind in draw(st.lists(pairs, max_size=14)):
-        if u != v:
-            graph.add_edge(u, v, kind=kind, relation=f"r{graph.number_of_edges()}")
-    return graph
+from tests.kr.search.conftest import contact_problems
 
 
 def fig17_attached() -> nx.MultiGraph:
@@ -95,7 +79,7 @@ def test_self_loops_are_ignored():
     assert contracted_graph(graph).number_of_edges() == 1
 
 
-@given(contact_graphs())
+@given(contact_problems(max_bodies=8).map(lambda problem: problem[0]))
 def test_groups_partition_the_bodies(graph):
     """Every body is in exactly one group, and each group is a joining component."""
     groups = attached_groups(graph)
