@@ -41,12 +41,17 @@ _PUBLIC: dict[str, str] = {
     "DEFAULT_TOLERANCE": "kr.geometry.tolerance",
     "transform_from_xyz_rpy": "kr.geometry.transforms",
     "check_transform": "kr.geometry.transforms",
+    "transform_points": "kr.geometry.transforms",
+    "solids_from_model": "kr.geometry.collision",
+    "penetration": "kr.geometry.collision",
+    "colliding_pairs": "kr.geometry.collision",
     # dof
     "Constraint": "kr.dof.constraints",
     "CODES": "kr.dof.constraints",
     "simplify": "kr.dof.simplify",
     "exact_simplify": "kr.dof.twists",
     "exact_basis": "kr.dof.twists",
+    "constraint_from_twists": "kr.dof.twists",
     # model
     "AssemblyModel": "kr.model.assembly",
     "ObjectModel": "kr.model.assembly",
@@ -67,10 +72,17 @@ _PUBLIC: dict[str, str] = {
     "attached_groups": "kr.search.groups",
     "cooperative_order": "kr.search.cooperative",
     "contact_tree": "kr.search.contact_tree",
+    "attached_group": "kr.search.groups",
+    "contracted_graph": "kr.search.groups",
+    "breadth_first_groups": "kr.search.cooperative",
     # motion
     "run_task": "kr.motion.drivers",
     "Outcome": "kr.motion.drivers",
     "Motion": "kr.motion.drivers",
+    "is_feasible": "kr.motion.feasibility",
+    "split_motion": "kr.motion.feasibility",
+    "twist_residual": "kr.motion.feasibility",
+    "loop_error": "kr.motion.establish",
     # io
     "export_text": "kr.io.export",
 }

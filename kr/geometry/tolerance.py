@@ -9,7 +9,7 @@ Glossary: ``u``, ``v`` direction vectors (any length, not zero); ``p`` a point;
 - :func:`unit` -- normalise, refusing a (near) zero vector.
 - :func:`is_parallel`, :func:`is_perpendicular` -- directions compared up to sign,
   because a constraint vector's sign carries no meaning.
-- :func:`is_same_direction`, :func:`is_opposite` -- where the sign does matter
+- :func:`is_opposite` -- where the sign does matter
   (outward normals of faces in contact, a shaft pointing into a hole).
 - :func:`is_point_on_line`, :func:`is_coaxial` -- axis positions, which the paper
   ignores and we do not.
@@ -41,10 +41,8 @@ __all__ = [
     "Tolerance",
     "DEFAULT",
     "unit",
-    "is_zero",
     "is_parallel",
     "is_perpendicular",
-    "is_same_direction",
     "is_opposite",
     "is_point_on_line",
     "is_coaxial",
@@ -116,11 +114,6 @@ def unit(v: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
     return arr / norm
 
 
-def is_zero(v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
-    """Is ``v`` no longer than the linear tolerance?"""
-    return float(np.linalg.norm(_vec(v))) <= tol.linear
-
-
 def cross3(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -> np.ndarray:
     """The cross product of two 3-vectors (numpy's general ``cross`` costs ten times more for one pair)."""
     a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
@@ -151,12 +144,6 @@ def is_perpendicular(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bo
     """Are ``u`` and ``v`` at right angles?"""
     _, cos = _sin_cos(u, v)
     return abs(cos) <= tol.angular
-
-
-def is_same_direction(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
-    """Do ``u`` and ``v`` point the same way (sign counts)?"""
-    sin, cos = _sin_cos(u, v)
-    return sin <= tol.angular and cos > 0.0
 
 
 def is_opposite(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:
