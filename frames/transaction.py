@@ -14,6 +14,8 @@ by a logged step of its own.
 
 from __future__ import annotations
 
+import inspect
+import weakref
 from collections.abc import Callable
 from types import TracebackType
 
@@ -23,14 +25,25 @@ __all__ = ["UndoLog", "Transaction"]
 class UndoLog:
     """Closures that undo changes, newest last; recording happens only inside a level."""
 
-    __slots__ = ("_undo", "_depth", "_undoing", "on_rollback")
+    __slots__ = ("_undo", "_depth", "_undoing", "_on_rollback")
 
     def __init__(self, on_rollback: Callable[[], None] | None = None) -> None:
         self._undo: list[Callable[[], None]] = []
         self._depth = 0
         self._undoing = False
-        #: Called after any rollback (the network drops its caches).
         self.on_rollback = on_rollback
+
+    @property
+    def on_rollback(self) -> Callable[[], None] | None:
+        """Called after any rollback (the network drops its caches); None once its owner is gone."""
+        ref = self._on_rollback
+        return ref() if isinstance(ref, weakref.WeakMethod) else ref
+
+    @on_rollback.setter
+    def on_rollback(self, callback: Callable[[], None] | None) -> None:
+        # A bound method is held weakly: the network owns its log, and a strong reference
+        # back would make a cycle that keeps a dropped network until a full collection.
+        self._on_rollback = weakref.WeakMethod(callback) if inspect.ismethod(callback) else callback
 
     @property
     def depth(self) -> int:
@@ -62,8 +75,9 @@ class UndoLog:
                 undo.pop()()
         finally:
             self._undoing = False
-            if self.on_rollback is not None:
-                self.on_rollback()
+            callback = self.on_rollback
+            if callback is not None:
+                callback()
 
 
 class Transaction:

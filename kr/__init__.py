@@ -68,7 +68,7 @@ _PUBLIC: dict[str, str] = {
     "write_assembly": "kr.model.writer",
     # knowledge base and searches
     "KnowledgeBase": "kr.kb.knowledge_base",
-    "DofAnswer": "kr.kb.knowledge_base",
+    "DofAnswer": "kr.kb.dof_query",
     "attached_groups": "kr.search.groups",
     "cooperative_order": "kr.search.cooperative",
     "contact_tree": "kr.search.contact_tree",

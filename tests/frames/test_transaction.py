@@ -103,3 +103,26 @@ def test_rollback_listeners_are_told() -> None:
     assert told == [()]
     net.put("x", "s", 2)
     assert told == [()]  # no rollback, no call
+
+
+def test_a_dropped_network_is_freed_without_a_full_collection() -> None:
+    """The network and its undo log make no reference cycle: dropped, it is freed at once."""
+    import gc
+    import weakref
+
+    from frames import Network
+
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        net = Network()
+        net.generic("thing")
+        with net.transaction():
+            net.instance("x", ako=["thing"])
+            net.put("x", "size", 3)
+        gone = weakref.ref(net)
+        del net
+        assert gone() is None
+    finally:
+        if was_enabled:
+            gc.enable()
