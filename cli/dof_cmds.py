@@ -16,8 +16,8 @@ import click
 
 from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
-from cli.dof_sources import STATIONARY_SOURCE, gloss, relation_text, sources_json, stationary_chain
 from kr.dof.constraints import CODE_MEANINGS, Constraint
+from kr.kb.dof_sources import STATIONARY_SOURCE, gloss, relation_text, sources_json, stationary_chain
 from kr.kb.knowledge_base import DofAnswer, KnowledgeBase
 from kr.search.contact_tree import TreeNode, render_tree, walk
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 from frames import Network
 from kr.dof.constraints import CODE_MEANINGS
-from kr.kb.knowledge_base import DofAnswer
+from kr.kb.dof_query import DofAnswer
 from rules import Fact, Firing
 
 __all__ = ["contributing_sources", "Link", "stationary_chain", "relation_text", "gloss", "sources_json",

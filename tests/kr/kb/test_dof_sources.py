@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from cli.dof_sources import Link, contributing_sources, gloss, stationary_chain
+from kr.kb.dof_sources import Link, contributing_sources, gloss, stationary_chain
 from kr.kb.knowledge_base import KnowledgeBase
 
 THREE = """\
