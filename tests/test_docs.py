@@ -31,6 +31,7 @@ from pathlib import Path
 
 import pytest
 
+from kr.dof.constraints import CODE_MEANINGS, NAMED_DOF
 from tests.conftest import ROOT
 
 #: The pages whose commands and links are checked.
@@ -295,3 +296,115 @@ def test_shown_command(shown: ShownCommand) -> None:
     index = shown_commands(shown.page).index(shown)
     assert len(outputs) > index, f"the page's bash process stopped before {shown.command!r}"
     assert outputs[index] == shown.expected, f"$ {shown.command}"
+
+
+
+def test_code_table_says_what_kr_dof_says() -> None:
+    """rule-language.md's table of codes glosses each code as kr dof does, with its DOF."""
+    lines = page_lines("docs/rule-language.md")
+    start = lines.index("| code | what it lets a body do | DOF |")
+    rows = {}
+    for line in lines[start + 2 :]:
+        if not line.startswith("|"):
+            break
+        code, meaning, dof = (cell.strip() for cell in line.strip("|").split("|"))
+        rows[code] = (meaning, int(dof))
+    assert rows == {code: (CODE_MEANINGS[code], dof) for code, dof in NAMED_DOF.items()}
+
+LINK = re.compile(r"(?<!\!)\[[^\]]*\]\((?P<target>[^)\s]+)\)")
+CODE_SPAN = re.compile(r"`[^`]*`")
+HEADING = re.compile(r"^#{1,6} (?P<title>.+?)\s*#*$")
+#: A relative path in text: one or more ``../`` and what follows.
+UP_PATH = re.compile(r"(?:\.\./)+[\w.-][\w./-]*")
+#: Absolute paths of this machine that a reader's clone does not have.
+MACHINE_PATH = re.compile(r"(?<![\w.])/(?:work|root|home|tmp)/[\w./-]+")
+
+
+def markdown_text(page: str) -> list[tuple[int, str]]:
+    """The page's prose lines (line number, text), without fenced or indented code and code spans."""
+    lines = page_lines(page)
+    text = outside_fences(lines)
+    return [(n + 1, CODE_SPAN.sub("", line)) for n, line in enumerate(lines) if text[n] and not line.startswith("    ")]
+
+
+def slug(title: str) -> str:
+    """The anchor GitHub gives a heading: lower case, punctuation dropped, blanks as hyphens."""
+    title = title.replace("`", "").strip().lower()
+    return re.sub(r"[^\w\- ]", "", title).replace(" ", "-")
+
+
+@functools.cache
+def anchors(path: Path) -> frozenset[str]:
+    """The anchors of a Markdown file's headings (a repeated one gets ``-1``, ``-2``, ...)."""
+    lines = path.read_text(encoding="utf-8").splitlines()
+    text = outside_fences(lines)
+    seen: dict[str, int] = {}
+    found = set()
+    for line, is_text in zip(lines, text, strict=True):
+        match = HEADING.match(line) if is_text else None
+        if match:
+            base = slug(match["title"])
+            count = seen.get(base, 0)
+            seen[base] = count + 1
+            found.add(base if count == 0 else f"{base}-{count}")
+    return frozenset(found)
+
+
+def links(page: str) -> list[tuple[int, str]]:
+    return [(n, m["target"]) for n, line in markdown_text(page) for m in LINK.finditer(line)]
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_links(page: str) -> None:
+    """Every relative link names a file in the repository, and a heading of it for an anchor."""
+    broken = []
+    for n, target in links(page):
+        if re.match(r"[a-z]+:", target):  # https:, mailto:
+            continue
+        path_part, _, anchor = target.partition("#")
+        path = ((ROOT / page).parent / path_part).resolve() if path_part else ROOT / page
+        if not path.is_relative_to(ROOT) or not path.exists():
+            broken.append(f"{page}:{n}: {target} (no such file in the repository)")
+        elif anchor and path.suffix == ".md" and anchor not in anchors(path):
+            broken.append(f"{page}:{n}: {target} (no heading #{anchor} there)")
+    assert not broken, "\n".join(broken)
+
+
+def test_links_are_found() -> None:
+    """The link reader sees links, anchors included, and not those in code."""
+    assert ("README.md", "docs/format.md") in [(p, t) for p in PAGES for _, t in links(p)]
+    assert any("#" in t for p in PAGES for _, t in links(p))
+    assert "format.md#a-first-file" not in [t for _, t in links("docs/format.md")]
+    assert slug("The cooperative order (paper 8.2, Fig. 17)") == "the-cooperative-order-paper-82-fig-17"
+    assert slug("`kr check FILE [--json]`") == "kr-check-file---json"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_no_path_outside_the_repository(page: str) -> None:
+    """A page names no path outside the repository: no ``../`` past its root, no path of this machine."""
+    lines = page_lines(page)
+    outside = [
+        f"{page}:{n}: {found}"
+        for n, line in enumerate(lines, 1)
+        for found in UP_PATH.findall(line)
+        if not ((ROOT / page).parent / found).resolve().is_relative_to(ROOT)
+    ]
+    outside += [f"{page}:{n}: {found}" for n, line in enumerate(lines, 1) for found in MACHINE_PATH.findall(line)]
+    assert not outside, "\n".join(outside)
+
+
+def test_no_file_names_the_shared_notes() -> None:
+    """No text file of the repository refers to the notes kept beside it (a clone does not have them)."""
+    needle = re.compile(r"\.\./shared\b|/work/share[d]\b")
+    suffixes = {".py", ".md", ".yaml", ".yml", ".toml", ".cfg", ".txt", ".sh", ""}
+    found = []
+    for folder, subfolders, files in os.walk(ROOT):
+        subfolders[:] = [
+            s for s in subfolders if (s == ".ci" or not s.startswith(".")) and s != "__pycache__" and not s.endswith(".egg-info")
+        ]
+        for name in files:
+            path = Path(folder, name)
+            if path.suffix in suffixes:
+                text = path.read_text(encoding="utf-8", errors="replace")
+                found += [f"{path.relative_to(ROOT)}: {m[0]}" for m in needle.finditer(text)]
+    assert not found, "\n".join(found)
