@@ -25,7 +25,7 @@ from kr.geometry.formatting import number_text
 from kr.model.poses import Written
 from kr.model.values import ValueEq, frozen_array
 
-__all__ = ["Task", "EstablishAgainst", "Insert", "Move", "Break", "TASK_CLASSES", "TASK_OPS"]
+__all__ = ["Task", "EstablishAgainst", "Insert", "INSERT_SIDES", "Move", "Break", "TASK_CLASSES", "TASK_OPS"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,18 +48,32 @@ class EstablishAgainst(Task):
         return f"establish {self.first} against {self.second}"
 
 
+#: Which side of an insert moves.
+INSERT_SIDES = ("shaft", "hole")
+
+
 @dataclass(frozen=True, eq=False)
 class Insert(Task):
-    """Put ``shaft`` into ``hole`` (both ``OBJECT.FEATURE``), to ``depth`` (None: as deep as both allow)."""
+    """Put ``shaft`` into ``hole`` (both ``OBJECT.FEATURE``), to ``depth`` (None: as deep as both allow).
+
+    ``moving`` says which side goes onto the other: ``"shaft"`` (the shaft's body moves,
+    the default) or ``"hole"`` (the hole's body goes onto the shaft: a nut, a gear, a hub).
+    """
 
     op: ClassVar[str] = "insert"
     shaft: str
     hole: str
     depth: float | None = None
+    moving: str = "shaft"
+
+    def __post_init__(self) -> None:
+        if self.moving not in INSERT_SIDES:
+            raise ValueError(f"expected moving to be one of {', '.join(INSERT_SIDES)}, got {self.moving!r}")
 
     def __str__(self) -> str:
         depth = "" if self.depth is None else f" to depth {number_text(self.depth)}"
-        return f"insert {self.shaft} into {self.hole}{depth}"
+        onto = f" (the {self.moving} moves)" if self.moving != "shaft" else ""
+        return f"insert {self.shaft} into {self.hole}{depth}{onto}"
 
 
 @dataclass(frozen=True, eq=False)
