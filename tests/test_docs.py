@@ -10,10 +10,13 @@ marker line right before it, ``<!-- file: NAME -->``, invisible in the rendered 
 - :func:`page_outputs` -- each page's commands run in order by one bash process, in a
   fresh directory holding a copy of ``examples/`` and the page's marked files, with a
   ``kr`` shim first on ``PATH`` (the repository's code under ``sys.executable``, so it
-  runs whether or not ``kr`` is installed); the pages run side by side.
+  runs whether or not ``kr`` is installed, and a fork server, :data:`SERVER`, so that
+  each command does not pay for importing numpy and networkx); the pages run side by side.
 - :func:`test_shown_command` -- one case per shown command, ids ``PAGE:LINE``.
+- :func:`test_code_table_says_what_kr_dof_says` -- rule-language.md's table of codes.
 - :func:`test_links` -- every relative link names a file in the repository (and a
-  heading there, for an anchor); :func:`test_no_path_outside_the_repository`.
+  heading there, for an anchor); :func:`test_no_path_outside_the_repository`,
+  :func:`test_no_file_names_the_shared_notes`.
 """
 
 from __future__ import annotations
@@ -81,13 +84,13 @@ def outside_fences(lines: list[str]) -> list[bool]:
     return flags
 
 
-def shown_commands(page: str) -> list[ShownCommand]:
+def shown_commands(page: str, lines: list[str] | None = None) -> list[ShownCommand]:
     """The ``$`` commands of a page, each with the indented lines after it up to the next one.
 
     The shown output ends at the next command or at the first line indented less than the
     block; blank lines inside it are kept, blank lines at its end are not.
     """
-    lines = page_lines(page)
+    lines = page_lines(page) if lines is None else lines
     text = outside_fences(lines)
     commands = []
     for i, line in enumerate(lines):
@@ -105,9 +108,9 @@ def shown_commands(page: str) -> list[ShownCommand]:
     return commands
 
 
-def marked_files(page: str) -> dict[str, str]:
+def marked_files(page: str, lines: list[str] | None = None) -> dict[str, str]:
     """The files a page shows in fenced blocks marked ``<!-- file: NAME -->``, by name."""
-    lines = page_lines(page)
+    lines = page_lines(page) if lines is None else lines
     files: dict[str, str] = {}
     for i, line in enumerate(lines):
         match = MARKER.match(line)
@@ -130,15 +133,17 @@ import json, os, socket, sys
 args = sys.argv[1:]
 server = os.environ.get("KR_DOCS_SERVER")
 if server:
+    conn = socket.socket(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     try:
-        with socket.socket(socket.AF_UNIX, socket.SOCK_SEQPACKET) as conn:
-            conn.connect(server)
-            request = {"args": args, "cwd": os.getcwd(), "env": dict(os.environ)}
-            socket.send_fds(conn, [json.dumps(request).encode()], [0, 1, 2])
-            status = conn.recv(1)
+        conn.connect(server)
+        request = {"args": args, "cwd": os.getcwd(), "env": dict(os.environ)}
+        socket.send_fds(conn, [json.dumps(request).encode()], [0, 1, 2])
     except OSError:
-        status = b""
-    if status:
+        conn.close()  # no server after all: run kr here
+    else:
+        status = conn.recv(1)
+        if not status:
+            sys.exit("kr (docs shim): the fork server's child gave no exit status")
         sys.exit(status[0])
 os.execv(sys.executable, [sys.executable, "-c", "from cli.main import run; run()", *args])
 """
@@ -276,7 +281,13 @@ def page_outputs() -> dict[str, list[str]]:
                     running[page] = process
             outputs = {}
             for page, process in running.items():
-                out, _ = process.communicate(timeout=PAGE_TIMEOUT)
+                try:
+                    out, _ = process.communicate(timeout=PAGE_TIMEOUT)
+                except subprocess.TimeoutExpired:
+                    for other in running.values():
+                        other.kill()
+                        other.wait()
+                    raise
                 pieces = out.decode("utf-8").split(f"\n{SEPARATOR}\n")
                 outputs[page] = [piece.rstrip("\n") for piece in pieces[1:]]
         finally:
@@ -284,6 +295,45 @@ def page_outputs() -> dict[str, list[str]]:
                 started[0].kill()
                 started[0].wait()
     return outputs
+
+
+SAMPLE_PAGE = """\
+Text.
+
+<!-- file: a.yaml -->
+```yaml
+assembly: a
+```
+
+```
+    $ not a command: in a fence
+```
+
+    $ kr check a.yaml
+    first line
+
+    after a blank line
+    $ echo $?
+    0
+
+      indented deeper: still the output
+    $ kr two
+- a list item ends the output
+""".splitlines()
+
+
+def test_reader() -> None:
+    """Commands, their shown output and marked files are read as the tests above rely on."""
+    shown = shown_commands("p.md", SAMPLE_PAGE)
+    assert [(s.line, s.command, s.expected) for s in shown] == [
+        (12, "kr check a.yaml", "first line\n\nafter a blank line"),
+        (16, "echo $?", "0\n\n  indented deeper: still the output"),
+        (20, "kr two", ""),
+    ]
+    assert shown[0].id == "p.md:12"
+    assert marked_files("p.md", SAMPLE_PAGE) == {"a.yaml": "assembly: a\n"}
+    with pytest.raises(AssertionError, match="right before a fence"):
+        marked_files("p.md", ["<!-- file: b.yaml -->", "", "```yaml", "```"])
 
 
 ALL_COMMANDS = [shown for page in PAGES for shown in shown_commands(page)]
