@@ -10,8 +10,7 @@ marker line right before it, ``<!-- file: NAME -->``, invisible in the rendered 
 - :func:`page_outputs` -- each page's commands run in order by one bash process, in a
   fresh directory holding a copy of ``examples/`` and the page's marked files, with a
   ``kr`` shim first on ``PATH`` (the repository's code under ``sys.executable``, so it
-  runs whether or not ``kr`` is installed, and a fork server, :data:`SERVER`, so that
-  each command does not pay for importing numpy and networkx); the pages run side by side.
+  runs whether or not ``kr`` is installed); the pages run side by side.
 - :func:`test_shown_command` -- one case per shown command, ids ``PAGE:LINE``.
 - :func:`test_code_table_says_what_kr_dof_says` -- rule-language.md's table of codes.
 - :func:`test_links` -- every relative link names a file in the repository (and a
@@ -124,89 +123,20 @@ def marked_files(page: str, lines: list[str] | None = None) -> dict[str, str]:
     return files
 
 
-#: The ``kr`` on the pages' PATH: the repository's CLI under the Python running the tests.
-#: Started fresh, each command would spend most of its time importing numpy, networkx and
-#: kr (0.6 s of 0.8); so it first asks the fork server, if one is up (``KR_DOCS_SERVER``),
-#: to run the command in a child forked from a process that has imported them already.
+#: The ``kr`` on the pages' PATH: the repository's CLI under the Python running the tests,
+#: so that the pages run whether or not ``kr`` is installed.
 SHIM = """\
-import json, os, socket, sys
-args = sys.argv[1:]
-server = os.environ.get("KR_DOCS_SERVER")
-if server:
-    conn = socket.socket(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-    try:
-        conn.connect(server)
-        request = {"args": args, "cwd": os.getcwd(), "env": dict(os.environ)}
-        socket.send_fds(conn, [json.dumps(request).encode()], [0, 1, 2])
-    except OSError:
-        conn.close()  # no server after all: run kr here
-    else:
-        status = conn.recv(1)
-        if not status:
-            sys.exit("kr (docs shim): the fork server's child gave no exit status")
-        sys.exit(status[0])
-os.execv(sys.executable, [sys.executable, "-c", "from cli.main import run; run()", *args])
-"""
-
-#: The fork server: imports the CLI once, then forks a child for each shim that connects,
-#: which takes the shim's standard streams, directory, environment and arguments, runs
-#: ``kr`` as ``python -c`` would and sends its exit status back.
-SERVER = """\
-import json, os, signal, socket, sys, traceback
-import cli.main
-
-signal.signal(signal.SIGCHLD, signal.SIG_IGN)
-listener = socket.socket(socket.AF_UNIX, socket.SOCK_SEQPACKET)
-listener.bind(sys.argv[1])
-listener.listen(16)
-print("ready", flush=True)
-while True:
-    conn, _ = listener.accept()
-    if os.fork():
-        conn.close()
-        continue
-    listener.close()
-    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
-    message, fds, _, _ = socket.recv_fds(conn, 1 << 20, 3)
-    request = json.loads(message)
-    for target, fd in enumerate(fds):
-        os.dup2(fd, target)
-        os.close(fd)
-    os.chdir(request["cwd"])
-    os.environ.clear()
-    os.environ.update(request["env"])
-    sys.argv = ["-c", *request["args"]]
-    try:
-        cli.main.run()
-        status = 0
-    except SystemExit as stop:
-        if stop.code is None or isinstance(stop.code, int):
-            status = stop.code or 0
-        else:
-            print(stop.code, file=sys.stderr)
-            status = 1
-    except BaseException:
-        traceback.print_exc()
-        status = 1
-    for stream in (sys.stdout, sys.stderr):
-        try:
-            stream.flush()
-        except OSError:
-            pass
-    conn.send(bytes([status & 0xFF]))
-    os._exit(status)
+import os, sys
+os.execv(sys.executable, [sys.executable, "-c", "from cli.main import run; run()", *sys.argv[1:]])
 """
 
 
-def _environment(bindir: Path, server: Path | None) -> dict[str, str]:
+def _environment(bindir: Path) -> dict[str, str]:
     env = dict(os.environ)
     env["PATH"] = f"{bindir}{os.pathsep}{env.get('PATH', '')}"
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT), *filter(None, [env.get("PYTHONPATH")])])
     env["PYTHONUNBUFFERED"] = "1"  # stdout and stderr interleaved as a terminal shows them
     env["PYTHONIOENCODING"] = "utf-8"
-    env.pop("KR_DOCS_SERVER", None)
-    if server is not None:
-        env["KR_DOCS_SERVER"] = str(server)
     return env
 
 
@@ -214,23 +144,6 @@ def _install_shim(bindir: Path) -> None:
     script = bindir / "kr"
     script.write_text(f"#!{sys.executable} -S\n{SHIM}", encoding="utf-8")
     script.chmod(0o755)
-
-
-def _start_server(root: Path, bindir: Path) -> tuple[subprocess.Popen[bytes], Path] | None:
-    """The fork server, once it is listening; None if it did not come up (the shim then runs kr fresh)."""
-    path = root / "kr.sock"
-    server = subprocess.Popen(
-        [sys.executable, "-c", SERVER, str(path)],
-        env=_environment(bindir, None),
-        stdin=subprocess.DEVNULL,
-        stdout=subprocess.PIPE,
-    )
-    assert server.stdout is not None
-    if server.stdout.readline() != b"ready\n":
-        server.kill()
-        server.wait()
-        return None
-    return server, path
 
 
 def _script(commands: list[ShownCommand]) -> str:
@@ -271,29 +184,23 @@ def page_outputs() -> dict[str, list[str]]:
         bindir = root / "bin"
         bindir.mkdir()
         _install_shim(bindir)
-        started = _start_server(root, bindir)
+        env = _environment(bindir)
+        running: dict[str, subprocess.Popen[bytes]] = {}
         try:
-            env = _environment(bindir, started[1] if started else None)
-            running = {}
             for n, page in enumerate(PAGES):
                 process = _start_page(page, root / f"page{n}", env)
                 if process is not None:
                     running[page] = process
             outputs = {}
             for page, process in running.items():
-                try:
-                    out, _ = process.communicate(timeout=PAGE_TIMEOUT)
-                except subprocess.TimeoutExpired:
-                    for other in running.values():
-                        other.kill()
-                        other.wait()
-                    raise
+                out, _ = process.communicate(timeout=PAGE_TIMEOUT)
                 pieces = out.decode("utf-8").split(f"\n{SEPARATOR}\n")
                 outputs[page] = [piece.rstrip("\n") for piece in pieces[1:]]
         finally:
-            if started:
-                started[0].kill()
-                started[0].wait()
+            for process in running.values():
+                if process.poll() is None:
+                    process.kill()
+                    process.wait()
     return outputs
 
 
