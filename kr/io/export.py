@@ -48,7 +48,7 @@ from kr.dof.twists import exact_simplify
 from kr.errors import ExportError
 from kr.geometry.features import PlacedFeature, place
 from kr.geometry.formatting import exact_text
-from kr.geometry.relation_check import face_separation, insertion_depth
+from kr.geometry.relation_check import depth_range, face_separation, insertion_depth
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
 from kr.kb.domain import rules_of, tolerance_of, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
@@ -293,8 +293,8 @@ def _slid(kb: KnowledgeBase, ref: str, child: str, shift: np.ndarray) -> PlacedF
 def _travel(kb: KnowledgeBase, child: str, relations: tuple[str, ...], axis: np.ndarray) -> tuple[float, float]:
     """How far ``child`` may slide along ``axis`` (world) before a relation with its parent stops holding.
 
-    A fit or thread holds while the insertion depth stays within the shaft's length and,
-    unless the hole goes through, the hole's depth; an against while the faces overlap by
+    A fit or thread holds while the insertion depth stays within
+    :func:`kr.geometry.relation_check.depth_range`; an against while the faces overlap by
     more than the linear tolerance (as the relation check asks).
     """
     net, tol = kb.net, kb.model.tolerance
@@ -312,14 +312,12 @@ def _travel(kb: KnowledgeBase, child: str, relations: tuple[str, ...], axis: np.
             lo, hi = _interval(inside, reach)
         else:
             shaft, hole = kb.placed(first), kb.placed(second)
-            deepest = shaft.feature.length if shaft.feature.length is not None else math.inf
-            if not hole.feature.through and hole.feature.depth is not None:
-                deepest = min(deepest, hole.feature.depth)
+            least, deepest = depth_range(shaft.feature, hole.feature)
             depth = insertion_depth(shaft, hole)
             rate = float(np.dot(axis, hole.axis)) * (-1.0 if shaft.feature.object == child else 1.0)
             if abs(rate) <= tol.angular:
                 continue
-            ends = sorted(((0.0 - depth) / rate, (deepest - depth) / rate))
+            ends = sorted(((least - depth) / rate, (deepest - depth) / rate))
             lo, hi = ends[0], ends[1]
         lower, upper = max(lower, lo), min(upper, hi)
     return lower, upper

@@ -7,8 +7,9 @@ far a chosen point moves and by how much the body turns.
 
 - :func:`against_motion` -- put a face against another: turn, lift, slide only if the
   faces would not overlap.
-- :func:`insert_motion` -- put a shaft into a hole to a depth: line the axes up, turn a
-  key the least way into its slot, push in.
+- :func:`insert_motion` -- put a shaft into a hole to a depth (default
+  :func:`default_depth`): line the axes up, turn a key the least way into its slot (a
+  way round its sizes allow, within the fit's clearance), push in.
 - :func:`relation_motion` -- the minimal motion making an against, fit or thread hold,
   keeping whatever already satisfies it (the loop equation's missing term).
 - :func:`loop_error` -- by how much the loop equation misses: the measure of
@@ -40,7 +41,7 @@ from numpy.typing import ArrayLike
 from kr.errors import KRError, RefusedError
 from kr.geometry.features import PlacedFeature
 from kr.geometry.overlap import overlap_shift
-from kr.geometry.relation_check import check_fit, insertion_depth
+from kr.geometry.relation_check import check_fit, depth_range, insertion_depth, key_orientations
 from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
 from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
 
@@ -49,6 +50,7 @@ __all__ = [
     "Measure",
     "against_motion",
     "insert_motion",
+    "default_depth",
     "relation_motion",
     "loop_error",
     "motion_measure",
@@ -93,16 +95,14 @@ def _turn_onto(u: np.ndarray, v: np.ndarray, flip_axis: np.ndarray, centre: np.n
     return _turn_onto(-u, v, flip_axis, centre, tol) @ flip
 
 
-def _key_targets(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> list[np.ndarray]:
+def _key_targets(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
+                 clearance: float | None) -> list[np.ndarray]:
     """The directions the key's x axis may take in the slot: up to a half turn, a quarter when sides swap."""
-    s, h = shaft.feature, hole.feature
-    if s.rect is None or h.rect is None:
-        return []
-    (ws, hs), (wh, hh) = s.rect, h.rect
+    same, turned = key_orientations(shaft.feature, hole.feature, tol, clearance)
     targets = []
-    if abs(ws - wh) <= tol.linear and abs(hs - hh) <= tol.linear:
+    if same:
         targets += [hole.xdir, -hole.xdir]
-    if abs(ws - hh) <= tol.linear and abs(hs - wh) <= tol.linear:
+    if turned:
         targets += [hole.ydir, -hole.ydir]
     return targets
 
@@ -111,14 +111,15 @@ def _about(R: np.ndarray, centre: np.ndarray) -> np.ndarray:
     return transform_from(R, centre - R @ centre)
 
 
-def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> np.ndarray:
+def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
+             clearance: float | None = None) -> np.ndarray:
     """Turn the shaft about its tip so that it points into the hole, a key lined up with its slot.
 
     A round shaft may end at any turn about the axis, so the least rotation is the one
     taking its axis straight onto the hole's. A key may end in only two or four
     orientations; the least rotation is the smallest of the rotations onto each.
     """
-    targets = _key_targets(shaft, hole, tol)
+    targets = _key_targets(shaft, hole, tol, clearance)
     if not targets:
         return _turn_onto(shaft.axis, -hole.axis, shaft.xdir, shaft.origin, tol)
     z = -hole.axis
@@ -128,11 +129,17 @@ def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance) -> np.nd
     return _about(turns[int(np.argmin(angles))], shaft.origin)
 
 
-def _depth_limit(shaft: PlacedFeature, hole: PlacedFeature) -> float:
-    limit = float(shaft.feature.length) if shaft.feature.length is not None else np.inf
-    if hole.feature.depth is not None:
-        limit = min(limit, float(hole.feature.depth))
-    return limit
+def default_depth(shaft: PlacedFeature, hole: PlacedFeature) -> float:
+    """How deep an insert without a depth goes: the shaft's whole length, or to a blind hole's bottom if nearer.
+
+    Through a through hole that leaves the shaft's end at the mouth; a shaft without a
+    length goes to a blind hole's bottom, or just to the mouth of a through hole.
+    """
+    length = shaft.feature.length
+    if hole.feature.through or hole.feature.depth is None:
+        return float(length) if length is not None else 0.0
+    bottom = float(hole.feature.depth)
+    return bottom if length is None else min(float(length), bottom)
 
 
 def _push_in(turn: np.ndarray, shaft: PlacedFeature, hole: PlacedFeature, depth: float) -> np.ndarray:
@@ -187,7 +194,7 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
 
 
 def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None = None,
-                  tol: Tolerance = DEFAULT) -> np.ndarray:
+                  tol: Tolerance = DEFAULT, clearance: float | None = None) -> np.ndarray:
     """The minimal world motion putting ``shaft`` into ``hole`` to ``depth`` (paper Fig. 10, 11).
 
     Parameters
@@ -195,9 +202,13 @@ def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None
     shaft, hole : PlacedFeature
         The shaft moves with its body; the hole stays.
     depth : float, optional
-        From the hole's mouth to the shaft's tip, into the hole; default the smaller of
-        the hole's depth and the shaft's length.
+        From the hole's mouth to the shaft's tip, into the hole; default
+        :func:`default_depth`. Any depth in
+        :func:`kr.geometry.relation_check.depth_range` may be asked.
     tol : Tolerance
+    clearance : float, optional
+        The fit's clearance, as :func:`kr.geometry.relation_check.check_fit` takes it;
+        the shaft goes in on the hole's axis whatever the clearance.
 
     Returns
     -------
@@ -208,16 +219,16 @@ def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None
     Raises
     ------
     RefusedError
-        When the features are not a shaft and a hole, the profiles do not match, or the
-        depth is negative or beyond the shaft's length or the (blind) hole's depth; its
-        ``reasons`` are the checker's misses, naming the mismatch.
+        When the features are not a shaft and a hole, the profiles do not fit (within the
+        clearance), or the depth is outside the range; its ``reasons`` are the checker's
+        misses, naming the mismatch.
     """
     _require(shaft, "shaft", "the first feature")
     _require(hole, "hole", "the second feature")
     if depth is None:
-        depth = _depth_limit(shaft, hole)
-    M = _push_in(_line_up(shaft, hole, tol), shaft, hole, float(depth))
-    misses = check_fit(_moved(M, shaft), hole, tol)
+        depth = default_depth(shaft, hole)
+    M = _push_in(_line_up(shaft, hole, tol, clearance), shaft, hole, float(depth))
+    misses = check_fit(_moved(M, shaft), hole, tol, clearance)
     if misses:
         raise RefusedError(f"cannot insert {shaft.feature.ref} into {hole.feature.ref}: " + "; ".join(misses),
                            misses)
@@ -229,8 +240,9 @@ def relation_motion(kind: str, first: PlacedFeature, second: PlacedFeature,
     """The minimal motion of ``first``'s body that makes the relation hold, keeping what already does.
 
     For against it is :func:`against_motion` (``overlap`` passed on). For a fit (or
-    thread) the tip keeps its depth when that is within range, else it goes to the
-    nearest end of the range; profile sizes are not a matter of pose and are not
+    thread) the tip keeps its depth when that is within
+    :func:`kr.geometry.relation_check.depth_range`, else it goes to the nearest end of
+    the range; profile sizes are not a matter of pose and are not
     reflected here (see :func:`kr.geometry.relation_check.check_fit`).
 
     Raises
@@ -246,10 +258,8 @@ def relation_motion(kind: str, first: PlacedFeature, second: PlacedFeature,
         _require(first, "shaft", "the first feature")
         _require(second, "hole", "the second feature")
         turn = _line_up(first, second, tol)
-        limit = _depth_limit(first, second)
-        if second.feature.through and first.feature.length is not None:
-            limit = float(first.feature.length)
-        depth = float(np.clip(insertion_depth(_moved(turn, first), second), 0.0, limit))
+        least, most = depth_range(first.feature, second.feature)
+        depth = float(np.clip(insertion_depth(_moved(turn, first), second), least, most))
         return _push_in(turn, first, second, depth)
     raise ValueError(f"expected a relation kind among 'against', 'fit', 'thread', got {kind!r}")
 

@@ -14,9 +14,12 @@ from kr.geometry.relation_check import (
     check_fit,
     check_relation,
     check_thread,
+    depth_range,
     face_gap,
     face_separation,
     insertion_depth,
+    key_orientations,
+    profile_misses,
 )
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import transform_from_xyz_rpy
@@ -128,21 +131,38 @@ class TestFit:
         (shaft(tip=(0.5, 0, -3)), hole(), ["axes are 0.5 apart"]),
         (shaft(axis=(np.sin(np.radians(2)), 0, -np.cos(np.radians(2)))), hole(),
          ["axes 2 degrees from opposite (the shaft must point into the hole)", "axes are 0.104698 apart"]),
-        (shaft(radius=2.5), hole(), ["radii differ by 0.5 (shaft 2.5, hole 2)"]),
+        (shaft(radius=2.5), hole(), ["the shaft's radius 2.5 exceeds the hole's 2 by 0.5"]),
         (shaft(rect=(2, 1)), hole(), ["profiles differ: the shaft is rectangular, the hole circular"]),
         (shaft(tip=(0, 0, 1)), hole(), ["the shaft's tip is 1 outside the hole's mouth"]),
-        (shaft(tip=(0, 0, -9), length=8), hole(), ["insertion depth 9 exceeds the shaft's length 8"]),
         (shaft(tip=(0, 0, -11), length=20), hole(), ["insertion depth 11 exceeds the hole's depth 10"]),
-    ], ids=["pointing-out", "offset", "tilted", "radii", "profiles", "outside", "too-deep-shaft", "too-deep-hole"])
+    ], ids=["pointing-out", "offset", "tilted", "radii", "profiles", "outside", "too-deep-hole"])
     def test_misses_say_by_how_much(self, s, h, misses):
         """Each failed condition is one sentence with its distance or angle."""
         assert check_fit(s, h) == misses
 
-    def test_through_hole_has_no_depth_limit(self):
-        """A shaft may come out the far side of a through hole, up to its own length."""
-        assert check_fit(shaft(tip=(0, 0, -15), length=20), hole(through=True)) == []
-        assert check_fit(shaft(tip=(0, 0, -25), length=20), hole(through=True)) == [
-            "insertion depth 25 exceeds the shaft's length 20"]
+    def test_a_short_shaft_sits_wholly_inside_a_long_hole(self):
+        """The tip may be anywhere from the mouth to a blind hole's bottom, past the shaft's own length."""
+        assert check_fit(shaft(tip=(0, 0, -9), length=8), hole()) == []
+        assert check_fit(shaft(tip=(0, 0, -10), length=8), hole()) == []
+
+    def test_through_hole_lets_the_shaft_pass_until_it_leaves(self):
+        """Through a through hole 10 deep a shaft 20 long holds until its end passes the far mouth."""
+        assert check_fit(shaft(tip=(0, 0, -25), length=20), hole(through=True)) == []
+        assert check_fit(shaft(tip=(0, 0, -30), length=20), hole(through=True)) == []
+        assert check_fit(shaft(tip=(0, 0, -31), length=20), hole(through=True)) == [
+            "the shaft has passed out through the hole: its end is 1 beyond the far mouth "
+            "(insertion depth 31, hole depth 10, shaft length 20)"]
+
+    def test_through_hole_without_a_depth_has_no_end(self):
+        """A through hole whose depth is not stated does not limit the depth."""
+        assert check_fit(shaft(tip=(0, 0, -500), length=20), hole(through=True, depth=None)) == []
+
+    def test_depth_range(self):
+        """From the mouth to the bottom (blind), or until the shaft is out (through)."""
+        s, h = shaft(length=8).feature, hole(depth=10).feature
+        assert depth_range(s, h) == (0.0, 10.0)
+        assert depth_range(s, hole(depth=10, through=True).feature) == (0.0, 18.0)
+        assert depth_range(s, hole(depth=None, through=True).feature) == (0.0, np.inf)
 
     @pytest.mark.parametrize("s, ok", [
         (shaft(rect=(4, 2)), True),
@@ -164,8 +184,60 @@ class TestFit:
         assert check_fit(s, hole(rect=(4, 2))) == ["key profiles 5 degrees out of line"]
 
     def test_key_sizes_differ(self):
-        """Different rectangles cannot fit in any orientation."""
-        assert check_fit(shaft(rect=(4.0, 3.0)), hole(rect=(4.0, 2.0))) == ["key profiles differ: shaft [4, 3], hole [4, 2]"]
+        """Different rectangles cannot fit in any orientation: the nearer way round says by how much, per side."""
+        assert check_fit(shaft(rect=(4.0, 3.0)), hole(rect=(4.0, 2.0))) == [
+            "the shaft's height 3 exceeds the hole's 2 by 1"]
+        assert check_fit(shaft(rect=(2.0, 4.5)), hole(rect=(4.0, 2.0))) == [
+            "the shaft's height 4.5 exceeds the hole's width 4 by 0.5"]
+
+
+class TestClearance:
+    """A hole larger than its shaft, up to the clearance; a shaft larger than its hole, never."""
+
+    def test_a_clearance_fit_holds(self):
+        """A radius-4 bolt in a radius-4.5 hole: refused without clearance, holds with 0.5 or more."""
+        s, h = shaft(radius=4.0), hole(radius=4.5)
+        assert check_fit(s, h, clearance=0.0) == [
+            "the hole's radius 4.5 exceeds the shaft's 4 by 0.5, more than the clearance 0 allows"]
+        assert check_fit(s, h, clearance=0.5) == []
+        assert check_fit(s, h, clearance=0.6) == []
+        assert check_relation("fit", s, h, clearance=0.5) == []
+        assert check_relation("thread", s, h, pitch=1.0, clearance=0.0) != []
+
+    def test_a_shaft_larger_than_its_hole_is_refused_whatever_the_clearance(self):
+        """Says by how much."""
+        assert check_fit(shaft(radius=4.6), hole(radius=4.5), clearance=2.0) == [
+            "the shaft's radius 4.6 exceeds the hole's 4.5 by 0.1"]
+
+    def test_without_a_clearance_the_hole_is_not_bounded(self):
+        """None: the sizes were held to their clearance when the relation was read."""
+        assert check_fit(shaft(radius=1.0), hole(radius=4.5)) == []
+        assert check_fit(shaft(radius=4.6), hole(radius=4.5)) != []
+
+    def test_a_key_per_side(self):
+        """Each side of a key against the side of the slot it lies along."""
+        s, h = shaft(rect=(3.8, 2.0)), hole(rect=(4.0, 2.0))
+        assert check_fit(s, h, clearance=0.0) == [
+            "the hole's width 4 exceeds the shaft's 3.8 by 0.2, more than the clearance 0 allows"]
+        assert check_fit(s, h, clearance=0.2) == []
+        turned = shaft(rect=(2.0, 3.8), xdir=(0, 1, 0))
+        assert check_fit(turned, h, clearance=0.2) == []
+        assert check_fit(shaft(rect=(3.8, 2.0), xdir=(0, 1, 0)), h, clearance=0.2) == [
+            "key profiles 90 degrees out of line"]
+
+    def test_key_orientations(self):
+        """A square key goes in both ways round; a clearance may let a narrow key in turned too."""
+        square = shaft(rect=(2.0, 2.0)).feature
+        assert key_orientations(square, hole(rect=(2.0, 2.0)).feature) == (True, True)
+        assert key_orientations(shaft(rect=(4.0, 2.0)).feature, hole(rect=(4.0, 2.0)).feature, clearance=0.0) \
+            == (True, False)
+        assert key_orientations(shaft().feature, hole().feature) == (False, False)
+
+    def test_profile_misses_needs_no_pose(self):
+        """The sizes alone: what the task reader asks before any motion."""
+        assert profile_misses(shaft(radius=4.0).feature, hole(radius=4.5).feature, clearance=0.5) == []
+        assert profile_misses(shaft(rect=(2, 1)).feature, hole().feature) == [
+            "profiles differ: the shaft is rectangular, the hole circular"]
 
     def test_in_a_moved_body(self):
         """The check uses world frames: a hole in a turned, moved body."""

@@ -303,9 +303,10 @@ class TestUrdfJoints:
         assert parallel(r.world_axis(slide), [1, 0, 0]) and parallel(r.world_axis(turn), [1, 0, 0])
         assert np.allclose(r.link2world("DRAWER")[1:3, 3], [30, 0])  # on ROD1's axis
         assert "closing loops" in r.comments() and "fit:ROD2.shaft:DRAWER.H2 (ROD2 - DRAWER)" in r.comments()
-        # drawer hole mouth at x = 60, rod tip at x = 0, rod length 100, hole through: depth 60 in [0, 100]
+        # drawer hole mouth at x = 60, rod tip at x = 0, rod length 100, hole through and 40 deep:
+        # depth 60 in [0, 140] (from the tip at the mouth to the rod's end at the far mouth)
         limit = slide.find("limit")
-        assert (float(limit.get("lower")), float(limit.get("upper"))) == (-60.0, 40.0)
+        assert (float(limit.get("lower")), float(limit.get("upper"))) == (-60.0, 80.0)
 
     def test_keyed_bar_slides(self):
         """A key fit is TL: one prismatic joint along z, travel while the tenon stays in the slot."""
@@ -356,7 +357,11 @@ class TestUrdfJoints:
         assert "closing loops" not in r.comments()
 
     def test_prismatic_limits_are_the_ends_of_the_fit(self):
-        """At each end of a fit's prismatic travel the insertion depth is 0 or as deep as it can go."""
+        """At each end of a fit's prismatic travel the insertion depth is 0 or as deep as it can go.
+
+        As deep as it can go: a blind hole's bottom (a shaft shorter than the hole may sit
+        wholly inside), or a through hole's depth plus the shaft's length.
+        """
         kb = load("piston.yaml")
         tree = kinematic_tree(kb)
         for joint in tree.joints:
@@ -367,7 +372,7 @@ class TestUrdfJoints:
             child = next(link.body for link in tree.links if link.name == joint.child.replace("_slide", ""))
             frame = next(link for link in tree.links if link.name == joint.child).link2world
             axis = frame[:3, :3] @ joint.axis
-            deepest = min(shaft.feature.length, math.inf if hole.feature.through else hole.feature.depth)
+            deepest = hole.feature.depth + (shaft.feature.length if hole.feature.through else 0.0)
             sign = -1.0 if shaft.feature.object == child else 1.0
             ends = sorted(insertion_depth(shaft, hole) + sign * s * float(np.dot(axis, hole.axis))
                           for s in joint.limits)

@@ -195,13 +195,13 @@ class TestInsert:
         "depth, through, match",
         [
             (9.0, False, "exceeds the hole's depth 8"),
-            (13.0, True, "exceeds the shaft's length 12"),
+            (21.0, True, "passed out through the hole: its end is 1 beyond the far mouth"),
             (-1.0, False, "outside the hole's mouth"),
         ],
-        ids=["deeper-than-hole", "longer-than-shaft", "negative"],
+        ids=["deeper-than-hole", "out-through", "negative"],
     )
     def test_depth_limits_refused(self, depth, through, match):
-        """Depths beyond the blind hole, beyond the shaft, or outside the mouth are refused."""
+        """Depths beyond the blind hole, past the far mouth of a through hole, or outside the mouth are refused."""
         h = self.hole_at(through=through)
         peg = place(cylinder_features("P", 3, 12)["shaft"], transform_from_xyz_rpy([0, 0, 40]))
         with pytest.raises(RefusedError, match=match) as info:
@@ -209,26 +209,57 @@ class TestInsert:
         assert len(info.value.reasons) == 1
 
     def test_through_hole_lets_shaft_pass(self):
-        """A through hole takes the shaft past its depth, up to the shaft's length."""
+        """A through hole takes the shaft past its depth, until its end reaches the far mouth."""
         h = self.hole_at(through=True)
         peg = place(cylinder_features("P", 3, 12)["shaft"], transform_from_xyz_rpy([0, 0, 40]))
         assert check_fit(moved(insert_motion(peg, h, depth=11.0), peg), h) == []
+        assert check_fit(moved(insert_motion(peg, h, depth=20.0), peg), h) == []
+        assert insertion_depth(moved(insert_motion(peg, h), peg), h) == pytest.approx(12.0)
+
+    def test_short_key_wholly_inside_a_long_keyway(self):
+        """A 12-long key goes 15 into a 15-deep keyway: it sits wholly inside (issue 9, 4)."""
+        slot = place(hole(rect=(4.0, 2.0), depth=15.0), np.eye(4))
+        key = place(shaft(rect=(4.0, 2.0), length=12.0), transform_from_xyz_rpy([3, 0, 40], [0, 0, 0.4]))
+        after = moved(insert_motion(key, slot, depth=15.0), key)
+        assert check_fit(after, slot) == []
+        assert insertion_depth(after, slot) == pytest.approx(15.0)
+
+    def test_clearance_fit_inserted(self):
+        """A radius-4 bolt into a radius-4.5 hole: on the hole's axis with clearance 0.5, refused with 0."""
+        h = place(hole(radius=4.5), np.eye(4))
+        bolt = place(shaft(radius=4.0), transform_from_xyz_rpy([7, 2, 40]))
+        after = moved(insert_motion(bolt, h, clearance=0.5), bolt)
+        assert check_fit(after, h, clearance=0.5) == []
+        assert np.allclose(after.origin, [0, 0, 5 - 8])
+        with pytest.raises(RefusedError, match="more than the clearance 0 allows"):
+            insert_motion(bolt, h, clearance=0.0)
+
+    def test_clearance_lets_a_key_in_turned(self):
+        """A narrow key may go into a wide slot either way round when the clearance allows it."""
+        slot = place(hole(rect=(3.2, 3.0)), np.eye(4))
+        key = place(shaft(rect=(3.0, 2.8)), transform_from_xyz_rpy([0, 0, 40], [0, 0, np.radians(80)]))
+        M = insert_motion(key, slot, clearance=0.5)
+        assert check_fit(moved(M, key), slot, clearance=0.5) == []
+        assert np.degrees(rotation_angle(M)) == pytest.approx(10.0)
+        assert np.degrees(rotation_angle(insert_motion(key, slot, clearance=0.3))) == pytest.approx(80.0)
 
     @pytest.mark.parametrize(
         "s, h, match",
         [
             (dict(radius=3.0), dict(rect=(4.0, 2.0)), "profiles differ: the shaft is circular, the hole rectangular"),
-            (dict(radius=2.0), dict(radius=3.0), "radii differ by 1"),
-            (dict(rect=(4.0, 3.0)), dict(rect=(4.0, 2.0)), r"key profiles differ: shaft \[4, 3\], hole \[4, 2\]"),
+            (dict(radius=2.0), dict(radius=3.0), "the hole's radius 3 exceeds the shaft's 2 by 1, "
+                                                 "more than the clearance 0 allows"),
+            (dict(radius=3.5), dict(radius=3.0), "the shaft's radius 3.5 exceeds the hole's 3 by 0.5"),
+            (dict(rect=(4.0, 3.0)), dict(rect=(4.0, 2.0)), "the shaft's height 3 exceeds the hole's 2 by 1"),
         ],
-        ids=["circle-rect", "radius", "key-size"],
+        ids=["circle-rect", "radius", "shaft-larger", "key-size"],
     )
     def test_profile_mismatch_refused(self, s, h, match):
         """Profiles that cannot fit are refused with the mismatch named."""
         hl = place(hole(**h), np.eye(4))
         sh = place(shaft(**s), transform_from_xyz_rpy([0, 0, 30]))
         with pytest.raises(RefusedError, match=match):
-            insert_motion(sh, hl)
+            insert_motion(sh, hl, clearance=0.0)
 
     @pytest.mark.parametrize(
         "shaft_rect, hole_rect, twist_deg, expected_deg",
