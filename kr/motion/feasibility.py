@@ -13,6 +13,9 @@ share of a motion the body does alone and what is left for a cooperative group.
 - :func:`twist_residual` -- how far (angle, distance) ``M``'s twist lies outside ``S``.
 - :func:`split_motion` -- ``(part, rest)`` with ``M = rest @ part``: the body first
   does ``part`` alone, then ``rest`` is left to others.
+- :func:`is_path_feasible`, :func:`split_path` -- the same for a *path*: the motions
+  ``exp(t xi)``, ``t`` from 0 to 1, of a twist whose angle may be any number of turns
+  either way (a written ``rotate`` of -360 or 720 degrees), not just its end pose.
 
 Why a finite motion is decided in twist space: each code's motions form a subgroup
 ``H`` of the rigid motions whose Lie algebra is ``S`` (TPR: the planar motions; TLR:
@@ -42,6 +45,15 @@ component in the directions ``H`` may translate is done alone. ``part`` is that
 translation after that rotation, an element of ``H``; ``rest = M @ inv(part)``, so
 ``rest @ part`` equals ``M`` to rounding. A feasible ``M`` is done whole
 (``rest`` the identity); nothing ``H`` forbids is ever in ``part``.
+
+Paths: a rotation is carried out as written, however many turns and whichever way, so
+the drivers hand over the twist itself. ``S`` is a linear space, so a twist in it is
+allowed whatever its size: a whole turn about an RL or TLR axis, or two turns along a
+thread, is feasible as a path though its end pose is a pure translation (or none). A
+path of at most half a turn that is not feasible whole is split as its end pose is; a
+longer one is split only into its turn (snapped onto ``S``, every turn kept) and the
+share of its slide along the axis that ``H`` allows; when the turn itself is not
+allowed, nothing of it is done alone (a larger set must turn it).
 """
 
 from __future__ import annotations
@@ -67,6 +79,8 @@ __all__ = [
     "twist_residual",
     "is_feasible",
     "split_motion",
+    "is_path_feasible",
+    "split_path",
 ]
 
 Allowed = Constraint | np.ndarray
@@ -243,3 +257,66 @@ def split_motion(M: ArrayLike, allowed: Allowed, tol: Tolerance = DEFAULT,
     shift = directions.T @ (directions @ slide)
     part = transform_from(np.eye(3), shift) @ turn
     return part, m @ invert_transform(part)
+
+
+def is_path_feasible(xi: ArrayLike, allowed: Allowed, tol: Tolerance = DEFAULT,
+                     about: ArrayLike | None = None) -> bool:
+    """Can the body follow the whole path ``exp(t xi)``, ``t`` in [0, 1], alone? (``xi`` in ``S``)
+
+    Unlike :func:`is_feasible` the twist is not reduced to half a turn: a whole turn about
+    the allowed axis is a path the body can follow, though its end pose is where it started.
+
+    Examples
+    --------
+    >>> rl = Constraint("RL", (0, 0, 1), (5, 0, 0))
+    >>> turn = -2 * np.pi * np.r_[0, 0, 1, np.cross((5, 0, 0), (0, 0, 1))]
+    >>> is_path_feasible(turn, rl), is_path_feasible(turn + np.r_[0, 0, 0, 0, 0, 1], rl)
+    (True, False)
+    """
+    space = _Space(_basis(allowed, tol), _reference(allowed, about), tol)
+    return _fits(space, np.asarray(xi, dtype=np.float64).reshape(6), tol)
+
+
+def _fits(space: _Space, xi: np.ndarray, tol: Tolerance) -> bool:
+    return float(np.linalg.norm(space.residual(xi))) <= tol.angular
+
+
+def split_path(xi: ArrayLike, allowed: Allowed, tol: Tolerance = DEFAULT,
+               about: ArrayLike | None = None) -> tuple[list[np.ndarray], np.ndarray]:
+    """(parts, rest): the paths (twists, in order) the body follows alone, and the twist left.
+
+    ``exp(rest) @ exp(parts[-1]) @ ... @ exp(parts[0])`` is ``exp(xi)`` to rounding, and
+    the turns of ``xi`` are kept: a turn of more than half a turn is done whole or not
+    at all (see the module). ``parts`` is empty when the body can do none of it alone.
+    """
+    x = np.asarray(xi, dtype=np.float64).reshape(6)
+    space = _Space(_basis(allowed, tol), _reference(allowed, about), tol)
+    if _fits(space, x, tol):
+        return [x.copy()], np.zeros(6)
+    angle = float(np.linalg.norm(x[:3]))
+    M = transform_from_twist(x)
+    if angle <= math.pi:
+        turned = _turns(allowed, space, twist_from_transform(M))  # a thread's whole turns
+        if _fits(space, turned, tol):
+            return [turned], np.zeros(6)
+        part, rest = split_motion(M, allowed, tol, about)
+        return [twist_from_transform(part)], twist_from_transform(rest)
+    a = x[:3] / angle
+    point = np.cross(a, x[3:]) / angle
+    rotation = np.r_[x[:3], np.cross(point, x[:3])]
+    if not _fits(space, rotation, tol):
+        return [], x.copy()
+    turn = space.world(space.project(space.local(rotation)[0]))
+    ta = turn[:3] / float(np.linalg.norm(turn[:3]))
+    directions = space.translations()
+    slide = float(np.dot(x[3:], a)) * a
+    shift = directions.T @ (directions @ slide)
+    along = float(np.dot(shift, ta)) * ta
+    if float(np.linalg.norm(shift - along)) <= tol.linear:
+        parts = [turn + np.r_[np.zeros(3), along]]
+    else:
+        parts = [turn, np.r_[np.zeros(3), shift]]
+    done = np.eye(4)
+    for p in parts:
+        done = transform_from_twist(p) @ done
+    return parts, twist_from_transform(M @ invert_transform(done))

@@ -22,7 +22,15 @@ from kr.geometry.transforms import (
     transform_from_xyz_rpy,
 )
 from kr.motion.establish import against_motion, insert_motion, loop_error
-from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform, twist_residual
+from kr.motion.feasibility import (
+    is_feasible,
+    is_path_feasible,
+    split_motion,
+    split_path,
+    transform_from_twist,
+    twist_from_transform,
+    twist_residual,
+)
 
 Z = (0.0, 0.0, 1.0)
 X = (1.0, 0.0, 0.0)
@@ -365,3 +373,92 @@ def test_a_plane_contact_turns_about_a_far_reference_point(x):
     assert not is_feasible(transform_from_axis_angle_point([1, 0, 0], 0.3, about), tpr, about=about)
     part, rest = split_motion(transform_from_axis_angle_point([0, 0, 1], 0.3, about), tpr, about=about)
     assert np.allclose(rest, np.eye(4), atol=1e-6)
+
+
+def turning(axis, angle, point=(0, 0, 0), slide=0.0):
+    """The path (twist) of ``angle`` rad about ``axis`` through ``point``, sliding ``slide`` along it: any size."""
+    a = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    w = angle * a
+    return np.r_[w, np.cross(np.asarray(point, dtype=float), w) + slide * a]
+
+
+def end_of(parts, rest):
+    M = np.eye(4)
+    for p in parts:
+        M = transform_from_twist(p) @ M
+    return transform_from_twist(rest) @ M
+
+
+class TestPaths:
+    """A path is the whole way exp(t xi), t in [0, 1]: whole turns count, either way."""
+
+    @pytest.mark.parametrize("c, xi", [
+        (Constraint("RL", Z, (100, 0, 0)), turning(Z, -2 * np.pi, (100, 0, 0))),
+        (Constraint("RL", Z, (100, 0, 0)), turning(Z, 3 * np.pi, (100, 0, 0))),
+        (Constraint("TLR", X, (0, 5, 0)), turning(X, 4 * np.pi, (0, 5, 0), 7.0)),
+        (Constraint("HEL", Z, (0, 0, 0), 1.25), turning(Z, 4 * np.pi, (0, 0, 0), 2.5)),
+        (Constraint("HEL", Z, (0, 0, 0), 1.25), turning(Z, -4 * np.pi, (0, 0, 0), -2.5)),
+    ], ids=["RL-minus-one-turn", "RL-one-and-a-half", "TLR-two-turns-sliding", "HEL-two-turns", "HEL-back"])
+    def test_whole_turns_about_an_allowed_axis_are_feasible(self, c, xi):
+        assert is_path_feasible(xi, c)
+        parts, rest = split_path(xi, c)
+        assert len(parts) == 1 and same(parts[0], xi) and same(rest, np.zeros(6))
+
+    @pytest.mark.parametrize("c, xi", [
+        (Constraint("RL", Z, (100, 0, 0)), turning(Z, 2 * np.pi, (101, 0, 0))),  # an offset axis
+        (Constraint("RL", Z, (100, 0, 0)), turning(X, 2 * np.pi, (100, 0, 0))),  # another direction
+        (Constraint("HEL", Z, (0, 0, 0), 1.25), turning(Z, 4 * np.pi)),  # turning on a thread without advancing
+        (Constraint("HEL", Z, (0, 0, 0), 1.25), turning(Z, 4 * np.pi, (0, 0, 0), -2.5)),  # the wrong way
+        (Constraint("FIX"), turning(Z, 2 * np.pi)),
+    ], ids=["offset", "tilted", "thread-no-advance", "thread-wrong-way", "fix"])
+    def test_a_whole_turn_the_body_cannot_follow_is_not_feasible_though_it_ends_where_it_began(self, c, xi):
+        assert is_feasible(transform_from_twist(xi), c) or c.code == "HEL"  # the end pose alone hides it
+        assert not is_path_feasible(xi, c)
+
+    def test_the_turn_is_done_and_a_forbidden_slide_left(self):
+        c = Constraint("RL", Z, (100, 0, 0))
+        xi = turning(Z, -2 * np.pi, (100, 0, 0), 5.0)
+        parts, rest = split_path(xi, c)
+        assert len(parts) == 1 and same(parts[0], turning(Z, -2 * np.pi, (100, 0, 0)))
+        assert same(transform_from_twist(rest), shift(0, 0, 5))
+
+    def test_a_turn_the_body_cannot_make_is_left_whole(self):
+        """More than half a turn: nothing of it is done alone, so no set loses a turn."""
+        xi = turning(Z, -2 * np.pi, (100, 0, 0))
+        for c in (Constraint("FIX"), Constraint("TL", X), Constraint("RL", Z, (0, 0, 0))):
+            parts, rest = split_path(xi, c)
+            assert parts == [] and same(rest, xi)
+
+    def test_a_short_path_splits_as_its_end_pose(self):
+        c = Constraint("RL", Z, (0, 0, 0))
+        xi = turning(Z, 0.5, (0, 0, 0), 3.0)
+        parts, rest = split_path(xi, c)
+        part, left = split_motion(transform_from_twist(xi), c)
+        assert same(transform_from_twist(parts[0]), part) and same(transform_from_twist(rest), left)
+
+
+@settings(max_examples=60)
+@given(constraints(), coefficients, st.integers(-3, 3))
+def test_allowed_paths_of_many_turns_are_done_whole(c, coef, turns):
+    """Any allowed twist, of any size (whole turns added about an allowed axis), is one path, done whole."""
+    about, local = allowed_local(c)
+    xi = local_to_world(np.asarray(coef[: local.shape[0]]) @ local, about) if local.shape[0] else np.zeros(6)
+    if c.code in ("RL", "TLR", "HEL"):
+        xi = xi + turning(c.cv, 2 * np.pi * turns, c.point, turns * (c.pitch or 0.0))
+    assert is_path_feasible(xi, c)
+    parts, rest = split_path(xi, c)
+    assert len(parts) == 1 and same(parts[0], xi) and same(rest, np.zeros(6))
+
+
+@settings(max_examples=60)
+@given(constraints(), unit_vectors(), st.floats(-15.0, 15.0), points, st.floats(-20, 20), points)
+def test_split_path_properties(c, axis, angle, point, slide, about):
+    """Every part is a path the body can follow; together with the rest they end where the path does."""
+    xi = turning(axis, angle, point, slide)
+    parts, rest = split_path(xi, c, about=about)
+    for p in parts:
+        assert is_path_feasible(p, c, about=about)
+    assert same(end_of(parts, rest), transform_from_twist(xi), 1e-7)
+    if abs(angle) > np.pi and parts:
+        # the turn is kept whole: every turn of it is in the parts, none in the rest
+        assert math.isclose(sum(np.linalg.norm(p[:3]) for p in parts), abs(angle), rel_tol=1e-6)
