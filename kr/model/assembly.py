@@ -1,11 +1,13 @@
 """The model of an assembly file (docs/format.md): what the loader builds and the writer writes.
 
-- :class:`AssemblyModel` -- the whole file: name, tolerance, every object (nested
-  assemblies flattened, parents first), relations, tasks, and each object's world pose.
+- :class:`AssemblyModel` -- the whole file: name, tolerance, the fits' clearance,
+  every object (nested assemblies flattened, parents first), relations, tasks, and each
+  object's world pose.
 - :class:`ObjectModel` -- a block, cylinder or assembly: dimensions, pose relative to
   its parent assembly, stationary, features; for assemblies their parts and ``rigid``.
 - :class:`Relation` -- against, fit (circular, restricted, key), attached, thread; its
-  ``owner`` is the innermost assembly holding both objects (None: the file itself).
+  ``owner`` is the innermost assembly holding both objects (None: the file itself); a
+  fit's or thread's own ``clearance`` when the file states one.
 - :data:`SHAPES`, :data:`RELATION_KINDS`, :data:`FIT_KINDS`, :data:`NAME_PATTERN`,
   :data:`FORMAT_VERSIONS` -- the words and versions of the format.
 
@@ -91,7 +93,9 @@ class Relation(ValueEq):
     """A relation that holds in the poses; ``first``/``second`` are features (objects for attached).
 
     For fit and thread ``first`` is the shaft and ``second`` the hole; ``fit`` is the
-    fit kind (circular, restricted, key); ``pitch`` the thread's lead per turn.
+    fit kind (circular, restricted, key); ``pitch`` the thread's lead per turn;
+    ``clearance`` how much larger the hole's size may be than the shaft's (None: the
+    file's, :attr:`AssemblyModel.clearance`; see :meth:`AssemblyModel.clearance_of`).
     ``listed_in`` is the assembly whose ``relations:`` list held it (None: the file's).
     """
 
@@ -103,6 +107,7 @@ class Relation(ValueEq):
     owner: str | None = None
     listed_in: str | None = None
     mark: Any = field(default=None, compare=False)
+    clearance: float | None = None
 
     @property
     def objects(self) -> tuple[str, str]:
@@ -112,11 +117,12 @@ class Relation(ValueEq):
     def __str__(self) -> str:
         if self.kind == "attached":
             return f"{self.first} attached to {self.second}"
+        clearance = "" if self.clearance is None else f", clearance {number_text(self.clearance)}"
         if self.kind == "fit":
-            return f"{self.first} fits {self.second} ({self.fit})"
+            return f"{self.first} fits {self.second} ({self.fit}{clearance})"
         if self.kind == "thread":
             pitch = "?" if self.pitch is None else number_text(self.pitch)
-            return f"{self.first} threads into {self.second} (pitch {pitch})"
+            return f"{self.first} threads into {self.second} (pitch {pitch}{clearance})"
         return f"{self.first} against {self.second}"
 
 
@@ -126,6 +132,9 @@ class AssemblyModel(ValueEq):
 
     ``objects`` holds every object of the file (parts of assemblies too), an assembly
     before its parts; ``body2world`` each one's world pose, derived from the poses.
+    ``clearance`` is the file's ``clearance:``, the one of every fit and thread that
+    states none of its own, and of the fits that inserts make (0: sizes equal within
+    the tolerance).
     """
 
     name: str
@@ -135,6 +144,11 @@ class AssemblyModel(ValueEq):
     tasks: tuple[Task, ...] = ()
     body2world: Mapping[str, np.ndarray] = field(default_factory=dict, compare=False)
     file: str = field(default="<string>", compare=False)
+    clearance: float = 0.0
+
+    def clearance_of(self, relation: Relation) -> float:
+        """The clearance a fit or thread is held to: its own, else the file's."""
+        return self.clearance if relation.clearance is None else relation.clearance
 
     @property
     def roots(self) -> tuple[str, ...]:

@@ -10,9 +10,10 @@
 
 A file is read in one pass, top to bottom: ``format`` (optional; the versions are
 :data:`~kr.model.assembly.FORMAT_VERSIONS`), ``assembly`` (its name), ``tolerance``,
-``objects`` (:mod:`kr.model.objects`), ``relations`` (:mod:`kr.model.relations`, once
-every object is known), ``tasks`` (:mod:`kr.model.task_reader`). Each step returns what
-it read; the problems gather in one :class:`~kr.model.readers.Reader`.
+``clearance`` (the fits', a length at least 0; default 0), ``objects``
+(:mod:`kr.model.objects`), ``relations`` (:mod:`kr.model.relations`, once every object
+is known), ``tasks`` (:mod:`kr.model.task_reader`). Each step returns what it read;
+the problems gather in one :class:`~kr.model.readers.Reader`.
 YAML is read by :func:`marked_yaml.reader.load_yaml`: safe, one document, no duplicate
 keys, alias bombs refused before anything is built.
 """
@@ -37,7 +38,7 @@ from marked_yaml.reader import load_yaml, mark_of
 __all__ = ["load_assembly", "parse_assembly", "parse_task", "TOP_KEYS", "TASK_FILE"]
 
 #: The keys of an assembly file, in the order the writer writes them.
-TOP_KEYS = ("format", "assembly", "tolerance", "objects", "relations", "tasks")
+TOP_KEYS = ("format", "assembly", "tolerance", "clearance", "objects", "relations", "tasks")
 #: How a task given as text is named in its marks unless the caller says otherwise.
 TASK_FILE = "<task>"
 
@@ -100,7 +101,7 @@ def parse_task(source: Any, model: AssemblyModel, file: str = TASK_FILE) -> Task
     data = _yaml(source, file) if isinstance(source, str) else source
     reader = Reader(file, model.tolerance)
     known = {frozenset((r.first, r.second)) for r in model.relations}
-    task = TaskReader(reader, References.of_model(reader, model), known).task(data, mark_of(data))
+    task = TaskReader(reader, References.of_model(reader, model), known, model.clearance).task(data, mark_of(data))
     if task is None or reader.problems:
         raise LoadError(_in_file_order(reader.problems))
     return task
@@ -125,21 +126,25 @@ def _read_file(data: Any, file: str) -> AssemblyModel:
     name = reader.title(top["assembly"], mark_of(top, "assembly")) if "assembly" in top else None
     if "tolerance" in top:
         reader.tol = reader.tolerance(top["tolerance"], mark_of(top, "tolerance")) or reader.tol
+    clearance = 0.0
+    if "clearance" in top:
+        clearance = reader.number(top["clearance"], mark_of(top, "clearance"), "the clearance", nonnegative=True) \
+            or 0.0
     table = read_objects(reader, top["objects"], mark_of(top, "objects")) if "objects" in top else ObjectTable()
     if "relations" in top:
         table.relation_lists.extend(relation_entries(reader, top["relations"], mark_of(top, "relations"), None))
     refs = References(reader, table.features(), failed_objects=table.failed_objects,
                       failed_features=table.failed_features, incomplete=table.incomplete)
-    relations, named_pairs = read_relations(reader, table, refs)
+    relations, named_pairs = read_relations(reader, table, refs, clearance)
     tasks: tuple[Task, ...] = ()
     if "tasks" in top:
         known = {frozenset((r.first, r.second)) for r in relations} | named_pairs
-        tasks = TaskReader(reader, refs, known).tasks(top["tasks"], mark_of(top, "tasks"))
+        tasks = TaskReader(reader, refs, known, clearance).tasks(top["tasks"], mark_of(top, "tasks"))
     if reader.problems:
         raise LoadError(_in_file_order(reader.problems))
     objects = table.models({r.owner for r in relations})
     world = {n: frozen_array(m) for n, m in table.world.items()}
-    return AssemblyModel(name or "", reader.tol, objects, relations, tasks, world, file)
+    return AssemblyModel(name or "", reader.tol, objects, relations, tasks, world, file, clearance)
 
 
 def _is_format(reader: Reader, value: Any, mark: Any) -> bool:

@@ -3,9 +3,10 @@
 - :func:`read_relations` -- every ``relations:`` list (the file's first, then each
   assembly's in object order) into :class:`~kr.model.assembly.Relation` values: the
   kind's form (``against: [A.f, B.g]``, ``fit: [S.shaft, H.h]`` or ``{shaft, hole,
-  kind}``, ``thread: {shaft, hole, pitch}``, ``attached: [A, B]``), the features' kinds,
-  the owner (the innermost assembly holding both objects), and whether it holds in the
-  poses (:func:`kr.geometry.relation_check.check_relation`, the file's tolerance).
+  kind, clearance}``, ``thread: {shaft, hole, pitch, clearance}``, ``attached: [A, B]``),
+  the features' kinds, the owner (the innermost assembly holding both objects), and
+  whether it holds in the poses (:func:`kr.geometry.relation_check.check_relation`, the
+  file's tolerance, the fit's clearance or else the file's).
 - :class:`RelationsRead` -- the relations, and the pairs named by relations that did
   not hold (a task of the file may still break them).
 
@@ -38,9 +39,12 @@ class RelationsRead(NamedTuple):
     named_pairs: set[frozenset[str]]
 
 
-def read_relations(reader: Reader, table: ObjectTable, refs: References) -> RelationsRead:
-    """Read every relation list ``table`` collected (the file's first, then each assembly's in object order)."""
-    return _RelationReader(reader, table, refs).read()
+def read_relations(reader: Reader, table: ObjectTable, refs: References, clearance: float = 0.0) -> RelationsRead:
+    """Read every relation list ``table`` collected (the file's first, then each assembly's in object order).
+
+    ``clearance`` is the file's: the one a fit or thread stating none is held to.
+    """
+    return _RelationReader(reader, table, refs, clearance).read()
 
 
 class _Shape(NamedTuple):
@@ -55,8 +59,9 @@ class _Shape(NamedTuple):
 class _RelationReader:
     """One pass over the relation lists of a file."""
 
-    def __init__(self, reader: Reader, table: ObjectTable, refs: References) -> None:
+    def __init__(self, reader: Reader, table: ObjectTable, refs: References, clearance: float = 0.0) -> None:
         self.reader = reader
+        self.clearance = clearance
         self.table = table
         self.refs = refs
         self.named_pairs: set[frozenset[str]] = set()
@@ -92,7 +97,7 @@ class _RelationReader:
         value, vmark = item[kind], mark_of(item, kind)
         if kind == "attached":
             return self.attached(value, vmark, mark, listed_in)
-        fit_kind = pitch = None
+        fit_kind = pitch = clearance = None
         if kind == "against":
             pair = reader.pair(value, vmark, "against")
             if pair is None:
@@ -105,11 +110,16 @@ class _RelationReader:
                 return None
             a = self.refs.feature(shape.shaft, shape.marks[0], ("shaft",), "the shaft")
             b = self.refs.feature(shape.hole, shape.marks[1], ("hole",), "the hole")
+            spec = shape.spec
             if kind == "thread":
-                spec = shape.spec
                 pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "pitch", positive=True) \
                     if "pitch" in spec else None
                 if pitch is None:
+                    return None
+            if isinstance(spec, dict) and "clearance" in spec:
+                clearance = reader.number(spec["clearance"], mark_of(spec, "clearance"), "the clearance",
+                                          nonnegative=True)
+                if clearance is None:
                     return None
             if a is not None and b is not None:
                 fit_kind = self.fit_kind(kind, shape.spec, a, b)
@@ -120,10 +130,11 @@ class _RelationReader:
         ok, owner = self.owner(a.object, b.object, mark, listed_in)
         if not ok:
             return None
-        rel = Relation(kind, a.ref, b.ref, fit_kind if kind == "fit" else None, pitch, owner, listed_in, mark)
+        rel = Relation(kind, a.ref, b.ref, fit_kind if kind == "fit" else None, pitch, owner, listed_in, mark,
+                       clearance=clearance)
         if not ({a.object, b.object} & self.table.broken):
             misses = check_relation(kind, place(a, self.table.world[a.object]), place(b, self.table.world[b.object]),
-                                    reader.tol, pitch)
+                                    reader.tol, pitch, self.clearance if clearance is None else clearance)
             if misses:
                 reader.problem(mark, f"{a.ref} {VERBS[kind]} {b.ref}: " + ", ".join(misses))
                 self.named_pairs.add(frozenset((a.ref, b.ref)))
@@ -148,7 +159,7 @@ class _RelationReader:
         if kind == "thread" and isinstance(value, list):
             self.reader.problem(mark, "expected thread as a mapping {shaft, hole, pitch}, got a list")
             return None
-        allowed = ("shaft", "hole", "kind") if kind == "fit" else ("shaft", "hole", "pitch")
+        allowed = ("shaft", "hole", "kind", "clearance") if kind == "fit" else ("shaft", "hole", "pitch", "clearance")
         required = ("shaft", "hole") if kind == "fit" else ("shaft", "hole", "pitch")
         spec = self.reader.mapping(value, mark, kind, allowed, required)
         if spec is None or "shaft" not in spec or "hole" not in spec:

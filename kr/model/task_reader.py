@@ -2,8 +2,13 @@
 
 - :class:`TaskReader` -- reads a ``tasks:`` list (:meth:`~TaskReader.tasks`) or one
   task (:meth:`~TaskReader.task`) into :mod:`kr.model.tasks` classes: the operation's
-  form, the features' kinds, an insert's profiles and depth, a move's motion or
-  destination. Problems go to the :class:`~kr.model.readers.Reader`.
+  form, the features' kinds, an insert's profiles (within the file's clearance), depth
+  and moving side, a move's motion or destination. Problems go to the
+  :class:`~kr.model.readers.Reader`.
+
+An insert's profiles and depth are judged by :mod:`kr.geometry.relation_check`
+(:func:`~kr.geometry.relation_check.profile_misses`,
+:func:`~kr.geometry.relation_check.depth_range`), as every fit is.
 
 A ``break`` may name a pair that no relation of the file joins and no earlier task
 makes: the file may have been saved after a later task broke it. Its names must still
@@ -12,15 +17,16 @@ exist, and the task is refused when run if no relation joins them.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable
 from typing import Any
 
 from kr.geometry.features import Feature
 from kr.geometry.formatting import number_text
-from kr.geometry.tolerance import Tolerance
+from kr.geometry.relation_check import depth_range, profile_misses
 from kr.model.readers import Reader, got
 from kr.model.references import References
-from kr.model.tasks import TASK_OPS, Break, EstablishAgainst, Insert, Move, Task
+from kr.model.tasks import INSERT_SIDES, TASK_OPS, Break, EstablishAgainst, Insert, Move, Task
 from marked_yaml.reader import mark_of
 
 __all__ = ["TaskReader"]
@@ -31,12 +37,15 @@ class TaskReader:
 
     ``known`` are the pairs (features, or objects) that relations join or joined: the
     file's relations, those that did not hold, and those earlier tasks make.
+    ``clearance`` is the file's: the one the fit an insert makes is held to.
     """
 
-    def __init__(self, reader: Reader, refs: References, known: Iterable[frozenset[str]] = ()) -> None:
+    def __init__(self, reader: Reader, refs: References, known: Iterable[frozenset[str]] = (),
+                 clearance: float = 0.0) -> None:
         self.reader = reader
         self.refs = refs
         self.known = set(known)
+        self.clearance = clearance
 
     def tasks(self, value: Any, mark: Any) -> tuple[Task, ...]:
         """The ``tasks:`` list, in order; a relation an earlier task makes may be broken by a later one."""
@@ -86,12 +95,13 @@ class TaskReader:
         reader = self.reader
         depth = None
         depth_mark = None
+        moving = "shaft"
         if isinstance(value, list):
             if reader.pair(value, vmark, "insert") is None:
                 return None
             s_val, h_val, marks = value[0], value[1], (mark_of(value, 0), mark_of(value, 1))
         else:
-            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth"), ("shaft", "hole"))
+            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth", "moving"), ("shaft", "hole"))
             if spec is None or "shaft" not in spec or "hole" not in spec:
                 return None
             s_val, h_val, marks = spec["shaft"], spec["hole"], (mark_of(spec, "shaft"), mark_of(spec, "hole"))
@@ -100,24 +110,29 @@ class TaskReader:
                 depth = reader.number(spec["depth"], depth_mark, "the insertion depth", nonnegative=True)
                 if depth is None:
                     return None
+            if "moving" in spec:
+                moving = spec["moving"]
+                if not isinstance(moving, str) or moving not in INSERT_SIDES:
+                    sides = " or ".join(repr(side) for side in INSERT_SIDES)
+                    reader.problem(mark_of(spec, "moving") or vmark,
+                                   f"expected moving to be {sides} (the side that goes onto the other), "
+                                   f"got {got(moving)}")
+                    return None
         shaft = self.refs.feature(s_val, marks[0], ("shaft",), "the shaft")
         hole = self.refs.feature(h_val, marks[1], ("hole",), "the hole")
         if shaft is None or hole is None or not self.distinct(shaft.object, hole.object, vmark):
             return None
-        mismatch = _profile_mismatch(shaft, hole, reader.tol)
+        mismatch = profile_misses(shaft, hole, reader.tol, self.clearance)
         if mismatch:
-            reader.problem(vmark, f"insert {shaft.ref} into {hole.ref}: {mismatch}")
+            reader.problem(vmark, f"insert {shaft.ref} into {hole.ref}: " + ", ".join(mismatch))
             return None
         if depth is not None:
-            length = shaft.length or 0.0
-            limit = length if hole.through or hole.depth is None else min(length, hole.depth)
-            if depth > limit + reader.tol.linear:
-                why = "the hole goes through" if hole.through or hole.depth is None \
-                    else f"hole depth {number_text(hole.depth)}"
-                reader.problem(depth_mark, f"expected an insertion depth of at most {number_text(limit)} "
-                                           f"(shaft length {number_text(length)}, {why}), got {number_text(depth)}")
+            _, most = depth_range(shaft, hole)
+            if depth > most + reader.tol.linear:
+                reader.problem(depth_mark, f"expected an insertion depth of at most {number_text(most)} "
+                                           f"({_deepest(shaft, hole)}), got {number_text(depth)}")
                 return None
-        return Insert(shaft.ref, hole.ref, depth, mark=mark)
+        return Insert(shaft.ref, hole.ref, depth, moving, mark=mark)
 
     def move(self, value: Any, vmark: Any, mark: Any) -> Move | None:
         reader = self.reader
@@ -171,19 +186,10 @@ class TaskReader:
         return True
 
 
-def _profile_mismatch(shaft: Feature, hole: Feature, tol: Tolerance) -> str | None:
-    """Why a shaft's and a hole's profiles cannot fit, whatever the poses; None when they match."""
-    if shaft.profile != hole.profile:
-        return f"profiles differ (shaft {shaft.profile}, hole {hole.profile})"
-    if shaft.rect is not None and hole.rect is not None:
-        (ws, hs), (wh, hh) = shaft.rect, hole.rect
-
-        def close(p: float, q: float) -> bool:
-            return abs(p - q) <= tol.linear
-
-        if not ((close(ws, wh) and close(hs, hh)) or (close(ws, hh) and close(hs, wh))):
-            return f"key profiles differ (shaft [{number_text(ws)}, {number_text(hs)}], " \
-                   f"hole [{number_text(wh)}, {number_text(hh)}])"
-    elif shaft.radius is not None and hole.radius is not None and abs(shaft.radius - hole.radius) > tol.linear:
-        return f"radii differ (shaft {number_text(shaft.radius)}, hole {number_text(hole.radius)})"
-    return None
+def _deepest(shaft: Feature, hole: Feature) -> str:
+    """Why an insert can go no deeper: the blind hole's bottom, or the shaft's end at a through hole's far mouth."""
+    if not hole.through:
+        return f"the depth of the blind hole {hole.ref}"
+    length = math.inf if shaft.length is None else shaft.length
+    return (f"the through hole's depth {number_text(hole.depth or 0.0)} plus the shaft's length "
+            f"{number_text(length)}: there its end leaves the far mouth")

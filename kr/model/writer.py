@@ -180,12 +180,16 @@ def _feature(f: Feature, tol: Tolerance) -> dict[str, Any]:
 
 
 def _relation(r: Relation) -> dict[str, Any]:
+    """A relation in its form; a fit as a mapping when it has more to say than its features."""
     if r.kind in ("against", "attached"):
         return {r.kind: [r.first, r.second]}
+    clearance = {} if r.clearance is None else {"clearance": _n(r.clearance)}
     if r.kind == "thread":
-        return {"thread": _Flow(shaft=r.first, hole=r.second, pitch=None if r.pitch is None else _n(r.pitch))}
-    if r.fit == "restricted":
-        return {"fit": _Flow(shaft=r.first, hole=r.second, kind="restricted")}
+        return {"thread": _Flow(shaft=r.first, hole=r.second, pitch=None if r.pitch is None else _n(r.pitch),
+                                **clearance)}
+    kind = {"kind": "restricted"} if r.fit == "restricted" else {}
+    if kind or clearance:
+        return {"fit": _Flow(shaft=r.first, hole=r.second, **kind, **clearance)}
     return {"fit": [r.first, r.second]}
 
 
@@ -198,9 +202,14 @@ def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
             spec["to"] = _pose(t.to, t.written, tol)
         return {"move": spec}
     if isinstance(t, Insert):
+        if t.depth is None and t.moving == "shaft":
+            return {"insert": [t.shaft, t.hole]}
+        spec = _Flow(shaft=t.shaft, hole=t.hole)
         if t.depth is not None:
-            return {"insert": _Flow(shaft=t.shaft, hole=t.hole, depth=_n(t.depth))}
-        return {"insert": [t.shaft, t.hole]}
+            spec["depth"] = _n(t.depth)
+        if t.moving != "shaft":
+            spec["moving"] = t.moving
+        return {"insert": spec}
     if isinstance(t, (EstablishAgainst, Break)):
         return {t.op: [t.first, t.second]}
     raise TypeError(f"expected a Move, Insert, EstablishAgainst or Break task, got {type(t).__name__}")
@@ -237,7 +246,8 @@ def dump_assembly(model: AssemblyModel) -> str:
     """The model as assembly-file YAML; :func:`kr.model.loader.parse_assembly` gives it back equal.
 
     Each relation is written in the ``relations:`` list it was read from (``listed_in``;
-    the file's own list when None); the default tolerance is left out.
+    the file's own list when None); the default tolerance and a clearance of 0 are left
+    out, as is an insert's ``moving: shaft``.
     """
     listed: dict[str | None, list[Relation]] = {}
     for r in model.relations:
@@ -246,6 +256,8 @@ def dump_assembly(model: AssemblyModel) -> str:
     if model.tolerance != DEFAULT:
         doc["tolerance"] = _Flow({"linear": _n(model.tolerance.linear),
                                   "angular": _degrees_exact(model.tolerance.angular)})
+    if model.clearance != 0.0:
+        doc["clearance"] = _n(model.clearance)
     doc["objects"] = {name: _object(model, model.objects[name], listed) for name in model.roots}
     if listed.get(None):
         doc["relations"] = [_relation(r) for r in listed[None]]

@@ -114,7 +114,7 @@ EXPECTED = {
     ],
     'top-keys': [
         "f.yaml:1:1: missing key 'objects' in the assembly file",
-        "f.yaml:2:1: unknown key 'object' in the assembly file (allowed: format, assembly, tolerance, objects, relations, tasks)",
+        "f.yaml:2:1: unknown key 'object' in the assembly file (allowed: format, assembly, tolerance, clearance, objects, relations, tasks)",
     ],
     'format-other': [  # another version's file is not read further (its keys may mean other things)
         'f.yaml:1:9: expected format 1 (the only version this kr reads), got 2',
@@ -294,7 +294,7 @@ EXPECTED = {
     'fit-forms': [
         "f.yaml:11:44: expected fit kind 'circular', 'restricted' or 'key', got the string 'loose'",
         "f.yaml:12:44: fit kind 'key' does not suit circular profiles",
-        "f.yaml:13:38: unknown key 'depth' in fit (allowed: shaft, hole, kind)",
+        "f.yaml:13:38: unknown key 'depth' in fit (allowed: shaft, hole, kind, clearance)",
         "f.yaml:14:10: missing key 'hole' in fit",
     ],
     'against-misses': [
@@ -317,10 +317,10 @@ EXPECTED = {
         'f.yaml:15:24: expected establish-against to be a list of 2 names, got a list of 1 items',
     ],
     'insert': [
-        'f.yaml:11:13: insert S.shaft into H.k: profiles differ (shaft circle, hole rect)',
-        'f.yaml:12:48: expected an insertion depth of at most 5 (shaft length 10, hole depth 5), got 6',
+        'f.yaml:11:13: insert S.shaft into H.k: profiles differ: the shaft is circular, the hole rectangular',
+        'f.yaml:12:48: expected an insertion depth of at most 5 (the depth of the blind hole H.h), got 6',
         'f.yaml:13:48: expected the insertion depth to be at least 0, got -1',
-        "f.yaml:14:41: unknown key 'deep' in insert (allowed: shaft, hole, depth)",
+        "f.yaml:14:41: unknown key 'deep' in insert (allowed: shaft, hole, depth, moving)",
         'f.yaml:15:14: expected the shaft to be a shaft, got H.h (a hole)',
         'f.yaml:15:19: expected the hole to be a hole, got S.shaft (a shaft)',
     ],
@@ -830,8 +830,8 @@ class TestParseTask:
         ("move: {object: B, by: {xyx: [1, 0, 0]}}",
          "<task>:1:24: unknown key 'xyx' in the motion ('by') (allowed: xyz, rpy, matrix, rotate)"),
         ("insert: {shaft: S.shaft, hole: H.h, depth: 6}",
-         "<task>:1:44: expected an insertion depth of at most 5 (shaft length 10, hole depth 5), got 6"),
-        ("insert: [S.shaft, H.k]", "<task>:1:9: insert S.shaft into H.k: profiles differ (shaft circle, hole rect)"),
+         "<task>:1:44: expected an insertion depth of at most 5 (the depth of the blind hole H.h), got 6"),
+        ("insert: [S.shaft, H.k]", "<task>:1:9: insert S.shaft into H.k: profiles differ: the shaft is circular, the hole rectangular"),
         ("break: [A.top, B.nope]", "<task>:1:16: unknown feature 'nope' of B in 'B.nope' (it has: right, left, "
                                    "back, front, top, bottom)"),
         ("fly: A", "<task>:1:1: expected a task: a mapping with one key among establish-against, insert, move, "
