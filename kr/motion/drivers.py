@@ -7,9 +7,11 @@
   refused (with the reason); a refused task changes nothing (one frame-system
   transaction, rolled back).
 - :class:`Motion` -- one world-frame rigid motion of listed bodies, as the
-  manipulator-level program records it.
+  manipulator-level program records it: the end pose's matrix and, for a written
+  rotation, the path (every turn, the way written).
 - :func:`describe_motion` -- a motion as text for people: no rounding noise, no turn
-  that is zero within the tolerance.
+  that is zero within the tolerance; :func:`describe_path` the same for a path.
+- :func:`move_paths` -- the paths of a ``move``: a written ``rotate`` as written.
 - :class:`~kr.errors.RefusedError` -- raised inside a task to refuse it; the reason names what blocks.
 
 How a motion ``M`` (world frame, ``new body2world = M @ old``) is carried out
@@ -19,7 +21,10 @@ knowledge base's rule set) into what the set may do; :func:`kr.motion.feasibilit
 takes the share of what is left that the set can do (rotation only about an allowed
 axis at its place, translation in the allowed directions), and the set moves by it.
 The search ends when nothing is left, or refuses when the order is exhausted (bounded by
-:data:`MAX_SETS`). Stationary bodies never move. Afterwards every relation of every
+:data:`MAX_SETS`). A move written as a ``rotate`` is carried out as written: the path
+``exp(t xi)`` of its twist, however many turns and whichever way
+(:func:`kr.motion.feasibility.split_path`), swept along the whole path; other motions
+take the screw of their end pose (at most half a turn). Stationary bodies never move. Afterwards every relation of every
 moved body must still hold (the loop equation, with range of motion: faces overlapping,
 insertion depths within hole and shaft) and no moved body may interpenetrate a body it
 is not related to; otherwise the task is refused.
@@ -30,16 +35,19 @@ relation may still not hold; the motion still needed is computed again and compa
 the previous one, both measured at the moving feature (:func:`kr.motion.establish.is_progress`:
 angle first, then distance); no progress means refusal. Then the new relation is added,
 checked against the poses (the loop equation) first, and its demons map it to
-constraints. ``break`` removes a relation; nothing else ever does.
+constraints. ``break`` removes a relation; nothing else ever does. An insert whose
+``moving`` is ``"hole"`` moves the hole's body (and all that moves with it) onto the
+shaft by the inverse of the shaft's motion: the same relative pose, the shaft staying.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from kr.dof.constraints import NAMED_DOF, Constraint
 from kr.dof.twists import exact_basis
@@ -53,10 +61,10 @@ from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import ObjectModel, Relation
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
 from kr.motion.establish import against_motion, insert_motion, is_progress, motion_measure
-from kr.motion.feasibility import is_feasible, split_motion, transform_from_twist, twist_from_transform
+from kr.motion.feasibility import is_feasible, is_path_feasible, split_path, transform_from_twist, twist_from_transform
 
-__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "MAX_SETS", "MAX_ITERATIONS", "SEARCH_RADIUS",
-           "SWEEP_SAMPLES", "MAX_SWEEP_SAMPLES"]
+__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "describe_path", "move_paths", "MAX_SETS",
+           "MAX_ITERATIONS", "SEARCH_RADIUS", "SWEEP_SAMPLES", "MAX_SWEEP_SAMPLES"]
 
 #: How many cooperative sets a motion may try before it is refused.
 MAX_SETS = 64
@@ -73,21 +81,59 @@ MAX_ITERATIONS = 8
 
 @dataclass(frozen=True)
 class Motion:
-    """One world-frame rigid motion applied to every body in ``bodies`` (new pose = matrix @ old)."""
+    """One world-frame rigid motion applied to every body in ``bodies`` (new pose = matrix @ old).
+
+    ``path``, when given, is the twist the bodies followed (``exp(t path)``, ``t`` from 0
+    to 1; ``matrix`` is ``exp(path)``): a written rotation keeps its turns and its way
+    there, shown about ``axis`` (the written direction; the angle's sign follows it).
+    Without it the motion is the screw of ``matrix``, at most half a turn.
+    """
 
     bodies: tuple[str, ...]
     matrix: np.ndarray
+    path: np.ndarray | None = field(default=None, compare=False)
+    axis: tuple[float, float, float] | None = field(default=None, compare=False)
+
+    def screw(self) -> tuple[np.ndarray | None, float, np.ndarray | None, np.ndarray]:
+        """(axis, signed angle in radians, point, translation along the axis), as the motion was made."""
+        if self.path is None:
+            s = axis_angle_point_from_transform(self.matrix)
+            return s.axis, s.angle, s.point, s.translation
+        return _path_screw(self.path, self.axis)
 
     def to_json(self) -> dict[str, object]:
         """The ``kr run --json`` form: rotate ``angle`` degrees about ``axis`` through ``point``, then translate.
 
-        Numbers are :func:`~kr.geometry.formatting.rounded`: rounding noise dropped, nothing measurable lost.
+        ``angle`` is signed, about ``axis`` as the task wrote it, and may exceed a turn;
+        ``turns`` is ``angle / 360``. Numbers are :func:`~kr.geometry.formatting.rounded`:
+        rounding noise dropped, nothing measurable lost.
         """
-        screw = axis_angle_point_from_transform(self.matrix)
-        axis = None if screw.axis is None else [rounded(x) for x in screw.axis]
-        point = None if screw.point is None else [rounded(x) for x in screw.point]
-        return {"bodies": list(self.bodies), "translation": [rounded(x) for x in screw.translation],
-                "axis": axis, "angle": rounded(float(np.degrees(screw.angle))), "point": point}
+        axis, angle, point, translation = self.screw()
+        degrees = float(np.degrees(angle))
+        return {"bodies": list(self.bodies), "translation": [rounded(x) for x in translation],
+                "axis": None if axis is None else [rounded(x) for x in axis], "angle": rounded(degrees),
+                "point": None if point is None else [rounded(x) for x in point], "turns": rounded(degrees / 360.0)}
+
+    def describe(self, tol: Tolerance = DEFAULT) -> str:
+        """The motion as short text (:func:`describe_path` or :func:`describe_motion`)."""
+        if self.path is None:
+            return describe_motion(self.matrix, tol)
+        return describe_path(self.path, tol, self.axis)
+
+
+def _path_screw(xi: np.ndarray, axis_hint: ArrayLike | None = None
+                ) -> tuple[np.ndarray | None, float, np.ndarray | None, np.ndarray]:
+    """(axis, signed angle, point nearest the origin, translation along the axis) of a twist."""
+    w, v = xi[:3], xi[3:]
+    angle = float(np.linalg.norm(w))
+    if angle == 0.0:
+        return None, 0.0, None, v.copy()
+    a = w / angle
+    point = np.cross(a, v) / angle
+    translation = float(np.dot(v, a)) * a
+    if axis_hint is not None and float(np.dot(a, np.asarray(axis_hint, dtype=np.float64))) < 0.0:
+        a, angle = -a, -angle
+    return a, angle, point, translation
 
 
 @dataclass(frozen=True)
@@ -130,6 +176,50 @@ def describe_motion(M: np.ndarray, tol: Tolerance = DEFAULT) -> str:
     return ", then ".join(parts) or "no motion"
 
 
+def describe_path(xi: ArrayLike, tol: Tolerance = DEFAULT, axis: ArrayLike | None = None) -> str:
+    """A path (a twist, any number of turns) as short text: the signed turn about ``axis``'s way, then the slide.
+
+    Example
+    -------
+    >>> describe_path(-2 * np.pi * np.r_[0, 0, 1, 0, -100, 0], axis=(0, 0, 1))
+    'turn -360 deg about (0, 0, 1) through (100, 0, 0)'
+    """
+    a, angle, point, translation = _path_screw(np.asarray(xi, dtype=np.float64).reshape(6), axis)
+    parts = []
+    if a is not None and point is not None and abs(angle) > tol.angular:
+        parts.append(f"turn {number_text(float(np.degrees(angle)), float(np.degrees(tol.angular)))} deg about "
+                     f"{vector_text(a, tol.angular)} through {vector_text(point, tol.linear)}")
+    if float(np.linalg.norm(translation)) > tol.linear:
+        parts.append(f"translate {vector_text(translation, tol.linear)}")
+    return ", then ".join(parts) or "no motion"
+
+
+def move_paths(axis: ArrayLike, angle: float, about: ArrayLike = (0.0, 0.0, 0.0),
+               xyz: ArrayLike = (0.0, 0.0, 0.0), tol: Tolerance = DEFAULT) -> list[np.ndarray]:
+    """The paths (twists, in order) of ``rotate: {axis, angle, about}, xyz`` as written; ``angle`` in degrees.
+
+    One screw when it can be: the turn about the written axis through ``about``, every
+    turn and the written way, with the slide when ``xyz`` lies along the axis, else about
+    the screw axis of the end pose (same direction, same angle). Only whole turns with a
+    slide across the axis are two paths: the turn, then the slide.
+    """
+    a = np.asarray(axis, dtype=np.float64)
+    a = a / float(np.linalg.norm(a))
+    theta = float(np.radians(angle))
+    p = np.asarray(about, dtype=np.float64)
+    t = np.asarray(xyz, dtype=np.float64)
+    w = theta * a
+    across = t - float(np.dot(t, a)) * a
+    if float(np.linalg.norm(across)) <= tol.linear:
+        return [np.r_[w, np.cross(p, w) + t]]
+    end = transform_from_twist(np.r_[w, np.cross(p, w)])
+    end[:3, 3] += t
+    screw = axis_angle_point_from_transform(end, tol)
+    if screw.axis is None or screw.point is None:  # whole turns, then a slide across the axis
+        return [np.r_[w, np.cross(p, w)], np.r_[np.zeros(3), t]]
+    return [np.r_[w, np.cross(screw.point, w) + screw.translation]]
+
+
 # ---------------------------------------------------------------------- the task loop
 
 
@@ -153,6 +243,8 @@ class _Driver:
         self.moved: set[str] = set()
         #: Pairs of bodies a fit being made will relate (their solids overlap by design).
         self.pending_fits: set[frozenset[str]] = set()
+        #: The written direction of the turn being carried out (shown with its sign).
+        self.axis: tuple[float, float, float] | None = None
 
     # -- moving --------------------------------------------------------------------
     def candidates(self, body: str) -> Iterator[frozenset[str]]:
@@ -176,12 +268,19 @@ class _Driver:
         constraints = world_constraints(self.net, members)
         return result, exact_basis(constraints, self.tol)
 
-    def carry_out(self, body: str, M: np.ndarray, what: str) -> list[Motion]:
-        """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`RefusedError` if no set can."""
-        if self.is_identity(M):
+    def carry_out(self, body: str, M: np.ndarray, what: str, path: np.ndarray | None = None,
+                  axis: tuple[float, float, float] | None = None) -> list[Motion]:
+        """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`RefusedError` if no set can.
+
+        ``path`` (a twist with ``exp(path) = M``) is the way to go, every turn kept, and
+        ``axis`` the written direction of its turn; without it, the screw of ``M``.
+        """
+        xi = twist_from_transform(M) if path is None else np.asarray(path, dtype=np.float64)
+        if self.is_still(xi):
             return []
+        self.axis = axis
         motions: list[Motion] = []
-        rest = M
+        rest = xi
         first_result: Constraint | None = None
         tried = 0
         out_of_range: str | None = None
@@ -193,45 +292,48 @@ class _Driver:
             if result.code == "STATIONARY":
                 continue
             about = self.kb.pose(body)[:3, 3]
-            part, left = split_motion(rest, space, self.tol, about=about)
-            if not self.is_identity(part):
+            parts, left = split_path(rest, space, self.tol, about=about)
+            shares = [p for p in parts if not self.is_still(p)]
+            if shares:
                 try:
                     # Free by the constraints, but maybe not by the range of motion (a face
                     # slid off its partner): then undo this share and let a larger set try.
                     with self.net.transaction():
-                        starts = {name: self.kb.pose(name) for name in members}
-                        self.apply(members, part)
+                        for share in shares:
+                            starts = {name: self.kb.pose(name) for name in members}
+                            self.apply(members, transform_from_twist(share))
+                            self.check_sweep(members, share, starts)
                         self.check_relations(members)
-                        self.check_sweep(members, part, starts)
                 except RefusedError as err:
                     out_of_range = out_of_range or str(err)
                     continue
                 self.moved.update(members)
-                motions.append(Motion(tuple(sorted(members)), part))
+                motions.extend(Motion(tuple(sorted(members)), transform_from_twist(share),
+                                      None if path is None else share, axis) for share in shares)
             rest = left
-            if self.is_identity(rest):
+            if self.is_still(rest):
                 return motions
-        raise RefusedError(self.blocked_reason(body, M, rest, what, first_result, tried, out_of_range))
+        raise RefusedError(self.blocked_reason(body, xi, rest, what, first_result, tried, out_of_range))
 
-    def blocked_reason(self, body: str, M: np.ndarray, rest: np.ndarray, what: str,
+    def blocked_reason(self, body: str, xi: np.ndarray, rest: np.ndarray, what: str,
                        result: Constraint | None, tried: int, out_of_range: str | None) -> str:
         """Why ``M`` cannot be done: a stationary body, or the relations that forbid what is left."""
         members = group_members(self.net, (body,))
         stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
         if stationary:
             whose = "is" if stationary == [body] else f"moves with {', '.join(stationary)}, which is"
-            return f"{what} needs {self.describe(M)}, but {body} {whose} stationary"
+            return f"{what} needs {self.describe(xi)}, but {body} {whose} stationary"
         blockers = [c.source for c in world_constraints(self.net, members)
-                    if c.code != "FREE" and c.source is not None and not is_feasible(rest, c, self.tol)]
+                    if c.code != "FREE" and c.source is not None and not self.allows(rest, c)]
         if out_of_range and not blockers:
-            return f"{what} needs {self.describe(M)}, but {out_of_range}"
+            return f"{what} needs {self.describe(xi)}, but {out_of_range}"
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
         if tried > 1:
             help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {self.describe(rest)}"
         else:
             help_ = f"no neighbour can move with it to do {self.describe(rest)}"
-        reason = f"{what} needs {self.describe(M)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
+        reason = f"{what} needs {self.describe(xi)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
         return reason + (f" ({out_of_range})" if out_of_range else "")
 
     def apply(self, members: frozenset[str], M: np.ndarray) -> None:
@@ -240,13 +342,23 @@ class _Driver:
             pose = M @ np.array(self.net.get1(name, "pose"), dtype=np.float64)
             self.net.set(name, "pose", [tuple(tuple(float(x) for x in row) for row in pose)])
 
-    def describe(self, M: np.ndarray) -> str:
-        """``M`` as text, to the file's tolerance."""
-        return describe_motion(M, self.tol)
+    def allows(self, xi: np.ndarray, c: Constraint) -> bool:
+        """Does ``c`` allow the path ``xi`` (at most half a turn: its end pose)?"""
+        if float(np.linalg.norm(xi[:3])) > math.pi:
+            return is_path_feasible(xi, c, self.tol)
+        return is_feasible(transform_from_twist(xi), c, self.tol)
+
+    def describe(self, xi: np.ndarray) -> str:
+        """The path ``xi`` as text, to the file's tolerance, its turn the way written (``self.axis``)."""
+        return describe_path(xi, self.tol, self.axis)
 
     def is_identity(self, M: np.ndarray) -> bool:
         screw = axis_angle_point_from_transform(M, self.tol)
         return screw.axis is None and float(np.linalg.norm(screw.translation)) <= self.tol.linear
+
+    def is_still(self, xi: np.ndarray) -> bool:
+        """No motion: no turn (not even a whole one) and no slide, within the tolerance."""
+        return float(np.linalg.norm(xi[:3])) <= self.tol.angular and self.is_identity(transform_from_twist(xi))
 
     # -- checking ------------------------------------------------------------------
     def check_relations(self, bodies: frozenset[str] | set[str] | None = None) -> None:
@@ -257,10 +369,10 @@ class _Driver:
             if misses:
                 raise RefusedError(f"the motion would break {rel}: " + "; ".join(misses))
 
-    def check_sweep(self, members: frozenset[str], M: np.ndarray, starts: dict[str, np.ndarray]) -> None:
-        """No member passes into a body on its way (sampled along the screw of ``M``).
+    def check_sweep(self, members: frozenset[str], xi: np.ndarray, starts: dict[str, np.ndarray]) -> None:
+        """No member passes into a body on its way (sampled along the path ``exp(t xi)``, every turn).
 
-        The poses ``exp(t log M)`` are tested at enough values of ``t`` that no point of
+        The poses ``exp(t xi)`` are tested at enough values of ``t`` that no point of
         a moving body goes further between two than half its smallest half-extent
         (at least :data:`SWEEP_SAMPLES`, at most :data:`MAX_SWEEP_SAMPLES`); the bodies
         that do not move in this share stay where they are. A pair is refused when it
@@ -275,10 +387,9 @@ class _Driver:
         names, reach = self.kb.primitive_radii()
         index = self.kb.primitive_index()
         centres = self.kb.primitive_centres()
-        xi = twist_from_transform(M)
         solids0 = {m: solid_from_object(self.kb.model.objects[m], starts[m]) for m in moving}
         start_depth: dict[tuple[str, str], float] = {}
-        for t in np.linspace(0.0, 1.0, self.samples(M, starts, moving) + 1)[1:]:
+        for t in np.linspace(0.0, 1.0, self.samples(xi, starts, moving) + 1)[1:]:
             step = transform_from_twist(t * xi)
             for m in moving:
                 pose = step @ starts[m]
@@ -298,24 +409,27 @@ class _Driver:
                         start_depth[key] = float(penetrations([solids0[m]], [self.solid(other)])[0])
                     if depth > start_depth[key] + self.tol.linear:
                         where = "on the way" if t < 1.0 else "at the end"
+                        _, angle, _, _ = _path_screw(xi, self.axis)
+                        turned = "" if angle == 0.0 else \
+                            f"turned {number_text(float(np.degrees(t * angle)), 0.1)} deg, "
                         raise RefusedError(f"the motion would make {m} interpenetrate {other} by "
                                            f"{number_text(depth, self.tol.linear)} {where}"
-                                           f" ({t:.0%} of {self.describe(M)})")
+                                           f" ({turned}{t:.0%} of {self.describe(xi)})")
 
-    def samples(self, M: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
-        """How many poses to test along ``M``: steps no longer than half the smallest half-extent."""
-        screw = axis_angle_point_from_transform(M)
+    def samples(self, xi: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
+        """How many poses to test along ``exp(t xi)``: steps no longer than half the smallest half-extent."""
+        axis, angle, point, translation = _path_screw(xi)
         _, reach = self.kb.primitive_radii()
         index = self.kb.primitive_index()
         travel = 0.0
         finest = math.inf
         for m in moving:
             centre = starts[m][:3, 3]
-            far = float(np.linalg.norm(screw.translation))
-            if screw.axis is not None:
-                offset = centre - screw.point
-                off_axis = float(np.linalg.norm(offset - np.dot(offset, screw.axis) * screw.axis))
-                far += screw.angle * (off_axis + float(reach[index[m]]))
+            far = float(np.linalg.norm(translation))
+            if axis is not None and point is not None:
+                offset = centre - point
+                off_axis = float(np.linalg.norm(offset - np.dot(offset, axis) * axis))
+                far += abs(angle) * (off_axis + float(reach[index[m]]))
             travel = max(travel, far)
             finest = min(finest, _half_extent(self.kb.model.objects[m]) / 2.0)
         return int(min(MAX_SWEEP_SAMPLES, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
@@ -341,7 +455,7 @@ class _Driver:
     def establish(self, first: str, second: str, motion: Callable[[], np.ndarray], what: str) -> list[Motion]:
         """Move ``first``'s body by ``motion()`` until none is needed, iterating while it makes progress."""
         body = first.split(".")[0]
-        if self.kb.model.feature(first).kind == "shaft":
+        if self.kb.model.feature(first).kind in ("shaft", "hole"):
             self.pending_fits.add(frozenset((body, second.split(".")[0])))
         motions: list[Motion] = []
         previous = None
@@ -363,6 +477,7 @@ class _Driver:
                                    f"(still {away} away and {off} deg off), so the "
                                    "relation cannot be established under the existing relations")
             previous = size
+            self.axis = None
             motions.extend(self.carry_out(body, M, what))
         self.finish()
         return motions
@@ -393,13 +508,27 @@ def _carry_out(d: _Driver, task: Task) -> list[Motion]:
 
 def _move(d: _Driver, task: Move) -> list[Motion]:
     body = task.object
+    what = f"move {body}"
+    rotate = task.written.get("rotate") if task.by is not None and task.written is not None else None
+    if rotate is not None:
+        # As written: every turn, the written way, swept along the whole path.
+        axis = tuple(float(x) for x in rotate["axis"])
+        paths = move_paths(axis, float(rotate["angle"]), rotate.get("about", (0.0, 0.0, 0.0)),
+                           task.written.get("xyz", (0.0, 0.0, 0.0)) if task.written is not None else (0.0, 0.0, 0.0),
+                           d.tol)
+        motions = []
+        for xi in paths:
+            motions.extend(d.carry_out(body, transform_from_twist(xi), what, path=xi,
+                                       axis=(axis[0], axis[1], axis[2])))
+        d.finish()
+        return motions
     if task.by is not None:
         M = task.by
     elif task.to is not None:
         M = task.to @ invert_transform(d.kb.pose(body))
     else:  # not reached: a Move has one of the two
         raise TypeError(f"expected 'by' or 'to' in move {body}, got neither")
-    motions = d.carry_out(body, np.asarray(M), f"move {body}")
+    motions = d.carry_out(body, np.asarray(M), what)
     d.finish()
     return motions
 
@@ -415,17 +544,21 @@ def _establish_against(d: _Driver, task: EstablishAgainst) -> list[Motion]:
 
 
 def _insert(d: _Driver, task: Insert) -> list[Motion]:
-    what = f"insert {task.shaft} into {task.hole}"
+    hole_moves = task.moving == "hole"
+    moving, staying = (task.hole, task.shaft) if hole_moves else (task.shaft, task.hole)
+    what = f"insert {task.shaft} into {task.hole}" + (f" ({moving.split('.')[0]} moving onto it)" if hole_moves else "")
 
     def needed() -> np.ndarray:
-        return insert_motion(d.kb.placed(task.shaft), d.kb.placed(task.hole), task.depth, d.tol)
+        M = insert_motion(d.kb.placed(task.shaft), d.kb.placed(task.hole), task.depth, d.tol)
+        # The hole side: the motion that gives the same relative pose with the shaft staying.
+        return invert_transform(M) if hole_moves else M
 
     if _relation_between(d.kb, task.shaft, task.hole) is not None:
         # In the hole already: slide it to the depth asked, keeping the fit.
-        motions = d.carry_out(task.shaft.split(".")[0], needed(), what)
+        motions = d.carry_out(moving.split(".")[0], needed(), what)
         d.finish()
         return motions
-    motions = d.establish(task.shaft, task.hole, needed, what)
+    motions = d.establish(moving, staying, needed, what)
     fit = "key" if d.kb.model.feature(task.hole).profile == "rect" else "circular"
     d.kb.add_relation(Relation("fit", task.shaft, task.hole, fit=fit))
     return motions

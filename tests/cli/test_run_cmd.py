@@ -174,7 +174,7 @@ class TestNoNoise:
         assert objects["B4"]["pose"] == {"xyz": [-60, 0, 10], "rpy": [0, 0, 45]}  # unmoved: as written
         steps = yaml.safe_load(program.read_text())["program"]
         assert steps[1]["motions"] == [{"bodies": ["B2"], "translation": [0, 0, 0], "axis": [0, 0, 1],
-                                        "angle": 90, "point": [50, 30, 0]}]
+                                        "angle": 90, "point": [50, 30, 0], "turns": 0.25}]
 
     def test_json_has_no_noise(self, tmp_path):
         data = json.loads(run("run", write(tmp_path, REPLAY), "--keep-going", "--json").output)

@@ -11,8 +11,9 @@ from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
+from kr.model.poses import matrix_from_written
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
-from kr.motion.drivers import describe_motion, run_task
+from kr.motion.drivers import Motion, describe_motion, run_task
 from tests.conftest import EXAMPLES, noisy_numbers
 
 BLOCKS = """\
@@ -189,6 +190,9 @@ MOVES = st.one_of(
     st.tuples(st.just("slide"), st.sampled_from(["B1", "B2"]),
               st.tuples(*[st.integers(-20, 20)] * 3)),
     st.tuples(st.just("turn"), st.sampled_from(["B1", "B2"]), st.tuples(st.integers(-90, 90), st.integers(-10, 10))),
+    # written rotations, beyond half a turn either way: carried out as written, every turn
+    st.tuples(st.just("rotate"), st.sampled_from(["B1", "B2"]),
+              st.tuples(st.integers(-720, 720), st.integers(-10, 10))),
     st.tuples(st.just("against"), st.just("B2"), st.just(None)),
     st.tuples(st.just("break"), st.just("B2"), st.just(None)),
 )
@@ -200,9 +204,26 @@ def _task(kind, body, arg) -> Task:
     if kind == "turn":
         angle, x = arg
         return Move(body, by=transform_from_axis_angle_point((0, 0, 1), np.radians(angle), (x, 0, 0)))
+    if kind == "rotate":
+        angle, x = arg
+        return written_rotation(body, (0, 0, 1), angle, (x, 0, 0))
     if kind == "against":
         return EstablishAgainst("B2.bottom", "B1.top")
     return Break("B2.bottom", "B1.top")
+
+
+def written_rotation(body: str, axis, angle: float, about) -> Move:
+    """``move: {object: body, by: {rotate: {axis, angle, about}}}`` as the task reader builds it."""
+    written = {"rotate": {"axis": tuple(map(float, axis)), "angle": float(angle), "about": tuple(map(float, about))}}
+    return Move(body, by=matrix_from_written(written), written=written)
+
+
+def replay(motion: Motion) -> np.ndarray:
+    """A motion's matrix from its recorded form (``kr run --program``): about its axis, then translate."""
+    data = motion.to_json()
+    M = transform_from_axis_angle_point(data["axis"], np.radians(data["angle"]), data["point"], data["translation"])
+    assert np.allclose(M, motion.matrix, atol=1e-7)
+    return M
 
 
 @settings(max_examples=30, deadline=None)
@@ -221,7 +242,7 @@ def test_laws_of_task_sequences(steps):
         assert every_relation_holds(kb) == []
         for motion in outcome.motions:
             for body in motion.bodies:
-                poses[body] = motion.matrix @ poses[body]
+                poses[body] = replay(motion) @ poses[body]
     for name in kb.objects():
         assert np.allclose(poses[name], kb.pose(name), atol=1e-7), name
 
@@ -256,6 +277,8 @@ def small_assemblies(draw):
         st.builds(lambda b, a, p, axis: Move(b, by=transform_from_axis_angle_point(
             axis, np.radians(a), (p, 0, 0))), st.sampled_from(bodies), st.integers(-120, 120),
             st.integers(-20, 20), st.sampled_from([(0, 0, 1), (1, 0, 0)])),
+        st.builds(lambda b, a, p: written_rotation(b, (0, 0, 1), a, (p, 0, 0)),
+                  st.sampled_from(bodies), st.integers(-720, 720), st.integers(-20, 20)),
         st.builds(lambda a, b: EstablishAgainst(f"{a}.bottom", f"{b}.top"),
                   st.sampled_from(bodies), st.sampled_from(bodies + ["FLOOR"])),
         st.builds(lambda a, b: Break(f"{a}.bottom", f"{b}.top"),
@@ -282,7 +305,7 @@ def test_laws_on_random_assemblies(case):
         assert every_relation_holds(kb) == [], task
         for motion in outcome.motions:
             for body in motion.bodies:
-                poses[body] = motion.matrix @ poses[body]
+                poses[body] = replay(motion) @ poses[body]
     for name in kb.objects():
         assert np.allclose(poses[name], kb.pose(name), atol=1e-7), name
 
