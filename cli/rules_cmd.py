@@ -57,11 +57,12 @@ def _said(d: Disagreement) -> str:
     said = d.rules_say
     if said.resolved:
         fired = ", ".join(f.rule for f in said.trace) or "no rule fired"
-        return f"{said.result}  (by {fired})"
-    return "UNRESOLVED, no rule for " + " & ".join(str(c) for c in said.remaining)
+        return f"{said.result.canonical()}  (by {fired})"
+    return "UNRESOLVED, no rule for " + " & ".join(str(c.canonical()) for c in said.remaining)
 
 
 def _report(result: RuleCheck) -> None:
+    # Every constraint printed canonical, so that one axis reads the same in the case and the answers.
     if result.agrees:
         click.echo(f"rule set {result.rules}: {result.cases} cases, all agree with the exact reference")
         return
@@ -76,9 +77,9 @@ def _report(result: RuleCheck) -> None:
         like = f"{d.count} case{'s' if d.count != 1 else ''}"
         click.echo(f"{number}. {codes}{f' ({how})' if how else ''}, {like}:")
         for c in d.constraints:
-            click.echo(f"     {c}")
+            click.echo(f"     {c.canonical()}")
         click.echo(f"   rules say: {_said(d)}")
-        click.echo(f"   exact:     {d.exact}")
+        click.echo(f"   exact:     {d.exact.canonical()}")
 
 
 def check_json(result: RuleCheck) -> dict[str, Any]:

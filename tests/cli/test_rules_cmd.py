@@ -141,3 +141,17 @@ def test_cases_must_be_positive() -> None:
     """``--cases 0`` is a usage error, exit 2."""
     result = run("rules", "check", "default", "--cases", "0")
     assert result.exit_code == 2 and result.output.startswith("error: ")
+
+
+def test_check_prints_every_constraint_canonical():
+    """A case's constraints print as the answers do (one axis, one form): canonical."""
+    from kr.dof.rule_check import check_rules
+
+    result = run("rules", "check", "paper", "--cases", "300")
+    assert result.exit_code == 1
+    written_otherwise = [c for d in check_rules("paper", cases=300).disagreements for c in d.constraints
+                         if str(c) != str(c.canonical())]
+    assert written_otherwise, "the cases hold constraints whose canonical form differs"
+    for c in written_otherwise:
+        assert f"     {c}\n" not in result.output
+        assert f"     {c.canonical()}\n" in result.output
