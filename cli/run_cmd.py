@@ -4,6 +4,10 @@
   (with the tasks not carried out), ``--program`` the manipulator-level motions, ``--json``.
 - :func:`echo_outcome` -- what became of one task, as ``kr run`` and ``kr shell`` print it.
 
+Motions are printed and recorded as they were made: a written rotation with its signed
+angle about the written axis, every turn (``turns`` in ``--program`` and ``--json``),
+not reduced to half a turn.
+
 Numbers are printed and written without rounding noise (:mod:`kr.geometry.formatting`).
 """
 
@@ -20,17 +24,17 @@ from kr.geometry.formatting import rounded
 from kr.geometry.tolerance import Tolerance
 from kr.model.tasks import Task
 from kr.model.writer import write_assembly
-from kr.motion.drivers import Outcome, describe_motion, run_task
+from kr.motion.drivers import Outcome, run_task
 
 __all__ = ["run", "echo_outcome"]
 
 
 def echo_outcome(outcome: Outcome, task: Task, label: str, tol: Tolerance) -> None:
-    """Print what became of a task: done (with each motion, to ``tol``) or refused (with the reason)."""
+    """Print what became of a task: done (with each motion as made, to ``tol``) or refused (with the reason)."""
     mark = "done   " if outcome.status == "done" else "REFUSED"
     click.echo(f"[{label}] {mark} {task}")
     for motion in outcome.motions:
-        click.echo(f"          {', '.join(motion.bodies)}: {describe_motion(motion.matrix, tol)}")
+        click.echo(f"          {', '.join(motion.bodies)}: {motion.describe(tol)}")
     if outcome.reason:
         click.echo(f"          {outcome.reason}")
 

@@ -197,3 +197,56 @@ class TestNoNoise:
         for task in kb.model.tasks[3:]:
             assert run_task(kb, task).status == "done"
         assert_same_within_tolerance(kb.to_model(kb.model.tasks[2:3]), load_assembly(end))
+
+
+WHOLE_TURN = """\
+assembly: whole-turn
+objects:
+  POST: {shape: block, size: [10, 10, 40], pose: {xyz: [0, 0, 20]}, stationary: true}
+  ARM:
+    shape: block
+    size: [40, 10, 10]
+    pose: {xyz: [25, 0, 45]}
+    features:
+      H: {kind: hole, at: [-15, 0, 5], axis: [0, 0, 1], radius: 2, depth: 10, through: true}
+  PIN: {shape: cylinder, radius: 2, length: 30, pose: {xyz: [10, 0, 40]}, stationary: true}
+relations:
+  - fit: {shaft: PIN.shaft, hole: ARM.H, kind: restricted}
+tasks:
+  - move: {object: ARM, by: {rotate: {axis: [0, 0, 1], angle: -360, about: [10, 0, 0]}}}
+  - move: {object: ARM, by: {rotate: {axis: [0, 0, -1], angle: 450, about: [10, 0, 0]}}}
+"""
+
+
+class TestWholeTurns:
+    """A rotation is printed and recorded as written: signed, about the written axis, every turn."""
+
+    def test_printed_as_turned(self, tmp_path):
+        result = run("run", write(tmp_path, WHOLE_TURN))
+        assert result.exit_code == 0, result.output
+        assert result.output.splitlines() == [
+            "[0] done    move ARM",
+            "          ARM: turn -360 deg about (0, 0, 1) through (10, 0, 0)",
+            "[1] done    move ARM",
+            "          ARM: turn 450 deg about (0, 0, -1) through (10, 0, 0)",
+        ]
+
+    def test_the_program_records_the_turns_and_replays_the_poses(self, tmp_path):
+        path = write(tmp_path, WHOLE_TURN)
+        program = tmp_path / "program.yaml"
+        data = json.loads(run("run", path, "--json", "--program", str(program)).output)
+        steps = yaml.safe_load(program.read_text())["program"]
+        assert [s["motions"] for s in steps] == [t["motions"] for t in data["tasks"]]
+        first, second = (s["motions"][0] for s in steps)
+        assert first == {"bodies": ["ARM"], "translation": [0, 0, 0], "axis": [0, 0, 1], "angle": -360,
+                         "point": [10, 0, 0], "turns": -1}
+        assert second["axis"] == [0, 0, -1] and second["angle"] == 450 and second["turns"] == 1.25
+        from kr.geometry.transforms import transform_from_axis_angle_point
+
+        pose = KnowledgeBase(load_assembly(path)).pose("ARM")
+        for m in (first, second):
+            pose = transform_from_axis_angle_point(m["axis"], np.radians(m["angle"]), m["point"],
+                                                   m["translation"]) @ pose
+        assert np.allclose(pose, data["poses"]["ARM"])
+        # A quarter turn clockwise seen from above, after a whole turn: the arm points to -y.
+        assert np.allclose(data["poses"]["ARM"][1][3], -15) and np.allclose(data["poses"]["ARM"][0][3], 10)
