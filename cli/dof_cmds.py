@@ -17,6 +17,7 @@ import click
 from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.dof.constraints import CODE_MEANINGS, Constraint
+from kr.dof.simplify import EXACT
 from kr.kb.dof_sources import STATIONARY_SOURCE, gloss, relation_text, sources_json, stationary_chain
 from kr.kb.knowledge_base import DofAnswer, KnowledgeBase
 from kr.search.contact_tree import TreeNode, render_tree, walk
@@ -56,8 +57,11 @@ def explain_answer(kb: KnowledgeBase, answer: DofAnswer) -> None:
             relation_text(net, c.source or "")
         click.echo(f"  {where} -> {describe(c.canonical())}")
     lines = answer.simplification.explain()
-    click.echo(f"rule firings ({answer.simplification.rules}):" if lines else
-               f"rule firings ({answer.simplification.rules}): none")
+    if answer.simplification.rules == EXACT:
+        click.echo("rule firings: none (the exact twist-space reference answers, no rule set)")
+    else:
+        click.echo(f"rule firings ({answer.simplification.rules}):" if lines else
+                   f"rule firings ({answer.simplification.rules}): none")
     for line in lines:
         click.echo(f"  {line}")
 

@@ -191,8 +191,9 @@ class Session(cmd.Cmd):
         self._count(words, "load", 1, 1, "FILE [--rules NAME|PATH]")
         self.kb = open_kb(words[0], options.get("--rules", "default"))
         self.next_task = self.typed = 0
-        click.echo(f"{words[0]}: assembly {self.kb.model.name!r}, {len(self.kb.objects())} objects, "
-                   f"{len(self.kb.relations())} relations, {len(self.kb.model.tasks)} tasks")
+        counts = (_count_of(len(self.kb.objects()), "object"), _count_of(len(self.kb.relations()), "relation"),
+                  _count_of(len(self.kb.model.tasks), "task"))
+        click.echo(f"{words[0]}: assembly {self.kb.model.name!r}, {', '.join(counts)}")
 
     def do_save(self, arg: str) -> None:
         """save OUT.yaml -- write the knowledge base as an assembly file (with the file's tasks not yet run)."""
@@ -340,3 +341,8 @@ def shell(file: str | None, rules: str) -> None:
             session.intro = None
     if session.status:
         raise click.exceptions.Exit(session.status)
+
+
+def _count_of(n: int, noun: str) -> str:
+    """``1 task``, ``2 tasks``."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"

@@ -201,3 +201,11 @@ class TestAssemblyNames:
 def test_rules_are_checked_even_when_no_question_needs_them():
     result = run("run", example("fig05.yaml"), "--rules", "nonsense")
     assert result.exit_code == 2 and "nonsense" in result.output
+
+
+def test_explain_with_the_exact_reference_says_no_rule_set_fired():
+    """--rules exact --explain does not list 'rule firings (exact)' as if exact were a rule set."""
+    result = run("dof", str(EXAMPLES / "fig05.yaml"), "B2", "--rules", "exact", "--explain")
+    assert result.exit_code == 0, result.output
+    assert "rule firings (exact)" not in result.output
+    assert "rule firings: none (the exact twist-space reference answers, no rule set)" in result.output

@@ -248,3 +248,10 @@ class TestInteractive:
         s = Session(KnowledgeBase.load(FIG05), interactive=True)
         assert s.completedefault("B2.b", "dof B2.b", 4, 8) == ["B2.back", "B2.bottom"]
         assert Session(None, interactive=True).completedefault("B", "dof B", 4, 5) == []
+
+
+def test_load_counts_in_words():
+    """load says '1 task', not '1 tasks'."""
+    result = session(f"load {EXAMPLES / 'hinge.yaml'}", file=None)
+    assert result.exit_code == 0, result.output
+    assert "5 objects, 4 relations, 1 task\n" in result.output
