@@ -17,7 +17,8 @@ Glossary: ``u``, ``v`` direction vectors (any length, not zero); ``p`` a point;
   rounding noise (a rank cut, a zero test on a computed length, gimbal lock).
 - :data:`SOLVER_ROUNDING` -- the tighter allowance of the exact little solvers (the
   collision simplex, the overlap's half-planes).
-- :data:`DRAWING_ROUNDING`, :data:`DRAWING_DECIMALS` -- what a drawing takes for nothing.
+- :data:`DRAWING_ROUNDING`, :data:`DRAWING_DECIMALS` -- what a drawing takes for nothing;
+  :data:`SVG_PIXEL_ROUNDING` -- how far an SVG coordinate may be off, in pixels.
 - :data:`MEASURE_DIGITS` -- how many significant digits a printed measurement keeps at
   least.
 
@@ -53,6 +54,7 @@ __all__ = [
     "SOLVER_ROUNDING",
     "DRAWING_ROUNDING",
     "DRAWING_DECIMALS",
+    "SVG_PIXEL_ROUNDING",
     "MEASURE_DIGITS",
 ]
 
@@ -94,6 +96,10 @@ SOLVER_ROUNDING = 64.0 * float(np.finfo(np.float64).eps)
 #: any scale a drawing uses, far above the rounding of a projection.
 DRAWING_DECIMALS = 9
 DRAWING_ROUNDING = 10.0**-DRAWING_DECIMALS
+
+#: How far an SVG coordinate may be off, in pixels: half a hundredth of a pixel, so that
+#: coordinates print with two decimals at most and no drawing moves visibly.
+SVG_PIXEL_ROUNDING = 0.005
 
 #: The significant digits a printed measurement keeps at least (a miss just past the
 #: tolerance must not print as the tolerance itself); see

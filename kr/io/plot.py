@@ -34,7 +34,7 @@ import numpy as np
 
 from kr.errors import BoundError, ExportError
 from kr.geometry.formatting import number_text
-from kr.geometry.tolerance import DRAWING_DECIMALS, DRAWING_ROUNDING, ROUNDING
+from kr.geometry.tolerance import DRAWING_DECIMALS, DRAWING_ROUNDING, ROUNDING, SVG_PIXEL_ROUNDING
 
 if TYPE_CHECKING:
     from kr.kb.knowledge_base import KnowledgeBase
@@ -592,12 +592,8 @@ def to_png(drawing: Drawing) -> bytes:
     return png_from_pixels(_raster(drawing))
 
 
-#: How far an SVG coordinate may be off, in pixels: a hundredth of a pixel, rounded.
-_SVG_WITHIN = 0.005
-
-
 def _num(x: float) -> str:
-    return number_text(x, _SVG_WITHIN)
+    return number_text(x, SVG_PIXEL_ROUNDING)
 
 
 def _svg_element(prim: Primitive) -> str:
