@@ -99,6 +99,8 @@ class Motion:
         if self.path is None:
             s = axis_angle_point_from_transform(self.matrix)
             return s.axis, s.angle, s.point, s.translation
+        if float(np.linalg.norm(self.path[:3])) < _NO_TURN:
+            return None, 0.0, None, self.matrix[:3, 3].copy()
         return _path_screw(self.path, self.axis)
 
     def to_json(self) -> dict[str, object]:
@@ -119,6 +121,10 @@ class Motion:
         if self.path is None:
             return describe_motion(self.matrix, tol)
         return describe_path(self.path, tol, self.axis)
+
+
+#: A path turning less than this (radians) is taken as its end pose: rounding noise, not a turn.
+_NO_TURN = 1e-12
 
 
 def _path_screw(xi: np.ndarray, axis_hint: ArrayLike | None = None
@@ -184,7 +190,11 @@ def describe_path(xi: ArrayLike, tol: Tolerance = DEFAULT, axis: ArrayLike | Non
     >>> describe_path(-2 * np.pi * np.r_[0, 0, 1, 0, -100, 0], axis=(0, 0, 1))
     'turn -360 deg about (0, 0, 1) through (100, 0, 0)'
     """
-    a, angle, point, translation = _path_screw(np.asarray(xi, dtype=np.float64).reshape(6), axis)
+    x = np.asarray(xi, dtype=np.float64).reshape(6)
+    turn = float(np.linalg.norm(x[:3]))
+    if turn <= tol.angular or (axis is None and turn <= math.pi):
+        return describe_motion(transform_from_twist(x), tol)  # no turn to keep, or no way to say
+    a, angle, point, translation = _path_screw(x, axis)
     parts = []
     if a is not None and point is not None and abs(angle) > tol.angular:
         parts.append(f"turn {number_text(float(np.degrees(angle)), float(np.degrees(tol.angular)))} deg about "
@@ -410,7 +420,7 @@ class _Driver:
                     if depth > start_depth[key] + self.tol.linear:
                         where = "on the way" if t < 1.0 else "at the end"
                         _, angle, _, _ = _path_screw(xi, self.axis)
-                        turned = "" if angle == 0.0 else \
+                        turned = "" if abs(angle) <= self.tol.angular else \
                             f"turned {number_text(float(np.degrees(t * angle)), 0.1)} deg, "
                         raise RefusedError(f"the motion would make {m} interpenetrate {other} by "
                                            f"{number_text(depth, self.tol.linear)} {where}"
@@ -477,7 +487,6 @@ class _Driver:
                                    f"(still {away} away and {off} deg off), so the "
                                    "relation cannot be established under the existing relations")
             previous = size
-            self.axis = None
             motions.extend(self.carry_out(body, M, what))
         self.finish()
         return motions

@@ -9,7 +9,7 @@ from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.poses import matrix_from_written
 from kr.model.tasks import Break, Move
-from kr.motion.drivers import describe_path, move_paths, run_task
+from kr.motion.drivers import Motion, describe_motion, describe_path, move_paths, run_task
 from kr.motion.feasibility import transform_from_twist
 from tests.conftest import EXAMPLES
 
@@ -181,3 +181,13 @@ class TestMovePaths:
         paths = move_paths((0, 0, 1), 360, (5, 0, 0), (1, 0, 0))
         assert len(paths) == 2 and describe_path(paths[1]) == "translate (1, 0, 0)"
         assert describe_path(paths[0], axis=(0, 0, 1)) == "turn 360 deg about (0, 0, 1) through (5, 0, 0)"
+
+    def test_a_path_with_no_turn_to_keep_reads_as_its_end_pose(self):
+        """A turn within the tolerance is none: the slide across its axis is what is shown, not dropped."""
+        assert describe_path(np.r_[0, 0, 1e-7, 5, 0, 0]) == "translate (5, 0, 0)"
+        assert describe_path(np.r_[0, 0, 0.5, 1, 2, 3]) == describe_motion(transform_from_twist(np.r_[0, 0, 0.5, 1, 2, 3]))
+
+    def test_a_recorded_path_without_a_turn_is_its_translation(self):
+        motion = Motion(("B",), transform_from_twist(np.r_[0, 0, 1e-17, 5, 0, 0]), np.r_[0, 0, 1e-17, 5, 0, 0])
+        data = motion.to_json()
+        assert data["translation"] == [5.0, 0.0, 0.0] and data["angle"] == 0.0 and data["turns"] == 0.0
