@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame, place
@@ -232,6 +232,14 @@ class TestClearance:
         assert key_orientations(shaft(rect=(4.0, 2.0)).feature, hole(rect=(4.0, 2.0)).feature, clearance=0.0) \
             == (True, False)
         assert key_orientations(shaft().feature, hole().feature) == (False, False)
+
+    @given(shaft_r=st.floats(0.5, 50.0), gap=st.floats(-2.0, 5.0), clearance=st.floats(0.0, 3.0))
+    def test_holds_exactly_when_the_gap_is_within_the_clearance(self, shaft_r, gap, clearance):
+        """Away from the edges (by more than the tolerance) the fit holds iff 0 <= hole - shaft <= clearance."""
+        tol = 1e-5
+        assume(min(abs(gap), abs(gap - clearance)) > 2 * tol)
+        misses = check_fit(shaft(radius=shaft_r), hole(radius=shaft_r + gap), clearance=clearance)
+        assert (misses == []) == (0.0 <= gap <= clearance)
 
     def test_profile_misses_needs_no_pose(self):
         """The sizes alone: what the task reader asks before any motion."""
