@@ -256,8 +256,10 @@ def _matrix_rows(m: np.ndarray) -> list[list[float]]:
 
 @st.composite
 def generated_files(draw):
-    """A stack of blocks in an assembly (maybe inside another), a peg in the top block,
-    maybe a floor under it posed by a matrix, relations listed inside or at the top, tasks."""
+    """A stack of blocks in an assembly (maybe inside another), a peg in the top block (maybe
+    thinner than its hole, within a clearance of the file's or the fit's own, maybe sunk
+    deeper than it is long), maybe a floor under it posed by a matrix, relations listed
+    inside or at the top, tasks."""
     n = draw(st.integers(1, 4))
     sizes = [[draw(dims), draw(dims), draw(dims)] for _ in range(n)]
     parts, inner, top = {}, [], []
@@ -280,13 +282,22 @@ def generated_files(draw):
     last = sizes[-1]
     radius = min(last[0], last[1]) / 4
     depth, length = draw(dims), draw(dims)
-    sink = draw(st.floats(0, 1)) * min(depth, length)
+    sink = draw(st.floats(0, 1)) * depth
+    file_clearance = draw(st.sampled_from([None, 0, 0.25, 1]))
+    fit_clearance = draw(st.sampled_from([None, 0.5]))
+    # Loose enough for the fit and for the file's clearance (an insert task is held to that).
+    allowed = min(file_clearance or 0, fit_clearance if fit_clearance is not None else file_clearance or 0)
+    peg_radius = radius - draw(st.floats(0, 1)) * min(allowed, radius / 2)
     parts[f"P{n - 1}"]["features"] = {
         "h": {"kind": "hole", "at": [0, 0, last[2] / 2], "axis": [0, 0, 1], "radius": radius, "depth": depth}}
-    parts["PEG"] = {"shape": "cylinder", "radius": radius, "length": length,
+    parts["PEG"] = {"shape": "cylinder", "radius": peg_radius, "length": length,
                     "pose": {"xyz": [x, y, z_top - sink + length / 2], "rpy": [0, 0, draw(degrees)]}}
-    fit = ({"fit": {"shaft": "PEG.shaft", "hole": f"P{n - 1}.h", "kind": "restricted"}} if draw(st.booleans())
-           else {"fit": ["PEG.shaft", f"P{n - 1}.h"]})
+    fit_spec: dict = {"shaft": "PEG.shaft", "hole": f"P{n - 1}.h"}
+    if draw(st.booleans()):
+        fit_spec["kind"] = "restricted"
+    if fit_clearance is not None:
+        fit_spec["clearance"] = fit_clearance
+    fit = {"fit": fit_spec} if len(fit_spec) > 2 else {"fit": ["PEG.shaft", f"P{n - 1}.h"]}
     (inner if draw(st.booleans()) else top).append(fit)
     group = {"pose": {"xyz": [draw(coords), draw(coords), draw(coords)], "rpy": [draw(degrees) for _ in range(3)]},
              "parts": parts}
@@ -307,6 +318,8 @@ def generated_files(draw):
     if draw(st.booleans()):
         doc["tolerance"] = {"linear": draw(st.sampled_from([1e-6, 1e-5, 0.001])),
                             "angular": draw(st.sampled_from([1e-4, 0.01, 0.05]))}
+    if file_clearance is not None:
+        doc["clearance"] = file_clearance
     doc["objects"] = objects
     if top:
         doc["relations"] = top
@@ -324,7 +337,11 @@ def generated_files(draw):
         elif kind == "break":
             doc["tasks"].append({"break": ["PEG.shaft", f"P{n - 1}.h"]})
         elif kind == "insert":
-            doc["tasks"].append({"insert": {"shaft": "PEG.shaft", "hole": f"P{n - 1}.h", "depth": min(depth, length) / 2}})
+            insert = {"shaft": "PEG.shaft", "hole": f"P{n - 1}.h", "depth": draw(st.floats(0, 1)) * depth}
+            moving = draw(st.sampled_from([None, "shaft", "hole"]))
+            if moving is not None:
+                insert["moving"] = moving
+            doc["tasks"].append({"insert": insert})
         elif n > 1:
             doc["tasks"].append({"establish-against": ["P1.bottom", "P0.top"]})
     if not doc["tasks"]:
