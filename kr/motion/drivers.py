@@ -309,11 +309,13 @@ class _Driver:
                     # Free by the constraints, but maybe not by the range of motion (a face
                     # slid off its partner): then undo this share and let a larger set try.
                     with self.net.transaction():
+                        swept = []
                         for share in shares:
-                            starts = {name: self.kb.pose(name) for name in members}
+                            swept.append((share, {name: self.kb.pose(name) for name in members}))
                             self.apply(members, transform_from_twist(share))
+                        self.check_relations(members)  # first: cheaper, and it bounds a long screw
+                        for share, starts in swept:
                             self.check_sweep(members, share, starts)
-                        self.check_relations(members)
                 except RefusedError as err:
                     out_of_range = out_of_range or str(err)
                     continue
@@ -384,8 +386,9 @@ class _Driver:
 
         The poses ``exp(t xi)`` are tested at enough values of ``t`` that no point of
         a moving body goes further between two than half its smallest half-extent
-        (at least :data:`SWEEP_SAMPLES`, at most :data:`MAX_SWEEP_SAMPLES`); the bodies
-        that do not move in this share stay where they are. A pair is refused when it
+        (at least :data:`SWEEP_SAMPLES`, at most :data:`MAX_SWEEP_SAMPLES` per half turn);
+        the bodies that do not move in this share stay where they are. A turn of more
+        than one turn that does not slide passes the same poses again: one turn is tested. A pair is refused when it
         interpenetrates deeper than it did at the start of the share (so a shaft whose fit
         was broken may be drawn out); pairs in a fit (made or being made) are not tested,
         as holes are not cut out of the solids; faces in contact touch, which is allowed.
@@ -399,8 +402,12 @@ class _Driver:
         centres = self.kb.primitive_centres()
         solids0 = {m: solid_from_object(self.kb.model.objects[m], starts[m]) for m in moving}
         start_depth: dict[tuple[str, str], float] = {}
-        for t in np.linspace(0.0, 1.0, self.samples(xi, starts, moving) + 1)[1:]:
-            step = transform_from_twist(t * xi)
+        swept = xi
+        turn = float(np.linalg.norm(xi[:3]))
+        if turn > 2.0 * math.pi and float(np.linalg.norm(_path_screw(xi)[3])) <= self.tol.linear:
+            swept = xi * (2.0 * math.pi / turn)
+        for t in np.linspace(0.0, 1.0, self.samples(swept, starts, moving) + 1)[1:]:
+            step = transform_from_twist(t * swept)
             for m in moving:
                 pose = step @ starts[m]
                 i = index[m]
@@ -418,13 +425,13 @@ class _Driver:
                     if key not in start_depth:
                         start_depth[key] = float(penetrations([solids0[m]], [self.solid(other)])[0])
                     if depth > start_depth[key] + self.tol.linear:
-                        where = "on the way" if t < 1.0 else "at the end"
-                        _, angle, _, _ = _path_screw(xi, self.axis)
+                        where = "on the way" if t < 1.0 or swept is not xi else "at the end"
+                        _, angle, _, _ = _path_screw(swept, self.axis)
                         turned = "" if abs(angle) <= self.tol.angular else \
                             f"turned {number_text(float(np.degrees(t * angle)), 0.1)} deg, "
                         raise RefusedError(f"the motion would make {m} interpenetrate {other} by "
                                            f"{number_text(depth, self.tol.linear)} {where}"
-                                           f" ({turned}{t:.0%} of {self.describe(xi)})")
+                                           f" ({turned}{t * _turn_share(swept, xi):.0%} of {self.describe(xi)})")
 
     def samples(self, xi: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
         """How many poses to test along ``exp(t xi)``: steps no longer than half the smallest half-extent."""
@@ -442,7 +449,8 @@ class _Driver:
                 far += abs(angle) * (off_axis + float(reach[index[m]]))
             travel = max(travel, far)
             finest = min(finest, _half_extent(self.kb.model.objects[m]) / 2.0)
-        return int(min(MAX_SWEEP_SAMPLES, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
+        half_turns = max(1, math.ceil(abs(angle) / math.pi - 1e-9))
+        return int(min(MAX_SWEEP_SAMPLES * half_turns, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
 
     def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
         """Pairs of bodies in a fit or thread (made, or being made): their solids overlap by design."""
@@ -490,6 +498,12 @@ class _Driver:
             motions.extend(self.carry_out(body, M, what))
         self.finish()
         return motions
+
+
+def _turn_share(swept: np.ndarray, xi: np.ndarray) -> float:
+    """How much of the path ``xi`` the swept path ``swept`` (a part of it) is."""
+    whole = float(np.linalg.norm(xi))
+    return 1.0 if whole == 0.0 else float(np.linalg.norm(swept)) / whole
 
 
 def _half_extent(obj: ObjectModel) -> float:

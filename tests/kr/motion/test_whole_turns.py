@@ -191,3 +191,31 @@ class TestMovePaths:
         motion = Motion(("B",), transform_from_twist(np.r_[0, 0, 1e-17, 5, 0, 0]), np.r_[0, 0, 1e-17, 5, 0, 0])
         data = motion.to_json()
         assert data["translation"] == [5.0, 0.0, 0.0] and data["angle"] == 0.0 and data["turns"] == 0.0
+
+
+class TestManyTurns:
+    """Every turn is swept as finely as one: the sample budget grows with the turns (a pure turn once)."""
+
+    THIN = OPEN_HINGE.replace("BLOCKER: {shape: block, size: [6, 6, 6], pose: {xyz: [100, 30, 45]}",
+                              "BLOCKER: {shape: block, size: [0.5, 6, 6], pose: {xyz: [97, 30.2, 45]}").replace(
+        "size: [40, 10, 30]\n        pose: {xyz: [15, 0, 45]}", "size: [40, 2, 30]\n        pose: {xyz: [15, 0, 45]}")
+
+    @pytest.mark.parametrize("turns", [1, 10, -10])
+    def test_a_thin_leaf_turned_many_times_hits_a_thin_blocker(self, turns):
+        kb = KnowledgeBase(parse_assembly(self.THIN, "<thin>"))
+        outcome = run_task(kb, rotate("LEAF2", 360 * turns))
+        assert outcome.status == "refused", outcome.reason
+        assert "interpenetrate BLOCKER" in outcome.reason, outcome.reason
+
+    def test_a_screw_of_many_turns_is_swept_every_turn(self):
+        """The nut screwed 8 turns down a long free bolt meets a washer below the third turn."""
+        text = ("assembly: long-screw\nobjects:\n"
+                "  BOLT: {shape: cylinder, radius: 4, length: 60, pose: {xyz: [0, 0, -20]}, stationary: true}\n"
+                "  WASHER: {shape: block, size: [30, 30, 0.5], pose: {xyz: [0, 14, -6]}, stationary: true}\n"
+                "  NUT:\n    shape: block\n    size: [14, 1, 6]\n    pose: {xyz: [0, 0, 0]}\n"
+                "    features:\n"
+                "      thread: {kind: hole, at: [0, 0, 3], axis: [0, 0, 1], radius: 4, depth: 6, through: true}\n"
+                "relations:\n  - thread: {shaft: BOLT.shaft, hole: NUT.thread, pitch: 1.5}\n")
+        kb = KnowledgeBase(parse_assembly(text, "<screw>"))
+        outcome = run_task(kb, rotate("NUT", -360 * 8, about=(0, 0, 0), xyz=(0, 0, -12)))
+        assert outcome.status == "refused" and "interpenetrate WASHER" in outcome.reason, outcome.reason
