@@ -532,17 +532,13 @@ def _carry_out(d: _Driver, task: Task) -> list[Motion]:
 def _move(d: _Driver, task: Move) -> list[Motion]:
     body = task.object
     what = f"move {body}"
-    rotate = task.written.get("rotate") if task.by is not None and task.written is not None else None
-    if rotate is not None:
+    written = _written_rotation(task, d.tol)
+    if written is not None:
         # As written: every turn, the written way, swept along the whole path.
-        axis = tuple(float(x) for x in rotate["axis"])
-        paths = move_paths(axis, float(rotate["angle"]), rotate.get("about", (0.0, 0.0, 0.0)),
-                           task.written.get("xyz", (0.0, 0.0, 0.0)) if task.written is not None else (0.0, 0.0, 0.0),
-                           d.tol)
+        paths, axis = written
         motions = []
         for xi in paths:
-            motions.extend(d.carry_out(body, transform_from_twist(xi), what, path=xi,
-                                       axis=(axis[0], axis[1], axis[2])))
+            motions.extend(d.carry_out(body, transform_from_twist(xi), what, path=xi, axis=axis))
         d.finish()
         return motions
     if task.by is not None:
@@ -554,6 +550,26 @@ def _move(d: _Driver, task: Move) -> list[Motion]:
     motions = d.carry_out(body, np.asarray(M), what)
     d.finish()
     return motions
+
+
+def _written_rotation(task: Move, tol: Tolerance) -> tuple[list[np.ndarray], tuple[float, float, float]] | None:
+    """The paths and the written axis of a move ``by: {rotate: ...}``; None for any other move.
+
+    A written form that does not give the move's matrix (a Move built by hand with
+    both) is not trusted: the matrix is what is moved by, then.
+    """
+    rotate = task.written.get("rotate") if task.by is not None and task.written is not None else None
+    if rotate is None or task.written is None or task.by is None:
+        return None
+    x, y, z = (float(v) for v in rotate["axis"])
+    paths = move_paths((x, y, z), float(rotate["angle"]), rotate.get("about", (0.0, 0.0, 0.0)),
+                       task.written.get("xyz", (0.0, 0.0, 0.0)), tol)
+    end = np.eye(4)
+    for xi in paths:
+        end = transform_from_twist(xi) @ end
+    if not np.allclose(end, task.by, atol=tol.linear, rtol=0.0):
+        return None
+    return paths, (x, y, z)
 
 
 def _establish_against(d: _Driver, task: EstablishAgainst) -> list[Motion]:

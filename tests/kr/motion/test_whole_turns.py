@@ -219,3 +219,28 @@ class TestManyTurns:
         kb = KnowledgeBase(parse_assembly(text, "<screw>"))
         outcome = run_task(kb, rotate("NUT", -360 * 8, about=(0, 0, 0), xyz=(0, 0, -12)))
         assert outcome.status == "refused" and "interpenetrate WASHER" in outcome.reason, outcome.reason
+
+
+def test_a_written_form_that_is_not_the_matrix_is_not_trusted():
+    """A Move built with a matrix and some other written rotation moves by the matrix."""
+    kb = hinge(blocker=False)
+    start = kb.pose("LEAF2")
+    by = matrix_from_written({"rotate": {"axis": PIN_AXIS, "angle": 90.0, "about": PIN_POINT}})
+    task = Move("LEAF2", by=by, written={"rotate": {"axis": PIN_AXIS, "angle": 30.0, "about": PIN_POINT}})
+    outcome = run_task(kb, task)
+    assert outcome.status == "done", outcome.reason
+    assert np.allclose(kb.pose("LEAF2"), by @ start)
+
+
+def test_the_nut_and_bolt_spin_two_turns_together():
+    """bolt.yaml after the break: -720 without advancing is not the nut's alone (HEL), but nut and bolt
+    turn together in the plate's hole: done, ending where they began, recorded as two turns."""
+    kb = KnowledgeBase(load_assembly(EXAMPLES / "bolt.yaml"))
+    assert run_task(kb, Break("NUT.top", "PLATE.bottom")).status == "done"
+    start = {name: kb.pose(name) for name in kb.objects()}
+    outcome = run_task(kb, rotate("NUT", -720, about=(0, 0, 0)))
+    assert outcome.status == "done", outcome.reason
+    [motion] = outcome.motions
+    assert motion.bodies == ("BOLT", "NUT") and motion.to_json()["turns"] == -2.0
+    for name, pose in start.items():
+        assert np.allclose(kb.pose(name), pose, atol=1e-9), name
