@@ -9,7 +9,8 @@ far a chosen point moves and by how much the body turns.
   faces would not overlap.
 - :func:`insert_motion` -- put a shaft into a hole to a depth (default
   :func:`default_depth`): line the axes up, turn a key the least way into its slot (a
-  way round its sizes allow, within the fit's clearance), push in.
+  way round its sizes allow, within the fit's clearance), push in; or, with
+  ``moving="hole"``, the hole's body onto the shaft the same way.
 - :func:`relation_motion` -- the minimal motion making an against, fit or thread hold,
   keeping whatever already satisfies it (the loop equation's missing term).
 - :func:`loop_error` -- by how much the loop equation misses: the measure of
@@ -111,22 +112,41 @@ def _about(R: np.ndarray, centre: np.ndarray) -> np.ndarray:
     return transform_from(R, centre - R @ centre)
 
 
-def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
-             clearance: float | None = None) -> np.ndarray:
-    """Turn the shaft about its tip so that it points into the hole, a key lined up with its slot.
+def _turn_frame(mover: PlacedFeature, z: np.ndarray, targets: list[np.ndarray], tol: Tolerance) -> np.ndarray:
+    """Turn ``mover`` about its origin, its axis onto ``z`` and (if any ``targets``) its x onto the nearest one.
 
-    A round shaft may end at any turn about the axis, so the least rotation is the one
-    taking its axis straight onto the hole's. A key may end in only two or four
-    orientations; the least rotation is the smallest of the rotations onto each.
+    A round feature may end at any turn about the axis, so the least rotation is the one
+    taking its axis straight onto ``z``. A key may end in only two or four orientations;
+    the least rotation is the smallest of the rotations onto each.
     """
-    targets = _key_targets(shaft, hole, tol, clearance)
     if not targets:
-        return _turn_onto(shaft.axis, -hole.axis, shaft.xdir, shaft.origin, tol)
-    z = -hole.axis
-    frame = shaft.feature2world[:3, :3]
+        return _turn_onto(mover.axis, z, mover.xdir, mover.origin, tol)
+    frame = mover.feature2world[:3, :3]
     turns = [np.column_stack((x, np.cross(z, x), z)) @ frame.T for x in targets]
     angles = [axis_angle_from_matrix(R)[1] for R in turns]
-    return _about(turns[int(np.argmin(angles))], shaft.origin)
+    return _about(turns[int(np.argmin(angles))], mover.origin)
+
+
+def _line_up(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
+             clearance: float | None = None) -> np.ndarray:
+    """Turn the shaft about its tip so that it points into the hole, a key lined up with its slot."""
+    return _turn_frame(shaft, -hole.axis, _key_targets(shaft, hole, tol, clearance), tol)
+
+
+def _line_up_hole(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
+                  clearance: float | None = None) -> np.ndarray:
+    """Turn the hole about its mouth so that it faces the shaft, a slot lined up with its key.
+
+    Lined up, the slot's x lies along the key's x; turned a quarter (the key's width
+    along the slot's height), along the key's y.
+    """
+    same, turned = key_orientations(shaft.feature, hole.feature, tol, clearance)
+    targets = []
+    if same:
+        targets += [shaft.xdir, -shaft.xdir]
+    if turned:
+        targets += [shaft.ydir, -shaft.ydir]
+    return _turn_frame(hole, -shaft.axis, targets, tol)
 
 
 def default_depth(shaft: PlacedFeature, hole: PlacedFeature) -> float:
@@ -145,6 +165,12 @@ def default_depth(shaft: PlacedFeature, hole: PlacedFeature) -> float:
 def _push_in(turn: np.ndarray, shaft: PlacedFeature, hole: PlacedFeature, depth: float) -> np.ndarray:
     tip = _moved(turn, shaft).origin
     return _translation(hole.origin - depth * hole.axis - tip) @ turn
+
+
+def _push_onto(turn: np.ndarray, shaft: PlacedFeature, hole: PlacedFeature, depth: float) -> np.ndarray:
+    """After ``turn`` of the hole's body, slide the hole along the shaft's axis until the tip is ``depth`` in."""
+    mouth = _moved(turn, hole).origin
+    return _translation(shaft.origin - depth * shaft.axis - mouth) @ turn
 
 
 def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance = DEFAULT,
@@ -194,13 +220,16 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
 
 
 def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None = None,
-                  tol: Tolerance = DEFAULT, clearance: float | None = None) -> np.ndarray:
+                  tol: Tolerance = DEFAULT, clearance: float | None = None, moving: str = "shaft") -> np.ndarray:
     """The minimal world motion putting ``shaft`` into ``hole`` to ``depth`` (paper Fig. 10, 11).
 
     Parameters
     ----------
     shaft, hole : PlacedFeature
-        The shaft moves with its body; the hole stays.
+        With ``moving="shaft"`` the shaft moves with its body and the hole stays; with
+        ``moving="hole"`` the hole's body goes onto the shaft (a nut, a gear, a hub): it
+        turns about the hole's mouth (a slot the least way onto its key) and slides
+        along the shaft's axis, and the shaft stays.
     depth : float, optional
         From the hole's mouth to the shaft's tip, into the hole; default
         :func:`default_depth`. Any depth in
@@ -209,12 +238,14 @@ def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None
     clearance : float, optional
         The fit's clearance, as :func:`kr.geometry.relation_check.check_fit` takes it;
         the shaft goes in on the hole's axis whatever the clearance.
+    moving : str
+        ``"shaft"`` (the default) or ``"hole"``: whose body ``M`` moves.
 
     Returns
     -------
     numpy.ndarray, shape (4, 4)
-        ``M`` with ``new body2world = M @ old body2world``; afterwards
-        :func:`kr.geometry.relation_check.check_fit` accepts the pair.
+        ``M`` with ``new body2world = M @ old body2world`` for the moving side's body;
+        afterwards :func:`kr.geometry.relation_check.check_fit` accepts the pair.
 
     Raises
     ------
@@ -222,13 +253,21 @@ def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None
         When the features are not a shaft and a hole, the profiles do not fit (within the
         clearance), or the depth is outside the range; its ``reasons`` are the checker's
         misses, naming the mismatch.
+    ValueError
+        For a ``moving`` other than ``"shaft"`` and ``"hole"``.
     """
     _require(shaft, "shaft", "the first feature")
     _require(hole, "hole", "the second feature")
     if depth is None:
         depth = default_depth(shaft, hole)
-    M = _push_in(_line_up(shaft, hole, tol, clearance), shaft, hole, float(depth))
-    misses = check_fit(_moved(M, shaft), hole, tol, clearance)
+    if moving == "shaft":
+        M = _push_in(_line_up(shaft, hole, tol, clearance), shaft, hole, float(depth))
+        misses = check_fit(_moved(M, shaft), hole, tol, clearance)
+    elif moving == "hole":
+        M = _push_onto(_line_up_hole(shaft, hole, tol, clearance), shaft, hole, float(depth))
+        misses = check_fit(shaft, _moved(M, hole), tol, clearance)
+    else:
+        raise ValueError(f"expected moving to be 'shaft' or 'hole', got {moving!r}")
     if misses:
         raise RefusedError(f"cannot insert {shaft.feature.ref} into {hole.feature.ref}: " + "; ".join(misses),
                            misses)

@@ -243,6 +243,37 @@ class TestInsert:
         assert np.degrees(rotation_angle(M)) == pytest.approx(10.0)
         assert np.degrees(rotation_angle(insert_motion(key, slot, clearance=0.3))) == pytest.approx(80.0)
 
+    def test_the_hole_goes_onto_the_shaft(self):
+        """moving="hole": a tilted nut goes onto a standing bolt, turning about its mouth; the bolt stays."""
+        bolt = place(shaft(axis=(0, 0, 1), length=30.0), np.eye(4))  # tip at the origin, pointing up
+        nut2world = transform_from_xyz_rpy([20, 5, 40], [0.4, -0.2, 0.3])
+        nut = place(hole(at=(0, 0, 0), axis=(0, 0, 1), depth=8.0, through=True), nut2world)
+        M = insert_motion(bolt, nut, depth=6.0, moving="hole")
+        after = moved(M, nut)
+        assert check_fit(bolt, after) == []
+        assert insertion_depth(bolt, after) == pytest.approx(6.0)
+        assert np.allclose(after.origin, [0, 0, -6])  # the mouth 6 below the tip: the bolt reaches back from it
+        assert rotation_angle(M) == pytest.approx(angle_between(nut.axis, -bolt.axis), abs=1e-12)
+        assert np.allclose(M[:3, :3] @ nut.origin + M[:3, 3], after.origin)  # turned about the mouth, then slid
+
+    def test_a_slot_goes_onto_its_key_the_least_way(self):
+        """A hub's keyway turned 80 degrees from the key goes on with a 10-degree turn (the key's sides swapped)."""
+        key = place(shaft(axis=(0, 0, 1), rect=(2.0, 4.0), length=20.0), np.eye(4))
+        hub = place(hole(at=(0, 0, 0), axis=(0, 0, -1), rect=(4.0, 2.0), depth=10.0),
+                    transform_from_xyz_rpy([0, 0, 30], [0, 0, np.radians(80)]))
+        M = insert_motion(key, hub, moving="hole")
+        assert check_fit(key, moved(M, hub)) == []
+        assert np.degrees(rotation_angle(M)) == pytest.approx(10.0)
+
+    def test_moving_hole_is_refused_as_the_shaft_is(self):
+        """The same checks: too deep, or a shaft larger than its hole."""
+        bolt = place(shaft(axis=(0, 0, 1), radius=3.5), np.eye(4))
+        nut = place(hole(axis=(0, 0, 1), depth=8.0), transform_from_xyz_rpy([20, 5, 40]))
+        with pytest.raises(RefusedError, match="the shaft's radius 3.5 exceeds the hole's 3 by 0.5"):
+            insert_motion(bolt, nut, moving="hole")
+        with pytest.raises(ValueError, match="expected moving to be 'shaft' or 'hole', got 'both'"):
+            insert_motion(bolt, nut, moving="both")
+
     @pytest.mark.parametrize(
         "s, h, match",
         [
