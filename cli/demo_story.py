@@ -15,7 +15,7 @@ from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import parse_assembly
 from kr.model.tasks import EstablishAgainst, Insert, Move, Task
-from kr.motion.drivers import describe_motion, run_task
+from kr.motion.drivers import run_task
 
 __all__ = ["FIG5", "DRAWER", "demo_story"]
 
@@ -140,6 +140,6 @@ def _task(kb: KnowledgeBase, task: Task) -> Iterator[str]:
         yield f"     refused: {outcome.reason}"
         return
     for motion in outcome.motions:
-        yield f"     done: {', '.join(motion.bodies)} moved: {describe_motion(motion.matrix, kb.model.tolerance)}"
+        yield f"     done: {', '.join(motion.bodies)} moved: {motion.describe(kb.model.tolerance)}"
     if not outcome.motions:
         yield "     done: no motion needed"
