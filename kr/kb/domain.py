@@ -137,11 +137,11 @@ def define_domain(net: Network) -> None:
         "order": {},
     })
     net.generic("against", ("relation",))
-    net.generic("fit", ("relation",), {"fit_kind": {}})
+    net.generic("fit", ("relation",), {"fit_kind": {}, "clearance": {}})
     net.generic("circular-fit", ("fit",), {"fit_kind": {"default": "circular"}})
     net.generic("restricted-fit", ("fit",), {"fit_kind": {"default": "restricted"}})
     net.generic("key-fit", ("fit",), {"fit_kind": {"default": "key"}})
-    net.generic("thread", ("relation",), {"pitch": {}})
+    net.generic("thread", ("relation",), {"pitch": {}, "clearance": {}})
     net.generic("attached", ("relation",))
     net.generic("constraint", ("thing",), {
         "code": {}, "cv": {}, "point": {}, "pitch": {},

@@ -41,7 +41,8 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
         names no fit kind of :data:`~kr.model.assembly.FIT_KINDS`.
     """
     if check:
-        missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch)
+        clearance = model.clearance_of(relation) if relation.kind in ("fit", "thread") else None
+        missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch, clearance)
         if missed:
             raise RelationError(f"{relation} does not hold: " + "; ".join(missed))
     if relation.kind == "fit":
@@ -65,6 +66,8 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
         slots["listed_in"] = {"value": [relation.listed_in]}
     if relation.pitch is not None:
         slots["pitch"] = {"value": [relation.pitch]}
+    if relation.clearance is not None:
+        slots["clearance"] = {"value": [relation.clearance]}  # its own; else the file's holds
     with net.transaction():
         net.instance(name, (RELATION_FRAMES[kind],), slots)
         net.put(name, "holds", True)
@@ -116,13 +119,18 @@ def relations_of(net: Network, model: AssemblyModel, name: str) -> tuple[str, ..
 def relation_misses(net: Network, model: AssemblyModel, rel: str) -> list[str]:
     """By how much the relation frame ``rel`` misses in the current poses ([] when it holds)."""
     kind = relation_kind(net, rel)
+    clearance = net.get1(rel, "clearance", model.clearance) if kind in ("fit", "thread") else None
     return misses(net, model, kind, net.get1(rel, "first"), net.get1(rel, "second"),
-                  net.get1(rel, "pitch") if kind == "thread" else None)
+                  net.get1(rel, "pitch") if kind == "thread" else None, clearance)
 
 
 def misses(net: Network, model: AssemblyModel, kind: str, first: str, second: str,
-           pitch: float | None) -> list[str]:
-    """By how much a relation of ``kind`` between features ``first`` and ``second`` misses now ([] when it holds)."""
+           pitch: float | None, clearance: float | None = None) -> list[str]:
+    """By how much a relation of ``kind`` between features ``first`` and ``second`` misses now ([] when it holds).
+
+    ``clearance`` bounds how much larger a fit's or thread's hole may be than its shaft.
+    """
     if kind == "attached":
         return []  # no geometry to hold: attached bodies just move together
-    return check_relation(kind, placed(net, model, first), placed(net, model, second), tolerance_of(net), pitch)
+    return check_relation(kind, placed(net, model, first), placed(net, model, second), tolerance_of(net), pitch,
+                          clearance)

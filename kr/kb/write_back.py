@@ -55,4 +55,5 @@ def relation_model(net: Network, rel: str) -> Relation:
     kind = relation_kind(net, rel)
     return Relation(kind, first, second, fit=net.get1(rel, "fit_kind") if kind == "fit" else None,
                     pitch=net.get1(rel, "pitch") if kind == "thread" else None, owner=net.get1(rel, "owner", None),
-                    listed_in=net.get1(rel, "listed_in", None))
+                    listed_in=net.get1(rel, "listed_in", None),
+                    clearance=net.get1(rel, "clearance", None) if kind in ("fit", "thread") else None)

@@ -81,3 +81,46 @@ class TestReading:
         kb.net.set("B", "pose", [tuple(tuple(row) for row in pose)])
         assert kb.relation_misses("against:A.right:B.left")
         assert kb.relation_misses("attached:C:D") == []  # attachments have no geometry to miss
+
+
+CLEARANCE = """\
+assembly: bolted
+objects:
+  PLATE:
+    shape: block
+    size: [40, 40, 10]
+    stationary: true
+    features:
+      H1: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 4.6, depth: 10, through: true}
+      H2: {kind: hole, at: [10, 10, 5], axis: [0, 0, 1], radius: 4.6, depth: 10, through: true}
+  BOLT: {shape: cylinder, radius: 4, length: 30, pose: {xyz: [0, 0, 0]}}
+  PIN: {shape: cylinder, radius: 4.5, length: 30, pose: {xyz: [60, 0, 30]}}
+relations:
+  - fit: {shaft: BOLT.shaft, hole: PLATE.H1, clearance: 0.6}
+"""
+
+
+class TestClearance:
+    """A fit's own clearance is kept by the knowledge base: checked after motions, saved back."""
+
+    def test_a_fits_own_clearance_is_saved_back(self):
+        from kr.model.loader import parse_assembly
+        from kr.model.writer import dump_assembly
+
+        kb = KnowledgeBase.from_text(CLEARANCE)
+        saved = dump_assembly(kb.to_model())
+        assert "clearance: 0.6" in saved
+        again = parse_assembly(saved, "<saved>")
+        assert again.relations[0].clearance == 0.6
+
+    def test_a_relation_added_later_is_held_to_the_files_clearance(self):
+        """The file says no clearance (0): a pin 0.1 smaller than the hole does not fit it."""
+        kb = KnowledgeBase.from_text(CLEARANCE)
+        moved = kb.pose("PIN").copy()
+        moved[:3, 3] = (10, 10, 12)
+        with kb.net.transaction():
+            kb.net.set("PIN", "pose", [tuple(tuple(float(x) for x in row) for row in moved)])
+        with pytest.raises(RelationError, match="more than the clearance 0 allows"):
+            kb.add_relation(Relation("fit", "PIN.shaft", "PLATE.H2", fit="circular"))
+        kb.add_relation(Relation("fit", "PIN.shaft", "PLATE.H2", fit="circular", clearance=0.1))
+        assert kb.relation_misses(kb.relations()[-1]) == []
