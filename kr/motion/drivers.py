@@ -588,9 +588,9 @@ def _insert(d: _Driver, task: Insert) -> list[Motion]:
     what = f"insert {task.shaft} into {task.hole}" + (f" ({moving.split('.')[0]} moving onto it)" if hole_moves else "")
 
     def needed() -> np.ndarray:
-        M = insert_motion(d.kb.placed(task.shaft), d.kb.placed(task.hole), task.depth, d.tol)
-        # The hole side: the motion that gives the same relative pose with the shaft staying.
-        return invert_transform(M) if hole_moves else M
+        # The least motion of the moving side's body (the hole's turns about its mouth).
+        return insert_motion(d.kb.placed(task.shaft), d.kb.placed(task.hole), task.depth, d.tol,
+                             clearance=d.kb.model.clearance, moving=task.moving)
 
     if _relation_between(d.kb, task.shaft, task.hole) is not None:
         # In the hole already: slide it to the depth asked, keeping the fit.
