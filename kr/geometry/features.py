@@ -23,6 +23,7 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike
 
+from kr.geometry.formatting import vector_text
 from kr.geometry.tolerance import DEFAULT, Tolerance, cross3, is_parallel, is_perpendicular
 from kr.geometry.transforms import concat, transform_from, unit_direction
 
@@ -140,7 +141,7 @@ def feature_frame(
     else:
         x0 = unit_direction(xdir, tol)
         if not is_perpendicular(x0, z, tol):
-            raise ValueError(f"expected xdir at right angles to the axis {z.tolist()!r}, got {x0.tolist()!r}")
+            raise ValueError(f"expected xdir at right angles to the axis {vector_text(axis)}, got {vector_text(xdir)}")
     # Through cross products rather than subtracting the projection: exact to rounding
     # even when x0 is nearly along the axis (x = x0 less its part along z, normalised).
     # Its length is the sine of the angle from the axis, known to be above tol.angular.

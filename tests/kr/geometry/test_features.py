@@ -60,8 +60,7 @@ class TestFeatureFrame:
     @pytest.mark.parametrize("axis, xdir, message", [
         ([0, 0, 0], None, r"expected a non-zero vector, got \[0.0, 0.0, 0.0\]"),
         ([0, 0, 1], [0, 0, 0], r"expected a non-zero vector, got \[0.0, 0.0, 0.0\]"),
-        ([0, 0, 1], [1, 0, 1], r"expected xdir at right angles to the axis \[0.0, 0.0, 1.0\], "
-                               r"got \[0.7071067811865475, 0.0, 0.7071067811865475\]"),
+        ([0, 0, 1], [1, 0, 1], r"expected xdir at right angles to the axis \(0, 0, 1\), got \(1, 0, 1\)$"),
     ], ids=["zero-axis", "zero-xdir", "oblique-xdir"])
     def test_refuses(self, axis, xdir, message):
         """Zero vectors and an xdir not at right angles are errors."""

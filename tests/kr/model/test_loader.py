@@ -231,7 +231,7 @@ EXPECTED = {
         'f.yaml:8:46: normal of A.g: expected a non-zero vector, got [0.0, 0.0, 0.0]',
     ],
     'feature-xdir': [
-        'f.yaml:7:63: xdir of A.f: expected xdir at right angles to the axis [0.0, 0.0, 1.0], got [0.7071067811865475, 0.0, 0.7071067811865475]',
+        'f.yaml:7:63: xdir of A.f: expected xdir at right angles to the axis (0, 0, 1), got (1, 0, 1)',
     ],
     'face-extent-and-radius': [
         "f.yaml:7:10: expected either 'extent' or 'radius' for face A.f, got both",
