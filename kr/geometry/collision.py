@@ -122,7 +122,7 @@ class Solid:
 
 
 def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
-    """The solid of a block or cylinder :class:`kr.model.assembly_file.ObjectModel` at ``body2world``.
+    """The solid of a block or cylinder :class:`kr.model.assembly.ObjectModel` at ``body2world``.
 
     Raises
     ------
@@ -137,7 +137,7 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
 
 
 def solids_from_model(model: Any, body2world: Mapping[str, ArrayLike] | None = None) -> dict[str, Solid]:
-    """Every block and cylinder of a :class:`kr.model.assembly_file.AssemblyModel`, at ``body2world``.
+    """Every block and cylinder of a :class:`kr.model.assembly.AssemblyModel`, at ``body2world``.
 
     ``body2world`` defaults to the model's own poses; pass the poses after a simulated
     motion to check the destination. Assemblies are skipped (their parts are listed).

@@ -141,7 +141,9 @@ def feature_frame(
     else:
         x0 = unit_direction(xdir, tol)
         if not is_perpendicular(x0, z, tol):
-            raise ValueError(f"expected xdir at right angles to the axis {vector_text(axis)}, got {vector_text(xdir)}")
+            axis_text = vector_text(np.asarray(axis, dtype=np.float64).ravel())
+            xdir_text = vector_text(np.asarray(xdir, dtype=np.float64).ravel())
+            raise ValueError(f"expected xdir at right angles to the axis {axis_text}, got {xdir_text}")
     # Through cross products rather than subtracting the projection: exact to rounding
     # even when x0 is nearly along the axis (x = x0 less its part along z, normalised).
     # Its length is the sine of the angle from the axis, known to be above tol.angular.

@@ -23,5 +23,4 @@ Writing:
 
 - :mod:`~kr.model.writer` -- a model written back as YAML that loads to an equal model.
 
-:mod:`~kr.model.assembly_file` re-exports the names older importers take from it.
 """

@@ -20,7 +20,7 @@ from kr.geometry.collision import (
 )
 from kr.geometry.tolerance import DEFAULT
 from kr.geometry.transforms import transform_from_xyz_rpy
-from kr.model.assembly_file import parse_assembly
+from kr.model.loader import parse_assembly
 
 S2 = np.sqrt(2.0)
 

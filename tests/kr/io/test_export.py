@@ -31,7 +31,7 @@ from kr.io.export import (
 )
 from kr.kb.domain import domain_registry
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly_file import parse_assembly
+from kr.model.loader import parse_assembly
 from tests.conftest import EXAMPLES
 
 ALL_EXAMPLES = sorted(p.name for p in EXAMPLES.glob("*.yaml"))
