@@ -81,8 +81,14 @@ _PUBLIC: dict[str, str] = {
     "Motion": "kr.motion.drivers",
     "is_feasible": "kr.motion.feasibility",
     "split_motion": "kr.motion.feasibility",
+    "is_path_feasible": "kr.motion.feasibility",
+    "split_path": "kr.motion.feasibility",
     "twist_residual": "kr.motion.feasibility",
     "loop_error": "kr.motion.establish",
+    "insert_motion": "kr.motion.establish",
+    "against_motion": "kr.motion.establish",
+    "depth_range": "kr.geometry.relation_check",
+    "check_relation": "kr.geometry.relation_check",
     # io
     "export_text": "kr.io.export",
 }
