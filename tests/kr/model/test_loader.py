@@ -797,8 +797,8 @@ PARSE_TASK_MODEL = HEAD + AB + PEG + "relations:\n  - against: [B.bottom, A.top]
 class TestParseTask:
     """One task read against an existing model's names and tolerance, exactly as in a file."""
 
-    @staticmethod
     @pytest.fixture(scope="class")
+    @staticmethod
     def model() -> AssemblyModel:
         return parse_assembly(PARSE_TASK_MODEL, "m.yaml")
 
