@@ -3,7 +3,8 @@
 - :class:`TaskReader` -- reads a ``tasks:`` list (:meth:`~TaskReader.tasks`) or one
   task (:meth:`~TaskReader.task`) into :mod:`kr.model.tasks` classes: the operation's
   form, the features' kinds, an insert's profiles (within the file's clearance), depth
-  and moving side, a move's motion or destination. Problems go to the
+  and moving side, a screw's features, turns and moving side, a move's motion or
+  destination. Problems go to the
   :class:`~kr.model.readers.Reader`.
 
 An insert's profiles and depth are judged by :mod:`kr.geometry.relation_check`
@@ -12,7 +13,9 @@ An insert's profiles and depth are judged by :mod:`kr.geometry.relation_check`
 
 A ``break`` may name a pair that no relation of the file joins and no earlier task
 makes: the file may have been saved after a later task broke it. Its names must still
-exist, and the task is refused when run if no relation joins them.
+exist, and the task is refused when run if no relation joins them. Likewise a ``screw``
+needs a thread between its two features only when it is run (an earlier task may break
+or make relations): it is refused then, saying so, when they are not threaded.
 """
 
 from __future__ import annotations
@@ -26,7 +29,7 @@ from kr.geometry.formatting import number_text
 from kr.geometry.relation_check import depth_range, profile_misses
 from kr.model.readers import Reader, got
 from kr.model.references import References
-from kr.model.tasks import INSERT_SIDES, TASK_OPS, Break, EstablishAgainst, Insert, Move, Task
+from kr.model.tasks import INSERT_SIDES, TASK_OPS, Break, EstablishAgainst, Insert, Move, Screw, Task
 from marked_yaml.reader import mark_of
 
 __all__ = ["TaskReader"]
@@ -79,6 +82,8 @@ class TaskReader:
             return self.insert(value, vmark, mark)
         if op == "move":
             return self.move(value, vmark, mark)
+        if op == "screw":
+            return self.screw(value, vmark, mark)
         return self.break_(value, vmark, mark)
 
     def establish_against(self, value: Any, vmark: Any, mark: Any) -> EstablishAgainst | None:
@@ -110,14 +115,10 @@ class TaskReader:
                 depth = reader.number(spec["depth"], depth_mark, "the insertion depth", nonnegative=True)
                 if depth is None:
                     return None
-            if "moving" in spec:
-                moving = spec["moving"]
-                if not isinstance(moving, str) or moving not in INSERT_SIDES:
-                    sides = " or ".join(repr(side) for side in INSERT_SIDES)
-                    reader.problem(mark_of(spec, "moving") or vmark,
-                                   f"expected moving to be {sides} (the side that goes onto the other), "
-                                   f"got {got(moving)}")
-                    return None
+            side = self.moving_side(spec, vmark)
+            if side is None:
+                return None
+            moving = side
         shaft = self.refs.feature(s_val, marks[0], ("shaft",), "the shaft")
         hole = self.refs.feature(h_val, marks[1], ("hole",), "the hole")
         if shaft is None or hole is None or not self.distinct(shaft.object, hole.object, vmark):
@@ -133,6 +134,31 @@ class TaskReader:
                                            f"({_deepest(shaft, hole)}), got {number_text(depth)}")
                 return None
         return Insert(shaft.ref, hole.ref, depth, moving, mark=mark)
+
+    def screw(self, value: Any, vmark: Any, mark: Any) -> Screw | None:
+        """``screw: {shaft, hole, turns, moving}``: the features, a number of turns (any sign), the side that turns."""
+        reader = self.reader
+        spec = reader.mapping(value, vmark, "screw", ("shaft", "hole", "turns", "moving"), ("shaft", "hole", "turns"))
+        if spec is None or not all(key in spec for key in ("shaft", "hole", "turns")):
+            return None
+        turns = reader.number(spec["turns"], mark_of(spec, "turns") or vmark, "the turns")
+        moving = self.moving_side(spec, vmark)
+        shaft = self.refs.feature(spec["shaft"], mark_of(spec, "shaft"), ("shaft",), "the shaft")
+        hole = self.refs.feature(spec["hole"], mark_of(spec, "hole"), ("hole",), "the hole")
+        if turns is None or moving is None or shaft is None or hole is None \
+                or not self.distinct(shaft.object, hole.object, vmark):
+            return None
+        return Screw(shaft.ref, hole.ref, turns, moving, mark=mark)
+
+    def moving_side(self, spec: dict[str, Any], vmark: Any) -> str | None:
+        """An insert's or screw's ``moving:`` (default ``shaft``); None, with a problem, when it is neither side."""
+        moving = spec.get("moving", "shaft")
+        if not isinstance(moving, str) or moving not in INSERT_SIDES:
+            sides = " or ".join(repr(side) for side in INSERT_SIDES)
+            self.reader.problem(mark_of(spec, "moving") or vmark,
+                                f"expected moving to be {sides} (the side that goes onto the other), got {got(moving)}")
+            return None
+        return moving
 
     def move(self, value: Any, vmark: Any, mark: Any) -> Move | None:
         reader = self.reader

@@ -7,6 +7,8 @@
 - :class:`Insert` -- put ``shaft`` into ``hole``, to ``depth`` or as deep as both allow.
 - :class:`Move` -- move ``object`` ``by`` a world-frame motion (new body2world =
   by @ old) or ``to`` a world pose; exactly one of the two.
+- :class:`Screw` -- turn along an existing thread: ``turns`` whole or part turns of the
+  helix, ``moving`` the side that turns (as for insert).
 - :class:`Break` -- remove the relation between two features or two objects.
 - :data:`TASK_CLASSES`, :data:`TASK_OPS` -- the operations, in the format's order.
 
@@ -25,7 +27,7 @@ from kr.geometry.formatting import number_text
 from kr.model.poses import Written
 from kr.model.values import ValueEq, frozen_array
 
-__all__ = ["Task", "EstablishAgainst", "Insert", "INSERT_SIDES", "Move", "Break", "TASK_CLASSES", "TASK_OPS"]
+__all__ = ["Task", "EstablishAgainst", "Insert", "INSERT_SIDES", "Move", "Screw", "Break", "TASK_CLASSES", "TASK_OPS"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,6 +105,31 @@ class Move(Task):
 
 
 @dataclass(frozen=True, eq=False)
+class Screw(Task):
+    """Turn ``shaft`` (its body, or with ``moving="hole"`` the hole's) ``turns`` turns along its thread in ``hole``.
+
+    Threads are right-hand: a positive number of turns advances the moving side onto the
+    other (the shaft deeper into the hole, or the hole's body further onto the shaft),
+    turning positively (right-hand rule) about its direction of advance; negative turns
+    undo it. ``turns * pitch`` is the travel along the axis; every turn is kept.
+    """
+
+    op: ClassVar[str] = "screw"
+    shaft: str
+    hole: str
+    turns: float
+    moving: str = "shaft"
+
+    def __post_init__(self) -> None:
+        if self.moving not in INSERT_SIDES:
+            raise ValueError(f"expected moving to be one of {', '.join(INSERT_SIDES)}, got {self.moving!r}")
+
+    def __str__(self) -> str:
+        onto = f" (the {self.moving} turns)" if self.moving != "shaft" else ""
+        return f"screw {self.shaft} into {self.hole} {number_text(self.turns)} turns{onto}"
+
+
+@dataclass(frozen=True, eq=False)
 class Break(Task):
     """Remove the relation between ``first`` and ``second``: two features, or two objects (attached)."""
 
@@ -115,6 +142,6 @@ class Break(Task):
 
 
 #: The task classes in the format's order of operations.
-TASK_CLASSES: tuple[type[Task], ...] = (EstablishAgainst, Insert, Move, Break)
+TASK_CLASSES: tuple[type[Task], ...] = (EstablishAgainst, Insert, Move, Break, Screw)
 #: The file's words for the operations.
 TASK_OPS: tuple[str, ...] = tuple(cls.op for cls in TASK_CLASSES)

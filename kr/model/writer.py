@@ -33,7 +33,7 @@ from kr.geometry.transforms import (
 )
 from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel, ObjectModel, Relation
 from kr.model.poses import Written, matrix_from_written
-from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 
 __all__ = ["dump_assembly", "write_assembly", "pose_to_yaml"]
 
@@ -210,9 +210,14 @@ def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
         if t.moving != "shaft":
             spec["moving"] = t.moving
         return {"insert": spec}
+    if isinstance(t, Screw):
+        spec = _Flow(shaft=t.shaft, hole=t.hole, turns=_n(t.turns))
+        if t.moving != "shaft":
+            spec["moving"] = t.moving
+        return {"screw": spec}
     if isinstance(t, (EstablishAgainst, Break)):
         return {t.op: [t.first, t.second]}
-    raise TypeError(f"expected a Move, Insert, EstablishAgainst or Break task, got {type(t).__name__}")
+    raise TypeError(f"expected a Move, Insert, Screw, EstablishAgainst or Break task, got {type(t).__name__}")
 
 
 def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, list[Relation]]) -> dict[str, Any]:
@@ -247,7 +252,7 @@ def dump_assembly(model: AssemblyModel) -> str:
 
     Each relation is written in the ``relations:`` list it was read from (``listed_in``;
     the file's own list when None); the default tolerance and a clearance of 0 are left
-    out, as is an insert's ``moving: shaft``.
+    out, as is an insert's or a screw's ``moving: shaft``.
     """
     listed: dict[str | None, list[Relation]] = {}
     for r in model.relations:

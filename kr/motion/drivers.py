@@ -59,11 +59,11 @@ from kr.geometry.transforms import axis_angle_point_from_transform, invert_trans
 from kr.kb.domain import group_members, relation_kind, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import ObjectModel, Relation
-from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 from kr.motion.establish import against_motion, insert_motion, is_progress, motion_measure
 from kr.motion.feasibility import is_feasible, is_path_feasible, split_path, transform_from_twist, twist_from_transform
 
-__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "describe_path", "move_paths", "MAX_SETS",
+__all__ = ["Motion", "Outcome", "run_task", "describe_motion", "describe_path", "move_paths", "screw_path", "MAX_SETS",
            "MAX_ITERATIONS", "SEARCH_RADIUS", "SWEEP_SAMPLES", "MAX_SWEEP_SAMPLES"]
 
 #: How many cooperative sets a motion may try before it is refused.
@@ -524,9 +524,11 @@ def _carry_out(d: _Driver, task: Task) -> list[Motion]:
             return _establish_against(d, task)
         case Insert():
             return _insert(d, task)
+        case Screw():
+            return _screw(d, task)
         case Break():
             return _break(d, task)
-    raise TypeError(f"expected a Move, EstablishAgainst, Insert or Break task, got {type(task).__name__}")
+    raise TypeError(f"expected a Move, EstablishAgainst, Insert, Screw or Break task, got {type(task).__name__}")
 
 
 def _move(d: _Driver, task: Move) -> list[Motion]:
@@ -600,6 +602,43 @@ def _insert(d: _Driver, task: Insert) -> list[Motion]:
     motions = d.establish(moving, staying, needed, what)
     fit = "key" if d.kb.model.feature(task.hole).profile == "rect" else "circular"
     d.kb.add_relation(Relation("fit", task.shaft, task.hole, fit=fit))
+    return motions
+
+
+def screw_path(axis: ArrayLike, point: ArrayLike, turns: float, pitch: float) -> np.ndarray:
+    """The twist of ``turns`` turns along a right-hand helix advancing along ``axis`` through ``point``.
+
+    ``exp(t xi)`` turns ``360 * turns * t`` degrees about ``axis`` (right-hand rule) and
+    advances ``turns * pitch * t`` along it; every turn is kept.
+
+    Example
+    -------
+    >>> xi = screw_path((0, 0, 1), (0, 0, 0), 2, 1.25)
+    >>> float(np.degrees(np.linalg.norm(xi[:3]))), float(xi[5])
+    (720.0, 2.5)
+    """
+    a = np.asarray(axis, dtype=np.float64)
+    a = a / float(np.linalg.norm(a))
+    w = 2.0 * math.pi * float(turns) * a
+    return np.r_[w, np.cross(np.asarray(point, dtype=np.float64), w) + float(turns) * float(pitch) * a]
+
+
+def _screw(d: _Driver, task: Screw) -> list[Motion]:
+    """Turn the moving side along the thread: advancing along its own feature's axis (the shaft's into the
+    hole, the hole's towards the shaft), right-hand, ``turns`` turns, ``turns * pitch`` along."""
+    moving = task.hole if task.moving == "hole" else task.shaft
+    what = f"screw {task.shaft} into {task.hole}"
+    rel = _relation_between(d.kb, task.shaft, task.hole)
+    kind = None if rel is None else relation_kind(d.net, rel)
+    if rel is None or kind != "thread":
+        how = "no relation joins them" if rel is None else f"they are in {kind} relation {rel}"
+        raise RefusedError(f"{what}: expected a thread between {task.shaft} and {task.hole}, but {how}")
+    feature = d.kb.placed(moving)
+    xi = screw_path(feature.axis, feature.origin, task.turns, float(d.net.get1(rel, "pitch")))
+    axis = tuple(float(x) for x in feature.axis)
+    motions = d.carry_out(moving.split(".")[0], transform_from_twist(xi), what, path=xi,
+                          axis=(axis[0], axis[1], axis[2]))
+    d.finish()
     return motions
 
 

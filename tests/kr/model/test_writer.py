@@ -323,7 +323,8 @@ def generated_files(draw):
     doc["objects"] = objects
     if top:
         doc["relations"] = top
-    tasks = draw(st.lists(st.sampled_from(["by", "rotate", "to", "break", "insert", "establish"]), max_size=4))
+    tasks = draw(st.lists(st.sampled_from(["by", "rotate", "to", "break", "insert", "establish", "screw"]),
+                          max_size=4))
     doc["tasks"] = []
     for kind in tasks:
         if kind == "by":
@@ -342,6 +343,13 @@ def generated_files(draw):
             if moving is not None:
                 insert["moving"] = moving
             doc["tasks"].append({"insert": insert})
+        elif kind == "screw":
+            screw = {"shaft": "PEG.shaft", "hole": f"P{n - 1}.h",
+                     "turns": draw(st.one_of(st.integers(-5, 5), st.floats(-5, 5, allow_nan=False)))}
+            moving = draw(st.sampled_from([None, "shaft", "hole"]))
+            if moving is not None:
+                screw["moving"] = moving
+            doc["tasks"].append({"screw": screw})
         elif n > 1:
             doc["tasks"].append({"establish-against": ["P1.bottom", "P0.top"]})
     if not doc["tasks"]:
