@@ -50,7 +50,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.dof.constraints import NAMED_DOF, Constraint
-from kr.dof.twists import exact_basis
+from kr.dof.twists import constraint_from_twists, exact_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.formatting import number_text, rounded, vector_text
@@ -60,7 +60,7 @@ from kr.kb.domain import group_members, relation_kind, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import ObjectModel, Relation
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
-from kr.motion.establish import against_motion, insert_motion, is_progress, motion_measure
+from kr.motion.establish import against_motion, against_within, insert_motion, is_progress, motion_measure
 from kr.motion.feasibility import is_feasible, is_path_feasible, split_path, transform_from_twist, twist_from_transform
 
 __all__ = ["Motion", "Outcome", "run_task", "describe_motion", "describe_path", "move_paths", "screw_path", "MAX_SETS",
@@ -277,6 +277,16 @@ class _Driver:
         # A rule set that cannot name the answer: use the exact intersection itself.
         constraints = world_constraints(self.net, members)
         return result, exact_basis(constraints, self.tol)
+
+    def own_motion(self, body: str) -> Constraint | None:
+        """What ``body``'s own group may do, named (the exact intersection when the rule set cannot name it)."""
+        result, space = self.allowed(group_members(self.net, (body,)))
+        if isinstance(space, Constraint):
+            return result
+        if self.net.get1(body, "stationary"):
+            return None
+        named = constraint_from_twists(space, self.tol)
+        return named if named.code in NAMED_DOF else None
 
     def carry_out(self, body: str, M: np.ndarray, what: str, path: np.ndarray | None = None,
                   axis: tuple[float, float, float] | None = None) -> list[Motion]:
@@ -575,11 +585,39 @@ def _written_rotation(task: Move, tol: Tolerance) -> tuple[list[np.ndarray], tup
 
 
 def _establish_against(d: _Driver, task: EstablishAgainst) -> list[Motion]:
+    """The least motion when the body's group can make it; else one it can make (an angle about its RL axis,
+    a turn along its thread, ...); else the least motion with neighbours (the cooperative search)."""
     what = f"establish {task.first} against {task.second}"
     if _relation_between(d.kb, task.first, task.second) is not None:
         return []  # it holds already: nothing to do
-    motions = d.establish(task.first, task.second,
-                          lambda: against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol), what)
+    body = task.first.split(".")[0]
+    allowed = d.own_motion(body)
+    tried = None
+    if allowed is not None and allowed.code in ("RL", "HEL", "TL", "TLR", "TPR"):
+        least = against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol)
+        # A thread's whole turns are never skipped: its motion is the helix, however far.
+        if allowed.code == "HEL" or not is_feasible(least, allowed, d.tol, about=d.kb.pose(body)[:3, 3]):
+            try:
+                xi = against_within(d.kb.placed(task.first), d.kb.placed(task.second), allowed, d.tol)
+            except RefusedError as err:
+                tried = f"{body} may do only {allowed.code} alone: {err}"
+            else:
+                axis = None if allowed.cv is None else tuple(float(x) for x in allowed.cv)
+                try:
+                    with d.net.transaction():
+                        motions = d.carry_out(body, transform_from_twist(xi), what, path=xi,
+                                              axis=None if axis is None else (axis[0], axis[1], axis[2]))
+                        d.finish()
+                        d.kb.add_relation(Relation("against", task.first, task.second))
+                        return motions
+                except RefusedError as err:
+                    tried = f"{body}'s own motion ({allowed.code}) to do it, {d.describe(xi)}, is refused: {err}"
+                    d.moved.clear()
+    try:
+        motions = d.establish(task.first, task.second,
+                              lambda: against_motion(d.kb.placed(task.first), d.kb.placed(task.second), d.tol), what)
+    except RefusedError as err:
+        raise RefusedError(str(err) if tried is None else f"{err}; and within its own motion: {tried}") from err
     d.kb.add_relation(Relation("against", task.first, task.second))
     return motions
 

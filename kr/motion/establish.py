@@ -7,6 +7,10 @@ far a chosen point moves and by how much the body turns.
 
 - :func:`against_motion` -- put a face against another: turn, lift, slide only if the
   faces would not overlap.
+- :func:`against_within` -- put a face against another by a motion the body is allowed
+  (RL, HEL, TL, TLR, TPR, FREE): the parameters of the family solved exactly (an angle
+  about the axis, a turn along the helix, a distance along the line, a planar motion),
+  as a path that keeps its turns; refused saying what was tried.
 - :func:`insert_motion` -- put a shaft into a hole to a depth (default
   :func:`default_depth`): line the axes up, turn a key the least way into its slot (a
   way round its sizes allow, within the fit's clearance), push in; or, with
@@ -36,20 +40,26 @@ turn; four when the key is square).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
+from kr.dof.constraints import Constraint
 from kr.errors import KRError, RefusedError
 from kr.geometry.features import PlacedFeature
+from kr.geometry.formatting import number_text, vector_text
 from kr.geometry.overlap import overlap_shift
-from kr.geometry.relation_check import check_fit, depth_range, insertion_depth, key_orientations
+from kr.geometry.relation_check import check_fit, check_relation, depth_range, insertion_depth, key_orientations
 from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
 from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
+from kr.motion.feasibility import transform_from_twist, twist_from_transform
 
 __all__ = [
     "RefusedError",
     "Measure",
     "against_motion",
+    "against_within",
     "insert_motion",
     "default_depth",
     "relation_motion",
@@ -217,6 +227,153 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
     except KRError as err:
         raise RefusedError(str(err)) from err
     return _translation(slide) @ M
+
+
+def _turn_about(a: np.ndarray, u: np.ndarray, v: np.ndarray, tol: Tolerance) -> float | None:
+    """The angle (in (-pi, pi]) about ``a`` that turns direction ``u`` onto ``v``; None if none does.
+
+    A direction along ``a`` is turned onto itself by every angle: 0 is returned then.
+    """
+    ua, va = float(np.dot(u, a)), float(np.dot(v, a))
+    if abs(ua - va) > tol.angular:
+        return None
+    up, vp = u - ua * a, v - va * a
+    if float(np.linalg.norm(up)) <= tol.angular:
+        return 0.0
+    return math.atan2(float(np.dot(a, np.cross(up, vp))), float(np.dot(up, vp)))
+
+
+def _gap(xi: np.ndarray, moving: PlacedFeature, fixed: PlacedFeature) -> float:
+    """How far ``moving``'s centre is from ``fixed``'s plane (along its normal) after ``exp(xi)``."""
+    return float(np.dot(fixed.axis, _moved(transform_from_twist(xi), moving).origin - fixed.origin))
+
+
+def _deg(angle: float, tol: Tolerance) -> str:
+    return number_text(math.degrees(angle), math.degrees(tol.angular))
+
+
+def against_within(moving: PlacedFeature, fixed: PlacedFeature, allowed: Constraint, tol: Tolerance = DEFAULT,
+                   overlap: float | None = None) -> np.ndarray:
+    """A motion ``allowed`` permits that puts face ``moving`` against face ``fixed``, as a twist (a path).
+
+    The moving face's normal must end opposite the fixed face's and its centre in the
+    fixed face's plane. Each family is solved exactly, not sampled:
+
+    - RL (axis ``a`` through ``p``): the angle about ``a`` turning the normal onto the
+      opposite of the fixed one (the least, in (-180, 180] degrees), then the plane
+      distance must be zero;
+    - HEL (pitch ``P``): as RL, the angle fixed up to whole turns ``k``, each of which
+      advances ``P`` along ``a``; ``k`` is the one that closes the distance (a whole
+      number); a face normal along the axis may turn any angle: the turn is the distance
+      along the axis divided by the pitch (``distance / P`` turns);
+    - TL: the distance along the line that closes the gap (the normals already opposite);
+    - TLR: the RL angle, then the TL distance;
+    - TPR (normal ``c``): the angle about ``c`` through the face's centre, then the least
+      slide across ``c`` onto the plane and, if the outlines would not overlap, along the
+      line both planes share;
+    - FREE: :func:`against_motion`.
+
+    The result ``xi`` keeps its turns (``exp(t xi)``, ``t`` in [0, 1], is the way);
+    afterwards :func:`kr.geometry.relation_check.check_relation` accepts the against.
+
+    Raises
+    ------
+    RefusedError
+        When no motion of the family does it; the reason says what was tried.
+    """
+    _require(moving, "face", "the moving feature")
+    _require(fixed, "face", "the fixed feature")
+    code = allowed.code
+    n = fixed.axis
+    target = -n
+    zero = np.zeros(3)
+    if code == "FREE":
+        return twist_from_transform(against_motion(moving, fixed, tol, overlap))
+    if code not in ("RL", "HEL", "TL", "TLR", "TPR") or allowed.cv is None:
+        raise RefusedError(f"it may do only {code}, which has no motion to search")
+    a = np.asarray(allowed.cv, dtype=np.float64)
+    a = a / float(np.linalg.norm(a))
+    m = moving.axis
+    if code == "TL":
+        if angle_between(m, target) > tol.angular:
+            raise RefusedError(f"sliding along {vector_text(a, tol.angular)} (TL) cannot turn its normal "
+                               f"{vector_text(m, tol.angular)} to oppose {vector_text(n, tol.angular)}")
+        xi = np.r_[zero, zero]
+    else:
+        centre = moving.origin if code == "TPR" or allowed.point is None else np.asarray(allowed.point, dtype=float)
+        angle = _turn_about(a, m, target, tol)
+        if angle is None:
+            raise RefusedError(f"turning about {vector_text(a, tol.angular)} through {vector_text(centre, tol.linear)}"
+                               f" ({code}) cannot turn its normal {vector_text(m, tol.angular)} to oppose "
+                               f"{vector_text(n, tol.angular)}: they make different angles with the axis")
+        xi = np.r_[angle * a, np.cross(centre, angle * a)]
+    gap = _gap(xi, moving, fixed)
+    along = float(np.dot(n, a))
+    if code == "HEL":
+        pitch = float(allowed.pitch or 0.0)
+        start = float(np.dot(xi[:3], a))  # the angle lining the normals up, with its advance
+        gap = _gap(_helix(a, centre, start, pitch), moving, fixed)
+        if abs(along) <= tol.angular:
+            k = 0.0
+        elif float(np.linalg.norm(m - float(np.dot(m, a)) * a)) <= tol.angular:
+            k = -gap / (pitch * along)  # any angle: the turn is the distance over the pitch
+        else:
+            k = float(round(-gap / (pitch * along)))  # whole turns keep the normal where the angle put it
+        xi = _helix(a, centre, start + 2.0 * math.pi * k, pitch)
+        gap = _gap(xi, moving, fixed)
+        if abs(gap) > tol.linear:
+            raise RefusedError(f"turning along its thread about {vector_text(a, tol.angular)} through "
+                               f"{vector_text(centre, tol.linear)} (HEL, pitch {number_text(pitch)}) lines the faces "
+                               f"up at {_deg(start, tol)} deg, but no whole number of turns closes the "
+                               f"{number_text(abs(gap), tol.linear)} left to the plane of {fixed.feature.ref}")
+    elif code in ("TL", "TLR"):
+        if abs(along) <= tol.angular:
+            if abs(gap) > tol.linear:
+                raise RefusedError(f"sliding along {vector_text(a, tol.angular)} ({code}) stays parallel to the "
+                                   f"plane of {fixed.feature.ref}, {number_text(abs(gap), tol.linear)} away")
+        else:
+            xi = xi + np.r_[zero, -gap / along * a]
+    elif code == "TPR":
+        across = n - along * a
+        size = float(np.linalg.norm(across))
+        if size <= tol.angular:
+            if abs(gap) > tol.linear:
+                raise RefusedError(f"moving in its plane (TPR, normal {vector_text(a, tol.angular)}) stays parallel "
+                                   f"to the plane of {fixed.feature.ref}, {number_text(abs(gap), tol.linear)} away")
+        else:
+            xi = _planar(xi, -gap * across / size ** 2)
+        placed = _moved(transform_from_twist(xi), moving)
+        depth = 2.0 * tol.linear if overlap is None else float(overlap)
+        try:
+            slide = overlap_shift(placed, fixed, depth)
+        except KRError as err:
+            raise RefusedError(str(err)) from err
+        line = np.cross(n, a)
+        if float(np.linalg.norm(line)) > tol.angular:
+            line = line / float(np.linalg.norm(line))
+            slide = float(np.dot(slide, line)) * line
+        xi = _planar(xi, slide)
+    elif abs(gap) > tol.linear:  # RL
+        raise RefusedError(f"turning {_deg(float(np.dot(xi[:3], a)), tol)} deg about {vector_text(a, tol.angular)} "
+                           f"through {vector_text(centre, tol.linear)} (RL) turns its normal to oppose "
+                           f"{vector_text(n, tol.angular)}, but leaves it {number_text(abs(gap), tol.linear)} "
+                           f"from the plane of {fixed.feature.ref}")
+    misses = check_relation("against", _moved(transform_from_twist(xi), moving), fixed, tol)
+    if misses:
+        raise RefusedError(f"moving within {code} puts it in the plane of {fixed.feature.ref}, but "
+                           + "; ".join(misses))
+    return xi
+
+
+def _planar(xi: np.ndarray, shift: np.ndarray) -> np.ndarray:
+    """The twist of ``exp(xi)`` followed by the translation ``shift`` (``xi`` at most half a turn)."""
+    return twist_from_transform(_translation(shift) @ transform_from_twist(xi))
+
+
+def _helix(a: np.ndarray, centre: np.ndarray, angle: float, pitch: float) -> np.ndarray:
+    """The twist turning ``angle`` about ``a`` through ``centre`` and advancing ``angle / 2 pi * pitch`` along it."""
+    w = angle * a
+    return np.r_[w, np.cross(centre, w) + angle / (2.0 * math.pi) * pitch * a]
 
 
 def insert_motion(shaft: PlacedFeature, hole: PlacedFeature, depth: float | None = None,
