@@ -12,7 +12,7 @@ from kr.geometry.transforms import transform_from_axis_angle_point, transform_fr
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.poses import matrix_from_written
-from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Task
+from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 from kr.motion.drivers import Motion, describe_motion, run_task
 from tests.conftest import EXAMPLES, noisy_numbers
 
@@ -304,6 +304,42 @@ def test_laws_on_random_assemblies(case):
             continue
         assert every_relation_holds(kb) == [], task
         for motion in outcome.motions:
+            for body in motion.bodies:
+                poses[body] = replay(motion) @ poses[body]
+    for name in kb.objects():
+        assert np.allclose(poses[name], kb.pose(name), atol=1e-7), name
+
+
+#: examples/bolt.yaml with the nut hanging 2 below its seat on the thread (pitch 1.5), the seat not made.
+LOOSE_BOLT = (EXAMPLES / "bolt.yaml").read_text(encoding="utf-8").replace(
+    "  - against: [NUT.top, PLATE.bottom]\n", "").replace("pose: {xyz: [0, 0, -8]}", "pose: {xyz: [0, 0, -10]}")
+
+THREAD_TASKS = st.one_of(
+    st.builds(lambda turns, moving: Screw("BOLT.shaft", "NUT.thread", turns, moving),
+              st.one_of(st.integers(-4, 4), st.floats(-4, 4, allow_nan=False)), st.sampled_from(["shaft", "hole"])),
+    st.just(EstablishAgainst("NUT.top", "PLATE.bottom")),
+    st.just(Break("NUT.top", "PLATE.bottom")),
+    st.builds(lambda angle: written_rotation("NUT", (0, 0, 1), angle, (0, 0, 0)), st.integers(-720, 720)),
+)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(THREAD_TASKS, min_size=1, max_size=5))
+def test_laws_of_screws_and_seats(tasks):
+    """The laws on a bolt and nut: screws, seating the nut along the thread, breaks and turns keep every
+    relation, a refusal changes nothing, and the recorded motions (turns and all) replay the poses."""
+    kb = kb_of(LOOSE_BOLT)
+    poses = {name: kb.pose(name) for name in kb.objects()}
+    for task in tasks:
+        before = kb.net.to_data()
+        outcome = run_task(kb, task)
+        if outcome.status == "refused":
+            assert kb.net.to_data() == before, outcome.reason
+            continue
+        assert every_relation_holds(kb) == [], task
+        for motion in outcome.motions:
+            if isinstance(task, Screw):
+                assert np.isclose(motion.to_json()["turns"], task.turns, atol=1e-9) or len(outcome.motions) > 1
             for body in motion.bodies:
                 poses[body] = replay(motion) @ poses[body]
     for name in kb.objects():
