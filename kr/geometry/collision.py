@@ -8,7 +8,8 @@ when some axis has a negative overlap, and the smallest overlap over all axes is
 depth of interpenetration (the shortest translation pulling them apart).
 
 - :class:`Solid`, :func:`solid_from_object`, :func:`solids_from_model` -- a block or
-  cylinder and its world pose, from the loader's objects.
+  cylinder and its world pose, with its holes (:mod:`kr.geometry.holes`), from the
+  loader's objects.
 - :func:`penetration` -- the depth of overlap of two solids (<= ``tol.linear``: none).
 - :func:`penetrations` -- the same for many pairs at once (numpy over pairs and axes).
 - :func:`colliding_pairs` -- every interpenetrating pair among many solids, with a
@@ -40,6 +41,14 @@ assembly puts in: face on face, cap on face, side on face, side on side, a cylin
 along a block edge). So with cylinders "apart" and "touching" are always right, and a
 pair reported interpenetrating does interpenetrate, by at least about ``tol.linear / 2``
 (``2 e`` less GJK's accuracy, ``e / 4``).
+
+Holes: a solid with holes is the solid minus their regions. A pair that interpenetrates
+as plain solids is tested again with the holes: if either lies, wherever it is within
+the other, inside one of the other's holes (:func:`kr.geometry.holes.inside_hole`, exact
+to ``tol.linear`` for holes along a block's face normal or a cylinder's axis that are
+not cut open at the part's edge), the depth is 0 (none); otherwise the plain solids'
+depth stands, an upper bound of the holed solids' (pulling the plain solids apart pulls
+the holed ones apart). Solids without holes get exactly what they got before.
 """
 
 from __future__ import annotations
@@ -53,11 +62,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.errors import SolidError
+from kr.geometry.holes import Hole, holes_of, inside_hole
 from kr.geometry.tolerance import DEFAULT, SOLVER_ROUNDING, Tolerance
 
 __all__ = [
     "SOLID_KINDS",
     "Solid",
+    "Hole",
     "SolidError",
     "solid_from_object",
     "solids_from_model",
@@ -82,13 +93,17 @@ def _given(dimension: float | None) -> float:
 
 @dataclass(frozen=True, eq=False)
 class Solid:
-    """A block of ``size`` (sx, sy, sz) or a cylinder of ``radius`` and ``length`` (local z), at ``body2world``."""
+    """A block of ``size`` (sx, sy, sz) or a cylinder of ``radius`` and ``length`` (local z), at ``body2world``.
+
+    ``holes`` are cut out of it (:mod:`kr.geometry.holes`).
+    """
 
     kind: str
     body2world: np.ndarray
     size: tuple[float, float, float] | None = None
     radius: float | None = None
     length: float | None = None
+    holes: tuple[Hole, ...] = ()
 
     def __post_init__(self) -> None:
         if self.kind not in SOLID_KINDS:
@@ -122,7 +137,7 @@ class Solid:
 
 
 def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
-    """The solid of a block or cylinder :class:`kr.model.assembly.ObjectModel` at ``body2world``.
+    """The solid of a block or cylinder :class:`kr.model.assembly.ObjectModel` at ``body2world``, its holes cut out.
 
     Raises
     ------
@@ -130,10 +145,15 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
         For an assembly (its parts are the solids).
     """
     if obj.shape == "block":
-        return Solid("block", np.asarray(body2world), size=tuple(obj.size))
+        return Solid("block", np.asarray(body2world), size=tuple(obj.size), holes=_holes(obj))
     if obj.shape == "cylinder":
-        return Solid("cylinder", np.asarray(body2world), radius=obj.radius, length=obj.length)
+        return Solid("cylinder", np.asarray(body2world), radius=obj.radius, length=obj.length, holes=_holes(obj))
     raise SolidError(f"object {obj.name} is an {obj.shape}: expected a block or a cylinder (use its parts)")
+
+
+def _holes(obj: Any) -> tuple[Hole, ...]:
+    features = getattr(obj, "features", None) or {}
+    return holes_of(features.values())
 
 
 def solids_from_model(model: Any, body2world: Mapping[str, ArrayLike] | None = None) -> dict[str, Solid]:
@@ -268,6 +288,24 @@ class _Convex:
         half = np.where(self.half > 0.0, np.maximum(self.half - depth, 0.0), 0.0)
         return _Convex(self.centre, self.R, half, max(self.round - depth, 0.0) if self.round > 0.0 else 0.0)
 
+    def project(self, point: np.ndarray) -> np.ndarray:
+        """The point of the solid nearest ``point``."""
+        local = self.R.T @ (point - self.centre)
+        local = np.clip(local, -self.half, self.half) if self.round <= 0.0 else local
+        if self.round > 0.0:
+            local[2] = float(np.clip(local[2], -self.half[2], self.half[2]))
+            flat = float(np.hypot(local[0], local[1]))
+            if flat > self.round:
+                local[:2] *= self.round / flat
+        return self.centre + self.R @ local
+
+    def holds(self, point: np.ndarray) -> bool:
+        """Is ``point`` in the solid?"""
+        local = self.R.T @ (point - self.centre)
+        if self.round > 0.0:
+            return bool(abs(local[2]) <= self.half[2] and np.hypot(local[0], local[1]) <= self.round)
+        return bool(np.all(np.abs(local) <= self.half))
+
     def support(self, d: np.ndarray) -> np.ndarray:
         local = self.R.T @ d
         point = np.where(local >= 0.0, self.half, -self.half)
@@ -321,15 +359,28 @@ def _separation(a: _Convex, b: _Convex, accuracy: float) -> float:
     return lower
 
 
+def _common_point(a: _Convex, b: _Convex, steps: int = 32) -> bool:
+    """Is a point of both solids found by a few alternating projections (a cheap proof that they meet)?"""
+    x = (a.centre + b.centre) / 2.0
+    for _ in range(steps):
+        x = b.project(a.project(x))
+        if a.holds(x):
+            return True
+    return False
+
+
 def _refine(a: _Batch, b: _Batch, i: int, depth: float, tol: Tolerance) -> float:
     """Settle a pair with a cylinder that the candidate axes call interpenetrating (see the module)."""
     ca = _Convex(a.centre[i], a.R[i], a.half[i], float(a.round[i]))
     cb = _Convex(b.centre[i], b.R[i], b.half[i], float(b.round[i]))
     erosion = tol.linear / (2.0 * np.sqrt(3.0))
+    shrunk_a, shrunk_b = ca.eroded(erosion), cb.eroded(erosion)
+    if _common_point(shrunk_a, shrunk_b):
+        return depth  # the shrunk solids meet, as GJK would find (and more cheaply)
     gap = _separation(ca, cb, erosion / 4.0)
     if gap > 0.0:
         return -gap
-    if _separation(ca.eroded(erosion), cb.eroded(erosion), erosion / 4.0) > 0.0:
+    if _separation(shrunk_a, shrunk_b, erosion / 4.0) > 0.0:
         return min(depth, tol.linear)
     return depth
 
@@ -360,11 +411,33 @@ def penetrations(first: list[Solid], second: list[Solid], tol: Tolerance = DEFAU
         else:
             axes = _cylinder_cylinder_axes(pa, pb)
         depths = _depths(pa, pb, axes)
-        if kind != 0:
-            for k in np.flatnonzero(depths > tol.linear).tolist():
+        for k in np.flatnonzero(depths > tol.linear).tolist():
+            s, t = first[idx[k]], second[idx[k]]
+            if (s.holes or t.holes) and (_in_a_hole(s, t, tol) or _in_a_hole(t, s, tol)):
+                depths[k] = 0.0  # within a hole: the plain solids' depth is none with the hole cut out
+            elif kind != 0:
                 depths[k] = _refine(pa, pb, k, float(depths[k]), tol)
         out[idx] = depths
     return out
+
+
+def _in_a_hole(holed: Solid, other: Solid, tol: Tolerance) -> bool:
+    """Does ``other`` lie, wherever it is within ``holed``, inside one of ``holed``'s holes?"""
+    if not holed.holes:
+        return False
+    pose = holed.body2world
+    R, centre = pose[:3, :3], pose[:3, 3]
+    for hole in holed.holes:
+        hole2world = pose @ hole.hole2body
+        u = hole2world[:3, 2]
+        d = np.abs(R.T @ u)
+        reach = float(d @ holed.half_extents) + holed.round_radius * float(np.sqrt(max(0.0, 1.0 - min(1.0, d[2]) ** 2)))
+        middle = float(u @ (centre - hole2world[:3, 3]))
+        other_pose = other.body2world
+        if inside_hole(hole2world, hole, (middle - reach, middle + reach), other_pose[:3, 3], other_pose[:3, :3],
+                       other.half_extents, other.round_radius, tol):
+            return True
+    return False
 
 
 def penetration(a: Solid, b: Solid, tol: Tolerance = DEFAULT) -> float:
@@ -410,8 +483,8 @@ def colliding_pairs(solids: Mapping[str, Solid], in_contact: set[frozenset[str]]
                     tol: Tolerance = DEFAULT) -> list[tuple[str, str, float]]:
     """Every pair of solids that interpenetrates by more than ``tol.linear``, with the depth.
 
-    Pairs in ``in_contact`` (related by a fit, say, where the hole is not modelled in
-    the solid) are not tested. Bounding spheres that do not meet are skipped without a
+    Pairs in ``in_contact`` (related by a fit, say, which the caller exempts) are not
+    tested. Bounding spheres that do not meet are skipped without a
     narrow test. Returns ``(name, name, depth)`` with the names in sorted order, the
     list sorted by names.
     """
