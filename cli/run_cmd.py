@@ -5,8 +5,9 @@
 - :func:`echo_outcome` -- what became of one task, as ``kr run`` and ``kr shell`` print it.
 
 Motions are printed and recorded as they were made: a written rotation with its signed
-angle about the written axis, every turn (``turns`` in ``--program`` and ``--json``),
-not reduced to half a turn.
+angle about the written axis, a screw (or a nut seated along its thread) with its turns
+about the moving feature's axis and its advance, every turn (``turns`` in ``--program``
+and ``--json``), not reduced to half a turn.
 
 Numbers are printed and written without rounding noise (:mod:`kr.geometry.formatting`).
 """

@@ -126,7 +126,8 @@ class Screw(Task):
 
     def __str__(self) -> str:
         onto = f" (the {self.moving} turns)" if self.moving != "shaft" else ""
-        return f"screw {self.shaft} into {self.hole} {number_text(self.turns)} turns{onto}"
+        unit = "turn" if abs(self.turns) == 1.0 else "turns"
+        return f"screw {self.shaft} into {self.hole} {number_text(self.turns)} {unit}{onto}"
 
 
 @dataclass(frozen=True, eq=False)

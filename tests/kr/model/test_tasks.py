@@ -17,6 +17,7 @@ from kr.model.tasks import TASK_CLASSES, TASK_OPS, Break, EstablishAgainst, Inse
     (Break("B1", "B2"), "break B1 and B2"),
     (Screw("BOLT.shaft", "NUT.thread", 2.5000000000000004), "screw BOLT.shaft into NUT.thread 2.5 turns"),
     (Screw("BOLT.shaft", "NUT.thread", -0.25, "hole"), "screw BOLT.shaft into NUT.thread -0.25 turns (the hole turns)"),
+    (Screw("BOLT.shaft", "NUT.thread", -1), "screw BOLT.shaft into NUT.thread -1 turn"),
 ], ids=lambda v: v if isinstance(v, str) else None)
 def test_each_task_reads_as_a_line(task, text):
     """str(task) is the line kr run and kr shell print (a depth without rounding noise)."""
