@@ -1,8 +1,8 @@
-"""The task-level drivers: move, establish-against, insert, break (paper sections 5, 8).
+"""The task-level drivers: move, establish-against, insert, screw, break (paper sections 5, 8).
 
 - :func:`run_task` -- carry out one task (:mod:`kr.model.tasks`: :class:`~kr.model.tasks.Move`,
   :class:`~kr.model.tasks.EstablishAgainst`, :class:`~kr.model.tasks.Insert`,
-  :class:`~kr.model.tasks.Break`; dispatched on the class) on a knowledge base,
+  :class:`~kr.model.tasks.Screw`, :class:`~kr.model.tasks.Break`; dispatched on the class) on a knowledge base,
   completely or not at all: an :class:`Outcome` saying done (with the motions sent) or
   refused (with the reason); a refused task changes nothing (one frame-system
   transaction, rolled back).
@@ -12,6 +12,7 @@
 - :func:`describe_motion` -- a motion as text for people: no rounding noise, no turn
   that is zero within the tolerance; :func:`describe_path` the same for a path.
 - :func:`move_paths` -- the paths of a ``move``: a written ``rotate`` as written.
+- :func:`screw_path` -- the path of a ``screw``: the right-hand helix, every turn.
 - :class:`~kr.errors.RefusedError` -- raised inside a task to refuse it; the reason names what blocks.
 
 How a motion ``M`` (world frame, ``new body2world = M @ old``) is carried out
@@ -35,7 +36,14 @@ relation may still not hold; the motion still needed is computed again and compa
 the previous one, both measured at the moving feature (:func:`kr.motion.establish.is_progress`:
 angle first, then distance); no progress means refusal. Then the new relation is added,
 checked against the poses (the loop equation) first, and its demons map it to
-constraints. ``break`` removes a relation; nothing else ever does. An insert whose
+constraints. establish-against first asks whether the body's own group may make the
+least motion; if not (or always, on a thread, whose motion is the helix however far),
+it solves the group's own family for one that does
+(:func:`kr.motion.establish.against_within`: the angle about an RL axis, the turn along
+a thread, ...) and carries that path out, turns kept; only when there is none, or it is
+blocked, is the least motion tried with neighbours, and a refusal says both.
+``screw`` turns the moving side of an existing thread along its helix (positive turns
+advance it onto the other side). ``break`` removes a relation; nothing else ever does. An insert whose
 ``moving`` is ``"hole"`` moves the hole's body (and all that moves with it) onto the
 shaft by the inverse of the shaft's motion: the same relative pose, the shaft staying.
 """
