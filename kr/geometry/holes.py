@@ -43,8 +43,8 @@ from kr.geometry.tolerance import DEFAULT, SOLVER_ROUNDING, Tolerance
 
 __all__ = ["Hole", "holes_of", "inside_hole"]
 
-# Points sampled along each arc besides its exact candidates (cheap insurance only).
-_ARC_SAMPLES = 16
+# Angles sampled along each arc besides its exact candidates (cheap insurance only).
+_ARC_SAMPLES = list(np.linspace(0.0, 2.0 * np.pi, 16, endpoint=False))
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,9 +99,19 @@ def _block_points(centre: np.ndarray, R: np.ndarray, half: np.ndarray, lo: float
     return np.concatenate(keep, axis=0)
 
 
+def _round_across(q: np.ndarray, s: np.ndarray) -> bool:
+    """Is ``q cos t + s sin t`` a circle in a plane across the hole's axis (q, s at right angles, equal)?"""
+    size = float(q @ q)
+    slack = SOLVER_ROUNDING * size
+    return abs(q[2]) ** 2 <= slack and abs(s[2]) ** 2 <= slack and abs(float(q @ s)) <= slack \
+        and abs(float(s @ s) - size) <= slack
+
+
 def _arc_candidates(p: np.ndarray, q: np.ndarray, s: np.ndarray, circle: bool) -> list[float]:
     """Angles t at which a profile's excess along ``p + q cos t + s sin t`` may be largest."""
     out = []
+    if circle and _round_across(q, s):  # a circle across the axis: farthest in the direction of its centre
+        return [float(np.arctan2(p[:2] @ s[:2], p[:2] @ q[:2]))]
     if circle:
         a, b = float(p[:2] @ s[:2]), -float(p[:2] @ q[:2])
         c, d = (float(s[:2] @ s[:2]) - float(q[:2] @ q[:2])) / 2.0, float(q[:2] @ s[:2])
@@ -135,7 +145,7 @@ def _arc_points(p: np.ndarray, q: np.ndarray, s: np.ndarray, guard: tuple[float,
             x = (level - a) / amp
             if -1.0 <= x <= 1.0:
                 ts += [phase + float(np.arccos(x)), phase - float(np.arccos(x))]
-    ts += list(np.linspace(0.0, 2.0 * np.pi, _ARC_SAMPLES, endpoint=False))
+    ts += _ARC_SAMPLES
     t = np.array(ts)
     g = a + b * np.cos(t) + c * np.sin(t)
     slack = SOLVER_ROUNDING * (1.0 + abs(a) + amp) * 16.0
