@@ -95,6 +95,29 @@ class TestSeatingANut:
         assert kb.net.to_data() == before
 
 
+    @pytest.mark.parametrize("bolt_held", [False, True])
+    def test_a_helix_blocked_on_the_way_leaves_the_neighbours_to_try(self, bolt_held):
+        """A lug beside the bolt: a pure lift would pass it, the nut's corners turning up the thread would not.
+        Then the least motion is tried with neighbours: the bolt, loose in its plate, slides up with the nut;
+        held, the task is refused, saying what the nut's own turn met."""
+        text = LOOSE_NUT.replace("Z", "-11").replace(
+            "  BOLT:", "  LUG: {shape: block, size: [4, 4, 1], pose: {xyz: [10, 0, -6.5]}, stationary: true}\n  BOLT:")
+        if bolt_held:
+            text = text.replace("pose: {xyz: [0, 0, 5]}}", "pose: {xyz: [0, 0, 5]}, stationary: true}")
+        kb = KnowledgeBase(parse_assembly(text, "<bolt>"))
+        before = kb.net.to_data()
+        outcome = run_task(kb, EstablishAgainst("NUT.top", "PLATE.bottom"))
+        if not bolt_held:
+            assert outcome.status == "done", outcome.reason
+            assert [(m.bodies, m.describe()) for m in outcome.motions] == [(("BOLT", "NUT"), "translate (0, 0, 3)")]
+            return
+        assert outcome.status == "refused"
+        assert ("and within its own motion: NUT's own motion (HEL) to do it, turn 720 deg about (0, 0, 1) through "
+                "(0, 0, 0), then translate (0, 0, 3), is refused:") in outcome.reason, outcome.reason
+        assert "the motion would make NUT interpenetrate LUG" in outcome.reason
+        assert kb.net.to_data() == before
+
+
 class TestSwingingADoor:
     def test_a_door_at_minus_90_comes_back_against_its_stop_by_plus_90_about_the_pin(self):
         kb = KnowledgeBase(parse_assembly(HINGE_WITH_STOP, "<hinge>"))
