@@ -136,6 +136,24 @@ def test_key_in_keyway():
     assert penetration(drawn, s["HUB"]) <= TOL
 
 
+def test_key_in_shaft_keyseat_and_hub_keyway():
+    """A key sunk in a shaft's keyseat (a blind slot across its round side) and in the hub's keyway touches neither."""
+    s = solids(KEYED + """
+  SHAFT:
+    shape: cylinder
+    radius: 6
+    length: 40
+    features:
+      SEAT: {kind: hole, at: [0, 6, 0], axis: [0, 1, 0], xdir: [1, 0, 0], profile: {rect: [4, 12]}, depth: 2}
+""", KEY=[0, 7, 0])
+    assert colliding_pairs(s, set()) == []
+    seat = Hole(pose([0, 6, 0], [-np.pi / 2, 0, 0]), rect=(4, 12), depth=2)  # its bottom at y = 4
+    shaft = Solid("cylinder", np.eye(4), radius=6, length=40, holes=(seat,))
+    assert penetration(Solid("block", pose([0, 6, 0]), size=(4, 4, 12)), shaft) <= TOL  # on the bottom
+    assert penetration(Solid("block", pose([0, 5.9, 0]), size=(4, 4, 12)), shaft) > TOL  # 0.1 past it
+    assert penetration(Solid("block", pose([0.1, 6, 0]), size=(4, 4, 12)), shaft) > TOL  # into its side
+
+
 def test_blind_hole_bottom():
     """A peg may reach a blind hole's bottom, not past it."""
     cup = Solid("block", np.eye(4), size=(10, 10, 10), holes=(Hole(pose([0, 0, 5]), radius=2, depth=6),))
