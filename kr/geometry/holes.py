@@ -82,11 +82,17 @@ def holes_of(features: Iterable[Any]) -> tuple[Hole, ...]:
     return tuple(out)
 
 
+def _slack(lo: float, hi: float) -> float:
+    """How far outside [lo, hi] a point may be taken as in it: rounding (a point there is harmless)."""
+    return 1e-9 * (1.0 + abs(lo) + abs(hi))
+
+
 def _block_points(centre: np.ndarray, R: np.ndarray, half: np.ndarray, lo: float, hi: float) -> np.ndarray:
     """The extreme points of a block (hole frame) cut to the slab lo <= z <= hi (K, 3)."""
     signs = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], dtype=np.float64)
     corners = centre + (signs * half) @ R.T
-    keep = [corners[(corners[:, 2] >= lo) & (corners[:, 2] <= hi)]]
+    slack = _slack(lo, hi)
+    keep = [corners[(corners[:, 2] >= lo - slack) & (corners[:, 2] <= hi + slack)]]
     edges = [(a, b) for a in range(8) for b in range(a + 1, 8) if np.count_nonzero(signs[a] != signs[b]) == 1]
     for a, b in edges:
         za, zb = corners[a, 2], corners[b, 2]
@@ -132,7 +138,8 @@ def _arc_points(p: np.ndarray, q: np.ndarray, s: np.ndarray, guard: tuple[float,
                 bounds: tuple[float, float], circle: bool) -> np.ndarray:
     """Points of the arc ``p + q cos t + s sin t`` where ``guard`` (a + b cos t + c sin t) is within ``bounds``."""
     a, b, c = guard
-    lo, hi = bounds
+    slack = _slack(*bounds)
+    lo, hi = bounds[0] - slack, bounds[1] + slack
     amp = float(np.hypot(b, c))
     if amp <= SOLVER_ROUNDING * (1.0 + abs(a)):
         if not lo <= a <= hi:
@@ -149,7 +156,7 @@ def _arc_points(p: np.ndarray, q: np.ndarray, s: np.ndarray, guard: tuple[float,
     t = np.array(ts)
     g = a + b * np.cos(t) + c * np.sin(t)
     slack = SOLVER_ROUNDING * (1.0 + abs(a) + amp) * 16.0
-    t = t[(g >= lo - slack) & (g <= hi + slack)]
+    t = t[(g >= lo - slack) & (g <= hi + slack)]  # also the rounding of the boundary angles
     return p + np.cos(t)[:, None] * q + np.sin(t)[:, None] * s
 
 

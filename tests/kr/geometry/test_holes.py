@@ -213,7 +213,10 @@ def _random_pair(rng):
         lateral = float(np.hypot(size[0], size[1])) / 2
         make = dict(kind="block", size=tuple(size))
     tilt = rng.normal(scale=0.02 if fits else 0.15) if rng.random() < 0.8 else rng.uniform(0, np.pi)
-    R = axis_r @ pose([0, 0, 0], [tilt, rng.normal(scale=0.02), rng.uniform(0, 2 * np.pi)])[:3, :3]
+    lean = rng.normal(scale=0.02)
+    if rng.random() < 0.2:
+        tilt = lean = 0.0  # along the hole's axis exactly
+    R = axis_r @ pose([0, 0, 0], [tilt, lean, rng.uniform(0, 2 * np.pi)])[:3, :3]
     spread = max(0.0, width - lateral) * 1.1 if fits else 1.2 * r
     a = rng.uniform(0, 2 * np.pi)
     offset = rng.uniform(0, spread) * np.array([np.cos(a), np.sin(a), 0.0])
