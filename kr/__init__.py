@@ -61,6 +61,7 @@ _PUBLIC: dict[str, str] = {
     "Insert": "kr.model.tasks",
     "Move": "kr.model.tasks",
     "Break": "kr.model.tasks",
+    "Screw": "kr.model.tasks",
     "load_assembly": "kr.model.loader",
     "parse_assembly": "kr.model.loader",
     "parse_task": "kr.model.loader",

@@ -5,7 +5,7 @@ The model:
 - :mod:`~kr.model.assembly` -- :class:`AssemblyModel`, :class:`ObjectModel`,
   :class:`Relation`; the format's words and :data:`FORMAT_VERSIONS`.
 - :mod:`~kr.model.tasks` -- :class:`Task` and one class per operation:
-  :class:`EstablishAgainst`, :class:`Insert`, :class:`Move`, :class:`Break`.
+  :class:`EstablishAgainst`, :class:`Insert`, :class:`Move`, :class:`Break`, :class:`Screw`.
 - :mod:`~kr.model.poses` -- poses and motions in their written form, and their matrices.
 - :mod:`~kr.model.values` -- value equality for the frozen model classes.
 

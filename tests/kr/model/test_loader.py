@@ -308,8 +308,8 @@ EXPECTED = {
         'f.yaml:5:8: expected tasks to be a list, got a mapping',
     ],
     'task-op': [
-        "f.yaml:6:5: expected a task: a mapping with one key among establish-against, insert, move, break, got keys ['fly']",
-        "f.yaml:7:5: expected a task: a mapping with one key among establish-against, insert, move, break, got the string 'move'",
+        "f.yaml:6:5: expected a task: a mapping with one key among establish-against, insert, move, break, screw, got keys ['fly']",
+        "f.yaml:7:5: expected a task: a mapping with one key among establish-against, insert, move, break, screw, got the string 'move'",
     ],
     'establish-against': [
         'f.yaml:13:24: expected features of two different objects, got A twice',
@@ -836,8 +836,8 @@ class TestParseTask:
         ("break: [A.top, B.nope]", "<task>:1:16: unknown feature 'nope' of B in 'B.nope' (it has: right, left, "
                                    "back, front, top, bottom)"),
         ("fly: A", "<task>:1:1: expected a task: a mapping with one key among establish-against, insert, move, "
-                   "break, got keys ['fly']"),
-        ("move", "<task>: expected a task: a mapping with one key among establish-against, insert, move, break, "
+                   "break, screw, got keys ['fly']"),
+        ("move", "<task>: expected a task: a mapping with one key among establish-against, insert, move, break, screw, "
                  "got the string 'move'"),
         ("move: {object: A", "<task>:2:1: invalid YAML: did not find expected ',' or '}'"),
     ], ids=["motion-key", "depth", "profiles", "break-names", "op", "not-a-mapping", "syntax"])
