@@ -45,6 +45,7 @@ _PUBLIC: dict[str, str] = {
     "solids_from_model": "kr.geometry.collision",
     "penetration": "kr.geometry.collision",
     "colliding_pairs": "kr.geometry.collision",
+    "Hole": "kr.geometry.holes",
     # dof
     "Constraint": "kr.dof.constraints",
     "CODES": "kr.dof.constraints",

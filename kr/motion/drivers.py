@@ -408,8 +408,9 @@ class _Driver:
         the bodies that do not move in this share stay where they are. A turn of more
         than one turn that does not slide passes the same poses again: one turn is tested. A pair is refused when it
         interpenetrates deeper than it did at the start of the share (so a shaft whose fit
-        was broken may be drawn out); pairs in a fit (made or being made) are not tested,
-        as holes are not cut out of the solids; faces in contact touch, which is allowed.
+        was broken may be drawn out); pairs in a fit (made or being made) are not tested
+        against each other (other bodies are, with their holes cut out); faces in contact
+        touch, which is allowed.
         """
         moving = sorted(n for n in members if not self.kb.model.objects[n].is_assembly)
         if not moving:
