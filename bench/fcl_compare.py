@@ -54,7 +54,7 @@ def main() -> None:
         raise SystemExit("fcl_compare needs python-fcl: pip install python-fcl") from None
 
     def to_fcl(s: Solid) -> Any:
-        shape = fcl.Box(*s.size) if s.kind == "block" else fcl.Cylinder(s.radius, s.length)
+        shape = fcl.Box(*(s.size or ())) if s.kind == "block" else fcl.Cylinder(s.radius, s.length)
         return fcl.CollisionObject(shape, fcl.Transform(s.body2world[:3, :3], s.body2world[:3, 3]))
 
     rng = np.random.default_rng(0)
