@@ -24,6 +24,10 @@
 #   kr dof saved.yaml KEY              ->  TL, cv (1, 0, 0)   (a key in the keyway and in the gear's slot)
 #   kr dof saved.yaml SHAFT KEY GEAR   ->  TLR, cv (1, 0, 0), point (0, 0, 0)   (turns, and slides: no shoulders)
 #   kr dof saved.yaml BRG1             ->  TLR, cv (1, 0, 0), point (0, 0, 0)   (its bore's fit and the shaft's)
+# The cylinders lie along x by exact matrices (local z to +x, or to -x for BRG2): written as
+# rpy [0, 90, 0], cos 90 deg = 6e-17 leaves rotation noise in the inserts' motions, and
+# kr run --program / --json then record them as a 0-degree turn about a point 3e17 away,
+# losing the translation (reported; the printed motions and poses are right).
 # Counts: objects=8 relations=0 tasks=7
 assembly: gearbox
 objects:
@@ -46,21 +50,21 @@ objects:
     shape: cylinder
     radius: 11
     length: 10
-    pose: {xyz: [-20, 0, 0], rpy: [0, 90, 0]}
+    pose: {matrix: [[0, 0, 1, -20], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]}
     features:
       H: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 5, depth: 10, through: true}
   BRG2:
     shape: cylinder
     radius: 11
     length: 10
-    pose: {xyz: [20, 0, 0], rpy: [0, -90, 0]}
+    pose: {matrix: [[0, 0, -1, 20], [0, 1, 0, 0], [1, 0, 0, 0], [0, 0, 0, 1]]}
     features:
       H: {kind: hole, at: [0, 0, -5], axis: [0, 0, -1], radius: 5, depth: 10, through: true}
   SHAFT:
     shape: cylinder
     radius: 5
     length: 120
-    pose: {xyz: [140, 0, 0], rpy: [0, 90, 0]}
+    pose: {matrix: [[0, 0, 1, 140], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]}
     features:
       S2: {kind: shaft, at: [0, 0, 60], axis: [0, 0, 1], radius: 5, length: 120}
       K: {kind: hole, at: [-4, 0, 60], axis: [0, 0, 1], profile: {rect: [4, 4]}, depth: 25}
@@ -75,7 +79,7 @@ objects:
     shape: cylinder
     radius: 20
     length: 15
-    pose: {xyz: [130, 0, 0], rpy: [0, 90, 0]}
+    pose: {matrix: [[0, 0, 1, 130], [0, 1, 0, 0], [-1, 0, 0, 0], [0, 0, 0, 1]]}
     features:
       H: {kind: hole, at: [0, 0, -7.5], axis: [0, 0, -1], radius: 5, depth: 15, through: true}
       K: {kind: hole, at: [-4, 0, -7.5], axis: [0, 0, -1], profile: {rect: [4, 4]}, depth: 15, through: true}

@@ -10,7 +10,7 @@ from click.testing import CliRunner
 
 from cli.main import main
 from tests.conftest import EXAMPLES
-from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
+from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, SAVED_ANSWERS, TASK_OUTCOMES
 
 
 def run_json(*args: str) -> tuple[int, dict]:
@@ -30,6 +30,22 @@ def on_line(point, cv, expected_point) -> bool:
 def test_dof(case):
     code, data = run_json("dof", str(EXAMPLES / case["file"]), *case["bodies"], "--rules", case["rules"])
     assert code == 0
+    check_dof(case, data)
+
+
+@pytest.mark.parametrize("case", SAVED_ANSWERS, ids=[f"{a['file']}:{'+'.join(a['bodies'])}" for a in SAVED_ANSWERS])
+def test_dof_of_the_saved_state(case, tmp_path):
+    """``kr run FILE --save SAVED``, then ``kr dof SAVED BODY...``: the assembled example answers as derived."""
+    saved = tmp_path / "saved.yaml"
+    result = CliRunner().invoke(main, ["run", str(EXAMPLES / case["file"]), "--keep-going", "--save", str(saved)])
+    assert result.exit_code in (0, 1), result.output
+    code, data = run_json("dof", str(saved), *case["bodies"], "--rules", case["rules"])
+    assert code == 0
+    check_dof(case, data)
+
+
+def check_dof(case: dict, data: dict) -> None:
+    """The JSON answer ``data`` is the hand-derived ``case``."""
     assert data["code"] == case["code"], case["note"]
     assert data["rules"] == case["rules"] and data["bodies"] == case["bodies"]
     if case["cv"] is None:
@@ -41,6 +57,8 @@ def test_dof(case):
     else:
         choices = [case["point"], *case.get("other_points", [])]  # a rule may keep either axis
         assert any(on_line(data["point"], data["cv"], p) for p in choices), (data["point"], case["note"])
+    if "pitch" in case:
+        assert np.isclose(data["pitch"], case["pitch"]), (data["pitch"], case["note"])
 
 
 @pytest.mark.parametrize("case", GROUP_ORDERS, ids=[g["file"] for g in GROUP_ORDERS])
@@ -55,4 +73,16 @@ def test_tasks(case):
     assert [t["status"] for t in data["tasks"]] == case["statuses"], case["note"]
     if "motions" in case:
         assert [[m["bodies"] for m in t["motions"]] for t in data["tasks"]] == case["motions"], case["note"]
+    if "angles" in case:  # signed degrees about +z, turns kept (every rotation of these examples is about z)
+        rotations = [[np.radians(m["angle"]) * np.asarray(m["axis"] or [0.0, 0.0, 1.0]) for m in t["motions"]]
+                     for t in data["tasks"]]
+        expected = [[np.radians(a) * np.array([0.0, 0.0, 1.0]) for a in t] for t in case["angles"]]
+        assert [len(t) for t in rotations] == [len(t) for t in expected], case["note"]
+        for got, want in zip(rotations, expected, strict=True):
+            assert all(np.allclose(g, w, atol=1e-9) for g, w in zip(got, want, strict=True)), (got, case["note"])
+    if "translations" in case:
+        got_t = [[m["translation"] for m in t["motions"]] for t in data["tasks"]]
+        assert [len(t) for t in got_t] == [len(t) for t in case["translations"]], case["note"]
+        for got, want in zip(got_t, case["translations"], strict=True):
+            assert all(np.allclose(g, w, atol=1e-9) for g, w in zip(got, want, strict=True)), (got, case["note"])
     assert code == (1 if "refused" in case["statuses"] else 0)

@@ -10,9 +10,14 @@ Pure data for the CLI tests (nothing here is computed by the code under test).
   reduce the set to one constraint. Optional ``other_points``: where a rule may keep
   either of two constraints (rule 4's "TLR CV1 or TLR CV2" on offset parallel axes), the
   other axes that are equally the rule's answer; a point on any of them is right.
+  Optional ``pitch``: for HEL, the travel per turn.
+- :data:`SAVED_ANSWERS` -- the same as :data:`ANSWERS`, but of the state ``kr run FILE
+  --save SAVED`` leaves (``kr dof SAVED BODY...``): the examples assembled from parts lying
+  apart have no relations before their tasks.
 - :data:`GROUP_ORDERS` -- ``kr groups FILE BODY --json``: the cooperative search order.
 - :data:`TASK_OUTCOMES` -- ``kr run FILE --json``: each task's status (and, where given, the
-  bodies of each motion it sent).
+  bodies of each motion it sent, and each motion's ``angle`` in degrees, signed and with
+  its turns, and ``translation``, as hand-derived in the example's header).
 
 Semantics (the brief): against -> TPR along the face normal; circular fit -> TLR along
 the axis through the axis point; restricted fit -> RL; key -> TL; thread -> HEL with the
@@ -136,6 +141,52 @@ ANSWERS: list[dict] = [
     # -- keyed -------------------------------------------------------------------
     dict(file="keyed.yaml", bodies=["BAR"], rules="default", code="TL", cv=Z, point=None,
          note="a rectangular tenon in a matching slot: a key, TL along the slot's axis"),
+    # -- bolted joint, the nut on its thread ------------------------------------------
+    dict(file="bolted-joint-nut.yaml", bodies=["NUT"], rules="default", code="HEL", cv=Z, point=[0.0, 0.0, 0.0],
+         pitch=1.25, note="the nut's only relation is its thread on the shank: HEL about the bolt's axis, pitch 1.25"),
+    dict(file="bolted-joint-nut.yaml", bodies=["BOLT"], rules="default", code="FIX", cv=None, point=None,
+         note="the head on TOP (TPR z) and the fits (TLR z) leave RL; the thread's HEL needs the travel "
+              "along z that RL forbids: FIX"),
+    dict(file="bolted-joint-nut.yaml", bodies=["BOLT"], rules="paper", code="UNRESOLVED", cv=None, point=None,
+         note="the paper has no rule for HEL with RL; exactly FIX"),
+    dict(file="bolted-joint-nut.yaml", bodies=["TOP"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="on BASE (TPR z) round the shank (TLR z, coaxial): rule 5, RL about the bolt"),
+    dict(file="bolted-joint-nut.yaml", bodies=["BOLT", "NUT"], rules="default", code="RL", cv=Z,
+         point=[0.0, 0.0, 0.0],
+         note="thread ignored; the shank in both holes (TLR z) and the head on TOP (TPR z): rule 5, RL"),
+    # -- door past its frame --------------------------------------------------------
+    dict(file="door-past-frame.yaml", bodies=["DOOR"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="the pin in both knuckles (TLR z, coaxial) and K1 on the frame's knuckle (TPR z): rule 5, RL"),
+    dict(file="door-past-frame.yaml", bodies=["LEAF"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="a part of the rigid DOOR: the door's answer"),
+]
+
+SAVED_ANSWERS: list[dict] = [
+    # -- bolted joint: plates, bolt and nut assembled, the nut on the bolt by a fit ------
+    dict(file="bolted-joint.yaml", bodies=["NUT"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="on the shank (TLR z) and against BASE's underside (TPR z): rule 5, RL"),
+    dict(file="bolted-joint.yaml", bodies=["TOP"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="between BASE and the head (TPR z) round the shank (TLR z): RL"),
+    dict(file="bolted-joint.yaml", bodies=["BOLT"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
+         note="the head on TOP (TPR z), the shank in the holes and the nut (TLR z): RL"),
+    dict(file="bolted-joint.yaml", bodies=["BOLT", "NUT", "TOP"], rules="default", code="RL", cv=Z,
+         point=[0.0, 0.0, 0.0],
+         note="outside: on BASE, under BASE (TPR z) and in BASE's hole (TLR z): RL"),
+    # -- door: hung and shut against its stop ---------------------------------------
+    dict(file="door.yaml", bodies=["DOOR"], rules="default", code="FIX", cv=None, point=None,
+         note="RL about the pin, and the leaf's back on the stop (TPR y, not along the pin): FIX"),
+    # -- gearbox ------------------------------------------------------------------------
+    dict(file="gearbox.yaml", bodies=["SHAFT"], rules="default", code="TL", cv=X, point=None,
+         note="two coaxial bearings (TLR x) and the key in its keyway (TL x): TL along the axis"),
+    dict(file="gearbox.yaml", bodies=["GEAR"], rules="default", code="TL", cv=X, point=None,
+         note="as the shaft: its bore on the shaft (TLR x) and its slot on the key (TL x)"),
+    dict(file="gearbox.yaml", bodies=["KEY"], rules="default", code="TL", cv=X, point=None,
+         note="a key in the keyway and in the gear's slot, both along x: TL"),
+    dict(file="gearbox.yaml", bodies=["SHAFT", "KEY", "GEAR"], rules="default", code="TLR", cv=X,
+         point=[0.0, 0.0, 0.0],
+         note="outside: the shaft in the two bearings (TLR x, coaxial): turns and slides (no shoulders)"),
+    dict(file="gearbox.yaml", bodies=["BRG1"], rules="default", code="TLR", cv=X, point=[0.0, 0.0, 0.0],
+         note="in its bore (TLR x) and round the shaft (TLR x), coaxial: TLR"),
 ]
 
 GROUP_ORDERS: list[dict] = [
@@ -163,4 +214,30 @@ TASK_OUTCOMES: list[dict] = [
          note="the drawer pulled out 20 along -x: its TL; the rods stay 40 deep in the through holes"),
     dict(file="hinge.yaml", statuses=["done"],
          note="LEAF2 swung 90 degrees about the pin's axis: its RL; the knuckle faces still overlap"),
+    dict(file="bolted-joint.yaml", statuses=["done"] * 6,
+         motions=[[["TOP"]], [["BOLT", "HEAD", "SHANK"]], [["BOLT", "HEAD", "SHANK"]], [], [["NUT"]], [["NUT"]]],
+         angles=[[0], [0], [0], [], [0], [0]],
+         translations=[[[0, 0, -20]], [[0, 0, -63]], [[0, 0, -2]], [], [[-30, 0, 15]], [[0, 0, 16]]],
+         note="TOP on BASE; the bolt through both plates, its head on TOP; the nut onto the shank and "
+              "slid up to BASE's underside (an insert makes a fit, so it slides)"),
+    dict(file="bolted-joint-nut.yaml", statuses=["done", "done"], motions=[[["NUT"]], [["NUT"]]],
+         angles=[[720], [180]], translations=[[[0, 0, 2.5]], [[0, 0, 0.625]]],
+         note="2 turns at pitch 1.25 (720 deg, 2.5 up), then the last 0.625 = half a turn (180 deg): "
+              "the gap of 2.5 pitches, all of it turned, none slid"),
+    dict(file="door.yaml", statuses=["done"] * 5, motions=[[["DOOR", "K1", "K2", "LEAF"]], [],
+                                                          [["DOOR", "K1", "K2", "LEAF"]],
+                                                          [["DOOR", "K1", "K2", "LEAF"]],
+                                                          [["DOOR", "K1", "K2", "LEAF"]]],
+         angles=[[0], [], [0], [-90], [90]], translations=[[[0, 0, -99]], [], [[0, 0, -1]], [[0, 0, 0]], [[0, 0, 0]]],
+         note="down the pin 99 + 1, swung open -90, and shut against the stop by +90 about the pin (its RL)"),
+    dict(file="door-past-frame.yaml", statuses=["refused", "done", "refused"],
+         motions=[[], [["DOOR", "K1", "K2", "LEAF"]], []], angles=[[], [-110], []], translations=[[], [[0, 0, 0]], []],
+         note="the leaf meets the jamb's corner at -111.09 deg: a whole turn is refused, -110 is done, "
+              "2 more (to -112) refused"),
+    dict(file="gearbox.yaml", statuses=["done"] * 7,
+         motions=[[["BRG1"]], [["BRG2"]], [["SHAFT"]], [], [["KEY"]], [["GEAR"]], []],
+         angles=[[0], [0], [0], [], [0], [0], []],
+         translations=[[[-20, 0, 0]], [[20, 0, 0]], [[-125, 0, 0]], [], [[-37, 0, 0]], [[-67.5, 0, 0]], []],
+         note="bearings into their bores, the shaft through both, the key into its keyway, the gear onto "
+              "shaft and key; the second fits of the shaft and the gear need no motion"),
 ]

@@ -12,7 +12,7 @@ from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from kr.motion.drivers import run_task
 from tests.conftest import EXAMPLES, assert_same_within_tolerance, noisy_numbers
-from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, TASK_OUTCOMES
+from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, SAVED_ANSWERS, TASK_OUTCOMES
 
 FILES = sorted(EXAMPLES.glob("*.yaml"))
 COUNTS = re.compile(r"^# Counts: objects=(\d+) relations=(\d+) tasks=(\d+)$", re.MULTILINE)
@@ -23,7 +23,8 @@ def test_the_examples_are_there():
     """The paper's figures and our mechanisms are all present."""
     names = {f.stem for f in FILES}
     wanted = {"fig05", "fig05-b4", "fig06", "fig07a", "fig07b", "fig08", "fig09", "fig10", "fig11a",
-              "fig11b", "fig15", "fig17", "hinge", "drawer", "piston"}
+              "fig11b", "fig15", "fig17", "hinge", "drawer", "piston",
+              "bolted-joint", "bolted-joint-nut", "door", "door-past-frame", "gearbox"}
     assert wanted <= names
 
 
@@ -68,12 +69,17 @@ def _header(file: str) -> str:
     return (EXAMPLES / file).read_text(encoding="utf-8").split("\nassembly:")[0]
 
 
-@pytest.mark.parametrize("answer", ANSWERS, ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ANSWERS])
+ALL_ANSWERS = ANSWERS + SAVED_ANSWERS
+
+
+@pytest.mark.parametrize("answer", ALL_ANSWERS,
+                         ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ALL_ANSWERS])
 def test_answer_names_a_real_file_and_bodies(answer):
     """Each answer is well formed and names bodies of its example."""
     model = load_assembly(EXAMPLES / answer["file"])
     assert {"file", "bodies", "rules", "code", "cv", "point", "note"} <= set(answer)
-    assert set(answer) <= {"file", "bodies", "rules", "code", "cv", "point", "note", "other_points"}
+    assert set(answer) <= {"file", "bodies", "rules", "code", "cv", "point", "note", "other_points", "pitch"}
+    assert "pitch" not in answer or (answer["code"] == "HEL" and answer["pitch"] > 0)
     assert answer["point"] is not None or "other_points" not in answer
     assert set(answer["bodies"]) <= set(model.objects)
     assert answer["rules"] in ("default", "paper")
@@ -94,6 +100,18 @@ def test_default_answer_is_in_its_examples_header(answer):
     line = next((ln for ln in header.splitlines()
                  if re.search(rf"kr dof \S+ {' '.join(answer['bodies'])}\s+->", ln)), None)
     assert line is not None, f"{answer['file']} header names kr dof ... {' '.join(answer['bodies'])}"
+    assert re.search(rf"->\s+{answer['code']}\b", line)
+
+
+@pytest.mark.parametrize("answer", SAVED_ANSWERS, ids=[f"{a['file']}:{'+'.join(a['bodies'])}" for a in SAVED_ANSWERS])
+def test_saved_answer_is_in_its_examples_header(answer):
+    """An answer about the state after the tasks is in the header as ``kr dof saved.yaml BODIES -> CODE``."""
+    assert answer["rules"] == "default"
+    assert load_assembly(EXAMPLES / answer["file"]).tasks, "a saved state follows from tasks"
+    header = _header(answer["file"])
+    line = next((ln for ln in header.splitlines()
+                 if re.search(rf"kr dof saved\.yaml {' '.join(answer['bodies'])}\s+->", ln)), None)
+    assert line is not None, f"{answer['file']} header names kr dof saved.yaml {' '.join(answer['bodies'])}"
     assert re.search(rf"->\s+{answer['code']}\b", line)
 
 
@@ -137,3 +155,7 @@ def test_group_orders_and_task_outcomes_name_real_things():
         model = load_assembly(EXAMPLES / entry["file"])
         assert len(entry["statuses"]) == len(model.tasks)
         assert set(entry["statuses"]) <= {"done", "refused"}
+        for key in ("motions", "angles", "translations"):
+            if key in entry:
+                assert [len(m) for m in entry[key]] == [len(m) for m in entry.get("motions", entry[key])]
+                assert len(entry[key]) == len(model.tasks)
