@@ -54,6 +54,7 @@ the holed ones apart). Solids without holes get exactly what they got before.
 from __future__ import annotations
 
 import itertools
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -151,9 +152,25 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
     raise SolidError(f"object {obj.name} is an {obj.shape}: expected a block or a cylinder (use its parts)")
 
 
+#: Each object's holes, made once: a sweep builds the solids of the bodies near every
+#: sampled pose, and a floor with thousands of holes cost more than the rest of the task.
+#: Objects are immutable (a changed one is a new object), so the entry can never go stale;
+#: it goes with its object.
+_HOLES: weakref.WeakKeyDictionary[Any, tuple[Hole, ...]] = weakref.WeakKeyDictionary()
+
+
 def _holes(obj: Any) -> tuple[Hole, ...]:
+    try:
+        return _HOLES[obj]
+    except (KeyError, TypeError):
+        pass
     features = getattr(obj, "features", None) or {}
-    return holes_of(features.values())
+    holes = holes_of(features.values())
+    try:
+        _HOLES[obj] = holes
+    except TypeError:  # not weakly referable (a test's stand-in): just not kept
+        pass
+    return holes
 
 
 def solids_from_model(model: Any, body2world: Mapping[str, ArrayLike] | None = None) -> dict[str, Solid]:

@@ -62,7 +62,7 @@ from kr.dof.twists import constraint_from_twists, exact_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.formatting import number_text, rounded, vector_text
-from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
 from kr.kb.domain import group_members, relation_kind, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
@@ -106,6 +106,10 @@ class Motion:
         """(axis, signed angle in radians, point, translation along the axis), as the motion was made."""
         if self.path is None:
             s = axis_angle_point_from_transform(self.matrix)
+            if s.axis is None or s.angle <= ROUNDING:
+                # A turn of rounding noise (a pose written with rpy 90) would put the
+                # screw's axis 1e17 away and its translation to nothing: it is none.
+                return None, 0.0, None, self.matrix[:3, 3].copy()
             return s.axis, s.angle, s.point, s.translation
         if float(np.linalg.norm(self.path[:3])) < _NO_TURN:
             return None, 0.0, None, self.matrix[:3, 3].copy()

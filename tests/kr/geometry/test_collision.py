@@ -301,3 +301,18 @@ def test_rim_contacts_touch_then_overlap(seed):
     assert distance_to(c, surface_points(touching, 360)) < 0.05
     assert penetration(touching, c) <= DEFAULT.linear
     assert penetration(block(d * (hi - 0.01), rpy, size), c) > DEFAULT.linear
+
+
+def test_an_objects_holes_are_made_once():
+    """The holes of an object are read from its features once, not at every sampled pose."""
+    from kr.geometry.collision import solid_from_object
+    from kr.model.loader import parse_assembly
+
+    model = parse_assembly(
+        "assembly: a\nobjects:\n  P:\n    shape: block\n    size: [10, 10, 10]\n"
+        "    features: {H: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 2, depth: 10, through: true}}\n",
+        "a.yaml")
+    obj = model.objects["P"]
+    first, second = solid_from_object(obj, np.eye(4)), solid_from_object(obj, np.eye(4))
+    assert len(first.holes) == 1
+    assert first.holes is second.holes
