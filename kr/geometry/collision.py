@@ -154,22 +154,27 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
 
 #: Each object's holes, made once: a sweep builds the solids of the bodies near every
 #: sampled pose, and a floor with thousands of holes cost more than the rest of the task.
-#: Objects are immutable (a changed one is a new object), so the entry can never go stale;
-#: it goes with its object.
-_HOLES: weakref.WeakKeyDictionary[Any, tuple[Hole, ...]] = weakref.WeakKeyDictionary()
+#: Objects are immutable (a changed one is a new object), so an entry can never go stale;
+#: it is keyed by identity (objects compare by value, so they do not hash) and goes with
+#: its object.
+_HOLES: dict[int, tuple[weakref.ref[Any], tuple[Hole, ...]]] = {}
 
 
 def _holes(obj: Any) -> tuple[Hole, ...]:
-    try:
-        return _HOLES[obj]
-    except (KeyError, TypeError):
-        pass
+    key = id(obj)
+    entry = _HOLES.get(key)
+    if entry is not None and entry[0]() is obj:
+        return entry[1]
     features = getattr(obj, "features", None) or {}
     holes = holes_of(features.values())
+    def forget(_: weakref.ref[Any]) -> None:
+        _HOLES.pop(key, None)
+
     try:
-        _HOLES[obj] = holes
+        ref = weakref.ref(obj, forget)
     except TypeError:  # not weakly referable (a test's stand-in): just not kept
-        pass
+        return holes
+    _HOLES[key] = (ref, holes)
     return holes
 
 
