@@ -429,13 +429,33 @@ class _Driver:
         turn = float(np.linalg.norm(xi[:3]))
         if turn > 2.0 * math.pi and float(np.linalg.norm(_path_screw(xi)[3])) <= self.tol.linear:
             swept = xi * (2.0 * math.pi / turn)
-        for t in np.linspace(0.0, 1.0, self.samples(swept, starts, moving) + 1)[1:]:
-            step = transform_from_twist(t * swept)
+        # The bodies each member can come near anywhere on the path, found once: a helix of
+        # many turns passes the same neighbours again, and the whole assembly is far.
+        s_axis, s_angle, s_point, s_slide = _path_screw(swept)
+        near: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        for m in moving:
+            start = starts[m][:3, 3]
+            wander = float(np.linalg.norm(s_slide))
+            if s_axis is not None and s_point is not None:
+                offset = start - s_point
+                off_axis = float(np.linalg.norm(offset - np.dot(offset, s_axis) * s_axis))
+                wander += min(abs(s_angle), 2.0) * off_axis  # the arc, or the circle's chord
+            i = index[m]
+            candidates = np.flatnonzero(np.linalg.norm(centres - start, axis=1)
+                                        <= wander + reach + reach[i] + self.tol.linear)
+            near[m] = (candidates, centres[candidates])
+        count = self.samples(swept, starts, moving)
+        increment = transform_from_twist(swept / count)
+        step = np.eye(4)
+        for k, t in enumerate(np.linspace(0.0, 1.0, count + 1)[1:], start=1):
+            # One product a pose; the last is exact, so the end pose is the motion's own.
+            step = transform_from_twist(swept) if k == count else step @ increment
             for m in moving:
                 pose = step @ starts[m]
                 i = index[m]
-                close = np.flatnonzero(np.linalg.norm(centres - pose[:3, 3], axis=1)
-                                       <= reach + reach[i] + self.tol.linear)
+                candidates, their_centres = near[m]
+                close = candidates[np.linalg.norm(their_centres - pose[:3, 3], axis=1)
+                                   <= reach[candidates] + reach[i] + self.tol.linear]
                 others = [names[j] for j in close.tolist() if frozenset((m, names[j])) not in exempt]
                 if not others:
                     continue
