@@ -101,12 +101,14 @@ class TaskReader:
         depth = None
         depth_mark = None
         moving = "shaft"
+        pitch = None
         if isinstance(value, list):
             if reader.pair(value, vmark, "insert") is None:
                 return None
             s_val, h_val, marks = value[0], value[1], (mark_of(value, 0), mark_of(value, 1))
         else:
-            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth", "moving"), ("shaft", "hole"))
+            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth", "moving", "pitch"),
+                                  ("shaft", "hole"))
             if spec is None or "shaft" not in spec or "hole" not in spec:
                 return None
             s_val, h_val, marks = spec["shaft"], spec["hole"], (mark_of(spec, "shaft"), mark_of(spec, "hole"))
@@ -119,9 +121,17 @@ class TaskReader:
             if side is None:
                 return None
             moving = side
+            if "pitch" in spec:
+                pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "the thread's pitch", positive=True)
+                if pitch is None:
+                    return None
         shaft = self.refs.feature(s_val, marks[0], ("shaft",), "the shaft")
         hole = self.refs.feature(h_val, marks[1], ("hole",), "the hole")
         if shaft is None or hole is None or not self.distinct(shaft.object, hole.object, vmark):
+            return None
+        if pitch is not None and hole.profile == "rect":
+            reader.problem(mark_of(value, "pitch") or vmark,
+                           f"insert {shaft.ref} into {hole.ref}: a thread needs circular profiles, got a key")
             return None
         mismatch = profile_misses(shaft, hole, reader.tol, self.clearance)
         if mismatch:
@@ -133,7 +143,7 @@ class TaskReader:
                 reader.problem(depth_mark, f"expected an insertion depth of at most {number_text(most)} "
                                            f"({_deepest(shaft, hole)}), got {number_text(depth)}")
                 return None
-        return Insert(shaft.ref, hole.ref, depth, moving, mark=mark)
+        return Insert(shaft.ref, hole.ref, depth, moving, pitch, mark=mark)
 
     def screw(self, value: Any, vmark: Any, mark: Any) -> Screw | None:
         """``screw: {shaft, hole, turns, moving}``: the features, a number of turns (any sign), the side that turns."""

@@ -60,6 +60,8 @@ class Insert(Task):
 
     ``moving`` says which side goes onto the other: ``"shaft"`` (the shaft's body moves,
     the default) or ``"hole"`` (the hole's body goes onto the shaft: a nut, a gear, a hub).
+    ``pitch`` (positive) makes the relation a thread of that pitch instead of a fit: a nut
+    started on its bolt, to be screwed on.
     """
 
     op: ClassVar[str] = "insert"
@@ -67,15 +69,19 @@ class Insert(Task):
     hole: str
     depth: float | None = None
     moving: str = "shaft"
+    pitch: float | None = None
 
     def __post_init__(self) -> None:
         if self.moving not in INSERT_SIDES:
             raise ValueError(f"expected moving to be one of {', '.join(INSERT_SIDES)}, got {self.moving!r}")
+        if self.pitch is not None and not self.pitch > 0:
+            raise ValueError(f"expected a positive pitch, got {self.pitch!r}")
 
     def __str__(self) -> str:
         depth = "" if self.depth is None else f" to depth {number_text(self.depth)}"
+        thread = "" if self.pitch is None else f" on a thread of pitch {number_text(self.pitch)}"
         onto = f" (the {self.moving} moves)" if self.moving != "shaft" else ""
-        return f"insert {self.shaft} into {self.hole}{depth}{onto}"
+        return f"insert {self.shaft} into {self.hole}{depth}{thread}{onto}"
 
 
 @dataclass(frozen=True, eq=False)

@@ -202,13 +202,15 @@ def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
             spec["to"] = _pose(t.to, t.written, tol)
         return {"move": spec}
     if isinstance(t, Insert):
-        if t.depth is None and t.moving == "shaft":
+        if t.depth is None and t.moving == "shaft" and t.pitch is None:
             return {"insert": [t.shaft, t.hole]}
         spec = _Flow(shaft=t.shaft, hole=t.hole)
         if t.depth is not None:
             spec["depth"] = _n(t.depth)
         if t.moving != "shaft":
             spec["moving"] = t.moving
+        if t.pitch is not None:
+            spec["pitch"] = _n(t.pitch)
         return {"insert": spec}
     if isinstance(t, Screw):
         spec = _Flow(shaft=t.shaft, hole=t.hole, turns=_n(t.turns))

@@ -671,8 +671,11 @@ def _insert(d: _Driver, task: Insert) -> list[Motion]:
         d.finish()
         return motions
     motions = d.establish(moving, staying, needed, what)
-    fit = "key" if d.kb.model.feature(task.hole).profile == "rect" else "circular"
-    d.kb.add_relation(Relation("fit", task.shaft, task.hole, fit=fit))
+    if task.pitch is not None:
+        d.kb.add_relation(Relation("thread", task.shaft, task.hole, pitch=task.pitch))
+    else:
+        fit = "key" if d.kb.model.feature(task.hole).profile == "rect" else "circular"
+        d.kb.add_relation(Relation("fit", task.shaft, task.hole, fit=fit))
     return motions
 
 
