@@ -56,3 +56,60 @@ def test_a_pitch_is_read_checked_and_written_back():
     bad = nut_apart().replace("moving: hole, pitch: 1.25}", "moving: hole, pitch: -1}")
     with pytest.raises(LoadError, match=r"onto.yaml:\d+:\d+: expected the thread's pitch to be positive"):
         parse_assembly(bad, "onto.yaml")
+
+
+GEAR_ON_KEY = """\
+assembly: geared
+objects:
+  SHAFT:
+    shape: cylinder
+    radius: 6
+    length: 60
+    stationary: true
+    features:
+      SEAT: {kind: hole, at: [0, 6, 0], axis: [0, 1, 0], xdir: [1, 0, 0], profile: {rect: [4, 12]}, depth: 2}
+  KEY:
+    shape: block
+    size: [4, 4, 12]
+    pose: {xyz: [0, 6, 0]}
+    features:
+      K: {kind: shaft, at: [0, 0, -6], axis: [0, 0, -1], profile: {rect: [4, 4]}, length: 12}
+  GEAR:
+    shape: cylinder
+    radius: 20
+    length: 10
+    features:
+      BORE: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 6, depth: 10, through: true}
+      KEYWAY: {kind: hole, at: [0, 6, 5], axis: [0, 0, 1], profile: {rect: [4, 4]}, depth: 10, through: true}
+relations:
+  - attached: [KEY, SHAFT]
+  - fit: {shaft: SHAFT.shaft, hole: GEAR.BORE}
+  - fit: {shaft: KEY.K, hole: GEAR.KEYWAY}
+tasks:
+  - break: [SHAFT.shaft, GEAR.BORE]
+  - break: [KEY.K, GEAR.KEYWAY]
+  - move: {object: GEAR, by: {xyz: [0, 0, -40]}}
+"""
+
+
+def test_a_gear_is_drawn_off_its_shaft_and_key_once_its_fits_are_broken():
+    """With the fits broken, the gear slides off along the shaft: its bore and keyway are cut out."""
+    model = parse_assembly(GEAR_ON_KEY, "geared.yaml")
+    kb = KnowledgeBase(model)
+    for index, task in enumerate(model.tasks):
+        outcome = run_task(kb, task, index)
+        assert outcome.status == "done", outcome.reason
+    assert kb.pose("GEAR")[2, 3] == pytest.approx(-40.0)
+
+
+def test_the_gear_drawn_sideways_hits_the_shaft():
+    """Drawn across the shaft instead, the gear's bore does not clear it: refused, nothing moved."""
+    text = GEAR_ON_KEY.replace("by: {xyz: [0, 0, -40]}", "by: {xyz: [40, 0, 0]}")
+    model = parse_assembly(text, "geared.yaml")
+    kb = KnowledgeBase(model)
+    for index, task in enumerate(model.tasks[:2]):
+        assert run_task(kb, task, index).status == "done"
+    before = kb.pose("GEAR").copy()
+    outcome = run_task(kb, model.tasks[2], 2)
+    assert outcome.status == "refused" and "interpenetrate" in (outcome.reason or "")
+    assert (kb.pose("GEAR") == before).all()
