@@ -1,4 +1,4 @@
-"""insert with a pitch: a nut started on its bolt's thread, then screwed and seated."""
+"""Real parts: a nut started on its thread by insert with a pitch, screwed and seated; a gear drawn off its key."""
 
 from __future__ import annotations
 
