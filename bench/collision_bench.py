@@ -21,11 +21,10 @@ from __future__ import annotations
 
 import argparse
 import functools
-import time
-from collections.abc import Callable
 
 import numpy as np
 
+from bench.timing import best_of
 from kr.geometry.collision import Solid, penetrations
 from kr.geometry.holes import Hole
 from kr.geometry.transforms import transform_from_xyz_rpy
@@ -101,15 +100,6 @@ def sampled(first: list[Solid], second: list[Solid]) -> np.ndarray:
     return out
 
 
-def best_of(repeat: int, fn: Callable[[], object]) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=2000, help="random pairs near holes (default 2000)")
@@ -121,14 +111,14 @@ def main() -> None:
     print(f"{'case':<12} {'pairs':>6} {'plain us/pair':>14} {'holed us/pair':>14} {'holed/plain':>12}")
     for name, (first, second) in cases.items():
         plain_first, plain_second = [_plain(s) for s in first], [_plain(s) for s in second]
-        plain = best_of(args.repeat, functools.partial(penetrations, plain_first, plain_second))
-        holed = best_of(args.repeat, functools.partial(penetrations, first, second))
+        plain = best_of(functools.partial(penetrations, plain_first, plain_second), args.repeat)
+        holed = best_of(functools.partial(penetrations, first, second), args.repeat)
         n = len(first)
         print(f"{name:<12} {n:>6} {1e6 * plain / n:>14.1f} {1e6 * holed / n:>14.1f} {holed / plain:>12.2f}")
     first, second = cases["near holes"]
     plain_first = [_plain(s) for s in first]
-    plain = best_of(args.repeat, functools.partial(penetrations, plain_first, second))
-    sample = best_of(1, functools.partial(sampled, first, second))
+    plain = best_of(functools.partial(penetrations, plain_first, second), args.repeat)
+    sample = best_of(functools.partial(sampled, first, second), 1)
     n = len(first)
     print(f"{'sampling':<12} {n:>6} {1e6 * plain / n:>14.1f} {1e6 * sample / n:>14.1f} {sample / plain:>12.2f}"
           "   (sampled / plain)")

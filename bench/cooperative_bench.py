@@ -19,14 +19,13 @@ import argparse
 import functools
 import itertools
 import math
-import time
-from collections.abc import Callable
 
 import networkx as nx
 
+from bench.timing import best_of
 from kr.search.cooperative import cooperative_order
 
-__all__ = ["stack", "grid", "measure", "main"]
+__all__ = ["stack", "grid", "main"]
 
 
 def stack(n: int) -> tuple[nx.MultiGraph, str, set[str]]:
@@ -55,16 +54,6 @@ def grid(n: int) -> tuple[nx.MultiGraph, str, set[str]]:
     return graph, name[middle][middle], {name[0][0]}
 
 
-def measure(action: Callable[[], object], repeat: int) -> float:
-    """Best wall time in seconds of ``repeat`` runs of ``action``."""
-    best = math.inf
-    for _ in range(repeat):
-        start = time.perf_counter()
-        action()
-        best = min(best, time.perf_counter() - start)
-    return best
-
-
 def _first_sets(graph: nx.MultiGraph, body: str, stationary: set[str], limit: int) -> list[tuple[str, ...]]:
     return list(cooperative_order(graph, body, stationary, limit=limit))
 
@@ -87,8 +76,8 @@ def main() -> None:
             graph, body, stationary = build(n)
             first_sets = functools.partial(_first_sets, graph, body, stationary, args.sets)
             got = len(first_sets())
-            order = measure(first_sets, args.repeat)
-            bfs = measure(functools.partial(_bfs, graph, body), args.repeat)
+            order = best_of(first_sets, args.repeat)
+            bfs = best_of(functools.partial(_bfs, graph, body), args.repeat)
             times[shape, n] = order
             print(
                 f"{shape:<14}{graph.number_of_nodes():>8}{order * 1e3:>15.2f}"

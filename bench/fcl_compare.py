@@ -16,12 +16,11 @@ It is the measurement behind the choice recorded in docs/benchmarks.md.
 from __future__ import annotations
 
 import argparse
-import time
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
+from bench.timing import best_of
 from kr.geometry.collision import Solid, penetration, penetrations
 from kr.geometry.transforms import transform_from_xyz_rpy
 
@@ -32,15 +31,6 @@ def _random_solid(rng: np.random.Generator) -> Solid:
         sx, sy, sz = (float(x) for x in rng.uniform(1, 8, 3))
         return Solid("block", body2world, size=(sx, sy, sz))
     return Solid("cylinder", body2world, radius=float(rng.uniform(0.5, 4)), length=float(rng.uniform(1, 8)))
-
-
-def _best(run: Callable[[], object], repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:
@@ -63,10 +53,10 @@ def main() -> None:
     objects = [(to_fcl(a), to_fcl(b)) for a, b in zip(first, second, strict=True)]
     request, distance_request = fcl.CollisionRequest(), fcl.DistanceRequest()
 
-    batched = _best(lambda: penetrations(first, second), args.repeat)
-    one_by_one = _best(lambda: [penetration(a, b) for a, b in zip(first, second, strict=True)], args.repeat)
-    collide = _best(lambda: [fcl.collide(a, b, request, fcl.CollisionResult()) for a, b in objects], args.repeat)
-    distance = _best(lambda: [fcl.distance(a, b, distance_request, fcl.DistanceResult()) for a, b in objects],
+    batched = best_of(lambda: penetrations(first, second), args.repeat)
+    one_by_one = best_of(lambda: [penetration(a, b) for a, b in zip(first, second, strict=True)], args.repeat)
+    collide = best_of(lambda: [fcl.collide(a, b, request, fcl.CollisionResult()) for a, b in objects], args.repeat)
+    distance = best_of(lambda: [fcl.distance(a, b, distance_request, fcl.DistanceResult()) for a, b in objects],
                      args.repeat)
     ours = np.asarray(penetrations(first, second)) > 1e-6
     theirs = np.array([fcl.collide(a, b, request, fcl.CollisionResult()) > 0 for a, b in objects])

@@ -20,21 +20,11 @@ frames / dicts for each; the aims are own get <= 5x and inherited get <= 20x.
 from __future__ import annotations
 
 import sys
-import time
-from collections.abc import Callable
 
+from bench.timing import best_of
 from frames import Network
 
 LEVELS = 5
-
-
-def _best(fn: Callable[[], object], repeat: int = 3) -> float:
-    best = float("inf")
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return best
 
 
 def _frames_build(n: int) -> Network:
@@ -84,8 +74,8 @@ def main(n: int = 100_000) -> None:
     names = [f"i{i}" for i in range(n)]
     rows = []
 
-    t_net = _best(lambda: _frames_build(n), repeat=1)
-    t_dict = _best(lambda: _dicts_build(n), repeat=1)
+    t_net = best_of(lambda: _frames_build(n), repeat=1)
+    t_dict = best_of(lambda: _dicts_build(n), repeat=1)
     rows.append(("creation", t_net, t_dict))
 
     net = _frames_build(n)
@@ -100,7 +90,7 @@ def main(n: int = 100_000) -> None:
         for name in names:
             d[name]["own"]
 
-    rows.append(("own get", _best(own_net), _best(own_dict)))
+    rows.append(("own get", best_of(own_net), best_of(own_dict)))
 
     def inh_net() -> None:
         for name in names:
@@ -110,11 +100,11 @@ def main(n: int = 100_000) -> None:
         for name in names:
             _dict_inherited(d, name, "top")
 
-    rows.append(("inherited get", _best(inh_net), _best(inh_dict)))
+    rows.append(("inherited get", best_of(inh_net), best_of(inh_dict)))
     assert get(names[-1], "top") == _dict_inherited(d, names[-1], "top")  # noqa: S101 -- a bench self-check
 
     rows.append(
-        ("frames of a kind", _best(lambda: net.frames_of_kind("level0")), _best(lambda: _dict_kind(d, "level0")))
+        ("frames of a kind", best_of(lambda: net.frames_of_kind("level0")), best_of(lambda: _dict_kind(d, "level0")))
     )
 
     print(f"frames benchmark: {n:,} instances under a {LEVELS}-level ako chain")

@@ -12,22 +12,12 @@ from __future__ import annotations
 
 import argparse
 import functools
-import time
-from collections.abc import Callable
 
+from bench.timing import best_of
 from kr.dof.constraints import Constraint
 from kr.dof.rule_check import TABLE_CASES, generate_cases
 from kr.dof.simplify import Simplification, simplify
 from kr.dof.twists import exact_simplify
-
-
-def best(run: Callable[[], object], repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def _simplify_all(cases: list[tuple[Constraint, ...]], rules: str) -> list[Simplification]:
@@ -41,12 +31,12 @@ def main() -> None:
     cases = generate_cases(TABLE_CASES + 10_000, seed=1)[TABLE_CASES:]  # past the pair tables: random 2-4
     sizes = {k: [c for c in cases if len(c) == k] for k in (2, 3, 4)}
     sample = cases[:1000]
-    exact = best(lambda: [exact_simplify(c) for c in sample], args.repeat) / len(sample)
+    exact = best_of(lambda: [exact_simplify(c) for c in sample], args.repeat) / len(sample)
     print(f"exact_simplify: {exact * 1e6:.0f} us/body (the baseline)")
     for rules in ("default", "paper"):
         simplify(cases[0], rules)  # load and compile once
-        total = best(functools.partial(_simplify_all, cases, rules), args.repeat)
-        per = {k: best(functools.partial(_simplify_all, v, rules), args.repeat) / len(v) for k, v in sizes.items()}
+        total = best_of(functools.partial(_simplify_all, cases, rules), args.repeat)
+        per = {k: best_of(functools.partial(_simplify_all, v, rules), args.repeat) / len(v) for k, v in sizes.items()}
         print(
             f"{rules}: {total:.2f} s for {len(cases)} bodies, {total / len(cases) * 1e6:.0f} us/body "
             f"(ratio to exact {total / len(cases) / exact:.2f}); "
