@@ -8,6 +8,7 @@ is the caller's choice (the file's tolerance for printing, :data:`~kr.geometry.t
 times the value's size for writing, where nothing measurable may be lost).
 
 - :func:`rounded` -- the value with the fewest decimal places within ``within`` of ``x``.
+- :func:`plain_number` -- a whole number as an ``int`` (YAML and JSON write ``21``, not ``21.0``).
 - :func:`number_text` -- a number as short text (``21``, ``0.5``, ``1e+06``).
 - :func:`vector_text` -- a vector as ``(0, 1, 0)``.
 - :func:`measure_text` -- a measured quantity in a message: rounded within a tolerance,
@@ -24,7 +25,7 @@ from collections.abc import Iterable
 
 from kr.geometry.tolerance import MEASURE_DIGITS, ROUNDING
 
-__all__ = ["rounded", "number_text", "vector_text", "measure_text", "exact_text", "noise_bound"]
+__all__ = ["rounded", "plain_number", "number_text", "vector_text", "measure_text", "exact_text", "noise_bound"]
 
 # Decimal places tried before a value is kept as it is (a double has at most 17 digits).
 _MAX_PLACES = 17
@@ -74,10 +75,17 @@ def number_text(x: float, within: float | None = None) -> str:
     return _text(rounded(x, within))
 
 
+def plain_number(x: float) -> int | float:
+    """``x`` as an ``int`` when it is a whole number (exactly, and below 1e15), else the float.
+
+    What a number is written as in YAML and JSON: ``21``, not ``21.0``.
+    """
+    x = float(x)
+    return int(x) if x.is_integer() and abs(x) < _WHOLE_LIMIT else x
+
+
 def _text(value: float) -> str:
-    if value.is_integer() and abs(value) < _WHOLE_LIMIT:
-        return str(int(value))
-    return repr(value)
+    return str(plain_number(value))
 
 
 def vector_text(v: Iterable[float], within: float | None = None) -> str:

@@ -24,7 +24,7 @@ import yaml
 from numpy.typing import ArrayLike
 
 from kr.geometry.features import Feature, feature_frame
-from kr.geometry.formatting import rounded
+from kr.geometry.formatting import plain_number, rounded
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import (
     axis_angle_point_from_transform,
@@ -51,10 +51,8 @@ _Dumper.add_representer(
 )
 
 
-def _n(x: float) -> float | int:
-    """A number as the file gave it; whole numbers without a decimal point."""
-    x = float(x)
-    return int(x) if x.is_integer() and abs(x) < 1e15 else x
+#: A number as the file gave it; whole numbers without a decimal point.
+_n = plain_number
 
 
 def _v(values: ArrayLike) -> list[float | int]:
