@@ -105,13 +105,11 @@ class Motion:
     def screw(self) -> tuple[np.ndarray | None, float, np.ndarray | None, np.ndarray]:
         """(axis, signed angle in radians, point, translation along the axis), as the motion was made."""
         if self.path is None:
-            s = axis_angle_point_from_transform(self.matrix)
-            if s.axis is None or s.angle <= ROUNDING:
-                # A turn of rounding noise (a pose written with rpy 90) would put the
-                # screw's axis 1e17 away and its translation to nothing: it is none.
-                return None, 0.0, None, self.matrix[:3, 3].copy()
+            # A turn of rounding noise (a pose written with rpy 90) would put the screw's
+            # axis 1e17 away and its translation to nothing: it counts as none.
+            s = axis_angle_point_from_transform(self.matrix, _NOISE)
             return s.axis, s.angle, s.point, s.translation
-        if float(np.linalg.norm(self.path[:3])) < _NO_TURN:
+        if float(np.linalg.norm(self.path[:3])) < _NOISE.angular:
             return None, 0.0, None, self.matrix[:3, 3].copy()
         return _path_screw(self.path, self.axis)
 
@@ -135,8 +133,9 @@ class Motion:
         return describe_path(self.path, tol, self.axis)
 
 
-#: A path turning less than this (radians) is taken as its end pose: rounding noise, not a turn.
-_NO_TURN = 1e-12
+#: The tolerance of rounding noise: a turn within it is no turn (a path is then its end
+#: pose, a motion a translation).
+_NOISE = Tolerance(linear=ROUNDING, angular=ROUNDING)
 
 
 def _path_screw(xi: np.ndarray, axis_hint: ArrayLike | None = None
@@ -435,15 +434,20 @@ class _Driver:
         near: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         for m in moving:
             start = starts[m][:3, 3]
-            wander = float(np.linalg.norm(s_slide))
-            if s_axis is not None and s_point is not None:
-                offset = start - s_point
-                off_axis = float(np.linalg.norm(offset - np.dot(offset, s_axis) * s_axis))
-                wander += min(abs(s_angle), 2.0) * off_axis  # the arc, or the circle's chord
+            # the arc, or the circle's chord, plus the slide
+            wander = float(np.linalg.norm(s_slide)) + min(abs(s_angle), 2.0) * _off_axis(start, s_axis, s_point)
             i = index[m]
             candidates = np.flatnonzero(np.linalg.norm(centres - start, axis=1)
                                         <= wander + reach + reach[i] + self.tol.linear)
             near[m] = (candidates, centres[candidates])
+        # The bodies that do not move keep their solids for the whole sweep.
+        staying: dict[str, Solid] = {}
+
+        def solid_of(name: str) -> Solid:
+            if name not in staying:
+                staying[name] = self.solid(name)
+            return staying[name]
+
         count = self.samples(swept, starts, moving)
         increment = transform_from_twist(swept / count)
         step = np.eye(4)
@@ -460,13 +464,13 @@ class _Driver:
                 if not others:
                     continue
                 solid = solid_from_object(self.kb.model.objects[m], pose)
-                depths = penetrations([solid] * len(others), [self.solid(o) for o in others])
+                depths = penetrations([solid] * len(others), [solid_of(o) for o in others])
                 for other, depth in zip(others, depths, strict=True):
                     if depth <= self.tol.linear:
                         continue
                     key = (m, other)
                     if key not in start_depth:
-                        start_depth[key] = float(penetrations([solids0[m]], [self.solid(other)])[0])
+                        start_depth[key] = float(penetrations([solids0[m]], [solid_of(other)])[0])
                     if depth > start_depth[key] + self.tol.linear:
                         where = "on the way" if t < 1.0 or swept is not xi else "at the end"
                         _, angle, _, _ = _path_screw(swept, self.axis)
@@ -484,12 +488,9 @@ class _Driver:
         travel = 0.0
         finest = math.inf
         for m in moving:
-            centre = starts[m][:3, 3]
             far = float(np.linalg.norm(translation))
-            if axis is not None and point is not None:
-                offset = centre - point
-                off_axis = float(np.linalg.norm(offset - np.dot(offset, axis) * axis))
-                far += abs(angle) * (off_axis + float(reach[index[m]]))
+            if axis is not None:
+                far += abs(angle) * (_off_axis(starts[m][:3, 3], axis, point) + float(reach[index[m]]))
             travel = max(travel, far)
             finest = min(finest, _half_extent(self.kb.model.objects[m]) / 2.0)
         half_turns = max(1, math.ceil(abs(angle) / math.pi - 1e-9))
@@ -541,6 +542,14 @@ class _Driver:
             motions.extend(self.carry_out(body, M, what))
         self.finish()
         return motions
+
+
+def _off_axis(p: np.ndarray, axis: np.ndarray | None, point: np.ndarray | None) -> float:
+    """How far ``p`` is from the line through ``point`` along ``axis`` (0 with no axis)."""
+    if axis is None or point is None:
+        return 0.0
+    offset = p - point
+    return float(np.linalg.norm(offset - np.dot(offset, axis) * axis))
 
 
 def _turn_share(swept: np.ndarray, xi: np.ndarray) -> float:
