@@ -54,7 +54,6 @@ the holed ones apart). Solids without holes get exactly what they got before.
 from __future__ import annotations
 
 import itertools
-import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -152,30 +151,12 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
     raise SolidError(f"object {obj.name} is an {obj.shape}: expected a block or a cylinder (use its parts)")
 
 
-#: Each object's holes, made once: a sweep builds the solids of the bodies near every
-#: sampled pose, and a floor with thousands of holes cost more than the rest of the task.
-#: Objects are immutable (a changed one is a new object), so an entry can never go stale;
-#: it is keyed by identity (objects compare by value, so they do not hash) and goes with
-#: its object.
-_HOLES: dict[int, tuple[weakref.ref[Any], tuple[Hole, ...]]] = {}
-
-
 def _holes(obj: Any) -> tuple[Hole, ...]:
-    key = id(obj)
-    entry = _HOLES.get(key)
-    if entry is not None and entry[0]() is obj:
-        return entry[1]
-    features = getattr(obj, "features", None) or {}
-    holes = holes_of(features.values())
-    def forget(_: weakref.ref[Any]) -> None:
-        _HOLES.pop(key, None)
-
-    try:
-        ref = weakref.ref(obj, forget)
-    except TypeError:  # not weakly referable (a test's stand-in): just not kept
-        return holes
-    _HOLES[key] = (ref, holes)
-    return holes
+    """The object's holes: its own, made once, where it keeps them (a model object does)."""
+    holes = getattr(obj, "holes", None)
+    if holes is not None:
+        return tuple(holes)
+    return holes_of((getattr(obj, "features", None) or {}).values())
 
 
 def solids_from_model(model: Any, body2world: Mapping[str, ArrayLike] | None = None) -> dict[str, Solid]:

@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -28,6 +29,7 @@ import numpy as np
 from kr.errors import UnknownNameError
 from kr.geometry.features import Feature, PlacedFeature, place
 from kr.geometry.formatting import number_text
+from kr.geometry.holes import Hole, holes_of
 from kr.geometry.tolerance import Tolerance
 from kr.model.poses import Written
 from kr.model.tasks import Task
@@ -86,6 +88,12 @@ class ObjectModel(ValueEq):
     def is_assembly(self) -> bool:
         """Is this an object made of objects?"""
         return self.shape == "assembly"
+
+    @cached_property
+    def holes(self) -> tuple[Hole, ...]:
+        """The holes collision tests cut out of it, made once (an object never changes:
+        a sweep builds the solids near every sampled pose, some with thousands of holes)."""
+        return holes_of(self.features.values())
 
 
 @dataclass(frozen=True, eq=False)
