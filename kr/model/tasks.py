@@ -50,8 +50,13 @@ class EstablishAgainst(Task):
         return f"establish {self.first} against {self.second}"
 
 
-#: Which side of an insert moves.
+#: Which side of an insert or a screw moves.
 INSERT_SIDES = ("shaft", "hole")
+
+
+def _check_side(moving: str) -> None:
+    if moving not in INSERT_SIDES:
+        raise ValueError(f"expected moving to be one of {', '.join(INSERT_SIDES)}, got {moving!r}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -72,8 +77,7 @@ class Insert(Task):
     pitch: float | None = None
 
     def __post_init__(self) -> None:
-        if self.moving not in INSERT_SIDES:
-            raise ValueError(f"expected moving to be one of {', '.join(INSERT_SIDES)}, got {self.moving!r}")
+        _check_side(self.moving)
         if self.pitch is not None and not self.pitch > 0:
             raise ValueError(f"expected a positive pitch, got {self.pitch!r}")
 
@@ -127,8 +131,7 @@ class Screw(Task):
     moving: str = "shaft"
 
     def __post_init__(self) -> None:
-        if self.moving not in INSERT_SIDES:
-            raise ValueError(f"expected moving to be one of {', '.join(INSERT_SIDES)}, got {self.moving!r}")
+        _check_side(self.moving)
 
     def __str__(self) -> str:
         onto = f" (the {self.moving} turns)" if self.moving != "shaft" else ""

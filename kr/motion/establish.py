@@ -107,14 +107,17 @@ def _turn_onto(u: np.ndarray, v: np.ndarray, flip_axis: np.ndarray, centre: np.n
 
 
 def _key_targets(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
-                 clearance: float | None) -> list[np.ndarray]:
-    """The directions the key's x axis may take in the slot: up to a half turn, a quarter when sides swap."""
+                 clearance: float | None, onto: PlacedFeature | None = None) -> list[np.ndarray]:
+    """The directions the moving side's x axis may take: ``onto``'s x (up to a half turn)
+    and, when the sides may swap, its y (a quarter turn). ``onto`` is the side that stays,
+    the hole by default (the key turns into its slot)."""
+    onto = hole if onto is None else onto
     same, turned = key_orientations(shaft.feature, hole.feature, tol, clearance)
     targets = []
     if same:
-        targets += [hole.xdir, -hole.xdir]
+        targets += [onto.xdir, -onto.xdir]
     if turned:
-        targets += [hole.ydir, -hole.ydir]
+        targets += [onto.ydir, -onto.ydir]
     return targets
 
 
@@ -150,13 +153,7 @@ def _line_up_hole(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance,
     Lined up, the slot's x lies along the key's x; turned a quarter (the key's width
     along the slot's height), along the key's y.
     """
-    same, turned = key_orientations(shaft.feature, hole.feature, tol, clearance)
-    targets = []
-    if same:
-        targets += [shaft.xdir, -shaft.xdir]
-    if turned:
-        targets += [shaft.ydir, -shaft.ydir]
-    return _turn_frame(hole, -shaft.axis, targets, tol)
+    return _turn_frame(hole, -shaft.axis, _key_targets(shaft, hole, tol, clearance, onto=shaft), tol)
 
 
 def default_depth(shaft: PlacedFeature, hole: PlacedFeature) -> float:
