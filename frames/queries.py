@@ -32,14 +32,12 @@ class Queries:
     _values: dict[str, dict[str, tuple[Value, ...]]]
     _graph: nx.MultiDiGraph
 
-    def _frame(self, name: str) -> Frame:
-        raise NotImplementedError
+    if TYPE_CHECKING:  # defined by Network; declared here for the type checker only
+        def _frame(self, name: str) -> Frame: ...
 
-    def _info(self, f: Frame, slot: str) -> SlotInfo:
-        raise NotImplementedError
+        def _info(self, f: Frame, slot: str) -> SlotInfo: ...
 
-    def _tail_of(self, name: str, parents: tuple[str, ...]) -> tuple[Frame, ...]:
-        raise NotImplementedError
+        def _tail_of(self, name: str, parents: tuple[str, ...]) -> tuple[Frame, ...]: ...
 
     def is_generic(self, frame: str) -> bool:
         """Is ``frame`` a generic frame (a kind) rather than an instance?"""
