@@ -9,7 +9,8 @@ depth of interpenetration (the shortest translation pulling them apart).
 
 - :class:`Solid`, :func:`solid_from_object`, :func:`solids_from_model` -- a block or
   cylinder and its world pose, with its holes (:mod:`kr.geometry.holes`), from the
-  loader's objects.
+  loader's objects; :func:`bounding_radius` the radius of its bounding sphere, without
+  making it.
 - :func:`penetration` -- the depth of overlap of two solids (<= ``tol.linear``: none).
 - :func:`penetrations` -- the same for many pairs at once (numpy over pairs and axes).
 - :func:`colliding_pairs` -- every interpenetrating pair among many solids, with a
@@ -54,6 +55,7 @@ the holed ones apart). Solids without holes get exactly what they got before.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -71,6 +73,7 @@ __all__ = [
     "Hole",
     "SolidError",
     "solid_from_object",
+    "bounding_radius",
     "solids_from_model",
     "penetration",
     "penetrations",
@@ -133,7 +136,7 @@ class Solid:
     @property
     def bounding_radius(self) -> float:
         """The radius of the smallest sphere about the centre holding the solid."""
-        return float(np.hypot(np.linalg.norm(self.half_extents), self.round_radius))
+        return _sphere_radius(self.half_extents.tolist(), self.round_radius)
 
 
 def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
@@ -148,7 +151,34 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
         return Solid("block", np.asarray(body2world), size=tuple(obj.size), holes=_holes(obj))
     if obj.shape == "cylinder":
         return Solid("cylinder", np.asarray(body2world), radius=obj.radius, length=obj.length, holes=_holes(obj))
-    raise SolidError(f"object {obj.name} is an {obj.shape}: expected a block or a cylinder (use its parts)")
+    raise _not_a_solid(obj)
+
+
+def bounding_radius(obj: Any) -> float:
+    """The :attr:`Solid.bounding_radius` of a block or cylinder model object, without making its solid.
+
+    Holes only take material away, so they are not needed (nor made) for it: what a
+    broad phase over a whole assembly wants once per body.
+
+    Raises
+    ------
+    SolidError
+        For an assembly (its parts are the solids).
+    """
+    if obj.shape == "block":
+        return _sphere_radius([float(x) / 2.0 for x in obj.size], 0.0)
+    if obj.shape == "cylinder":
+        return _sphere_radius([0.0, 0.0, _given(obj.length) / 2.0], _given(obj.radius))
+    raise _not_a_solid(obj)
+
+
+def _not_a_solid(obj: Any) -> SolidError:
+    return SolidError(f"object {obj.name} is an {obj.shape}: expected a block or a cylinder (use its parts)")
+
+
+def _sphere_radius(half_extents: list[float], round_radius: float) -> float:
+    """How far the furthest point of a solid is from its centre: its corner, or its cap's rim."""
+    return math.hypot(*half_extents, round_radius)
 
 
 def _holes(obj: Any) -> tuple[Hole, ...]:

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from kr.geometry.collision import (
     Solid,
     SolidError,
+    bounding_radius,
     colliding_pairs,
     penetration,
     penetrations,
@@ -120,6 +121,27 @@ objects:
     assert sorted(solids_from_model(model)) == ["B1", "LEAF", "S1"]
     moved = solids_from_model(model, {**model.body2world, "B1": np.eye(4)})
     assert np.array_equal(moved["B1"].body2world, np.eye(4))
+
+
+def test_bounding_radius_without_the_solid():
+    """An object's bounding radius, its solid's (a corner, a cap's rim), without making the solid and its holes."""
+    model = parse_assembly(
+        """
+assembly: t
+objects:
+  B1: {shape: block, size: [4, 6, 8], pose: {xyz: [1, 2, 3]}}
+  S1: {shape: cylinder, radius: 2, length: 10, features: {H: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 1, depth: 3}}}
+  HINGE:
+    parts:
+      LEAF: {shape: block, size: [1, 1, 1]}
+"""
+    )
+    assert bounding_radius(model.object("B1")) == pytest.approx(np.sqrt(2**2 + 3**2 + 4**2))
+    assert bounding_radius(model.object("S1")) == pytest.approx(np.hypot(2, 5))
+    for name in ("B1", "S1", "LEAF"):
+        assert bounding_radius(model.object(name)) == solid_from_object(model.object(name), np.eye(4)).bounding_radius
+    with pytest.raises(SolidError, match="HINGE is an assembly"):
+        bounding_radius(model.object("HINGE"))
 
 
 def vertices(s: Solid) -> np.ndarray:
