@@ -5,28 +5,40 @@ problem at ``FILE:LINE:COL``; this small package gives them values that remember
 they were written. It knows nothing of rules or robots, so it is a package of its own
 rather than a part of either.
 
-- :mod:`marked_yaml.reader` -- :func:`load_yaml`, :class:`Mark`, :class:`MarkedDict`,
-  :class:`MarkedList`, :func:`mark_of`, :func:`read_text`.
+- :mod:`marked_yaml.reader` -- :func:`load_yaml`, :func:`load_document`, :class:`Mark`,
+  :class:`MarkedDict`, :class:`MarkedList`, :func:`mark_of`, :func:`read_source`,
+  :func:`read_text`.
+- :mod:`marked_yaml.excerpt` -- :func:`excerpt`: a value quoted in a message, cut short.
 - :mod:`marked_yaml.errors` -- :class:`SourceError`.
 """
 
 from __future__ import annotations
 
 from marked_yaml.errors import SourceError
+from marked_yaml.excerpt import excerpt
 from marked_yaml.reader import (
     MAX_DEPTH,
     MAX_EXPANSION,
+    Document,
     Mark,
     MarkedDict,
     MarkedList,
+    decode_source,
+    load_document,
     load_yaml,
     load_yaml_file,
     mark_of,
+    read_source,
     read_text,
 )
 
 __all__ = [
     "SourceError",
+    "excerpt",
+    "Document",
+    "load_document",
+    "read_source",
+    "decode_source",
     "Mark",
     "MarkedDict",
     "MarkedList",

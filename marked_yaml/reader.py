@@ -3,6 +3,9 @@
 - :class:`Mark` -- a place in a file: ``FILE:LINE:COL`` (1-based).
 - :class:`MarkedDict`, :class:`MarkedList` -- a ``dict`` / ``list`` that also knows where
   it, each key and each value came from.
+- :func:`load_document` -- the same, with the mark of the document's value (a scalar's
+  too, and ``1:1`` for a file that holds no document), so that a file which is not a
+  mapping is still refused at a place.
 - :func:`load_yaml`, :func:`load_yaml_file` -- parse one document with PyYAML's safe
   (C, where available) parser and build plain values from its event stream; refuse
   duplicate keys (a user's value would be silently lost), alias bombs ("billion
@@ -11,7 +14,12 @@
   :data:`MAX_DEPTH` (libyaml's own composer recurses in C and crashes the process on a
   few thousand ``[``; the event parser does not).
 - :func:`mark_of` -- the mark of a value inside a marked container, or of the container.
-- :func:`read_text` -- a file's UTF-8 text, or a :class:`~marked_yaml.errors.SourceError`.
+- :func:`read_source` -- a file's UTF-8 text, or a :class:`~marked_yaml.errors.SourceError`
+  placed at the first bad byte's ``FILE:LINE:COL``; :func:`decode_source` the same for
+  bytes in hand. :func:`read_text` names the byte by its offset only (the rule loader's).
+
+Values quoted in messages (a duplicate key, a bad scalar, a tag) are cut short by
+:func:`marked_yaml.excerpt.excerpt`.
 
 Merge keys (``<<: *base``) work as in YAML 1.1: keys written in the mapping win over
 merged ones, and of several merged mappings the earlier wins.
@@ -27,13 +35,18 @@ from typing import Any, NamedTuple
 import yaml
 
 from marked_yaml.errors import SourceError
+from marked_yaml.excerpt import excerpt, shorten
 
 __all__ = [
     "Mark",
     "MarkedDict",
     "MarkedList",
+    "Document",
+    "load_document",
     "load_yaml",
     "load_yaml_file",
+    "read_source",
+    "decode_source",
     "read_text",
     "mark_of",
     "MAX_EXPANSION",
@@ -52,6 +65,9 @@ MAX_EXPANSION = 100_000
 
 #: Collections may nest at most this deep.
 MAX_DEPTH = 200
+
+# How much of a problem PyYAML words itself (it may quote a token of the file) is kept.
+_PROBLEM = 200
 
 
 class Mark(NamedTuple):
@@ -109,16 +125,57 @@ def mark_of(container: Any, key: Any = None, *, of_key: bool = False) -> Mark | 
     return getattr(container, "mark", None)
 
 
+class Document(NamedTuple):
+    """One YAML document read: its ``value`` and the ``mark`` of where that value starts."""
+
+    value: Any
+    mark: Mark
+
+
 def load_yaml_file(
     path: str | Path, *, max_expansion: int = MAX_EXPANSION, max_depth: int = MAX_DEPTH
 ) -> Any:
     """Load the YAML file at ``path``; marks name the path as given."""
     path = Path(path)
-    return load_yaml(read_text(path), str(path), max_expansion=max_expansion, max_depth=max_depth)
+    return load_yaml(read_source(path), str(path), max_expansion=max_expansion, max_depth=max_depth)
+
+
+def read_source(path: str | Path) -> str:
+    """The UTF-8 text of the file at ``path``; a byte that is not UTF-8 is refused at its place.
+
+    Raises
+    ------
+    SourceError
+        ``FILE:LINE:COL: expected UTF-8 text, got byte 0xff (byte offset N)`` for the
+        first bad byte: its line, and its column counted in characters.
+    OSError
+        When the file cannot be read.
+    """
+    return decode_source(Path(path).read_bytes(), str(path))
+
+
+def decode_source(data: bytes, file: str) -> str:
+    r"""``data`` as UTF-8 text; a bad byte is a :class:`SourceError` at its ``FILE:LINE:COL``.
+
+    Example
+    -------
+    >>> decode_source(b"a: 1\nb: \xff\n", "f.yaml")
+    Traceback (most recent call last):
+    ...
+    marked_yaml.errors.SourceError: f.yaml:2:4: expected UTF-8 text, got byte 0xff (byte offset 8)
+    """
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        before = data[: err.start]
+        line = before.count(b"\n") + 1
+        column = len(before[before.rfind(b"\n") + 1:].decode("utf-8", "replace")) + 1
+        raise SourceError(f"{file}:{line}:{column}: expected UTF-8 text, "
+                          f"got byte 0x{data[err.start]:02x} (byte offset {err.start})") from err
 
 
 def read_text(path: str | Path) -> str:
-    """The UTF-8 text of the file at ``path``.
+    """The UTF-8 text of the file at ``path``, a bad byte named by its offset (see :func:`read_source`).
 
     Raises
     ------
@@ -140,6 +197,8 @@ def load_yaml(
 ) -> Any:
     """Parse one YAML document from ``text`` into plain values in marked containers.
 
+    The value of :func:`load_document`; None for a text that holds no document.
+
     Raises
     ------
     SourceError
@@ -153,12 +212,31 @@ def load_yaml(
     >>> data["b"], str(mark_of(data, "b")), str(mark_of(data["b"], 1))
     (['x', 'y'], 'f.yaml:2:4', 'f.yaml:2:8')
     """
+    return load_document(text, file, max_expansion=max_expansion, max_depth=max_depth).value
+
+
+def load_document(
+    text: str, file: str = "<string>", *, max_expansion: int = MAX_EXPANSION, max_depth: int = MAX_DEPTH
+) -> Document:
+    """One YAML document of ``text`` and the mark of its value: where it starts, ``FILE:1:1``
+    for a text with no document (empty, blank, or comments only).
+
+    Raises
+    ------
+    SourceError
+        As :func:`load_yaml`.
+
+    Example
+    -------
+    >>> load_document("# a comment\\n  just text\\n", "f.yaml")
+    Document(value='just text', mark=Mark(file='f.yaml', line=2, column=3))
+    """
     loader = _Loader(text)
     try:
         return _Builder(loader, file, max_expansion, max_depth).document()
     except yaml.MarkedYAMLError as err:
-        place = Mark.of(err.problem_mark, file) if err.problem_mark is not None else file
-        raise SourceError(f"{place}: invalid YAML: {err.problem or err}") from err
+        place = Mark.of(err.problem_mark, file) if err.problem_mark is not None else Mark(file, 1, 1)
+        raise SourceError(f"{place}: invalid YAML: {shorten(str(err.problem or err), _PROBLEM)}") from err
     except yaml.reader.ReaderError as err:
         position = err.position
         if _Loader is not yaml.SafeLoader:  # libyaml counts bytes of the UTF-8 text
@@ -168,7 +246,7 @@ def load_yaml(
         character = chr(err.character) if isinstance(err.character, int) else err.character
         raise SourceError(f"{file}:{line}:{column}: invalid YAML: the character {character!r} is not allowed") from err
     except yaml.YAMLError as err:
-        raise SourceError(f"{file}: invalid YAML: {err}") from err
+        raise SourceError(f"{Mark(file, 1, 1)}: invalid YAML: {shorten(str(err), _PROBLEM)}") from err
     finally:
         loader.dispose()
 
@@ -205,17 +283,18 @@ class _Builder:
     def fail(self, event: Any, message: str) -> SourceError:
         return SourceError(f"{Mark.of(event, self.file)}: {message}")
 
-    def document(self) -> Any:
+    def document(self) -> Document:
         loader = self.loader
         loader.get_event()  # stream start
         if loader.check_event(yaml.StreamEndEvent):
-            return None
+            return Document(None, Mark(self.file, 1, 1))
         loader.get_event()  # document start
+        mark = Mark.of(loader.peek_event(), self.file)
         value = self.value()
         loader.get_event()  # document end
         if not loader.check_event(yaml.StreamEndEvent):
             raise self.fail(loader.peek_event(), "expected a single YAML document, got another")
-        return value
+        return Document(value, mark)
 
     def value(self) -> Any:
         stack: list[_Open] = []
@@ -238,7 +317,7 @@ class _Builder:
                     raise self.fail(event, f"collections nest deeper than {self.max_depth} levels")
                 is_seq = kind is yaml.SequenceStartEvent
                 if event.tag not in (None, "!", _SEQ if is_seq else _MAP):
-                    raise self.fail(event, f"unsupported tag {event.tag!r}")
+                    raise self.fail(event, f"unsupported tag {excerpt(event.tag)}")
                 mark = Mark.of(event, self.file)
                 opened = _Open(MarkedList(mark) if is_seq else MarkedDict(mark), event.anchor)
                 if event.anchor is not None:
@@ -276,7 +355,8 @@ class _Builder:
             self.take_merge(parent, value, mark)
             return
         if key in container:
-            raise SourceError(f"{parent.key_mark}: duplicate key {key!r} (first given at {container.key_marks[key]})")
+            raise SourceError(f"{parent.key_mark}: duplicate key {excerpt(key)} "
+                              f"(first given at {container.key_marks[key]})")
         container[key] = value
         container.key_marks[key] = parent.key_mark
         container.value_marks[key] = mark
@@ -300,7 +380,8 @@ class _Builder:
 
     def alias(self, event: Any) -> tuple[Any, int]:
         if event.anchor not in self.anchors:
-            raise self.fail(event, f"unknown alias *{event.anchor} (no anchor &{event.anchor} before it)")
+            name = shorten(event.anchor)
+            raise self.fail(event, f"unknown alias *{name} (no anchor &{name} before it)")
         found = self.anchors[event.anchor]
         if found is None:
             raise self.fail(event, "a recursive alias refers to its own anchor")
@@ -327,14 +408,15 @@ class _Builder:
         else:
             construct = self.constructor.yaml_constructors.get(tag)
             if construct is None:
-                raise self.fail(event, f"unsupported tag {tag!r}")
+                raise self.fail(event, f"unsupported tag {excerpt(tag)}")
             node = yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
             try:
                 value = construct(self.constructor, node)
             except (yaml.constructor.ConstructorError, ValueError) as err:
                 problem = getattr(err, "problem", None) or str(err)
                 kind = tag.rsplit(":", 1)[-1]
-                raise self.fail(event, f"expected a valid {kind}, got {event.value!r}: {problem}") from err
+                raise self.fail(event, f"expected a valid {kind}, got {excerpt(event.value)}: "
+                                      f"{shorten(problem, _PROBLEM)}") from err
         if event.anchor is not None:
             self.anchors[event.anchor] = (value, 1)
         return value

@@ -1,13 +1,29 @@
-"""Tests of marked_yaml.reader: marks, safety limits, duplicate keys, merge keys."""
+"""Tests of marked_yaml.reader: marks, safety limits, duplicate keys, merge keys, bad bytes, long values."""
 
 from __future__ import annotations
+
+import re
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from marked_yaml import SourceError
-from marked_yaml.reader import Mark, MarkedDict, MarkedList, load_yaml, load_yaml_file, mark_of
+from marked_yaml.reader import (
+    Mark,
+    MarkedDict,
+    MarkedList,
+    decode_source,
+    load_document,
+    load_yaml,
+    load_yaml_file,
+    mark_of,
+    read_source,
+    read_text,
+)
+
+#: The place every SourceError of load_document starts with.
+PLACED = re.compile(r"f\.yaml:(\d+):(\d+): ")
 
 
 class TestMarks:
@@ -170,23 +186,84 @@ class TestMergeKeys:
 
 
 @settings(max_examples=200)
-@given(st.text(alphabet=st.sampled_from(list("[]{}:-,&*!?<'\" \nab1#|>%@`")), max_size=60))
+@given(st.text(alphabet=st.sampled_from(list("[]{}:-,&*!?<'\" \nab1#|>%@`\x07\x00\t\r")), max_size=60))
 def test_arbitrary_text_only_source_errors(text):
-    """Any text either loads or raises SourceError: never another exception, never a crash."""
+    """Any text either loads or raises SourceError placed at FILE:LINE:COL: never another exception."""
     try:
-        load_yaml(text)
-    except SourceError:
-        pass
+        load_document(text, "f.yaml")
+    except SourceError as err:
+        assert PLACED.match(str(err)), str(err)
+
+
+@settings(max_examples=200)
+@given(st.binary(max_size=40))
+def test_arbitrary_bytes_decode_or_are_placed(data):
+    """Any bytes decode, or are refused at the first bad byte's line (newlines before it, plus 1)."""
+    try:
+        decode_source(data, "f.yaml")
+    except SourceError as err:
+        found = PLACED.match(str(err))
+        assert found, str(err)
+        offset = int(re.search(r"byte offset (\d+)", str(err))[1])
+        assert int(found[1]) == data[:offset].count(b"\n") + 1
+        assert int(found[2]) >= 1
+
+
+class TestDocument:
+    """load_document gives the mark of the document's value, whatever the value is."""
+
+    @pytest.mark.parametrize(("text", "value", "place"), [
+        ("", None, "f.yaml:1:1"),
+        ("\n\n", None, "f.yaml:1:1"),
+        ("# only a comment\n# and another\n", None, "f.yaml:1:1"),
+        ("# a comment\n  just text\n", "just text", "f.yaml:2:3"),
+        ("\n42\n", 42, "f.yaml:2:1"),
+        ("--- [1, 2]\n", [1, 2], "f.yaml:1:5"),
+        ("~\n", None, "f.yaml:1:1"),
+    ], ids=["empty", "blank", "comments", "scalar", "number", "list", "null"])
+    def test_mark_of_the_value(self, text, value, place):
+        """Empty, blank and comment-only texts are placed at 1:1; any other value where it starts."""
+        document = load_document(text, "f.yaml")
+        assert document.value == value
+        assert str(document.mark) == place
+
+    def test_a_mapping_is_placed_as_its_mark(self):
+        """A mapping's document mark is the mapping's own mark."""
+        document = load_document("\na: 1\n", "f.yaml")
+        assert document.mark == document.value.mark == Mark("f.yaml", 2, 1)
+
+    def test_load_yaml_is_its_value(self):
+        """load_yaml returns load_document's value."""
+        assert load_yaml("a: [1]\n") == load_document("a: [1]\n").value == {"a": [1]}
+
+
+class TestLongValues:
+    """A value quoted in a message is cut short, however long it is in the file."""
+
+    @pytest.mark.parametrize(("text", "start"), [
+        ("? " + "k" * 100_000 + "\n: 1\n? " + "k" * 100_000 + "\n: 2\n", "f.yaml:3:3: duplicate key 'kkkk"),
+        ("a: !!int " + "x" * 100_000 + "\n", "f.yaml:1:4: expected a valid int, got 'xxxx"),
+        ("a: !!int " + "9" * 5000 + "\n", "f.yaml:1:4: expected a valid int, got '9999"),
+        ("a: !<" + "t" * 100_000 + "> x\n", "f.yaml:1:4: unsupported tag 'tttt"),
+        ("a: *" + "q" * 100_000 + "\n", "f.yaml:1:4: unknown alias *qqqq"),
+    ], ids=["duplicate-key", "bad-int", "huge-int", "tag", "alias"])
+    def test_cut(self, text, start):
+        """The message starts as it would for a short value, quotes at most a few dozen characters, says it cut."""
+        with pytest.raises(SourceError) as info:
+            load_yaml(text, "f.yaml")
+        message = str(info.value)
+        assert message.startswith(start)
+        assert len(message) < 400 and "…" in message
 
 
 class TestText:
     """Files that are not UTF-8 text, and characters YAML does not allow."""
 
     def test_not_utf8(self, tmp_path):
-        """load_yaml_file names the first bad byte."""
+        """load_yaml_file names the first bad byte at its line and column."""
         path = tmp_path / "bin.yaml"
         path.write_bytes(b"a: 1\n\x80")
-        with pytest.raises(SourceError, match=r"bin\.yaml: expected UTF-8 text, got byte 0x80 at offset 5$"):
+        with pytest.raises(SourceError, match=r"bin\.yaml:2:1: expected UTF-8 text, got byte 0x80 \(byte offset 5\)$"):
             load_yaml_file(path)
 
     def test_control_character(self):
@@ -195,3 +272,22 @@ class TestText:
             load_yaml("a: 1\nb: \x07", "f.yaml")
         with pytest.raises(SourceError, match=r"^f\.yaml:2:5: invalid YAML"):
             load_yaml("é: 1\néé: \x00", "f.yaml")
+
+    def test_bad_byte_placed_by_line_and_character(self):
+        """The column counts characters, not bytes: two-byte letters before the bad byte count once each."""
+        with pytest.raises(SourceError, match=r"^f\.yaml:3:3: expected UTF-8 text, got byte 0xff \(byte offset 14\)$"):
+            decode_source(b"a: 1\nb: 2\n" + "éé".encode() + b"\xff", "f.yaml")
+
+    def test_first_bad_byte_of_a_file(self, tmp_path):
+        """read_source places the first bad byte of a file, at 1:1 for a file that starts with one."""
+        path = tmp_path / "bin.yaml"
+        path.write_bytes(b"\xffassembly: binary\n")
+        with pytest.raises(SourceError, match=r"bin\.yaml:1:1: expected UTF-8 text, got byte 0xff \(byte offset 0\)$"):
+            read_source(path)
+
+    def test_read_text_names_the_offset(self, tmp_path):
+        """read_text (the rule loader's) still names the byte by its offset alone."""
+        path = tmp_path / "bin.yaml"
+        path.write_bytes(b"a: 1\n\x80")
+        with pytest.raises(SourceError, match=r"bin\.yaml: expected UTF-8 text, got byte 0x80 at offset 5$"):
+            read_text(path)
