@@ -14,8 +14,10 @@ A file is read in one pass, top to bottom: ``format`` (optional; the versions ar
 (:mod:`kr.model.objects`), ``relations`` (:mod:`kr.model.relations`, once every object
 is known), ``tasks`` (:mod:`kr.model.task_reader`). Each step returns what it read;
 the problems gather in one :class:`~kr.model.readers.Reader`.
-YAML is read by :func:`marked_yaml.reader.load_yaml`: safe, one document, no duplicate
-keys, alias bombs refused before anything is built.
+YAML is read by :func:`marked_yaml.reader.load_document`: safe, one document, no duplicate
+keys, alias bombs refused before anything is built; a file that is not UTF-8 is refused
+at its first bad byte, and one whose document is not a mapping (nothing, a scalar, a
+list) at the document's start.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from typing import Any
 
 from kr.errors import LoadError, Problem
 from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel
+from kr.model.numbers import GAP
 from kr.model.objects import ObjectTable, read_objects, relation_entries
 from kr.model.readers import Reader, got
 from kr.model.references import References
@@ -33,7 +36,7 @@ from kr.model.task_reader import TaskReader
 from kr.model.tasks import Task
 from kr.model.values import frozen_array
 from marked_yaml import SourceError
-from marked_yaml.reader import load_yaml, mark_of
+from marked_yaml.reader import Document, load_document, mark_of, read_source
 
 __all__ = ["load_assembly", "parse_assembly", "parse_task", "TOP_KEYS", "TASK_FILE"]
 
@@ -50,16 +53,15 @@ def load_assembly(path: str | Path) -> AssemblyModel:
     ------
     LoadError
         With every problem in the file, each ``FILE:LINE:COL: what is wrong``; also
-        for a file that is not UTF-8 text.
+        for a file that is not UTF-8 text (at its first bad byte).
     OSError
         When the file cannot be read.
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except UnicodeDecodeError as err:
-        raise LoadError([Problem(None, f"{path}: expected UTF-8 text, got byte "
-                                       f"0x{err.object[err.start]:02x} at offset {err.start}")]) from err
+        text = read_source(path)
+    except SourceError as err:
+        raise LoadError([Problem(None, str(err))]) from err
     return parse_assembly(text, str(path))
 
 
@@ -98,26 +100,27 @@ def parse_task(source: Any, model: AssemblyModel, file: str = TASK_FILE) -> Task
     >>> str(parse_task("move: {object: A, by: {xyz: [5, 0, 0]}}", model))
     'move A'
     """
-    data = _yaml(source, file) if isinstance(source, str) else source
+    data, mark = _yaml(source, file) if isinstance(source, str) else (source, mark_of(source))
     reader = Reader(file, model.tolerance)
     known = {frozenset((r.first, r.second)) for r in model.relations}
-    task = TaskReader(reader, References.of_model(reader, model), known, model.clearance).task(data, mark_of(data))
+    task = TaskReader(reader, References.of_model(reader, model), known, model.clearance).task(data, mark)
     if task is None or reader.problems:
         raise LoadError(_in_file_order(reader.problems))
     return task
 
 
-def _yaml(text: str, file: str) -> Any:
+def _yaml(text: str, file: str) -> Document:
     try:
-        return load_yaml(text, file)
+        return load_document(text, file)
     except SourceError as err:
         raise LoadError([Problem(None, str(err))]) from err
 
 
-def _read_file(data: Any, file: str) -> AssemblyModel:
-    """The model of a file's loaded data, or a LoadError with every problem in it."""
+def _read_file(document: Document, file: str) -> AssemblyModel:
+    """The model of a file's loaded document, or a LoadError with every problem in it."""
     reader = Reader(file)
-    top = reader.mapping(data, mark_of(data), "the assembly file", TOP_KEYS, ("assembly", "objects"))
+    data = document.value
+    top = reader.mapping(data, document.mark, "the assembly file", TOP_KEYS, ("assembly", "objects"))
     if top is None:
         raise LoadError(reader.problems)
     if "format" in top and not _is_format(reader, top["format"], mark_of(top, "format")):
@@ -128,8 +131,7 @@ def _read_file(data: Any, file: str) -> AssemblyModel:
         reader.tol = reader.tolerance(top["tolerance"], mark_of(top, "tolerance")) or reader.tol
     clearance = 0.0
     if "clearance" in top:
-        clearance = reader.number(top["clearance"], mark_of(top, "clearance"), "the clearance", nonnegative=True) \
-            or 0.0
+        clearance = reader.number(top["clearance"], mark_of(top, "clearance"), "the clearance", GAP) or 0.0
     table = read_objects(reader, top["objects"], mark_of(top, "objects")) if "objects" in top else ObjectTable()
     if "relations" in top:
         table.relation_lists.extend(relation_entries(reader, top["relations"], mark_of(top, "relations"), None))

@@ -24,6 +24,7 @@ import numpy as np
 from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame
 from kr.geometry.transforms import unit_direction
 from kr.model.assembly import SHAPES, ObjectModel
+from kr.model.numbers import COORDINATE, DIRECTION, LENGTH
 from kr.model.readers import Reader, got
 from marked_yaml.reader import mark_of
 
@@ -185,14 +186,14 @@ class _ObjectReader:
         if shape != "assembly":
             table.incomplete.add(name)
         if shape == "block" and "size" in spec:
-            size = reader.vector(spec["size"], mark_of(spec, "size"), f"the size of {name}", positive=True)
+            size = reader.vector(spec["size"], mark_of(spec, "size"), f"the size of {name}", LENGTH)
             if size is not None:
                 fields["size"] = tuple(float(v) for v in size)
                 features = block_features(name, size)
                 table.incomplete.discard(name)
         elif shape == "cylinder" and "radius" in spec and "length" in spec:
-            radius = reader.number(spec["radius"], mark_of(spec, "radius"), f"the radius of {name}", positive=True)
-            length = reader.number(spec["length"], mark_of(spec, "length"), f"the length of {name}", positive=True)
+            radius = reader.number(spec["radius"], mark_of(spec, "radius"), f"the radius of {name}", LENGTH)
+            length = reader.number(spec["length"], mark_of(spec, "length"), f"the length of {name}", LENGTH)
             if radius is not None and length is not None:
                 fields.update(radius=radius, length=length)
                 features = cylinder_features(name, radius, length)
@@ -249,9 +250,10 @@ class _ObjectReader:
         spec = reader.mapping(value, mark, f"feature {ref} ({kind})", _FEATURE_KEYS[kind], required)
         if spec is None or any(k not in spec for k in required):
             return None
-        at = reader.vector(spec["at"], mark_of(spec, "at"), f"'at' of {ref}")
-        axis = reader.vector(spec[axis_key], mark_of(spec, axis_key), f"{axis_key} of {ref}")
-        xdir = reader.vector(spec["xdir"], mark_of(spec, "xdir"), f"xdir of {ref}") if "xdir" in spec else None
+        at = reader.vector(spec["at"], mark_of(spec, "at"), f"'at' of {ref}", COORDINATE)
+        axis = reader.vector(spec[axis_key], mark_of(spec, axis_key), f"{axis_key} of {ref}", DIRECTION)
+        xdir = reader.vector(spec["xdir"], mark_of(spec, "xdir"), f"xdir of {ref}", DIRECTION) \
+            if "xdir" in spec else None
         if at is None or axis is None or ("xdir" in spec and xdir is None):
             return None
         try:
@@ -277,12 +279,12 @@ class _ObjectReader:
             reader.problem(mark, f"expected either 'extent' or 'radius' for face {ref}, got both")
             return False
         if "extent" in spec:
-            extent = reader.vector(spec["extent"], mark_of(spec, "extent"), f"extent of {ref}", 2, positive=True)
+            extent = reader.vector(spec["extent"], mark_of(spec, "extent"), f"extent of {ref}", LENGTH, 2)
             if extent is None:
                 return False
             data["extent"] = (float(extent[0]) / 2.0, float(extent[1]) / 2.0)
         elif "radius" in spec:
-            data["radius"] = reader.number(spec["radius"], mark_of(spec, "radius"), f"radius of {ref}", positive=True)
+            data["radius"] = reader.number(spec["radius"], mark_of(spec, "radius"), f"radius of {ref}", LENGTH)
             return data["radius"] is not None
         return True
 
@@ -290,13 +292,13 @@ class _ObjectReader:
         reader = self.reader
         ok = self.profile(ref, spec, mark, data)
         if kind == "shaft":
-            data["length"] = reader.number(spec["length"], mark_of(spec, "length"), f"length of {ref}", positive=True)
+            data["length"] = reader.number(spec["length"], mark_of(spec, "length"), f"length of {ref}", LENGTH)
             return ok and data["length"] is not None
         through = reader.flag(spec["through"], mark_of(spec, "through"), f"through of {ref}") \
             if "through" in spec else False
         data["through"] = bool(through)
         if "depth" in spec:
-            data["depth"] = reader.number(spec["depth"], mark_of(spec, "depth"), f"depth of {ref}", positive=True)
+            data["depth"] = reader.number(spec["depth"], mark_of(spec, "depth"), f"depth of {ref}", LENGTH)
             ok = ok and data["depth"] is not None
         elif not through:
             reader.problem(mark, f"missing key 'depth' in feature {ref} (hole; or through: true)")
@@ -310,12 +312,12 @@ class _ObjectReader:
                                  f"{'both' if 'radius' in spec else 'neither'}")
             return False
         if "radius" in spec:
-            data["radius"] = reader.number(spec["radius"], mark_of(spec, "radius"), f"radius of {ref}", positive=True)
+            data["radius"] = reader.number(spec["radius"], mark_of(spec, "radius"), f"radius of {ref}", LENGTH)
             return data["radius"] is not None
         prof = reader.mapping(spec["profile"], mark_of(spec, "profile"), f"the profile of {ref}", ("rect",), ("rect",))
         if prof is None or "rect" not in prof:
             return False
-        rect = reader.vector(prof["rect"], mark_of(prof, "rect"), f"rect of {ref}", 2, positive=True)
+        rect = reader.vector(prof["rect"], mark_of(prof, "rect"), f"rect of {ref}", LENGTH, 2)
         if rect is None:
             return False
         data["rect"] = (float(rect[0]), float(rect[1]))

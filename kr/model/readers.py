@@ -8,27 +8,43 @@
   :class:`~kr.errors.Problem` at the value's mark and returns None; its caller goes on,
   so that one pass finds every problem (the loader raises them all at the end).
 - :class:`WrittenPose` -- a pose or motion read: its matrix and its written form.
-- :func:`got` -- how a wrong value is named in "expected X, got Y".
+- :func:`got` -- how a wrong value is named in "expected X, got Y" (a long one cut short).
 
 Numbers: YAML 1.1 reads ``1e-5`` (no dot) as text; it is taken as the number meant.
-Angles are degrees in the file and radians in what is returned.
+Each is read against the :class:`~kr.model.numbers.Range` of its kind, exactly (an
+integer too large for a float is refused, not converted). Angles are degrees in the
+file and radians in what is returned.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from kr.errors import Problem
+from kr.geometry.formatting import plain_number
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import check_transform, unit_direction
 from kr.model.assembly import NAME_PATTERN
+from kr.model.numbers import (
+    ANGLE,
+    ANGULAR_TOLERANCE,
+    COORDINATE,
+    DIRECTION,
+    LINEAR_TOLERANCE,
+    MATRIX_ENTRY,
+    NAME_LENGTH,
+    ROTATION,
+    Range,
+)
 from kr.model.poses import Written, matrix_from_written
+from marked_yaml.excerpt import excerpt
 from marked_yaml.reader import mark_of
 
-__all__ = ["Reader", "WrittenPose", "got", "POSE_KEYS", "MOTION_KEYS"]
+__all__ = ["Reader", "WrittenPose", "got", "got_keys", "POSE_KEYS", "MOTION_KEYS"]
 
 #: The keys of a pose, and of a motion (a pose or a rotation about an axis).
 POSE_KEYS = ("xyz", "rpy", "matrix")
@@ -46,7 +62,7 @@ class WrittenPose(NamedTuple):
 
 
 def got(value: Any) -> str:
-    """A wrong value as the "got" of a message: ``a mapping``, ``the string 'x'``, ``3``."""
+    """A wrong value as the "got" of a message: ``a mapping``, ``the string 'x'``, ``3``; cut when long."""
     if isinstance(value, dict):
         return "a mapping"
     if isinstance(value, list):
@@ -54,8 +70,17 @@ def got(value: Any) -> str:
     if value is None:
         return "nothing"
     if isinstance(value, str):
-        return f"the string {value!r}"
-    return repr(value)
+        return f"the string {excerpt(value)}"
+    if isinstance(value, float) and math.isfinite(value):
+        return repr(plain_number(value))  # 1e9 is read as 1000000000.0: say 1000000000
+    return excerpt(value)
+
+
+def got_keys(mapping: dict[Any, Any], most: int = 5) -> str:
+    """The keys of a wrong mapping, for a message: ``keys ['a', 'b']``, at most ``most`` of them, each cut short."""
+    keys = [excerpt(k) for k in list(mapping)[:most]]
+    more = f" and {len(mapping) - most} more" if len(mapping) > most else ""
+    return f"keys [{', '.join(keys)}]{more}"
 
 
 def _is_number(value: Any) -> bool:
@@ -63,7 +88,7 @@ def _is_number(value: Any) -> bool:
 
 
 def _numeric(value: Any) -> Any:
-    if isinstance(value, str) and _EXPONENT_NUMBER.match(value):
+    if isinstance(value, str) and len(value) < 400 and _EXPONENT_NUMBER.match(value):
         return float(value)
     return value
 
@@ -94,7 +119,7 @@ class Reader:
         for key in value:
             if key not in allowed:
                 self.problem(mark_of(value, key, of_key=True),
-                             f"unknown key {key!r} in {where} (allowed: {', '.join(allowed)})")
+                             f"unknown key {excerpt(key)} in {where} (allowed: {', '.join(allowed)})")
         for key in required:
             if key not in value:
                 self.problem(mark_of(value) or mark, f"missing key {key!r} in {where}")
@@ -109,27 +134,34 @@ class Reader:
 
     # -- scalars -------------------------------------------------------------------
 
-    def number(self, value: Any, mark: Any, what: str, *, positive: bool = False,
-               nonnegative: bool = False) -> float | None:
-        """A finite number (``positive`` or ``nonnegative`` if asked) as a float."""
+    def number(self, value: Any, mark: Any, what: str, allowed: Range) -> float | None:
+        """A finite number within ``allowed`` as a float.
+
+        A number at or below 0 where only positive ones are allowed is "expected X to be
+        positive", below 0 where 0 is allowed "at least 0"; any other outside the range
+        names the range.
+        """
         value = _numeric(value)
-        if not _is_number(value) or not np.isfinite(value):
+        if not _is_number(value) or (isinstance(value, float) and not math.isfinite(value)):
             self.problem(mark, f"expected {what} to be a number, got {got(value)}")
             return None
-        if positive and not value > 0:
-            self.problem(mark, f"expected {what} to be positive, got {value!r}")
+        if allowed.least > 0 and value <= 0:
+            self.problem(mark, f"expected {what} to be positive, got {got(value)}")
             return None
-        if nonnegative and value < 0:
-            self.problem(mark, f"expected {what} to be at least 0, got {value!r}")
+        if allowed.least == 0 and value < 0:
+            self.problem(mark, f"expected {what} to be at least 0, got {got(value)}")
+            return None
+        if not allowed.holds(value):
+            self.problem(mark, f"expected {what} to be {allowed.text}, got {got(value)}")
             return None
         return float(value)
 
-    def vector(self, value: Any, mark: Any, what: str, n: int = 3, *, positive: bool = False) -> np.ndarray | None:
-        """A list of ``n`` numbers as a float64 array; each wrong item is its own problem."""
+    def vector(self, value: Any, mark: Any, what: str, allowed: Range, n: int = 3) -> np.ndarray | None:
+        """A list of ``n`` numbers within ``allowed`` as a float64 array; each wrong item is its own problem."""
         if not isinstance(value, list) or len(value) != n:
             self.problem(mark, f"expected {what} to be a list of {n} numbers, got {got(value)}")
             return None
-        items = [self.number(v, mark_of(value, i), f"{what}[{i}]", positive=positive) for i, v in enumerate(value)]
+        items = [self.number(v, mark_of(value, i), f"{what}[{i}]", allowed) for i, v in enumerate(value)]
         numbers = [v for v in items if v is not None]
         if len(numbers) != n:
             return None
@@ -143,11 +175,15 @@ class Reader:
         return value
 
     def name(self, value: Any, mark: Any, what: str) -> str | None:
-        """An object or feature name: letters, digits, ``_`` and ``-`` (a whole number is taken as text)."""
-        if _is_number(value) and isinstance(value, int):
+        """An object or feature name: letters, digits, ``_`` and ``-``, at most
+        :data:`~kr.model.numbers.NAME_LENGTH` of them (a whole number is taken as text)."""
+        if _is_number(value) and isinstance(value, int) and value.bit_length() < 512:
             value = str(value)
         if not isinstance(value, str) or not NAME_PATTERN.match(value):
             self.problem(mark, f"expected {what} of letters, digits, '_' and '-', got {got(value)}")
+            return None
+        if len(value) > NAME_LENGTH:
+            self.problem(mark, f"expected {what} of at most {NAME_LENGTH} characters, got {got(value)}")
             return None
         return value
 
@@ -167,7 +203,8 @@ class Reader:
         if not isinstance(value, list) or len(value) != 4:
             self.problem(mark, f"expected {what} to be 4 rows of 4 numbers, got {got(value)}")
             return None
-        rows = [self.vector(row, mark_of(value, i), f"{what} row {i + 1}", 4) for i, row in enumerate(value)]
+        rows = [self.vector(row, mark_of(value, i), f"{what} row {i + 1}", MATRIX_ENTRY, 4)
+                for i, row in enumerate(value)]
         good = [r for r in rows if r is not None]
         if len(good) != 4:
             return None
@@ -192,8 +229,9 @@ class Reader:
             if m is None:
                 return None
             return WrittenPose(m, {"matrix": tuple(tuple(float(v) for v in row) for row in spec["matrix"])})
-        xyz = self.vector(spec["xyz"], mark_of(spec, "xyz"), f"{where} xyz") if "xyz" in spec else np.zeros(3)
-        rpy = self.vector(spec["rpy"], mark_of(spec, "rpy"), f"{where} rpy") if "rpy" in spec else np.zeros(3)
+        xyz = self.vector(spec["xyz"], mark_of(spec, "xyz"), f"{where} xyz", COORDINATE) \
+            if "xyz" in spec else np.zeros(3)
+        rpy = self.vector(spec["rpy"], mark_of(spec, "rpy"), f"{where} rpy", ANGLE) if "rpy" in spec else np.zeros(3)
         if xyz is None or rpy is None:
             return None
         written = {k: tuple(v.tolist()) for k, v in (("xyz", xyz), ("rpy", rpy)) if k in spec}
@@ -213,10 +251,12 @@ class Reader:
                            ("axis", "angle"))
         if rot is None or "axis" not in rot or "angle" not in rot:
             return None
-        axis = self.vector(rot["axis"], mark_of(rot, "axis"), "the rotation axis")
-        angle = self.number(rot["angle"], mark_of(rot, "angle"), "the rotation angle (degrees)")
-        about = self.vector(rot["about"], mark_of(rot, "about"), "the point 'about'") if "about" in rot else np.zeros(3)
-        xyz = self.vector(spec["xyz"], mark_of(spec, "xyz"), "the motion xyz") if "xyz" in spec else np.zeros(3)
+        axis = self.vector(rot["axis"], mark_of(rot, "axis"), "the rotation axis", DIRECTION)
+        angle = self.number(rot["angle"], mark_of(rot, "angle"), "the rotation angle (degrees)", ROTATION)
+        about = self.vector(rot["about"], mark_of(rot, "about"), "the point 'about'", COORDINATE) \
+            if "about" in rot else np.zeros(3)
+        xyz = self.vector(spec["xyz"], mark_of(spec, "xyz"), "the motion xyz", COORDINATE) \
+            if "xyz" in spec else np.zeros(3)
         if axis is None or angle is None or about is None or xyz is None:
             return None
         try:
@@ -239,10 +279,10 @@ class Reader:
         tol = self.mapping(value, mark, "tolerance", ("linear", "angular"))
         if tol is None:
             return None
-        linear = self.number(tol["linear"], mark_of(tol, "linear"), "tolerance linear", positive=True) \
+        linear = self.number(tol["linear"], mark_of(tol, "linear"), "tolerance linear", LINEAR_TOLERANCE) \
             if "linear" in tol else DEFAULT.linear
-        angular = self.number(tol["angular"], mark_of(tol, "angular"), "tolerance angular (degrees)", positive=True) \
-            if "angular" in tol else None
+        angular = self.number(tol["angular"], mark_of(tol, "angular"), "tolerance angular (degrees)",
+                              ANGULAR_TOLERANCE) if "angular" in tol else None
         if linear is None or (angular is None and "angular" in tol):
             return None
         return Tolerance(linear, DEFAULT.angular if angular is None else float(np.radians(angular)))

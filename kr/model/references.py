@@ -14,6 +14,7 @@ from typing import Any
 from kr.geometry.features import Feature
 from kr.model.assembly import AssemblyModel
 from kr.model.readers import Reader, got
+from marked_yaml.excerpt import excerpt
 
 __all__ = ["References"]
 
@@ -48,13 +49,13 @@ class References:
         if obj in self.failed_objects or value in self.failed_features:
             return None
         if obj not in self.features:
-            self.reader.problem(mark, f"unknown object {obj!r} in {value!r}")
+            self.reader.problem(mark, f"unknown object {excerpt(obj)} in {excerpt(value)}")
             return None
         features = self.features[obj]
         if name not in features:
             if obj not in self.incomplete:
-                have = ", ".join(features) or "none"
-                self.reader.problem(mark, f"unknown feature {name!r} of {obj} in {value!r} (it has: {have})")
+                self.reader.problem(mark, f"unknown feature {excerpt(name)} of {obj} in {excerpt(value)} "
+                                          f"(it has: {_some(features)})")
             return None
         feature = features[name]
         if feature.kind not in kinds:
@@ -70,6 +71,14 @@ class References:
             self.reader.problem(mark, f"expected the name of an object, got {got(value)}")
             return None
         if value not in self.features:
-            self.reader.problem(mark, f"unknown object {value!r}")
+            self.reader.problem(mark, f"unknown object {excerpt(value)}")
             return None
         return value
+
+
+def _some(names: Collection[str], most: int = 12) -> str:
+    """Names for a message: all of a few, or the first ``most`` and how many in all."""
+    if not names:
+        return "none"
+    listed = ", ".join(list(names)[:most])
+    return listed if len(names) <= most else f"{listed}, ... ({len(names)} in all)"

@@ -21,8 +21,9 @@ from typing import Any, NamedTuple
 from kr.geometry.features import Feature, place
 from kr.geometry.relation_check import check_relation
 from kr.model.assembly import FIT_KINDS, RELATION_KINDS, Relation
+from kr.model.numbers import GAP, LENGTH
 from kr.model.objects import ObjectTable
-from kr.model.readers import Reader, got
+from kr.model.readers import Reader, got, got_keys
 from kr.model.references import References
 from marked_yaml.reader import Mark, mark_of
 
@@ -91,7 +92,7 @@ class _RelationReader:
         reader = self.reader
         if not isinstance(item, dict) or len(item) != 1 or next(iter(item)) not in RELATION_KINDS:
             reader.problem(mark, f"expected a relation: a mapping with one key among {', '.join(RELATION_KINDS)}, "
-                                 f"got {got(item) if not isinstance(item, dict) else 'keys ' + repr(list(item))}")
+                                 f"got {got(item) if not isinstance(item, dict) else got_keys(item)}")
             return None
         kind = next(iter(item))
         value, vmark = item[kind], mark_of(item, kind)
@@ -112,13 +113,12 @@ class _RelationReader:
             b = self.refs.feature(shape.hole, shape.marks[1], ("hole",), "the hole")
             spec = shape.spec
             if kind == "thread":
-                pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "pitch", positive=True) \
+                pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "pitch", LENGTH) \
                     if "pitch" in spec else None
                 if pitch is None:
                     return None
             if isinstance(spec, dict) and "clearance" in spec:
-                clearance = reader.number(spec["clearance"], mark_of(spec, "clearance"), "the clearance",
-                                          nonnegative=True)
+                clearance = reader.number(spec["clearance"], mark_of(spec, "clearance"), "the clearance", GAP)
                 if clearance is None:
                     return None
             if a is not None and b is not None:

@@ -27,9 +27,11 @@ from typing import Any
 from kr.geometry.features import Feature
 from kr.geometry.formatting import number_text
 from kr.geometry.relation_check import depth_range, profile_misses
-from kr.model.readers import Reader, got
+from kr.model.numbers import GAP, LENGTH, TURNS
+from kr.model.readers import Reader, got, got_keys
 from kr.model.references import References
 from kr.model.tasks import INSERT_SIDES, TASK_OPS, Break, EstablishAgainst, Insert, Move, Screw, Task
+from marked_yaml.excerpt import excerpt
 from marked_yaml.reader import mark_of
 
 __all__ = ["TaskReader"]
@@ -70,7 +72,7 @@ class TaskReader:
         """One task: a mapping with one key, the operation."""
         if not isinstance(item, dict) or len(item) != 1 or next(iter(item)) not in TASK_OPS:
             self.reader.problem(mark, f"expected a task: a mapping with one key among {', '.join(TASK_OPS)}, "
-                                      f"got {got(item) if not isinstance(item, dict) else 'keys ' + repr(list(item))}")
+                                      f"got {got(item) if not isinstance(item, dict) else got_keys(item)}")
             return None
         op = next(iter(item))
         value, vmark = item[op], mark_of(item, op)
@@ -114,7 +116,7 @@ class TaskReader:
             s_val, h_val, marks = spec["shaft"], spec["hole"], (mark_of(spec, "shaft"), mark_of(spec, "hole"))
             if "depth" in spec:
                 depth_mark = mark_of(spec, "depth")
-                depth = reader.number(spec["depth"], depth_mark, "the insertion depth", nonnegative=True)
+                depth = reader.number(spec["depth"], depth_mark, "the insertion depth", GAP)
                 if depth is None:
                     return None
             side = self.moving_side(spec, vmark)
@@ -122,7 +124,7 @@ class TaskReader:
                 return None
             moving = side
             if "pitch" in spec:
-                pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "the thread's pitch", positive=True)
+                pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "the thread's pitch", LENGTH)
                 if pitch is None:
                     return None
         shaft = self.refs.feature(s_val, marks[0], ("shaft",), "the shaft")
@@ -151,7 +153,7 @@ class TaskReader:
         spec = reader.mapping(value, vmark, "screw", ("shaft", "hole", "turns", "moving"), ("shaft", "hole", "turns"))
         if spec is None or not all(key in spec for key in ("shaft", "hole", "turns")):
             return None
-        turns = reader.number(spec["turns"], mark_of(spec, "turns") or vmark, "the turns")
+        turns = reader.number(spec["turns"], mark_of(spec, "turns") or vmark, "the turns", TURNS)
         moving = self.moving_side(spec, vmark)
         shaft = self.refs.feature(spec["shaft"], mark_of(spec, "shaft"), ("shaft",), "the shaft")
         hole = self.refs.feature(spec["hole"], mark_of(spec, "hole"), ("hole",), "the hole")
@@ -197,7 +199,7 @@ class TaskReader:
             return None
         first, second = pair
         if not isinstance(first, str) or not isinstance(second, str):
-            reader.problem(vmark, f"expected break to name two features or two objects, got {pair!r}")
+            reader.problem(vmark, f"expected break to name two features or two objects, got {excerpt(pair)}")
             return None
         if frozenset(pair) not in self.known:
             # Not a relation of the file nor made by an earlier task: the names must exist.

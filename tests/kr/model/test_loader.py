@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import re
 from pathlib import Path
 
 import numpy as np
@@ -104,7 +105,7 @@ EXPECTED = {
         'f.yaml:1:1: expected the assembly file to be a mapping, got a list of 1 items',
     ],
     'empty': [
-        'f.yaml: expected the assembly file to be a mapping, got nothing',
+        'f.yaml:1:1: expected the assembly file to be a mapping, got nothing',
     ],
     'syntax': [
         'f.yaml:2:1: invalid YAML: did not find expected node content',
@@ -405,7 +406,7 @@ def test_all_problems_in_a_file_are_reported_in_file_order():
 
 
 def test_numbers_too_large_to_compute_with():
-    """A relation whose numbers overflow is refused with that reason; a huge axis is still a direction."""
+    """Numbers that would overflow are refused where written, each with its range; a long axis within it is a direction."""
     text = (
         "assembly: t\n"
         "objects:\n"
@@ -420,8 +421,11 @@ def test_numbers_too_large_to_compute_with():
         "  - against: [C.bottom, A.top]\n"
     )
     assert problems(text) == [
-        "f.yaml:11:5: C.bottom against A.top: cannot be checked: its numbers are too large or too small to compute with"]
-    model = parse_assembly(text.split("relations:")[0])
+        "f.yaml:4:54: expected the pose of C xyz[0] to be a coordinate from -1e9 to 1e9, got 1e+308",
+        "f.yaml:9:46: expected axis of D.s[0] to be a component from -1e9 to 1e9, got 1e+308",
+        "f.yaml:9:56: expected axis of D.s[1] to be a component from -1e9 to 1e9, got 1e+308",
+    ]
+    model = parse_assembly(text.split("relations:")[0].replace("1.0e+308", "1.0e+9"))
     assert np.allclose(model.feature("D.s").axis, [np.sqrt(0.5), np.sqrt(0.5), 0])
 
 
@@ -679,7 +683,7 @@ class TestModel:
         with pytest.raises(OSError):
             load_assembly(tmp_path / "missing.yaml")
         path.write_bytes(b"assembly: caf\xe9\n")
-        with pytest.raises(LoadError, match=rf"^{path}: expected UTF-8 text, got byte 0xe9 at offset 13$"):
+        with pytest.raises(LoadError, match=rf"^{path}:1:14: expected UTF-8 text, got byte 0xe9 \(byte offset 13\)$"):
             load_assembly(path)
 
     def test_models_compare_by_value(self):
@@ -693,6 +697,7 @@ class TestModel:
 
 junk = st.one_of(
     st.none(), st.booleans(), st.integers(-3, 3), st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from([2**64, -(2**70), 10**300, 1e308, 1e-320, 1e10, 361]),
     st.sampled_from(["", "x", "A.top", "B1.top", "S1.shaft", "B3.H1", "block", "hole", "1e-3"]),
     st.lists(st.integers(-2, 2), max_size=5), st.lists(st.lists(st.integers(0, 1), max_size=4), max_size=4),
     st.dictionaries(st.sampled_from(["xyz", "rpy", "kind", "shape", "at", "radius", "x"]), st.integers(0, 2),
@@ -719,7 +724,7 @@ _TOUR_PATHS = [p for p in _paths(_TOUR_DATA) if p]
                 min_size=1, max_size=3))
 def test_any_damage_gives_a_model_or_a_load_error(damage):
     """Values replaced by junk anywhere in the tour: a model that round-trips through the writer,
-    or a LoadError whose every line has a place."""
+    or a LoadError whose every line has its place, FILE:LINE:COL."""
     data = copy.deepcopy(_TOUR_DATA)
     for path, value, how in damage:
         node = data
@@ -742,7 +747,7 @@ def test_any_damage_gives_a_model_or_a_load_error(damage):
     except LoadError as err:
         assert err.problems
         for line in str(err).splitlines():
-            assert line.startswith("d.yaml"), line
+            assert re.match(r"d\.yaml:\d+:\d+: ", line), line
     else:
         assert parse_assembly(dump_assembly(model)) == model
 
@@ -837,7 +842,7 @@ class TestParseTask:
                                    "back, front, top, bottom)"),
         ("fly: A", "<task>:1:1: expected a task: a mapping with one key among establish-against, insert, move, "
                    "break, screw, got keys ['fly']"),
-        ("move", "<task>: expected a task: a mapping with one key among establish-against, insert, move, break, screw, "
+        ("move", "<task>:1:1: expected a task: a mapping with one key among establish-against, insert, move, break, screw, "
                  "got the string 'move'"),
         ("move: {object: A", "<task>:2:1: invalid YAML: did not find expected ',' or '}'"),
     ], ids=["motion-key", "depth", "profiles", "break-names", "op", "not-a-mapping", "syntax"])
