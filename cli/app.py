@@ -7,7 +7,9 @@ arguments ask for ``--json``, a refused command also prints one JSON error docum
 stdout (:func:`cli.problems.error_document`), so that a script reading stdout always
 gets a document. A traceback is never shown for bad input.
 
-- :data:`main` -- the group every command module adds its commands to.
+- :data:`main` -- the group; :data:`COMMANDS` says where each of its commands is defined,
+  and a command's module is imported only when that command runs (or ``kr --help``
+  lists them all), so that a query never pays for plotting, export or the drivers.
 - :class:`BadInput` -- a library error, shown as ``error:`` lines, exit status 2.
 - :data:`INPUT_ERRORS` -- the library errors that mean "the input is wrong".
 - :func:`answered_no` -- end a command with exit status 1.
@@ -16,7 +18,7 @@ gets a document. A traceback is never shown for bad input.
 
 from __future__ import annotations
 
-import importlib.metadata
+import importlib
 import os
 import sys
 from collections.abc import Sequence
@@ -31,8 +33,8 @@ from frames.errors import FrameError
 from kr.errors import KRError
 from rules.errors import RuleError
 
-__all__ = ["main", "BadInput", "INPUT_ERRORS", "ANSWERED_NO", "BAD_INPUT", "answered_no", "package_version",
-           "asks_json"]
+__all__ = ["main", "COMMANDS", "KRGroup", "BadInput", "INPUT_ERRORS", "ANSWERED_NO", "BAD_INPUT", "answered_no",
+           "package_version", "asks_json"]
 
 ANSWERED_NO = 1
 BAD_INPUT = 2
@@ -42,6 +44,23 @@ DISTRIBUTION = "kr"
 
 # A key of click's ``Context.meta``, the dictionary every context of one invocation shares.
 _JSON_ASKED = "kr.json-asked"
+
+#: Each command of ``kr``: its name -> ``module:attribute`` where it is defined.
+COMMANDS: dict[str, str] = {
+    "check": "cli.kb_cmds:check",
+    "demo": "cli.demo_cmd:demo",
+    "dof": "cli.dof_cmds:dof",
+    "export": "cli.export_cmd:export",
+    "find": "cli.kb_cmds:find",
+    "groups": "cli.dof_cmds:groups",
+    "plot": "cli.plot_cmd:plot",
+    "query": "cli.kb_cmds:query",
+    "rules": "cli.rules_cmd:rules_group",
+    "run": "cli.run_cmd:run",
+    "shell": "cli.shell_cmd:shell",
+    "show": "cli.kb_cmds:show",
+    "tree": "cli.dof_cmds:tree",
+}
 
 #: Library errors that mean "the input is wrong"; each one's str() is one problem a line.
 INPUT_ERRORS: tuple[type[BaseException], ...] = (FrameError, RuleError, KRError, marked_yaml.SourceError, OSError)
@@ -100,7 +119,30 @@ def _echo_document(document: dict[str, Any], file: IO[Any] | None) -> None:
 
 
 class KRGroup(click.Group):
-    """A group that turns library input errors into :class:`BadInput`."""
+    """A group whose commands are imported when they run, and that turns library input
+    errors into :class:`BadInput`.
+
+    ``lazy_commands`` maps a command's name to ``module:attribute``; the module is
+    imported the first time the command is looked up (click's lazy-group pattern).
+    """
+
+    def __init__(self, *args: Any, lazy_commands: dict[str, str] | None = None, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.lazy_commands = dict(lazy_commands or {})
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted({*super().list_commands(ctx), *self.lazy_commands})
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        where = self.lazy_commands.get(cmd_name)
+        if where is None or cmd_name in self.commands:
+            return super().get_command(ctx, cmd_name)
+        module, _, attribute = where.partition(":")
+        command = getattr(importlib.import_module(module), attribute)
+        if not isinstance(command, click.Command):
+            raise TypeError(f"expected {where} to be a click command, got {type(command).__name__}")
+        self.add_command(command, cmd_name)
+        return command
 
     def invoke(self, ctx: click.Context) -> Any:
         try:
@@ -157,6 +199,8 @@ def answered_no() -> NoReturn:
 
 def package_version() -> str | None:
     """The version of the installed ``kr`` distribution, or None when it is not installed."""
+    import importlib.metadata  # here, not at the top: only --version needs it
+
     try:
         return importlib.metadata.version(DISTRIBUTION)
     except importlib.metadata.PackageNotFoundError:
@@ -175,7 +219,7 @@ def _show_version(ctx: click.Context, param: click.Parameter, value: bool) -> No
     ctx.exit()
 
 
-@click.group(cls=KRGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(cls=KRGroup, lazy_commands=COMMANDS, context_settings={"help_option_names": ["-h", "--help"]})
 @click.option("--version", is_flag=True, expose_value=False, is_eager=True, callback=_show_version,
               help="Print the installed package's version and exit.")
 def main() -> None:

@@ -14,13 +14,14 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import click
 
-from kr.dof.simplify import EXACT, compiled_rules
 from kr.geometry.formatting import number_text, rounded
-from kr.kb.knowledge_base import KnowledgeBase
+
+if TYPE_CHECKING:
+    from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = ["open_kb", "show_value", "number", "echo_json", "note_file", "files_given", "FILE_ARGUMENT",
            "RULES_OPTION", "JSON_OPTION", "DEFAULT_RULES"]
@@ -52,15 +53,22 @@ JSON_OPTION = click.option("--json", "as_json", is_flag=True,
                            help="Print one JSON document instead of text (also for an error).")
 
 
-def open_kb(file: str, rules: str = DEFAULT_RULES) -> KnowledgeBase:
-    """Load ``file`` into a knowledge base that simplifies with ``rules``.
+def open_kb(file: str, rules: str | None = None) -> KnowledgeBase:
+    """Load ``file`` into a knowledge base that simplifies with ``rules`` (the default set if None).
 
-    The rule set is loaded first, so a bad name or a broken rule file is reported even
-    when nothing would have asked it a question.
+    A set named (a command's ``--rules``) is loaded first, so a bad name or a broken rule
+    file is reported even when nothing would have asked it a question. A command without
+    ``--rules`` passes None: its default set is loaded when a question needs it, so that
+    ``kr check`` does not read and compile rules it never runs.
     """
-    if rules != EXACT:
+    # Imported here: every module of the CLI imports this one, and not every command
+    # (``kr rules list``, ``kr demo``, ``kr --help``) needs a knowledge base.
+    from kr.dof.simplify import EXACT, compiled_rules
+    from kr.kb.knowledge_base import KnowledgeBase
+
+    if rules is not None and rules != EXACT:
         compiled_rules(rules)
-    return KnowledgeBase.load(file, rules)
+    return KnowledgeBase.load(file, rules if rules is not None else DEFAULT_RULES)
 
 
 def number(x: float) -> str:

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import click
 
-from cli.app import main
 from cli.demo_story import demo_story
 
 __all__ = ["demo"]
 
 
-@main.command()
+@click.command()
 def demo() -> None:
     """Run the built-in example end to end, narrating each step (paper figure 5)."""
     for line in demo_story():

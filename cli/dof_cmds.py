@@ -14,7 +14,6 @@ from typing import Any
 
 import click
 
-from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.dof.constraints import CODE_MEANINGS, Constraint
 from kr.dof.simplify import EXACT
@@ -96,7 +95,7 @@ def _fact_json(fact: Any) -> dict[str, Any]:
     return _constraint_json(c.canonical())
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.argument("bodies", nargs=-1, required=True)
 @RULES_OPTION
@@ -129,7 +128,7 @@ def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> Non
             click.echo(f"    {describe(c)}")
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.argument("body")
 @click.option("--max-size", type=click.IntRange(min=1), default=None,
@@ -162,7 +161,7 @@ def echo_groups(body: str, group: list[str], order: list[list[str]]) -> None:
         click.echo(f"  {i:>3}. ({', '.join(bodies)})")
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.argument("body")
 @click.option("--depth", type=click.IntRange(min=0), default=DEFAULT_TREE_DEPTH, show_default=True,

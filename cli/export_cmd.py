@@ -6,14 +6,13 @@ from pathlib import Path
 
 import click
 
-from cli.app import main
 from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
 from kr.io.export import FORMATS, export_text
 
 __all__ = ["export"]
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.option("--format", "fmt", type=click.Choice(FORMATS), default=None, metavar="|".join(FORMATS),
               help="graphml, dot, json: the semantic network; urdf: the assembly as a robot description.")

@@ -12,7 +12,6 @@ from typing import Any
 import click
 import yaml
 
-from cli.app import main
 from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, open_kb, show_value
 from frames import AKO, INSTANCE
 from frames.errors import UnknownFrameError
@@ -49,7 +48,7 @@ def _counts(total: int, parts: list[tuple[str, int]]) -> str:
     return f"{total}" + (f" ({rest})" if rest else "")
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @JSON_OPTION
 def check(file: str, as_json: bool) -> None:
@@ -110,7 +109,7 @@ def slot_rows(kb: KnowledgeBase, frame: str) -> list[dict[str, Any]]:
     return rows
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.argument("frame", required=False)
 @JSON_OPTION
@@ -155,7 +154,7 @@ def echo_frame(kb: KnowledgeBase, frame: str) -> None:
                 click.echo(f"      {event}: {', '.join(names)}")
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.argument("frame")
 @click.argument("slot")
@@ -195,7 +194,7 @@ def parse_where(spec: str) -> tuple[str, object]:
     return slot, _tuples(value)
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.option("--ako", "kind", metavar="KIND", help="Only frames of this kind (through ako, transitively).")
 @click.option("--where", "conditions", multiple=True, metavar="SLOT=VALUE",

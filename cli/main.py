@@ -1,19 +1,10 @@
-"""The console entry point: the :data:`cli.app.main` group with every command added.
-
-Each command module imports :data:`cli.app.main` and adds its commands; importing them
-here is what makes ``kr --help`` list them all.
-"""
+"""The console entry point: :data:`cli.app.main`, the group that finds each command in
+:data:`cli.app.COMMANDS` and imports its module only when it runs."""
 
 from __future__ import annotations
 
-import cli.demo_cmd  # noqa: F401
-import cli.dof_cmds  # noqa: F401
-import cli.export_cmd  # noqa: F401
-import cli.kb_cmds  # noqa: F401
-import cli.plot_cmd  # noqa: F401
-import cli.rules_cmd  # noqa: F401
-import cli.run_cmd  # noqa: F401
-import cli.shell_cmd  # noqa: F401
+import gc
+
 from cli.app import main
 
 __all__ = ["main", "run"]
@@ -21,6 +12,11 @@ __all__ = ["main", "run"]
 
 def run() -> None:
     """Run ``kr`` on ``sys.argv`` (the console script)."""
+    # What is loaded by now (click, numpy, networkx, the rule engine) lives as long as the
+    # process. Frozen, it is left out of the collector's full passes: one such pass, over
+    # every imported module's objects, cost ~20 ms of a ~0.4 s ``kr dof``. Only here, not
+    # in ``main``, which tests call again and again in one process.
+    gc.freeze()
     main(prog_name="kr")
 
 

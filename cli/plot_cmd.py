@@ -6,7 +6,6 @@ from pathlib import Path
 
 import click
 
-from cli.app import main
 from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
 from kr.io.plot import VIEWS, parse_size, render, to_png, to_svg
 
@@ -15,7 +14,7 @@ __all__ = ["plot"]
 _SUFFIXES = (".png", ".svg")
 
 
-@main.command()
+@click.command()
 @FILE_ARGUMENT
 @click.option("-o", "--output", "output", type=click.Path(dir_okay=False), metavar="OUT.png|OUT.svg",
               help="Where to write the picture (default: FILE's stem + .png here); .svg writes SVG.")

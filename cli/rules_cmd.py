@@ -11,7 +11,7 @@ from typing import Any
 import click
 import yaml
 
-from cli.app import answered_no, main
+from cli.app import answered_no
 from cli.common import DEFAULT_RULES, JSON_OPTION, echo_json, note_file
 from kr.dof.rule_check import Disagreement, RuleCheck, check_rules, describe_relation
 from kr.dof.rule_functions import rule_functions
@@ -22,7 +22,7 @@ __all__ = ["rules_group", "list_sets", "show", "check", "check_json"]
 SET_ARGUMENT = click.argument("source", metavar="NAME|PATH", callback=note_file)
 
 
-@main.group("rules")
+@click.group("rules")
 def rules_group() -> None:
     """The rule sets that simplify constraints: list, show and check them."""
 

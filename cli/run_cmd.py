@@ -19,7 +19,7 @@ from pathlib import Path
 import click
 import yaml
 
-from cli.app import answered_no, main
+from cli.app import answered_no
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.geometry.formatting import rounded
 from kr.geometry.tolerance import Tolerance
@@ -48,7 +48,7 @@ def _program(outcomes: list[Outcome]) -> str:
     return yaml.safe_dump(program, sort_keys=False, default_flow_style=None)
 
 
-@main.command(name="run")
+@click.command(name="run")
 @FILE_ARGUMENT
 @RULES_OPTION
 @click.option("--save", "save", type=click.Path(dir_okay=False), metavar="OUT.yaml",

@@ -23,7 +23,7 @@ from typing import Any
 
 import click
 
-from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput, main
+from cli.app import ANSWERED_NO, BAD_INPUT, INPUT_ERRORS, BadInput
 from cli.common import RULES_OPTION, open_kb, show_value
 from cli.dof_cmds import DEFAULT_TREE_DEPTH, echo_dof, echo_groups
 from cli.kb_cmds import check_frame, echo_frame, echo_frames, find_frames
@@ -316,7 +316,7 @@ class Session(cmd.Cmd):
         click.echo("end of input (Ctrl-D) ends the session")
 
 
-@main.command()
+@click.command()
 @click.argument("file", type=click.Path(dir_okay=False), required=False)
 @RULES_OPTION
 def shell(file: str | None, rules: str) -> None:

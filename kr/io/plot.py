@@ -11,6 +11,7 @@
 - :func:`to_png`, :func:`to_svg` -- the drawing as PNG bytes or SVG text
   (:func:`png_from_pixels` -- any RGB array as PNG, from zlib and struct alone).
 - :func:`parse_size`, :func:`check_size`, :func:`view_rotation` -- checked arguments.
+- :func:`xml_text`, :func:`xml_attribute` -- text escaped for SVG.
 - :func:`block_corners` -- a block's corners in the world.
 - :data:`VIEWS`, :data:`RELATION_COLOURS` -- the views and the colour of each relation kind.
 
@@ -28,7 +29,6 @@ import zlib
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
-from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 
@@ -42,7 +42,7 @@ if TYPE_CHECKING:
 __all__ = [
     "VIEWS", "RELATION_COLOURS", "Point", "Line", "Polyline", "Text", "Drawing",
     "render", "to_png", "to_svg", "png_from_pixels", "parse_size", "check_size", "view_rotation",
-    "block_corners", "MIN_SIZE", "MAX_SIZE",
+    "block_corners", "xml_text", "xml_attribute", "MIN_SIZE", "MAX_SIZE",
 ]
 
 Point = tuple[float, float]
@@ -608,7 +608,26 @@ def _svg_element(prim: Primitive) -> str:
                 f'stroke-width="{_num(prim.width)}"/>')
     x, y = prim.at
     return (f'<text x="{_num(x)}" y="{_num(y + 7 * prim.scale)}" font-family="monospace" '
-            f'font-size="{_num(10 * prim.scale)}" fill="{prim.colour}">{escape(prim.text)}</text>')
+            f'font-size="{_num(10 * prim.scale)}" fill="{prim.colour}">{xml_text(prim.text)}</text>')
+
+
+# What XML text and a double-quoted attribute cannot hold as is. Kept here rather than
+# imported from xml.sax.saxutils, which pulls in urllib, http and ssl for two replaces.
+_XML_TEXT = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;", "\r": "&#13;"})
+_XML_ATTRIBUTE = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;",
+                                "\n": "&#10;", "\r": "&#13;", "\t": "&#9;"})
+
+
+def xml_text(text: str) -> str:
+    """``text`` as XML character data: ``&``, ``<`` and ``>`` escaped, and a carriage return
+    kept as a character reference (a parser reads a bare one as a line feed)."""
+    return text.translate(_XML_TEXT)
+
+
+def xml_attribute(text: str) -> str:
+    """``text`` as a double-quoted XML attribute value, quotes included (line breaks and
+    tabs kept as character references, which an attribute would otherwise fold to blanks)."""
+    return '"' + text.translate(_XML_ATTRIBUTE) + '"'
 
 
 def to_svg(drawing: Drawing) -> str:
@@ -619,7 +638,7 @@ def to_svg(drawing: Drawing) -> str:
              f'<rect width="{drawing.width}" height="{drawing.height}" fill="{drawing.background}"/>']
     for group in drawing.groups():
         kind, _, name = group.partition(" ")
-        attrs = f'class="{kind}" id={quoteattr(name)}' if name else f'class="{kind}"'
+        attrs = f'class="{kind}" id={xml_attribute(name)}' if name else f'class="{kind}"'
         lines.append(f"<g {attrs}>")
         lines.extend("  " + _svg_element(p) for p in drawing.in_group(group))
         lines.append("</g>")

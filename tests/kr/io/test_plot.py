@@ -8,6 +8,8 @@ import zlib
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from kr.errors import BoundError, ExportError
 from kr.io.plot import (
@@ -22,11 +24,17 @@ from kr.io.plot import (
     render,
     to_png,
     to_svg,
+    xml_attribute,
+    xml_text,
 )
 from kr.kb.knowledge_base import KnowledgeBase
 from tests.conftest import EXAMPLES
 
 SVG = "{http://www.w3.org/2000/svg}"
+
+#: Text XML can hold: its Char production (tab, line feed, carriage return, no other control).
+XML_CHARS = st.characters(blacklist_categories=("Cs",)).filter(
+    lambda c: c in "\t\n\r" or "\x20" <= c <= "\ud7ff" or "\ue000" <= c <= "\ufffd" or c >= "\U00010000")
 
 
 def load(name: str) -> KnowledgeBase:
@@ -137,6 +145,22 @@ class TestSvg:
     def test_escapes_text(self):
         drawing = Drawing(50, 20, "top", np.zeros((2, 4)), [Text((0, 0), "a<b&c", "#000000", 1, "legend")])
         assert ET.fromstring(to_svg(drawing)).find(f"{SVG}g/{SVG}text").text == "a<b&c"
+
+    @given(text=st.text(XML_CHARS, min_size=1, max_size=40))
+    def test_any_text_and_name_read_back(self, text):
+        """A label and a body's name, whatever their characters, are read back as they were."""
+        drawing = Drawing(50, 20, "top", np.zeros((2, 4)), [Text((0, 0), text, "#000000", 1, f"body {text}")])
+        group = ET.fromstring(to_svg(drawing)).find(f"{SVG}g")
+        assert group.get("id") == text and (group.find(f"{SVG}text").text or "") == text
+
+    @pytest.mark.parametrize(("text", "as_text", "as_attribute"), [
+        ("a&b<c>d", "a&amp;b&lt;c&gt;d", '"a&amp;b&lt;c&gt;d"'),
+        ('say "hi"', 'say "hi"', '"say &quot;hi&quot;"'),
+        ("l\nm\tn\r", "l\nm\tn&#13;", '"l&#10;m&#9;n&#13;"'),
+    ], ids=["markup", "quotes", "line breaks"])
+    def test_escaping(self, text, as_text, as_attribute):
+        """What is escaped in text and in an attribute (without xml.sax, which imports urllib and ssl)."""
+        assert (xml_text(text), xml_attribute(text)) == (as_text, as_attribute)
 
 
 class TestGeometry:
