@@ -11,6 +11,11 @@ constraint remains) and reads the one left back. The rules are data
   constraints to one), ``remaining``, ``rules``, ``trace``; :meth:`Simplification.explain`.
 - :func:`compiled_rules` -- the loaded and compiled set, cached per (source, tolerance).
 
+Without a trace (the ``dof`` slot's demon, the drivers), a body declared STATIONARY or
+already FIX is answered before any fact is asserted when the set's absorbing rules
+decide it alone (:mod:`kr.dof.shortcuts`); with a trace the rules run, so that
+``--explain`` shows their firings.
+
 Checking a set against the exact reference (``kr rules check``) lives in
 :mod:`kr.dof.rule_check`; its names are still found here for older importers.
 """
@@ -24,6 +29,7 @@ from typing import TYPE_CHECKING, Any
 
 from kr.dof.constraints import Constraint
 from kr.dof.rule_functions import rule_functions
+from kr.dof.shortcuts import Shortcuts, shortcuts_of
 from kr.dof.twists import exact_simplify
 from kr.errors import ConstraintError
 from kr.geometry.tolerance import DEFAULT, Tolerance
@@ -63,7 +69,8 @@ class CompiledRules:
     """A loaded rule set compiled against the rule functions of one tolerance.
 
     ``pairwise`` is true when every rule needs two or more facts, so that a body with at
-    most one constraint cannot make any rule fire (its answer is that constraint).
+    most one constraint cannot make any rule fire (its answer is that constraint);
+    ``shortcuts`` the runs its absorbing rules make needless.
     """
 
     rule_set: RuleSet
@@ -71,6 +78,7 @@ class CompiledRules:
     tol: Tolerance
     pairwise: bool
     descriptions: Mapping[str, str] = field(default_factory=dict)
+    shortcuts: Shortcuts = field(default_factory=Shortcuts)
 
     @property
     def name(self) -> str:
@@ -131,13 +139,9 @@ def compiled_rules(source: str | Path | RuleSet = "default", tol: Tolerance = DE
     program = compile_rule_set(rule_set, functions)
     pairwise = all(len(rule.patterns) >= 2 for rule in rule_set.rules)
     descriptions = {rule.name: rule.description for rule in rule_set.rules}
-    compiled = CompiledRules(rule_set, program, tol, pairwise, descriptions)
+    compiled = CompiledRules(rule_set, program, tol, pairwise, descriptions, shortcuts_of(rule_set, FACT_TYPE))
     _CACHE[key] = compiled
     return compiled
-
-
-def _fact_fields(body: str, c: Constraint) -> dict[str, Any]:
-    return {"body": body, "code": c.code, "cv": c.cv, "point": c.point, "pitch": c.pitch, "source": c.source}
 
 
 def _code(fields: Mapping[str, Any]) -> str:
@@ -259,8 +263,9 @@ def simplify(
     max_firings : int, optional
         The engine's cap (default: generous for pairwise sets).
     trace : bool
-        Keep the firings for :meth:`Simplification.explain` (off: about 40% faster, for
-        callers that want the answer only).
+        Keep the firings for :meth:`Simplification.explain` (off: faster, for callers
+        that want the answer only; a body declared STATIONARY or already FIX is then
+        answered without a run where the set's absorbing rules decide it alone).
 
     Raises
     ------
@@ -283,9 +288,16 @@ def simplify(
     if len(given) <= 1 and compiled.pairwise:
         # no rule of a pairwise set can match fewer than two facts: nothing would fire
         return _conclude(given, list(given), compiled, ())
-    engine = Engine(compiled.program, max_firings=_cap(len(given), max_firings), keep_trace=trace)
+    cap = _cap(len(given), max_firings)
+    if not trace:
+        kept = compiled.shortcuts.absorbed(given, cap)
+        if kept is not None:
+            return _conclude(given, [kept], compiled, ())
+    engine = Engine(compiled.program, max_firings=cap, keep_trace=trace)
+    add = engine.assert_fact
     for c in given:
-        engine.assert_fact(FACT_TYPE, _fact_fields(_ONE_BODY, c))
+        # keywords in the declared order: the memory keeps the dict as it is, no copy
+        add(FACT_TYPE, body=_ONE_BODY, code=c.code, cv=c.cv, point=c.point, pitch=c.pitch, source=c.source)
     engine.run()
     left = [_constraint_of(fact, compiled) for fact in engine.facts(FACT_TYPE)]
     return _conclude(given, left, compiled, tuple(engine.trace))
