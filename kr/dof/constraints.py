@@ -73,6 +73,14 @@ AXIS_CODES = frozenset({"TLR", "RL", "HEL"})
 
 
 def _vector(value: Any, what: str, code: str) -> Vec3:
+    if type(value) is tuple and len(value) == 3:
+        # The common case (world constraints, rule facts): three floats, checked without
+        # a conversion per item; a constraint is made for every one a body has.
+        x, y, z = value
+        if type(x) is float and type(y) is float and type(z) is float:
+            if x - x == 0.0 and y - y == 0.0 and z - z == 0.0:  # finite: inf - inf and nan are nan
+                return value
+            raise ConstraintError(f"constraint {code}: expected {what} of finite numbers, got {value!r}")
     try:
         x, y, z = (float(v) for v in value)
     except (TypeError, ValueError) as err:

@@ -87,26 +87,39 @@ def rule_functions(tol: Tolerance = DEFAULT) -> FunctionRegistry:
         """s times u"""
         return (u[0] * s, u[1] * s, u[2] * s)
 
-    def _sin_cos(u: Sequence[float], v: Sequence[float]) -> tuple[float, float]:
-        nu = _norm(u)
-        nv = _norm(v)
-        if nu == 0.0 or nv == 0.0:
-            raise ValueError("direction vectors must not be zero")
-        return _norm(_cross(u, v)) / (nu * nv), _dot(u, v) / (nu * nv)
+    # The predicates run on every match: each is written out in one function (a call per
+    # norm, cross and dot cost as much as the arithmetic), with the very operations, in
+    # the very order, of the composed helpers above, so that they round alike.
 
     def parallel(u: Sequence[float], v: Sequence[float]) -> bool:
         """are u and v parallel or anti-parallel?"""
-        return _sin_cos(u, v)[0] <= angular
+        u0, u1, u2, v0, v1, v2 = u[0], u[1], u[2], v[0], v[1], v[2]
+        nu = math.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
+        nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+        if nu == 0.0 or nv == 0.0:
+            raise ValueError("direction vectors must not be zero")
+        c0, c1, c2 = u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0
+        return math.sqrt(c0 * c0 + c1 * c1 + c2 * c2) / (nu * nv) <= angular
 
     def perpendicular(u: Sequence[float], v: Sequence[float]) -> bool:
         """are u and v at right angles?"""
-        return abs(_sin_cos(u, v)[1]) <= angular
+        u0, u1, u2, v0, v1, v2 = u[0], u[1], u[2], v[0], v[1], v[2]
+        nu = math.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
+        nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+        if nu == 0.0 or nv == 0.0:
+            raise ValueError("direction vectors must not be zero")
+        return abs((u0 * v0 + u1 * v1 + u2 * v2) / (nu * nv)) <= angular
 
     def distance(p: Sequence[float], q: Sequence[float], a: Sequence[float]) -> float:
-        d = unit(a)
-        w = _sub(p, q)
-        t = _dot(w, d)
-        return _norm((w[0] - t * d[0], w[1] - t * d[1], w[2] - t * d[2]))
+        a0, a1, a2 = a[0], a[1], a[2]
+        n = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+        if n <= linear:
+            raise ValueError(f"expected a non-zero vector, got {tuple(a)!r}")
+        d0, d1, d2 = a0 / n, a1 / n, a2 / n
+        w0, w1, w2 = p[0] - q[0], p[1] - q[1], p[2] - q[2]
+        t = w0 * d0 + w1 * d1 + w2 * d2
+        x, y, z = w0 - t * d0, w1 - t * d1, w2 - t * d2
+        return math.sqrt(x * x + y * y + z * z)
 
     def on_line(p: Sequence[float], q: Sequence[float], a: Sequence[float]) -> bool:
         """is point p on the line through q along a?"""

@@ -38,6 +38,10 @@ def test_meanings_say_what_a_code_allows_not_what_made_it(code: str) -> None:
         ({"code": "TL", "cv": (0, 0, 0)}, "non-zero constraint vector"),
         ({"code": "TL", "cv": (0, 1)}, "3 numbers"),
         ({"code": "TL", "cv": (0, float("nan"), 1)}, "finite"),
+        ({"code": "TL", "cv": (0.0, float("nan"), 1.0)}, "finite"),
+        ({"code": "TL", "cv": (float("inf"), 0.0, 1.0)}, "finite"),
+        ({"code": "TLR", "cv": (0.0, 0.0, 1.0), "point": (0.0, -float("inf"), 1.0)}, "finite"),
+        ({"code": "TL", "cv": (0.0, 0.0, 0.0)}, "non-zero constraint vector"),
         ({"code": "FIX", "cv": (0, 0, 1)}, "takes no constraint vector"),
         ({"code": "TLR", "cv": (0, 0, 1)}, "point on its axis"),
         ({"code": "TPR", "cv": (0, 0, 1), "point": (1, 2, 3)}, "takes no point"),
@@ -155,3 +159,23 @@ def test_canonical_is_idempotent_and_the_same_constraint(c: Constraint, slide: f
     assert other.cv == pytest.approx(canon.cv, abs=1e-9)
     assert other.point == pytest.approx(canon.point, abs=1e-6)
     assert DEFAULT.linear > 0
+
+
+_float = st.floats(-1e6, 1e6, allow_nan=False)
+_floats = st.tuples(_float, _float, _float)
+
+
+@settings(max_examples=100)
+@given(_floats.filter(lambda v: math.sqrt(sum(x * x for x in v)) > 1e-3), _floats)
+def test_tuples_of_floats_make_the_constraint_any_sequence_makes(cv: tuple, point: tuple) -> None:
+    """The quick path for float tuples (every world constraint takes it) gives what a list or an
+    array of the same numbers gives, stored as plain floats."""
+    import numpy as np
+
+    for code in ("TL", "TLR"):
+        at = point if code == "TLR" else None
+        quick = Constraint(code, cv, at)
+        for other in (Constraint(code, list(cv), None if at is None else list(at)),
+                      Constraint(code, np.asarray(cv), None if at is None else np.asarray(at))):
+            assert quick == other
+        assert all(type(x) is float for x in (*quick.cv, *(quick.point or ())))

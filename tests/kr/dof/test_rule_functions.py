@@ -130,3 +130,52 @@ def test_close_and_zero_use_the_linear_tolerance() -> None:
     assert F["close"](1.5, 1.5 + 0.5e-6) and not F["close"](1.5, 1.5 + 2e-6)
     assert F["zero"](-1e-7) and not F["zero"](1e-5)
     assert G["close"](1.5, 1.505) and not G["zero"](0.02)
+
+
+# The predicates as first written, composed of helpers: the written-out ones must round alike,
+# so that no rule run changes its answer with them (on threshold cases too).
+def _norm(u: tuple) -> float:
+    return math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])
+
+
+def _cross(u: tuple, v: tuple) -> tuple:
+    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+
+def _composed_distance(p: tuple, q: tuple, a: tuple) -> float:
+    n = _norm(a)
+    d = (a[0] / n, a[1] / n, a[2] / n)
+    w = (p[0] - q[0], p[1] - q[1], p[2] - q[2])
+    t = w[0] * d[0] + w[1] * d[1] + w[2] * d[2]
+    return _norm((w[0] - t * d[0], w[1] - t * d[1], w[2] - t * d[2]))
+
+
+@settings(max_examples=200)
+@given(_vec, _dir, _dir, st.floats(1e-9, 1e-1), st.floats(1e-9, 1e-1))
+def test_written_out_predicates_decide_as_the_composed_formulas(
+    p: tuple, u: tuple, v: tuple, angular: float, linear: float
+) -> None:
+    """parallel, perpendicular, on_line and coaxial compute the very values of norm, cross and dot
+    composed, so they decide alike even at the threshold (the threshold set to the value itself)."""
+    sin = _norm(_cross(u, v)) / (_norm(u) * _norm(v))
+    cos = abs((u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (_norm(u) * _norm(v)))
+    distance = _composed_distance(p, (0.0, 0.0, 0.0), u)
+    for tol in (Tolerance(linear=linear, angular=angular), Tolerance(linear=max(distance, 1e-12), angular=sin or 1e-12),
+                Tolerance(linear=linear, angular=cos or 1e-12)):
+        functions = {name: f.call for name, f in rule_functions(tol).items()}
+        assert functions["parallel"](u, v) == (sin <= tol.angular)
+        assert functions["perpendicular"](u, v) == (cos <= tol.angular)
+        if _norm(u) <= tol.linear:  # a direction shorter than the linear tolerance has no unit vector
+            with pytest.raises(ValueError, match="non-zero"):
+                functions["on_line"](p, (0.0, 0.0, 0.0), u)
+            continue
+        assert functions["on_line"](p, (0.0, 0.0, 0.0), u) == (distance <= tol.linear)
+        assert functions["coaxial"]((0.0, 0.0, 0.0), u, p, v) == (sin <= tol.angular and distance <= tol.linear)
+
+
+def test_the_predicates_refuse_zero_directions() -> None:
+    """A zero direction is an error, not an answer, in every predicate."""
+    for name, args in (("parallel", ((0, 0, 0), (1, 0, 0))), ("perpendicular", ((1, 0, 0), (0, 0, 0))),
+                       ("on_line", ((1, 2, 3), (0, 0, 0), (0, 0, 0))), ("coaxial", ((0, 0, 0), (0, 0, 0), (1, 0, 0), (1, 0, 0)))):
+        with pytest.raises(ValueError, match="zero"):
+            F[name](*args)
