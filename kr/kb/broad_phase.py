@@ -14,11 +14,13 @@ every other: the table is kept, and its spheres are filed by place.
   poses without firing demons).
 - :class:`SphereGrid` -- the spatial index: a hierarchical hash grid (Ericson,
   *Real-Time Collision Detection*, 7.2): each sphere is filed once, in the cell of its
-  centre on the level whose cells are the first power of two at least its diameter, so
-  a query looks at the few cells about its point on each level, and a body far away is
+  centre on the level whose cells are the first power of two over its diameter, so a
+  query looks at the few cells about its point on each level, and a body far away is
   never looked at. A level whose cells a query would cover outnumber its spheres (a
   query wider than the assembly) is compared sphere by sphere instead, so a query
-  costs at most what comparing every sphere does.
+  costs at most what comparing every sphere does; so is a size class of a few spheres
+  (at most 64: the floor, the odd large part), and a sphere whose size or place is not
+  a finite number.
 
 What a query answers is exactly what comparing every sphere answers (the grid only
 spares looking at spheres that cannot be near, with a margin far above rounding): rows
@@ -57,15 +59,17 @@ _BOX_SLACK = 1.0e-9
 #: A cell index beyond this (in cells) is not filed by cell: the sphere is looked at by
 #: every query of its level instead (coordinates huge next to the level's cells).
 _CELL_LIMIT = 2.0**52
+_NO_CELL = 2**53  # beyond every cell index
 #: A query looks up cells one by one when they are at most this many (plus an eighth
-#: of the level's spheres); beyond, it compares the level's spheres with numpy.
+#: of the level's spheres); beyond, it compares the level's spheres with numpy. A size
+#: class of at most this many spheres is not filed at all: comparing them costs less.
 _ENUMERATE = 64
 
 
 class _Level:
     """The spheres of one size class: cells of edge ``size`` (a power of two), each with its rows."""
 
-    __slots__ = ("size", "largest", "rows", "cells", "loose")
+    __slots__ = ("size", "largest", "rows", "cells", "loose", "enumerable", "low", "high")
 
     def __init__(self, size: float, rows: np.ndarray, largest: float) -> None:
         self.size = size
@@ -73,19 +77,35 @@ class _Level:
         self.rows = rows
         self.cells: dict[Cell, set[int]] = {}
         self.loose: set[int] = set()  # rows whose centre has no cell (not finite, or too far out)
+        #: Up to how many cells a query looks up one by one; beyond, it compares the rows.
+        self.enumerable = _ENUMERATE + len(rows) // 8
+        # The corners of a box holding every cell ever filed (a query looks within it only).
+        self.low = [_NO_CELL, _NO_CELL, _NO_CELL]
+        self.high = [-_NO_CELL, -_NO_CELL, -_NO_CELL]
 
-    def cell_of(self, point: np.ndarray) -> Cell | None:
+    def cell_of(self, point: Iterable[float]) -> Cell | None:
         """The cell holding ``point``; None when it has none (not finite, or beyond the cells' reach)."""
         x, y, z = (float(v) / self.size for v in point)
         if not (abs(x) < _CELL_LIMIT and abs(y) < _CELL_LIMIT and abs(z) < _CELL_LIMIT):  # false for nan
             return None
         return (math.floor(x), math.floor(y), math.floor(z))
 
+    def spans(self, x: float, y: float, z: float, pad: float) -> list[range] | None:
+        """The cells, a range per axis, where a sphere within ``pad`` of (x, y, z) may be filed (within the filed
+        ones); None when the box has no cells (not finite, or beyond their reach)."""
+        lo, hi = self.cell_of((x - pad, y - pad, z - pad)), self.cell_of((x + pad, y + pad, z + pad))
+        if lo is None or hi is None:
+            return None
+        corners = zip(lo, hi, self.low, self.high, strict=True)
+        return [range(max(a, low), min(b, high) + 1) for a, b, low, high in corners]
+
     def file(self, row: int, cell: Cell | None) -> None:
         if cell is None:
             self.loose.add(row)
-        else:
-            self.cells.setdefault(cell, set()).add(row)
+            return
+        self.cells.setdefault(cell, set()).add(row)
+        self.low = [min(a, b) for a, b in zip(self.low, cell, strict=True)]
+        self.high = [max(a, b) for a, b in zip(self.high, cell, strict=True)]
 
     def unfile(self, row: int, cell: Cell | None) -> None:
         if cell is None:
@@ -112,16 +132,20 @@ class SphereGrid:
         self._has_cell = np.zeros(n, dtype=bool)
         diameters = 2.0 * self._radii
         fileable = np.isfinite(diameters) & (diameters > 0.0)
-        self._anywhere = np.flatnonzero(~fileable)  # no size class: every query looks at them
+        unfiled = [np.flatnonzero(~fileable)]  # no size class: every query compares them
         # 2**(e - 1) <= diameter < 2**e: the level of cells 2**e wide
         _, exponents = np.frexp(np.where(fileable, diameters, 1.0))
         self._levels: list[_Level] = []
         for exponent in np.unique(exponents[fileable]).tolist():
             rows = np.flatnonzero(fileable & (exponents == exponent))
+            if len(rows) <= _ENUMERATE:
+                unfiled.append(rows)  # too few to file: comparing them costs less
+                continue
             level = _Level(math.ldexp(1.0, exponent), rows, float(self._radii[rows].max()))
             self._level_of[rows] = len(self._levels)
             self._levels.append(level)
-            q = np.asarray(centres, dtype=np.float64)[rows] / level.size
+            with np.errstate(over="ignore", invalid="ignore"):  # a place beyond the cells' reach has no cell
+                q = np.asarray(centres, dtype=np.float64)[rows] / level.size
             inside = np.all(np.abs(q) < _CELL_LIMIT, axis=1)  # false for nan
             level.loose.update(rows[~inside].tolist())
             filed, keys = rows[inside], np.floor(q[inside]).astype(np.int64)
@@ -134,6 +158,9 @@ class SphereGrid:
             ends = np.r_[starts[1:], len(filed)]
             for a, b, key in zip(starts.tolist(), ends.tolist(), keys[starts].tolist(), strict=True):
                 level.cells[(key[0], key[1], key[2])] = set(filed[a:b].tolist())
+            if len(keys):
+                level.low, level.high = keys.min(axis=0).tolist(), keys.max(axis=0).tolist()
+        self._unfiled = np.sort(np.concatenate(unfiled))
 
     def move(self, row: int, centre: np.ndarray) -> None:
         """File ``row`` again at its new ``centre`` (nothing to do while it stays in its cell)."""
@@ -157,39 +184,34 @@ class SphereGrid:
         last told of by :meth:`move`).
         """
         p = np.asarray(point, dtype=np.float64).reshape(3)
-        chunks = [self._anywhere]
+        x, y, z = p.tolist()
+        d = float(distance)
+        slack = _BOX_SLACK * max(abs(x), abs(y), abs(z))
+        chunks = [self._unfiled]
         found: list[int] = []
         for level in self._levels:
-            cells = self._cells_about(level, p, float(distance))
-            if cells is None:
+            pad = d + level.largest
+            if pad < 0.0:
+                continue  # no sphere of this level comes that near
+            pad += _BOX_SLACK * pad + slack
+            spans = level.spans(x, y, z, pad)
+            count = None if spans is None else len(spans[0]) * len(spans[1]) * len(spans[2])
+            if spans is None or count is None or count > level.enumerable:
                 chunks.append(level.rows)  # wider than the level's spheres are many: each compared below
                 continue
             found.extend(level.loose)
+            if count == 0:
+                continue  # off the filed cells (a span of them may still be long: never listed)
             filed = level.cells
-            for cell in cells:
+            for cell in itertools.product(*spans):
                 rows = filed.get(cell)
                 if rows:
                     found.extend(rows)
         chunks.append(np.array(found, dtype=np.intp))
-        candidates = np.unique(np.concatenate(chunks))
+        candidates = np.sort(np.concatenate(chunks))  # each row is in one chunk once: a row has one level, one cell
         with np.errstate(over="ignore", invalid="ignore"):  # a centre beyond 1e154 is just far
             close = np.linalg.norm(centres[candidates] - p, axis=1) <= distance + self._radii[candidates]
         return candidates[close]
-
-    @staticmethod
-    def _cells_about(level: _Level, p: np.ndarray, distance: float) -> Iterable[Cell] | None:
-        """The cells of ``level`` a sphere within ``distance`` of ``p`` may be filed in; None: compare them all."""
-        pad = distance + level.largest
-        if pad < 0.0:
-            return ()  # no sphere of this level comes that near
-        pad += _BOX_SLACK * (pad + float(np.max(np.abs(p))))
-        lo, hi = level.cell_of(p - pad), level.cell_of(p + pad)
-        if lo is None or hi is None:
-            return None
-        spans = [range(a, b + 1) for a, b in zip(lo, hi, strict=True)]
-        if math.prod(len(span) for span in spans) > _ENUMERATE + len(level.rows) // 8:
-            return None
-        return itertools.product(*spans)
 
 
 class BroadPhase:

@@ -127,12 +127,15 @@ class TestGrid:
         assert "E" in [names[r] for r in table.near(kb.net, (30, 0, 5), 1.0).tolist()]
 
     @settings(max_examples=60, deadline=None)
-    @given(seed=st.integers(0, 2**32 - 1), n=st.integers(0, 60), spread=st.sampled_from([1.0, 50.0, 1e4, 1e12]))
-    def test_grid_answers_as_comparing_every_sphere(self, seed, n, spread):
-        """Random spheres of sizes over nine orders, queried, moved (some far off, some to the same place), queried."""
+    @given(seed=st.integers(0, 2**32 - 1), n=st.integers(0, 400), spread=st.sampled_from([1.0, 50.0, 1e4, 1e12]),
+           orders=st.sampled_from([0.3, 1.0, 9.0]))
+    def test_grid_answers_as_comparing_every_sphere(self, seed, n, spread, orders):
+        """Random spheres of sizes over a third of an order (most in one level) to nine, queried, moved (some far
+        off), queried."""
         rng = np.random.default_rng(seed)
         centres = rng.uniform(-spread, spread, (n, 3))
-        radii = 10.0 ** rng.uniform(-4, 5, n)
+        smallest = rng.uniform(-4, 5 - orders)
+        radii = 10.0 ** rng.uniform(smallest, smallest + orders, n)
         grid = SphereGrid(centres, radii)
         for _ in range(3):
             for _ in range(8):
@@ -154,26 +157,31 @@ class TestGrid:
         assert grid.near(centres, (0, 0, 0), 18.0).tolist() == [0, 1]
         assert grid.near(centres, (0, 0, 0), 27.0).tolist() == [0, 1]
 
-    @pytest.mark.parametrize("centre, radius, point, distance, expected", [
-        ((np.inf, 0, 0), 1.0, (0, 0, 0), 1e300, [1]),
-        ((np.nan, 0, 0), 1.0, (0, 0, 0), 1e300, [1]),
-        ((1e308, 0, 0), 1.0, (1e308, 0, 0), 0.0, [0]),
-        ((0, 0, 0), 1e-320, (0, 0, 0), 0.0, [0]),
-        ((0, 0, 0), 1e-320, (1e-10, 0, 0), 0.0, []),
-        ((0, 0, 0), np.inf, (5, 0, 0), 0.0, [0]),
-        ((0, 0, 0), 1.0, (np.nan, 0, 0), 1.0, []),
-        ((0, 0, 0), 1.0, (2, 0, 0), np.inf, [0, 1]),
-        ((0, 0, 0), 1.0, (0.5, 0, 0), -0.25, [0]),
-        ((0, 0, 0), 1.0, (2, 0, 0), -0.25, []),
+    @pytest.mark.parametrize("centre, radius, point, distance, near", [
+        ((np.inf, 0, 0), 1.0, (0, 0, 0), 1e300, False),
+        ((np.nan, 0, 0), 1.0, (0, 0, 0), 1e300, False),
+        ((1e308, 0, 0), 1.0, (1e308, 0, 0), 0.0, True),
+        ((0, 0, 0), 1e-320, (0, 0, 0), 0.0, True),
+        ((0, 0, 0), 1e-320, (1e-10, 0, 0), 0.0, False),
+        ((0, 0, 0), np.inf, (5, 0, 0), 0.0, True),
+        ((0, 0, 0), 1.0, (np.nan, 0, 0), 1.0, False),
+        ((0, 0, 0), 1.0, (2, 0, 0), np.inf, True),
+        ((0, 0, 0), 1.0, (0.5, 0, 0), -0.25, True),
+        ((0, 0, 0), 1.0, (2, 0, 0), -0.25, False),
     ], ids=["centre-inf", "centre-nan", "far-out", "tiny", "tiny-missed", "radius-inf", "point-nan", "distance-inf",
             "negative-distance-within", "negative-distance-beyond"])
-    def test_numbers_at_the_edges_are_answered_as_comparing_does(self, centre, radius, point, distance, expected):
-        """No number makes the grid fail or differ: what cannot be filed is compared one by one."""
-        centres = np.array([centre, (1e6, 1e6, 1e6)], dtype=np.float64)
-        radii = np.array([radius, 1.0])
+    @pytest.mark.parametrize("others", [1, 100], ids=["alone", "filed"])
+    def test_numbers_at_the_edges_are_answered_as_comparing_does(self, centre, radius, point, distance, near, others):
+        """No number makes the grid fail or differ: what cannot be filed is compared one by one (alone in its size,
+        or among 100 of its size, which are filed in cells)."""
+        fillers = [(1e6 + 3.0 * k, 1e6, 1e6) for k in range(others)]
+        centres = np.array([centre, *fillers], dtype=np.float64)
+        radii = np.full(len(centres), radius if np.isfinite(radius) else 1.0)
+        radii[0] = radius
         grid = SphereGrid(centres, radii)
-        assert grid.near(centres, point, distance).tolist() == expected
-        assert expected == every_sphere_near(centres, radii, point, distance).tolist()
+        found = grid.near(centres, point, distance)
+        assert (0 in found.tolist()) == near
+        assert np.array_equal(found, every_sphere_near(centres, radii, point, distance))
 
 
 def test_a_dropped_knowledge_base_is_freed_at_once():
