@@ -61,7 +61,7 @@ from kr.dof.constraints import NAMED_DOF, Constraint
 from kr.dof.twists import constraint_from_twists, exact_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
-from kr.geometry.formatting import number_text, rounded, vector_text
+from kr.geometry.formatting import measure_text, number_text, rounded, vector_text
 from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
 from kr.kb.domain import group_members, relation_kind, world_constraints
@@ -80,9 +80,16 @@ MAX_SETS = 64
 #: one node more than this.
 SEARCH_RADIUS = 6
 #: How many poses along each motion are tested for passing through another body, at the
-#: least and at the most (in between: steps of half the smallest half-extent moving).
+#: least and at the most (in between: steps of half the smallest half-extent moving). A
+#: motion that would need more is refused, naming the body: a 10-unit block may go
+#: 160,000 units in one sweep, a pin of radius 1 32,000. Poses where no other body is
+#: within reach are skipped, so the bound is on the work near other bodies: at most
+#: about a second or two of pair tests.
 SWEEP_SAMPLES = 16
-MAX_SWEEP_SAMPLES = 512
+MAX_SWEEP_SAMPLES = 65536
+#: The margin by which a skip between sweep poses falls short of the gap it spans
+#: (relative): far above the rounding of the distances, so no pose in reach is skipped.
+_SKIP_SLACK = 1.0e-9
 #: How many times establish-against and insert recompute the motion (Fig. 15, 16).
 MAX_ITERATIONS = 8
 
@@ -405,41 +412,36 @@ class _Driver:
     def check_sweep(self, members: frozenset[str], xi: np.ndarray, starts: dict[str, np.ndarray]) -> None:
         """No member passes into a body on its way (sampled along the path ``exp(t xi)``, every turn).
 
-        The poses ``exp(t xi)`` are tested at enough values of ``t`` that no point of
-        a moving body goes further between two than half its smallest half-extent
-        (at least :data:`SWEEP_SAMPLES`, at most :data:`MAX_SWEEP_SAMPLES` per half turn);
-        the bodies that do not move in this share stay where they are. A turn of more
-        than one turn that does not slide passes the same poses again: one turn is tested. A pair is refused when it
+        The poses ``exp(t xi)``, ``t = k / count``, are tested at enough values of ``t``
+        that no point of a moving body goes further between two than half its smallest
+        half-extent (at least :data:`SWEEP_SAMPLES`; a sweep that would need more than
+        :data:`MAX_SWEEP_SAMPLES` is refused, see :meth:`samples`); the bodies that do not
+        move in this share stay where they are. A turn of more than one turn that does not
+        slide passes the same poses again: one turn is tested. A pair is refused when it
         interpenetrates deeper than it did at the start of the share (so a shaft whose fit
         was broken may be drawn out); pairs in a fit (made or being made) are not tested
         against each other (other bodies are, with their holes cut out); faces in contact
         touch, which is allowed.
+
+        Which bodies a member may meet is asked once for the whole path, of the
+        knowledge base's grid of bounding spheres (bodies far away are never looked at);
+        between poses where none of them is within reach, the poses where none can be
+        yet are skipped (each member's centre moves at most its share of the path's
+        length a step), so a long way through free space costs a few poses, not all.
         """
         moving = sorted(n for n in members if not self.kb.model.objects[n].is_assembly)
         if not moving:
             return
         exempt = self.fitted(moving) | {frozenset((a, b)) for a in moving for b in moving}
-        names, reach = self.kb.primitive_radii()
-        index = self.kb.primitive_index()
-        centres = self.kb.primitive_centres()
+        names, _ = self.kb.primitive_radii()
         solids0 = {m: solid_from_object(self.kb.model.objects[m], starts[m]) for m in moving}
         start_depth: dict[tuple[str, str], float] = {}
         swept = xi
         turn = float(np.linalg.norm(xi[:3]))
         if turn > 2.0 * math.pi and float(np.linalg.norm(_path_screw(xi)[3])) <= self.tol.linear:
             swept = xi * (2.0 * math.pi / turn)
-        # The bodies each member can come near anywhere on the path, found once: a helix of
-        # many turns passes the same neighbours again, and the whole assembly is far.
-        s_axis, s_angle, s_point, s_slide = _path_screw(swept)
-        near: dict[str, tuple[np.ndarray, np.ndarray]] = {}
-        for m in moving:
-            start = starts[m][:3, 3]
-            # the arc, or the circle's chord, plus the slide
-            wander = float(np.linalg.norm(s_slide)) + min(abs(s_angle), 2.0) * _off_axis(start, s_axis, s_point)
-            i = index[m]
-            candidates = np.flatnonzero(np.linalg.norm(centres - start, axis=1)
-                                        <= wander + reach + reach[i] + self.tol.linear)
-            near[m] = (candidates, centres[candidates])
+        count = self.samples(swept, starts, moving)
+        neighbours = {m: self.neighbours(m, swept, count, starts[m], exempt) for m in moving}
         # The bodies that do not move keep their solids for the whole sweep.
         staying: dict[str, Solid] = {}
 
@@ -448,21 +450,34 @@ class _Driver:
                 staying[name] = self.solid(name)
             return staying[name]
 
-        count = self.samples(swept, starts, moving)
         increment = transform_from_twist(swept / count)
         step = np.eye(4)
-        for k, t in enumerate(np.linspace(0.0, 1.0, count + 1)[1:], start=1):
-            # One product a pose; the last is exact, so the end pose is the motion's own.
-            step = transform_from_twist(swept) if k == count else step @ increment
+        k = 0  # the pose ``step`` is at
+        k_next = 1
+        while k_next <= count:
+            # One product a pose, or a fresh one after a skip; the last is exact, so the
+            # end pose is the motion's own.
+            if k_next == count:
+                step = transform_from_twist(swept)
+            elif k_next == k + 1:
+                step = step @ increment
+            else:
+                step = transform_from_twist(swept * (k_next / count))
+            k = k_next
+            t = k / count
+            skip = math.inf
             for m in moving:
                 pose = step @ starts[m]
-                i = index[m]
-                candidates, their_centres = near[m]
-                close = candidates[np.linalg.norm(their_centres - pose[:3, 3], axis=1)
-                                   <= reach[candidates] + reach[i] + self.tol.linear]
-                others = [names[j] for j in close.tolist() if frozenset((m, names[j])) not in exempt]
-                if not others:
+                candidates, their_centres, their_reach, speed = neighbours[m]
+                if not len(candidates):
                     continue
+                gaps = np.linalg.norm(their_centres - pose[:3, 3], axis=1) - their_reach
+                close = candidates[gaps <= 0.0]
+                if not len(close):
+                    skip = min(skip, _poses_to_skip(float(gaps.min()), speed))
+                    continue
+                skip = 0.0
+                others = [names[j] for j in close.tolist()]
                 solid = solid_from_object(self.kb.model.objects[m], pose)
                 depths = penetrations([solid] * len(others), [solid_of(o) for o in others])
                 for other, depth in zip(others, depths, strict=True):
@@ -479,22 +494,55 @@ class _Driver:
                         raise RefusedError(f"the motion would make {m} interpenetrate {other} by "
                                            f"{number_text(depth, self.tol.linear)} {where}"
                                            f" ({turned}{t * _turn_share(swept, xi):.0%} of {self.describe(xi)})")
+            k_next = k + 1 if skip < 1.0 else (count + 1 if skip > count else k + math.ceil(skip))
+
+    def neighbours(self, m: str, swept: np.ndarray, count: int, start: np.ndarray, exempt: set[frozenset[str]]
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """The bodies ``m`` can come near anywhere on the path ``exp(t swept)`` from ``start``, found once.
+
+        Returns their rows, centres and reach (their radius, ``m``'s and the tolerance:
+        a pose tests a pair whose centres are no further apart), and how far ``m``'s
+        centre moves at most between two of the ``count`` steps. A helix of many turns passes the same
+        neighbours again, and the rest of the assembly is far: the grid is asked for the
+        spheres within the arc, or the circle's chord, plus the slide, of ``m``'s sphere.
+        """
+        names, reach = self.kb.primitive_radii()
+        i = self.kb.primitive_index()[m]
+        axis, angle, point, slide = _path_screw(swept)
+        centre = start[:3, 3]
+        off = _off_axis(centre, axis, point)
+        wander = float(np.linalg.norm(slide)) + min(abs(angle), 2.0) * off
+        rows = _broad_phase_near(self.kb, centre, wander + float(reach[i]) + self.tol.linear)
+        rows = np.array([j for j in rows.tolist() if frozenset((m, names[j])) not in exempt], dtype=np.intp)
+        centres = self.kb.primitive_centres()[rows]
+        speed = (float(np.linalg.norm(slide)) + abs(angle) * off) / count * (1.0 + _SKIP_SLACK)
+        return rows, centres, reach[rows] + reach[i] + self.tol.linear, speed
 
     def samples(self, xi: np.ndarray, starts: dict[str, np.ndarray], moving: list[str]) -> int:
-        """How many poses to test along ``exp(t xi)``: steps no longer than half the smallest half-extent."""
+        """How many poses to test along ``exp(t xi)``: steps no longer than half the smallest half-extent.
+
+        At least :data:`SWEEP_SAMPLES`. A path that would need more than
+        :data:`MAX_SWEEP_SAMPLES` poses is refused, naming the thinnest moving body:
+        testing fewer could step over a body without seeing it. So is one whose length
+        or step is not a positive finite number (inputs the loader refuses: a way of
+        1e308, a body 1e-320 thick); the count is always a finite, bounded number.
+        """
         axis, angle, point, translation = _path_screw(xi)
         _, reach = self.kb.primitive_radii()
         index = self.kb.primitive_index()
-        travel = 0.0
-        finest = math.inf
-        for m in moving:
-            far = float(np.linalg.norm(translation))
-            if axis is not None:
-                far += abs(angle) * (_off_axis(starts[m][:3, 3], axis, point) + float(reach[index[m]]))
-            travel = max(travel, far)
-            finest = min(finest, _half_extent(self.kb.model.objects[m]) / 2.0)
-        half_turns = max(1, math.ceil(abs(angle) / math.pi - 1e-9))
-        return int(min(MAX_SWEEP_SAMPLES * half_turns, max(SWEEP_SAMPLES, math.ceil(travel / finest))))
+        slide = float(np.linalg.norm(translation))
+        ways = [slide + (0.0 if axis is None else
+                         abs(angle) * (_off_axis(starts[m][:3, 3], axis, point) + float(reach[index[m]])))
+                for m in moving]
+        travel = max(ways)
+        finest, thinnest = min((_half_extent(self.kb.model.objects[m]) / 2.0, m) for m in moving)
+        finite = finest > 0.0 and all(math.isfinite(w) for w in ways)
+        needed = travel / finest if finite else math.inf
+        if not needed <= MAX_SWEEP_SAMPLES:
+            raise RefusedError(f"{thinnest} would have to be tested at more than {MAX_SWEEP_SAMPLES} poses on its way "
+                               f"({measure_text(travel, self.tol.linear)} long, in steps of at most "
+                               f"{measure_text(finest)}: half its smallest half-extent)")
+        return max(SWEEP_SAMPLES, math.ceil(needed))
 
     def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
         """Pairs of bodies in a fit or thread (made, or being made): their solids overlap by design."""
@@ -542,6 +590,24 @@ class _Driver:
             motions.extend(self.carry_out(body, M, what))
         self.finish()
         return motions
+
+
+def _broad_phase_near(kb: KnowledgeBase, point: np.ndarray, distance: float) -> np.ndarray:
+    """The rows of the primitives whose bounding spheres come within ``distance`` of ``point``, from the grid.
+
+    The knowledge base keeps the table (:class:`kr.kb.broad_phase.BroadPhase`) and has
+    no method to ask it this yet, so it is asked directly.
+    """
+    return kb._broad.near(kb.net, point, distance)
+
+
+def _poses_to_skip(gap: float, speed: float) -> float:
+    """How many poses after this one cannot bring a sphere ``gap`` away within reach (a centre moves ``speed`` a pose).
+
+    Short of the gap by :data:`_SKIP_SLACK`; the reach holds the tolerance, so a pose
+    rounding might wrongly skip is one where no pair could interpenetrate beyond it.
+    """
+    return gap * (1.0 - _SKIP_SLACK) / speed if speed > 0.0 else math.inf
 
 
 def _off_axis(p: np.ndarray, axis: np.ndarray | None, point: np.ndarray | None) -> float:
