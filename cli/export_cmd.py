@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import click
 
 from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
 from kr.io.export import FORMATS, export_text
+from kr.model.files import write_text_atomically
 
 __all__ = ["export"]
 
@@ -38,4 +37,4 @@ def export(file: str, fmt: str, output: str | None, scale: float, rules: str) ->
     if output is None:
         click.echo(text, nl=False)
     else:
-        Path(output).write_text(text, encoding="utf-8")
+        write_text_atomically(output, text)

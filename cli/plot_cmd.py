@@ -8,6 +8,7 @@ import click
 
 from cli.common import FILE_ARGUMENT, RULES_OPTION, open_kb
 from kr.io.plot import VIEWS, parse_size, render, to_png, to_svg
+from kr.model.files import write_bytes_atomically, write_text_atomically
 
 __all__ = ["plot"]
 
@@ -44,7 +45,7 @@ def plot(file: str, output: str | None, view: str, size: str, labels: bool, rule
         raise click.BadParameter(str(err), param_hint="'--size'") from err
     drawing = render(open_kb(file, rules), view, pixels, labels)
     if out.suffix.lower() == ".svg":
-        out.write_text(to_svg(drawing), encoding="utf-8")
+        write_text_atomically(out, to_svg(drawing))
     else:
-        out.write_bytes(to_png(drawing))
+        write_bytes_atomically(out, to_png(drawing))
     click.echo(str(out))

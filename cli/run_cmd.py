@@ -14,8 +14,6 @@ Numbers are printed and written without rounding noise (:mod:`kr.geometry.format
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import click
 import yaml
 
@@ -23,6 +21,7 @@ from cli.app import answered_no
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.geometry.formatting import rounded
 from kr.geometry.tolerance import Tolerance
+from kr.model.files import write_text_atomically
 from kr.model.tasks import Task
 from kr.model.writer import write_assembly
 from kr.motion.drivers import Outcome, run_task
@@ -77,7 +76,7 @@ def run(file: str, rules: str, save: str | None, program: str | None, keep_going
         done = {o.index for o in outcomes if o.status == "done"}
         write_assembly(kb.to_model(tuple(t for i, t in enumerate(kb.model.tasks) if i not in done)), save)
     if program is not None:
-        Path(program).write_text(_program(outcomes), encoding="utf-8")
+        write_text_atomically(program, _program(outcomes))
     if as_json:
         echo_json({"tasks": [o.to_json() for o in outcomes],
                    "poses": {name: [[rounded(x) for x in row] for row in kb.pose(name).tolist()]

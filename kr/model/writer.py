@@ -1,7 +1,8 @@
 """An assembly model written back as an assembly file (docs/format.md) that loads to an equal model.
 
 - :func:`dump_assembly` -- the model as YAML text in the format's layout, ``format: 1`` first.
-- :func:`write_assembly` -- the same, written to a file.
+- :func:`write_assembly` -- the same, written to a file whole or not at all
+  (:func:`kr.model.files.write_text_atomically`).
 - :func:`pose_to_yaml` -- a computed pose in file form: ``{xyz, rpy}`` (degrees), or
   ``{matrix}`` should rpy not give the matrix back within the tolerance.
 
@@ -32,6 +33,7 @@ from kr.geometry.transforms import (
     transform_from_xyz_rpy,
 )
 from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel, ObjectModel, Relation
+from kr.model.files import write_text_atomically
 from kr.model.poses import Written, matrix_from_written
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 
@@ -272,5 +274,6 @@ def dump_assembly(model: AssemblyModel) -> str:
 
 
 def write_assembly(model: AssemblyModel, path: str | Path) -> None:
-    """Write the model to ``path`` as an assembly file."""
-    Path(path).write_text(dump_assembly(model), encoding="utf-8")
+    """Write the model to ``path`` as an assembly file, atomically: on failure (an
+    :class:`OSError` naming ``path``) the old file is left as it was."""
+    write_text_atomically(path, dump_assembly(model))

@@ -17,6 +17,7 @@ from kr.geometry.transforms import (
     transform_from_axis_angle_point,
     transform_from_xyz_rpy,
 )
+from kr.model import files
 from kr.model.assembly import AssemblyModel
 from kr.model.loader import parse_assembly
 from kr.model.tasks import Move
@@ -147,6 +148,20 @@ class TestRoundTrip:
         path = tmp_path / "out.yaml"
         write_assembly(model, path)
         assert path.read_text(encoding="utf-8") == dump_assembly(model)
+
+    def test_write_assembly_that_fails_keeps_the_old_file(self, tmp_path, monkeypatch):
+        """A rename that fails (the last step): the old file byte for byte, the error naming the file."""
+        path = tmp_path / "out.yaml"
+        path.write_bytes(b"old: file\n")
+
+        def refuse(*args, **kwargs):
+            raise PermissionError(13, "Permission denied")
+
+        monkeypatch.setattr(files.os, "replace", refuse)
+        with pytest.raises(PermissionError, match="not written: Permission denied") as caught:
+            write_assembly(parse_assembly(TOUR), path)
+        assert caught.value.filename == str(path) and path.read_bytes() == b"old: file\n"
+        assert [p.name for p in tmp_path.iterdir()] == ["out.yaml"]
 
 
 MOVED = """\
