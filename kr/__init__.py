@@ -68,6 +68,8 @@ _PUBLIC: dict[str, str] = {
     "parse_task": "kr.model.loader",
     "dump_assembly": "kr.model.writer",
     "write_assembly": "kr.model.writer",
+    "write_text_atomically": "kr.model.files",
+    "write_bytes_atomically": "kr.model.files",
     # knowledge base and searches
     "KnowledgeBase": "kr.kb.knowledge_base",
     "DofAnswer": "kr.kb.dof_query",
