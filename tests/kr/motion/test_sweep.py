@@ -132,3 +132,21 @@ def test_the_grid_and_the_skips_give_the_verdict_of_testing_everything(seed, n, 
         expected = run_task(slow, Move(body, by=motion))
     assert (outcome.status, outcome.reason) == (expected.status, expected.reason)
     assert np.allclose(fast.pose(body), slow.pose(body), rtol=0.0, atol=1e-9)
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_the_grid_agrees_with_the_poses_after_done_and_refused_tasks(seed):
+    """A run of moves, some done and some refused (rolled back): the grid answers from the poses the network holds."""
+    rng = np.random.default_rng(seed)
+    n = 12
+    kb = kb_of(scene(rng, n))
+    names, radii = kb.primitive_radii()
+    for _ in range(6):
+        body = f"S{rng.integers(n)}"
+        run_task(kb, Move(body, by=transform_from_xyz_rpy(rng.normal(size=3) * 40)))
+        poses = np.array([kb.pose(name)[:3, 3] for name in names])  # read from the network, not the table
+        for _ in range(4):
+            point, distance = rng.uniform(-80, 80, 3), float(rng.uniform(0, 40))
+            expected = np.flatnonzero(np.linalg.norm(poses - point, axis=1) <= distance + radii)
+            assert np.array_equal(drivers._broad_phase_near(kb, point, distance), expected)
