@@ -10,8 +10,8 @@ from collections import Counter
 from typing import Any
 
 import click
-import yaml
 
+import marked_yaml
 from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, open_kb, show_value
 from frames import AKO, INSTANCE
 from frames.errors import UnknownFrameError
@@ -183,13 +183,17 @@ def _tuples(value: object) -> object:
 
 
 def parse_where(spec: str) -> tuple[str, object]:
-    """``SLOT=VALUE`` as (slot, value), the value read as YAML (``true``, ``3``, ``[0, 0, 1]``)."""
+    """``SLOT=VALUE`` as (slot, value), the value read as YAML (``true``, ``3``, ``[0, 0, 1]``).
+
+    Read by the same bounded reader as the files, so a value nested 5,000 deep is text, not a
+    RecursionError; a value that is not YAML at all is taken as the text it is.
+    """
     slot, sep, text = spec.partition("=")
     if not sep or not slot:
         raise click.BadParameter(f"expected SLOT=VALUE, got {spec!r}", param_hint="--where")
     try:
-        value = yaml.safe_load(text) if text else ""
-    except yaml.YAMLError:
+        value = marked_yaml.load_yaml(text, "--where") if text else ""
+    except marked_yaml.SourceError:
         value = text
     return slot, _tuples(value)
 

@@ -123,6 +123,12 @@ class TestKinds:
         out = run("find", FIG5, "--where", "pose=[[1,0,0,0],[0,1,0,0],[0,0,1,10],[0,0,0,1]]").output.split()
         assert out == ["B2"]
 
+    @pytest.mark.parametrize("value", ["[" * 5000, "{a: " * 3000, "!!python/object:os.system x", "a: b: c"])
+    def test_find_with_a_value_that_is_not_plain_yaml_matches_it_as_text(self, value):
+        """A value nested deeper than the reader allows, or not YAML at all, is text (was a RecursionError)."""
+        result = run("find", FIG5, "--where", f"size={value}")
+        assert result.exit_code == 0 and result.output == ""
+
 
 def test_an_empty_assembly_is_refused(tmp_path):
     path = tmp_path / "e.yaml"
