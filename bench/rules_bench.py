@@ -1,165 +1,344 @@
-"""Benchmark of the rule engine (issue 3): firings per second, load included.
+"""Benchmark of the rule engine (issue 13): firings per second on the rule-engine anchors' workload.
 
-Facts ``constraint(body, code, cv)`` for M bodies; two rules combine two constraints of
-the same body (two TPR with non-parallel vectors -> one TL along their cross product;
-two TLR with non-parallel vectors -> FIX); run to quiescence. Sizes: 1000 bodies x 2, 4
-and 8 facts, and 1 body x 200 facts. Each size prints the total time (load, compile,
-assert, run), the firings, firings per second, and the ratio to a hand-written Python
-loop doing the same combination with the same functions, measured in the same run, and
-checks that both end with the same facts.
+The workload is the one the anchors harness (``../shared/bench-anchors/rule-engines``)
+runs kr, CLIPS, durable_rules and experta on, replicated here (a clone has no
+``../shared``): N constraint facts ``(id, body, code, cv)`` over M bodies, codes TPR or
+TLR and vectors ``x``, ``y`` or ``z`` drawn from ``random.Random(12345)``; two rules
+combine two TPR of one body with different axes into a TL along their cross product,
+and two TLR into a FIX, to quiescence. Each engine's final facts are checked (the
+count, no rule left to fire, every input accounted for), as the harness does.
 
-Times are the best of ``--repeat`` runs (more for a short size, so that each takes at
-least ~0.3 s in all), as CPU time of this process (on a shared machine, wall time swings
-with the other processes' load; the wall time of the best run is printed too).
+The engines, each measured in a fresh process of its own, interleaved so that the
+machine's load hits them alike:
 
-Run by hand: ``python3 -m bench.rules_bench [--repeat N] [--scaling]``.
+- ``kr`` -- this checkout's ``rules`` (YAML rules, ``Engine.assert_fact``, ``run``);
+- ``hand`` -- the harness's hand-written loop (dicts, per body and code);
+- ``baseline`` -- with ``--baseline DIR``: the same script against the ``rules`` of
+  another checkout, say ``git worktree add /tmp/base <commit>``, so that a speed-up is a
+  ratio measured in the same run;
+- ``clips`` -- with ``--clips PYTHON``: CLIPS through clipspy (with its fact-release
+  fix) under an interpreter that has it, e.g. ``python3 -m venv /tmp/anchors &&
+  /tmp/anchors/bin/pip install clipspy``.
+
+Timed as the harness times them: load (a fresh engine and the asserts) plus run, rule
+compilation excluded, as CPU time of the worker (the machine is shared: wall time swings
+with the others' load); the best of ``--repeat`` runs in each of ``--rounds`` processes.
+Printed per size: each engine's firings per second, and kr's against the others (how
+many times faster kr is than the baseline and than CLIPS; how many times slower than the
+hand loop).
+
+Run by hand from the repository root::
+
+    python -m bench.rules_bench [--sizes M1000x4,M10000x4] [--baseline DIR] [--clips PYTHON]
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
+import itertools
+import json
+import os
+import random
+import subprocess
+import sys
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
-import numpy as np
+AXES = ("x", "y", "z")
+CROSS = {("x", "y"): "z", ("y", "z"): "x", ("z", "x"): "y", ("y", "x"): "nz", ("z", "y"): "nx", ("x", "z"): "ny"}
+SIZES = {  # name: (bodies, facts per body), as the harness names them
+    "M100x4": (100, 4),
+    "M1000x2": (1000, 2),
+    "M1000x4": (1000, 4),
+    "M1000x8": (1000, 8),
+    "M1x200": (1, 200),
+    "M10000x4": (10_000, 4),
+}
+DEFAULT_SIZES = "M100x4,M1000x4,M10000x4,M1000x2,M1000x8,M1x200"
+ROOT = Path(__file__).resolve().parent.parent
 
-from kr.dof.rule_functions import rule_functions
-from rules import Engine, compile_rule_set, load_rule_set_text
+Row = tuple[int, str, str, str]
+Final = list[tuple[str, str, str]]
 
 RULES = """
-name: bench
-description: two combination rules of the issue-3 benchmark
+name: anchor-bench
+description: the anchor-bench workload (two combination rules)
 facts:
-  constraint: [body, code, cv]
+  constraint: [id, body, code, cv]
+functions: [next_id, cross_axis]
 rules:
-  - name: tpr-tpr-crossed
-    description: two TPR with non-parallel normals -> TL along their cross product
+  - name: combine-tpr
+    description: two TPR on one body with different axes -> TL along their cross product
     when:
-      - constraint: {body: "?b", code: TPR, cv: "?n1"}
+      - constraint: {body: "?b", code: TPR, cv: "?v1"}
         as: ?f1
-      - constraint: {body: "?b", code: TPR, cv: "?n2"}
+      - constraint: {body: "?b", code: TPR, cv: "?v2"}
         as: ?f2
-      - test: not parallel(?n1, ?n2)
+      - test: ?v1 != ?v2
     then:
       - retract: ["?f1", "?f2"]
-      - assert: {constraint: {body: "?b", code: TL, cv: "= unit(cross(?n1, ?n2))"}}
-  - name: tlr-tlr-crossed
-    description: two TLR with non-parallel axes -> FIX
+      - assert: {constraint: {id: "= next_id()", body: "?b", code: TL, cv: "= cross_axis(?v1, ?v2)"}}
+  - name: combine-tlr
+    description: two TLR on one body with different axes -> FIX
     when:
-      - constraint: {body: "?b", code: TLR, cv: "?a1"}
+      - constraint: {body: "?b", code: TLR, cv: "?v1"}
         as: ?f1
-      - constraint: {body: "?b", code: TLR, cv: "?a2"}
+      - constraint: {body: "?b", code: TLR, cv: "?v2"}
         as: ?f2
-      - test: not parallel(?a1, ?a2)
+      - test: ?v1 != ?v2
     then:
       - retract: ["?f1", "?f2"]
-      - assert: {constraint: {body: "?b", code: FIX, cv: null}}
+      - assert: {constraint: {id: "= next_id()", body: "?b", code: FIX, cv: null}}
 """
 
-SIZES = ((1000, 2), (1000, 4), (1000, 8), (1, 200))
-SCALING = ((100, 4), (1000, 4), (10_000, 4))
+CLIPS_RULES = r"""
+(deftemplate constraint
+  (slot id (type INTEGER))
+  (slot body (type SYMBOL))
+  (slot code (type SYMBOL))
+  (slot cv (type SYMBOL) (default nil)))
 
-Facts = list[tuple[str, str, tuple[float, ...]]]
-Result = list[tuple[str, str, Any]]
+(defglobal ?*nid* = 0)
+
+(deffunction cross (?a ?b)
+  (if (eq ?a x) then (if (eq ?b y) then z else ny)
+   else (if (eq ?a y) then (if (eq ?b z) then x else nz)
+         else (if (eq ?b x) then y else nx))))
+
+(defrule combine-tpr
+  ?f1 <- (constraint (body ?b) (code TPR) (cv ?v1))
+  ?f2 <- (constraint (body ?b) (code TPR) (cv ?v2&~?v1))
+  =>
+  (retract ?f1 ?f2)
+  (bind ?*nid* (+ ?*nid* 1))
+  (assert (constraint (id ?*nid*) (body ?b) (code TL) (cv (cross ?v1 ?v2)))))
+
+(defrule combine-tlr
+  ?f1 <- (constraint (body ?b) (code TLR) (cv ?v1))
+  ?f2 <- (constraint (body ?b) (code TLR) (cv ?v2&~?v1))
+  =>
+  (retract ?f1 ?f2)
+  (bind ?*nid* (+ ?*nid* 1))
+  (assert (constraint (id ?*nid*) (body ?b) (code FIX))))
+"""
 
 
-def make_facts(bodies: int, per_body: int, seed: int = 0) -> Facts:
-    """Codes in pairs TPR TPR TLR TLR ... per body, with random (so non-parallel) unit vectors."""
-    rng = np.random.default_rng(seed)
-    vectors = rng.normal(size=(bodies * per_body, 3))
-    vectors /= np.linalg.norm(vectors, axis=1, keepdims=True)
-    facts = []
-    for index, vector in enumerate(vectors.tolist()):
-        body, k = divmod(index, per_body)
-        facts.append((f"B{body}", "TPR" if (k // 2) % 2 == 0 else "TLR", tuple(vector)))
-    return facts
+def make_facts(size: str, seed: int = 12345) -> list[Row]:
+    """The harness's input facts: (id, body, code, cv), deterministic for a seed."""
+    bodies, per_body = SIZES[size]
+    rng = random.Random(seed)
+    return [(i, f"B{i % bodies}", rng.choice(("TPR", "TLR")), rng.choice(AXES)) for i in range(bodies * per_body)]
 
 
-def run_engine(facts: Facts) -> tuple[int, Result]:
-    """Load and compile the rules, assert the facts, run; return the firings and the final facts."""
-    functions = rule_functions()
-    program = compile_rule_set(load_rule_set_text(RULES, "bench.yaml", functions), functions)
+def check_fixpoint(facts: list[Row], final: Final, firings: int) -> str:
+    """'ok', or what is wrong with an engine's final facts (the harness's check)."""
+    if len(final) != len(facts) - firings:
+        return f"count mismatch: final={len(final)} expected N-firings={len(facts) - firings}"
+    axes: dict[tuple[str, str], set[str]] = {}
+    for body, code, cv in final:
+        axes.setdefault((body, code), set()).add(cv)
+    for (body, code), cvs in axes.items():
+        if code in ("TPR", "TLR") and len(cvs) > 1:
+            return f"not a fixpoint: body {body} code {code} still has axes {sorted(cvs)}"
+    given: dict[tuple[str, str], int] = {}
+    for _, body, code, _ in facts:
+        given[(body, code)] = given.get((body, code), 0) + 1
+    left: dict[tuple[str, str], int] = {}
+    for body, code, _ in final:
+        left[(body, code)] = left.get((body, code), 0) + 1
+    for body in {b for b, _ in given} | {b for b, _ in left}:
+        for source, result in (("TPR", "TL"), ("TLR", "FIX")):
+            if given.get((body, source), 0) != left.get((body, source), 0) + 2 * left.get((body, result), 0):
+                return f"conservation broken on body {body} for {source}"
+    return "ok"
+
+
+# -- the engines: each returns (load s, run s, firings, final facts) -------------------
+
+
+def run_kr(facts: list[Row]) -> tuple[float, float, int, Final]:
+    from rules import Engine, compile_rule_set, generic_functions, load_rule_set_text
+
+    counter = itertools.count(len(facts) + 1)
+    functions = generic_functions()
+    functions.register("cross_axis", lambda a, b: CROSS[(a, b)], "cross product of two axis symbols")
+    functions.register("next_id", lambda: next(counter), "the next fact id", arity=(0, 0))
+    program = compile_rule_set(load_rule_set_text(RULES, "anchor-bench.yaml", functions), functions)
+    start = time.process_time()
     engine = Engine(program, keep_trace=False)
-    for body, code, cv in facts:
-        engine.assert_fact("constraint", body=body, code=code, cv=cv)
-    firings = engine.run()
-    return firings, [(f["body"], f["code"], f["cv"]) for f in engine.facts()]
+    assert_fact = engine.assert_fact
+    for i, b, c, v in facts:
+        assert_fact("constraint", id=i, body=b, code=c, cv=v)
+    loaded = time.process_time()
+    fired = engine.run()
+    done = time.process_time()
+    final = [(f["body"], f["code"], "nil" if f["cv"] is None else f["cv"]) for f in engine.facts("constraint")]
+    return loaded - start, done - loaded, fired, final
 
 
-def run_loop(facts: Facts) -> tuple[int, Result]:
-    """The same combination by hand: per body and code, the newest constraint with the newest
-    non-parallel older one, until no pair is left (the order the engine's recency gives)."""
-    functions = rule_functions()
-    parallel, unit, cross = (functions[name].call for name in ("parallel", "unit", "cross"))
-    by_body: dict[str, dict[str, list[Any]]] = {}
-    for body, code, cv in facts:
-        by_body.setdefault(body, {}).setdefault(code, []).append(cv)
-    firings = 0
-    for codes in by_body.values():
-        for code, result in (("TPR", "TL"), ("TLR", "FIX")):
-            pending = codes.get(code, [])
-            done: list[Any] = []
-            while pending:
-                first = pending.pop()
-                for index in range(len(pending) - 1, -1, -1):
-                    if not parallel(first, pending[index]):
-                        second = pending.pop(index)
-                        codes.setdefault(result, []).append(unit(cross(first, second)) if result == "TL" else None)
-                        firings += 1
+def run_hand(facts: list[Row]) -> tuple[float, float, int, Final]:
+    """The harness's hand loop: per body and code, the first fact with the first other axis."""
+    start = time.process_time()
+    memory: dict[int, dict[str, Any]] = {}
+    index: dict[str, dict[str, list[int]]] = {}
+    for i, b, c, v in facts:
+        memory[i] = {"id": i, "body": b, "code": c, "cv": v}
+        index.setdefault(b, {}).setdefault(c, []).append(i)
+    loaded = time.process_time()
+    next_id = len(facts)
+    fired = 0
+    for b, by_code in index.items():
+        for code, out_code in (("TPR", "TL"), ("TLR", "FIX")):
+            ids = by_code.get(code)
+            if not ids:
+                continue
+            while len(ids) >= 2:
+                first = memory[ids[0]]
+                for j in range(1, len(ids)):
+                    second = memory[ids[j]]
+                    if second["cv"] != first["cv"]:
                         break
                 else:
-                    done.append(first)
-            codes[code] = done
-    final = [(body, code, cv) for body, codes in by_body.items() for code, cvs in codes.items() for cv in cvs]
-    return firings, final
+                    break
+                del ids[j]
+                del ids[0]
+                del memory[first["id"]]
+                del memory[second["id"]]
+                next_id += 1
+                cv = CROSS[(first["cv"], second["cv"])] if out_code == "TL" else None
+                memory[next_id] = {"id": next_id, "body": b, "code": out_code, "cv": cv}
+                by_code.setdefault(out_code, []).append(next_id)
+                fired += 1
+    done = time.process_time()
+    final = [(f["body"], f["code"], f["cv"] or "nil") for f in memory.values()]
+    return loaded - start, done - loaded, fired, final
 
 
-def best(function: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
-    """The least CPU time over ``repeat`` calls (more for a short run: at least ~0.3 s in all),
-    the wall time of that call, and its result."""
+def run_clips(facts: list[Row]) -> tuple[float, float, int, Final]:
+    import clips  # type: ignore[import-not-found]
+    import clips.facts  # type: ignore[import-not-found]
+    from clips._clips import lib  # type: ignore[import-not-found]
+
+    def release(self: Any) -> None:  # clipspy 1.0.6 calls ReleaseFact with two arguments: facts never freed
+        try:
+            lib.ReleaseFact(self._fact)
+        except (AttributeError, TypeError):
+            pass
+
+    clips.facts.Fact.__del__ = release
+    env = clips.Environment()
+    for construct in CLIPS_RULES.split("\n\n"):
+        if construct.strip():
+            env.build(construct)
+    template = env.find_template("constraint")
+    rows = [(i, clips.Symbol(b), clips.Symbol(c), clips.Symbol(v)) for i, b, c, v in facts]
     start = time.process_time()
-    function()
-    repeat = max(repeat, min(200, int(0.3 / max(time.process_time() - start, 1e-6))))
-    least, wall, result = float("inf"), 0.0, None
+    env.reset()
+    env.find_global("nid").value = len(facts)
+    for i, b, c, v in rows:
+        template.assert_fact(id=i, body=b, code=c, cv=v)
+    loaded = time.process_time()
+    fired = env.run()
+    done = time.process_time()
+    final = [(str(f["body"]), str(f["code"]), str(f["cv"])) for f in env.facts() if f.template.name == "constraint"]
+    return loaded - start, done - loaded, fired, final
+
+
+RUNNERS: dict[str, Callable[[list[Row]], tuple[float, float, int, Final]]] = {
+    "kr": run_kr,
+    "baseline": run_kr,
+    "hand": run_hand,
+    "clips": run_clips,
+}
+
+
+def worker(engine: str, size: str, repeat: int) -> dict[str, Any]:
+    """The best of ``repeat`` runs in this process, with the check of the last run's facts."""
+    facts = make_facts(size)
+    best: tuple[float, float, float] | None = None
     for _ in range(repeat):
-        start_cpu, start_wall = time.process_time(), time.perf_counter()
-        result = function()
-        spent = time.process_time() - start_cpu
-        if spent < least:
-            least, wall = spent, time.perf_counter() - start_wall
-    return least, wall, result
+        gc.collect()
+        load, run, fired, final = RUNNERS[engine](facts)
+        if best is None or load + run < best[0]:
+            best = (load + run, load, run)
+    assert best is not None  # noqa: S101  # repeat >= 1
+    return {"total": best[0], "load": best[1], "run": best[2], "firings": fired,
+            "check": check_fixpoint(facts, final, fired)}
 
 
-def _canonical(result: Result) -> list[tuple[str, str, Any]]:
-    return sorted((body, code, None if cv is None else tuple(round(x, 12) for x in cv)) for body, code, cv in result)
+# -- the driver ---------------------------------------------------------------------
 
 
-def measure(bodies: int, per_body: int, repeat: int) -> str:
-    facts = make_facts(bodies, per_body)
-    engine_cpu, engine_wall, (firings, engine_final) = best(lambda: run_engine(facts), repeat)
-    loop_cpu, _, (loop_firings, loop_final) = best(lambda: run_loop(facts), repeat)
-    same = firings == loop_firings and _canonical(engine_final) == _canonical(loop_final)
-    return (
-        f"| {bodies:5d} x {per_body:3d} | {engine_cpu * 1e3:8.1f} | {engine_wall * 1e3:8.1f} | {firings:5d} "
-        f"| {firings / engine_cpu:9.0f} | {loop_cpu * 1e3:6.2f} | {engine_cpu / loop_cpu:5.1f} "
-        f"| {engine_cpu / firings * 1e6:6.1f} | {'yes' if same else 'NO'} |"
-    )
+def measure(engine: str, size: str, repeat: int, python: str, path: str | None) -> dict[str, Any]:
+    """Run one worker in a fresh process; its result, or {'error': ...}."""
+    env = dict(os.environ)
+    if path is not None:
+        env["PYTHONPATH"] = path + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    command = [python, str(Path(__file__).resolve()), "--worker", engine, "--size", size, "--repeat", str(repeat)]
+    done = subprocess.run(command, capture_output=True, text=True, env=env, cwd="/", check=False)
+    for line in done.stdout.splitlines():
+        if line.startswith("RESULT "):
+            return dict(json.loads(line[7:]))
+    return {"error": (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeat", type=int, default=7, help="best of N runs per size (default 7)")
-    parser.add_argument("--scaling", action="store_true", help="also 100, 1,000 and 10,000 bodies of 4 facts")
+    parser.add_argument("--sizes", default=DEFAULT_SIZES, help=f"sizes to run (default {DEFAULT_SIZES})")
+    parser.add_argument("--repeat", type=int, default=5, help="runs per process, best kept (default 5)")
+    parser.add_argument("--rounds", type=int, default=3, help="processes per engine and size, best kept (default 3)")
+    parser.add_argument("--baseline", metavar="DIR", help="a checkout whose rules/ is the baseline")
+    parser.add_argument("--clips", metavar="PYTHON", help="an interpreter with clipspy, to run CLIPS")
+    parser.add_argument("--worker", help=argparse.SUPPRESS)
+    parser.add_argument("--size", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    print(
-        "| bodies x facts | engine ms (CPU) | wall ms | firings | firings/s | loop ms | engine/loop | us/firing "
-        "| same result |"
-    )
-    print("|---|---|---|---|---|---|---|---|---|")
-    for bodies, per_body in SIZES + (SCALING if args.scaling else ()):
-        print(measure(bodies, per_body, args.repeat))
-    print("linearity: us/firing should stay flat across the 1000-body rows (and the --scaling rows)")
+    if args.worker:
+        print("RESULT " + json.dumps(worker(args.worker, args.size, args.repeat)))
+        return
+    engines: dict[str, tuple[str, str | None]] = {"kr": (sys.executable, str(ROOT)), "hand": (sys.executable, None)}
+    if args.baseline:
+        engines["baseline"] = (sys.executable, str(Path(args.baseline).resolve()))
+    if args.clips:
+        engines["clips"] = (args.clips, None)
+    sizes = args.sizes.split(",")
+    best: dict[tuple[str, str], dict[str, Any]] = {}
+    for _ in range(args.rounds):
+        for size in sizes:
+            for engine, (python, path) in engines.items():
+                result = measure(engine, size, args.repeat, python, path)
+                kept = best.get((engine, size))
+                if "error" in result or result["check"] != "ok":
+                    best.setdefault((engine, size), result)
+                elif kept is None or "error" in kept or result["total"] < kept["total"]:
+                    best[(engine, size)] = result
+    report(sizes, list(engines), best)
+
+
+def report(sizes: list[str], engines: list[str], best: dict[tuple[str, str], dict[str, Any]]) -> None:
+    print("| size | engine | firings | load ms | run ms | total ms | firings/s | kr vs this engine |")
+    print("|---|---|---|---|---|---|---|---|")
+    for size in sizes:
+        mine = best[("kr", size)]
+        for engine in engines:
+            result = best[(engine, size)]
+            if "error" in result or result.get("check") != "ok":
+                print(f"| {size} | {engine} | FAILED: {result.get('error') or result.get('check')} | | | | | |")
+                continue
+            rate = result["firings"] / result["total"]
+            if engine == "kr" or "error" in mine:
+                versus = ""
+            elif engine == "hand":
+                versus = f"{rate / (mine['firings'] / mine['total']):.1f}x slower"
+            else:
+                versus = f"{mine['firings'] / mine['total'] / rate:.2f}x faster"
+            print(
+                f"| {size} | {engine} | {result['firings']} | {result['load'] * 1e3:.1f} | {result['run'] * 1e3:.1f} "
+                f"| {result['total'] * 1e3:.1f} | {rate:,.0f} | {versus} |"
+            )
+    print("(CPU time, best of rounds x repeats; 'faster'/'slower' compare firings per second, load + run)")
 
 
 if __name__ == "__main__":

@@ -18,12 +18,13 @@ from __future__ import annotations
 
 from rules.agenda import STRATEGIES, Agenda, SalienceOrder, SalienceRecency, Strategy
 from rules.catalog import locate, sets_folder, shipped, shipped_names
-from rules.engine import DEFAULT_MAX_FIRINGS, Engine
+from rules.engine import DEFAULT_MAX_FIRINGS, DEFAULT_MAX_MATCHES, Engine
 from rules.errors import (
     EvaluationError,
     ExpressionError,
     FactError,
     FiringCapError,
+    MatchCapError,
     RuleError,
     RuleSetError,
     SourceError,
@@ -49,10 +50,12 @@ __all__ = [
     "shipped",
     "shipped_names",
     "DEFAULT_MAX_FIRINGS",
+    "DEFAULT_MAX_MATCHES",
     "Engine",
     "EvaluationError",
     "ExpressionError",
     "FiringCapError",
+    "MatchCapError",
     "RuleError",
     "RuleSetError",
     "SourceError",

@@ -19,15 +19,23 @@ with no positive pattern (only ``test:`` and ``not:``) is dated 0, older than an
 :class:`SalienceOrder` swaps points 2 and 3 (the set's order before recency, as in
 rule systems that try rules top to bottom).
 
-The agenda holds *entries*, not activations: one per (rule, pattern position, new
-fact), keyed by points 1-4, whose activations are joined only when the entry reaches
-the top, and are then produced in the order of point 5. So nothing is joined until it
-could fire, and a retracted fact costs a skip.
+The agenda holds *entries*, not activations: a new fact, whose rules and pattern
+positions are looked up only when it reaches the top, and whose activations are then
+joined and produced in the order of points 3-5. So nothing is joined until it could
+fire, and a fact retracted before its turn costs a skip.
 
-- :class:`Strategy` -- the interface: ``key(salience, tag, rank, position)``.
+Both strategies here have **levels**: ``level(salience, rank)`` groups the entries that
+differ only in recency and then rank and position (the salience; salience and rule).
+Every entry is newer than all pushed before it, so each level is a stack with the
+newest on top, and the engine needs no heap. A strategy without ``level`` gets a heap
+ordered by its ``key``, one entry per (rule, new fact).
+
+- :class:`Strategy` -- the interface: ``key(salience, tag, rank, position)``, and
+  optionally ``level(salience, rank)``.
 - :class:`SalienceRecency`, :class:`SalienceOrder` -- the strategies; :data:`STRATEGIES`
   names them.
-- :class:`Agenda` -- a heap of entries ``[*key, activations, rule, anchor, positions]``.
+- :class:`Agenda` -- the strategy and the heap of entries ``[*key, activations, rule,
+  anchor, positions]`` a strategy without levels uses.
 """
 
 from __future__ import annotations
@@ -41,7 +49,12 @@ Key = tuple[int, int, int, int]
 
 
 class Strategy(Protocol):
-    """Orders agenda entries: the smaller key fires first."""
+    """Orders agenda entries: the smaller key fires first.
+
+    A strategy may also have ``level(salience, rank)``: a sortable key such that the
+    entries of one level fire newest first, then by rank, then by position (see the
+    module); the engine then keeps a stack per level instead of a heap.
+    """
 
     name: str
 
@@ -59,6 +72,11 @@ class SalienceRecency:
     def key(salience: int, tag: int, rank: int, position: int) -> Key:
         return (-salience, -tag, rank, position)
 
+    @staticmethod
+    def level(salience: int, rank: int) -> tuple[int, ...]:
+        """Entries of one salience differ only in recency, rank and position: one stack."""
+        return (-salience,)
+
 
 class SalienceOrder:
     """Salience, then rule order, then recency, then pattern position."""
@@ -69,6 +87,11 @@ class SalienceOrder:
     def key(salience: int, tag: int, rank: int, position: int) -> Key:
         return (-salience, rank, -tag, position)
 
+    @staticmethod
+    def level(salience: int, rank: int) -> tuple[int, ...]:
+        """Entries of one rule differ only in recency and position: one stack per rule."""
+        return (-salience, rank)
+
 
 #: The strategies by name.
 STRATEGIES: dict[str, Strategy] = {s.name: s for s in (SalienceRecency(), SalienceOrder())}
@@ -77,12 +100,12 @@ STRATEGIES: dict[str, Strategy] = {s.name: s for s in (SalienceRecency(), Salien
 class Agenda:
     """Entries ordered by a strategy's key: ``[k0, k1, k2, k3, activations, rule, anchor, positions]``.
 
-    ``activations`` is an iterator, made when the entry first reaches the top if it
-    is None; ``anchor`` is the new fact the entry is about, at the pattern ``positions``
-    in increasing order (the key has the first; the others would come right after it,
-    so they share the entry), or None for an entry of freed activations. Keys never tie
-    (a fact anchors a rule's pattern once; each retraction has its own tick), so the
-    heap never compares the rest. The engine reads :attr:`heap` directly in its loop.
+    ``activations`` is what the entry yields (the engine keeps its cursor there: the
+    activations being produced and the triggers left to try); ``anchor`` is the new fact
+    the entry is about, from the pattern ``positions`` (the key has the first), or None
+    for an entry of freed activations. Keys never tie (a fact anchors a rule once; each
+    retraction has its own tick), so the heap never compares the rest. The engine reads
+    :attr:`heap` directly in its loop; a strategy with levels needs no heap.
     """
 
     def __init__(self, strategy: Strategy | None = None) -> None:

@@ -3,45 +3,56 @@
 - :class:`Engine` -- runs a :class:`~rules.program.Program` (or a rule set and a
   registry) over its working memory: :meth:`Engine.assert_fact`, :meth:`Engine.retract`,
   :meth:`Engine.run`, :meth:`Engine.facts`, :attr:`Engine.trace`.
-- :data:`DEFAULT_MAX_FIRINGS` -- the default firing cap of one :meth:`Engine.run`.
+- :data:`DEFAULT_MAX_FIRINGS`, :data:`DEFAULT_MAX_MATCHES` -- the default budget of one
+  :meth:`Engine.run`: firings, and partial matches tried by the joins.
 
 Matching is incremental and lazy (see :mod:`rules.agenda`): a new fact puts one agenda
-entry per pattern it can fill (its literals checked at once); an entry joins the other
+entry per rule it can anchor (its literals checked at once); an entry joins the other
 patterns only when it reaches the top, each through one index lookup on the fields
 already fixed (``body: ?b`` meets only that body's facts), and only with facts older
 than the new one, so each activation is built exactly once and nothing is re-tested
 after a firing. An activation a ``not:`` pattern blocks is kept aside and tried again
 when a fact of that type is retracted. Every firing is logged to
 ``logging.getLogger("rules")`` at DEBUG level.
+
+Under the two shipped strategies the agenda is a stack per priority level (salience, or
+salience and rule): every entry is newer than those pushed before it, so the newest is
+on top and no heap is needed. Any other strategy orders a heap by its keys.
 """
 
 from __future__ import annotations
 
 import logging
+from bisect import bisect_left
 from collections.abc import Iterator, Mapping
-from heapq import heappop, heappush
-from itertools import chain
+from heapq import heappop
+from itertools import islice
 from typing import Any
 
 from marked_yaml.reader import Mark
-from rules.agenda import Agenda, SalienceRecency, Strategy
-from rules.errors import EvaluationError, FiringCapError, RuleError
+from rules.agenda import Agenda, Strategy
+from rules.errors import EvaluationError, FiringCapError, MatchCapError, RuleError
 from rules.functions import FunctionRegistry
 from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
 from rules.program import Check, CompiledRule, Program, Step, Text, compile_rule_set
 from rules.trace import Firing
 
-__all__ = ["Engine", "DEFAULT_MAX_FIRINGS"]
+__all__ = ["Engine", "DEFAULT_MAX_FIRINGS", "DEFAULT_MAX_MATCHES"]
 
 #: The firing cap of one run unless the engine or the call says otherwise.
 DEFAULT_MAX_FIRINGS = 100_000
 
+#: The partial matches (a candidate fact tried at a join step or against a ``not:``)
+#: one run may try unless the engine or the call says otherwise: a few seconds of work.
+DEFAULT_MAX_MATCHES = 10_000_000
+
 logger = logging.getLogger("rules")
 
 Bindings = dict[str, Any]
-Activation = tuple[CompiledRule, tuple[Fact, ...], Bindings]
+Activation = tuple[CompiledRule, Bindings]  # the bindings hold each matched fact under its pattern's key
 _EMPTY: dict[int, Fact] = {}
+_OVER: Any = object()  # what a join yields when the run's match budget is spent (it stays resumable)
 
 
 class Engine:
@@ -53,7 +64,10 @@ class Engine:
         A compiled :class:`~rules.program.Program`, or a :class:`~rules.model.RuleSet`
         together with ``functions`` to compile it against.
     max_firings
-        The cap of one :meth:`run` (a :class:`~rules.errors.FiringCapError` beyond it).
+        The firing cap of one :meth:`run` (a :class:`~rules.errors.FiringCapError` beyond it).
+    max_matches
+        The partial matches one :meth:`run` may try (a :class:`~rules.errors.MatchCapError`
+        beyond it): the cost of joins that never fire, which the firing cap cannot see.
     keep_trace
         Record a :class:`~rules.trace.Firing` per firing in :attr:`trace`.
     strategy
@@ -66,6 +80,7 @@ class Engine:
         functions: FunctionRegistry | None = None,
         *,
         max_firings: int = DEFAULT_MAX_FIRINGS,
+        max_matches: int = DEFAULT_MAX_MATCHES,
         keep_trace: bool = True,
         strategy: Strategy | None = None,
     ) -> None:
@@ -77,16 +92,32 @@ class Engine:
         rule_set = program.rule_set
         self.memory = WorkingMemory(program.indexes, rule_set.fact_fields(), rule_set.fact_types())
         self.agenda = Agenda(strategy)
-        self._recency = type(self.agenda.strategy) is SalienceRecency
         self.max_firings = max_firings
+        self.max_matches = max_matches
         self.keep_trace = keep_trace
         self.trace: list[Firing] = []
         self.fired = 0
+        self.tried = 0  # partial matches tried in the current (or last) run
+        self._tried_by = [0] * len(program.rules)
+        self._room = max_matches
         self._blocked: dict[int, dict[tuple[int, ...], tuple[Any, tuple[Fact, ...], Bindings]]] = {}
         self._debug = False
-        for rule in program.rules:
+        layout = program.layout(self.agenda.strategy)
+        self._stacks: list[list[Any]] | None = None
+        if layout is not None:  # a new fact goes on the stacks of the levels its type has rules at
+            stacks: list[list[Any]] = [[] for _ in layout.tables]
+            self._stacks = stacks
+            self._stack_tables = layout.tables
+            self._rule_stacks = [stacks[level] for level in layout.level_of]
+            for type_name, found in layout.type_levels.items():
+                for level in found:
+                    self.memory.feed(type_name, stacks[level])
+        else:  # a new fact pushes a heap entry per rule it may anchor
+            for type_name in program.triggers:
+                self.memory.feed(type_name, _HeapFeed(self))
+        for rule in reversed(program.rules):  # pushed last, the first rule is on top
             if not rule.plans:
-                self.agenda.push(rule.salience, 0, rule.rank, 0, self._unanchored(rule), rule, None)
+                self._push(rule, 0, 0, self._unanchored(rule))
 
     # -- facts ----------------------------------------------------------------------
 
@@ -99,8 +130,8 @@ class Engine:
             An undeclared field, a value that is not plain, or a wrong declared type.
         """
         if fields is None:
-            return self._add(type_name, more, owned=True)
-        return self._add(type_name, {**fields, **more} if more else fields)
+            return self.memory.add(type_name, more, owned=True)
+        return self.memory.add(type_name, {**fields, **more} if more else fields)
 
     def retract(self, fact: Fact) -> bool:
         """Remove a fact; False if it was already gone."""
@@ -113,146 +144,179 @@ class Engine:
         """The live facts (of one type), oldest first."""
         return self.memory.facts(type_name)
 
-    def _add(self, type_name: str, values: Mapping[str, Any], complete: bool = False, owned: bool = False) -> Fact:
+    def _push(self, rule: CompiledRule, tag: int, position: int, activations: Iterator[Activation]) -> None:
+        """Put activations not anchored by a new fact on the agenda (freed by a retraction, or of no pattern)."""
+        cursor = [activations, None, (), 0]
+        if self._stacks is not None:
+            self._rule_stacks[rule.rank].append(cursor)
+        else:
+            self.agenda.push(rule.salience, tag, rule.rank, position, cursor, rule, None)
+
+    def _push_rules(self, fact: Fact) -> None:
+        """A heap entry per rule the fact may anchor (a strategy without levels)."""
+        triggers = self.program.triggers[fact.type].of(fact.fields)
+        first = 0
+        for index, trigger in enumerate(triggers):
+            if index + 1 == len(triggers) or triggers[index + 1][2] is not trigger[2]:
+                rule = trigger[2]
+                cursor = [None, fact, triggers[first : index + 1], 0]
+                self.agenda.push(rule.salience, fact.tag, rule.rank, triggers[first][1], cursor, rule, fact)
+                first = index + 1
+
+    def _next_trigger(self, fact: Fact, triggers: tuple[Any, ...], i: int) -> tuple[Iterator[Activation] | None, int]:
+        """The activations of the (live) fact's first trigger from ``i`` on that can yield, and the index after it.
+
+        A trigger is skipped when the fact fails its literals, or when the bucket its
+        join looks in first (the trigger's probe) holds no fact older than this one (a
+        bucket is oldest first, so its first key tells); else the fact is bound to the
+        trigger's pattern and the join starts from that bucket. (None, len) when none is left.
+        """
+        count = len(triggers)
         memory = self.memory
-        fact = memory.add(type_name, values, complete=complete, owned=owned)
-        table = self.program.anchors.get(type_name)
-        if table is None:
-            return fact
-        fields = fact.fields
-        heap = self.agenda.heap
         tag = fact.tag
-        key = None if self._recency else self.agenda.strategy.key
-        group = table.by_value.get(fields.get(table.field)) if table.field is not None else None
-        tables = memory.tables
-        last: list[Any] | None = None  # the entry just pushed: a rule's next position joins it
-        for groups in (group, table.rest):
-            if not groups:
-                continue
-            for kind, index, probe, anchors in groups:
-                if probe is not None:
+        fields = fact.fields
+        seen: Any = None
+        bucket: Any = None
+        while i < count:
+            rank, position, rule, consts, probe, end = triggers[i]
+            if probe is not None:
+                if probe is not seen:
+                    seen = probe
+                    kind, index, key_of = probe
                     if index < 0:
-                        partners = memory.by_type.get(kind, _EMPTY)
+                        bucket = memory.by_type.get(kind)
                     else:
-                        partners = tables[index].get(probe(fields), _EMPTY)
-                    if not partners or (len(partners) == 1 and tag in partners):
-                        continue  # no older partner: these entries could never yield
-                for salience, rank, position, rule, consts in anchors:
-                    for name, value in consts:
-                        if fields.get(name) != value:
-                            break
-                    else:
-                        # A rule's entries for one fact would be adjacent on the agenda (their
-                        # keys differ in the position only), so they share one entry.
-                        if last is not None and last[5] is rule and last[7][-1] < position:
-                            last[7] = (*last[7], position)
-                        elif key is None:
-                            last = [-salience, -tag, rank, position, None, rule, fact, (position,)]
-                            heappush(heap, last)
-                        else:
-                            last = [*key(salience, tag, rank, position), None, rule, fact, (position,)]
-                            heappush(heap, last)
-        return fact
+                        bucket = memory.tables[index].get(key_of(fields))
+                    if bucket and next(iter(bucket)) >= tag:
+                        bucket = None
+                if not bucket:  # no older partner: no trigger of this probe can yield
+                    i = end
+                    continue
+            i += 1
+            for name, value in consts:
+                if fields.get(name) != value:
+                    break
+            else:
+                plan = rule.plans[position]
+                step = plan[0]
+                b = step.bind(fields, fact)
+                if step.same and any(fields.get(name) != b[var] for name, var in step.same):
+                    continue
+                if step.checks and not self._passes(rule, step.checks, step.places, b):
+                    continue
+                if len(plan) > 1:
+                    return self._join(rule, plan, 1, b, (fact,), tag, bucket), i
+                if self._admits(rule, (fact,), b):
+                    return iter([(rule, b)]), i
+        return None, count
 
     def _after_retract(self, fact: Fact) -> None:
         rules = self.program.negative_types.get(fact.type)
         if not rules:
             return
         tag = 0
-        for rule in rules:
+        for rule in reversed(rules):  # one tick for all: on a stack the first rule ends on top
             if self._blocked.get(rule.rank):
                 tag = tag or self.memory.tick()
-                self.agenda.push(rule.salience, tag, rule.rank, len(rule.plans), self._freed(rule), rule, None)
+                self._push(rule, tag, len(rule.plans), self._freed(rule))
 
     # -- matching -----------------------------------------------------------------
-
-    def _anchored(self, rule: CompiledRule, position: int, anchor: Fact) -> Iterator[Activation] | None:
-        """The activations of an entry: the anchor bound first, then the join; None if the anchor fails."""
-        plan = rule.plans[position]
-        step = plan[0]
-        b: Bindings = {}
-        fields = anchor.fields
-        for name, var in step.binds:
-            b[var] = fields.get(name)
-        for name, var in step.same:
-            if fields.get(name) != b[var]:
-                return None
-        b[step.fact_key] = anchor
-        if step.binding is not None:
-            b[step.binding] = anchor
-        if step.checks and not self._passes(rule, step.checks, step.places, b):
-            return None
-        if len(plan) == 1:
-            return iter([(rule, (anchor,), b)]) if self._admits(rule, (anchor,), b) else None
-        return self._join(rule, plan, 1, b, (anchor,), anchor.tag)
-
-    def _positions(self, rule: CompiledRule, positions: tuple[int, ...], anchor: Fact) -> Iterator[Activation]:
-        alive = self.memory.alive
-        for position in positions:
-            if anchor.tag not in alive:
-                return
-            activations = self._anchored(rule, position, anchor)
-            if activations is not None:
-                yield from activations
 
     def _unanchored(self, rule: CompiledRule) -> Iterator[Activation]:
         b: Bindings = {}
         if self._admits(rule, (), b):
-            yield rule, (), b
+            yield rule, b
 
     def _join(
-        self, rule: CompiledRule, plan: list[Step], i: int, b: Bindings, used: tuple[Fact, ...], limit: int
+        self,
+        rule: CompiledRule,
+        plan: list[Step],
+        i: int,
+        b: Bindings,
+        used: tuple[Fact, ...],
+        limit: int,
+        bucket: dict[int, Fact] | None = None,
     ) -> Iterator[Activation]:
+        """The activations that extend ``b`` (facts ``used``) from step ``i`` of the plan on, newest first.
+
+        Only facts older than the anchor (tag below ``limit``) join. The bucket is read
+        as it is, without a copy; after a yield, if a firing changed the memory, the
+        facts still to try (older than the last one tried) are taken afresh, so a fact
+        retracted meanwhile is never tried and a join whose first candidate fires costs
+        nothing more. Every candidate counts against the run's match budget.
+        """
         step = plan[i]
         memory = self.memory
-        alive = memory.alive
-        if step.table >= 0:
-            bucket = memory.tables[step.table].get(step.key(b), _EMPTY)  # type: ignore[misc]
-        else:
-            bucket = memory.by_type.get(step.type, _EMPTY)
-        if not bucket:
-            return
-        last = i + 1 == len(plan)
-        binds, same, checks = step.binds, step.same, step.checks
-        fact_key, binding = step.fact_key, step.binding
-        # A bucket is oldest first (tags grow), so newest first is its reverse; a copy,
-        # since firings between two activations may change the bucket.
-        for fact in reversed(list(bucket.values())):
-            if fact.tag >= limit or fact.tag not in alive or fact in used:
-                continue
-            fields = fact.fields
-            nb = b.copy()
-            for name, var in binds:
-                nb[var] = fields.get(name)
-            if same and any(fields.get(name) != nb[var] for name, var in same):
-                continue
-            nb[fact_key] = fact
-            if binding is not None:
-                nb[binding] = fact
-            if checks:
-                try:
-                    for check in checks:
-                        if not check(nb):
-                            break
-                    else:
-                        check = None
-                except RuleError:
-                    raise
-                except Exception as err:
-                    mark, text = step.places.get(id(check), (rule.rule.mark, "a condition"))
-                    raise _evaluation_error(rule, mark, text, err) from err
-                if check is not None:
-                    continue
-            now = (*used, fact)
-            if last:
-                if (rule.final_checks or rule.negatives) and not self._admits(rule, now, nb):
-                    continue
-                yield rule, now, nb
+        if bucket is None:
+            if step.table >= 0:
+                bucket = memory.tables[step.table].get(step.key(b))  # type: ignore[misc]
             else:
-                yield from self._join(rule, plan, i + 1, nb, now, limit)
-            for other in used:  # a firing may have retracted one of ours
-                if other.tag not in alive:
-                    return
+                bucket = memory.by_type.get(step.type)
+            if not bucket:
+                return
+        binds, one_field, one_var, same, checks, fact_key, binding, last, distinct, leftover = step.spec
+        tried_by, rank = self._tried_by, rule.rank
+        if self._room <= 0:  # the budget is spent: say so, and go on from here in a later run
+            yield _OVER
+        clock, removed = memory.clock, memory.removed
+        candidates: Iterator[Fact] = reversed(bucket.values())
+        # One bindings dict for the whole join: each candidate overwrites the same keys,
+        # and an activation's bindings are used up (fired) before the join goes on.
+        nb = b
+        while True:
+            tried = flushed = 0
+            for tried, fact in enumerate(candidates, 1):
+                tag = fact.tag
+                if tag >= limit or (distinct and fact in used):
+                    continue
+                fields = fact.fields
+                if one_var is not None:
+                    nb[one_var] = fields.get(one_field)
+                else:
+                    for name, var in binds:
+                        nb[var] = fields.get(name)
+                if same and any(fields.get(name) != nb[var] for name, var in same):
+                    continue
+                nb[fact_key] = fact
+                if binding is not None:
+                    nb[binding] = fact
+                if checks:
+                    try:
+                        for check in checks:
+                            if not check(nb):
+                                break
+                        else:
+                            check = None
+                    except RuleError:
+                        raise
+                    except Exception as err:
+                        mark, text = step.places.get(id(check), (rule.rule.mark, "a condition"))
+                        raise _evaluation_error(rule, mark, text, err) from err
+                    if check is not None:
+                        continue
+                if last and leftover and not self._admits(rule, (*used, fact), nb):
+                    continue
+                self._room -= tried - flushed
+                tried_by[rank] += tried - flushed
+                flushed = tried
+                if last:
+                    yield rule, nb
+                else:
+                    yield from self._join(rule, plan, i + 1, nb, (*used, fact), limit)
+                if memory.clock != clock or memory.removed != removed:  # a firing changed the memory
+                    if not all(other.live for other in used):
+                        return
+                    candidates = _older(bucket, tag)
+                    clock, removed = memory.clock, memory.removed
+                    break
+            else:
+                self._room -= tried - flushed
+                tried_by[rank] += tried - flushed
+                return
+
+    def _spend(self, rank: int, tried: int) -> None:
+        self._room -= tried
+        self._tried_by[rank] += tried
 
     def _admits(self, rule: CompiledRule, used: tuple[Fact, ...], b: Bindings) -> bool:
         """Do the leftover tests pass and no ``not:`` pattern block? A blocked one is kept aside."""
@@ -263,7 +327,7 @@ class Engine:
             newest = max(tags, default=0)
             position = tags.index(newest) if tags else 0
             order = (-newest, position, tuple(-tag for index, tag in enumerate(tags) if index != position))
-            self._blocked.setdefault(rule.rank, {})[tags] = (order, used, b)
+            self._blocked.setdefault(rule.rank, {})[tags] = (order, used, b.copy())  # a join reuses b
             return False
         return True
 
@@ -278,7 +342,9 @@ class Engine:
                 continue
             if not (step.binds or step.checks):
                 return True
+            tried = 0
             for fact in bucket.values():
+                tried += 1
                 nb = b.copy()
                 fields = fact.fields
                 for name, var in step.binds:
@@ -287,22 +353,23 @@ class Engine:
                     continue
                 nb[step.fact_key] = fact
                 if self._passes(rule, step.checks, step.places, nb):
+                    self._spend(rule.rank, tried)
                     return True
+            self._spend(rule.rank, tried)
         return False
 
     def _freed(self, rule: CompiledRule) -> Iterator[Activation]:
         blocked = self._blocked.get(rule.rank, {})
-        alive = self.memory.alive
         for tags, (_, used, b) in sorted(blocked.items(), key=lambda item: item[1][0]):
             if tags not in blocked:
                 continue
-            if any(fact.tag not in alive for fact in used):
+            if not all(fact.live for fact in used):
                 del blocked[tags]
                 continue
             if self._is_blocked(rule, b):
                 continue
             del blocked[tags]
-            yield rule, used, b
+            yield rule, b
 
     def _passes(self, rule: CompiledRule, checks: list[Check], places: dict[int, Any], b: Bindings) -> bool:
         check = None
@@ -319,7 +386,7 @@ class Engine:
 
     # -- firing --------------------------------------------------------------------
 
-    def run(self, max_firings: int | None = None) -> int:
+    def run(self, max_firings: int | None = None, max_matches: int | None = None) -> int:
         """Fire rules until none can fire; return how many fired in this call.
 
         Raises
@@ -328,73 +395,176 @@ class Engine:
             When more than ``max_firings`` (default: the engine's cap) would fire; the
             activation that would have exceeded it stays first on the agenda, so a later
             ``run`` goes on where this one stopped.
+        MatchCapError
+            When the joins try more than ``max_matches`` partial matches (default: the
+            engine's cap); a later ``run`` goes on where this one stopped.
         EvaluationError
             When an expression raises while matching or firing (the rule, place and
             expression named); actions of that firing before the failing one stay done.
         """
         cap = self.max_firings if max_firings is None else max_firings
+        matches = self.max_matches if max_matches is None else max_matches
+        self._room = matches
+        self._tried_by = [0] * len(self.program.rules)
         self._debug = logger.isEnabledFor(logging.DEBUG)
+        self._counts = [0] * len(self.program.rules)
+        try:
+            if self._stacks is not None:
+                self._run_stacks(cap, matches)
+            else:
+                self._run_heap(cap, matches)
+        finally:
+            fired = sum(self._counts)
+            self.fired += fired
+            self.tried = matches - self._room
+        return fired
+
+    def _run_stacks(self, cap: int, matches: int) -> None:
+        """The run under a strategy with levels: the top of the first non-empty stack fires first.
+
+        A new fact on top is looked up in the triggers of its level and becomes a cursor
+        ``[activations, fact, triggers, next trigger]`` only if one of them can yield.
+        The level is chosen again after each firing (a firing may push onto a higher one).
+        """
+        levels = list(zip(self._stacks or [], self._stack_tables, strict=True))
+        stack, table_of = levels[0]
+        counts = self._counts
         fired = 0
-        counts = [0] * len(self.program.rules)
-        alive = self.memory.alive
-        heap = self.agenda.heap
-        while heap:
-            entry = heap[0]
-            activations = entry[4]
-            if activations is None:
-                anchor = entry[6]
-                if anchor.tag not in alive:  # the new fact is gone: the entry can yield nothing
-                    heappop(heap)
-                    continue
-                positions = entry[7]
-                if len(positions) == 1:
-                    activations = self._anchored(entry[5], positions[0], anchor)
+        while True:
+            if len(levels) > 1:
+                for level in levels:
+                    if level[0]:
+                        break
                 else:
-                    activations = self._positions(entry[5], positions, anchor)
-                entry[4] = activations
-                if activations is None:
-                    heappop(heap)
+                    return
+                stack, table_of = level
+            while stack:
+                cursor = stack[-1]
+                if cursor.__class__ is Fact:  # a new fact at the top: its rules at this level
+                    fact = cursor
+                    if not fact.live:
+                        stack.pop()
+                        continue
+                    table = table_of[fact.type]
+                    if table.field is None:
+                        triggers = table.rest
+                    else:
+                        triggers = table.by_value.get(fact.fields.get(table.field), table.rest)
+                    if not triggers:
+                        stack.pop()
+                        continue
+                    activations, index = self._next_trigger(fact, triggers, 0)
+                    if activations is None:
+                        stack.pop()
+                        continue
+                    cursor = stack[-1] = [activations, fact, triggers, index]
+                elif cursor[1] is not None and not cursor[1].live:  # its anchor is gone
+                    stack.pop()
                     continue
-            activation = next(activations, None)
+                activations = cursor[0]
+                activation = next(activations, None) if activations is not None else None
+                if activation is None:  # this trigger's activations are done: the cursor's next ones
+                    cursor[0] = None
+                    activation = self._advance(cursor) if cursor[3] < len(cursor[2]) else None
+                    if activation is None:
+                        stack.pop()
+                        continue
+                if activation is _OVER:
+                    raise self._match_cap_error(matches, counts)
+                rule = activation[0]
+                if fired >= cap:
+                    cursor[0] = _resumed(activation, cursor[0])  # not lost: the next run fires it first
+                    raise self._cap_error(cap, counts, rule)
+                fired += 1
+                counts[rule.rank] += 1
+                self._fire(rule, activation[1])
+                break
+            else:
+                if len(levels) == 1:
+                    return
+
+    def _run_heap(self, cap: int, matches: int) -> None:
+        """The run under a strategy without levels: the heap's first entry fires first."""
+        heap = self.agenda.heap
+        counts = self._counts
+        fired = 0
+        while heap:
+            cursor = heap[0][4]
+            if cursor[1] is not None and not cursor[1].live:  # its anchor is gone
+                heappop(heap)
+                continue
+            activation = self._advance(cursor)
             if activation is None:
                 heappop(heap)
                 continue
+            if activation is _OVER:
+                raise self._match_cap_error(matches, counts)
             rule = activation[0]
             if fired >= cap:
-                entry[4] = chain((activation,), activations)  # not lost: the next run fires it first
-                self.fired += fired
+                cursor[0] = _resumed(activation, cursor[0])  # not lost: the next run fires it first
                 raise self._cap_error(cap, counts, rule)
             fired += 1
             counts[rule.rank] += 1
-            self._fire(rule, activation[2])
-        self.fired += fired
-        return fired
+            self._fire(rule, activation[1])
+
+    def _advance(self, cursor: list[Any]) -> Activation | None:
+        """The cursor's next activation, going on to its next triggers; None when it is done."""
+        while True:
+            activations = cursor[0]
+            if activations is None:
+                activations, cursor[3] = self._next_trigger(cursor[1], cursor[2], cursor[3])
+                if activations is None:
+                    return None
+                cursor[0] = activations
+            activation = next(activations, None)
+            if activation is not None:
+                return activation
+            cursor[0] = None
+            if cursor[3] >= len(cursor[2]):
+                return None
 
     def _cap_error(self, cap: int, counts: list[int], upcoming: CompiledRule) -> FiringCapError:
-        fired = [(count, rule.name) for count, rule in zip(counts, self.program.rules, strict=True) if count]
-        ranked = sorted(fired, key=lambda item: -item[0])
-        most = ", ".join(f"{name} ({count})" for count, name in ranked[:3])
         return FiringCapError(
             f"rule set {self.program.name!r}: expected the rules to quiesce within {cap} firings, got more "
-            f"(fired most: {most}; next: {upcoming.name}); fix the rules or raise the cap"
+            f"(fired most: {self._most(counts)}; next: {upcoming.name}); fix the rules or raise the cap"
         )
 
+    def _match_cap_error(self, cap: int, counts: list[int]) -> MatchCapError:
+        rules = self.program.rules
+        joining = rules[max(range(len(rules)), key=lambda rank: (self._tried_by[rank], -rank))]
+        place = f"{joining.rule.mark}: " if joining.rule.mark is not None else ""
+        fired = self._most(counts) or "none"
+        return MatchCapError(
+            f"{place}rule {joining.name!r}: rule set {self.program.name!r}: expected the joins to try at most "
+            f"{cap:,} partial matches in a run, got more (tried most: {self._most(self._tried_by)}; fired most: "
+            f"{fired}); bind the patterns to each other (shared ?variables, literals) or raise the cap"
+        )
+
+    def _most(self, counts: list[int]) -> str:
+        """The (up to) three rules with the largest counts, ties in rule order."""
+        rules = self.program.rules
+        ranked = sorted((-count, rule.rank, rule.name) for count, rule in zip(counts, rules, strict=True) if count)
+        return ", ".join(f"{name} ({-count})" for count, _, name in ranked[:3])
+
     def _fire(self, rule: CompiledRule, b: Bindings) -> None:
-        asserted: list[Fact] = []
-        retracted: list[Fact] = []
         memory = self.memory
         sensitive = self.program.negative_types
+        record = self.keep_trace or self._debug
+        asserted: list[Fact] = []
+        retracted: list[Fact] = []
         for action in rule.actions:
+            kind = action.kind
             try:
-                if action.kind == "retract":
+                if kind == "retract":
                     for name in action.target:
                         fact = b[name]
                         if memory.remove(fact):
-                            retracted.append(fact)
+                            if record:
+                                retracted.append(fact)
                             if sensitive:
                                 self._after_retract(fact)
                     continue
-                if action.kind == "assert":
+                if kind == "assert":
                     values = action.consts.copy()
                     type_name = action.target
                 else:
@@ -407,18 +577,22 @@ class Engine:
                 for name, fn in action.computed:
                     value = fn(b)
                     values[name] = value if type(value) in EXACT_TYPES else plain(value, type_name, name)
-                if action.kind == "modify":
+                if kind == "modify":
                     if memory.remove(old):
-                        retracted.append(old)
+                        if record:
+                            retracted.append(old)
                         if sensitive:
                             self._after_retract(old)
-                new = self._add(type_name, values, True)
-                if action.kind == "modify":
-                    b[action.target] = new
-                asserted.append(new)
+                    b[action.target] = memory.add(type_name, values, complete=True)
+                    if record:
+                        asserted.append(b[action.target])
+                elif record:
+                    asserted.append(memory.add(type_name, values, complete=True))
+                else:
+                    memory.add(type_name, values, complete=True)
             except Exception as err:
                 raise _evaluation_error(rule, action.mark, action.text, err) from err
-        if self.keep_trace or self._debug:
+        if record:
             matched = tuple([b[key] for key in rule.fact_keys])
             firing = Firing(rule.name, matched, tuple(asserted), tuple(retracted), rule.rule.description)
             if self.keep_trace:
@@ -426,8 +600,33 @@ class Engine:
             logger.debug("%s", firing)
 
 
+class _HeapFeed:
+    """What the memory feeds new facts to under a strategy without levels: the engine's heap."""
+
+    __slots__ = ("engine",)
+
+    def __init__(self, engine: Engine) -> None:
+        self.engine = engine
+
+    def append(self, fact: Fact) -> None:
+        self.engine._push_rules(fact)
+
+
+def _resumed(activation: Activation, rest: Iterator[Activation]) -> Iterator[Activation]:
+    """The activation the cap stopped, unless one of its facts went meanwhile, then the rest."""
+    rule, b = activation
+    if all(b[key].live for key in rule.fact_keys):
+        yield activation
+    yield from rest
+
+
+def _older(bucket: dict[int, Fact], below: int) -> Iterator[Fact]:
+    """The bucket's facts with tags below ``below``, newest first (a bucket is oldest first)."""
+    count = bisect_left(list(bucket), below)
+    return reversed(list(islice(bucket.values(), count)))
+
+
 def _evaluation_error(rule: CompiledRule, mark: Mark | None, text: str | Text, err: BaseException) -> EvaluationError:
     place = f"{mark}: " if mark is not None else ""
     detail = str(err) if isinstance(err, RuleError) else f"{type(err).__name__}: {err}"
     return EvaluationError(f"{place}rule {rule.name!r}: cannot evaluate {text}: {detail}")
-

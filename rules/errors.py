@@ -12,6 +12,8 @@ Every class derives from :class:`RuleError`. ``str(err)`` is one problem per lin
   value of the wrong declared type.
 - :class:`EvaluationError` -- an expression failed while a rule was matched or fired.
 - :class:`FiringCapError` -- a run exceeded its firing cap (a runaway rule set).
+- :class:`MatchCapError` -- a run's joins tried more partial matches than its cap (a
+  join that never fires, which the firing cap cannot see).
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ __all__ = [
     "FactError",
     "EvaluationError",
     "FiringCapError",
+    "MatchCapError",
 ]
 
 
@@ -85,3 +88,7 @@ class EvaluationError(RuleError):
 
 class FiringCapError(RuleError, RuntimeError):
     """The engine fired more rules than its cap allows: the rule set probably never quiesces."""
+
+
+class MatchCapError(RuleError, RuntimeError):
+    """The engine's joins tried more partial matches than its cap allows: some join is too loose."""

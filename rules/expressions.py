@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import operator
 import re
+import sys
 from collections.abc import Callable, Collection
 from dataclasses import dataclass, field
 from typing import Any
@@ -226,7 +227,7 @@ class _Parser:
         if token.kind == "string":
             return self.postfix(Literal(token.column, token.text[1:-1]))
         if token.kind == "var":
-            return self.postfix(Var(token.column, token.text[1:]))
+            return self.postfix(Var(token.column, sys.intern(token.text[1:])))
         if token.kind == "name":
             return self.name(token)
         if token.kind == "op" and token.text == "-":
@@ -490,6 +491,20 @@ def _call(node: Call, registry: FunctionRegistry) -> Compiled:
     return lambda b: call(*[arg(b) for arg in compiled])
 
 
+def _equality(equal: bool, left: Var | Literal, right: Var | Literal) -> Compiled:
+    """``==``/``!=`` of variables and literals, the commonest tests: one closure reading the bindings."""
+    if isinstance(left, Var) and isinstance(right, Var):
+        a, b = left.name, right.name
+        return (lambda v: v[a] == v[b]) if equal else (lambda v: v[a] != v[b])
+    if isinstance(right, Var):
+        left, right = right, left
+    if isinstance(left, Var):
+        name, value = left.name, getattr(right, "value", None)
+        return (lambda v: v[name] == value) if equal else (lambda v: v[name] != value)
+    result = (left.value == getattr(right, "value", None)) == equal
+    return lambda v: result
+
+
 def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
     """A closure computing ``node`` from a bindings dict (variable name -> value); ``node`` must be checked.
 
@@ -517,6 +532,8 @@ def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
             return lambda b: not operand(b)
         return _negation(operand)
     if isinstance(node, Binary):
+        if node.op in ("==", "!=") and isinstance(node.left, (Var, Literal)) and isinstance(node.right, (Var, Literal)):
+            return _equality(node.op == "==", node.left, node.right)
         left = compile_node(node.left, registry)
         right = compile_node(node.right, registry)
         if node.op == "and":

@@ -23,6 +23,7 @@ the order), ``drop:`` removes base rules, ``rules:`` adds rules after the base o
 from __future__ import annotations
 
 import re
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -319,7 +320,7 @@ class _Loader:
             if len(set(fields)) != len(fields):
                 self.problem(mark, f"fact type {type_name!r} names a field twice")
                 continue
-            self.schema[type_name] = tuple(fields)
+            self.schema[type_name] = tuple(map(sys.intern, fields))
             self.types.pop(type_name, None)
 
     def typed_fields(self, type_name: str, fields: MarkedDict) -> None:
@@ -339,7 +340,7 @@ class _Loader:
                 )
                 ok = False
         if ok:
-            self.schema[type_name] = tuple(fields)
+            self.schema[type_name] = tuple(map(sys.intern, fields))
             self.types[type_name] = {name: kind for name, kind in fields.items() if kind != "any"}
 
     def functions(self, data: MarkedDict) -> list[str]:
@@ -551,7 +552,7 @@ class _Loader:
             if match is None:
                 self.problem(mark_of(entry, "as"), f"expected as: to be a ?variable, got {_short(raw)}")
                 return None
-            binding = match.group(1)
+            binding = sys.intern(match.group(1))
         fields = self.fields(entry, type_name, type_name, values, facts)
         if fields is None:
             return None
@@ -610,7 +611,7 @@ class _Loader:
                 )
                 ok = False
                 continue
-            result.append((field_name, term))
+            result.append((sys.intern(field_name), term))  # interned: compared by identity first
         return tuple(result) if ok else None
 
     def term(
@@ -628,7 +629,7 @@ class _Loader:
                 if match.group(1) not in values and not self.lenient:
                     self.problem(mark, f"variable {value} is not bound by any pattern of the rule")
                     return None
-                return Term("var", match.group(1), None, mark)
+                return Term("var", sys.intern(match.group(1)), None, mark)
             if value.startswith("="):
                 node = self.expression(value[1:], mark, 1, values, facts)
                 return Term("expr", None, node, mark) if node is not None else None
@@ -727,7 +728,7 @@ class _Loader:
             if match.group(1) not in facts:  # lenient: no pattern to say the fact's type
                 return None
             fields = self.fields(body, raw, facts[match.group(1)], values, facts)
-            return Modify(match.group(1), fields, body_mark) if fields is not None else None
+            return Modify(sys.intern(match.group(1)), fields, body_mark) if fields is not None else None
         self.problem(
             mark_of(entry, verb, of_key=True),
             f"unknown action {verb!r} (expected assert, retract or modify)",
@@ -749,7 +750,7 @@ class _Loader:
             if match is None or (match.group(1) not in facts and not self.lenient):
                 self.problem(place, f"expected retract: to name facts matched with as: ?f, got {_short(raw)}")
                 return None
-            names.append(match.group(1))
+            names.append(sys.intern(match.group(1)))
         if not names:
             self.problem(body_mark, "expected retract: to name at least one fact, got none")
             return None

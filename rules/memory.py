@@ -11,8 +11,10 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable, Iterable, Mapping
-from typing import Any, cast
+from operator import itemgetter
+from typing import Any
 
 from rules.errors import FactError
 from rules.model import is_of_type
@@ -25,29 +27,62 @@ _EXACT = frozenset(_PLAIN)
 _CONVERTIBLE: tuple[type[str] | type[int] | type[float], ...] = (str, int, float)
 EXACT_TYPES = _EXACT  # the types a fact value may have as it is (tuples: of these)
 _EMPTY: dict[int, Any] = {}
+_new_fact = object.__new__
 
 #: A function of a fact's fields giving an index key.
 KeyFunction = Callable[[Mapping[str, Any]], tuple[Any, ...]]
 
 
-def key_function(parts: tuple[tuple[bool, Any], ...]) -> KeyFunction:
+def key_function(parts: tuple[tuple[bool, Any], ...], *, complete: bool = False) -> KeyFunction:
     """A function of a mapping giving a key tuple: ``(True, name)`` reads ``d.get(name)``, ``(False, v)`` is ``v``.
 
-    The common shapes are written out (a list comprehension per key costs twice as much).
+    ``complete`` says every name read is in the mapping (a declared fact's fields, the
+    bindings of a join), so ``d[name]`` may be read, which is cheaper. The common
+    shapes are written out (a list comprehension per key costs twice as much).
     """
+    if complete and len(parts) > 1 and all(read for read, _ in parts):
+        return itemgetter(*(name for _, name in parts))  # in C: no Python frame per key
     if len(parts) == 1:
         ((read, a),) = parts
-        return (lambda d: (d.get(a),)) if read else (lambda d: (a,))
+        if not read:
+            return lambda d: (a,)
+        return (lambda d: (d[a],)) if complete else (lambda d: (d.get(a),))
     if len(parts) == 2:
         (read_a, a), (read_b, b) = parts
         if read_a and read_b:
-            return lambda d: (d.get(a), d.get(b))
+            return (lambda d: (d[a], d[b])) if complete else (lambda d: (d.get(a), d.get(b)))
         if read_a:
-            return lambda d: (d.get(a), b)
+            return (lambda d: (d[a], b)) if complete else (lambda d: (d.get(a), b))
         if read_b:
-            return lambda d: (a, d.get(b))
+            return (lambda d: (a, d[b])) if complete else (lambda d: (a, d.get(b)))
         return lambda d: (a, b)
+    if complete:
+        return lambda d: tuple([d[part] if read else part for read, part in parts])
     return lambda d: tuple([d.get(part) if read else part for read, part in parts])
+
+
+def _make_plain(values: dict[str, Any], type_name: str) -> None:
+    """Make every value of a fact plain in place (a vector of plain items is plain as it is)."""
+    exact = _EXACT
+    for name, value in values.items():
+        kind = type(value)
+        if kind in exact:
+            continue
+        if kind is tuple:  # inline: a call per vector field costs as much as the loop
+            for item in value:
+                if type(item) not in exact:
+                    break
+            else:
+                continue
+        values[name] = plain(value, type_name, name)
+
+
+def _check_types(values: dict[str, Any], type_name: str, types: Mapping[str, str]) -> None:
+    for name, wanted in types.items():
+        if not is_of_type(values.get(name), wanted):
+            article = "an" if wanted[0] in "aeiou" else "a"
+            got = values.get(name)
+            raise FactError(f"fact {type_name}: field {name!r} expected {article} {wanted}, got {got!r}")
 
 
 def plain(value: Any, type_name: str = "?", field: str = "?") -> Any:
@@ -74,14 +109,19 @@ def plain(value: Any, type_name: str = "?", field: str = "?") -> Any:
 
 
 class Fact:
-    """A fact: ``type``, ``fields`` (a dict; never change it in place) and its time ``tag``."""
+    """A fact: ``type``, ``fields`` (a dict; never change it in place) and its time ``tag``.
 
-    __slots__ = ("type", "fields", "tag")
+    ``live`` is true while the fact is in the memory that made it (the engine reads it to
+    skip what a firing retracted).
+    """
+
+    __slots__ = ("type", "fields", "tag", "live")
 
     def __init__(self, type_name: str, fields: dict[str, Any], tag: int) -> None:
         self.type = type_name
         self.fields = fields
         self.tag = tag
+        self.live = True
 
     def __getitem__(self, field: str) -> Any:
         return self.fields.get(field)
@@ -102,8 +142,19 @@ def _text(value: Any) -> str:
     return str(value)
 
 
+#: What the memory keeps per fact type: (declared fields or None, facts by tag, indexes
+#: as (key function, table) pairs, declared field types or None, the sinks fed).
+Shelf = tuple[
+    "tuple[str, ...] | None",
+    "dict[int, Fact]",
+    "tuple[tuple[KeyFunction, dict[tuple[Any, ...], dict[int, Fact]]], ...]",
+    "dict[str, str] | None",
+    "list[Any]",
+]
+
+
 class WorkingMemory:
-    """The live facts: by tag, by type, and by the (type, field names) pairs of ``indexes``.
+    """The live facts: by type (tag -> fact, oldest first), and by the (type, field names) pairs of ``indexes``.
 
     ``indexes`` are numbered in order: :attr:`tables` ``[i]`` maps a key (the tuple of
     those fields' values) to its bucket (tag -> fact, oldest first). ``schema`` (type ->
@@ -117,6 +168,9 @@ class WorkingMemory:
         schema: Mapping[str, tuple[str, ...]] | None = None,
         types: Mapping[str, Mapping[str, str]] | None = None,
     ) -> None:
+        self.schema = {type_name: tuple(map(sys.intern, fields)) for type_name, fields in (schema or {}).items()}
+        self._declared = {type_name: frozenset(fields) for type_name, fields in self.schema.items()}
+        self.types = {type_name: dict(fields) for type_name, fields in (types or {}).items() if fields}
         self.tables: list[dict[tuple[Any, ...], dict[int, Fact]]] = []
         self._ids: dict[tuple[str, tuple[str, ...]], int] = {}
         by_type: dict[str, list[tuple[KeyFunction, dict[tuple[Any, ...], dict[int, Fact]]]]] = {}
@@ -124,14 +178,29 @@ class WorkingMemory:
             table: dict[tuple[Any, ...], dict[int, Fact]] = {}
             self._ids[(type_name, tuple(fields))] = len(self.tables)
             self.tables.append(table)
-            by_type.setdefault(type_name, []).append((key_function(tuple((True, name) for name in fields)), table))
+            complete = type_name in self.schema  # a declared fact has every declared field
+            key_of = key_function(tuple((True, name) for name in fields), complete=complete)
+            by_type.setdefault(type_name, []).append((key_of, table))
         self.indexes = {type_name: tuple(entries) for type_name, entries in by_type.items()}
-        self.schema = {type_name: tuple(fields) for type_name, fields in (schema or {}).items()}
-        self._declared = {type_name: frozenset(fields) for type_name, fields in self.schema.items()}
-        self.types = {type_name: dict(fields) for type_name, fields in (types or {}).items() if fields}
-        self.alive: dict[int, Fact] = {}
         self.by_type: dict[str, dict[int, Fact]] = {}
+        self._shelves: dict[str, Shelf] = {}
         self.clock = 0
+        self.removed = 0  # how many facts were removed (with the clock: has the memory changed?)
+
+    def _shelf(self, type_name: str) -> Shelf:
+        """The shelf of a type not seen before (its by-type dict made now)."""
+        facts = self.by_type.setdefault(type_name, {})
+        sinks: list[Any] = []
+        shelf = (self.schema.get(type_name), facts, self.indexes.get(type_name, ()), self.types.get(type_name), sinks)
+        self._shelves[type_name] = shelf
+        return shelf
+
+    def feed(self, type_name: str, sink: Any) -> None:
+        """From now on append every new fact of ``type_name`` to ``sink`` too (a list, or anything with ``append``).
+
+        The engine's agenda is fed so: a new fact goes on its stacks as it is added.
+        """
+        (self._shelves.get(type_name) or self._shelf(type_name))[4].append(sink)
 
     def tick(self) -> int:
         """Advance the clock: the next time tag (also used to date events that are not facts)."""
@@ -153,70 +222,65 @@ class WorkingMemory:
             A field the schema does not declare, a value that is not plain, or one of
             the wrong declared type.
         """
+        shelf = self._shelves.get(type_name) or self._shelf(type_name)
+        declared, by_type, indexes, types, sinks = shelf
         values: dict[str, Any]
         if complete:
-            values = cast(dict[str, Any], fields)  # the docstring's contract: a new dict
+            values = fields  # type: ignore[assignment]  # the docstring's contract: a new dict
         else:
-            declared = self.schema.get(type_name)
-            if owned and declared is not None and tuple(fields) == declared:
-                values = cast(dict[str, Any], fields)
-            elif declared is not None:
-                if not fields.keys() <= self._declared[type_name]:
-                    unknown = next(name for name in fields if name not in self._declared[type_name])
-                    raise FactError(f"fact {type_name}: expected fields among {', '.join(declared)}, got {unknown!r}")
-                values = dict.fromkeys(declared)
-                values.update(fields)
-            else:
+            if declared is None:
                 values = dict(fields)
-            exact = _EXACT
-            for name, value in values.items():
-                kind = type(value)
-                if kind in exact:
-                    continue
-                if kind is tuple:  # inline: a call per vector field costs as much as the loop
-                    for item in value:
-                        if type(item) not in exact:
-                            break
-                    else:
-                        continue
-                values[name] = plain(value, type_name, name)
-        types = self.types.get(type_name)
+            elif owned and tuple(fields) == declared:
+                values = fields  # type: ignore[assignment]
+            else:
+                values = self._filled(type_name, fields, declared)
+            if not _EXACT.issuperset(map(type, values.values())):
+                _make_plain(values, type_name)
         if types is not None:
-            for name, wanted in types.items():
-                if not is_of_type(values.get(name), wanted):
-                    article = "an" if wanted[0] in "aeiou" else "a"
-                    got = values.get(name)
-                    raise FactError(f"fact {type_name}: field {name!r} expected {article} {wanted}, got {got!r}")
-        self.clock += 1
-        tag = self.clock
-        fact = Fact(type_name, values, tag)
-        self.alive[tag] = fact
-        by_type = self.by_type.get(type_name)
-        if by_type is None:
-            self.by_type[type_name] = {tag: fact}
-        else:
-            by_type[tag] = fact
-        for key_of, table in self.indexes.get(type_name, ()):
+            _check_types(values, type_name, types)
+        self.clock = tag = self.clock + 1
+        fact = _new_fact(Fact)  # Fact(type_name, values, tag) without the frame of __init__
+        fact.type = type_name
+        fact.fields = values
+        fact.tag = tag
+        fact.live = True
+        by_type[tag] = fact
+        for key_of, table in indexes:
             key = key_of(values)
             bucket = table.get(key)
             if bucket is None:
                 table[key] = {tag: fact}
             else:
                 bucket[tag] = fact
+        for sink in sinks:
+            sink.append(fact)
         return fact
+
+    def _filled(self, type_name: str, fields: Mapping[str, Any], declared: tuple[str, ...]) -> dict[str, Any]:
+        """The declared fields in order, null where not given; FactError for one not declared."""
+        if not fields.keys() <= self._declared[type_name]:
+            unknown = next(name for name in fields if name not in self._declared[type_name])
+            raise FactError(f"fact {type_name}: expected fields among {', '.join(declared)}, got {unknown!r}")
+        values = dict.fromkeys(declared)
+        values.update(fields)
+        return values
 
     def remove(self, fact: Fact) -> bool:
         """Remove a live fact; False if it was already gone (or is another memory's)."""
-        alive = self.alive
-        if alive.get(fact.tag) is not fact:
+        shelf = self._shelves.get(fact.type)
+        if shelf is None:
             return False
-        del alive[fact.tag]
-        del self.by_type[fact.type][fact.tag]
-        values = fact.fields
-        for key_of, table in self.indexes.get(fact.type, ()):
-            key = key_of(values)
+        by_type = shelf[1]
+        tag = fact.tag
+        if by_type.get(tag) is not fact:
+            return False
+        del by_type[tag]
+        fact.live = False
+        self.removed += 1
+        for key_of, table in shelf[2]:
+            key = key_of(fact.fields)
             bucket = table[key]
-            del bucket[fact.tag]
+            del bucket[tag]
             if not bucket:
                 del table[key]
         return True
@@ -236,12 +300,18 @@ class WorkingMemory:
 
     def facts(self, type_name: str | None = None) -> list[Fact]:
         """The live facts (of one type), oldest first."""
-        if type_name is None:
-            return list(self.alive.values())
-        return list(self.by_type.get(type_name, _EMPTY).values())
+        if type_name is not None:
+            return list(self.by_type.get(type_name, _EMPTY).values())
+        if len(self.by_type) == 1:
+            return list(next(iter(self.by_type.values())).values())
+        return sorted((fact for facts in self.by_type.values() for fact in facts.values()), key=_tag_of)
 
     def __len__(self) -> int:
-        return len(self.alive)
+        return sum(map(len, self.by_type.values()))
 
     def __contains__(self, fact: object) -> bool:
-        return isinstance(fact, Fact) and self.alive.get(fact.tag) is fact
+        return isinstance(fact, Fact) and self.by_type.get(fact.type, _EMPTY).get(fact.tag) is fact
+
+
+def _tag_of(fact: Fact) -> int:
+    return fact.tag

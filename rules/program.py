@@ -9,10 +9,15 @@
 - :class:`Step` -- one pattern in a plan. Its candidates come from one index lookup on
   the fields already fixed (literals, and variables bound by earlier steps), so only
   the new bindings and the expression checks are left to do per candidate.
+- :class:`AnchorTable` -- per fact type, the rule positions a new fact may anchor,
+  grouped by the index probe that tells whether an older partner exists;
+  :class:`TriggerTable` -- the same anchors flattened for the engine's assert loop, in
+  the order the agenda needs them.
 """
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -23,12 +28,21 @@ from rules.functions import FunctionRegistry
 from rules.memory import key_function
 from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Term, Test
 
-__all__ = ["Program", "CompiledRule", "Step", "CompiledAction", "AnchorTable", "compile_rule_set"]
+__all__ = [
+    "Program",
+    "CompiledRule",
+    "Step",
+    "CompiledAction",
+    "AnchorTable",
+    "TriggerTable",
+    "Layout",
+    "compile_rule_set",
+]
 
 Check = Callable[[dict[str, Any]], Any]
 
 
-@dataclass
+@dataclass(slots=True)
 class Step:
     """Match one pattern.
 
@@ -53,13 +67,47 @@ class Step:
     fact_key: str = ""
     table: int = -1  # the working-memory index to look in (-1: all facts of the type)
     key: Callable[[dict[str, Any]], tuple[Any, ...]] | None = None  # bindings -> the index key
+    complete: bool = False  # the type is declared: its facts have every field
+    bind: Callable[[dict[str, Any], Any], dict[str, Any]] = field(init=False)  # (fields, fact) -> bindings
+    spec: tuple[Any, ...] = ()  # what a join step reads, in one tuple (see _join_spec)
 
     def __post_init__(self) -> None:
         self.fact_key = fact_key(self.position)
-        self.key = key_function(self.key_parts)
+        self.key = key_function(self.key_parts, complete=True)  # the variables read are bound
+        self.bind = _binder(self.binds, self.fact_key, self.binding, self.complete)
 
 
-@dataclass
+def _binder(
+    binds: tuple[tuple[str, str], ...], key: str, binding: str | None, complete: bool
+) -> Callable[[dict[str, Any], Any], dict[str, Any]]:
+    """The bindings an anchor starts: its bound fields, and the fact under its key (and its ``as:``).
+
+    The common shapes are written out: a dict display costs a third of a loop of stores.
+    """
+    if len(binds) == 1 and binding is None and complete:
+        ((name, var),) = binds
+        return lambda fields, fact: {var: fields[name], key: fact}
+    if len(binds) == 1 and binding is not None and complete:
+        ((name, var),) = binds
+        return lambda fields, fact: {var: fields[name], key: fact, binding: fact}
+    if len(binds) == 2 and binding is not None and complete:
+        (name_a, var_a), (name_b, var_b) = binds
+        return lambda fields, fact: {var_a: fields[name_a], var_b: fields[name_b], key: fact, binding: fact}
+    if len(binds) == 2 and binding is None and complete:
+        (name_a, var_a), (name_b, var_b) = binds
+        return lambda fields, fact: {var_a: fields[name_a], var_b: fields[name_b], key: fact}
+
+    def bind(fields: dict[str, Any], fact: Any) -> dict[str, Any]:
+        b = {var: fields.get(name) for name, var in binds}
+        b[key] = fact
+        if binding is not None:
+            b[binding] = fact
+        return b
+
+    return bind
+
+
+@dataclass(slots=True)
 class CompiledAction:
     """``kind`` assert/retract/modify; ``target`` the fact type or the fact variable(s).
 
@@ -77,7 +125,7 @@ class CompiledAction:
     text: Text
 
 
-@dataclass
+@dataclass(slots=True)
 class CompiledRule:
     """One rule ready to run (see the module)."""
 
@@ -119,12 +167,66 @@ class AnchorTable:
     rest: list[AnchorGroup]
 
 
+#: An index probe shared by triggers: (fact type, index, key function of the new fact's fields).
+Probe = tuple[str, int, Callable[[Any], tuple[Any, ...]]]
+
+#: One trigger: (rank, position, rule, literals left to check, probe or None, end), where
+#: ``end`` is the index after the run of consecutive triggers sharing the probe (all of
+#: them are skipped when the probe finds no partner).
+Trigger = tuple[int, int, "CompiledRule", tuple[tuple[str, Any], ...], Probe | None, int]
+
+
+@dataclass(slots=True)
+class TriggerTable:
+    """The anchors of one fact type as flat tuples, in increasing (rank, position) order.
+
+    ``by_value[v]`` holds the triggers of a fact whose ``field`` is ``v`` (those split on
+    it and the rest); ``rest`` those of any other fact. In that order a fact's triggers
+    are tried when it reaches the top of the agenda; consecutive triggers of one probe
+    share the probe object, so its lookup is made once.
+    """
+
+    field: str | None
+    by_value: dict[Any, tuple[Trigger, ...]]
+    rest: tuple[Trigger, ...]
+
+    def of(self, fields: Any) -> tuple[Trigger, ...]:
+        """The triggers of a fact with these fields."""
+        if self.field is None:
+            return self.rest
+        return self.by_value.get(fields.get(self.field), self.rest)
+
+    def only(self, keep: Callable[[Trigger], bool]) -> TriggerTable | None:
+        """The triggers ``keep`` accepts, or None if there are none."""
+        by_value = {value: _runs(list(filter(keep, found))) for value, found in self.by_value.items()}
+        rest = _runs(list(filter(keep, self.rest)))
+        if not rest and not any(by_value.values()):
+            return None
+        return TriggerTable(self.field, by_value, rest)
+
+
+@dataclass(slots=True)
+class Layout:
+    """The agenda's stacks under a strategy that has levels (see :mod:`rules.agenda`).
+
+    ``level_of[rank]`` is the stack of a rule's entries, stacks numbered in the order they
+    fire; ``tables[level]`` the triggers of each fact type at that level; ``type_levels``
+    the levels a new fact of a type goes on.
+    """
+
+    level_of: list[int]
+    tables: list[dict[str, TriggerTable]]
+    type_levels: dict[str, tuple[int, ...]]
+
+
 @dataclass
 class Program:
     """A compiled rule set: its rules, the indexes per fact type, and the rules ``not:`` makes sensitive.
 
     ``indexes`` lists the (fact type, field names) pairs to index facts by, in the
     order of the ids the steps' ``table`` refer to; every type is also kept by type alone.
+    ``anchors`` and ``triggers`` say what a new fact may start (the same anchors, grouped
+    and flattened).
     """
 
     rule_set: RuleSet
@@ -132,6 +234,20 @@ class Program:
     indexes: tuple[tuple[str, tuple[str, ...]], ...]
     negative_types: dict[str, list[CompiledRule]]
     anchors: dict[str, AnchorTable] = field(default_factory=dict)
+    triggers: dict[str, TriggerTable] = field(default_factory=dict)
+    _layouts: dict[Any, Layout | None] = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.anchors and not self.triggers:
+            self.triggers = {name: _triggers(table) for name, table in self.anchors.items()}
+
+    def layout(self, strategy: Any) -> Layout | None:
+        """The stacks for ``strategy`` (made once per kind of strategy), or None if it has no ``level``."""
+        kind = type(strategy)
+        if kind not in self._layouts:
+            level = getattr(strategy, "level", None)
+            self._layouts[kind] = _layout(self, level) if level is not None else None
+        return self._layouts[kind]
 
     @property
     def name(self) -> str:
@@ -154,7 +270,7 @@ class Text:
 
 def fact_key(position: int) -> str:
     """Where the fact matched by pattern ``position`` is kept in the bindings (not a variable name)."""
-    return f"#{position}"
+    return sys.intern(f"#{position}")
 
 
 def _field_check(key: str, name: str, fn: Check) -> Check:
@@ -170,7 +286,12 @@ def _compiled(node: ex.Node, registry: FunctionRegistry, cache: dict[int, Check]
 
 
 def _step(
-    pattern: Pattern, position: int, bound: set[str], registry: FunctionRegistry, cache: dict[int, Check]
+    pattern: Pattern,
+    position: int,
+    bound: set[str],
+    registry: FunctionRegistry,
+    cache: dict[int, Check],
+    schema: dict[str, tuple[str, ...]],
 ) -> tuple[Step, list[tuple[set[str], Check, Mark | None, Text]]]:
     """A step for ``pattern`` given the variables bound before it; also its expression terms."""
     keyed: dict[str, tuple[bool, Any]] = {}
@@ -207,12 +328,18 @@ def _step(
         tuple(consts),
         tuple(same),
         tuple(binds),
+        complete=pattern.type in schema,
     )
     return step, exprs
 
 
 def _plan(
-    rule: Rule, patterns: tuple[Pattern, ...], order: list[int], registry: FunctionRegistry, cache: dict[int, Check]
+    rule: Rule,
+    patterns: tuple[Pattern, ...],
+    order: list[int],
+    registry: FunctionRegistry,
+    cache: dict[int, Check],
+    schema: dict[str, tuple[str, ...]],
 ) -> tuple[list[Step], list[Any]]:
     pending: list[tuple[set[str], Check, Mark | None, Text]] = [
         (ex.variables(t.node), _compiled(t.node, registry, cache), t.mark, Text("test: ", t))
@@ -222,7 +349,7 @@ def _plan(
     bound: set[str] = set()
     steps = []
     for position in order:
-        step, exprs = _step(patterns[position], position, bound, registry, cache)
+        step, exprs = _step(patterns[position], position, bound, registry, cache, schema)
         bound |= {var for _, var in step.binds}
         pending.extend(exprs)
         ready = [item for item in pending if item[0] <= bound]
@@ -287,15 +414,16 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
         leftover: list[Any] = []
         cache: dict[int, Check] = {}
         for k in range(count):
-            steps, leftover = _plan(rule, patterns, [k] + [i for i in range(count) if i != k], registry, cache)
+            order = [k] + [i for i in range(count) if i != k]
+            steps, leftover = _plan(rule, patterns, order, registry, cache, schema)
             plans.append(steps)
         if count == 0:
-            _, leftover = _plan(rule, patterns, [], registry, cache)
+            _, leftover = _plan(rule, patterns, [], registry, cache, schema)
         bound = {term.value for p in patterns for _, term in p.fields if term.kind == "var"}
         negatives = []
         for condition in rule.conditions:
             if isinstance(condition, Pattern) and condition.negated:
-                step, exprs = _step(condition, -1, bound, registry, cache)
+                step, exprs = _step(condition, -1, bound, registry, cache, schema)
                 step.checks = [item[1] for item in exprs]
                 step.places = {id(item[1]): (item[2], item[3]) for item in exprs}
                 negatives.append(step)
@@ -310,6 +438,10 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
             tuple(fact_key(i) for i in range(count)),
         )
         rules.append(compiled)
+        leftovers = bool(compiled.final_checks or compiled.negatives)
+        for plan in plans:
+            for i, step in enumerate(plan):
+                step.spec = _join_spec(step, i, len(plan), leftovers)
         for step in [*negatives, *(s for plan in plans for s in plan[1:])]:
             if step.key_fields:
                 step.table = indexes.setdefault((step.type, step.key_fields), len(indexes))
@@ -317,7 +449,15 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
             sensitive = negative_types.setdefault(step.type, [])
             if compiled not in sensitive:
                 sensitive.append(compiled)
-    return Program(rule_set, rules, tuple(indexes), negative_types, _anchor_tables(rules))
+    return Program(rule_set, rules, tuple(indexes), negative_types, _anchor_tables(rules, set(schema)))
+
+
+def _join_spec(step: Step, i: int, count: int, leftovers: bool) -> tuple[Any, ...]:
+    """(binds, the one bind's field and variable or None, same, checks, fact key, as: name,
+    last step?, may meet a fact used before?, tests or not: left after the last step?)."""
+    one_field, one_var = step.binds[0] if len(step.binds) == 1 else (None, None)
+    last = i + 1 == count
+    return (step.binds, one_field, one_var, step.same, step.checks, step.fact_key, step.binding, last, i > 1, leftovers)
 
 
 def _probe(plan: list[Step]) -> tuple[Any, int, Any]:
@@ -329,7 +469,7 @@ def _probe(plan: list[Step]) -> tuple[Any, int, Any]:
     return (second.type, second.table, recipe)
 
 
-def _anchor_tables(rules: list[CompiledRule]) -> dict[str, AnchorTable]:
+def _anchor_tables(rules: list[CompiledRule], declared: set[str]) -> dict[str, AnchorTable]:
     by_type: dict[str, list[tuple[CompiledRule, int, Step, Any]]] = {}
     for rule in rules:
         for position, plan in enumerate(rule.plans):
@@ -346,17 +486,80 @@ def _anchor_tables(rules: list[CompiledRule]) -> dict[str, AnchorTable]:
         for rule, position, step, probe in entries:
             consts = dict(step.consts)
             if split is not None and split in consts:
-                groups = grouped.setdefault(consts.pop(split), {})
+                value = consts.pop(split)
+                groups = grouped.setdefault(value, {})
+                probe = _reading(probe, split, value)
             else:
                 groups = rest
             groups.setdefault(probe, []).append((rule.salience, rule.rank, position, rule, tuple(consts.items())))
 
-        def finish(groups: dict[Any, list[Anchor]]) -> list[AnchorGroup]:
-            return [
-                (kind, table, key_function(recipe) if recipe is not None else None, anchors)
-                for (kind, table, recipe), anchors in groups.items()
-            ]
-
-        by_value = {value: finish(groups) for value, groups in grouped.items()}
-        tables[type_name] = AnchorTable(split, by_value, finish(rest))
+        complete = type_name in declared  # a declared fact has every declared field
+        by_value = {value: _finished(groups, complete) for value, groups in grouped.items()}
+        tables[type_name] = AnchorTable(split, by_value, _finished(rest, complete))
     return tables
+
+
+def _reading(probe: tuple[Any, int, Any], split: str, value: Any) -> tuple[Any, int, Any]:
+    """The probe with a literal equal to the split value read from the split field instead.
+
+    Every fact these anchors see has that value there, so the key is the same; a key of
+    field reads only is made by ``operator.itemgetter``, in C.
+    """
+    kind, table, recipe = probe
+    if recipe is None:
+        return probe
+    parts = tuple((True, split) if not read and type(part) is type(value) and part == value else (read, part)
+                  for read, part in recipe)
+    return (kind, table, parts)
+
+
+def _finished(groups: dict[Any, list[Anchor]], complete: bool) -> list[AnchorGroup]:
+    return [
+        (kind, table, key_function(recipe, complete=complete) if recipe is not None else None, anchors)
+        for (kind, table, recipe), anchors in groups.items()
+    ]
+
+
+def _triggers(table: AnchorTable) -> TriggerTable:
+    def flat(groups: list[AnchorGroup]) -> list[Trigger]:
+        found: list[Trigger] = []
+        for kind, index, key_of, anchors in groups:
+            probe: Probe | None = (kind, index, key_of) if key_of is not None else None
+            found.extend((rank, position, rule, consts, probe, 0) for _, rank, position, rule, consts in anchors)
+        return found
+
+    def ordered(triggers: list[Trigger]) -> tuple[Trigger, ...]:
+        return _runs(sorted(triggers, key=lambda t: (t[0], t[1])))
+
+    rest = flat(table.rest)
+    by_value = {value: ordered(flat(groups) + rest) for value, groups in table.by_value.items()}
+    return TriggerTable(table.field, by_value, ordered(rest))
+
+
+def _runs(triggers: list[Trigger]) -> tuple[Trigger, ...]:
+    """The triggers with each one's ``end``: the index after the run of those sharing its probe."""
+    found = []
+    end = len(triggers)
+    for index in range(len(triggers) - 1, -1, -1):
+        rank, position, rule, consts, probe, _ = triggers[index]
+        if index + 1 < len(triggers) and (probe is None or triggers[index + 1][4] is not probe):
+            end = index + 1
+        found.append((rank, position, rule, consts, probe, end))
+    return tuple(reversed(found))
+
+
+def _layout(program: Program, level: Callable[[int, int], Any]) -> Layout:
+    keys = [level(rule.salience, rule.rank) for rule in program.rules]
+    order = sorted(set(keys))
+    level_of = [order.index(key) for key in keys]
+    tables: list[dict[str, TriggerTable]] = [{} for _ in order]
+    type_levels: dict[str, tuple[int, ...]] = {}
+    for type_name, table in program.triggers.items():
+        found = []
+        for number in range(len(order)):
+            part = table.only(lambda trigger, number=number: level_of[trigger[0]] == number)  # type: ignore[misc]
+            if part is not None:
+                tables[number][type_name] = part
+                found.append(number)
+        type_levels[type_name] = tuple(found)
+    return Layout(level_of, tables, type_levels)
