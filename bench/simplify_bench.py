@@ -3,7 +3,9 @@
 Bodies come from kr.dof.rule_check.generate_cases (random combinations, random frames). Prints the
 total for 10,000 bodies and microseconds per body for each shipped set, per size, and the
 ratio to the exact twist-space reference (kr.dof.twists.exact_simplify, numpy SVDs) measured
-in the same run. Goal: 10,000 bodies in under 2 s with the default set.
+in the same run, with the trace kept (what ``kr dof --explain`` and ``kr rules check`` ask)
+and without it (what a body's ``dof`` slot asks). Goal: 10,000 bodies in under 2 s with the
+default set.
 
 Run by hand: ``python3 -m bench.simplify_bench [--repeat N]``.
 """
@@ -20,8 +22,8 @@ from kr.dof.simplify import Simplification, simplify
 from kr.dof.twists import exact_simplify
 
 
-def _simplify_all(cases: list[tuple[Constraint, ...]], rules: str) -> list[Simplification]:
-    return [simplify(c, rules) for c in cases]
+def _simplify_all(cases: list[tuple[Constraint, ...]], rules: str, trace: bool = True) -> list[Simplification]:
+    return [simplify(c, rules, trace=trace) for c in cases]
 
 
 def main() -> None:
@@ -42,6 +44,9 @@ def main() -> None:
             f"(ratio to exact {total / len(cases) / exact:.2f}); "
             + ", ".join(f"{k} constraints {u * 1e6:.0f} us" for k, u in per.items())
         )
+        bare = best_of(functools.partial(_simplify_all, cases, rules, False), args.repeat)
+        print(f"{rules} without the trace (the dof slot's way): {bare:.2f} s, {bare / len(cases) * 1e6:.0f} us/body "
+              f"(ratio to exact {bare / len(cases) / exact:.2f})")
 
 
 if __name__ == "__main__":
