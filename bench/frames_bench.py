@@ -6,6 +6,9 @@ dicts doing the same job:
 
 - creation: ``net.instance(name, ako=("level4",), slots={"own": {"value": [i]}})``
   against ``d[name] = {"ako": ("level4",), "own": (i,)}`` plus the inverse list;
+- bulk creation: the same frames in one bulk load (``with net.bulk() as load:``);
+- one large slot: 100,000 values put into one frame's slot (a tuple would be copied
+  and searched on every put), against appending to a list behind a set;
 - own get: ``net.get(name, "own")`` against ``d[name]["own"]``;
 - inherited get: ``net.get(name, "top")`` (a value on ``level0``) against walking the
   dicts' ako chain up to the first frame that has the slot;
@@ -27,14 +30,38 @@ from frames import Network
 LEVELS = 5
 
 
-def _frames_build(n: int) -> Network:
+def _frames_build(n: int, bulk: bool = False) -> Network:
     net = Network()
     net.generic("level0", slots={"top": {"value": ["from the top"]}})
     for level in range(1, LEVELS):
         net.generic(f"level{level}", ako=(f"level{level - 1}",))
-    for i in range(n):
-        net.instance(f"i{i}", ako=("level4",), slots={"own": {"value": [i]}})
+    if bulk:
+        with net.bulk() as load:
+            for i in range(n):
+                load.instance(f"i{i}", ako=("level4",), slots={"own": {"value": [i]}})
+    else:
+        for i in range(n):
+            net.instance(f"i{i}", ako=("level4",), slots={"own": {"value": [i]}})
     return net
+
+
+def _frames_slot(n: int) -> Network:
+    net = Network()
+    net.generic("kind", slots={"many": {}})
+    net.instance("x", ako=("kind",))
+    for i in range(n):
+        net.put("x", "many", i)
+    return net
+
+
+def _dicts_slot(n: int) -> list[int]:
+    values: list[int] = []
+    seen: set[int] = set()
+    for i in range(n):
+        if i not in seen:
+            seen.add(i)
+            values.append(i)
+    return values
 
 
 def _dicts_build(n: int) -> dict[str, dict]:
@@ -77,6 +104,8 @@ def main(n: int = 100_000) -> None:
     t_net = best_of(lambda: _frames_build(n), repeat=1)
     t_dict = best_of(lambda: _dicts_build(n), repeat=1)
     rows.append(("creation", t_net, t_dict))
+    rows.append(("bulk creation", best_of(lambda: _frames_build(n, bulk=True), repeat=1), t_dict))
+    rows.append(("one large slot", best_of(lambda: _frames_slot(n), repeat=1), best_of(lambda: _dicts_slot(n), 1)))
 
     net = _frames_build(n)
     d = _dicts_build(n)
@@ -111,9 +140,9 @@ def main(n: int = 100_000) -> None:
     print(f"{'operation':<18}{'frames s':>12}{'dicts s':>12}{'ratio':>8}")
     for label, a, b in rows:
         print(f"{label:<18}{a:>12.4f}{b:>12.4f}{a / b:>8.1f}")
-    lookup = rows[1][2]
-    print(f"inherited get / one plain dict lookup: {rows[2][1] / lookup:.1f} (aim <= 20)")
-    print(f"own get / one plain dict lookup:       {rows[1][1] / lookup:.1f} (aim <= 5)")
+    own, inherited = rows[3], rows[4]
+    print(f"inherited get / one plain dict lookup: {inherited[1] / own[2]:.1f} (aim <= 20)")
+    print(f"own get / one plain dict lookup:       {own[1] / own[2]:.1f} (aim <= 5)")
 
 
 if __name__ == "__main__":

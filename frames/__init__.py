@@ -5,6 +5,8 @@ Public map
 - :class:`Network` (:mod:`frames.network`, :mod:`frames.queries`) -- frames, slots,
   facets, demons, inheritance, the graph, transactions.
 - :class:`DemonRegistry`, :class:`DemonCall`, :data:`Demon` (:mod:`frames.demons`).
+- :class:`BulkLoad`, :class:`FrameWriter` (:mod:`frames.bulk`) -- many instance frames
+  written as a state (``with net.bulk() as load:``), and what writes frames either way.
 - :class:`Source`, :class:`SlotInfo`, :data:`FACETS`, :data:`AKO`, :data:`INSTANCE`,
   :data:`FRAME_TYPE` (:mod:`frames.frame`).
 - :data:`ALL`, :data:`ANY`, :data:`MISSING` -- sentinels for remove, frames_where, get1.
@@ -53,12 +55,21 @@ The contract, and where it departs from FRL
 - **Transactions.** ``with net.transaction():`` nests; any exception inside undoes
   every frame, slot, facet, edge and inverse link changed inside and is re-raised.
   Every public change is itself one transaction.
+- **Bulk loads.** ``with net.bulk() as load:`` writes instance frames and values as a
+  state, as loading a snapshot does: nothing fires, no ``require`` runs, no undo log is
+  kept (the load undoes itself if anything inside raises), and the network refuses any
+  other change meanwhile (:class:`NetworkBusyError`). The frames, values, edges and
+  orders are those the same calls on the network would make.
+- **Large slots.** A slot's own values are a tuple while few and an insertion-ordered
+  set past :data:`frames.valueset.LARGE`, so adding, finding and removing a value (and
+  undoing it) costs the same whatever the slot holds; ``get`` returns a tuple either way.
 - **Serialisation** to plain data, YAML and JSON is exact; loading fires nothing.
 - **Tracing**: logger ``"frames"`` at DEBUG: puts, removes, demon firings.
 """
 
 from __future__ import annotations
 
+from frames.bulk import BulkLoad, FrameWriter
 from frames.demons import EVENTS, Demon, DemonCall, DemonRegistry
 from frames.errors import (
     AkoCycleError,
@@ -70,6 +81,7 @@ from frames.errors import (
     FrameInUseError,
     InheritanceOrderError,
     InvalidValueError,
+    NetworkBusyError,
     RequireError,
     UnknownDemonError,
     UnknownFrameError,
@@ -83,6 +95,8 @@ from frames.values import ALL, ANY, Value
 
 __all__ = [
     "Network",
+    "BulkLoad",
+    "FrameWriter",
     "DemonRegistry",
     "DemonCall",
     "Demon",
@@ -119,4 +133,5 @@ __all__ = [
     "FrameInUseError",
     "ValueCountError",
     "DataError",
+    "NetworkBusyError",
 ]

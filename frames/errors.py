@@ -20,6 +20,7 @@ quoted form ``KeyError`` would give.
 - :class:`FrameInUseError` -- deleting a frame other frames are a kind of.
 - :class:`ValueCountError` -- ``get1`` on a slot without exactly one value.
 - :class:`DataError` -- serialised data that is malformed.
+- :class:`NetworkBusyError` -- a change asked of a network while a bulk load is open.
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ __all__ = [
     "FrameInUseError",
     "ValueCountError",
     "DataError",
+    "NetworkBusyError",
 ]
 
 
@@ -101,3 +103,8 @@ class ValueCountError(FrameError, LookupError):
 
 class DataError(FrameError, ValueError):
     """Raised when serialised network data is malformed; one line per problem."""
+
+
+class NetworkBusyError(FrameError, RuntimeError):
+    """Raised when a change is asked of a network while a bulk load is open, or a bulk
+    load is begun inside a transaction: neither could be undone with the other."""

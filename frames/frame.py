@@ -1,9 +1,14 @@
 """A frame: a named set of slots, each slot holding values and facets.
 
-- :class:`Frame` -- the record the network keeps per frame: ``values`` (slot to tuple of
-  values), ``facets`` (slot to {facet: datum}) and ``instances`` (the ``instance``
-  slot, the inverse of ``ako``); mutated only by the network, which logs every change
-  for rollback.
+- :class:`Frame` -- the record the network keeps per frame: ``values`` (slot to its own
+  values: a tuple, or a :class:`~frames.valueset.ValueSet` once it holds many),
+  ``facets`` (slot to {facet: datum}) and ``instances`` (the ``instance`` slot, the
+  inverse of ``ako``); mutated only by the network, which logs every change for
+  rollback. Most frames never get a facet or an instance, so both start as one shared
+  empty read-only mapping and become dicts of their own at the first write
+  (:meth:`Frame.facets_to_write`, :meth:`Frame.instances_to_write`): two empty dicts a
+  frame are 13 MB at 100,000 bodies.
+- :data:`SlotValues` -- the type of a slot's own values as the frame keeps them.
 - :data:`FACETS` -- the facets a slot may hold besides ``value``:
 
   ============== ======================= ============================================
@@ -28,11 +33,16 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from types import MappingProxyType
+from typing import Any, TypeAlias
+
+from frames.valueset import ValueSet
 
 __all__ = [
     "Frame",
+    "SlotValues",
     "FACETS",
     "LIST_FACETS",
     "AKO",
@@ -50,6 +60,10 @@ FACETS = ("default", "if_needed", "cache", "if_added", "if_removed", "require", 
 LIST_FACETS = ("if_added", "if_removed", "require")
 SOURCE_KINDS = ("own", "inherited", "default", "if_needed", "none")
 
+SlotValues: TypeAlias = tuple[Any, ...] | ValueSet
+
+_NOTHING: Mapping[str, Any] = MappingProxyType({})
+
 
 class Frame:
     """A frame's own contents; ``generic`` frames may be the target of ``ako``."""
@@ -59,10 +73,27 @@ class Frame:
     def __init__(self, name: str, generic: bool) -> None:
         self.name = name
         self.generic = generic
-        self.values: dict[str, tuple] = {}
-        self.facets: dict[str, dict[str, Any]] = {}
+        self.values: dict[str, SlotValues] = {}
+        self.facets: Mapping[str, dict[str, Any]] = _NOTHING
         # The INSTANCE slot: an ordered set, because a kind may have 10^5 instances.
-        self.instances: dict[str, None] = {}
+        self.instances: Mapping[str, None] = _NOTHING
+
+    def facets_to_write(self) -> dict[str, dict[str, Any]]:
+        """The frame's facets as a dict of its own, to change."""
+        if type(self.facets) is not dict:
+            self.facets = {}
+        return self.facets
+
+    def instances_to_write(self) -> dict[str, None]:
+        """The frame's instances as a dict of its own, to change."""
+        if type(self.instances) is not dict:
+            self.instances = {}
+        return self.instances
+
+    @property
+    def kinds(self) -> tuple[str, ...]:
+        """The frame's ``ako`` values: always a tuple (the network's caches are keyed by it)."""
+        return self.values.get(AKO, ())  # type: ignore[return-value]
 
     def __repr__(self) -> str:
         kind = "generic" if self.generic else "instance"

@@ -5,8 +5,10 @@
   :meth:`~Network.remove`, :meth:`~Network.set`, :meth:`~Network.put_facet`,
   :meth:`~Network.remove_facet`, :meth:`~Network.delete`), reads them
   (:meth:`~Network.get`, :meth:`~Network.get1`; more in :mod:`frames.queries`), and
-  groups changes (:meth:`~Network.transaction`). Its plain-data form is in
-  :mod:`frames.snapshot`, text forms in :mod:`frames.serialise`.
+  groups changes (:meth:`~Network.transaction`), and writes many instance frames fast
+  (:meth:`~Network.bulk`, :mod:`frames.bulk`). Its plain-data form is in
+  :mod:`frames.snapshot`, text forms in :mod:`frames.serialise`; a slot's values are
+  kept as :mod:`frames.valueset` says, the edges as :mod:`frames.graph` says.
 
 Rules the network keeps (see the package docstring for the full contract):
 
@@ -32,6 +34,7 @@ from typing import Any
 import networkx as nx
 
 from frames import snapshot
+from frames.bulk import BulkLoad
 from frames.demons import DemonCall, DemonRegistry
 from frames.errors import (
     AkoCycleError,
@@ -46,11 +49,13 @@ from frames.errors import (
     UnknownSlotError,
     ValueCountError,
 )
-from frames.frame import AKO, FACETS, FRAME_TYPE, INSTANCE, LIST_FACETS, Frame, SlotInfo
+from frames.frame import AKO, FACETS, FRAME_TYPE, INSTANCE, LIST_FACETS, Frame, SlotInfo, SlotValues
+from frames.graph import FrameGraph
 from frames.inheritance import EMPTY, c3, combine, resolve
 from frames.queries import Queries
 from frames.transaction import Transaction, UndoLog
 from frames.values import ALL, Value, check_name, index_of, plain, same, to_plain
+from frames.valueset import ValueSet, append, as_tuple, holds, stored
 
 __all__ = ["Network", "MISSING", "DEFAULT_DEMON_DEPTH"]
 
@@ -95,8 +100,8 @@ class Network(Queries):
         self.registry = registry if registry is not None else DemonRegistry()
         self.max_demon_depth = max_demon_depth
         self._frames: dict[str, Frame] = {}
-        self._values: dict[str, dict[str, tuple[Value, ...]]] = {}  # name -> that frame's values dict
-        self._graph = nx.MultiDiGraph()
+        self._values: dict[str, dict[str, SlotValues]] = {}  # name -> that frame's values dict
+        self._graph = FrameGraph()
         self._view = self._graph.copy(as_view=True)
         self._log = UndoLog(self._rolled_back)
         self._rollback_listeners: list[Callable[[], None]] = []
@@ -111,6 +116,12 @@ class Network(Queries):
         """The network as a read-only live networkx view: one node per frame, one edge
         ``(frame, value, slot)`` per value of a frame-valued slot."""
         return self._view
+
+    def bulk(self) -> BulkLoad:
+        """``with net.bulk() as load:`` -- write many instance frames as a state, fast:
+        no demon fires, no ``require`` runs, no undo log; all or nothing. See
+        :mod:`frames.bulk`."""
+        return BulkLoad(self)
 
     def transaction(self) -> Transaction:
         """``with net.transaction():`` -- if anything inside raises, every change made
@@ -205,7 +216,7 @@ class Network(Queries):
             return self.put(check_name(value, "a frame name"), AKO, frame)
         v = plain(value, f"{frame}.{slot}")
         old = f.values.get(slot, ())
-        if index_of(old, v) >= 0:
+        if holds(old, v):
             return False
         ref: str | None = None  # the frame v names, for ako and frame-valued slots
         if slot == AKO:
@@ -222,7 +233,7 @@ class Network(Queries):
                     )
         mark = self._log.begin()
         try:
-            self._write(f, slot, old + (v,))
+            self._append(f, slot, v)
             if ref is not None and slot == AKO:
                 self._link(f, ref)
             elif ref is not None:
@@ -247,32 +258,30 @@ class Network(Queries):
         """
         f = self._frame(frame)
         if slot == INSTANCE:
-            targets = tuple(f.instances) if value is ALL else (check_name(value, "a frame name"),)
+            children = tuple(f.instances) if value is ALL else (check_name(value, "a frame name"),)
             changed = False
             with self.transaction():
-                for child in targets:
+                for child in children:
                     if child in self._frames:
                         changed = self.remove(child, AKO, frame) or changed
             return changed
         if slot != AKO and not self._info(f, slot).known:
             raise UnknownSlotError(f"{frame}.{slot}: expected a slot of {frame!r} or of its kinds, got {slot!r}")
         old = f.values.get(slot, ())
+        targets: tuple[Any, ...]
         if value is ALL:
-            targets = old
+            targets = as_tuple(old)
         else:
             v = plain(value, f"{frame}.{slot}")
-            i = index_of(old, v)
-            targets = (old[i],) if i >= 0 else ()
+            targets = (v,) if holds(old, v) else ()
         if not targets:
             return False
         mark = self._log.begin()
         try:
             for v in targets:
-                current = f.values.get(slot, ())
-                i = index_of(current, v)
-                if i < 0:  # a demon removed it already
+                if not holds(f.values.get(slot, ()), v):  # a demon removed it already
                     continue
-                self._write(f, slot, current[:i] + current[i + 1 :])
+                self._discard(f, slot, v)
                 if slot == AKO:
                     self._unlink(f, v)
                 elif type(v) is str and self._graph.has_edge(frame, v, key=slot):
@@ -310,14 +319,14 @@ class Network(Queries):
         new = tuple(wanted)
         changed = False
         with self.transaction():
-            for v in f.values.get(slot, ()):
+            for v in as_tuple(f.values.get(slot, ())):
                 if index_of(new, v) < 0:
                     changed = self.remove(frame, slot, v) or changed
             for v in new:
                 changed = self.put(frame, slot, v) or changed
-            current = f.values.get(slot, ())
+            current = as_tuple(f.values.get(slot, ()))
             if len(current) != len(new) or not all(same(a, b) for a, b in zip(current, new, strict=True)):
-                self._write(f, slot, new)
+                self._write(f, slot, stored(new) if slot != AKO else new)
                 if slot == AKO:
                     self._kinds_reordered(f)
                 changed = True
@@ -430,7 +439,7 @@ class Network(Queries):
         except (KeyError, TypeError):
             return self._lookup(frame, slot)
         if values:
-            return values
+            return values if values.__class__ is tuple else values.as_tuple()  # type: ignore[union-attr]
         return self._lookup(frame, slot)
 
     def get1(self, frame: str, slot: str, default: Any = MISSING) -> Any:
@@ -454,7 +463,7 @@ class Network(Queries):
         if slot == INSTANCE:
             return tuple(f.instances)
         if slot == AKO:
-            return f.values.get(AKO, ())
+            return as_tuple(f.values.get(AKO, ()))
         info = self._info(f, slot)
         found = info.found
         if found is None:
@@ -465,7 +474,7 @@ class Network(Queries):
         if kind == "default":
             return (datum,)
         if kind != "if_needed":
-            return datum
+            return as_tuple(datum)
         demon, cache = datum
         with self.transaction():
             result = self._fire(demon, "if_needed", f, slot, None)
@@ -490,14 +499,20 @@ class Network(Queries):
             raise UnknownFrameError(f"expected the name of a frame, got {name!r}") from None
 
     def _info(self, f: Frame, slot: str) -> SlotInfo:
-        parents = f.values.get(AKO)
+        parents: tuple[str, ...] | None = f.values.get(AKO)  # type: ignore[assignment]
         if not parents:
             return combine(f, slot, EMPTY)
+        return combine(f, slot, self._kind_info(f.name, parents, slot))
+
+    def _kind_info(self, name: str, parents: tuple[str, ...], slot: str) -> SlotInfo:
+        """The slot as the kinds ``parents`` (of frame ``name``) see it; cached until a kind changes."""
+        if not parents:
+            return EMPTY
         key = (parents, slot)
         tail = self._tails.get(key)
         if tail is None:
-            tail = self._tails[key] = resolve(self._tail_of(f.name, parents), slot)
-        return combine(f, slot, tail)
+            tail = self._tails[key] = resolve(self._tail_of(name, parents), slot)
+        return tail
 
     def _tail_of(self, name: str, parents: tuple[str, ...]) -> tuple[Frame, ...]:
         tail = self._tail_frames.get(parents)
@@ -509,7 +524,7 @@ class Network(Queries):
     def _mro_of(self, name: str) -> tuple[str, ...]:
         mro = self._mro.get(name)
         if mro is None:
-            mro = self._mro[name] = c3(name, self._frames[name].values.get(AKO, ()), self._mro_of)
+            mro = self._mro[name] = c3(name, self._frames[name].kinds, self._mro_of)
         return mro
 
     def on_rollback(self, listener: Callable[[], None]) -> None:
@@ -588,7 +603,7 @@ class Network(Queries):
     def _add_frame(self, f: Frame) -> None:
         self._frames[f.name] = f
         self._values[f.name] = f.values
-        self._graph.add_node(f.name)
+        self._graph.add_frame(f.name)
         self._log.record(lambda: self._drop_frame(f))
 
     def _remove_frame(self, f: Frame) -> None:
@@ -599,16 +614,59 @@ class Network(Queries):
         def undo() -> None:
             self._frames[f.name] = f
             self._values[f.name] = f.values
-            self._graph.add_node(f.name)
+            self._graph.add_frame(f.name)
 
         self._log.record(undo)
 
     def _drop_frame(self, f: Frame) -> None:
         del self._frames[f.name]
         del self._values[f.name]
-        self._graph.remove_node(f.name)
+        self._graph.drop_frame(f.name)
 
-    def _write(self, f: Frame, slot: str, new: tuple) -> None:
+    def _append(self, f: Frame, slot: str, v: Value) -> None:
+        """Add ``v`` at the end of the slot. A large slot is a :class:`ValueSet`, whose add,
+        and its undo (taking the last value off), cost the same at any size."""
+        values = f.values
+        old = values.get(slot)
+        append(values, slot, v, grow=slot != AKO)
+        if isinstance(old, ValueSet):
+            undo = old.pop_last
+        elif old is None:
+
+            def undo() -> None:
+                del values[slot]
+
+        else:
+
+            def undo() -> None:
+                values[slot] = old
+
+        if f.generic:
+            self._tails.clear()
+        self._log.record(undo)
+
+    def _discard(self, f: Frame, slot: str, v: Value) -> None:
+        """Take ``v`` (which the slot holds) out of the slot; its undo puts it back in its place."""
+        values = f.values
+        old = values[slot]
+        if isinstance(old, ValueSet):
+            place = old.discard(v)
+
+            def undo() -> None:
+                old.restore(place, v)
+
+        else:
+            i = index_of(old, v)
+            values[slot] = old[:i] + old[i + 1 :]
+
+            def undo() -> None:
+                values[slot] = old
+
+        if f.generic:
+            self._tails.clear()
+        self._log.record(undo)
+
+    def _write(self, f: Frame, slot: str, new: SlotValues) -> None:
         values = f.values
         old = values.get(slot, MISSING)
         values[slot] = new
@@ -624,7 +682,7 @@ class Network(Queries):
         self._log.record(undo)
 
     def _set_facet(self, f: Frame, slot: str, facet: str, new: Any) -> None:
-        facets = f.facets.setdefault(slot, {})
+        facets = f.facets_to_write().setdefault(slot, {})
         old = facets.get(facet, MISSING)
         if new is MISSING:
             del facets[facet]
@@ -642,16 +700,16 @@ class Network(Queries):
         self._log.record(undo)
 
     def _add_edge(self, u: str, v: str, key: str) -> None:
-        self._graph.add_edge(u, v, key=key)
-        self._log.record(lambda: self._graph.remove_edge(u, v, key=key))
+        self._graph.link(u, v, key)
+        self._log.record(lambda: self._graph.unlink(u, v, key))
 
     def _remove_edge(self, u: str, v: str, key: str) -> None:
-        self._graph.remove_edge(u, v, key=key)
-        self._log.record(lambda: self._graph.add_edge(u, v, key=key))
+        self._graph.unlink(u, v, key)
+        self._log.record(lambda: self._graph.link(u, v, key))
 
     def _link(self, f: Frame, parent: str) -> None:
         """``f`` became ako ``parent``: inverse link, edges, caches, order check."""
-        instances = self._frames[parent].instances
+        instances = self._frames[parent].instances_to_write()
         instances[f.name] = None
         self._log.record(lambda: instances.pop(f.name, None))
         self._add_edge(f.name, parent, AKO)
@@ -659,7 +717,7 @@ class Network(Queries):
         self._kinds_reordered(f)
 
     def _unlink(self, f: Frame, parent: str) -> None:
-        instances = self._frames[parent].instances
+        instances = self._frames[parent].instances_to_write()
         order = list(instances)
         del instances[f.name]
 
@@ -680,7 +738,7 @@ class Network(Queries):
         else:
             affected = [f]
         for frame in affected:
-            parents = frame.values.get(AKO, ())
+            parents = frame.kinds
             if parents:
                 self._tail_of(frame.name, parents)
         if any(len(frame.values) > 1 or (frame.values and AKO not in frame.values) for frame in affected):

@@ -15,8 +15,9 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from frames.errors import UnknownSlotError
-from frames.frame import AKO, INSTANCE, Frame, SlotInfo, Source
-from frames.values import ANY, Value, index_of, plain
+from frames.frame import AKO, INSTANCE, Frame, SlotInfo, SlotValues, Source
+from frames.values import ANY, plain
+from frames.valueset import holds
 
 if TYPE_CHECKING:
     import networkx as nx
@@ -29,7 +30,7 @@ class Queries:
 
     # What the network holds and how it looks a frame up; Network defines them.
     _frames: dict[str, Frame]
-    _values: dict[str, dict[str, tuple[Value, ...]]]
+    _values: dict[str, dict[str, SlotValues]]
     _graph: nx.MultiDiGraph
 
     if TYPE_CHECKING:  # defined by Network; declared here for the type checker only
@@ -69,7 +70,7 @@ class Queries:
     def linearisation(self, frame: str) -> tuple[str, ...]:
         """The frame and its kinds in inheritance (C3) order, the frame first."""
         f = self._frame(frame)
-        parents = f.values.get(AKO, ())
+        parents = f.kinds
         if not parents:
             return (frame,)
         return (frame, *(k.name for k in self._tail_of(frame, parents)))
@@ -80,7 +81,7 @@ class Queries:
         f = self._frame(frame)
         if frame == kind:
             return True
-        parents = f.values.get(AKO, ())
+        parents = f.kinds
         return bool(parents) and any(k.name == kind for k in self._tail_of(frame, parents))
 
     def frames_of_kind(self, kind: str) -> tuple[str, ...]:
@@ -108,7 +109,7 @@ class Queries:
         if value is ANY:
             return tuple(name for name, values in self._values.items() if values.get(slot))
         v = plain(value, f"frames_where({slot!r})")
-        return tuple(name for name, values in self._values.items() if index_of(values.get(slot, ()), v) >= 0)
+        return tuple(name for name, values in self._values.items() if holds(values.get(slot, ()), v))
 
     def neighbours(self, frame: str, slot: str | None = None) -> tuple[str, ...]:
         """Frames the frame's frame-valued slots name (all slots, or only ``slot``), once each."""

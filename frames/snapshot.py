@@ -26,6 +26,7 @@ from frames.demons import DemonRegistry
 from frames.errors import AkoCycleError, DataError, FrameError
 from frames.frame import AKO, FACETS, FRAME_TYPE, INSTANCE, LIST_FACETS, Frame
 from frames.values import plain, to_plain
+from frames.valueset import stored, value_key
 
 if TYPE_CHECKING:
     from frames.network import Network
@@ -124,10 +125,12 @@ def _load_slot(
                 if not isinstance(datum, list):
                     raise DataError(f"{at}: expected a list of values, got {_short(datum)}")
                 values = tuple(plain(v, at) for v in datum)
+                if len({value_key(v) for v in values}) < len(values):
+                    raise DataError(f"{at}: expected each value once, got {_short(datum)}")
                 if slot == INSTANCE:
                     instances[f.name] = values
                 else:
-                    f.values[slot] = values
+                    f.values[slot] = values if slot == AKO else stored(values)
             elif slot in (AKO, INSTANCE):
                 raise DataError(f"{at}: expected only 'value' in built-in slot {slot!r}, got facet {facet!r}")
             elif facet in LIST_FACETS:
@@ -135,33 +138,33 @@ def _load_slot(
                     raise DataError(f"{at}: expected a list of demon names, got {_short(datum)}")
                 for name in datum:
                     registry[name]
-                f.facets.setdefault(slot, {})[facet] = tuple(datum)
+                f.facets_to_write().setdefault(slot, {})[facet] = tuple(datum)
             elif facet == "if_needed":
                 registry[datum]
-                f.facets.setdefault(slot, {})[facet] = datum
+                f.facets_to_write().setdefault(slot, {})[facet] = datum
             elif facet in ("cache", "block"):
                 if type(datum) is not bool:
                     raise DataError(f"{at}: expected true or false, got {datum!r}")
-                f.facets.setdefault(slot, {})[facet] = datum
+                f.facets_to_write().setdefault(slot, {})[facet] = datum
             elif facet == "type":
                 if datum != FRAME_TYPE:
                     raise DataError(f"{at}: expected {FRAME_TYPE!r}, got {datum!r}")
-                f.facets.setdefault(slot, {})[facet] = datum
+                f.facets_to_write().setdefault(slot, {})[facet] = datum
             elif facet == "default":
-                f.facets.setdefault(slot, {})[facet] = plain(datum, at)
+                f.facets_to_write().setdefault(slot, {})[facet] = plain(datum, at)
             else:
                 raise DataError(f"{at}: expected a facet among value, {', '.join(FACETS)}; got {facet!r}")
         except FrameError as err:
             problems.extend(str(err).splitlines())
     if slot not in f.values and slot != INSTANCE:
-        f.facets.setdefault(slot, {})
+        f.facets_to_write().setdefault(slot, {})
 
 
 def _check_and_link(net: Network, instances: dict[str, tuple], problems: list[str]) -> None:
     frames = net._frames
     graph = net._graph
     for name in frames:
-        graph.add_node(name)
+        graph.add_frame(name)
     derived: dict[str, list[str]] = {name: [] for name in frames}
     ok = True
     for name, f in frames.items():
@@ -188,7 +191,7 @@ def _check_and_link(net: Network, instances: dict[str, tuple], problems: list[st
     if problems:
         return
     for name, listed in instances.items():
-        frames[name].instances.update(dict.fromkeys(listed))
+        frames[name].instances_to_write().update(dict.fromkeys(listed))
     for name in frames:
         try:
             _acyclic(net, name)
@@ -199,15 +202,15 @@ def _check_and_link(net: Network, instances: dict[str, tuple], problems: list[st
         return
     for name, f in frames.items():
         for parent in f.values.get(AKO, ()):
-            graph.add_edge(name, parent, key=AKO)
+            graph.link(name, parent, AKO)
         for child in f.instances:
-            graph.add_edge(name, child, key=INSTANCE)
+            graph.link(name, child, INSTANCE)
         for slot, values in f.values.items():
             if slot == AKO or net._info(f, slot).type != FRAME_TYPE:
                 continue
             for v in values:
                 if type(v) is str and v in frames:
-                    graph.add_edge(name, v, key=slot)
+                    graph.link(name, v, slot)
                 else:
                     got = to_plain(v)
                     problems.append(f"frames.{name}.slots.{slot}.value: expected the name of a frame, got {got!r}")
@@ -231,7 +234,7 @@ def _acyclic(net: Network, name: str) -> None:
             raise AkoCycleError(f"frames.{name}.slots.ako: expected no ako cycle, got {cycle}")
         on_path.add(parent)
         path.append(parent)
-        todo.append((parent, iter(frames[parent].values.get(AKO, ()))))
+        todo.append((parent, iter(frames[parent].kinds)))
 
 
 def _short(value: Any) -> str:

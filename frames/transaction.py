@@ -7,6 +7,10 @@
 - :class:`Transaction` -- the context manager behind ``Network.transaction()``: any
   exception inside rolls back what was done inside, and is re-raised.
 
+A log can be *held* (:meth:`UndoLog.hold`): while a bulk load writes the network
+without recording, no level may begin, so that no change is made that a rollback
+would have to undo across the load.
+
 Undoing in reverse order puts the network back through exactly the states it passed,
 so derived data (graph edges, inverse links) needs no special care: each was changed
 by a logged step of its own.
@@ -19,18 +23,21 @@ import weakref
 from collections.abc import Callable
 from types import TracebackType
 
+from frames.errors import NetworkBusyError
+
 __all__ = ["UndoLog", "Transaction"]
 
 
 class UndoLog:
     """Closures that undo changes, newest last; recording happens only inside a level."""
 
-    __slots__ = ("_undo", "_depth", "_undoing", "_on_rollback")
+    __slots__ = ("_undo", "_depth", "_undoing", "_on_rollback", "_held")
 
     def __init__(self, on_rollback: Callable[[], None] | None = None) -> None:
         self._undo: list[Callable[[], None]] = []
         self._depth = 0
         self._undoing = False
+        self._held: str | None = None
         self.on_rollback = on_rollback
 
     @property
@@ -56,9 +63,27 @@ class UndoLog:
             self._undo.append(undo)
 
     def begin(self) -> int:
-        """Open a level; return its savepoint."""
+        """Open a level; return its savepoint. Refused while the log is held."""
+        if self._held is not None:
+            raise NetworkBusyError(self._held)
         self._depth += 1
         return len(self._undo)
+
+    def hold(self, reason: str) -> None:
+        """Refuse every :meth:`begin` until :meth:`release`, the refusal saying ``reason``.
+
+        Raises :class:`NetworkBusyError` inside a level or a hold: what was done there
+        could not be undone with what the hold is for.
+        """
+        if self._held is not None:
+            raise NetworkBusyError(self._held)
+        if self._depth:
+            raise NetworkBusyError(f"expected no open transaction, got {self._depth}")
+        self._held = reason
+
+    def release(self) -> None:
+        """End a :meth:`hold`."""
+        self._held = None
 
     def end(self) -> None:
         """Close a level; the outermost one forgets the log (the changes stand)."""

@@ -57,9 +57,11 @@ def plain(value: Any, where: str) -> Value:
             raise InvalidValueError(f"{where}: expected a finite number, got {value!r}")
         return value
     if kind is tuple or kind is list:
-        # Vectors and matrices are the common case: plain floats all the way down.
-        out = tuple(item if type(item) is float and math.isfinite(item) else plain(item, where) for item in value)
-        return out
+        # Vectors and matrix rows are the common case: finite floats only, kept as they are.
+        for item in value:
+            if type(item) is not float or not math.isfinite(item):
+                return tuple(plain(item, where) for item in value)
+        return value if kind is tuple else tuple(value)
     if isinstance(value, bool):
         return bool(value)
     if isinstance(value, str):

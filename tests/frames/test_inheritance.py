@@ -51,7 +51,7 @@ def test_c3_inconsistent_order_refused() -> None:
 def _frame(name: str, values: dict | None = None, facets: dict | None = None) -> Frame:
     frame = Frame(name, generic=True)
     frame.values.update(values or {})
-    frame.facets.update(facets or {})
+    frame.facets_to_write().update(facets or {})
     return frame
 
 

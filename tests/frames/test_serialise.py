@@ -88,7 +88,10 @@ def test_demons_still_work_after_loading(recorder):
     ({"version": 1, "frames": {"x": {"generic": False, "slots": {"ako": {"value": ["missing"]}}}}}, "missing"),
     ({"version": 1, "frames": {"x": {"generic": False, "slots": {"s": {"colour": 1}}}}},
      r"expected a facet among value"),
-], ids=["not-a-mapping", "version", "generic-flag", "value-not-list", "unknown-demon", "ako-missing", "facet"])
+    ({"version": 1, "frames": {"x": {"generic": False, "slots": {"s": {"value": [1, 2, 1]}}}}},
+     r"frames\.x\.slots\.s\.value: expected each value once, got \[1, 2, 1\]"),
+], ids=["not-a-mapping", "version", "generic-flag", "value-not-list", "unknown-demon", "ako-missing", "facet",
+        "repeated-value"])
 def test_bad_data_is_refused(recorder, data, message):
     with pytest.raises(DataError, match=message):
         from_data(data, recorder.registry)
@@ -108,6 +111,16 @@ def test_every_problem_is_reported(recorder):
 def test_yaml_is_loaded_safely(recorder):
     with pytest.raises(DataError):
         from_yaml("!!python/object/apply:os.system ['echo hi']", recorder.registry)
+
+
+def test_a_large_slot_round_trips(recorder):
+    """A slot of many values (kept as a set) comes back with its values in order, and stays a set."""
+    net = Network(recorder.registry)
+    net.generic("thing", slots={"tags": {}})
+    net.instance("x", ("thing",), {"tags": {"value": list(range(100)) + [1.0, True]}})
+    back = from_json(to_json(net), recorder.registry)
+    assert back.get("x", "tags") == tuple(range(100)) + (1.0, True)
+    assert back.put("x", "tags", 1) is False and back.put("x", "tags", "new") is True
 
 
 @settings(max_examples=40)
