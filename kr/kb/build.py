@@ -1,9 +1,13 @@
 """Building the frames of a knowledge base from a validated model, and loading fast.
 
-- :func:`build_frames` -- one instance frame per object and feature, the part-of
-  links, one relation frame per relation (whose demons make the constraint frames),
-  then the stationary flags (whose demon makes the STATIONARY constraints), and the
-  settings frame :data:`~kr.kb.domain.SETTINGS`.
+- :func:`build_frames` -- the settings frame :data:`~kr.kb.domain.SETTINGS`, one
+  instance frame per object and feature, the part-of links, one relation frame per
+  relation with its constraint frames, then the stationary flags with theirs; in one
+  bulk load of the network (:mod:`frames.bulk`), which costs a fraction of putting
+  each value, and whose result is frame for frame what :func:`build_frames_by_put`
+  makes.
+- :func:`build_frames_by_put` -- the same, put by put, with the domain's demons
+  making the constraint frames: the definition of the build, and its test's reference.
 - :func:`collector_paused` -- the cyclic garbage collector held off while a file
   becomes frames, and one full collection after a large load (:data:`COLLECT_AFTER`).
 
@@ -27,13 +31,13 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from frames import Network
+from frames import FrameWriter, Network
 from kr.geometry.features import Feature
-from kr.kb.domain import SETTINGS, builtin_kind
-from kr.kb.relations import add_relation
+from kr.kb.domain import SETTINGS, builtin_kind, map_relation, map_stationary
+from kr.kb.relations import add_relation, relation_frame
 from kr.model.assembly import AssemblyModel, ObjectModel
 
-__all__ = ["build_frames", "collector_paused", "COLLECT_AFTER"]
+__all__ = ["build_frames", "build_frames_by_put", "collector_paused", "COLLECT_AFTER"]
 
 
 #: A load that made more new objects than this ends with a full collection.
@@ -65,23 +69,38 @@ def build_frames(net: Network, model: AssemblyModel, rules: str) -> None:
     """Add to ``net`` (with the domain defined) the frames of every object, feature and relation of ``model``.
 
     ``rules`` is the rule set the ``dof`` slots simplify with. The relations are not
-    checked again (the loader checked them).
+    checked again (the loader checked them). One bulk load (:mod:`frames.bulk`): no
+    demon fires, so the build makes what the domain's demons would have made itself
+    (:func:`~kr.kb.domain.map_relation`, :func:`~kr.kb.domain.map_stationary`); the
+    network is the one :func:`build_frames_by_put` makes, frame for frame and edge for
+    edge (``tests/kr/kb/test_build_bulk.py``). The other demons a load would fire have
+    nothing to do yet: ``group-changed`` drops cached DOF answers (there are none), and
+    ``pose-moved`` tells the broad phase of a body's first pose, which it reads at its
+    first use anyway.
     """
-    tol = model.tolerance
-    net.instance(SETTINGS, ("settings",), {
-        "rules": {"value": [str(rules)]}, "linear": {"value": [tol.linear]},
-        "angular": {"value": [tol.angular]}, "file": {"value": [model.file]}, "name": {"value": [model.name]},
-    })
-    # No transaction around the whole build: a file that fails is thrown away, and
-    # an undo log of every change would only cost memory (and time, at 10,000 bodies).
-    for obj in model.objects.values():
-        _add_object(net, model, obj)
-    for obj in model.objects.values():
-        if obj.parent is not None:
-            net.put(obj.name, "part_of", obj.parent)
-            net.put(obj.parent, "parts", obj.name)
-        if obj.is_assembly and obj.rigid:
-            net.put(obj.name, "rigid", True)
+    with net.bulk() as load:
+        _add_settings(load, model, rules)
+        _add_objects(load, model)
+        for order, relation in enumerate(model.relations):
+            name, kind, slots = relation_frame(net, relation, order)
+            load.instance(name, (kind,), slots)
+            load.put(name, "holds", True)
+            map_relation(net, name, load)
+        if model.relations:
+            load.put(SETTINGS, "next_order", len(model.relations))
+        for obj in model.objects.values():
+            if obj.stationary:
+                load.put(obj.name, "stationary", True)
+                map_stationary(obj.name, load)
+
+
+def build_frames_by_put(net: Network, model: AssemblyModel, rules: str) -> None:
+    """The frames of :func:`build_frames` made put by put, every demon firing.
+
+    Slower: the definition the bulk build is held to.
+    """
+    _add_settings(net, model, rules)
+    _add_objects(net, model)
     for relation in model.relations:
         add_relation(net, model, relation, check=False)
     for obj in model.objects.values():
@@ -89,15 +108,35 @@ def build_frames(net: Network, model: AssemblyModel, rules: str) -> None:
             net.put(obj.name, "stationary", True)
 
 
+def _add_settings(out: FrameWriter, model: AssemblyModel, rules: str) -> None:
+    tol = model.tolerance
+    out.instance(SETTINGS, ("settings",), {
+        "rules": {"value": [str(rules)]}, "linear": {"value": [tol.linear]},
+        "angular": {"value": [tol.angular]}, "file": {"value": [model.file]}, "name": {"value": [model.name]},
+    })
+
+
+def _add_objects(out: FrameWriter, model: AssemblyModel) -> None:
+    """Every object and its features, then which is part of which (no demon has anything to do)."""
+    for obj in model.objects.values():
+        _add_object(out, model, obj)
+    for obj in model.objects.values():
+        if obj.parent is not None:
+            out.put(obj.name, "part_of", obj.parent)
+            out.put(obj.parent, "parts", obj.name)
+        if obj.is_assembly and obj.rigid:
+            out.put(obj.name, "rigid", True)
+
+
 def _matrix_value(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
-    return tuple(tuple(float(x) for x in row) for row in np.asarray(m))
+    return tuple(map(tuple, np.asarray(m, dtype=np.float64).tolist()))
 
 
 def _vector_value(v: np.ndarray) -> tuple[float, ...]:
-    return tuple(float(x) for x in v)
+    return tuple(np.asarray(v, dtype=np.float64).tolist())
 
 
-def _add_object(net: Network, model: AssemblyModel, obj: ObjectModel) -> None:
+def _add_object(out: FrameWriter, model: AssemblyModel, obj: ObjectModel) -> None:
     slots: dict[str, dict[str, object]] = {"pose": {"value": [_matrix_value(model.body2world[obj.name])]}}
     if obj.size is not None:
         slots["size"] = {"value": [tuple(obj.size)]}
@@ -105,13 +144,13 @@ def _add_object(net: Network, model: AssemblyModel, obj: ObjectModel) -> None:
         slots["radius"] = {"value": [obj.radius]}
     if obj.length is not None:
         slots["length"] = {"value": [obj.length]}
-    net.instance(obj.name, (obj.shape,), slots)
+    out.instance(obj.name, (obj.shape,), slots)
     for feature in obj.features.values():
-        _add_feature(net, feature, obj.shape)
-        net.put(obj.name, "features", feature.ref)
+        _add_feature(out, feature, obj.shape)
+        out.put(obj.name, "features", feature.ref)
 
 
-def _add_feature(net: Network, f: Feature, shape: str) -> None:
+def _add_feature(out: FrameWriter, f: Feature, shape: str) -> None:
     slots: dict[str, dict[str, object]] = {
         "of": {"value": [f.object]},
         "at": {"value": [_vector_value(f.origin)]},
@@ -130,4 +169,4 @@ def _add_feature(net: Network, f: Feature, shape: str) -> None:
             slots[name] = {"value": [getattr(f, name)]}
     if f.through:
         slots["through"] = {"value": [True]}
-    net.instance(f.ref, (kind,), slots)
+    out.instance(f.ref, (kind,), slots)

@@ -13,7 +13,9 @@ This is the paper's frame network (Fig. 19b) on :mod:`frames`:
   (``KnowledgeBase.remove_relation`` removes it before deleting the frame).
   ``attached`` maps to no constraint: it links the two bodies' ``attached_to``;
 - ``stationary: true`` on an object fires ``map-stationary`` (a STATIONARY constraint);
-  on an assembly it holds every part still;
+  on an assembly it holds every part still; what these two demons make is made by
+  :func:`map_relation` and :func:`map_stationary`, which the bulk build of a loaded file
+  calls itself (no demon fires in a bulk load);
 - a body's ``dof`` slot is an if-needed demon (``compute-dof``) that simplifies the
   constraints of the body's attached group with the knowledge base's rule set, in world
   coordinates, and caches the answer as the body's own value; any change to a member's
@@ -34,7 +36,7 @@ from collections.abc import Callable, Iterable, Sequence
 
 import numpy as np
 
-from frames import ALL, DemonCall, DemonRegistry, Network
+from frames import ALL, DemonCall, DemonRegistry, FrameWriter, Network
 from kr.dof.constraints import AXIS_CODES, NAMED_DOF, Constraint
 from kr.dof.simplify import Simplification, simplify
 from kr.geometry.features import block_features, cylinder_features
@@ -45,6 +47,8 @@ __all__ = [
     "RELATION_FRAMES",
     "CONSTRAINT_OF_FIT",
     "define_domain",
+    "map_relation",
+    "map_stationary",
     "builtin_kind",
     "domain_registry",
     "constraint_name",
@@ -277,14 +281,18 @@ def simplify_constraints(net: Network, constraints: Sequence[Constraint], rules:
 # ---------------------------------------------------------------------- demons
 
 
-def _map_relation(call: DemonCall) -> None:
-    net, rel = call.network, call.frame
-    if call.value is not True:
-        return
+def map_relation(net: Network, rel: str, out: FrameWriter) -> None:
+    """Make what the relation frame ``rel`` holding means: the ``map-relation`` demon's work.
+
+    One constraint frame on each body, put in its ``constraints`` (an attachment links
+    the two bodies' ``attached_to`` instead). Read through ``net``, written through
+    ``out``: the demon writes into the network, the bulk build (:mod:`kr.kb.build`) into
+    its load, so both make the same frames.
+    """
     first, second = net.get1(rel, "first"), net.get1(rel, "second")
     if net.isa(rel, "attached"):
-        net.put(first, "attached_to", second)
-        net.put(second, "attached_to", first)
+        out.put(first, "attached_to", second)
+        out.put(second, "attached_to", first)
         return
     if net.isa(rel, "against"):
         code, pitch = "TPR", None
@@ -304,8 +312,20 @@ def _map_relation(call: DemonCall) -> None:
             slots["point"] = {"value": [point]}
         if pitch is not None:
             slots["pitch"] = {"value": [pitch]}
-        net.instance(name, (code,), slots)
-        net.put(body, "constraints", name)
+        out.instance(name, (code,), slots)
+        out.put(body, "constraints", name)
+
+
+def map_stationary(body: str, out: FrameWriter) -> None:
+    """Make what ``stationary: true`` on ``body`` means, a STATIONARY constraint (the ``map-stationary`` demon)."""
+    name = constraint_name(body, "stationary")
+    out.instance(name, ("STATIONARY",), {"body": {"value": [body]}})
+    out.put(body, "constraints", name)
+
+
+def _map_relation(call: DemonCall) -> None:
+    if call.value is True:
+        map_relation(call.network, call.frame, call.network)
 
 
 def _unmap_relation(call: DemonCall) -> None:
@@ -322,11 +342,8 @@ def _unmap_relation(call: DemonCall) -> None:
 
 
 def _map_stationary(call: DemonCall) -> None:
-    net, body = call.network, call.frame
     if call.value is True:
-        name = constraint_name(body, "stationary")
-        net.instance(name, ("STATIONARY",), {"body": {"value": [body]}})
-        net.put(body, "constraints", name)
+        map_stationary(call.frame, call.network)
 
 
 def _unmap_stationary(call: DemonCall) -> None:

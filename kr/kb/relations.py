@@ -7,6 +7,8 @@ value fires ``unmap-relation``, which deletes them. Both happen inside a transac
 a relation refused half-way leaves the network as it was.
 
 - :func:`add_relation` -- check a relation in the current poses, then add its frame.
+- :func:`relation_frame` -- the name, kind and slots of a relation's frame (the bulk
+  build makes it so too).
 - :func:`remove_relation` -- dissolve a relation frame: its constraints go, then the frame.
 - :func:`relation_names` -- every relation frame, in the order they were added.
 - :func:`relations_of` -- the relation frames involving one object.
@@ -23,7 +25,8 @@ from kr.kb.bodies import check_body, placed
 from kr.kb.domain import RELATION_FRAMES, SETTINGS, ancestors, relation_kind, relation_name, tolerance_of
 from kr.model.assembly import FIT_KINDS, AssemblyModel, Relation
 
-__all__ = ["add_relation", "remove_relation", "relation_names", "relations_of", "relation_misses", "misses"]
+__all__ = ["add_relation", "relation_frame", "remove_relation", "relation_names", "relations_of", "relation_misses",
+           "misses"]
 
 
 def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: int | None = None, *,
@@ -45,6 +48,24 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
         missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch, clearance)
         if missed:
             raise RelationError(f"{relation} does not hold: " + "; ".join(missed))
+    with net.transaction():
+        name, kind, slots = relation_frame(net, relation, _next_order(net) if order is None else order)
+        net.instance(name, (kind,), slots)
+        net.put(name, "holds", True)
+    return name
+
+
+def relation_frame(net: Network, relation: Relation, order: int) -> tuple[str, str, dict[str, dict[str, object]]]:
+    """The frame ``relation`` is made as: its name, its kind's generic frame and its slots.
+
+    ``order`` is its place among the relations. Putting ``holds: true`` on the frame
+    afterwards maps it to constraints (:func:`~kr.kb.domain.map_relation`).
+
+    Raises
+    ------
+    RelationError
+        If a fit names no fit kind of :data:`~kr.model.assembly.FIT_KINDS`.
+    """
     if relation.kind == "fit":
         if relation.fit not in FIT_KINDS:
             raise RelationError(f"{relation.first} fits {relation.second}: expected a fit kind "
@@ -57,7 +78,7 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
     slots: dict[str, dict[str, object]] = {
         "first": {"value": [relation.first]}, "second": {"value": [relation.second]},
         "bodies": {"value": [a, b]},
-        "order": {"value": [_next_order(net) if order is None else order]},
+        "order": {"value": [order]},
     }
     owner = relation.owner if relation.owner is not None else _owner(net, a, b)
     if owner is not None:
@@ -68,10 +89,7 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
         slots["pitch"] = {"value": [relation.pitch]}
     if relation.clearance is not None:
         slots["clearance"] = {"value": [relation.clearance]}  # its own; else the file's holds
-    with net.transaction():
-        net.instance(name, (RELATION_FRAMES[kind],), slots)
-        net.put(name, "holds", True)
-    return name
+    return name, RELATION_FRAMES[kind], slots
 
 
 def _owner(net: Network, a: str, b: str) -> str | None:
