@@ -24,6 +24,13 @@ the side it lies along); the shaft is taken coaxial, so a clearance changes no f
 
 This module is the one place deciding whether a fit holds: the loader, the task reader,
 the knowledge base, :mod:`kr.motion.establish` and the drivers all ask it.
+
+The checks compute in plain floats, not numpy: a check compares a few 3-vectors and a
+few corners, on which a numpy call costs several times the arithmetic (the loader checks
+every relation of a file, 350,000 in a grid of 100,000 bodies). The formulas are the
+numpy ones they replaced (``tests/kr/geometry/test_relation_check_arithmetic.py`` holds
+them to those), and, as numpy's did, a number that overflows makes the relation
+:data:`UNCOMPUTABLE` rather than pass a comparison with nan.
 """
 
 from __future__ import annotations
@@ -69,91 +76,167 @@ def _deg(rad: float, tol: Tolerance) -> str:
     return f"{measure_text(float(np.degrees(rad)), float(np.degrees(tol.angular)))} degrees"
 
 
+Vec2 = tuple[float, float]
+Vec3 = tuple[float, float, float]
+#: A placed feature's frame as plain floats: origin, x, y and z (its axis), in world coordinates.
+Axes = tuple[Vec3, Vec3, Vec3, Vec3]
+
+
+def _axes(f: PlacedFeature) -> Axes:
+    """A placed feature's frame as plain floats (see :data:`Axes`).
+
+    A relation check compares a handful of 3-vectors; numpy's call costs more than the
+    arithmetic on them, so the checks read each frame once and compute in plain floats.
+    """
+    (x0, y0, z0, o0), (x1, y1, z1, o1), (x2, y2, z2, o2) = f.feature2world[:3].tolist()
+    return (o0, o1, o2), (x0, x1, x2), (y0, y1, y2), (z0, z1, z2)
+
+
+def _dot(u: Vec3, v: Vec3) -> float:
+    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+
+
+def _minus(u: Vec3, v: Vec3) -> Vec3:
+    return (u[0] - v[0], u[1] - v[1], u[2] - v[2])
+
+
+def _neg(u: Vec3) -> Vec3:
+    return (-u[0], -u[1], -u[2])
+
+
+def _finite(*frames: Axes) -> bool:
+    return all(math.isfinite(c) for frame in frames for v in frame for c in v)
+
+
 def face_gap(a: PlacedFeature, b: PlacedFeature) -> float:
     """The larger of the distances of each face's origin from the other's plane."""
-    w = b.origin - a.origin
-    return max(abs(float(np.dot(a.axis, w))), abs(float(np.dot(b.axis, w))))
+    return _gap(_axes(a), _axes(b))
 
 
-def _outline(face: PlacedFeature, onto: PlacedFeature) -> tuple[str, np.ndarray, float] | None:
-    """A face's outline in the 2-D coordinates of ``onto``'s plane: polygon or disc; None when unbounded."""
-    f = face.feature
-    origin, x, y = onto.origin, onto.xdir, onto.ydir
+def _gap(a: Axes, b: Axes) -> float:
+    w = _minus(b[0], a[0])
+    return max(abs(_dot(a[3], w)), abs(_dot(b[3], w)))
+
+
+_CORNERS = ((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0))
+
+
+def _outline(f: Feature, face: Axes, onto: Axes) -> tuple[str, list[Vec2], float] | None:
+    """A face's outline in the 2-D coordinates of ``onto``'s plane: polygon (its four corners) or
+    disc (its centre, one point, and radius); None when unbounded."""
+    origin, x, y, _ = onto
+    centre, fx, fy, _ = face
+
+    def in_plane(p: Vec3) -> Vec2:
+        rel = _minus(p, origin)
+        return (_dot(rel, x), _dot(rel, y))
+
     if f.extent is not None:
-        hx, hy = f.extent
-        signs = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])
-        corners = face.origin + (signs * (hx, hy)) @ np.vstack((face.xdir, face.ydir))
-        rel = corners - origin
-        return "polygon", np.column_stack((rel @ x, rel @ y)), 0.0
+        hx, hy = float(f.extent[0]), float(f.extent[1])
+        corners = []
+        for sx, sy in _CORNERS:
+            u, v = sx * hx, sy * hy
+            corners.append(in_plane((centre[0] + (u * fx[0] + v * fy[0]), centre[1] + (u * fx[1] + v * fy[1]),
+                                     centre[2] + (u * fx[2] + v * fy[2]))))
+        return "polygon", corners, 0.0
     if f.radius is not None:
-        rel = face.origin - origin
-        return "disc", np.array([rel @ x, rel @ y]), float(f.radius)
+        return "disc", [in_plane(centre)], float(f.radius)
     return None
 
 
-def _segment_distances(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """Distances from each point (n, 2) to each edge of the closed polygon (m, 2): shape (n, m)."""
-    start = poly
-    edge = np.roll(poly, -1, axis=0) - poly
-    rel = points[:, None, :] - start[None, :, :]
-    length2 = np.einsum("ij,ij->i", edge, edge)
-    along = np.einsum("nij,ij->ni", rel, edge)
-    # A zero-length edge (a degenerate outline) is its start point.
-    t = np.clip(np.divide(along, length2, out=np.zeros_like(along), where=length2 > 0.0), 0.0, 1.0)
-    closest = start[None, :, :] + t[:, :, None] * edge[None, :, :]
-    return np.linalg.norm(points[:, None, :] - closest, axis=2)
+def _edges(poly: list[Vec2]) -> list[tuple[Vec2, Vec2]]:
+    """Each edge of the closed polygon: its start and its vector to the next corner."""
+    return [(p, (q[0] - p[0], q[1] - p[1])) for p, q in zip(poly, poly[1:] + poly[:1], strict=True)]
 
 
-def _edge_normals(poly: np.ndarray) -> np.ndarray:
-    edge = np.roll(poly, -1, axis=0) - poly
-    normals = np.column_stack((edge[:, 1], -edge[:, 0]))
-    norms = np.linalg.norm(normals, axis=1)
-    keep = norms > 0.0
-    return normals[keep] / norms[keep][:, None]
+def _segment_distance(point: Vec2, start: Vec2, edge: Vec2) -> float:
+    """Distance from ``point`` to the segment from ``start`` along ``edge`` (a zero edge is its start)."""
+    rx, ry = point[0] - start[0], point[1] - start[1]
+    length2 = edge[0] * edge[0] + edge[1] * edge[1]
+    t = 0.0
+    if length2 > 0.0:
+        t = min(max((rx * edge[0] + ry * edge[1]) / length2, 0.0), 1.0)
+    dx, dy = rx - t * edge[0], ry - t * edge[1]
+    return math.sqrt(dx * dx + dy * dy)
 
 
-def _inside(point: np.ndarray, poly: np.ndarray) -> bool:
-    edge = np.roll(poly, -1, axis=0) - poly
-    rel = point[None, :] - poly
-    cross = edge[:, 0] * rel[:, 1] - edge[:, 1] * rel[:, 0]
-    return bool(np.all(cross >= 0.0) or np.all(cross <= 0.0))
+def _distance_to_outline(points: list[Vec2], poly: list[Vec2]) -> float:
+    """The least distance from any of ``points`` to any edge of the closed polygon ``poly``.
+
+    nan when any distance is (numbers that overflow): Python's ``min`` would pass over it.
+    """
+    edges = _edges(poly)
+    least = math.inf
+    for p in points:
+        for start, edge in edges:
+            d = _segment_distance(p, start, edge)
+            if d != d:
+                return math.nan
+            least = min(least, d)
+    return least
 
 
-def _polygon_separation(p: np.ndarray, q: np.ndarray) -> float:
-    axes = np.vstack((_edge_normals(p), _edge_normals(q)))
-    if len(axes) == 0:  # two points
-        return float(np.linalg.norm(p[0] - q[0]))
-    pp, qq = p @ axes.T, q @ axes.T
-    gaps = np.maximum(qq.min(axis=0) - pp.max(axis=0), pp.min(axis=0) - qq.max(axis=0))
-    sep = float(gaps.max())
+def _side_normals(poly: list[Vec2]) -> list[Vec2]:
+    """The unit normals of an outline's sides, one per direction: an outline is a rectangle
+    seen in a plane, a parallelogram, whose third and fourth sides are the first two reversed."""
+    out = []
+    for _, (ex, ey) in _edges(poly[:3])[:2]:
+        norm = math.sqrt(ey * ey + ex * ex)
+        if norm > 0.0:
+            out.append((ey / norm, -ex / norm))
+    return out
+
+
+def _inside(point: Vec2, poly: list[Vec2]) -> bool:
+    cross = [ex * (point[1] - p[1]) - ey * (point[0] - p[0]) for p, (ex, ey) in _edges(poly)]
+    return all(c >= 0.0 for c in cross) or all(c <= 0.0 for c in cross)
+
+
+def _polygon_separation(p: list[Vec2], q: list[Vec2]) -> float:
+    axes = _side_normals(p) + _side_normals(q)
+    if not axes:  # two points
+        dx, dy = p[0][0] - q[0][0], p[0][1] - q[0][1]
+        return math.sqrt(dx * dx + dy * dy)
+    gaps: list[float] = []
+    for nx, ny in axes:
+        pp = [x * nx + y * ny for x, y in p]
+        qq = [x * nx + y * ny for x, y in q]
+        gaps += (min(qq) - max(pp), min(pp) - max(qq))
+    if any(g != g for g in gaps):  # numbers that overflowed (Python's max would pass over a nan)
+        return math.nan
+    sep = max(gaps)
     if sep <= 0.0:
         return sep
     # Apart: the exact distance between two convex polygons is a vertex-edge distance.
-    return float(min(_segment_distances(p, q).min(), _segment_distances(q, p).min()))
-
-
-def _disc_polygon_separation(centre: np.ndarray, radius: float, poly: np.ndarray) -> float:
-    dist = float(_segment_distances(centre[None, :], poly).min())
-    return (-dist if _inside(centre, poly) else dist) - radius
+    return min(_distance_to_outline(p, q), _distance_to_outline(q, p))
 
 
 def face_separation(a: PlacedFeature, b: PlacedFeature) -> float:
     """How far apart the outlines of two faces are in ``a``'s plane (negative: overlap depth).
 
     Rectangles are exact convex polygons, discs exact circles; an unbounded face
-    overlaps everything (returns ``-inf``).
+    overlaps everything (returns ``-inf``). Outlines whose numbers overflow give nan.
     """
-    outline_a, outline_b = _outline(a, a), _outline(b, a)
+    return _separation(a.feature, _axes(a), b.feature, _axes(b))
+
+
+def _separation(fa: Feature, a: Axes, fb: Feature, b: Axes) -> float:
+    outline_a, outline_b = _outline(fa, a, a), _outline(fb, b, a)
     if outline_a is None or outline_b is None:
         return float("-inf")
     kind_a, shape_a, ra = outline_a
     kind_b, shape_b, rb = outline_b
+    # Only finite outlines go on: an overflowed corner is no place to compare.
+    if not all(math.isfinite(c) for point in (*shape_a, *shape_b) for c in point):
+        return math.nan
     if kind_a == "disc" and kind_b == "disc":
-        return float(np.linalg.norm(shape_a - shape_b)) - ra - rb
-    if kind_a == "disc":
-        return _disc_polygon_separation(shape_a, ra, shape_b)
+        (xa, ya), (xb, yb) = shape_a[0], shape_b[0]
+        return math.sqrt((xa - xb) * (xa - xb) + (ya - yb) * (ya - yb)) - ra - rb
     if kind_b == "disc":
-        return _disc_polygon_separation(shape_b, rb, shape_a)
+        kind_a, shape_a, ra, kind_b, shape_b = kind_b, shape_b, rb, kind_a, shape_a
+    if kind_a == "disc":
+        dist = _distance_to_outline(shape_a, shape_b)
+        return (-dist if _inside(shape_a[0], shape_b) else dist) - ra
     return _polygon_separation(shape_a, shape_b)
 
 
@@ -161,22 +244,19 @@ def face_separation(a: PlacedFeature, b: PlacedFeature) -> float:
 UNCOMPUTABLE = "cannot be checked: its numbers are too large or too small to compute with"
 
 
-def _computable(*values: float | np.ndarray) -> bool:
-    return all(bool(np.all(np.isfinite(v))) for v in values)
-
-
 def check_against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) -> list[str]:
     """The misses of "face ``a`` against face ``b``": coplanar, normals opposite, overlapping."""
     misses = []
-    with np.errstate(all="ignore"):  # an overflow shows as inf or nan, refused just below
-        gap = face_gap(a, b)
-        sep = face_separation(a, b)
-    if not _computable(gap, a.feature2world, b.feature2world) or np.isnan(sep) or sep == np.inf:
+    fa, fb = _axes(a), _axes(b)
+    gap = _gap(fa, fb)  # an overflow shows as inf or nan, refused just below
+    sep = _separation(a.feature, fa, b.feature, fb)
+    if not (_finite(fa, fb) and math.isfinite(gap)) or math.isnan(sep) or sep == math.inf:
         return [UNCOMPUTABLE]
     if gap > tol.linear:
         misses.append(f"faces are {_length(gap, tol)} apart (must touch)")
-    if not is_opposite(a.axis, b.axis, tol):
-        misses.append(f"normals {_deg(angle_between(a.axis, -b.axis), tol)} from opposite")
+    axis_a, axis_b = fa[3], fb[3]
+    if not is_opposite(axis_a, axis_b, tol):
+        misses.append(f"normals {_deg(angle_between(axis_a, _neg(axis_b)), tol)} from opposite")
     if sep > tol.linear:
         misses.append(f"faces do not overlap (outlines {_length(sep, tol)} apart in the contact plane)")
     elif sep > -tol.linear:
@@ -186,7 +266,11 @@ def check_against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) 
 
 def insertion_depth(shaft: PlacedFeature, hole: PlacedFeature) -> float:
     """How far the shaft's tip is inside the hole: from the mouth, along the hole's inward axis."""
-    return float(np.dot(shaft.origin - hole.origin, -hole.axis))
+    return _depth(_axes(shaft), _axes(hole))
+
+
+def _depth(shaft: Axes, hole: Axes) -> float:
+    return -_dot(_minus(shaft[0], hole[0]), hole[3])
 
 
 _PROFILE_NAMES = {"circle": "circular", "rect": "rectangular"}
@@ -305,16 +389,15 @@ def check_fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance = DEFAUL
     whatever the clearance.
     """
     misses = []
+    fs, fh = _axes(shaft), _axes(hole)
+    (tip, _, _, shaft_axis), (mouth, _, _, hole_axis) = fs, fh
+    depth = _depth(fs, fh)
     with np.errstate(all="ignore"):  # an overflow shows as inf or nan, refused just below
-        depth = insertion_depth(shaft, hole)
-        offset = max(
-            distance_point_to_line(shaft.origin, hole.origin, hole.axis),
-            distance_point_to_line(hole.origin, shaft.origin, shaft.axis),
-        )
-    if not _computable(depth, offset, shaft.feature2world, hole.feature2world):
+        offset = max(distance_point_to_line(tip, mouth, hole_axis), distance_point_to_line(mouth, tip, shaft_axis))
+    if not (_finite(fs, fh) and math.isfinite(depth) and math.isfinite(offset)):
         return [UNCOMPUTABLE]
-    if not is_opposite(shaft.axis, hole.axis, tol):
-        angle = angle_between(shaft.axis, -hole.axis)
+    if not is_opposite(shaft_axis, hole_axis, tol):
+        angle = angle_between(shaft_axis, _neg(hole_axis))
         misses.append(f"axes {_deg(angle, tol)} from opposite (the shaft must point into the hole)")
     if offset > tol.linear:
         misses.append(f"axes are {_length(offset, tol)} apart")
