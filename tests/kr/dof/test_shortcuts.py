@@ -12,7 +12,7 @@ from kr.dof.constraints import Constraint
 from kr.dof.rule_functions import rule_functions
 from kr.dof.shortcuts import Shortcuts, shortcuts_of
 from kr.dof.simplify import FACT_TYPE, compiled_rules, simplify
-from rules import load_rule_set_text
+from rules import RuleError, load_rule_set_text
 
 C = Constraint
 X, Y, Z = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
@@ -178,3 +178,12 @@ def test_the_fast_path_equals_the_full_run(constraints: list[Constraint], rules:
     """Any constraints, either shipped set: the answer without a trace (shortcuts taken) is the full run's."""
     bare, full = simplify(constraints, rules, trace=False), simplify(constraints, rules)
     assert bare.result == full.result and bare.remaining == full.remaining and bare.given == full.given
+
+
+def test_the_firing_cap_holds_with_or_without_the_shortcut() -> None:
+    """Five constraints, one STATIONARY: four firings are allowed at a cap of 4, refused at 3, either way."""
+    given = [C("TPR", Z), C("TPR", X), C("STATIONARY"), C("TL", Y), C("RL", Z, (0, 0, 0))]
+    for trace in (False, True):
+        assert simplify(given, max_firings=4, trace=trace).result == C("STATIONARY")
+        with pytest.raises(RuleError, match="quiesce|fir"):
+            simplify(given, max_firings=3, trace=trace)
