@@ -60,8 +60,7 @@ class BulkLoad:
         self._net = net
         self._made: list[Frame] = []  # the frames the load defined, in order
         self._puts: list[tuple[str, str, bool, str | None]] = []  # (frame, slot, slot made, frame named)
-        self._types: dict[tuple[tuple[str, ...], str], str | None] = {}
-        self._kinds_checked: set[tuple[str, ...]] = set()
+        self._types: dict[tuple[str, ...], dict[str, str | None]] = {}  # checked kinds -> slot -> type facet
 
     def __enter__(self) -> BulkLoad:
         self._net._log.hold("the network is in a bulk load: expected no other change until it ends")
@@ -82,23 +81,30 @@ class BulkLoad:
                  ) -> str:
         """Define an instance frame with its values (``slots`` as for ``Network.instance``, ``value`` only)."""
         net = self._net
+        frames = net._frames
         if type(name) is not str or not name:
             check_name(name, "a frame name")
-        if name in net._frames:
+        if name in frames:
             raise DuplicateNameError(f"frame {name!r} is already defined")
-        parents = self._kinds(name, (ako,) if type(ako) is str else tuple(ako))
+        given_kinds = ako if type(ako) is tuple else (ako,) if type(ako) is str else tuple(ako)
+        try:
+            types = self._types.get(given_kinds)  # slot -> type facet, for kinds already checked
+        except TypeError:  # not names at all: refused by the check below
+            types = None
+        if types is None:
+            parents = self._kinds(name, given_kinds)
+            types = self._types.setdefault(parents, {}) if parents == given_kinds else {}
+        else:
+            parents = given_kinds
         f = Frame(name, False)
         values = f.values
         edges: list[tuple[str, str, str]] = []
         if parents:
             values[AKO] = parents
             for parent in parents:
-                edges.append((name, parent, AKO))
-                edges.append((parent, name, INSTANCE))
-        types = self._types
-        frames = net._frames
+                edges += ((name, parent, AKO), (parent, name, INSTANCE))
         for slot, spec in (slots or _NO_SLOTS).items():
-            # The common case first: a dict {"value": [one value]}, the value a string or floats.
+            # The common case first: a dict {"value": [one value]}.
             given = spec.get("value") if type(spec) is dict and len(spec) == 1 and type(slot) is str else None
             if type(given) is not list or len(given) != 1 or slot == AKO or slot == INSTANCE or not slot:
                 given = self._given(name, slot, spec)
@@ -106,14 +112,15 @@ class BulkLoad:
                     values[slot] = ()
                     continue
             if len(given) == 1:
-                kept: tuple[Any, ...] = (plain(given[0], f"{name}.{slot}"),)
+                v = given[0]
+                kept: tuple[Any, ...] = (v if type(v) is str else plain(v, f"{name}.{slot}"),)
             else:
                 kept = _distinct([plain(v, f"{name}.{slot}") for v in given])
                 if not kept:
                     continue
-            kind = types.get((parents, slot), _MISSING)
+            kind = types.get(slot, _MISSING)
             if kind is _MISSING:
-                kind = self._type(name, parents, slot)
+                kind = types[slot] = net._kind_info(name, parents, slot).type
             if kind == FRAME_TYPE:
                 for v in kept:
                     if type(v) is not str or v not in frames:
@@ -121,11 +128,11 @@ class BulkLoad:
                     edges.append((name, v, slot))
             values[slot] = kept if len(kept) <= LARGE else ValueSet(kept)
         # Now that nothing can be refused: the frame, its place among its kinds, its edges.
-        net._frames[name] = f
+        frames[name] = f
         net._values[name] = values
         self._made.append(f)
         for parent in parents:
-            net._frames[parent].instances_to_write()[name] = None
+            frames[parent].instances_to_write()[name] = None
         net._graph.add_frame(name, edges)
         return name
 
@@ -142,7 +149,10 @@ class BulkLoad:
         old = values.get(slot)
         if old is not None and holds(old, v):
             return False
-        kind = net._info(f, slot).type if f.facets.get(slot) else self._type(frame, f.kinds, slot)
+        if f.facets.get(slot):
+            kind = net._info(f, slot).type
+        else:
+            kind = net._kind_info(frame, f.kinds, slot).type
         ref = net._check_ref(frame, slot, v) if kind == FRAME_TYPE else None
         append(values, slot, v)
         self._puts.append((frame, slot, old is None, ref))
@@ -153,8 +163,6 @@ class BulkLoad:
     # ------------------------------------------------------------------ internals
     def _kinds(self, name: str, given: tuple[str, ...]) -> tuple[str, ...]:
         """The kinds of a new frame, each once, checked generic and in a consistent C3 order."""
-        if given in self._kinds_checked:
-            return given
         net = self._net
         parents: list[str] = []
         for parent in given:
@@ -165,17 +173,7 @@ class BulkLoad:
                 parents.append(ref)
         kinds = tuple(parents)
         net._tail_of(name, kinds)  # InheritanceOrderError when the kinds admit no order
-        if kinds == given:
-            self._kinds_checked.add(kinds)
         return kinds
-
-    def _type(self, name: str, parents: tuple[str, ...], slot: str) -> str | None:
-        """The ``type`` facet frame ``name`` of kinds ``parents``, without facets of its own, sees for ``slot``."""
-        key = (parents, slot)
-        found = self._types.get(key, _MISSING)
-        if found is _MISSING:
-            found = self._types[key] = self._net._kind_info(name, parents, slot).type
-        return found
 
     def _given(self, name: str, slot: Any, spec: Any) -> list[Any] | tuple[Any, ...] | None:
         """The values a slot spec of :meth:`instance` gives; None for a slot given no facet at all."""
