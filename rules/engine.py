@@ -4,7 +4,7 @@
   registry) over its working memory: :meth:`Engine.assert_fact`, :meth:`Engine.retract`,
   :meth:`Engine.run`, :meth:`Engine.facts`, :attr:`Engine.trace`.
 - :data:`DEFAULT_MAX_FIRINGS`, :data:`DEFAULT_MAX_MATCHES` -- the default budget of one
-  :meth:`Engine.run`: firings, and partial matches tried by the joins.
+  :meth:`Engine.run` (from :mod:`rules.limits`): firings, and partial matches tried.
 
 Matching is incremental and lazy (see :mod:`rules.agenda`): a new fact puts one agenda
 entry per rule it can anchor (its literals checked at once); an entry joins the other
@@ -33,19 +33,13 @@ from marked_yaml.reader import Mark
 from rules.agenda import Agenda, Strategy
 from rules.errors import EvaluationError, FiringCapError, MatchCapError, RuleError
 from rules.functions import FunctionRegistry
+from rules.limits import DEFAULT_MAX_FIRINGS, DEFAULT_MAX_MATCHES
 from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
 from rules.program import Check, CompiledRule, Program, Step, Text, compile_rule_set
 from rules.trace import Firing
 
 __all__ = ["Engine", "DEFAULT_MAX_FIRINGS", "DEFAULT_MAX_MATCHES"]
-
-#: The firing cap of one run unless the engine or the call says otherwise.
-DEFAULT_MAX_FIRINGS = 100_000
-
-#: The partial matches (a candidate fact tried at a join step or against a ``not:``)
-#: one run may try unless the engine or the call says otherwise: a few seconds of work.
-DEFAULT_MAX_MATCHES = 10_000_000
 
 logger = logging.getLogger("rules")
 

@@ -10,9 +10,11 @@ Semantics: arithmetic and ordering take numbers only (a string or vector there i
 error, not a concatenation); ``==``/``!=`` compare any values; ``and``/``or`` short-circuit
 and ``not`` negates the truth of a value. Safety: there is no attribute access (``.``
 does not tokenize), no names but calls of registered functions (a name starting with
-``_`` is refused, so ``__import__`` never parses), indexes are integers, nesting is at
-most :data:`MAX_NESTING` deep, and nothing reaches Python except through a
-:class:`~rules.functions.FunctionRegistry`.
+``_`` is refused, so ``__import__`` never parses), indexes are integers, and nothing
+reaches Python except through a :class:`~rules.functions.FunctionRegistry`. Size: an
+expression is held to the bounds of :mod:`rules.limits` (its text, its string literals,
+its nesting, its tree's depth and size, and its integers, written or computed), so
+that reading, compiling or evaluating one never recurses or computes without bound.
 
 - :class:`Node` and its kinds -- :class:`Literal`, :class:`Var`, :class:`Unary`,
   :class:`Binary`, :class:`Call`, :class:`Vector`, :class:`Index`; each knows its column.
@@ -36,6 +38,7 @@ from typing import Any
 
 from rules.errors import ExpressionError
 from rules.functions import FunctionRegistry
+from rules.limits import MAX_DEPTH, MAX_EXPRESSION_CHARS, MAX_INTEGER, MAX_NESTING, MAX_NODES, MAX_STRING_CHARS
 
 __all__ = [
     "Node",
@@ -113,7 +116,7 @@ _TOKEN = re.compile(
     r"""
     (?P<space>\s+)
   | (?P<number>(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?)
-  | (?P<string>"(?:[^"\\]|\\.)*"|'(?:[^'\\]|\\.)*')
+  | (?P<string>"[^"\\]*(?:\\.[^"\\]*)*"|'[^'\\]*(?:\\.[^'\\]*)*')
   | (?P<var>\?[A-Za-z_][A-Za-z0-9_]*)
   | (?P<name>[A-Za-z_][A-Za-z0-9_]*)
   | (?P<op>==|!=|<=|>=|[-+*/%<>()\[\],])
@@ -143,6 +146,9 @@ def _tokenize(text: str) -> list[_Token]:
         kind = match.lastgroup or ""
         if kind == "string" and "\\" in match.group():
             raise ExpressionError("expected a string without backslash escapes", pos + 1)
+        if kind == "string" and match.end() - pos - 2 > MAX_STRING_CHARS:
+            message = f"expected a string of at most {MAX_STRING_CHARS:,} characters, got {match.end() - pos - 2:,}"
+            raise ExpressionError(message, pos + 1)
         if kind != "space":
             tokens.append(_Token(kind, match.group(), pos + 1))
         pos = match.end()
@@ -163,8 +169,6 @@ _COMPARISON_POWER = 4
 _NOT_POWER = 3
 _NEG_POWER = 7
 
-#: Expressions may nest (parentheses, calls, prefix operators) at most this deep.
-MAX_NESTING = 64
 
 
 def _got(token: _Token) -> str:
@@ -288,11 +292,16 @@ class _Parser:
 
 def _number(token: _Token) -> int | float:
     text = token.text
-    try:
-        return float(text) if any(c in text for c in ".eE") else int(text)
-    except ValueError as err:  # more digits than int() accepts
-        message = f"expected a number of at most 4300 digits, got {len(text)} digits"
-        raise ExpressionError(message, token.column) from err
+    if any(c in text for c in ".eE"):
+        return float(text)
+    digits = len(text.lstrip("0"))
+    if digits > 4300:  # more digits than int() reads
+        raise ExpressionError(f"expected a number of at most 4300 digits, got {len(text)} digits", token.column)
+    value = int(text) if digits <= 19 else MAX_INTEGER + 1
+    if value > MAX_INTEGER:
+        message = f"expected an integer of at most {MAX_INTEGER} (2**63 - 1), got one of {digits:,} digits"
+        raise ExpressionError(message, token.column)
+    return value
 
 
 def parse(text: str) -> Node:
@@ -310,7 +319,27 @@ def parse(text: str) -> Node:
     """
     if not isinstance(text, str):
         raise ExpressionError(f"expected an expression as a string, got {text!r}", 1)
-    return _Parser(text).parse()
+    if len(text) > MAX_EXPRESSION_CHARS:
+        message = f"expected an expression of at most {MAX_EXPRESSION_CHARS:,} characters, got {len(text):,}"
+        raise ExpressionError(message, 1)
+    node = _Parser(text).parse()
+    _check_size(node)
+    return node
+
+
+def _check_size(node: Node) -> None:
+    """Refuse a tree of more than MAX_NODES nodes or MAX_DEPTH levels (flat chains count)."""
+    count = 0
+    stack = [(node, 1)]
+    while stack:
+        current, depth = stack.pop()
+        count += 1
+        if depth > MAX_DEPTH:
+            message = f"expected an expression at most {MAX_DEPTH} levels deep (a chain of n operands is n levels), "
+            raise ExpressionError(message + "got more", current.column)
+        if count > MAX_NODES:
+            raise ExpressionError(f"expected an expression of at most {MAX_NODES:,} parts, got more", current.column)
+        stack.extend((child, depth + 1) for child in _children(current))
 
 
 def _children(node: Node) -> tuple[Node, ...]:
@@ -425,23 +454,46 @@ def _arithmetic(op: str, left: Compiled, right: Compiled) -> Compiled:
     def compute(b: Bindings) -> Any:
         x = left(b)
         y = right(b)
-        if type(x) in number and type(y) in number:
-            return apply(x, y)
-        if _is_number(x) and _is_number(y):
-            return apply(x, y)
+        if (type(x) in number and type(y) in number) or (_is_number(x) and _is_number(y)):
+            if type(x) is int and type(y) is int and (_too_large(x) or _too_large(y)):
+                raise OverflowError(f"operator {op!r} expected integers within {_BOUND}, got {_digits(x, y)}")
+            result = apply(x, y)
+            if type(result) is int and not -MAX_INTEGER <= result <= MAX_INTEGER:
+                raise OverflowError(f"operator {op!r} expected an integer result within {_BOUND}, got more")
+            return result
         raise TypeError(
-            f"operator {op!r} expected numbers, got {x!r} ({_type_name(x)}) and {y!r} ({_type_name(y)})"
+            f"operator {op!r} expected numbers, got {_short(x)} ({_type_name(x)}) and {_short(y)} ({_type_name(y)})"
         )
 
     return compute
+
+
+_BOUND = f"+-{MAX_INTEGER} (2**63 - 1)"
+
+
+def _short(value: Any) -> str:
+    """A value's repr for a message, cut (a fact may hold a long string)."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _too_large(value: int) -> bool:
+    return not -MAX_INTEGER <= value <= MAX_INTEGER
+
+
+def _digits(*values: int) -> str:
+    """The size of the integers, not their digits (a value can be a million digits long)."""
+    return " and ".join(f"one of {value.bit_length()} bits" for value in values)
 
 
 def _negation(operand: Compiled) -> Compiled:
     def compute(b: Bindings) -> Any:
         x = operand(b)
         if _is_number(x):
+            if type(x) is int and _too_large(x):
+                raise OverflowError(f"operator '-' expected an integer within {_BOUND}, got {_digits(x)}")
             return -x
-        raise TypeError(f"operator '-' expected a number, got {x!r} ({_type_name(x)})")
+        raise TypeError(f"operator '-' expected a number, got {_short(x)} ({_type_name(x)})")
 
     return compute
 
@@ -451,9 +503,9 @@ def _index(target: Compiled, index: Compiled) -> Compiled:
         vector = target(b)
         at = index(b)
         if not isinstance(vector, tuple):
-            raise TypeError(f"indexing expected a vector, got {vector!r} ({_type_name(vector)})")
+            raise TypeError(f"indexing expected a vector, got {_short(vector)} ({_type_name(vector)})")
         if not isinstance(at, int) or isinstance(at, bool):
-            raise TypeError(f"an index expected an integer, got {at!r}")
+            raise TypeError(f"an index expected an integer, got {_short(at)}")
         return vector[at]
 
     return compute

@@ -33,6 +33,7 @@ from rules import expressions as ex
 from rules.catalog import locate
 from rules.errors import ExpressionError, RuleError, RuleSetError, SourceError
 from rules.functions import FunctionRegistry, generic_functions
+from rules.limits import MAX_EXTENDS
 from rules.model import (
     FIELD_TYPES,
     Action,
@@ -152,10 +153,10 @@ class _Loader:
     # -- the set ------------------------------------------------------------------
 
     def rule_set(self, data: Any) -> RuleSet | None:
-        if not isinstance(data, MarkedDict):
+        if not isinstance(data, MarkedDict):  # say what it is, never what it holds: it may be any file
             self.problem(
-                mark_of(data),
-                f"expected a mapping with name, description and rules, got {_short(data)}",
+                mark_of(data) or Mark(self.file, 1, 1),
+                f"expected a mapping with name, description and rules, got {_kind(data)}",
             )
             return None
         for key in data:
@@ -270,6 +271,14 @@ class _Loader:
             self.problem(
                 mark,
                 f"expected extends: to name a shipped rule set or a file, got {_short(source)}",
+            )
+            return None, True
+        if len(self.chain) > MAX_EXTENDS:
+            first, this = Path(self.chain[0]).name, Path(self.chain[-1]).name
+            self.problem(
+                mark,
+                f"extends: expected a chain of at most {MAX_EXTENDS} extends, got more "
+                f"({first} -> ... -> {this} -> {source})",
             )
             return None, True
         try:
@@ -668,7 +677,7 @@ class _Loader:
         except ExpressionError as err:
             self.problem(
                 self._shift(mark, offset + err.column - 1),
-                f"bad expression {text.strip()!r}: {err.message}",
+                f"bad expression {_short(text.strip())}: {err.message}",
             )
             return None
         problems = ex.check(node, self.registry, ex.variables(node) if self.lenient else values | set(facts))
@@ -777,6 +786,21 @@ def _plain(value: Any) -> Any:
     if isinstance(value, list):
         return [_plain(v) for v in value]
     return value
+
+
+def _kind(value: Any) -> str:
+    """What a value is, without its content."""
+    if value is None:
+        return "nothing (an empty document)"
+    if isinstance(value, str):
+        return "text (a single scalar)"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, (int, float)):
+        return "a number"
+    if isinstance(value, list):
+        return "a list"
+    return f"a {type(value).__name__}"
 
 
 def _names(rules: list[Rule]) -> str:

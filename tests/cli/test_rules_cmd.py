@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
+import pytest
 import yaml
 
 import cli.rules_cmd  # noqa: F401  (adds the commands to the group)
@@ -155,3 +157,124 @@ def test_check_prints_every_constraint_canonical():
     for c in written_otherwise:
         assert f"     {c}\n" not in result.output
         assert f"     {c.canonical()}\n" in result.output
+
+
+# -- hostile rule files (issue 13): bounded, refused through every command with a place and no traceback --
+
+FIG05 = str(Path(__file__).resolve().parents[2] / "examples" / "fig05.yaml")
+
+
+def _test_rule(test: str) -> str:
+    """A set whose one rule tests ``test`` on any constraint (quoted for YAML)."""
+    return ("name: hostile\ndescription: a hostile test\nrules:\n  - name: big\n    description: a long test\n"
+            f"    when:\n      - constraint: {{body: '?b'}}\n      - test: \"{test}\"\n"
+            "    then:\n      - assert: {constraint: {body: '?b', code: FIX}}\n")
+
+
+SQUARING = """\
+name: squaring
+description: a counter squared until it is too large
+rules:
+  - name: seed
+    description: one counter
+    salience: 10
+    when: [{constraint: {body: "?b"}}, {not: {counter: {}}}]
+    then: [{assert: {counter: {n: 3}}}]
+  - name: square
+    description: the counter squared, forever
+    when:
+      - counter: {n: "?n"}
+        as: ?c
+    then: [{modify: {"?c": {n: "= ?n * ?n"}}}]
+"""
+
+JOIN4 = """\
+name: join4
+description: four hundred items, then a four-pattern join that never fires
+rules:
+  - name: seed
+    description: one counter
+    salience: 10
+    when: [{constraint: {body: "?b"}}, {not: {counter: {}}}]
+    then: [{assert: {counter: {n: 0}}}]
+  - name: grow
+    description: the counter makes an item and goes up, to 400
+    salience: 10
+    when:
+      - counter: {n: "?n"}
+        as: ?c
+      - test: ?n < 400
+    then: [{assert: {item: {k: "?n"}}}, {modify: {"?c": {n: "= ?n + 1"}}}]
+  - name: never
+    description: four items whose keys sum below zero (none)
+    when:
+      - item: {k: "?a"}
+      - item: {k: "?b"}
+      - item: {k: "?c"}
+      - item: {k: "?d"}
+      - test: ?a + ?b + ?c + ?d < 0
+    then: [{assert: {item: {k: -1}}}]
+"""
+
+HOSTILE = {  # name: (text of the file, what the message says, refused at load?)
+    "plus-chain": (_test_rule(" + ".join(["1"] * 600) + " > 0"), "at most 32 levels deep", True),
+    "and-chain": (_test_rule(" and ".join(["true"] * 600)), "at most 32 levels deep", True),
+    "times-chain": (_test_rule(" * ".join(["1"] * 600) + " > 0"), "at most 32 levels deep", True),
+    "index-chain": (_test_rule("len(?b" + "[0]" * 600 + ") > 0"), "at most 32 levels deep", True),
+    "plus-chain-1200": (_test_rule(" + ".join(["1"] * 1200) + " > 0"), "at most 32 levels deep", True),
+    "4300-digit-products": (_test_rule(" * ".join(["9" * 4300] * 300) + " > 0"), "at most 100,000 characters", True),
+    "a-20-digit-literal": (_test_rule("9" * 20 + " * 2 > 0"), "expected an integer of at most 9223372036854775807",
+                           True),
+    "a-10-MB-string": (_test_rule("'" + "a" * 10_000_000 + "' == ?b"), "at most 100,000 characters", True),
+    "a-long-string": (_test_rule("'" + "a" * 2_000 + "' == ?b"), "a string of at most 1,000 characters", True),
+    "squared-past-64-bits": (SQUARING, "'*' expected an integer result within", False),
+    "a-join-that-never-fires": (JOIN4, "expected the joins to try at most 1,000,000 partial matches", False),
+    "passwd": ("root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n",
+               "expected a mapping with name, description and rules, got text (a single scalar)", True),
+}
+
+
+def _command(command: str, path: Path) -> tuple[str, ...]:
+    if command == "dof":
+        return ("dof", FIG05, "B2", "--rules", str(path))
+    return ("rules", command, str(path)) + (("--cases", "3") if command == "check" else ())
+
+
+def _assert_refused(result, path: Path, message: str) -> None:
+    assert result.exit_code == 2, result.output[-2000:]
+    assert "Traceback" not in result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit), repr(result.exception)
+    lines = result.output.strip().splitlines()
+    assert lines and all(line.startswith("error: ") and len(line) < 1_000 for line in lines), lines[:3]
+    last = lines[-1]
+    assert re.match(rf"error: {re.escape(str(path))}:\d+:\d+: ", last), last
+    assert message in last, last
+
+
+@pytest.mark.parametrize("command", ["show", "check", "dof"])
+@pytest.mark.parametrize("case", list(HOSTILE), ids=list(HOSTILE))
+def test_hostile_rule_files_are_refused_with_their_place(tmp_path: Path, case: str, command: str) -> None:
+    """Each hostile file: exit 2, ``error: FILE:LINE:COL:`` naming the bound, short lines, no traceback."""
+    text, message, at_load = HOSTILE[case]
+    path = tmp_path / f"{case}.yaml"
+    path.write_text(text, encoding="utf-8")
+    result = run(*_command(command, path))
+    if command == "show" and not at_load:  # a bound of the run: the set itself shows
+        assert result.exit_code == 0, result.output
+        return
+    _assert_refused(result, path, message)
+    assert "root:x" not in result.output and "aaaaaaaaaa" * 10 not in result.output
+
+
+@pytest.mark.parametrize("command", ["show", "check", "dof"])
+def test_a_long_chain_of_extends_is_refused(tmp_path: Path, command: str) -> None:
+    """350 files, each extending the next (a RecursionError before): refused at the 16th extends."""
+    for i in range(350):
+        (tmp_path / f"c{i}.yaml").write_text(f"name: c{i}\ndescription: link {i}\nextends: c{i + 1}.yaml\n",
+                                             encoding="utf-8")
+    (tmp_path / "c350.yaml").write_text(_test_rule("?b == ?b"), encoding="utf-8")
+    result = run(*_command(command, tmp_path / "c0.yaml"))
+    assert result.exit_code == 2 and "Traceback" not in result.output, result.output[-2000:]
+    lines = result.output.strip().splitlines()
+    assert len(lines) == 17 and all(re.match(r"error: \S+:3:10: extends: ", line) for line in lines)
+    assert lines[-1].endswith("expected a chain of at most 16 extends, got more (c0.yaml -> ... -> c16.yaml -> c17.yaml)")

@@ -12,11 +12,14 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from rules import (
+    DEFAULT_MAX_MATCHES,
     Engine,
     EvaluationError,
     FactError,
     FiringCapError,
+    MatchCapError,
     SalienceOrder,
+    SalienceRecency,
     compile_rule_set,
     generic_functions,
     load_rule_set_text,
@@ -654,3 +657,141 @@ def test_order_is_the_documented_one(values, saliences):
     assert keys == sorted(keys)
     expected = len(values) + sum(v % 2 == 0 for v in values) + sum(x < y for x in values for y in values)
     assert len(keys) == expected
+
+
+class TestMatchBudget:
+    """The joins' partial matches are budgeted like firings: a join that never fires stops with a clear error."""
+
+    NEVER = """\
+    - name: never
+      description: three n whose values sum below zero (none do)
+      when:
+        - n: {v: "?a"}
+        - n: {v: "?b"}
+        - n: {v: "?c"}
+        - test: ?a + ?b + ?c < 0
+      then: [{assert: {log: {}}}]
+    """
+
+    def test_cap_names_the_rule_its_place_and_the_cap(self):
+        """MatchCapError, at the rule that tried most, with the budget; the firing cap never saw it."""
+        e = engine(self.NEVER, max_matches=500)
+        for v in range(30):
+            e.assert_fact("n", v=v)
+        with pytest.raises(MatchCapError) as info:
+            e.run()
+        message = str(info.value)
+        assert message.startswith("t.yaml:4:5: rule 'never': rule set 't': expected the joins to try at most 500 ")
+        assert "(tried most: never (" in message and "fired most: none" in message
+        assert isinstance(info.value, RuntimeError) and e.fired == 0 and e.tried >= 500
+
+    def test_run_goes_on_after_the_cap(self):
+        """The budget is per run: the stopped join goes on where it stopped, trying each combination once."""
+        e = engine(self.NEVER.replace("< 0", "== 3 * 29 - 3"), max_matches=2_000)  # 28 + 29 + 27 in some order
+        for v in range(30):
+            e.assert_fact("n", v=v)
+        stops = 0
+        while True:
+            try:
+                e.run()
+                break
+            except MatchCapError:
+                stops += 1
+        assert stops > 1
+        matched = sorted(tuple(fact["v"] for fact in firing.matched) for firing in e.trace)
+        assert matched == sorted(p for p in itertools.permutations((27, 28, 29)))
+
+    def test_budget_per_call_and_counted(self):
+        """run(max_matches=) overrides the engine's budget; tried says how many partial matches the run tried."""
+        e = engine(self.NEVER)
+        for v in range(10):
+            e.assert_fact("n", v=v)
+        with pytest.raises(MatchCapError, match="at most 50 partial matches"):
+            e.run(max_matches=50)
+        e2 = engine(self.NEVER)
+        for v in range(10):
+            e2.assert_fact("n", v=v)
+        assert e2.run() == 0 and 0 < e2.tried < DEFAULT_MAX_MATCHES
+
+    def test_a_join_that_fires_at_once_tries_one_match(self):
+        """The common case costs one partial match per firing, whatever the bucket's size (no copy of it)."""
+        e = engine(GRANDPARENT)
+        e.assert_fact("parent", {"of": "a", "is": "b"})
+        for n in range(200):
+            e.assert_fact("parent", {"of": "b", "is": f"c{n}"})
+        assert e.run() == 200 and e.tried == 200
+
+
+class TestAfterTheCap:
+    """What the cap stopped is the next run's first firing, unless one of its facts went meanwhile."""
+
+    PAIRS = """\
+    - name: pair
+      description: two n make a log and go
+      when:
+        - n: {v: "?a"}
+          as: ?x
+        - n: {v: "?b"}
+          as: ?y
+      then:
+        - retract: ["?x", "?y"]
+        - assert: {log: {a: "?a", b: "?b"}}
+    """
+
+    def test_a_stopped_activation_with_a_retracted_fact_does_not_fire(self):
+        """Retracting a fact of the stopped activation between runs: it is not fired (it was)."""
+        e = engine(self.PAIRS)
+        facts = [e.assert_fact("n", v=v) for v in range(4)]
+        with pytest.raises(FiringCapError):
+            e.run(max_firings=0)
+        assert e.retract(facts[2])  # the stopped activation is (n 3, n 2): newest with the next older
+        e.run()
+        assert [(f["a"], f["b"]) for f in e.facts("log")] == [(3, 1)]
+        assert [f["v"] for f in e.facts("n")] == [0]
+
+
+class TestJoinDetails:
+    """Joins bind each fact once and check repeated variables at every step."""
+
+    def test_repeated_variable_in_a_joined_pattern(self):
+        """``{k: ?k, w: ?k}`` in the second pattern: only facts whose k and w agree join."""
+        e = engine(
+            """\
+            - name: same
+              description: an a with a b whose k and w are both a's k
+              when:
+                - a: {k: "?k"}
+                - b: {k: "?k", w: "?k"}
+                  as: ?b
+              then: [{assert: {seen: {w: "?k"}}}]
+            """
+        )
+        e.assert_fact("b", k=1, w=1)
+        e.assert_fact("b", k=1, w=2)
+        e.assert_fact("a", k=1)
+        assert e.run() == 1 and contents(e, "seen") == [{"w": 1}]
+
+
+class _NoLevels:
+    """The default order, given by keys only: the engine then keeps a heap."""
+
+    name = "heap-recency"
+
+    @staticmethod
+    def key(salience, tag, rank, position):
+        return SalienceRecency.key(salience, tag, rank, position)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.integers(0, 5), min_size=1, max_size=7), st.tuples(*[st.integers(-1, 1)] * 3))
+def test_a_strategy_without_levels_orders_as_its_keys(values, saliences):
+    """A strategy with only ``key`` (a heap) fires in the same order as SalienceRecency (stacks)."""
+    text = ORDERED.format(s1=saliences[0], s2=saliences[1], s3=saliences[2])
+    runs = []
+    for strategy in (None, _NoLevels()):
+        e = engine(text, strategy=strategy)
+        for v in values:
+            e.assert_fact("n", v=v)
+        e.run()
+        runs.append([(f.rule, [m.tag for m in f.matched]) for f in e.trace])
+    assert runs[0] == runs[1]

@@ -19,6 +19,7 @@ from rules.expressions import (
     variables,
 )
 from rules.functions import FunctionRegistry, generic_functions
+from rules.limits import MAX_DEPTH, MAX_INTEGER, MAX_NODES, MAX_STRING_CHARS
 
 
 def registry() -> FunctionRegistry:
@@ -288,3 +289,91 @@ class TestEvaluation:
         """Arithmetic faults surface as Python errors (the engine names the rule)."""
         with pytest.raises(ZeroDivisionError):
             evaluate("1 / ?z", z=0)
+
+
+class TestLimits:
+    """Expressions are bounded (rules.limits): refused with the bound named, or handled up to it."""
+
+    @pytest.mark.parametrize(("op", "value"), [("+", MAX_DEPTH), ("*", 1), ("and", True), ("or", False), ("-", 2 - MAX_DEPTH)])
+    def test_a_flat_chain_up_to_the_depth_bound_parses_compiles_renders(self, op, value):
+        """A chain of MAX_DEPTH operands is read, checked, compiled, evaluated and rendered without recursion errors."""
+        operand = "true" if op in ("and", "or") and value else "false" if op == "or" else "1"
+        text = f" {op} ".join([operand] * MAX_DEPTH)
+        node = parse(text)
+        assert evaluate(text) == value
+        assert parse(render(node)) == node
+
+    @pytest.mark.parametrize("op", ["+", "*", "and", "%"])
+    def test_a_flat_chain_beyond_the_depth_bound_is_refused(self, op):
+        """One operand more, or a thousand: refused at parse time, naming the bound."""
+        for count in (MAX_DEPTH + 1, 1_200):
+            with pytest.raises(ExpressionError, match=f"at most {MAX_DEPTH} levels deep"):
+                parse(f" {op} ".join(["1"] * count))
+
+    def test_index_chains(self):
+        """``?v[0][0]...``: MAX_DEPTH - 1 indexes are fine, a thousand are refused."""
+        vector: object = 7
+        for _ in range(MAX_DEPTH - 1):
+            vector = (vector,)
+        assert evaluate("?v" + "[0]" * (MAX_DEPTH - 1), v=vector) == 7
+        with pytest.raises(ExpressionError, match="levels deep"):
+            parse("?v" + "[0]" * 1_000)
+
+    def test_parts(self):
+        """At most MAX_NODES parts: a call of a thousand arguments is refused."""
+        parse("max(" + ", ".join(["1"] * (MAX_NODES - 1)) + ")")
+        with pytest.raises(ExpressionError, match=f"at most {MAX_NODES:,} parts"):
+            parse("max(" + ", ".join(["1"] * MAX_NODES) + ")")
+
+    def test_text_and_strings(self):
+        """The text is bounded before it is read (a 10 MB literal costs nothing), and so is a string literal."""
+        with pytest.raises(ExpressionError, match="at most 100,000 characters, got 10,000,009") as info:
+            parse("'" + "a" * 10_000_000 + "' == 'a'")
+        assert info.value.column == 1
+        assert evaluate("len('" + "a" * MAX_STRING_CHARS + "')") == MAX_STRING_CHARS
+        with pytest.raises(ExpressionError, match="a string of at most 1,000 characters, got 1,001") as info:
+            parse("?x == '" + "b" * (MAX_STRING_CHARS + 1) + "'")
+        assert info.value.column == 7
+
+    def test_integer_literals(self):
+        """Integers are written within 2**63 - 1; leading zeros do not count."""
+        assert evaluate(str(MAX_INTEGER)) == MAX_INTEGER and evaluate("0" * 40 + "12") == 12
+        for text in (str(MAX_INTEGER + 1), "9" * 20, "9" * 4300):
+            with pytest.raises(ExpressionError, match="expected an integer of at most 9223372036854775807") as info:
+                parse(f"1 + {text}")
+            assert info.value.column == 5
+        assert evaluate("1e999 > 0")  # floats are bounded by themselves
+
+    @pytest.mark.parametrize(
+        ("text", "x", "message"),
+        [
+            ("?x * ?x", 2**40, "'\\*' expected an integer result within"),
+            ("?x + 1", MAX_INTEGER, "'\\+' expected an integer result within"),
+            ("?x - 2", -MAX_INTEGER, "'-' expected an integer result within"),
+            ("?x * 1", 10**5000, "'\\*' expected integers within .* got one of 16610 bits and one of 1 bits"),
+            ("-?x", 2**64, "'-' expected an integer within"),
+        ],
+        ids=["square", "sum", "difference", "from-a-huge-one", "negation"],
+    )
+    def test_arithmetic_results_are_bounded(self, text, x, message):
+        """An integer computed beyond the bound, or from one beyond it, is an error, never a long computation."""
+        with pytest.raises(OverflowError, match=message):
+            evaluate(text, x=x)
+        assert evaluate("?x * ?x", x=1e300) == float("inf")
+
+    @pytest.mark.parametrize(
+        "shape",
+        ["1 + {}", "{} + 1", "twice({})", "-({})", "not ({})", "[{}][0]", "({} * 2)[0]", "pair({}, 1)"],
+        ids=["left-chain", "right-nested", "calls", "negations", "nots", "vectors", "indexes", "pairs"],
+    )
+    def test_what_parses_within_the_bounds_renders_back(self, shape):
+        """Any shape nested as deep as it may be: its rendering (each operator in parentheses) reads back."""
+        text = "1"
+        for _ in range(MAX_DEPTH):
+            try:
+                node = parse(shape.format(text))
+            except ExpressionError as err:
+                assert "levels" in err.message
+                break
+            text = shape.format(text)
+            assert parse(render(node)) == node

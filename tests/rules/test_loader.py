@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from rules import model
 from rules.errors import RuleSetError, SourceError, UnknownRuleSetError
 from rules.functions import FunctionRegistry, generic_functions
+from rules.limits import MAX_EXTENDS
 from rules.loader import load_rule_set, load_rule_set_text
 from rules.model import Assert, Modify, Pattern, Retract
 
@@ -387,7 +388,21 @@ class TestSetProblems:
 
     def test_not_a_mapping(self):
         """The file must be a mapping."""
-        assert problems("- a\n- b\n") == ["r.yaml:1:1: expected a mapping with name, description and rules, got ['a', 'b']"]
+        assert problems("- a\n- b\n") == ["r.yaml:1:1: expected a mapping with name, description and rules, got a list"]
+
+    @pytest.mark.parametrize(
+        ("text", "kind"),
+        [
+            ("root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin\n", "text (a single scalar)"),
+            ("", "nothing (an empty document)"),
+            ("# a comment only\n", "nothing (an empty document)"),
+            ("42\n", "a number"),
+        ],
+        ids=["a-passwd-file", "empty", "comment-only", "a-number"],
+    )
+    def test_a_file_that_is_no_rule_set_is_not_quoted(self, text, kind):
+        """Any other file is refused at 1:1 saying what it is, never what it holds."""
+        assert problems(text) == [f"r.yaml:1:1: expected a mapping with name, description and rules, got {kind}"]
 
     def test_bad_facts(self):
         """facts: must map type names to field lists or typed field maps."""
@@ -548,6 +563,32 @@ class TestExtends:
         assert info.value.problems == (
             f"{folder}/x.yaml:3:10: extends: the base set './y.yaml' has problems (listed below)",
             f"{folder}/y.yaml:3:10: extends: {back!r} makes a cycle ({x} -> {y} -> {x})",
+        )
+
+    @staticmethod
+    def _chain(folder: Path, links: int) -> Path:
+        """Files c0 .. c<links>, each extending the next; the last has the rules."""
+        for i in range(links):
+            (folder / f"c{i}.yaml").write_text(f"name: c{i}\ndescription: d\nextends: c{i + 1}.yaml\n", encoding="utf-8")
+        (folder / f"c{links}.yaml").write_text(BASE.replace("name: base", f"name: c{links}"), encoding="utf-8")
+        return folder / "c0.yaml"
+
+    def test_extends_depth_up_to_the_bound(self, folder):
+        """A chain of MAX_EXTENDS extends loads (the rules of its last file)."""
+        top = self._chain(folder, MAX_EXTENDS)
+        assert [rule.name for rule in load_rule_set(str(top), functions()).rules] == ["one", "two", "three"]
+
+    @pytest.mark.parametrize("links", [MAX_EXTENDS + 1, 350])
+    def test_extends_depth_beyond_the_bound(self, folder, links):
+        """One extends more, or hundreds (a RecursionError before): refused at the extends that is one too many."""
+        top = self._chain(folder, links)
+        with pytest.raises(RuleSetError) as info:
+            load_rule_set(str(top), functions())
+        *chain, last = info.value.problems
+        assert len(chain) == MAX_EXTENDS and all("has problems (listed below)" in line for line in chain)
+        assert last == (
+            f"{folder}/c{MAX_EXTENDS}.yaml:3:10: extends: expected a chain of at most {MAX_EXTENDS} extends, "
+            f"got more (c0.yaml -> ... -> c{MAX_EXTENDS}.yaml -> c{MAX_EXTENDS + 1}.yaml)"
         )
 
     def test_base_not_utf8(self, folder):

@@ -105,3 +105,40 @@ def test_facts_and_clock():
 def test_key_function(parts, expected):
     """Each shape of key reads the fields it names and keeps the literals."""
     assert key_function(parts)({"a": 1, "b": 2}) == expected
+
+
+def test_live_and_removed():
+    """A fact is live while in its memory; removals are counted (the engine's way to see a change)."""
+    m = memory()
+    a = m.add("c", {"body": "B1"})
+    b = m.add("x", {"n": 1})
+    assert a.live and b.live and m.removed == 0 and len(m) == 2
+    assert m.remove(a) and not a.live and m.removed == 1 and m.facts() == [b]
+    assert not m.remove(a) and m.removed == 1
+
+
+def test_facts_of_every_type_oldest_first():
+    """facts() without a type interleaves the types in time order."""
+    m = WorkingMemory()
+    made = [m.add(kind, {"i": i}) for i, kind in enumerate("abab")]
+    assert m.facts() == made and m.facts("b") == [made[1], made[3]]
+
+
+def test_feed_appends_each_new_fact_of_its_type():
+    """A fed sink gets every fact of its type added from then on, in order, and nothing else."""
+    m = memory()
+    early = m.add("c", {"body": "B0"})
+    sink: list = []
+    m.feed("c", sink)
+    a = m.add("c", {"body": "B1"})
+    m.add("other", {"n": 1})
+    b = m.add("c", {"body": "B2"})
+    assert sink == [a, b] and early not in sink
+
+
+def test_declared_keys_read_fields_directly():
+    """A complete key of field reads is a plain getter: the same tuple as the general one."""
+    parts = ((True, "a"), (True, "b"))
+    assert key_function(parts, complete=True)({"a": 1, "b": 2}) == key_function(parts)({"a": 1, "b": 2}) == (1, 2)
+    with pytest.raises(KeyError):
+        key_function(parts, complete=True)({"a": 1})

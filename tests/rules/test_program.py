@@ -69,3 +69,30 @@ def test_assert_template_in_declared_order():
     assert action.consts == {"body": None, "code": "TL", "cv": None}
     assert action.copies == (("body", "b"),) and [name for name, _ in action.computed] == ["cv"]
     assert str(action.text) == "assert c(body=?b, code=TL, cv=?n)"
+
+
+def test_triggers_in_rule_and_position_order_with_their_runs():
+    """A fact's triggers come in rule then position order; a run of one probe ends where the probe changes."""
+    triggers = program().triggers["c"]
+    tpr = triggers.by_value["TPR"]
+    assert [(t[2].name, t[1]) for t in tpr] == [("pair", 0), ("pair", 1), ("any", 0)]
+    assert tpr[0][4] is tpr[1][4] and [t[5] for t in tpr] == [2, 2, 3]
+    assert [(t[2].name, t[1]) for t in triggers.of({"code": "FIX"})] == [("any", 0)]
+    probe = tpr[0][4]
+    assert probe[2]({"body": "B1", "code": "TPR", "cv": None}) == ("B1", "TPR")  # the split literal read as a field
+
+
+def test_layout_puts_each_salience_on_a_stack():
+    """Under SalienceRecency a level per salience, in firing order; the triggers of each level."""
+    from rules import SalienceOrder, SalienceRecency
+
+    text = TEXT.replace("  - name: any\n", "  - name: any\n    salience: 5\n")
+    registry = generic_functions()
+    compiled = compile_rule_set(load_rule_set_text(text, "p.yaml", registry), registry)
+    layout = compiled.layout(SalienceRecency())
+    assert layout is compiled.layout(SalienceRecency())  # made once per kind of strategy
+    assert layout.level_of == [1, 0] and layout.type_levels == {"c": (0, 1)}
+    assert [t[2].name for t in layout.tables[0]["c"].rest] == ["any"]
+    assert [t[2].name for t in layout.tables[1]["c"].by_value["TPR"]] == ["pair", "pair"]
+    assert compiled.layout(SalienceOrder()).level_of == [1, 0]
+    assert compiled.layout(object()) is None  # a strategy without levels: the heap
