@@ -1,6 +1,6 @@
-"""Benchmark: the task-level drivers on generated assemblies of 1,000 and 10,000 bodies.
+"""Benchmark: the task-level drivers on generated assemblies of 1,000 to 100,000 bodies.
 
-Run by hand: ``python -m bench.drivers_bench`` (``--sizes 1000`` for a quick run,
+Run by hand: ``python -m bench.drivers_bench`` (``--sizes 1000 10000 100000``; ``--sizes 1000`` for a quick run,
 ``--repeat N`` for the number of repeats, default 5).
 
 The assembly is the grid of ``bench.kb_bench`` (blocks side by side on a stationary
@@ -24,19 +24,30 @@ check, execute or refuse):
 
 Each task is timed on its own, best of ``--repeat`` runs: after each run it is undone,
 untimed (its relation broken, the body moved back), so that every run starts from the
-same state. The baseline, measured in the same run, is one ``dof`` of one body (the
-knowledge base's basic question); the ratios say how many DOF questions each task
-costs. The aim: each task under 100 ms at 10,000 bodies, growing with the
-neighbourhood searched, not the assembly (compare the two sizes).
+same state. Every size is loaded first and the runs go size after size in turn, so a
+change in the machine's load meets every size alike. The baseline, measured in the
+same run, is one ``dof`` of one body (the knowledge base's basic question); the ratios
+say how many DOF questions each task costs. The aims: each task under 100 ms at 10,000 bodies, growing with the
+neighbourhood searched, not the assembly: insert and establish-against at 100,000
+bodies within 2x their time at 10,000 (the growth from each size to the next, and from
+the first to the last, is printed per task).
+
+The broad phase's share is measured directly too: the sweep's question "which bodies
+can this one come near on its way" (the free block's sphere, 40 further), asked of the
+knowledge base's grid (:mod:`kr.kb.broad_phase`) and answered by comparing every
+body's centre (what the sweep did before the grid), best of ``--repeat``; and, once
+per knowledge base, reading the bodies' centres and radii and filing them in the grid.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import functools
+import itertools
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import TypeVar
 
@@ -46,7 +57,8 @@ from bench.kb_bench import grid
 from kr.geometry.transforms import transform_from_axis_angle_point, transform_from_xyz_rpy
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
-from kr.motion.drivers import Outcome, run_task
+from kr.motion import drivers
+from kr.motion.drivers import Outcome, _broad_phase_near, run_task
 
 T = TypeVar("T")
 
@@ -187,57 +199,151 @@ def _undo(kb: KnowledgeBase, name: str, case: Case, pose: np.ndarray | None) -> 
             raise SystemExit(f"{name}: undoing with {task}: expected done, got {outcome.status}: {outcome.reason}")
 
 
-def measure(n: int, repeat: int = 5) -> dict[str, float]:
-    """Time each task, best of ``repeat``, on one copy of the assembly, undoing it after each run."""
+def _broad_phase(kb: KnowledgeBase, body: str, repeat: int) -> tuple[float, float]:
+    """The sweep's question for ``body`` (its sphere, 40 further): (grid, every centre compared), best of ``repeat``."""
+    names, radii = kb.primitive_radii()
+    index = kb.primitive_index()
+    centre = kb.pose(body)[:3, 3]
+    distance = 40.0 + float(radii[index[body]])
+    grid_s, near = _timed(lambda: _broad_phase_near(kb, centre, distance), repeat)
+    every_s, every = _timed(lambda: np.flatnonzero(
+        np.linalg.norm(kb.primitive_centres() - centre, axis=1) <= distance + radii), repeat)
+    if not np.array_equal(near, every):
+        raise SystemExit(f"broad phase: the grid found {[names[j] for j in near]}, comparing every centre "
+                         f"{[names[j] for j in every]}")
+    return grid_s, every_s
+
+
+@dataclass
+class _Subject:
+    """One size's knowledge base, its middle grid block, every body's pose at the start, and its times."""
+
+    kb: KnowledgeBase
+    mid: str
+    start: dict[str, np.ndarray]
+    times: dict[str, float]
+
+    def best(self, key: str, seconds: float) -> None:
+        self.times[key] = min(self.times.get(key, math.inf), seconds)
+
+
+def _load(n: int) -> _Subject:
+    """The assembly of about ``n`` grid blocks, loaded (timed), with its broad-phase table built (timed)."""
     text, side = _assembly(n)
-    kb = KnowledgeBase.from_text(text, "<bench>")
-    mid = f"B{side // 2}_{side // 2}"
+    load_s, kb = _timed(lambda: KnowledgeBase.from_text(text, "<bench>"))
     # Once per knowledge base, like loading: the bodies' radii and centres for the
-    # collision broad phase (kept afterwards, only moved bodies re-read).
+    # collision broad phase, filed in its grid (kept afterwards, only moved bodies re-read).
     warm_s, _ = _timed(kb.primitive_centres)
-    dof_s, _ = _timed(lambda: kb.dof(mid), repeat)
-    times: dict[str, float] = {"bodies": len(kb.objects()), "dof": dof_s, "warm": warm_s}
     start = {body: kb.pose(body).copy() for body in kb.objects()}
-    for name, case in _cases(mid).items():
-        best = math.inf
-        for _ in range(max(1, repeat)):
-            pose = None if case.back is None else kb.pose(case.back).copy()
-            before = kb.net.to_data() if case.expected == "refused" else None  # untimed: a second or so
-            t, outcome = _timed(functools.partial(run_task, kb, case.task))
-            _check(name, case, outcome)
-            if before is not None and kb.net.to_data() != before:
-                raise SystemExit(f"{name}: the refused task changed the knowledge base")
-            best = min(best, t)
-            moved = {body for m in outcome.motions for body in m.bodies}
-            _undo(kb, name, case, pose)
-            if any(not np.allclose(kb.pose(body), start[body], atol=1e-9) for body in moved):
-                raise SystemExit(f"{name}: undoing it left {sorted(moved)} elsewhere")
-        times[name] = best
-    return times
+    return _Subject(kb, f"B{side // 2}_{side // 2}", start, {"bodies": len(kb.objects()), "load": load_s,
+                                                             "warm": warm_s})
+
+
+def _run(subject: _Subject, name: str, case: Case, first: bool) -> float:
+    """One timed run of ``case`` on ``subject``, checked, then undone (untimed).
+
+    A refused task is checked to leave the knowledge base as it was on its ``first``
+    run only: the whole network's snapshot takes minutes at 100,000 bodies.
+    """
+    kb = subject.kb
+    pose = None if case.back is None else kb.pose(case.back).copy()
+    before = kb.net.to_data() if case.expected == "refused" and first else None  # untimed
+    t, outcome = _timed(functools.partial(run_task, kb, case.task))
+    _check(name, case, outcome)
+    if before is not None and kb.net.to_data() != before:
+        raise SystemExit(f"{name}: the refused task changed the knowledge base")
+    moved = {body for m in outcome.motions for body in m.bodies}
+    _undo(kb, name, case, pose)
+    if any(not np.allclose(kb.pose(body), subject.start[body], atol=1e-9) for body in moved):
+        raise SystemExit(f"{name}: undoing it left {sorted(moved)} elsewhere")
+    return t
+
+
+@contextlib.contextmanager
+def _every_centre() -> Iterator[None]:
+    """The sweep as it was before the grid (``--compare``): each body's neighbours found by comparing every body's
+    centre, and every pose tested."""
+
+    def compare_every_centre(kb: KnowledgeBase, point: np.ndarray, distance: float) -> np.ndarray:
+        _, radii = kb.primitive_radii()
+        return np.flatnonzero(np.linalg.norm(kb.primitive_centres() - point, axis=1) <= distance + radii)
+
+    def test_every_pose(gap: float, speed: float) -> float:
+        return 0.0
+
+    saved = drivers._broad_phase_near, drivers._poses_to_skip
+    drivers._broad_phase_near, drivers._poses_to_skip = compare_every_centre, test_every_pose
+    try:
+        yield
+    finally:
+        drivers._broad_phase_near, drivers._poses_to_skip = saved
+
+
+def measure(sizes: list[int], repeat: int = 5, compare: bool = False) -> list[dict[str, float]]:
+    """Each size's times: every size loaded first, then each measurement taken at every size in turn, ``repeat``
+    rounds, the best kept: a change in the machine's load meets every size alike, so the growth is the code's.
+
+    With ``compare``, each run is followed by one without the grid (:func:`_every_centre`), kept as ``NAME old``.
+    """
+    subjects = [_load(n) for n in sizes]
+    for _ in range(max(1, repeat)):
+        for subject in subjects:
+            subject.best("dof", _timed(functools.partial(subject.kb.dof, subject.mid))[0])
+            grid_s, every_s = _broad_phase(subject.kb, "LOOSE", 1)
+            subject.best("grid", grid_s)
+            subject.best("every", every_s)
+    for name in NAMES:
+        for round_ in range(max(1, repeat)):
+            for subject in subjects:
+                subject.best(name, _run(subject, name, _cases(subject.mid)[name], first=round_ == 0))
+                if compare:
+                    with _every_centre():
+                        subject.best(f"{name} old", _run(subject, name, _cases(subject.mid)[name], first=False))
+    return [subject.times for subject in subjects]
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000])
     parser.add_argument("--repeat", type=int, default=5, help="runs of each task; the best is kept (default 5)")
+    parser.add_argument("--compare", action="store_true",
+                        help="also time each task without the grid: every centre compared, every pose tested")
     args = parser.parse_args()
     print("drivers benchmark: one task each on a generated grid, best of "
           f"{args.repeat} (ms, and x N single-body dof questions)")
     print(f"{'bodies':>7} {'dof (base)':>10} " + " ".join(f"{k:>14}" for k in NAMES))
-    rows = []
-    for n in args.sizes:
-        r = measure(n, args.repeat)
-        rows.append(r)
+    rows = measure(args.sizes, args.repeat, args.compare)
+    for r in rows:
         base = r["dof"]
         cells = " ".join(f"{1e3 * r[k]:.1f} x{r[k] / base:.0f}".rjust(14) for k in NAMES)
-        print(f"{r['bodies']:>7.0f} {1e3 * r['dof']:>10.2f} {cells}")
-        print(f"        (once per knowledge base: {1e3 * r['warm']:.0f} ms; under 100 ms: "
+        print(f"{r['bodies']:>7.0f} {1e3 * r['dof']:>10.2f} {cells}", flush=True)
+        print(f"        (loaded in {r['load']:.1f} s; once per knowledge base, the broad phase's table and grid: "
+              f"{1e3 * r['warm']:.0f} ms; under 100 ms: "
               + ", ".join(f"{k} {'yes' if r[k] < 0.1 else 'NO'}" for k in NAMES) + ")")
-    if len(rows) >= 2:
-        a, b = rows[0], rows[-1]
-        growth = ", ".join(f"{k} x{b[k] / a[k]:.2f}" for k in NAMES)
-        print(f"growth from {a['bodies']:.0f} to {b['bodies']:.0f} bodies: {growth}")
-    print("(x N: the task costs N single-body dof questions of the same run)")
+        print(f"        (broad phase, one sweep's neighbours: grid {1e6 * r['grid']:.0f} us, "
+              f"every centre compared {1e6 * r['every']:.0f} us, x{r['every'] / r['grid']:.1f})", flush=True)
+    for a, b in itertools.pairwise(rows):
+        _growth(a, b)
+    if len(rows) > 2:
+        _growth(rows[0], rows[-1])
+    if args.compare:
+        print("without the grid (each body's neighbours by every centre compared, every pose tested), ms, and the "
+              "time with the grid over it:")
+        for r in rows:
+            print(f"{r['bodies']:>7.0f} {'':>10} "
+                  + " ".join(f"{1e3 * r[f'{k} old']:.1f} x{r[k] / r[f'{k} old']:.2f}".rjust(14) for k in NAMES))
+        for a, b in itertools.pairwise(rows):
+            print(f"growth from {a['bodies']:.0f} to {b['bodies']:.0f} bodies without the grid: "
+                  + ", ".join(f"{k} x{b[f'{k} old'] / a[f'{k} old']:.2f}" for k in NAMES))
+    print("(x N: the task costs N single-body dof questions of the same run; the aim for insert and against: "
+          "within x2 from 10,000 to 100,000 bodies)")
+
+
+def _growth(a: dict[str, float], b: dict[str, float]) -> None:
+    """Each task's time at ``b``'s size over ``a``'s, and the broad phase's (grid, and every centre compared)."""
+    growth = ", ".join(f"{k} x{b[k] / a[k]:.2f}" for k in NAMES)
+    print(f"growth from {a['bodies']:.0f} to {b['bodies']:.0f} bodies: {growth}; broad phase: grid "
+          f"x{b['grid'] / a['grid']:.2f}, every centre x{b['every'] / a['every']:.2f}")
 
 
 if __name__ == "__main__":
