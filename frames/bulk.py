@@ -16,10 +16,11 @@ values must name frames (each an edge of the graph), kinds must be generic frame
 consistent order, and the frames, slots, values, edges and ``instance`` lists come out
 in the order the same calls on the network would make them.
 
-What it saves is the put's bookkeeping: no undo log (the load keeps only the list of
-frames it made and the slots it changed, and undoes them itself if anything raises
-inside the block), no transaction levels, the kinds' slot types looked up once per
-kind, and each frame's edges added in one call. While the block is open the network
+What it saves is the put's bookkeeping: no undo log (the load notes only the values it
+adds to frames that were there before; if anything raises inside the block it takes
+those off and drops the frames it made, which it knows by their facets), no transaction
+levels, the kinds' slot types looked up once per set of kinds, and each frame's edges
+added in one call. While the block is open the network
 refuses every other change (:class:`~frames.errors.NetworkBusyError`), and a load
 cannot begin inside a transaction: neither could be undone with the other.
 """
@@ -27,13 +28,13 @@ cannot begin inside a transaction: neither could be undone with the other.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
-from types import TracebackType
+from types import MappingProxyType, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol
 
 from frames.errors import DuplicateNameError, InvalidValueError
 from frames.frame import AKO, FRAME_TYPE, INSTANCE, Frame
-from frames.values import check_name, plain
-from frames.valueset import LARGE, ValueSet, append, holds, value_key
+from frames.values import check_name, index_of, plain
+from frames.valueset import LARGE, ValueSet, append, value_key
 
 if TYPE_CHECKING:
     from frames.network import Network
@@ -58,8 +59,10 @@ class BulkLoad:
 
     def __init__(self, net: Network) -> None:
         self._net = net
-        self._made: list[Frame] = []  # the frames the load defined, in order
-        self._puts: list[tuple[str, str, bool, str | None]] = []  # (frame, slot, slot made, frame named)
+        # A frame this load makes has no facets: its facets are this load's own empty
+        # mapping, which tells it from the frames that were there before, at no cost.
+        self._mark: Mapping[str, Any] = MappingProxyType({})
+        self._puts: list[tuple[str, str, bool, str | None]] = []  # on older frames: (frame, slot, slot made, ref)
         self._types: dict[tuple[str, ...], dict[str, str | None]] = {}  # checked kinds -> slot -> type facet
 
     def __enter__(self) -> BulkLoad:
@@ -128,9 +131,9 @@ class BulkLoad:
                     edges.append((name, v, slot))
             values[slot] = kept if len(kept) <= LARGE else ValueSet(kept)
         # Now that nothing can be refused: the frame, its place among its kinds, its edges.
+        f.facets = self._mark
         frames[name] = f
         net._values[name] = values
-        self._made.append(f)
         for parent in parents:
             frames[parent].instances_to_write()[name] = None
         net._graph.add_frame(name, edges)
@@ -139,23 +142,35 @@ class BulkLoad:
     def put(self, frame: str, slot: str, value: Any) -> bool:
         """Add ``value`` to an instance frame's own slot; return whether anything changed. Nothing fires."""
         net = self._net
-        f = net._frame(frame)
-        check_name(slot, f"a slot name of {frame!r}")
-        if f.generic or slot in (AKO, INSTANCE):
+        frames = net._frames
+        f = frames.get(frame) if type(frame) is str else None
+        if f is None:
+            f = net._frame(frame)  # raises
+        if type(slot) is not str or not slot:
+            check_name(slot, f"a slot name of {frame!r}")
+        if f.generic or slot == AKO or slot == INSTANCE:
             what = f"generic frame {frame!r}" if f.generic else f"built-in slot {slot!r}"
             raise InvalidValueError(f"{frame}.{slot}: expected a value of an instance frame in a bulk load, got {what}")
-        v = plain(value, f"{frame}.{slot}")
+        v = value if type(value) is str else plain(value, f"{frame}.{slot}")
         values = f.values
         old = values.get(slot)
-        if old is not None and holds(old, v):
+        if old is not None and v in old and (type(old) is not tuple or index_of(old, v) >= 0):
             return False
-        if f.facets.get(slot):
-            kind = net._info(f, slot).type
+        made_here = f.facets is self._mark
+        if made_here:
+            parents: tuple[str, ...] = values.get(AKO, ())  # type: ignore[assignment]
+            types = self._types.setdefault(parents, {})
+            kind = types.get(slot, _MISSING)
+            if kind is _MISSING:
+                kind = types[slot] = net._kind_info(frame, parents, slot).type
         else:
-            kind = net._kind_info(frame, f.kinds, slot).type
-        ref = net._check_ref(frame, slot, v) if kind == FRAME_TYPE else None
+            kind = net._info(f, slot).type
+        ref = None
+        if kind == FRAME_TYPE:
+            ref = v if type(v) is str and v in frames else net._check_ref(frame, slot, v)
         append(values, slot, v)
-        self._puts.append((frame, slot, old is None, ref))
+        if not made_here:
+            self._puts.append((frame, slot, old is None, ref))
         if ref is not None:
             net._graph.link(frame, ref, slot)
         return True
@@ -212,7 +227,7 @@ class BulkLoad:
                 values[slot] = old[:-1]
             if ref is not None:
                 graph.unlink(frame, ref, slot)
-        for f in reversed(self._made):
+        for f in [f for f in net._frames.values() if f.facets is self._mark]:
             for parent in f.kinds:
                 net._frames[parent].instances_to_write().pop(f.name, None)
             graph.drop_frame(f.name)
