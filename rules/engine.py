@@ -6,18 +6,21 @@
 - :data:`DEFAULT_MAX_FIRINGS`, :data:`DEFAULT_MAX_MATCHES` -- the default budget of one
   :meth:`Engine.run` (from :mod:`rules.limits`): firings, and partial matches tried.
 
-Matching is incremental and lazy (see :mod:`rules.agenda`): a new fact puts one agenda
-entry per rule it can anchor (its literals checked at once); an entry joins the other
-patterns only when it reaches the top, each through one index lookup on the fields
-already fixed (``body: ?b`` meets only that body's facts), and only with facts older
-than the new one, so each activation is built exactly once and nothing is re-tested
-after a firing. An activation a ``not:`` pattern blocks is kept aside and tried again
-when a fact of that type is retracted. Every firing is logged to
-``logging.getLogger("rules")`` at DEBUG level.
+Matching is incremental and lazy (see :mod:`rules.agenda`): a new fact goes on the
+agenda as it is, and only when it reaches the top are the rules it may anchor looked up
+(their literals checked, a probe telling whether an older partner exists at all); each
+then joins the other patterns, each through one index lookup on the fields already
+fixed (``body: ?b`` meets only that body's facts), and only with facts older than the
+new one, so each activation is built exactly once and nothing is re-tested after a
+firing. An activation a ``not:`` pattern blocks is kept aside and tried again when a
+fact of that type is retracted. Every firing is logged to ``logging.getLogger("rules")``
+at DEBUG level.
 
-Under the two shipped strategies the agenda is a stack per priority level (salience, or
-salience and rule): every entry is newer than those pushed before it, so the newest is
-on top and no heap is needed. Any other strategy orders a heap by its keys.
+Under the two shipped strategies the agenda is a stack per level (salience, or salience
+and rule) fed by the working memory as facts are added: every entry is newer than those
+pushed before it, so the newest is on top and no heap is needed. A strategy without
+levels gets a heap of one entry per (rule, new fact), ordered by its keys. An entry is a
+cursor ``[activations, fact, triggers, next trigger]``.
 """
 
 from __future__ import annotations
@@ -36,7 +39,7 @@ from rules.functions import FunctionRegistry
 from rules.limits import DEFAULT_MAX_FIRINGS, DEFAULT_MAX_MATCHES
 from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
 from rules.model import RuleSet
-from rules.program import Check, CompiledRule, Program, Step, Text, compile_rule_set
+from rules.program import Check, CompiledRule, Program, Step, Text, compile_rule_set, runs
 from rules.trace import Firing
 
 __all__ = ["Engine", "DEFAULT_MAX_FIRINGS", "DEFAULT_MAX_MATCHES"]
@@ -153,7 +156,7 @@ class Engine:
         for index, trigger in enumerate(triggers):
             if index + 1 == len(triggers) or triggers[index + 1][2] is not trigger[2]:
                 rule = trigger[2]
-                cursor = [None, fact, triggers[first : index + 1], 0]
+                cursor = [None, fact, runs(list(triggers[first : index + 1])), 0]
                 self.agenda.push(rule.salience, fact.tag, rule.rank, triggers[first][1], cursor, rule, fact)
                 first = index + 1
 
@@ -298,7 +301,7 @@ class Engine:
                 else:
                     yield from self._join(rule, plan, i + 1, nb, (*used, fact), limit)
                 if memory.clock != clock or memory.removed != removed:  # a firing changed the memory
-                    if not all(other.live for other in used):
+                    if not used[0].live or (distinct and not all(other.live for other in used)):
                         return
                     candidates = _older(bucket, tag)
                     clock, removed = memory.clock, memory.removed
@@ -421,6 +424,7 @@ class Engine:
         The level is chosen again after each firing (a firing may push onto a higher one).
         """
         levels = list(zip(self._stacks or [], self._stack_tables, strict=True))
+        tables, by_type = self.memory.tables, self.memory.by_type
         stack, table_of = levels[0]
         counts = self._counts
         fired = 0
@@ -447,6 +451,13 @@ class Engine:
                     if not triggers:
                         stack.pop()
                         continue
+                    probe = triggers[0][4]
+                    if probe is not None and triggers[0][5] == len(triggers):  # one probe for all: ask it here
+                        kind, index, key_of = probe
+                        bucket = tables[index].get(key_of(fact.fields)) if index >= 0 else by_type.get(kind)
+                        if not bucket or next(iter(bucket)) >= fact.tag:  # no older partner, now or ever
+                            stack.pop()
+                            continue
                     activations, index = self._next_trigger(fact, triggers, 0)
                     if activations is None:
                         stack.pop()

@@ -37,6 +37,7 @@ __all__ = [
     "TriggerTable",
     "Layout",
     "compile_rule_set",
+    "runs",
 ]
 
 Check = Callable[[dict[str, Any]], Any]
@@ -198,8 +199,8 @@ class TriggerTable:
 
     def only(self, keep: Callable[[Trigger], bool]) -> TriggerTable | None:
         """The triggers ``keep`` accepts, or None if there are none."""
-        by_value = {value: _runs(list(filter(keep, found))) for value, found in self.by_value.items()}
-        rest = _runs(list(filter(keep, self.rest)))
+        by_value = {value: runs(list(filter(keep, found))) for value, found in self.by_value.items()}
+        rest = runs(list(filter(keep, self.rest)))
         if not rest and not any(by_value.values()):
             return None
         return TriggerTable(self.field, by_value, rest)
@@ -529,14 +530,14 @@ def _triggers(table: AnchorTable) -> TriggerTable:
         return found
 
     def ordered(triggers: list[Trigger]) -> tuple[Trigger, ...]:
-        return _runs(sorted(triggers, key=lambda t: (t[0], t[1])))
+        return runs(sorted(triggers, key=lambda t: (t[0], t[1])))
 
     rest = flat(table.rest)
     by_value = {value: ordered(flat(groups) + rest) for value, groups in table.by_value.items()}
     return TriggerTable(table.field, by_value, ordered(rest))
 
 
-def _runs(triggers: list[Trigger]) -> tuple[Trigger, ...]:
+def runs(triggers: list[Trigger]) -> tuple[Trigger, ...]:
     """The triggers with each one's ``end``: the index after the run of those sharing its probe."""
     found = []
     end = len(triggers)

@@ -795,3 +795,24 @@ def test_a_strategy_without_levels_orders_as_its_keys(values, saliences):
         e.run()
         runs.append([(f.rule, [m.tag for m in f.matched]) for f in e.trace])
     assert runs[0] == runs[1]
+
+
+def test_heap_entries_carry_their_own_runs_of_triggers():
+    """Under a strategy without levels each rule's entry has its triggers' run ends within its own slice."""
+    e = engine(
+        """\
+        - name: one
+          description: a and c of one k
+          when: [{a: {k: "?k"}}, {c: {k: "?k"}}]
+          then: [{assert: {log: {}}}]
+        - name: two
+          description: the same join, then any other a
+          when: [{a: {k: "?k"}}, {c: {k: "?k"}}, {a: {v: 1}}]
+          then: [{assert: {log: {}}}]
+        """,
+        strategy=_NoLevels(),
+    )
+    e.assert_fact("a", k=1, v=1)
+    cursors = [entry[4] for entry in e.agenda.heap]
+    assert [len(cursor[2]) for cursor in cursors] == [1, 2] or [len(cursor[2]) for cursor in cursors] == [2, 1]
+    assert all(trigger[5] <= len(cursor[2]) for cursor in cursors for trigger in cursor[2])
