@@ -1,6 +1,7 @@
-"""Benchmark: the knowledge base on generated assemblies of 1,000 and 10,000 bodies.
+"""Benchmark: the knowledge base on generated assemblies of 1,000 to 100,000 bodies.
 
-Run by hand: ``python -m bench.kb_bench`` (``--sizes 1000`` for a quick run).
+Run by hand: ``python -m bench.kb_bench`` (``--sizes 1000`` for a quick run,
+``--sizes 1000 10000 100000`` for the issue's aims, ``--load-only`` to time loading alone).
 
 Two shapes, each with against and fit relations:
 
@@ -9,26 +10,44 @@ Two shapes, each with against and fit relations:
 - a *grid*: blocks side by side on a stationary floor, each against the floor and its
   right and back neighbours, every other one pinned to the floor.
 
-Timed: loading the file (parse, validate, build the frames) against the C safe YAML
-loader alone on the same text; the DOF of every body (each body's ``dof`` slot, its
-if-needed demon running the default rule set); the contact graph; the first 100 sets
-of the cooperative order for a body in the middle. The figures are printed with the
-ratios the issue aims at: load / bare parse (aim <= 3), DOF of all bodies (aim < 2 s
-at 10,000), first 100 sets (aim < 50 ms), and the growth from 1,000 to 10,000 bodies
-(aim: no faster than linear, i.e. <= 10x for 10x the bodies).
+Each shape and size runs in a fresh process, so that its peak resident memory
+(``resource.getrusage``) is its own. Timed in CPU seconds, best of ``--repeat`` runs: the bare C safe
+YAML parse of the text (the baseline); reading it with :mod:`marked_yaml` (the reader
+the loader uses, with the place of every value); reading and checking it into a model
+(:func:`kr.model.loader.parse_assembly`); loading it whole (the model and its frames,
+:meth:`KnowledgeBase.from_text`). Then, unless ``--load-only``: the DOF of every body
+(each body's ``dof`` slot, its if-needed demon running the default rule set), the
+contact graph, and the first 100 sets of the cooperative order for a body in the
+middle. Printed with the ratios the issue aims at: load / bare parse (aim <= 3 at every
+size), and the growth per 10x bodies (aim: no worse than linear, about x10).
+
+The baseline parse runs with the cyclic garbage collector held off, as the load does
+(:func:`kr.kb.build.collector_paused`): with the collector on, a parse of the grid grows
+faster than its text (x25 from 1,000 to 10,000 bodies, against x13 with it off),
+because every automatic full collection scans all the objects parsed so far; that
+growth is the collector's, not the parser's (the floor's one long line of holes costs
+no more a byte than the rest).
 """
 
 from __future__ import annotations
 
 import argparse
 import itertools
+import json
 import math
+import resource
+import subprocess
+import sys
 import time
+from collections.abc import Callable
 
 import yaml
 
+from kr.kb.build import collector_paused
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.loader import parse_assembly
 from kr.search.cooperative import cooperative_order
+from marked_yaml import load_yaml
 
 _PIN = ("features: {{H: {{kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 1, depth: 4}}, "
         "S: {{kind: shaft, at: [0, 0, -8], axis: [0, 0, -1], radius: 1, length: 3}}}}")
@@ -75,49 +94,115 @@ def grid(n: int) -> tuple[str, str]:
     return "\n".join(lines) + "\n", f"B{side // 2}_{side // 2}"
 
 
-def _timed(fn):
-    start = time.perf_counter()
-    value = fn()
-    return time.perf_counter() - start, value
+def best_of(run: Callable[[], object], repeat: int) -> float:
+    """The least CPU time of ``repeat`` runs of ``run``, in seconds.
+
+    CPU time, not wall time as :func:`bench.timing.best_of`: this bench's loads take
+    minutes at 100,000 bodies, on a machine other work shares, and the issue's figures
+    are CPU times.
+    """
+    best = float("inf")
+    for _ in range(max(1, repeat)):
+        start = time.process_time()
+        run()
+        best = min(best, time.process_time() - start)
+    return best
 
 
-def measure(kind: str, n: int) -> dict[str, float]:
-    """Time every operation on one generated assembly."""
+def _paused(run: Callable[[], object]) -> Callable[[], object]:
+    """``run`` with the collector held off, as a load holds it off."""
+
+    def paused() -> object:
+        with collector_paused():
+            return run()
+
+    return paused
+
+
+def _peak_mib() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KiB on Linux
+
+
+def measure(kind: str, n: int, repeat: int, load_only: bool) -> dict[str, float]:
+    """Time every operation on one generated assembly (in this process: its peak RSS is the load's)."""
     text, middle = (stack if kind == "stack" else grid)(n)
-    parse_s, _ = _timed(lambda: yaml.load(text, Loader=yaml.CSafeLoader))
-    load_s, kb = _timed(lambda: KnowledgeBase.from_text(text, f"<{kind}>"))
-    bodies = [name for name in kb.objects()]
-    dof_s, answers = _timed(lambda: [kb.dof_slot(b)["code"] for b in bodies])
-    cached_s, _ = _timed(lambda: [kb.dof_slot(b) for b in bodies])
-    graph_s, graph = _timed(kb.contact_graph)
-    stationary = kb.stationary()
-    order_s, sets = _timed(lambda: list(itertools.islice(cooperative_order(graph, middle, stationary), 100)))
-    return {"bodies": len(bodies), "parse": parse_s, "load": load_s, "dof": dof_s, "cached": cached_s,
-            "graph": graph_s, "order": order_s, "sets": len(sets), "codes": len(set(answers))}
+    result: dict[str, float] = {}
+    holder: list[KnowledgeBase] = []
+
+    def load() -> None:
+        holder.clear()  # the previous run's knowledge base goes first: the peak is one load's
+        holder.append(KnowledgeBase.from_text(text, f"<{kind}>"))
+
+    result["load"] = best_of(load, repeat)
+    result["rss"] = _peak_mib()  # before anything else is parsed: the load's own peak
+    kb = holder[0]
+    result["bodies"] = len(kb.objects())
+    result["frames"] = len(kb.net)
+    result["edges"] = kb.net.graph.number_of_edges()
+    result["parse"] = best_of(_paused(lambda: yaml.load(text, Loader=yaml.CSafeLoader)), repeat)
+    result["read"] = best_of(_paused(lambda: load_yaml(text, f"<{kind}>")), repeat)
+    result["model"] = best_of(_paused(lambda: parse_assembly(text, f"<{kind}>")), repeat)
+    if not load_only:
+        bodies = list(kb.objects())
+        result["dof"] = best_of(lambda: [kb.dof_slot(b)["code"] for b in bodies], 1)
+        result["cached"] = best_of(lambda: [kb.dof_slot(b) for b in bodies], 1)
+        graph = kb.contact_graph()
+        result["graph"] = best_of(kb.contact_graph, repeat)
+        stationary = kb.stationary()
+        result["order"] = best_of(lambda: list(itertools.islice(cooperative_order(graph, middle, stationary), 100)),
+                                  repeat)
+    return result
+
+
+def _in_child(kind: str, n: int, repeat: int, load_only: bool) -> dict[str, float]:
+    """:func:`measure` in a fresh interpreter, so that each size's peak memory is its own."""
+    argv = [sys.executable, "-m", "bench.kb_bench", "--one", kind, str(n), "--repeat", str(repeat)]
+    if load_only:
+        argv.append("--load-only")
+    done = subprocess.run(argv, check=True, capture_output=True, text=True)
+    return json.loads(done.stdout.splitlines()[-1])
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 10000])
+    parser.add_argument("--shapes", nargs="+", choices=("stack", "grid"), default=["stack", "grid"])
+    parser.add_argument("--repeat", type=int, default=3, help="runs per timing, the best kept (default 3)")
+    parser.add_argument("--load-only", action="store_true", help="time loading only (no DOF, graph, sets)")
+    parser.add_argument("--one", nargs=2, metavar=("SHAPE", "SIZE"), help=argparse.SUPPRESS)
     args = parser.parse_args()
-    print("kb benchmark: generated stacks and grids (times in seconds)")
-    print(f"{'shape':<6} {'bodies':>6} {'yaml':>8} {'load':>8} {'load/yaml':>9} {'dof all':>8} "
-          f"{'per body':>9} {'cached':>8} {'graph':>7} {'100 sets':>9}")
+    if args.one:
+        print(json.dumps(measure(args.one[0], int(args.one[1]), args.repeat, args.load_only)))
+        return
+    print(f"kb benchmark: generated assemblies, best of {args.repeat}, seconds; yaml = bare C-YAML parse,"
+          " read = marked_yaml, model = read + checks, load = model + frames")
+    print(f"{'shape':<6} {'bodies':>6} {'frames':>8} {'yaml':>8} {'read':>8} {'model':>8} {'load':>8} "
+          f"{'load/yaml':>9} {'rss MiB':>8}" + ("" if args.load_only else
+                                              f" {'dof all':>8} {'per body':>9} {'cached':>7} {'graph':>7} "
+                                              f"{'100 sets':>9}"))
     results: dict[tuple[str, int], dict[str, float]] = {}
-    for kind in ("stack", "grid"):
+    for kind in args.shapes:
         for n in args.sizes:
-            r = measure(kind, n)
-            results[(kind, n)] = r
-            print(f"{kind:<6} {r['bodies']:>6} {r['parse']:>8.3f} {r['load']:>8.3f} {r['load'] / r['parse']:>9.2f} "
-                  f"{r['dof']:>8.3f} {1e6 * r['dof'] / r['bodies']:>7.0f}us {r['cached']:>8.3f} "
-                  f"{r['graph']:>7.3f} {1e3 * r['order']:>7.1f}ms")
-    if len(args.sizes) >= 2:
-        small, large = args.sizes[0], args.sizes[-1]
-        print(f"growth from {small} to {large} bodies ({large / small:g}x):")
-        for kind in ("stack", "grid"):
-            a, b = results[(kind, small)], results[(kind, large)]
-            print(f"  {kind}: load x{b['load'] / a['load']:.1f}, dof x{b['dof'] / a['dof']:.1f}, "
-                  f"100 sets x{b['order'] / a['order']:.1f}")
+            r = results[(kind, n)] = _in_child(kind, n, args.repeat, args.load_only)
+            line = (f"{kind:<6} {r['bodies']:>6.0f} {r['frames']:>8.0f} {r['parse']:>8.3f} {r['read']:>8.3f} "
+                    f"{r['model']:>8.3f} {r['load']:>8.3f} {r['load'] / r['parse']:>9.2f} {r['rss']:>8.0f}")
+            if not args.load_only:
+                line += (f" {r['dof']:>8.3f} {1e6 * r['dof'] / r['bodies']:>7.0f}us {r['cached']:>7.3f} "
+                         f"{r['graph']:>7.3f} {1e3 * r['order']:>7.1f}ms")
+            print(line, flush=True)
+    sizes = sorted(args.sizes)
+    if len(sizes) >= 2:
+        print("growth from each size to the next (linear: each x the bodies' x; per body: x1.0):")
+        for kind in args.shapes:
+            for small, large in itertools.pairwise(sizes):
+                a, b = results[(kind, small)], results[(kind, large)]
+                bodies = b["bodies"] / a["bodies"]
+                line = (f"  {kind} {small} -> {large}: bodies x{bodies:.1f}, "
+                        f"yaml x{b['parse'] / a['parse']:.1f}, load x{b['load'] / a['load']:.1f} "
+                        f"(per body x{b['load'] / a['load'] / bodies:.2f}), rss x{b['rss'] / a['rss']:.1f}")
+                if not args.load_only:
+                    line += f", dof x{b['dof'] / a['dof']:.1f}, 100 sets x{b['order'] / a['order']:.1f}"
+                print(line)
 
 
 if __name__ == "__main__":
