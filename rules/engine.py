@@ -160,20 +160,22 @@ class Engine:
                 self.agenda.push(rule.salience, fact.tag, rule.rank, triggers[first][1], cursor, rule, fact)
                 first = index + 1
 
-    def _next_trigger(self, fact: Fact, triggers: tuple[Any, ...], i: int) -> tuple[Iterator[Activation] | None, int]:
+    def _next_trigger(
+        self, fact: Fact, triggers: tuple[Any, ...], i: int, bucket: Any = None
+    ) -> tuple[Iterator[Activation] | None, int]:
         """The activations of the (live) fact's first trigger from ``i`` on that can yield, and the index after it.
 
         A trigger is skipped when the fact fails its literals, or when the bucket its
         join looks in first (the trigger's probe) holds no fact older than this one (a
         bucket is oldest first, so its first key tells); else the fact is bound to the
         trigger's pattern and the join starts from that bucket. (None, len) when none is left.
+        ``bucket`` is what trigger ``i``'s probe found, if the caller asked it already.
         """
         count = len(triggers)
         memory = self.memory
         tag = fact.tag
         fields = fact.fields
-        seen: Any = None
-        bucket: Any = None
+        seen: Any = triggers[i][4] if bucket is not None else None
         while i < count:
             rank, position, rule, consts, probe, end = triggers[i]
             if probe is not None:
@@ -452,13 +454,14 @@ class Engine:
                         stack.pop()
                         continue
                     probe = triggers[0][4]
+                    bucket = None
                     if probe is not None and triggers[0][5] == len(triggers):  # one probe for all: ask it here
                         kind, index, key_of = probe
                         bucket = tables[index].get(key_of(fact.fields)) if index >= 0 else by_type.get(kind)
                         if not bucket or next(iter(bucket)) >= fact.tag:  # no older partner, now or ever
                             stack.pop()
                             continue
-                    activations, index = self._next_trigger(fact, triggers, 0)
+                    activations, index = self._next_trigger(fact, triggers, 0, bucket)
                     if activations is None:
                         stack.pop()
                         continue
