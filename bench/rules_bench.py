@@ -1,8 +1,8 @@
 """Benchmark of the rule engine (issue 13): firings per second on the rule-engine anchors' workload.
 
-The workload is the one the anchors harness (``../shared/bench-anchors/rule-engines``)
-runs kr, CLIPS, durable_rules and experta on, replicated here (a clone has no
-``../shared``): N constraint facts ``(id, body, code, cv)`` over M bodies, codes TPR or
+The workload is the one the rule-engine anchors harness (kept beside the repository, not
+in it) runs kr, CLIPS, durable_rules and experta on, replicated here so that a clone can
+run it: N constraint facts ``(id, body, code, cv)`` over M bodies, codes TPR or
 TLR and vectors ``x``, ``y`` or ``z`` drawn from ``random.Random(12345)``; two rules
 combine two TPR of one body with different axes into a TL along their cross product,
 and two TLR into a FIX, to quiescence. Each engine's final facts are checked (the
