@@ -502,9 +502,10 @@ class _Driver:
 
         Returns their rows, centres and reach (their radius, ``m``'s and the tolerance:
         a pose tests a pair whose centres are no further apart), and how far ``m``'s
-        centre moves at most between two of the ``count`` steps. A helix of many turns passes the same
-        neighbours again, and the rest of the assembly is far: the grid is asked for the
-        spheres within the arc, or the circle's chord, plus the slide, of ``m``'s sphere.
+        centre moves at most between two of the ``count`` steps. A helix of many turns
+        passes the same neighbours again, and the rest of the assembly is far: the grid is
+        asked for the spheres within the arc, or the circle's chord, plus the slide, of
+        ``m``'s sphere.
         """
         names, reach = self.kb.primitive_radii()
         i = self.kb.primitive_index()[m]
