@@ -28,8 +28,12 @@ def test_excerpt(value, text):
 
 @given(st.text(max_size=500), st.integers(min_value=1, max_value=80))
 def test_excerpt_is_short(value, limit):
-    """However long the value, its excerpt is a few characters more than the limit at most."""
-    assert len(excerpt(value, limit)) <= 4 * limit + 30
+    """However long the value, its excerpt is bounded by the limit, not by the value.
+
+    ``repr`` writes one character as at most ten (``\\U0001f600``), so the bound is ten per character
+    quoted, plus the quotes, the ellipsis and the length.
+    """
+    assert len(excerpt(value, limit)) <= 10 * limit + 30
 
 
 def test_shorten():
