@@ -26,7 +26,7 @@ ALLOWED: dict[str, set[str]] = {
     "kr.dof": {"kr.errors", "kr.geometry", "rules", "marked_yaml"},
     "kr.model": {"kr.errors", "kr.geometry", "marked_yaml"},
     "kr.search": {"kr.errors"},
-    "kr.kb": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "frames", "rules"},
+    "kr.kb": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "frames", "rules", "marked_yaml"},
     "kr.motion": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "kr.kb", "frames"},
     "kr.io": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "kr.kb", "frames"},
     "kr": set(),  # the lazy public map imports nothing eagerly

@@ -19,6 +19,8 @@ from frames import Network
 from kr.errors import UnknownBodyError
 from kr.geometry.features import PlacedFeature, place
 from kr.model.assembly import AssemblyModel
+from kr.model.references import some_names
+from marked_yaml.excerpt import excerpt
 
 __all__ = ["check_body", "pose_of", "placed", "primitives_in", "stationary_objects"]
 
@@ -26,8 +28,7 @@ __all__ = ["check_body", "pose_of", "placed", "primitives_in", "stationary_objec
 def check_body(model: AssemblyModel, name: str) -> None:
     """Raise :class:`UnknownBodyError` unless ``name`` is an object of ``model``."""
     if name not in model.objects:
-        known = ", ".join(model.objects)
-        raise UnknownBodyError(f"{model.file}: unknown object {name!r} (objects: {known})")
+        raise UnknownBodyError(f"{model.file}: unknown object {excerpt(name)} (objects: {some_names(model.objects)})")
 
 
 def pose_of(net: Network, model: AssemblyModel, name: str) -> np.ndarray:

@@ -171,9 +171,18 @@ class KnowledgeBase:
 
         Kept between calls: the ``pose-moved`` demon notes each body that moves, and only
         those rows are read again (a rollback, which restores poses without demons,
-        makes every row be read again). So the drivers' broad phase costs what moved.
+        makes the rows of the bodies moved since their load be read again). So the
+        drivers' broad phase costs what moved.
         """
         return self._broad.centres(self.net)
+
+    def primitives_near(self, point: np.ndarray, distance: float) -> np.ndarray:
+        """The rows of the primitives whose bounding spheres come within ``distance`` of ``point``.
+
+        The drivers' broad phase: answered from a spatial grid kept in step with the poses,
+        in time that does not grow with the bodies far away.
+        """
+        return self._broad.near(self.net, point, distance)
 
     def primitive_index(self) -> dict[str, int]:
         """Each primitive's row in :meth:`primitive_radii` and :meth:`primitive_centres`."""

@@ -16,7 +16,7 @@ from kr.model.assembly import AssemblyModel
 from kr.model.readers import Reader, got
 from marked_yaml.excerpt import excerpt
 
-__all__ = ["References"]
+__all__ = ["References", "some_names"]
 
 
 class References:
@@ -55,7 +55,7 @@ class References:
         if name not in features:
             if obj not in self.incomplete:
                 self.reader.problem(mark, f"unknown feature {excerpt(name)} of {obj} in {excerpt(value)} "
-                                          f"(it has: {_some(features)})")
+                                          f"(it has: {some_names(features)})")
             return None
         feature = features[name]
         if feature.kind not in kinds:
@@ -76,7 +76,7 @@ class References:
         return value
 
 
-def _some(names: Collection[str], most: int = 12) -> str:
+def some_names(names: Collection[str], most: int = 12) -> str:
     """Names for a message: all of a few, or the first ``most`` and how many in all."""
     if not names:
         return "none"

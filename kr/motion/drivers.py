@@ -594,12 +594,8 @@ class _Driver:
 
 
 def _broad_phase_near(kb: KnowledgeBase, point: np.ndarray, distance: float) -> np.ndarray:
-    """The rows of the primitives whose bounding spheres come within ``distance`` of ``point``, from the grid.
-
-    The knowledge base keeps the table (:class:`kr.kb.broad_phase.BroadPhase`) and has
-    no method to ask it this yet, so it is asked directly.
-    """
-    return kb._broad.near(kb.net, point, distance)
+    """The rows of the primitives whose bounding spheres come within ``distance`` of ``point``, from the grid."""
+    return kb.primitives_near(point, distance)
 
 
 def _poses_to_skip(gap: float, speed: float) -> float:

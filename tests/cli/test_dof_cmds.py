@@ -209,3 +209,15 @@ def test_explain_with_the_exact_reference_says_no_rule_set_fired():
     assert result.exit_code == 0, result.output
     assert "rule firings (exact)" not in result.output
     assert "rule firings: none (the exact twist-space reference answers, no rule set)" in result.output
+
+
+def test_an_unknown_body_is_quoted_short_and_the_objects_listed_a_dozen_at_most(tmp_path):
+    """A 100,000-character name gave a 100,068-character line listing every object."""
+    path = tmp_path / "many.yaml"
+    path.write_text("assembly: many\nobjects:\n"
+                    + "".join(f"  B{i}: {{shape: block, size: [1, 1, 1], pose: {{xyz: [{2 * i}, 0, 0]}}}}\n"
+                              for i in range(20)))
+    result = run("dof", str(path), "Q" * 100_000)
+    assert result.exit_code == 2
+    assert len(result.output) < 300, result.output
+    assert "(100000 characters)" in result.output and "B11, ... (20 in all)" in result.output
