@@ -6,8 +6,7 @@ they were written. It knows nothing of rules or robots, so it is a package of it
 rather than a part of either.
 
 - :mod:`marked_yaml.reader` -- :func:`load_yaml`, :func:`load_document`, :class:`Mark`,
-  :class:`MarkedDict`, :class:`MarkedList`, :func:`mark_of`, :func:`read_source`,
-  :func:`read_text`.
+  :class:`MarkedDict`, :class:`MarkedList`, :func:`mark_of`, :func:`read_source`.
 - :mod:`marked_yaml.excerpt` -- :func:`excerpt`: a value quoted in a message, cut short.
 - :mod:`marked_yaml.errors` -- :class:`SourceError`.
 """
@@ -29,7 +28,6 @@ from marked_yaml.reader import (
     load_yaml_file,
     mark_of,
     read_source,
-    read_text,
 )
 
 __all__ = [
@@ -45,7 +43,6 @@ __all__ = [
     "load_yaml",
     "load_yaml_file",
     "mark_of",
-    "read_text",
     "MAX_DEPTH",
     "MAX_EXPANSION",
 ]

@@ -2,7 +2,7 @@
 
 - :class:`SourceError` -- a source that is not UTF-8 text, or not one well-formed YAML
   document (bad syntax, a duplicate key, an alias bomb, nesting too deep); ``str(err)``
-  starts with the place, ``FILE:LINE:COL`` (``FILE`` alone only from :func:`read_text`).
+  starts with the place, ``FILE:LINE:COL``.
 """
 
 from __future__ import annotations

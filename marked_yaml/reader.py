@@ -16,7 +16,7 @@
 - :func:`mark_of` -- the mark of a value inside a marked container, or of the container.
 - :func:`read_source` -- a file's UTF-8 text, or a :class:`~marked_yaml.errors.SourceError`
   placed at the first bad byte's ``FILE:LINE:COL``; :func:`decode_source` the same for
-  bytes in hand. :func:`read_text` names the byte by its offset only (the rule loader's).
+  bytes in hand. Both loaders read files through it.
 
 Values quoted in messages (a duplicate key, a bad scalar, a tag) are cut short by
 :func:`marked_yaml.excerpt.excerpt`.
@@ -47,7 +47,6 @@ __all__ = [
     "load_yaml_file",
     "read_source",
     "decode_source",
-    "read_text",
     "mark_of",
     "MAX_EXPANSION",
     "MAX_DEPTH",
@@ -172,24 +171,6 @@ def decode_source(data: bytes, file: str) -> str:
         column = len(before[before.rfind(b"\n") + 1:].decode("utf-8", "replace")) + 1
         raise SourceError(f"{file}:{line}:{column}: expected UTF-8 text, "
                           f"got byte 0x{data[err.start]:02x} (byte offset {err.start})") from err
-
-
-def read_text(path: str | Path) -> str:
-    """The UTF-8 text of the file at ``path``, a bad byte named by its offset (see :func:`read_source`).
-
-    Raises
-    ------
-    SourceError
-        When the file is not UTF-8 text (naming the first bad byte and its offset).
-    OSError
-        When the file cannot be read.
-    """
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except UnicodeDecodeError as err:
-        raise SourceError(
-            f"{path}: expected UTF-8 text, got byte 0x{err.object[err.start]:02x} at offset {err.start}"
-        ) from err
 
 
 def load_yaml(

@@ -19,7 +19,7 @@ from importlib import resources
 from pathlib import Path
 
 import marked_yaml
-from marked_yaml.reader import load_yaml, read_text
+from marked_yaml.reader import load_yaml, read_source
 from rules.errors import RuleError, SourceError, UnknownRuleSetError
 
 __all__ = ["shipped", "shipped_names", "locate", "sets_folder"]
@@ -64,7 +64,7 @@ def _read_catalog(folder: Path, signature: tuple[tuple[str, int, int], ...]) -> 
     for file_name, _, _ in signature:
         path = folder / file_name
         try:
-            data = load_yaml(read_text(path), str(path))
+            data = load_yaml(read_source(path), str(path))
         except (marked_yaml.SourceError, OSError) as err:
             name, description = path.stem, f"(cannot be read: {err})"
         else:
@@ -120,6 +120,6 @@ def locate(source: str | Path, base: Path | None = None, *, folder: Path | None 
 
 def _read_rule_file(path: Path) -> str:
     try:
-        return read_text(path)
+        return read_source(path)
     except marked_yaml.SourceError as err:
         raise SourceError(str(err)) from err

@@ -19,7 +19,6 @@ from marked_yaml.reader import (
     load_yaml_file,
     mark_of,
     read_source,
-    read_text,
 )
 
 #: The place every SourceError of load_document starts with.
@@ -284,10 +283,3 @@ class TestText:
         path.write_bytes(b"\xffassembly: binary\n")
         with pytest.raises(SourceError, match=r"bin\.yaml:1:1: expected UTF-8 text, got byte 0xff \(byte offset 0\)$"):
             read_source(path)
-
-    def test_read_text_names_the_offset(self, tmp_path):
-        """read_text (the rule loader's) still names the byte by its offset alone."""
-        path = tmp_path / "bin.yaml"
-        path.write_bytes(b"a: 1\n\x80")
-        with pytest.raises(SourceError, match=r"bin\.yaml: expected UTF-8 text, got byte 0x80 at offset 5$"):
-            read_text(path)

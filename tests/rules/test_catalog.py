@@ -90,7 +90,7 @@ def test_file_not_utf8(tmp_path):
 
     path = tmp_path / "bin.yaml"
     path.write_bytes(b"name: x\n\xff\xfe\x00")
-    with pytest.raises(SourceError, match=r"bin\.yaml: expected UTF-8 text, got byte 0xff at offset 8$"):
+    with pytest.raises(SourceError, match=r"bin\.yaml:2:1: expected UTF-8 text, got byte 0xff \(byte offset 8\)$"):
         locate(str(path))
     listing = shipped(tmp_path)
     assert listing["bin"].startswith("(cannot be read: ") and "expected UTF-8 text" in listing["bin"]

@@ -595,7 +595,7 @@ class TestExtends:
         """A base file that is not UTF-8 text is reported at the extends line."""
         (folder / "bin.yaml").write_bytes(b"\xff")
         assert problems("name: t\ndescription: d\nextends: bin.yaml\n", str(folder / "c.yaml")) == [
-            f"{folder}/c.yaml:3:10: extends: {folder}/bin.yaml: expected UTF-8 text, got byte 0xff at offset 0"
+            f"{folder}/c.yaml:3:10: extends: {folder}/bin.yaml:1:1: expected UTF-8 text, got byte 0xff (byte offset 0)"
         ]
 
     def test_broken_base(self, folder):
