@@ -27,6 +27,7 @@ Tracing: logger ``"frames"`` at DEBUG level, one line per put, remove and demon 
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any
@@ -456,7 +457,11 @@ class Network(Queries):
 
     def slot_info(self, frame: str, slot: str) -> SlotInfo:
         """How the slot looks from ``frame`` through inheritance: source, type, demons."""
-        return self._info(self._frame(frame), slot)
+        info = self._info(self._frame(frame), slot)
+        if info.found is not None and isinstance(info.found[2], ValueSet):  # the values as a tuple, as get gives them
+            kind, holder, values = info.found
+            return dataclasses.replace(info, found=(kind, holder, values.as_tuple()))
+        return info
 
     def _lookup(self, frame: str, slot: str) -> tuple:
         f = self._frame(frame)

@@ -40,6 +40,7 @@ def test_a_growing_slot_reads_as_a_tuple_in_order(many: Network, recorder) -> No
     assert many.neighbours("hub", "links") == tuple(names)
     assert [c[3] for c in recorder.calls] == names
     assert many.frames_where("links", "t7") == ("hub",)
+    assert many.slot_info("hub", "links").found == ("own", "hub", tuple(names))
 
 
 def test_removing_from_a_large_slot(many: Network, recorder) -> None:
