@@ -43,6 +43,7 @@ from collections.abc import Callable
 
 import yaml
 
+from bench import timing
 from kr.kb.build import collector_paused
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import parse_assembly
@@ -95,18 +96,8 @@ def grid(n: int) -> tuple[str, str]:
 
 
 def best_of(run: Callable[[], object], repeat: int) -> float:
-    """The least CPU time of ``repeat`` runs of ``run``, in seconds.
-
-    CPU time, not wall time as :func:`bench.timing.best_of`: this bench's loads take
-    minutes at 100,000 bodies, on a machine other work shares, and the issue's figures
-    are CPU times.
-    """
-    best = float("inf")
-    for _ in range(max(1, repeat)):
-        start = time.process_time()
-        run()
-        best = min(best, time.process_time() - start)
-    return best
+    """The least CPU time of ``repeat`` runs of ``run``, in seconds (the issue's figures are CPU times)."""
+    return timing.best_of(run, repeat, clock=time.process_time)
 
 
 def _paused(run: Callable[[], object]) -> Callable[[], object]:

@@ -1,4 +1,4 @@
-"""The one timer the benchmarks share: the best wall time of a few runs.
+"""The one timer the benchmarks share: the best time of a few runs (wall or CPU).
 
 The best, not the mean: on a shared machine the other work only ever adds time, so the
 least of a few runs is the closest to what the code itself costs.
@@ -10,11 +10,15 @@ import time
 from collections.abc import Callable
 
 
-def best_of(run: Callable[[], object], repeat: int = 3) -> float:
-    """The least wall time, in seconds, of ``repeat`` runs of ``run`` (at least one)."""
+def best_of(run: Callable[[], object], repeat: int = 3, clock: Callable[[], float] = time.perf_counter) -> float:
+    """The least time, in seconds, of ``repeat`` runs of ``run`` (at least one), by ``clock``.
+
+    Wall time by default; ``clock=time.process_time`` for CPU time, which other work on a
+    shared machine disturbs less (the loads of ``kb_bench`` take minutes at 100,000 bodies).
+    """
     best = float("inf")
     for _ in range(max(1, repeat)):
-        start = time.perf_counter()
+        start = clock()
         run()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, clock() - start)
     return best
