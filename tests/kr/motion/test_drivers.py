@@ -292,11 +292,16 @@ def small_assemblies(draw):
 def test_laws_on_random_assemblies(case):
     """The same laws on random small assemblies: relations hold, refusals change nothing, motions replay."""
     text, tasks = case
-    kb = kb_of(text)
+    tasks = [task for task in tasks
+             if not (isinstance(task, EstablishAgainst) and task.first.split(".")[0] == task.second.split(".")[0])]
+    assert_laws(kb_of(text), tasks)
+
+
+def assert_laws(kb, tasks, check_motion=lambda task, outcome, motion: None):
+    """Carry out ``tasks``: a refusal changes nothing, a done task keeps every relation, and the
+    recorded motions replay the poses; ``check_motion`` asserts more of each motion."""
     poses = {name: kb.pose(name) for name in kb.objects()}
     for task in tasks:
-        if isinstance(task, EstablishAgainst) and task.first.split(".")[0] == task.second.split(".")[0]:
-            continue
         before = kb.net.to_data()
         outcome = run_task(kb, task)
         if outcome.status == "refused":
@@ -304,6 +309,7 @@ def test_laws_on_random_assemblies(case):
             continue
         assert every_relation_holds(kb) == [], task
         for motion in outcome.motions:
+            check_motion(task, outcome, motion)
             for body in motion.bodies:
                 poses[body] = replay(motion) @ poses[body]
     for name in kb.objects():
@@ -328,22 +334,11 @@ THREAD_TASKS = st.one_of(
 def test_laws_of_screws_and_seats(tasks):
     """The laws on a bolt and nut: screws, seating the nut along the thread, breaks and turns keep every
     relation, a refusal changes nothing, and the recorded motions (turns and all) replay the poses."""
-    kb = kb_of(LOOSE_BOLT)
-    poses = {name: kb.pose(name) for name in kb.objects()}
-    for task in tasks:
-        before = kb.net.to_data()
-        outcome = run_task(kb, task)
-        if outcome.status == "refused":
-            assert kb.net.to_data() == before, outcome.reason
-            continue
-        assert every_relation_holds(kb) == [], task
-        for motion in outcome.motions:
-            if isinstance(task, Screw):
-                assert np.isclose(motion.to_json()["turns"], task.turns, atol=1e-9) or len(outcome.motions) > 1
-            for body in motion.bodies:
-                poses[body] = replay(motion) @ poses[body]
-    for name in kb.objects():
-        assert np.allclose(poses[name], kb.pose(name), atol=1e-7), name
+    def screw_turns_as_asked(task, outcome, motion):
+        if isinstance(task, Screw):
+            assert np.isclose(motion.to_json()["turns"], task.turns, atol=1e-9) or len(outcome.motions) > 1
+
+    assert_laws(kb_of(LOOSE_BOLT), tasks, screw_turns_as_asked)
 
 
 class TestSearchAndRange:
