@@ -24,28 +24,14 @@ import math
 from collections.abc import Sequence
 
 from kr.geometry.tolerance import DEFAULT, Tolerance
+from kr.geometry.vec3 import Vec3
+from kr.geometry.vec3 import cross as _cross
+from kr.geometry.vec3 import dot as _dot
+from kr.geometry.vec3 import norm as _norm
+from kr.geometry.vec3 import sub as _sub
 from rules import FunctionRegistry, generic_functions
 
 __all__ = ["rule_functions", "Vec3"]
-
-Vec3 = tuple[float, float, float]
-
-
-def _cross(u: Sequence[float], v: Sequence[float]) -> Vec3:
-    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
-
-
-def _dot(u: Sequence[float], v: Sequence[float]) -> float:
-    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-
-
-def _norm(u: Sequence[float]) -> float:
-    return math.sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])
-
-
-def _sub(u: Sequence[float], v: Sequence[float]) -> Vec3:
-    return (u[0] - v[0], u[1] - v[1], u[2] - v[2])
-
 
 def rule_functions(tol: Tolerance = DEFAULT) -> FunctionRegistry:
     """The registry for assembly rule sets, with predicates under tolerance ``tol``."""

@@ -50,6 +50,10 @@ from kr.geometry.tolerance import (
     is_parallel,
     is_perpendicular,
 )
+from kr.geometry.vec3 import Vec3
+from kr.geometry.vec3 import dot as _dot
+from kr.geometry.vec3 import neg as _neg
+from kr.geometry.vec3 import sub as _minus
 
 __all__ = [
     "check_against",
@@ -77,7 +81,6 @@ def _deg(rad: float, tol: Tolerance) -> str:
 
 
 Vec2 = tuple[float, float]
-Vec3 = tuple[float, float, float]
 #: A placed feature's frame as plain floats: origin, x, y and z (its axis), in world coordinates.
 Axes = tuple[Vec3, Vec3, Vec3, Vec3]
 
@@ -90,18 +93,6 @@ def _axes(f: PlacedFeature) -> Axes:
     """
     (x0, y0, z0, o0), (x1, y1, z1, o1), (x2, y2, z2, o2) = f.feature2world[:3].tolist()
     return (o0, o1, o2), (x0, x1, x2), (y0, y1, y2), (z0, z1, z2)
-
-
-def _dot(u: Vec3, v: Vec3) -> float:
-    return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-
-
-def _minus(u: Vec3, v: Vec3) -> Vec3:
-    return (u[0] - v[0], u[1] - v[1], u[2] - v[2])
-
-
-def _neg(u: Vec3) -> Vec3:
-    return (-u[0], -u[1], -u[2])
 
 
 def _finite(*frames: Axes) -> bool:
