@@ -1,0 +1,186 @@
+"""Closing loop errors by the least motion: Gauss-Newton steps of minimum norm over several units.
+
+- :class:`Link` -- one relation as the solver sees it: its kind, its two features each
+  with its unit and its frame in that unit, its clearance and pitch.
+- :func:`close` -- move the ``free`` units, from where they are, until every link's
+  loop error (:func:`kr.solve.loop_errors.loop_vector`) is gone, or no step makes it
+  smaller; returns whether it closed and the poses.
+- :func:`step_about` -- a unit's pose after a small motion ``(L w, v)`` about its centre.
+
+Why minimum-norm steps: each step is the smallest motion (rotations weighed by the
+unit's length ``L``, so a turn counts as the distance its ends travel) that cancels the
+linearised error. A unit the links do not hold in some direction is not moved in it, so
+an under-constrained part stays as near to where it was as its relations allow, and a
+loop (a plate on two pins, a four-bar linkage) closes with every unit in it sharing the
+motion. Each step is the paper's loop equation, iterated (Fig. 15, 16), for several
+bodies at once; a step that does not make the error smaller is "no progress".
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from kr.geometry.features import Feature, PlacedFeature
+from kr.geometry.tolerance import Tolerance
+from kr.solve.loop_errors import LENGTHS, loop_vector
+
+__all__ = ["Link", "close", "step_about", "MAX_STEPS"]
+
+#: Gauss-Newton steps at most in one :func:`close`.
+MAX_STEPS = 200
+#: The error (in tolerances, largest component) below which a loop counts as closed.
+_CLOSED = 1.0e-3
+#: Singular values of the step's Jacobian below this share of the largest count as zero:
+#: a direction vector's error has three components but two freedoms, and rounding in the
+#: third would otherwise give a step of 1e9.
+_RCOND = 1.0e-8
+#: The least damping, as a share of the largest squared singular value of the Jacobian.
+_MIN_DAMPING = 1.0e-12
+#: How many times one step's damping is raised before "no progress".
+_TRIES = 40
+#: The largest turn of any unit in one step, in radians.
+_MAX_TURN = 0.25
+#: The finite-difference step, in length units (rotations weighed by the unit's length).
+_H = 1.0e-6
+
+
+@dataclass(frozen=True)
+class Link:
+    """A relation between two units: ``first``/``second`` features, their units and frames in them."""
+
+    index: int
+    kind: str
+    first: Feature
+    first_unit: str
+    first2unit: np.ndarray
+    second: Feature
+    second_unit: str
+    second2unit: np.ndarray
+    clearance: float | None = None
+    pitch: float | None = None
+    fit_kind: str | None = None
+
+    def placed(self, poses: Mapping[str, np.ndarray]) -> tuple[PlacedFeature, PlacedFeature]:
+        """Both features in the world, from their units' poses."""
+        return (PlacedFeature(self.first, poses[self.first_unit] @ self.first2unit),
+                PlacedFeature(self.second, poses[self.second_unit] @ self.second2unit))
+
+    def error(self, poses: Mapping[str, np.ndarray], tol: Tolerance) -> np.ndarray:
+        """The loop vector in the given poses."""
+        a, b = self.placed(poses)
+        return loop_vector(self.kind, a, b, tol, self.clearance)
+
+
+def _rotation(w: np.ndarray) -> np.ndarray:
+    angle = math.sqrt(float(w @ w))
+    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+    if angle < 1.0e-300:
+        return np.eye(3) + K
+    K /= angle
+    return np.eye(3) + math.sin(angle) * K + 2.0 * math.sin(angle / 2.0) ** 2 * (K @ K)
+
+
+def step_about(pose: np.ndarray, p: np.ndarray, length: float) -> np.ndarray:
+    """``pose`` after the motion ``p = (length * w, v)``: turn ``w`` about its origin, then shift ``v``."""
+    R = _rotation(np.asarray(p[:3], dtype=np.float64) / length)
+    c = pose[:3, 3]
+    D = np.eye(4)
+    D[:3, :3] = R
+    D[:3, 3] = c - R @ c + p[3:]
+    return D @ pose
+
+
+def _errors(links: Sequence[Link], poses: Mapping[str, np.ndarray], tol: Tolerance) -> np.ndarray:
+    if not links:
+        return np.zeros(0)
+    return np.concatenate([link.error(poses, tol) for link in links])
+
+
+def _jacobian(links: Sequence[Link], poses: dict[str, np.ndarray], column: Mapping[str, int],
+              lengths: Mapping[str, float], tol: Tolerance) -> np.ndarray:
+    """d(error)/d(motion) by central differences, each link only in its own units' columns."""
+    rows = sum(LENGTHS[link.kind] for link in links)
+    J = np.zeros((rows, 6 * len(column)))
+    row = 0
+    for link in links:
+        n = LENGTHS[link.kind]
+        for unit in dict.fromkeys((link.first_unit, link.second_unit)):
+            col = column.get(unit)
+            if col is None:
+                continue
+            base = poses[unit]
+            for k in range(6):
+                p = np.zeros(6)
+                p[k] = _H
+                poses[unit] = step_about(base, p, lengths[unit])
+                plus = link.error(poses, tol)
+                p[k] = -_H
+                poses[unit] = step_about(base, p, lengths[unit])
+                minus = link.error(poses, tol)
+                J[row:row + n, 6 * col + k] = (plus - minus) / (2.0 * _H)
+            poses[unit] = base
+        row += n
+    return J
+
+
+def _capped(delta: np.ndarray, column: Mapping[str, int], lengths: Mapping[str, float]) -> float:
+    """The share of ``delta`` to take first: no unit turns more than :data:`_MAX_TURN` in one step.
+
+    The error is linear only near the solution; a long step may swing a part through a
+    half turn onto the wrong side of its axis, where the steps cannot bring it back.
+    """
+    turn = max((math.sqrt(float(delta[6 * i:6 * i + 3] @ delta[6 * i:6 * i + 3])) / lengths[u]
+                for u, i in column.items()), default=0.0)
+    return min(1.0, _MAX_TURN / turn) if turn > 0.0 else 1.0
+
+
+def _damped(J: np.ndarray, r: np.ndarray, damping: float) -> np.ndarray:
+    """The step minimising ``|J d + r|^2 + damping |d|^2`` (Levenberg-Marquardt), by the SVD."""
+    U, sigma, Vt = np.linalg.svd(J, full_matrices=False)
+    keep = sigma > _RCOND * (sigma[0] if sigma.size else 0.0)
+    gain = np.where(keep, sigma / (sigma * sigma + damping), 0.0)
+    return np.asarray(-(Vt.T @ (gain * (U.T @ r))))
+
+
+def close(links: Sequence[Link], poses: dict[str, np.ndarray], free: Sequence[str],
+          lengths: Mapping[str, float], tol: Tolerance, max_steps: int = MAX_STEPS) -> bool:
+    """Move the ``free`` units (``poses`` updated in place) until every link's loop error is closed.
+
+    Each step is damped (Levenberg-Marquardt: the damping grows while a step fails to
+    make the error smaller, and shrinks after one that does), so that far from the
+    solution, where the error is not linear, the steps stay short and well defined.
+    Returns True when the largest component of the error is below a thousandth of its
+    tolerance; False when no step makes the error smaller, or after ``max_steps``
+    steps. The poses are then the best found.
+    """
+    column = {u: i for i, u in enumerate(free)}
+    active = [link for link in links if link.first_unit in column or link.second_unit in column]
+    r = _errors(active, poses, tol)
+    damping = 0.0
+    for _ in range(max_steps):
+        if r.size == 0 or float(np.max(np.abs(r))) < _CLOSED:
+            return True
+        J = _jacobian(active, poses, column, lengths, tol)
+        size = float(r @ r)
+        start = {u: poses[u] for u in free}
+        biggest = float(np.linalg.norm(J, 2)) ** 2
+        damping = max(damping, _MIN_DAMPING * biggest)
+        for _ in range(_TRIES):
+            delta = _damped(J, r, damping)
+            scale = _capped(delta, column, lengths)
+            for u, i in column.items():
+                poses[u] = step_about(start[u], scale * delta[6 * i:6 * i + 6], lengths[u])
+            trial = _errors(active, poses, tol)
+            if float(trial @ trial) < size * (1.0 - 1.0e-12):
+                r = trial
+                damping /= 3.0
+                break
+            damping = max(4.0 * damping, _MIN_DAMPING * biggest)
+        else:
+            poses.update(start)
+            return False
+    return r.size == 0 or float(np.max(np.abs(r))) < _CLOSED

@@ -1,0 +1,374 @@
+"""Poses from relations: place what has no pose, move what is off, name what cannot hold.
+
+- :func:`solve` -- an :class:`~kr.model.assembly.AssemblyModel` (loaded with
+  ``relations_must_hold=False``) to a :class:`Solution`: the model with every relation
+  holding, or the clashes that stop it.
+- :class:`Solution`, :class:`Clash` -- what was placed, what was moved and by how much,
+  what still cannot hold and why.
+
+How (docs/solve.md tells it at length):
+
+1. *Units* (:mod:`kr.solve.units`): the rigid groups that move as one. Stationary ones
+   never move; those whose pose the file gives are anchors; rough and unknown ones are
+   to be placed.
+2. *Outward from the anchors*, along the contact graph, in file order: each unit is
+   placed when a neighbour is known, from its relations with the units already known.
+   An unknown unit starts at the identity and each relation is established in turn by
+   REL-ESTABLISH's least motion (:func:`kr.motion.establish.relation_motion`), then all
+   of them together by least-motion steps (:func:`kr.solve.least_motion.close`), which
+   keep the relations already made. A rough unit starts at its guess and takes the
+   least-motion steps directly. A part of the graph with no anchor keeps its first unit
+   where it is.
+3. *Loops*: a relation that still fails (the last pin of a plate, a four-bar linkage,
+   a pose nudged between two given ones) is closed by least-motion steps over every
+   movable unit near it, the neighbourhood growing until it closes.
+4. *Clashes*: what cannot close is cut down to a smallest set of relations that cannot
+   hold together (each one needed: drop any and the rest close), reported with the
+   misses of each at the best poses found.
+
+Deterministic: every order is the file's, and numpy's least squares has no randomness.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, fields, replace
+from functools import cached_property
+
+import numpy as np
+
+from kr.dof.constraints import AXIS_CODES, Constraint
+from kr.dof.twists import exact_simplify
+from kr.errors import KRError
+from kr.geometry.features import PlacedFeature
+from kr.geometry.relation_check import check_relation
+from kr.geometry.tolerance import Tolerance
+from kr.geometry.transforms import invert_transform
+from kr.kb.domain import CONSTRAINT_OF_FIT
+from kr.model.assembly import AssemblyModel, ObjectModel
+from kr.motion.establish import motion_measure, relation_motion
+from kr.solve.least_motion import Link, close
+from kr.solve.loop_errors import size_misses
+from kr.solve.units import FIXED, GIVEN, ROUGH, UNKNOWN, Unit, Units, units_of
+
+__all__ = ["solve", "Solution", "Clash", "MAX_NEIGHBOURHOOD", "MAX_CLASH_SEARCH"]
+
+#: The most movable units one loop closure moves together.
+MAX_NEIGHBOURHOOD = 256
+#: The most relations the search for a smallest clashing set cuts down (beyond, all are named).
+MAX_CLASH_SEARCH = 64
+
+
+@dataclass(frozen=True)
+class Clash:
+    """Relations (indices into ``model.relations``) that cannot all hold, with their misses.
+
+    ``why`` is ``"sizes"`` (one relation whose profiles or pitch no pose mends),
+    ``"rigid"`` (a relation inside a unit that does not hold in its fixed relative
+    poses), ``"together"`` (a smallest set that no poses satisfy together, as far as the
+    search goes: dropping any one lets the rest hold) or ``"unsettled"`` (more than
+    :data:`MAX_CLASH_SEARCH` relations, not cut down). ``misses`` are each relation's
+    misses at the best poses found (empty for one that holds there); ``units`` the units
+    it moves; ``loop`` whether the relations close a loop among those units.
+    """
+
+    relations: tuple[int, ...]
+    why: str
+    misses: tuple[tuple[str, ...], ...]
+    units: tuple[str, ...]
+    loop: bool = False
+
+
+@dataclass
+class Solution:
+    """What :func:`solve` did: ``model`` (solved if ``ok``), and per unit what happened."""
+
+    model: AssemblyModel
+    units: Units
+    poses: dict[str, np.ndarray]
+    placed: tuple[str, ...]
+    moved: tuple[str, ...]
+    anchored: tuple[str, ...]
+    clashes: tuple[Clash, ...]
+    links: dict[int, Link] = field(repr=False)
+
+    @property
+    def ok(self) -> bool:
+        """Does every relation hold in the solved poses?"""
+        return not self.clashes
+
+    def motion_of(self, unit: str) -> tuple[float, float]:
+        """How far the unit moved from its start: (distance its origin moved, angle turned)."""
+        start = self.units.units[unit].start
+        return motion_measure(self.poses[unit] @ invert_transform(start), start[:3, 3])
+
+    @cached_property
+    def freedoms(self) -> dict[str, Constraint]:
+        """What each placed or moved unit can still do alone, by the exact reference."""
+        return {u: self.freedom(u) for u in (*self.placed, *self.moved)}
+
+    def freedom(self, unit: str) -> Constraint:
+        """What ``unit`` can still do alone in the solved poses: its relations' constraints intersected."""
+        tol = self.model.tolerance
+        constraints = []
+        for i in self.units.touching[unit]:
+            link = self.links.get(i)
+            if link is None:
+                continue
+            a, b = link.placed(self.poses)
+            mine = a if link.first_unit == unit else b
+            constraints.append(_constraint(link, mine))
+        if not constraints:
+            return Constraint("FREE")
+        return exact_simplify(constraints, tol)
+
+
+def _constraint(link: Link, feature: PlacedFeature) -> Constraint:
+    """The constraint a relation puts on the body of ``feature`` (as the knowledge base maps it)."""
+    if link.kind == "against":
+        code, pitch = "TPR", None
+    elif link.kind == "thread":
+        code, pitch = "HEL", link.pitch
+    else:
+        code, pitch = CONSTRAINT_OF_FIT[_fit_kind(link)], None
+    cv = tuple(float(x) for x in feature.axis)
+    point = tuple(float(x) for x in feature.origin) if code in AXIS_CODES else None
+    return Constraint(code, cv, point, pitch)  # type: ignore[arg-type]
+
+
+def _fit_kind(link: Link) -> str:
+    return link.fit_kind or "circular"
+
+
+def _link(model: AssemblyModel, units: Units, index: int) -> Link:
+    rel = model.relations[index]
+    a, b = model.feature(rel.first), model.feature(rel.second)
+    ua, ub = units.ends(rel)
+    clearance = model.clearance_of(rel) if rel.kind in ("fit", "thread") else None
+    return Link(index, rel.kind, a, ua, units.units[ua].object2unit[a.object] @ a.feature2body,
+                b, ub, units.units[ub].object2unit[b.object] @ b.feature2body, clearance, rel.pitch, rel.fit)
+
+
+class _Solver:
+    """One solve: the units' poses as they change, and what happened to each."""
+
+    def __init__(self, model: AssemblyModel) -> None:
+        self.model = model
+        self.tol: Tolerance = model.tolerance
+        self.units = units_of(model)
+        self.links = {i: _link(model, self.units, i) for i in self.units.between}
+        self.poses = {name: unit.start.copy() for name, unit in self.units.units.items()}
+        self.lengths = {name: unit.length for name, unit in self.units.units.items()}
+        self.clashes: list[Clash] = []
+        self.anchored: list[str] = []
+        self.placed: list[str] = []
+        self.unsound: set[int] = set()
+
+    # ------------------------------------------------------------------ checks
+    def misses(self, link: Link) -> list[str]:
+        a, b = link.placed(self.poses)
+        return check_relation(link.kind, a, b, self.tol, link.pitch, link.clearance)
+
+    def holds(self, link: Link) -> bool:
+        return not self.misses(link)
+
+    # ------------------------------------------------------------------ the steps
+    def run(self) -> Solution:
+        self.check_sizes()
+        self.check_inside()
+        self.propagate()
+        self.close_loops()
+        return self.solution()
+
+    def check_sizes(self) -> None:
+        """Relations no pose can make hold: each a clash of its own, left out of the solving."""
+        for i, link in self.links.items():
+            a, b = link.placed(self.poses)
+            misses = size_misses(link.kind, a, b, self.tol, link.clearance, link.pitch)
+            if misses:
+                self.unsound.add(i)
+                self.clashes.append(Clash((i,), "sizes", (tuple(misses),), (link.first_unit, link.second_unit)))
+
+    def check_inside(self) -> None:
+        """Relations inside one unit must hold as the file places its objects: nothing moves them apart."""
+        model = self.model
+        for i in self.units.inside:
+            rel = model.relations[i]
+            misses = check_relation(rel.kind, model.placed(rel.first), model.placed(rel.second), self.tol,
+                                    rel.pitch, model.clearance_of(rel) if rel.kind != "against" else None)
+            if misses:
+                self.clashes.append(Clash((i,), "rigid", (tuple(misses),), (self.units.ends(rel)[0],)))
+
+    def sound_links(self, indices: Iterable[int]) -> list[Link]:
+        return [self.links[i] for i in indices if i in self.links and i not in self.unsound]
+
+    def propagate(self) -> None:
+        """Place every rough and unknown unit outward from the anchors, in file order."""
+        units = self.units.units
+        known = {name for name, u in units.items() if u.state in (FIXED, GIVEN)}
+        queue = deque(name for name in units if name in known)
+        waiting = [name for name in units if name not in known]
+        while True:
+            while queue:
+                k = queue.popleft()
+                for link in self.sound_links(self.units.touching[k]):
+                    other = link.second_unit if link.first_unit == k else link.first_unit
+                    if other in known:
+                        continue
+                    self.place(units[other], [lk for lk in self.sound_links(self.units.touching[other])
+                                              if (lk.second_unit if lk.first_unit == other else lk.first_unit)
+                                              in known])
+                    known.add(other)
+                    queue.append(other)
+            rest = [name for name in waiting if name not in known]
+            if not rest:
+                return
+            # A part of the graph with no anchor: its first unit stays where it starts.
+            self.anchored.append(rest[0])
+            known.add(rest[0])
+            queue.append(rest[0])
+
+    def place(self, unit: Unit, links: Sequence[Link]) -> None:
+        """Place ``unit`` from its ``links`` to known units: establish each, then all by least motion."""
+        self.placed.append(unit.name)
+        if unit.state == ROUGH and close(links, self.poses, [unit.name], self.lengths, self.tol) \
+                and all(self.holds(lk) for lk in links):
+            return
+        for n, link in enumerate(links):
+            if not self.holds(link):
+                self.establish(unit.name, link)
+                if n:
+                    close(links[:n + 1], self.poses, [unit.name], self.lengths, self.tol)
+
+    def establish(self, unit: str, link: Link) -> None:
+        """REL-ESTABLISH: the least motion of ``unit`` that makes ``link`` hold by itself."""
+        a, b = link.placed(self.poses)
+        try:
+            if link.kind == "against":
+                moving, fixed = (a, b) if link.first_unit == unit else (b, a)
+                M = relation_motion("against", moving, fixed, self.tol)
+            else:
+                M = relation_motion(link.kind, a, b, self.tol)
+                if link.first_unit != unit:  # the hole's body moves: the inverse, relative to the shaft
+                    M = invert_transform(M)
+        except (KRError, ValueError):
+            return  # no motion of this one relation alone makes it hold: the least-motion steps try
+        self.poses[unit] = M @ self.poses[unit]
+
+    def close_loops(self) -> None:
+        """Close what still fails, by least motion over a growing neighbourhood of movable units."""
+        failing = [lk for lk in self.sound_links(self.links) if not self.holds(lk)]
+        done: set[int] = set()
+        for link in failing:
+            if link.index in done or self.holds(link):
+                continue
+            group, closed = self.close_near(link)
+            if not closed:
+                self.clashes.append(self.clash(group))
+                done.update(i for i in self.neighbourhood_links(group))
+
+    def movable_ends(self, link: Link) -> list[str]:
+        return [u for u in dict.fromkeys((link.first_unit, link.second_unit)) if self.units.units[u].movable]
+
+    def neighbourhood_links(self, group: Sequence[str]) -> list[int]:
+        return sorted({i for u in group for i in self.units.touching[u] if i in self.links and i not in self.unsound})
+
+    def close_near(self, link: Link) -> tuple[list[str], bool]:
+        """Grow a neighbourhood of movable units around ``link`` until its links close; (group, closed)."""
+        group = self.movable_ends(link)
+        if not group:
+            return group, False
+        while True:
+            links = self.sound_links(self.neighbourhood_links(group))
+            saved = {u: self.poses[u] for u in group}
+            if close(links, self.poses, group, self.lengths, self.tol) and all(self.holds(lk) for lk in links):
+                return group, True
+            self.poses.update(saved)
+            grown = list(dict.fromkeys([*group, *(u for lk in links for u in self.movable_ends(lk))]))
+            if len(grown) == len(group) or len(grown) > MAX_NEIGHBOURHOOD:
+                return group, False
+            group = grown
+
+    # ------------------------------------------------------------------ clashes
+    def closes(self, links: Sequence[Link], group: Sequence[str]) -> bool:
+        saved = {u: self.poses[u] for u in group}
+        ok = close(links, self.poses, group, self.lengths, self.tol) and all(self.holds(lk) for lk in links)
+        self.poses.update(saved)
+        return ok
+
+    def clash(self, group: Sequence[str]) -> Clash:
+        """A smallest set of the group's relations that cannot hold together (a deletion filter)."""
+        indices = self.neighbourhood_links(group)
+        keep = [self.links[i] for i in indices]
+        why = "unsettled"
+        if len(keep) <= MAX_CLASH_SEARCH:
+            why = "together"
+            for link in reversed(list(keep)):
+                trial = [lk for lk in keep if lk is not link]
+                if not self.closes(trial, group):
+                    keep = trial
+        saved = {u: self.poses[u] for u in group}
+        close(keep, self.poses, group, self.lengths, self.tol)
+        misses = tuple(tuple(self.misses(lk)) for lk in keep)
+        self.poses.update(saved)
+        units = tuple(dict.fromkeys(u for lk in keep for u in (lk.first_unit, lk.second_unit)))
+        return Clash(tuple(lk.index for lk in keep), why, misses, units, _is_loop(keep, self.units))
+
+    # ------------------------------------------------------------------ the result
+    def solution(self) -> Solution:
+        units = self.units.units
+        moved_units = [n for n, u in units.items() if u.state != UNKNOWN and n not in self.placed
+                       and not np.array_equal(self.poses[n], u.start)]
+        placed = [n for n in self.placed if units[n].state == UNKNOWN]
+        moved = [n for n in units if n in self.placed and units[n].state != UNKNOWN] + moved_units
+        model = _solved_model(self.model, self.units, self.poses,
+                              [n for n in units if n in self.placed or n in moved_units or n in self.anchored])
+        return Solution(model, self.units, self.poses, tuple(placed), tuple(dict.fromkeys(moved)),
+                        tuple(self.anchored), tuple(self.clashes), self.links)
+
+
+def _is_loop(links: Sequence[Link], units: Units) -> bool:
+    """Do the links close a loop, fixed units counting as one ground?"""
+    parent: dict[str, str] = {}
+
+    def find(x: str) -> str:
+        parent.setdefault(x, x)
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    for link in links:
+        a, b = (u if units.units[u].movable else "<fixed>" for u in (link.first_unit, link.second_unit))
+        ra, rb = find(a), find(b)
+        if ra == rb:
+            return True
+        parent[ra] = rb
+    return False
+
+
+def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarray],
+                  changed: Sequence[str]) -> AssemblyModel:
+    """``model`` with the changed units' objects at their new poses, written afresh."""
+    world = dict(model.body2world)
+    objects: dict[str, ObjectModel] = dict(model.objects)
+    names = [o for u in changed for o in units.units[u].objects]
+    for name in names:
+        world[name] = poses[units.unit_of[name]] @ units.units[units.unit_of[name]].object2unit[name]
+    for name in names:
+        obj = model.objects[name]
+        if obj.parent is not None and units.unit_of.get(obj.parent) == units.unit_of[name]:
+            continue  # inside its rigid assembly: its pose relative to it does not change
+        parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
+        updates: dict[str, object] = {"body2parent": invert_transform(parent2world) @ world[name],
+                                      "pose_written": None}
+        if any(f.name == "pose_state" for f in fields(obj)):
+            updates["pose_state"] = GIVEN
+        objects[name] = replace(obj, **updates)  # type: ignore[arg-type]
+    return replace(model, objects=objects, body2world=world)
+
+
+def solve(model: AssemblyModel) -> Solution:
+    """Place the rough and unknown objects of ``model`` and close every relation that fails."""
+    return _Solver(model).run()
+
