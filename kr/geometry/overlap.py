@@ -57,6 +57,8 @@ def _nearest_in_halfplanes(normals: np.ndarray, bounds: np.ndarray) -> np.ndarra
     """The point nearest the origin of {t : normals @ t <= bounds}; None when empty."""
     scale = 1.0 + float(np.max(np.abs(bounds)))
     slack = SOLVER_ROUNDING * scale
+    if float(np.min(bounds)) >= -slack:
+        return np.zeros(2)  # the origin is inside: the faces overlap as deeply as asked already
 
     def feasible(points: np.ndarray) -> np.ndarray:
         return np.all(points @ normals.T <= bounds + slack, axis=1)
