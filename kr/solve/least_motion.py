@@ -69,10 +69,10 @@ class Link:
         return (PlacedFeature(self.first, poses[self.first_unit] @ self.first2unit),
                 PlacedFeature(self.second, poses[self.second_unit] @ self.second2unit))
 
-    def error(self, poses: Mapping[str, np.ndarray], tol: Tolerance) -> np.ndarray:
-        """The loop vector in the given poses."""
+    def error(self, poses: Mapping[str, np.ndarray], tol: Tolerance, *, equalities_only: bool = False) -> np.ndarray:
+        """The loop vector in the given poses (``equalities_only``: without the overlap and depth terms)."""
         a, b = self.placed(poses)
-        return loop_vector(self.kind, a, b, tol, self.clearance)
+        return loop_vector(self.kind, a, b, tol, self.clearance, equalities_only=equalities_only)
 
 
 def _rotation(w: np.ndarray) -> np.ndarray:

@@ -49,32 +49,39 @@ LENGTHS = {"against": 5, "fit": 10, "thread": 10}
 
 
 def loop_vector(kind: str, first: PlacedFeature, second: PlacedFeature, tol: Tolerance,
-                clearance: float | None = None) -> np.ndarray:
-    """The loop error of ``first`` ``kind`` ``second`` (see the module), in tolerances."""
+                clearance: float | None = None, *, equalities_only: bool = False) -> np.ndarray:
+    """The loop error of ``first`` ``kind`` ``second`` (see the module), in tolerances.
+
+    ``equalities_only`` leaves the inequality terms (overlap, depth) at zero: what
+    decides whether the faces or axes meet at all, at a fraction of the cost.
+    """
     if kind == "against":
-        return _against(first, second, tol)
-    return _fit(first, second, tol, clearance)
+        return _against(first, second, tol, equalities_only)
+    return _fit(first, second, tol, clearance, equalities_only)
 
 
-def _against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance) -> np.ndarray:
-    out = np.empty(5)
+def _against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance, equalities_only: bool) -> np.ndarray:
+    out = np.zeros(5)
     na, nb = a.axis, b.axis
     out[:3] = (na + nb) / tol.angular
     out[3] = float(np.dot(a.origin - b.origin, nb)) / tol.linear
-    sep = face_separation(a, b)
-    out[4] = max(0.0, sep + 2.0 * tol.linear) / tol.linear if math.isfinite(sep) else 0.0
+    if not equalities_only:
+        sep = face_separation(a, b)
+        out[4] = max(0.0, sep + 2.0 * tol.linear) / tol.linear if math.isfinite(sep) else 0.0
     return out
 
 
-def _fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance, clearance: float | None) -> np.ndarray:
+def _fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance, clearance: float | None,
+         equalities_only: bool) -> np.ndarray:
     out = np.zeros(10)
     a_s, a_h = shaft.axis, hole.axis
     out[:3] = (a_s + a_h) / tol.angular
     offset = shaft.origin - hole.origin
     out[3:6] = (offset - float(np.dot(offset, a_h)) * a_h) / tol.linear
-    least, most = depth_range(shaft.feature, hole.feature)
-    depth = insertion_depth(shaft, hole)
-    out[6] = (depth - min(max(depth, least), most)) / tol.linear
+    if not equalities_only:
+        least, most = depth_range(shaft.feature, hole.feature)
+        depth = insertion_depth(shaft, hole)
+        out[6] = (depth - min(max(depth, least), most)) / tol.linear
     if shaft.feature.profile == "rect":
         same, turned = key_orientations(shaft.feature, hole.feature, tol, clearance)
         targets = ([hole.xdir, -hole.xdir] if same else []) + ([hole.ydir, -hole.ydir] if turned else [])

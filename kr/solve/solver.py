@@ -164,6 +164,7 @@ class _Solver:
         self.anchored: list[str] = []
         self.placed: list[str] = []
         self.unsound: set[int] = set()
+        self.verified: set[int] = set()
 
     # ------------------------------------------------------------------ checks
     def misses(self, link: Link) -> list[str]:
@@ -230,16 +231,39 @@ class _Solver:
             queue.append(rest[0])
 
     def place(self, unit: Unit, links: Sequence[Link]) -> None:
-        """Place ``unit`` from its ``links`` to known units: establish each, then all by least motion."""
+        """Place ``unit`` from its ``links`` to known units: establish each, then all by least motion.
+
+        A rough unit first tries least motion from its guess. An unknown one establishes
+        each relation in turn (skipping those whose faces or axes already meet: the
+        loop error's equalities, cheaper than the whole check); then every relation is
+        checked, and least motion closes what the later ones undid.
+        """
         self.placed.append(unit.name)
         if unit.state == ROUGH and close(links, self.poses, [unit.name], self.lengths, self.tol) \
-                and all(self.holds(lk) for lk in links):
+                and self.verify(links):
             return
-        for n, link in enumerate(links):
-            if not self.holds(link):
+        for link in links:
+            if not self.meets(link):
                 self.establish(unit.name, link)
-                if n:
-                    close(links[:n + 1], self.poses, [unit.name], self.lengths, self.tol)
+        if not self.verify(links):
+            close(links, self.poses, [unit.name], self.lengths, self.tol)
+            self.verify(links)
+
+    def meets(self, link: Link) -> bool:
+        """Do the link's faces or axes meet already (the loop error's equalities, not its overlap or depth)?"""
+        error = link.error(self.poses, self.tol, equalities_only=True)
+        return bool(np.max(np.abs(error)) < 0.5)
+
+    def verify(self, links: Iterable[Link]) -> bool:
+        """Check each link the loader's way; remember those that hold (until one of their units moves)."""
+        ok = True
+        for link in links:
+            if self.holds(link):
+                self.verified.add(link.index)
+            else:
+                self.verified.discard(link.index)
+                ok = False
+        return ok
 
     def establish(self, unit: str, link: Link) -> None:
         """REL-ESTABLISH: the least motion of ``unit`` that makes ``link`` hold by itself."""
@@ -258,7 +282,7 @@ class _Solver:
 
     def close_loops(self) -> None:
         """Close what still fails, by least motion over a growing neighbourhood of movable units."""
-        failing = [lk for lk in self.sound_links(self.links) if not self.holds(lk)]
+        failing = [lk for lk in self.sound_links(self.links) if lk.index not in self.verified and not self.holds(lk)]
         done: set[int] = set()
         for link in failing:
             if link.index in done or self.holds(link):
