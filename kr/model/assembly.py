@@ -2,14 +2,17 @@
 
 - :class:`AssemblyModel` -- the whole file: name, tolerance, the fits' clearance,
   every object (nested assemblies flattened, parents first), relations, tasks, and each
-  object's world pose.
+  object's world pose; :attr:`AssemblyModel.unsolved`, the objects whose pose is rough
+  or unknown.
 - :class:`ObjectModel` -- a block, cylinder or assembly: dimensions, pose relative to
-  its parent assembly, stationary, features; for assemblies their parts and ``rigid``.
+  its parent assembly and the pose's state (:data:`POSE_STATES`: given, a rough guess,
+  or unknown, for the solver to find), stationary, features; for assemblies their parts
+  and ``rigid``.
 - :class:`Relation` -- against, fit (circular, restricted, key), attached, thread; its
   ``owner`` is the innermost assembly holding both objects (None: the file itself); a
   fit's or thread's own ``clearance`` when the file states one.
-- :data:`SHAPES`, :data:`RELATION_KINDS`, :data:`FIT_KINDS`, :data:`NAME_PATTERN`,
-  :data:`FORMAT_VERSIONS` -- the words and versions of the format.
+- :data:`SHAPES`, :data:`RELATION_KINDS`, :data:`FIT_KINDS`, :data:`POSE_STATES`,
+  :data:`SOLVE`, :data:`NAME_PATTERN`, :data:`FORMAT_VERSIONS` -- the words and versions of the format.
 
 Angles are radians in the model (degrees in the file). The tasks are in
 :mod:`kr.model.tasks`. Every model compares by value (:class:`~kr.model.values.ValueEq`);
@@ -39,6 +42,8 @@ __all__ = [
     "SHAPES",
     "RELATION_KINDS",
     "FIT_KINDS",
+    "POSE_STATES",
+    "SOLVE",
     "NAME_PATTERN",
     "FORMAT_VERSIONS",
     "ObjectModel",
@@ -49,6 +54,12 @@ __all__ = [
 SHAPES = ("block", "cylinder", "assembly")
 RELATION_KINDS = ("against", "fit", "attached", "thread")
 FIT_KINDS = ("circular", "restricted", "key")
+#: What an object's pose is (docs/format.md, "Poses"): ``given`` (as written, or the
+#: identity when left out), ``rough`` (a guess the solver starts from: ``rough: true``) or
+#: ``unknown`` (``pose: solve``: the solver places it from its relations).
+POSE_STATES = ("given", "rough", "unknown")
+#: The pose of an object the solver is to place: ``pose: solve``.
+SOLVE = "solve"
 #: Object and feature names: letters, digits, ``_`` and ``-``.
 NAME_PATTERN = re.compile(r"[A-Za-z0-9_-]+\Z")
 #: The versions of the format this kr reads (``format:`` at the top of a file, optional);
@@ -64,7 +75,9 @@ class ObjectModel(ValueEq):
     their direct ``parts``; an assembly is ``rigid`` when its ``rigid:`` key says so, or,
     without the key, when no relation is owned by it.
     ``pose_written`` is the pose as the file wrote it, so that writing the file back
-    keeps the user's form.
+    keeps the user's form. ``pose_state`` is one of :data:`POSE_STATES`; an unknown
+    pose's ``body2parent`` is the identity, a placeholder, and its ``pose_written`` None.
+    ``pose_mark`` is where the file wrote the pose (None without one).
     """
 
     name: str
@@ -80,9 +93,13 @@ class ObjectModel(ValueEq):
     rigid: bool = False
     pose_written: Written | None = field(default=None, compare=False)
     mark: Any = field(default=None, compare=False)
+    pose_state: str = "given"
+    pose_mark: Any = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "body2parent", frozen_array(self.body2parent))
+        if self.pose_state not in POSE_STATES:
+            raise ValueError(f"expected a pose state among {', '.join(POSE_STATES)}, got {self.pose_state!r}")
 
     @property
     def is_assembly(self) -> bool:
@@ -136,7 +153,9 @@ class Relation(ValueEq):
 
 @dataclass(frozen=True, eq=False)
 class AssemblyModel(ValueEq):
-    """A whole assembly file, validated: every relation in it holds in its poses.
+    """A whole assembly file, validated: every relation in it holds in its poses, but those
+    naming an object whose pose is rough or unknown (:attr:`unsolved`), or every relation of a
+    file loaded with ``relations_must_hold=False``.
 
     ``objects`` holds every object of the file (parts of assemblies too), an assembly
     before its parts; ``body2world`` each one's world pose, derived from the poses.
@@ -185,6 +204,13 @@ class AssemblyModel(ValueEq):
         """The feature ``OBJECT.FEATURE`` with its world frame."""
         feature = self.feature(ref)
         return place(feature, self.body2world[feature.object])
+
+    @cached_property
+    def unsolved(self) -> tuple[str, ...]:
+        """The objects whose pose is rough or unknown, in file order: what ``kr solve`` places.
+
+        A knowledge base is built only from a model without them."""
+        return tuple(n for n, o in self.objects.items() if o.pose_state != "given")
 
     def members(self, assembly: str) -> tuple[str, ...]:
         """Every object inside ``assembly``, at any depth, parents first."""

@@ -12,7 +12,9 @@ A file is read in one pass, top to bottom: ``format`` (optional; the versions ar
 :data:`~kr.model.assembly.FORMAT_VERSIONS`), ``assembly`` (its name), ``tolerance``,
 ``clearance`` (the fits', a length at least 0; default 0), ``objects``
 (:mod:`kr.model.objects`), ``relations`` (:mod:`kr.model.relations`, once every object
-is known), ``tasks`` (:mod:`kr.model.task_reader`). Each step returns what it read;
+is known), the objects marked ``pose: solve`` or ``rough: true``
+(:func:`~kr.model.pose_states.marking_refusal`, once the relations say which assemblies
+are rigid), ``tasks`` (:mod:`kr.model.task_reader`). Each step returns what it read;
 the problems gather in one :class:`~kr.model.readers.Reader`.
 YAML is read by :func:`marked_yaml.reader.load_document`: safe, one document, no duplicate
 keys, alias bombs refused before anything is built; a file that is not UTF-8 is refused
@@ -29,6 +31,7 @@ from kr.errors import LoadError, Problem
 from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel
 from kr.model.numbers import GAP
 from kr.model.objects import ObjectTable, read_objects, relation_entries
+from kr.model.pose_states import marking_refusal
 from kr.model.readers import Reader, got
 from kr.model.references import References
 from kr.model.relations import read_relations
@@ -46,8 +49,8 @@ TOP_KEYS = ("format", "assembly", "tolerance", "clearance", "objects", "relation
 TASK_FILE = "<task>"
 
 
-def load_assembly(path: str | Path) -> AssemblyModel:
-    """Load and validate the assembly file at ``path``.
+def load_assembly(path: str | Path, *, relations_must_hold: bool = True) -> AssemblyModel:
+    """Load and validate the assembly file at ``path`` (``relations_must_hold`` as :func:`parse_assembly`).
 
     Raises
     ------
@@ -62,18 +65,23 @@ def load_assembly(path: str | Path) -> AssemblyModel:
         text = read_source(path)
     except SourceError as err:
         raise LoadError([Problem(None, str(err))]) from err
-    return parse_assembly(text, str(path))
+    return parse_assembly(text, str(path), relations_must_hold=relations_must_hold)
 
 
-def parse_assembly(text: str, file: str = "<string>") -> AssemblyModel:
+def parse_assembly(text: str, file: str = "<string>", *, relations_must_hold: bool = True) -> AssemblyModel:
     """Parse and validate an assembly file's text; marks name ``file``.
+
+    Every relation must hold in the poses given, but those naming an object whose pose is
+    rough or unknown. With ``relations_must_hold`` False (the solver's load) a relation
+    that misses is kept in the model like one that holds; every other check is made.
 
     Raises
     ------
     LoadError
-        With every problem found, not only the first.
+        With every problem found, not only the first; a relation that misses but could
+        hold in other poses is a :class:`~kr.model.relations.RelationMiss`.
     """
-    return _read_file(_yaml(text, file), file)
+    return _read_file(_yaml(text, file), file, relations_must_hold)
 
 
 def parse_task(source: Any, model: AssemblyModel, file: str = TASK_FILE) -> Task:
@@ -116,7 +124,7 @@ def _yaml(text: str, file: str) -> Document:
         raise LoadError([Problem(None, str(err))]) from err
 
 
-def _read_file(document: Document, file: str) -> AssemblyModel:
+def _read_file(document: Document, file: str, relations_must_hold: bool = True) -> AssemblyModel:
     """The model of a file's loaded document, or a LoadError with every problem in it."""
     reader = Reader(file)
     data = document.value
@@ -137,14 +145,21 @@ def _read_file(document: Document, file: str) -> AssemblyModel:
         table.relation_lists.extend(relation_entries(reader, top["relations"], mark_of(top, "relations"), None))
     refs = References(reader, table.features(), failed_objects=table.failed_objects,
                       failed_features=table.failed_features, incomplete=table.incomplete)
-    relations, named_pairs = read_relations(reader, table, refs, clearance)
+    relations, named_pairs = read_relations(reader, table, refs, clearance, must_hold=relations_must_hold)
+    # The markings are judged on the models (rigid is known once the relations are read);
+    # with problems already found, only when there are markings to judge.
+    objects = table.models({r.owner for r in relations}) if table.marked or not reader.problems else {}
+    for marked, mark in table.marked.items():
+        refusal = marking_refusal(objects, marked,
+                                  "pose: solve" if objects[marked].pose_state == "unknown" else "rough: true")
+        if refusal is not None:
+            reader.problem(mark, refusal)
     tasks: tuple[Task, ...] = ()
     if "tasks" in top:
         known = {frozenset((r.first, r.second)) for r in relations} | named_pairs
         tasks = TaskReader(reader, refs, known, clearance).tasks(top["tasks"], mark_of(top, "tasks"))
     if reader.problems:
         raise LoadError(_in_file_order(reader.problems))
-    objects = table.models({r.owner for r in relations})
     world = {n: frozen_array(m) for n, m in table.world.items()}
     return AssemblyModel(name or "", reader.tol, objects, relations, tasks, world, file, clearance)
 

@@ -4,8 +4,9 @@
   shapes, dimensions, poses composed into world poses, stationary, rigid, features
   (built-in ones of the shape, plus the file's faces, holes and shafts).
 - :class:`ObjectTable` -- what was read: each object's fields, parents first; world
-  poses; which objects and features did not load (so that references to them are not
-  reported again); the relation lists found inside assemblies, for
+  poses; which objects have a rough or unknown pose; which objects and features did
+  not load (so that references to them are not reported again); the relation lists
+  found inside assemblies, for
   :mod:`kr.model.relations` to read once every object is known.
 - :func:`relation_entries` -- the items of one ``relations:`` list, kept unread.
 
@@ -57,8 +58,10 @@ class ObjectTable:
 
     ``fields`` holds each object's :class:`~kr.model.assembly.ObjectModel` fields, an
     assembly before its parts; ``world`` its world pose. ``broken`` objects have a
-    wrong pose (theirs or an enclosing assembly's): relations are not checked against
-    it. ``failed_objects`` did not load at all; ``failed_features`` are
+    wrong pose (theirs or an enclosing assembly's), ``unplaced`` ones a rough or unknown
+    one (theirs or an enclosing assembly's): relations are not checked against either.
+    ``marked`` maps each object whose own pose is rough or unknown to where that was
+    said. ``failed_objects`` did not load at all; ``failed_features`` are
     ``OBJECT.FEATURE`` that did not; ``incomplete`` objects may lack features.
     ``rigid_stated`` are the assemblies whose ``rigid:`` key was given.
     """
@@ -66,6 +69,8 @@ class ObjectTable:
     fields: dict[str, dict[str, Any]] = field(default_factory=dict)
     world: dict[str, np.ndarray] = field(default_factory=dict)
     broken: set[str] = field(default_factory=set)
+    unplaced: set[str] = field(default_factory=set)
+    marked: dict[str, Any] = field(default_factory=dict)
     failed_objects: set[str] = field(default_factory=set)
     failed_features: set[str] = field(default_factory=set)
     incomplete: set[str] = field(default_factory=set)
@@ -91,7 +96,7 @@ class ObjectTable:
         return {name: spec["features"] for name, spec in self.fields.items()}
 
     def models(self, owners: set[str | None]) -> dict[str, ObjectModel]:
-        """The objects as models (call only when nothing was wrong); ``owners`` own relations.
+        """The objects as models (when something was wrong, of what did load); ``owners`` own relations.
 
         An assembly whose ``rigid:`` key was not given is rigid when it owns no relation.
         """
@@ -164,16 +169,23 @@ class _ObjectReader:
         spec = reader.mapping(value, mark, f"object {name} ({shape})", _OBJECT_KEYS[shape], _REQUIRED[shape])
         if spec is None:
             return False
-        pose = reader.pose(spec["pose"], mark_of(spec, "pose"), f"the pose of {name}") if "pose" in spec else None
+        pose_mark = mark_of(spec, "pose") if "pose" in spec else None
+        read = reader.object_pose(spec["pose"], pose_mark, f"the pose of {name}") if "pose" in spec else None
+        pose = read.pose if read is not None else None
         stationary = reader.flag(spec["stationary"], mark_of(spec, "stationary"), f"stationary of {name}") \
             if "stationary" in spec else False
-        if ("pose" in spec and pose is None) or (parent is not None and parent in table.broken):
+        if ("pose" in spec and read is None) or (parent is not None and parent in table.broken):
             table.broken.add(name)
         body2parent = pose.matrix if pose is not None else np.eye(4)
         body2world = parent2world @ body2parent
         fields: dict[str, Any] = {"name": name, "shape": shape, "body2parent": body2parent, "parent": parent,
                                   "stationary": bool(stationary), "pose_written": pose.written if pose else None,
-                                  "mark": mark_of(spec)}
+                                  "mark": mark_of(spec), "pose_mark": pose_mark}
+        if read is not None and read.state != "given":
+            fields["pose_state"] = read.state
+            table.marked[name] = read.state_mark
+        if name in table.marked or (parent is not None and parent in table.unplaced):
+            table.unplaced.add(name)
         if "rigid" in spec:
             rigid = reader.flag(spec["rigid"], mark_of(spec, "rigid"), f"rigid of {name}")
             if rigid is not None:

@@ -3,11 +3,14 @@
 - :class:`Reader` -- one input's readers: :meth:`~Reader.mapping` (allowed and
   required keys), :meth:`~Reader.number`, :meth:`~Reader.vector`, :meth:`~Reader.flag`,
   :meth:`~Reader.name`, :meth:`~Reader.title`, :meth:`~Reader.pair`,
-  :meth:`~Reader.matrix`, :meth:`~Reader.pose`, :meth:`~Reader.motion` (a pose or a
+  :meth:`~Reader.matrix`, :meth:`~Reader.pose`, :meth:`~Reader.object_pose` (a pose
+  that may be ``rough: true``, or ``solve``), :meth:`~Reader.motion` (a pose or a
   ``rotate``), :meth:`~Reader.tolerance`. A reader that fails records a
   :class:`~kr.errors.Problem` at the value's mark and returns None; its caller goes on,
   so that one pass finds every problem (the loader raises them all at the end).
 - :class:`WrittenPose` -- a pose or motion read: its matrix and its written form.
+- :class:`ObjectPose` -- an object's pose read: the pose (None when unknown), its state
+  (:data:`~kr.model.assembly.POSE_STATES`) and where the state was said.
 - :func:`got` -- how a wrong value is named in "expected X, got Y" (a long one cut short).
 
 Numbers: YAML 1.1 reads ``1e-5`` (no dot) as text; it is taken as the number meant.
@@ -28,7 +31,7 @@ from kr.errors import Problem
 from kr.geometry.formatting import plain_number
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import check_transform, unit_direction
-from kr.model.assembly import NAME_PATTERN
+from kr.model.assembly import NAME_PATTERN, SOLVE
 from kr.model.numbers import (
     ANGLE,
     ANGULAR_TOLERANCE,
@@ -44,10 +47,13 @@ from kr.model.poses import Written, matrix_from_written
 from marked_yaml.excerpt import excerpt
 from marked_yaml.reader import mark_of
 
-__all__ = ["Reader", "WrittenPose", "got", "got_keys", "POSE_KEYS", "MOTION_KEYS"]
+__all__ = ["Reader", "WrittenPose", "ObjectPose", "got", "got_keys", "POSE_KEYS", "OBJECT_POSE_KEYS",
+           "MOTION_KEYS"]
 
-#: The keys of a pose, and of a motion (a pose or a rotation about an axis).
+#: The keys of a pose, of an object's pose (which may be a rough guess), and of a motion
+#: (a pose or a rotation about an axis).
 POSE_KEYS = ("xyz", "rpy", "matrix")
+OBJECT_POSE_KEYS = (*POSE_KEYS, "rough")
 MOTION_KEYS = (*POSE_KEYS, "rotate")
 
 #: YAML 1.1 reads ``1e-5`` (no dot) as text; it is taken as the number the user meant.
@@ -59,6 +65,16 @@ class WrittenPose(NamedTuple):
 
     matrix: np.ndarray
     written: Written
+
+
+class ObjectPose(NamedTuple):
+    """An object's ``pose:`` read: the ``pose`` (None for ``solve``), its ``state`` (given,
+    rough or unknown) and ``state_mark``, where the state was said (the ``solve``, the
+    ``rough: true``; None when given)."""
+
+    pose: WrittenPose | None
+    state: str
+    state_mark: Any = None
 
 
 def got(value: Any) -> str:
@@ -104,9 +120,9 @@ class Reader:
         self.tol = tol
         self.problems: list[Problem] = []
 
-    def problem(self, mark: Any, message: str) -> None:
-        """Record that something is wrong at ``mark``."""
-        self.problems.append(Problem(self.file if mark is None else mark, message))
+    def problem(self, mark: Any, message: str, kind: type[Problem] = Problem) -> None:
+        """Record that something is wrong at ``mark`` (a problem of class ``kind``)."""
+        self.problems.append(kind(self.file if mark is None else mark, message))
 
     # -- containers ----------------------------------------------------------------
 
@@ -218,6 +234,22 @@ class Reader:
         """A pose ``{xyz, rpy}`` (degrees, either left out) or ``{matrix}``."""
         spec = self.mapping(value, mark, where, POSE_KEYS)
         return None if spec is None else self._pose_of(spec, mark, where)
+
+    def object_pose(self, value: Any, mark: Any, where: str) -> ObjectPose | None:
+        """An object's pose: :meth:`pose` with ``rough: true|false`` besides, or ``solve`` (unknown)."""
+        if isinstance(value, str) and value == SOLVE:
+            return ObjectPose(None, "unknown", mark)
+        if not isinstance(value, dict):
+            self.problem(mark, f"expected {where} to be a pose mapping or {SOLVE!r}, got {got(value)}")
+            return None
+        spec = self.mapping(value, mark, where, OBJECT_POSE_KEYS)
+        if spec is None:
+            return None
+        rough = self.flag(spec["rough"], mark_of(spec, "rough"), f"rough of {where}") if "rough" in spec else False
+        pose = self._pose_of(spec, mark, where)
+        if pose is None or rough is None:
+            return None
+        return ObjectPose(pose, "rough", mark_of(spec, "rough")) if rough else ObjectPose(pose, "given")
 
     def _pose_of(self, spec: dict[str, Any], mark: Any, where: str) -> WrittenPose | None:
         """The pose of a mapping whose keys were checked already."""

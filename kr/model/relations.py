@@ -5,10 +5,20 @@
   kind's form (``against: [A.f, B.g]``, ``fit: [S.shaft, H.h]`` or ``{shaft, hole,
   kind, clearance}``, ``thread: {shaft, hole, pitch, clearance}``, ``attached: [A, B]``),
   the features' kinds, the owner (the innermost assembly holding both objects), and
-  whether it holds in the poses (:func:`kr.geometry.relation_check.check_relation`, the
-  file's tolerance, the fit's clearance or else the file's).
+  whether it holds in the poses (:func:`relation_misses`' check).
+- :func:`relation_misses` -- by how much a relation of a model misses in its poses,
+  asked as the loader asks it: :func:`kr.geometry.relation_check.check_relation`, the
+  file's tolerance, the fit's clearance or else the file's.
 - :class:`RelationsRead` -- the relations, and the pairs named by relations that did
   not hold (a task of the file may still break them).
+- :class:`RelationMiss` -- the problem of a relation that does not hold in the poses
+  given but may in others (its sizes fit): one that moving the bodies can mend.
+
+A relation naming an object whose pose is rough or unknown (its own or an enclosing
+assembly's) is not checked in the poses: it need not hold until the solver has placed
+the object. Nor is any relation when the caller says ``must_hold=False`` (the solver's
+lenient load): one that misses is kept like one that holds. Either way a fit or thread
+whose sizes fit in no pose (a shaft larger than its hole) is refused still.
 
 A second relation between the same two features (or objects) is refused: it says
 nothing new, and breaking one would leave the other holding.
@@ -18,19 +28,49 @@ from __future__ import annotations
 
 from typing import Any, NamedTuple
 
+from kr.errors import Problem
 from kr.geometry.features import Feature, place
-from kr.geometry.relation_check import check_relation
-from kr.model.assembly import FIT_KINDS, RELATION_KINDS, Relation
+from kr.geometry.relation_check import check_relation, profile_misses
+from kr.geometry.tolerance import Tolerance
+from kr.model.assembly import FIT_KINDS, RELATION_KINDS, AssemblyModel, Relation
 from kr.model.numbers import GAP, LENGTH
 from kr.model.objects import ObjectTable
 from kr.model.readers import Reader, got, got_keys
 from kr.model.references import References
 from marked_yaml.reader import Mark, mark_of
 
-__all__ = ["read_relations", "RelationsRead", "VERBS"]
+__all__ = ["read_relations", "relation_misses", "RelationsRead", "RelationMiss", "VERBS"]
 
 #: How a relation of each kind reads in a message: ``A.f fits B.g``.
 VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to"}
+
+
+class RelationMiss(Problem):
+    """A relation that does not hold in the poses given, though its sizes fit: moving the
+    bodies can make it hold (``kr check`` says that ``kr solve`` does)."""
+
+
+def relation_misses(model: AssemblyModel, relation: Relation) -> list[str]:
+    """By how much ``relation`` misses in ``model``'s poses ([] when it holds), checked as the loader checks it.
+
+    The file's tolerance, and a fit's or thread's own clearance or else the file's; an
+    ``attached`` has no geometry and always holds.
+    """
+    if relation.kind == "attached":
+        return []
+    return check_relation(relation.kind, model.placed(relation.first), model.placed(relation.second),
+                          model.tolerance, relation.pitch, model.clearance_of(relation))
+
+
+def _misses_in_every_pose(kind: str, first: Feature, second: Feature, tol: Tolerance,
+                          clearance: float) -> list[str]:
+    """What no pose mends: a fit's or thread's profiles that do not fit, a thread without circular ones."""
+    if kind == "against":
+        return []
+    misses = profile_misses(first, second, tol, clearance)
+    if kind == "thread" and (first.profile != "circle" or second.profile != "circle"):
+        misses.append("a thread needs circular profiles")
+    return misses
 
 
 class RelationsRead(NamedTuple):
@@ -40,12 +80,14 @@ class RelationsRead(NamedTuple):
     named_pairs: set[frozenset[str]]
 
 
-def read_relations(reader: Reader, table: ObjectTable, refs: References, clearance: float = 0.0) -> RelationsRead:
+def read_relations(reader: Reader, table: ObjectTable, refs: References, clearance: float = 0.0, *,
+                   must_hold: bool = True) -> RelationsRead:
     """Read every relation list ``table`` collected (the file's first, then each assembly's in object order).
 
-    ``clearance`` is the file's: the one a fit or thread stating none is held to.
+    ``clearance`` is the file's: the one a fit or thread stating none is held to. With
+    ``must_hold`` False a relation that misses in the poses is kept as one that holds.
     """
-    return _RelationReader(reader, table, refs, clearance).read()
+    return _RelationReader(reader, table, refs, clearance, must_hold).read()
 
 
 class _Shape(NamedTuple):
@@ -60,9 +102,11 @@ class _Shape(NamedTuple):
 class _RelationReader:
     """One pass over the relation lists of a file."""
 
-    def __init__(self, reader: Reader, table: ObjectTable, refs: References, clearance: float = 0.0) -> None:
+    def __init__(self, reader: Reader, table: ObjectTable, refs: References, clearance: float = 0.0,
+                 must_hold: bool = True) -> None:
         self.reader = reader
         self.clearance = clearance
+        self.must_hold = must_hold
         self.table = table
         self.refs = refs
         self.named_pairs: set[frozenset[str]] = set()
@@ -132,14 +176,25 @@ class _RelationReader:
             return None
         rel = Relation(kind, a.ref, b.ref, fit_kind if kind == "fit" else None, pitch, owner, listed_in, mark,
                        clearance=clearance)
-        if not ({a.object, b.object} & self.table.broken):
+        broken, unplaced = self.table.broken, self.table.unplaced
+        if a.object in broken or b.object in broken:
+            return rel
+        held_to = self.clearance if clearance is None else clearance
+        if self.must_hold and a.object not in unplaced and b.object not in unplaced:
             misses = check_relation(kind, place(a, self.table.world[a.object]), place(b, self.table.world[b.object]),
-                                    reader.tol, pitch, self.clearance if clearance is None else clearance)
-            if misses:
-                reader.problem(mark, f"{a.ref} {VERBS[kind]} {b.ref}: " + ", ".join(misses))
-                self.named_pairs.add(frozenset((a.ref, b.ref)))
-                return None
-        return rel
+                                    reader.tol, pitch, held_to)
+            if not misses:
+                return rel
+            mendable = not _misses_in_every_pose(kind, a, b, reader.tol, held_to)
+            return self.missed(mark, rel, misses, RelationMiss if mendable else Problem)
+        misses = _misses_in_every_pose(kind, a, b, reader.tol, held_to)
+        return self.missed(mark, rel, misses, Problem) if misses else rel
+
+    def missed(self, mark: Any, rel: Relation, misses: list[str], problem: type[Problem]) -> Relation | None:
+        """Report that ``rel`` misses (a ``problem`` of that class) and note its pair for the tasks; None."""
+        self.reader.problem(mark, f"{rel.first} {VERBS[rel.kind]} {rel.second}: " + ", ".join(misses), problem)
+        self.named_pairs.add(frozenset((rel.first, rel.second)))
+        return None
 
     def attached(self, value: Any, vmark: Any, mark: Any, listed_in: str | None) -> Relation | None:
         pair = self.reader.pair(value, vmark, "attached")

@@ -12,7 +12,8 @@ matrix, and every number the file gave as given (whole numbers without a decimal
 What was computed (the pose of a body that moved, a motion built in code) is written
 with :func:`kr.geometry.formatting.rounded`: floating-point noise (``1.5e-17``,
 ``21.000000000000025``) is gone, nothing measurable is lost, and the file loads to a
-model equal to the one written within its tolerance.
+model equal to the one written within its tolerance. A pose the solver is to find is
+written as the file said it: ``pose: solve``, or the rough guess with ``rough: true``.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ from kr.geometry.transforms import (
     rpy_from_matrix,
     transform_from_xyz_rpy,
 )
-from kr.model.assembly import FORMAT_VERSIONS, AssemblyModel, ObjectModel, Relation
+from kr.model.assembly import FORMAT_VERSIONS, SOLVE, AssemblyModel, ObjectModel, Relation
 from kr.model.files import write_text_atomically
 from kr.model.poses import Written, matrix_from_written
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
@@ -232,7 +233,11 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
     elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
         out["radius"] = _n(obj.radius)
         out["length"] = _n(obj.length)
-    if obj.pose_written is not None or not np.array_equal(obj.body2parent, np.eye(4)):
+    if obj.pose_state == "unknown":
+        out["pose"] = SOLVE
+    elif obj.pose_state == "rough":
+        out["pose"] = _Flow(_pose(obj.body2parent, obj.pose_written, tol), rough=True)
+    elif obj.pose_written is not None or not np.array_equal(obj.body2parent, np.eye(4)):
         out["pose"] = _pose(obj.body2parent, obj.pose_written, tol)
     if obj.stationary:
         out["stationary"] = True

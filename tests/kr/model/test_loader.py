@@ -183,11 +183,11 @@ EXPECTED = {
         'f.yaml:6:16: expected the relations of H to be a list, got a mapping',
     ],
     'pose-not-mapping': [
-        'f.yaml:3:44: expected the pose of A to be a mapping, got a list of 3 items',
+        "f.yaml:3:44: expected the pose of A to be a pose mapping or 'solve', got a list of 3 items",
     ],
     'pose-keys': [
         'f.yaml:3:50: expected the pose of A xyz to be a list of 3 numbers, got a list of 2 items',
-        "f.yaml:3:74: unknown key 'scale' in the pose of A (allowed: xyz, rpy, matrix)",
+        "f.yaml:3:74: unknown key 'scale' in the pose of A (allowed: xyz, rpy, matrix, rough)",
     ],
     'pose-both': [
         "f.yaml:3:44: expected either 'matrix' or 'xyz'/'rpy' in the pose of A, got both",
