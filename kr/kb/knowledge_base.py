@@ -16,6 +16,9 @@
   ============================  ==========================================================
 
 - :class:`DofAnswer` -- re-exported from :mod:`kr.kb.dof_query`.
+- :func:`unsolved_error` -- the :class:`~kr.errors.LoadError` a model with rough or
+  unknown poses is refused with (every command that builds a knowledge base gives its
+  advice: ``kr solve`` first).
 
 Every object, feature, relation and constraint is an instance frame; the demons of
 :mod:`kr.kb.domain` map relations to constraints and compute ``dof`` on demand. The model
@@ -32,6 +35,7 @@ import networkx as nx
 import numpy as np
 
 from frames import Network
+from kr.errors import LoadError, Problem
 from kr.geometry.features import PlacedFeature
 from kr.kb import bodies as _bodies
 from kr.kb import contact_graph as _graphs
@@ -47,7 +51,19 @@ from kr.model.loader import load_assembly, parse_assembly
 from kr.model.tasks import Task
 from kr.search.contact_tree import TreeNode
 
-__all__ = ["KnowledgeBase", "DofAnswer"]
+__all__ = ["KnowledgeBase", "DofAnswer", "unsolved_error"]
+
+
+def unsolved_error(model: AssemblyModel) -> LoadError:
+    """The error refusing a knowledge base of ``model``: one problem per unsolved object, at its pose,
+    saying that ``kr solve`` places it."""
+    problems = []
+    for name in model.unsolved:
+        obj = model.objects[name]
+        state = "unknown (pose: solve)" if obj.pose_state == "unknown" else "a rough guess (rough: true)"
+        problems.append(Problem(model.file if obj.pose_mark is None else obj.pose_mark,
+                                f"{name}'s pose is {state}: run 'kr solve {model.file}' to place it"))
+    return LoadError(problems)
 
 
 class KnowledgeBase:
@@ -56,12 +72,16 @@ class KnowledgeBase:
     Parameters
     ----------
     model
-        The validated assembly file.
+        The validated assembly file, every pose given: a model with objects whose pose is
+        rough or unknown (:attr:`~kr.model.assembly.AssemblyModel.unsolved`) is refused with
+        :func:`unsolved_error`, since the relations of those objects need not hold yet.
     rules
         The rule set ``dof`` simplifies with: a shipped name or a path.
     """
 
     def __init__(self, model: AssemblyModel, rules: str = "default") -> None:
+        if model.unsolved:
+            raise unsolved_error(model)
         self.model = model
         # The network holds the table's listeners; the table holds neither the network
         # nor this object, so no reference cycle keeps a dropped knowledge base alive.

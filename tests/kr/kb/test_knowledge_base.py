@@ -2,14 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.errors import RelationError, UnknownBodyError
+from kr.errors import LoadError, RelationError, UnknownBodyError
 from kr.geometry.transforms import transform_from_xyz_rpy
-from kr.kb.knowledge_base import KnowledgeBase
+from kr.kb.knowledge_base import KnowledgeBase, unsolved_error
 from kr.model.assembly import Relation
 from kr.model.loader import parse_assembly
 from kr.model.writer import dump_assembly
@@ -310,3 +312,41 @@ class TestAssemblies:
         assert kb.net.get("block", "dof") == ()
         assert kb.net.get("block-top", "world_axis") == ()
         assert kb.dof_slot("B2")["code"] == "TL"
+
+
+class TestUnsolvedModels:
+    """A model with rough or unknown poses is refused: its relations need not hold yet."""
+
+    TEXT = FIG5.replace("pose: {xyz: [0, 0, 10]}", "pose: solve").replace(
+        "pose: {xyz: [-15, 0, 25]}", "pose: {xyz: [-15, 0, 26], rough: true}")
+
+    def test_refused_with_one_problem_per_unsolved_object_at_its_pose(self):
+        with pytest.raises(LoadError) as info:
+            KnowledgeBase.from_text(self.TEXT, "fig5.yaml")
+        assert str(info.value).splitlines() == [
+            "fig5.yaml:4:48: B2's pose is unknown (pose: solve): run 'kr solve fig5.yaml' to place it",
+            "fig5.yaml:5:48: B1's pose is a rough guess (rough: true): run 'kr solve fig5.yaml' to place it",
+        ]
+        assert [(p.line, p.column) for p in info.value.problems] == [(4, 48), (5, 48)]
+
+    def test_refused_when_given_the_model(self, tmp_path):
+        """KnowledgeBase(model) refuses as load does; a model built without marks is placed at its file."""
+        path = tmp_path / "f.yaml"
+        path.write_text(self.TEXT)
+        with pytest.raises(LoadError, match="B2's pose is unknown"):
+            KnowledgeBase.load(path)
+        model = parse_assembly(self.TEXT, "f.yaml")
+        unmarked = dataclasses.replace(model, objects={n: dataclasses.replace(o, pose_mark=None)
+                                                       for n, o in model.objects.items()})
+        with pytest.raises(LoadError) as info:
+            KnowledgeBase(unmarked)
+        assert str(info.value).splitlines()[0] == (
+            "f.yaml: B2's pose is unknown (pose: solve): run 'kr solve f.yaml' to place it")
+
+    def test_a_solved_model_is_built(self):
+        """Once every pose is given (say, as the solver leaves them) the model makes a knowledge base."""
+        model = parse_assembly(self.TEXT)
+        solved = dataclasses.replace(model, objects={n: dataclasses.replace(o, pose_state="given")
+                                                     for n, o in model.objects.items()})
+        assert KnowledgeBase(solved).objects() == ("B3", "B2", "B1", "B4")
+        assert unsolved_error(model).problems[0].message.startswith("B2's pose is unknown")
