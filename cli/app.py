@@ -59,6 +59,7 @@ COMMANDS: dict[str, str] = {
     "run": "cli.run_cmd:run",
     "shell": "cli.shell_cmd:shell",
     "show": "cli.kb_cmds:show",
+    "solve": "cli.solve_cmd:solve",
     "tree": "cli.dof_cmds:tree",
 }
 

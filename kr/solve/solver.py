@@ -34,7 +34,6 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, fields, replace
-from functools import cached_property
 
 import numpy as np
 
@@ -102,11 +101,6 @@ class Solution:
         """How far the unit moved from its start: (distance its origin moved, angle turned)."""
         start = self.units.units[unit].start
         return motion_measure(self.poses[unit] @ invert_transform(start), start[:3, 3])
-
-    @cached_property
-    def freedoms(self) -> dict[str, Constraint]:
-        """What each placed or moved unit can still do alone, by the exact reference."""
-        return {u: self.freedom(u) for u in (*self.placed, *self.moved)}
 
     def freedom(self, unit: str) -> Constraint:
         """What ``unit`` can still do alone in the solved poses: its relations' constraints intersected."""
