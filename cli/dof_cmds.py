@@ -1,7 +1,9 @@
 """What bodies can still do: ``kr dof``, ``kr groups``, ``kr tree``.
 
 - :func:`describe` -- a constraint as one line, with what its code lets a body do.
-- :func:`explain_answer`, :func:`echo_dof` -- ``kr dof``'s text (the shell prints it too).
+- :func:`explain_answer`, :func:`echo_dof` -- ``kr dof``'s text (the shell prints it too);
+  under ``--explain``, after the firings, the exact reference's redundant relations and
+  freedoms lacked (:func:`kr.kb.dof_explain.explain_freedoms`), computed only then.
 - :func:`dof_json` -- the ``kr dof --json`` document.
 - :func:`echo_groups` -- ``kr groups``'s text.
 - :func:`tree_json` -- the ``kr tree --json`` document: the nodes depth first, each with
@@ -71,6 +73,8 @@ def dof_json(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> dic
     data: dict[str, Any] = answer.to_json()
     data.update(sources_json(kb.net, answer))
     if explain:
+        from kr.kb.dof_explain import explain_freedoms  # only --explain pays for it
+
         data["explain"] = answer.simplification.explain()
         data["constraints"] = [_constraint_json(c.canonical()) for c in answer.constraints]
         data["firings"] = [
@@ -78,6 +82,7 @@ def dof_json(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> dic
              "asserted": [_fact_json(x) for x in f.asserted], "retracted": [_fact_json(x) for x in f.retracted]}
             for f in answer.simplification.trace
         ]
+        data["explanation"] = explain_freedoms(kb, answer.bodies, answer=answer).to_json()
     return data
 
 
@@ -99,7 +104,9 @@ def _fact_json(fact: Any) -> dict[str, Any]:
 @FILE_ARGUMENT
 @click.argument("bodies", nargs=-1, required=True)
 @RULES_OPTION
-@click.option("--explain", is_flag=True, help="Show the relations, their constraints and each rule firing.")
+@click.option("--explain", is_flag=True,
+              help="Show the relations, their constraints, each rule firing, the redundant relations and, for "
+                   "each freedom lacked, the relations that take it away.")
 @JSON_OPTION
 def dof(file: str, bodies: tuple[str, ...], rules: str, explain: bool, as_json: bool) -> None:
     """The simplified constraint of BODY, or of several BODIES moving together.
@@ -117,9 +124,14 @@ def dof(file: str, bodies: tuple[str, ...], rules: str, explain: bool, as_json: 
 
 
 def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> None:
-    """Print a DOF answer (with its explanation first when asked)."""
+    """Print a DOF answer (with its explanation first when asked: the set, the firings, then
+    the redundant relations and the freedoms lacked)."""
     if explain:
+        from kr.kb.dof_explain import explain_freedoms  # only --explain pays for it
+
         explain_answer(kb, answer)
+        for line in explain_freedoms(kb, answer.bodies, answer=answer).lines(answer.result):
+            click.echo(line)
     said = gloss(kb.net, answer)
     click.echo(f"{' + '.join(answer.bodies)}: {answer.result}" + (f"  -- {said}" if said else ""))
     if answer.result.code == "UNRESOLVED":

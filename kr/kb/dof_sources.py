@@ -10,6 +10,7 @@ restricted fit when two other contacts made it.
   declared stationary (attached to it, a part of it, an assembly with a part attached
   to it), following the links along which bodies move together.
 - :func:`relation_text` -- a relation frame as ``against B2.bottom B3.top``.
+- :func:`and_text` -- ``A, B and C``.
 - :func:`gloss` -- the line ``kr dof`` prints after ``--``: meaning, then where from.
 - :func:`sources_json` -- the same as data, for ``kr dof --json``.
 """
@@ -25,7 +26,7 @@ from kr.dof.constraints import CODE_MEANINGS
 from kr.kb.dof_query import DofAnswer
 from rules import Fact, Firing
 
-__all__ = ["contributing_sources", "Link", "stationary_chain", "relation_text", "gloss", "sources_json",
+__all__ = ["contributing_sources", "Link", "stationary_chain", "relation_text", "and_text", "gloss", "sources_json",
            "STATIONARY_SOURCE", "LINKS"]
 
 #: The ``source`` of a STATIONARY constraint: a declaration, not a relation.
@@ -163,7 +164,8 @@ def relation_text(net: Network, source: str) -> str:
     return f"{kind} {net.get1(source, 'first')} {net.get1(source, 'second')}"
 
 
-def _and(items: Sequence[str]) -> str:
+def and_text(items: Sequence[str]) -> str:
+    """``A``, ``A and B``, ``A, B and C``."""
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
@@ -199,10 +201,10 @@ def gloss(net: Network, answer: DofAnswer) -> str:
     used, unused = contributing_sources(answer)
     if not used:
         return f"{meaning}; no relation constrains {'them' if several else 'it'}" if code == "FREE" else meaning
-    text = f"{meaning}; from {_and([relation_text(net, s) for s in used])}"
+    text = f"{meaning}; from {and_text([relation_text(net, s) for s in used])}"
     if unused:
         verb = "adds" if len(unused) == 1 else "add"
-        text += f" ({_and([relation_text(net, s) for s in unused])} {verb} nothing)"
+        text += f" ({and_text([relation_text(net, s) for s in unused])} {verb} nothing)"
     return text
 
 
