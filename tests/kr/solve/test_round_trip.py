@@ -1,0 +1,144 @@
+"""The solver's round trip (issue 10): drop or nudge the poses of every example, solve, get the example back.
+
+Each example is taken as its file gives it and as its tasks leave it (``kr run --save``).
+Dropped: every pose a file may mark (:func:`~tests.kr.solve.helpers.markable`) is unknown;
+the solved assembly must load strictly, every relation hold, and every ``kr dof`` answer
+be the original one (moved with its part of the assembly where no stationary or given
+body holds that part). Nudged: every such pose moved a little and marked rough; solved,
+every relation holds, every DOF code is the original, and nothing moved far.
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+
+import numpy as np
+import pytest
+
+from kr.errors import LoadError
+from kr.model.loader import load_assembly, parse_assembly
+from kr.model.writer import dump_assembly
+from kr.solve.report import clash_lines
+from kr.solve.solver import Solution, solve
+from tests.conftest import EXAMPLES
+from tests.kr.solve.helpers import (
+    NUDGE_DEGREES,
+    NUDGE_DISTANCE,
+    anchor_motions,
+    assembled,
+    dof_answers,
+    failing,
+    markable,
+    marked_text,
+    nudges,
+    same_constraint,
+)
+
+FILES = sorted(EXAMPLES.glob("*.yaml"))
+CASES = [(path, state) for path in FILES for state in ("file", "assembled")]
+IDS = [f"{path.stem}-{state}" for path, state in CASES]
+
+#: Solver bugs found by these tests, reported to the solver's owner: the cases fail until they are
+#: fixed (strict: a fix makes them pass, and the mark must then go).
+KNOWN_BUGS = {
+    "hinge": "a rough object attached to a stationary one (LEAF1 to FRAME) joins the fixed unit, is never "
+             "moved, and keeps 'rough: true' in the solved file, which every other command then refuses",
+}
+
+
+def with_known_bugs(cases, ids, bugs):
+    """``cases`` as pytest params, those of a file in ``bugs`` marked as failing for the reason given."""
+    return [pytest.param(*case, id=i, marks=[pytest.mark.xfail(strict=True, reason=bugs[case[0].stem])]
+                         if case[0].stem in bugs else []) for case, i in zip(cases, ids, strict=True)]
+
+#: How far a nudged unit may end from where it started: the nudge, and the corrections its
+#: neighbours pass on to it (the most seen in the examples: 0.29 and 0.55 degrees, in a chain of four).
+MOVED_AT_MOST = 10 * NUDGE_DISTANCE
+TURNED_AT_MOST = math.radians(1.0)
+
+
+def example(path, state):
+    """The example's text and model: the file's own, or as its tasks leave it, written by the writer."""
+    if state == "file":
+        return path.read_text(encoding="utf-8"), load_assembly(path)
+    model = assembled(path)
+    return dump_assembly(model), model
+
+
+def lenient(text: str):
+    return parse_assembly(text, "marked.yaml", relations_must_hold=False)
+
+
+def solved_and_reloaded(solution: Solution):
+    """The solved model written and read back by the strict loader (every relation must hold)."""
+    assert solution.ok, "\n".join(clash_lines(solution))
+    again = parse_assembly(dump_assembly(solution.model), "solved.yaml")
+    assert again.unsolved == (), f"the solved file still marks these poses to be solved: {again.unsolved}"
+    return again
+
+
+@pytest.mark.parametrize(("path", "state"), CASES, ids=IDS)
+def test_dropped_poses_come_back(path, state):
+    """Every markable pose dropped: solved, it loads strictly, every relation holds, every DOF answer is the original."""
+    text, original = example(path, state)
+    marked = lenient(marked_text(text, unknown=markable(original)))
+    assert set(marked.unsolved) == set(markable(original))
+    solution = solve(marked)
+    again = solved_and_reloaded(solution)
+    assert failing(solution.model) == {} and failing(again) == {}
+    before, after, motions = dof_answers(original), dof_answers(again), anchor_motions(original, solution)
+    for name in original.objects:
+        if name in motions:
+            assert same_constraint(before[name], after[name], motions[name]), (name, before[name], after[name])
+        else:  # an assembly whose parts went different ways: only its code is the original's
+            assert before[name].code == after[name].code, (name, before[name], after[name])
+
+
+@pytest.mark.parametrize(("path", "state"), with_known_bugs(CASES, IDS, KNOWN_BUGS))
+def test_nudged_poses_settle_back(path, state):
+    """Every markable pose nudged and marked rough: solved, every relation holds, every DOF code is
+    the original, each answer moved with its body, and no unit moved far."""
+    text, original = example(path, state)
+    rng = np.random.default_rng(zlib.crc32(f"{path.name}-{state}".encode()))
+    solution = solve(lenient(marked_text(text, rough=nudges(original, markable(original), rng),
+                                         tol=original.tolerance)))
+    again = solved_and_reloaded(solution)
+    assert failing(again) == {}
+    before, after = dof_answers(original), dof_answers(again)
+    assert {n: c.code for n, c in after.items()} == {n: c.code for n, c in before.items()}
+    for unit in solution.units.units:
+        distance, angle = solution.motion_of(unit)
+        assert distance <= MOVED_AT_MOST and angle <= TURNED_AT_MOST, (unit, distance, math.degrees(angle))
+    # Each body's answer is the original one carried by the body's own motion from the file's pose.
+    for name, unit in solution.units.unit_of.items():
+        motion = again.body2world[unit] @ np.linalg.inv(original.body2world[unit])
+        assert same_constraint(before[name], after[name], motion), (name, before[name], after[name])
+
+
+@pytest.mark.parametrize("path", FILES, ids=[f.stem for f in FILES])
+def test_markable_is_what_the_loader_lets_a_file_mark(path):
+    """The objects the tests mark are those the loader accepts marked; marking any other is refused."""
+    text, original = path.read_text(encoding="utf-8"), load_assembly(path)
+    names = markable(original)
+    assert lenient(marked_text(text, unknown=names)).unsolved == tuple(n for n in original.objects if n in names)
+    for name in original.objects:
+        if name not in names:
+            with pytest.raises(LoadError, match=f"'pose: solve' on {name}: "):
+                lenient(marked_text(text, unknown=[name]))
+
+
+def test_a_nudge_is_as_large_as_it_says():
+    """The nudges move each origin by NUDGE_DISTANCE and turn by NUDGE_DEGREES (else the tests above prove little)."""
+    path = EXAMPLES / "fig17.yaml"
+    original = load_assembly(path)
+    names = markable(original)
+    moved = lenient(marked_text(path.read_text(encoding="utf-8"), rough=nudges(original, names,
+                                                                              np.random.default_rng(1))))
+    assert set(moved.unsolved) == set(names)
+    for name in names:
+        motion = moved.body2world[name] @ np.linalg.inv(original.body2world[name])
+        c = original.body2world[name][:3, 3]
+        assert np.linalg.norm(motion[:3, :3] @ c + motion[:3, 3] - c) == pytest.approx(NUDGE_DISTANCE)
+        assert math.degrees(math.acos((np.trace(motion[:3, :3]) - 1) / 2)) == pytest.approx(NUDGE_DEGREES)
+    assert len(failing(moved)) == len(moved.relations)  # every relation of fig17 involves a nudged block
