@@ -37,7 +37,7 @@ __all__ = ["solve", "solved_text"]
 def solved_text(original: str, solution: Solution) -> str:
     """The solved file: ``original`` with the poses that changed replaced, else written afresh."""
     model, before = solution.model, solution.units
-    changed = {o for u in (*solution.placed, *solution.moved, *solution.anchored) for o in before.units[u].objects}
+    changed = {o for u in solution.rewritten for o in before.units[u].objects}
     poses = {name: pose_to_yaml(model.objects[name].body2parent, model.tolerance)
              for name in model.objects if name in changed and _own_pose_changed(model, name, solution)}
     try:

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -81,7 +81,11 @@ class Clash:
 
 @dataclass
 class Solution:
-    """What :func:`solve` did: ``model`` (solved if ``ok``), and per unit what happened."""
+    """What :func:`solve` did: ``model`` (solved if ``ok``), and per unit what happened.
+
+    ``rewritten`` are the units whose objects' poses the solved file writes afresh: those
+    placed, moved or kept, and any that held a rough or unknown mark.
+    """
 
     model: AssemblyModel
     units: Units
@@ -91,6 +95,7 @@ class Solution:
     anchored: tuple[str, ...]
     clashes: tuple[Clash, ...]
     links: dict[int, Link] = field(repr=False)
+    rewritten: tuple[str, ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -340,10 +345,14 @@ class _Solver:
                        and not np.array_equal(self.poses[n], u.start)]
         placed = [n for n in self.placed if units[n].state == UNKNOWN]
         moved = [n for n in units if n in self.placed and units[n].state != UNKNOWN] + moved_units
-        model = _solved_model(self.model, self.units, self.poses,
-                              [n for n in units if n in self.placed or n in moved_units or n in self.anchored])
+        # Also the units whose marks must go though nothing moved them (a rough part
+        # attached to a stationary one): a solved file has every pose given.
+        marked = {self.units.unit_of[n] for n in self.model.unsolved if n in self.units.unit_of}
+        rewritten = tuple(n for n in units if n in self.placed or n in moved_units or n in self.anchored
+                          or n in marked)
+        model = _solved_model(self.model, self.units, self.poses, rewritten)
         return Solution(model, self.units, self.poses, tuple(placed), tuple(dict.fromkeys(moved)),
-                        tuple(self.anchored), tuple(self.clashes), self.links)
+                        tuple(self.anchored), tuple(self.clashes), self.links, rewritten)
 
 
 def _is_loop(links: Sequence[Link], units: Units) -> bool:
@@ -380,9 +389,7 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
         parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
         updates: dict[str, object] = {"body2parent": invert_transform(parent2world) @ world[name],
                                       "pose_written": None}
-        if any(f.name == "pose_state" for f in fields(obj)):
-            updates["pose_state"] = GIVEN
-        objects[name] = replace(obj, **updates)  # type: ignore[arg-type]
+        objects[name] = replace(obj, pose_state=GIVEN, **updates)  # type: ignore[arg-type]
     return replace(model, objects=objects, body2world=world)
 
 

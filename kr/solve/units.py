@@ -37,7 +37,7 @@ UNKNOWN = "unknown"
 
 def pose_state(obj: ObjectModel) -> str:
     """``"given"``, ``"rough"`` or ``"unknown"``: how much of an object's own pose its file gives."""
-    return str(getattr(obj, "pose_state", GIVEN))
+    return obj.pose_state
 
 
 @dataclass

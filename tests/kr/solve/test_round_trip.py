@@ -41,10 +41,7 @@ IDS = [f"{path.stem}-{state}" for path, state in CASES]
 
 #: Solver bugs found by these tests, reported to the solver's owner: the cases fail until they are
 #: fixed (strict: a fix makes them pass, and the mark must then go).
-KNOWN_BUGS = {
-    "hinge": "a rough object attached to a stationary one (LEAF1 to FRAME) joins the fixed unit, is never "
-             "moved, and keeps 'rough: true' in the solved file, which every other command then refuses",
-}
+KNOWN_BUGS: dict[str, str] = {}
 
 
 def with_known_bugs(cases, ids, bugs):
