@@ -62,9 +62,13 @@ COMMANDS: dict[str, Command] = {
     "export-graphml": lambda f, body, out: ["export", f, "--format", "graphml"],
     "plot": lambda f, body, out: ["plot", f, "-o", str(out / "out.svg"), "--view", "top"],
     "shell": lambda f, body, out: ["shell", f],
+    "solve": lambda f, body, out: ["solve", f, "-o", str(out / "solved.yaml")],
+    "solve-json": lambda f, body, out: ["solve", f, "--json", "--explain"],
 }
-#: The commands that may answer "no" (exit 1): a task refused.
-_MAY_ANSWER_NO = {"run", "run-json", "shell"}
+#: The commands that may answer "no" (exit 1): a task refused, relations that cannot all hold.
+_MAY_ANSWER_NO = {"run", "run-json", "shell", "solve", "solve-json"}
+#: The commands that take a file whose relations do not hold (which kr check refuses).
+_LENIENT = {"solve", "solve-json"}
 
 
 def _run(args: list[str], stdin: str | None = None) -> Result:
@@ -120,8 +124,14 @@ def test_a_damaged_file(seed, tmp_path):
         assert_answered_or_placed(result, args, (file, "<task>"), what)
         if result.exit_code == 1:
             assert name in _MAY_ANSWER_NO, f"kr {' '.join(args)} answered 1\n  damage: {what}"
-        if not loads:
+        if not loads and name not in _LENIENT:
             assert result.exit_code == 2, f"kr check refused the file, kr {name} did not\n  damage: {what}"
+        solved = tmp_path / "solved.yaml"
+        if name == "solve" and solved.exists():
+            assert result.exit_code == 0, f"kr solve wrote a file but answered {result.exit_code}\n  damage: {what}"
+            again = _run(["check", str(solved)])
+            assert again.exit_code == 0, f"the solved file does not load: {again.output[:1000]}\n  damage: {what}"
+            solved.unlink()
         saved = tmp_path / "saved.yaml"
         if name == "run" and saved.exists():
             again = _run(["check", str(saved)])
