@@ -1,30 +1,38 @@
 """Knowledge-base queries: ``kr check``, ``kr show``, ``kr query``, ``kr find``.
 
 They read an assembly file into frames and ask the frame system: what is there, where a
-slot's value comes from, which frames match.
+slot's value comes from, which frames match. ``kr check`` alone also takes a file whose
+poses are not all given (``pose: solve``, ``rough: true``): it checks the file, says which
+objects need solving, and builds no frames.
 """
 
 from __future__ import annotations
 
 from collections import Counter
-from typing import Any
+from typing import IO, Any
 
 import click
 
 import marked_yaml
-from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, open_kb, show_value
+from cli.app import BadInput
+from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, files_given, open_kb, show_value
+from cli.problems import solve_hint
 from frames import AKO, INSTANCE
 from frames.errors import UnknownFrameError
+from kr.errors import LoadError
+from kr.kb.build import collector_paused
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly import AssemblyModel
+from kr.model.loader import load_assembly
+from kr.model.references import some_names
 
 __all__ = ["check", "show", "query", "find", "check_frame", "kind_chain", "slot_rows", "parse_where",
            "echo_frames", "echo_frame", "find_frames"]
 
 
-def _summary(kb: KnowledgeBase) -> dict[str, Any]:
+def _summary(model: AssemblyModel, kb: KnowledgeBase | None) -> dict[str, Any]:
     """The ``kr check --json`` document: counts keyed by identifiers (shape and relation
-    kinds, fit kinds apart), never by display labels."""
-    model = kb.model
+    kinds, fit kinds apart), never by display labels; ``frames`` None without a knowledge base."""
     shapes = Counter(o.shape for o in model.objects.values())
     kinds = Counter(r.kind for r in model.relations)
     fits = Counter(r.fit for r in model.relations if r.kind == "fit" and r.fit is not None)
@@ -36,9 +44,10 @@ def _summary(kb: KnowledgeBase) -> dict[str, Any]:
         "relations": {"total": len(model.relations), **dict(sorted(kinds.items()))},
         "fits": dict(sorted(fits.items())),
         "assemblies": [n for n, o in model.objects.items() if o.is_assembly],
-        "stationary": list(kb.stationary()),
+        "stationary": [n for n, o in model.objects.items() if o.stationary],
         "tasks": len(model.tasks),
-        "frames": len(kb.net),
+        "unsolved": list(model.unsolved),
+        "frames": None if kb is None else len(kb.net),
     }
 
 
@@ -48,27 +57,72 @@ def _counts(total: int, parts: list[tuple[str, int]]) -> str:
     return f"{total}" + (f" ({rest})" if rest else "")
 
 
+class _HintedInput(BadInput):
+    """Bad input whose ``error:`` lines end with one line of advice (``hint: ...``)."""
+
+    def __init__(self, err: BaseException, hint: str, as_json: bool, files: tuple[str, ...]) -> None:
+        super().__init__(err, as_json, files)
+        self.hint = hint
+
+    def show(self, file: IO[Any] | None = None) -> None:
+        super().show(file)
+        click.echo(self.hint, err=file is None, file=file)
+
+
+def _checked(file: str, as_json: bool) -> tuple[AssemblyModel, KnowledgeBase | None]:
+    """The model of ``file``, and its knowledge base when every pose is given (None otherwise).
+
+    A file refused only for relations that moving the bodies could mend gets the hint
+    that ``kr solve`` does.
+    """
+    with collector_paused():
+        try:
+            model = load_assembly(file)
+        except LoadError as err:
+            hint = solve_hint(err, file)
+            if hint is None:
+                raise
+            raise _HintedInput(err, hint, as_json, files_given(click.get_current_context())) from err
+        return model, None if model.unsolved else KnowledgeBase(model)
+
+
+def _verdict(file: str, data: dict[str, Any]) -> str:
+    """The first line of ``kr check``: valid, and whether objects await ``kr solve``."""
+    head = f"{file}: assembly {data['assembly']!r} is valid; "
+    unsolved = data["unsolved"]
+    if not unsolved:
+        return head + "every relation holds in the poses given."
+    need, them = ("object needs", "it") if len(unsolved) == 1 else ("objects need", "them")
+    return head + f"{len(unsolved)} {need} solving ({some_names(unsolved)}): run 'kr solve {file}' to place {them}."
+
+
 @click.command()
 @FILE_ARGUMENT
 @JSON_OPTION
 def check(file: str, as_json: bool) -> None:
-    """Load and validate FILE: a summary, or every error with its place (exit 2)."""
-    kb = open_kb(file)
-    data = _summary(kb)
+    """Load and validate FILE: a summary, or every error with its place (exit 2).
+
+    A file with poses to solve (pose: solve, rough: true) is checked too: the summary
+    names the objects that 'kr solve FILE' places.
+    """
+    model, kb = _checked(file, as_json)
+    data = _summary(model, kb)
     if as_json:
         echo_json(data)
         return
     objects, relations = data["objects"], data["relations"]
     kinds = [(k, n) for k, n in relations.items() if k not in ("total", "fit")]
     kinds += [(f"fit ({fit})", n) for fit, n in data["fits"].items()]
-    click.echo(f"{file}: assembly {data['assembly']!r} is valid; every relation holds in the poses given.")
+    frames = "not built until the poses are solved" if data["frames"] is None \
+        else f"{data['frames']} in the semantic network"
+    click.echo(_verdict(file, data))
     click.echo(f"  objects:    {_counts(objects['total'], [(k, n) for k, n in objects.items() if k != 'total'])}")
     click.echo(f"  features:   {data['features']}")
     click.echo(f"  relations:  {_counts(relations['total'], sorted(kinds))}")
     click.echo(f"  assemblies: {', '.join(data['assemblies']) or 'none'}")
     click.echo(f"  stationary: {', '.join(data['stationary']) or 'none'}")
     click.echo(f"  tasks:      {data['tasks']}")
-    click.echo(f"  frames:     {data['frames']} in the semantic network")
+    click.echo(f"  frames:     {frames}")
 
 
 def kind_chain(kb: KnowledgeBase, frame: str) -> str:

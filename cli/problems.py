@@ -12,6 +12,8 @@ contain ``:``.
 - :func:`split_place` -- ``FILE:LINE:COL: message`` text as a :class:`ReportedProblem`.
 - :func:`problems_of` -- the problems of a library error, one per ``error:`` line.
 - :func:`error_document` -- the JSON document of a refused command.
+- :func:`solve_hint` -- the line of advice ``kr check`` ends with when every problem is a
+  relation that moving the bodies can mend (``kr solve`` does).
 - :data:`USAGE`, :data:`BAD_INPUT_CODE` -- the two error codes.
 """
 
@@ -24,7 +26,8 @@ from typing import Any
 
 from kr.errors import LoadError, Problem
 
-__all__ = ["ReportedProblem", "split_place", "problems_of", "error_document", "USAGE", "BAD_INPUT_CODE"]
+__all__ = ["ReportedProblem", "split_place", "problems_of", "error_document", "solve_hint", "USAGE",
+           "BAD_INPUT_CODE"]
 
 #: The error code of a command line click could not parse (an unknown option, a missing argument).
 USAGE = "usage"
@@ -118,3 +121,15 @@ def error_document(code: str, kind: str, problems: Sequence[ReportedProblem]) ->
     """
     entries = [p.to_json() for p in problems] or [ReportedProblem(kind).to_json()]
     return {"error": {"code": code, "type": kind, **entries[0]}, "errors": entries}
+
+
+def solve_hint(err: BaseException, file: str) -> str | None:
+    """``hint: 'kr solve FILE' can move ...`` when every problem of ``err`` is a relation that
+    does not hold in the poses given but may in others; None otherwise (other problems, or
+    sizes that fit in no pose, are not the solver's to mend)."""
+    # Imported here: this module is loaded by every command, the model only by those that read files.
+    from kr.model.relations import RelationMiss
+
+    if isinstance(err, LoadError) and err.problems and all(isinstance(p, RelationMiss) for p in err.problems):
+        return f"hint: 'kr solve {file}' can move the bodies until the relations hold"
+    return None
