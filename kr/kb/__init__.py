@@ -12,6 +12,8 @@
   still do, on the spot or from the cached ``dof`` slot.
 - :mod:`~kr.kb.dof_sources` -- where an answer came from: the relations it follows from,
   or the chain of attachments to the body declared stationary (``kr dof``'s gloss).
+- :mod:`~kr.kb.dof_explain` -- :func:`~kr.kb.dof_explain.explain_freedoms`: ``kr dof --explain``'s
+  redundant relations and freedoms lacked, in ``kr dof``'s words.
 - :mod:`~kr.kb.contact_graph` -- the contact graph, neighbourhoods, and the searches of
   :mod:`kr.search` run on them (paper 8.2).
 - :mod:`~kr.kb.broad_phase` -- the bodies' bounding spheres, kept between tasks.
