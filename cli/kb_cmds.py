@@ -19,7 +19,7 @@ from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, files_given, open_
 from cli.problems import solve_hint
 from frames import AKO, INSTANCE
 from frames.errors import UnknownFrameError
-from kr.errors import LoadError
+from kr.errors import LoadError, Problem
 from kr.kb.build import collector_paused
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import AssemblyModel
@@ -82,8 +82,29 @@ def _checked(file: str, as_json: bool) -> tuple[AssemblyModel, KnowledgeBase | N
             hint = solve_hint(err, file)
             if hint is None:
                 raise
+            clashes = _clashes(load_assembly(file, relations_must_hold=False))
+            if clashes:
+                raise _HintedInput(LoadError([*err.problems, *clashes]), _CLASH_HINT.format(file=file), as_json,
+                                   files_given(click.get_current_context())) from err
             raise _HintedInput(err, hint, as_json, files_given(click.get_current_context())) from err
-        return model, None if model.unsolved else KnowledgeBase(model)
+        if model.unsolved:
+            clashes = _clashes(model)
+            if clashes:
+                raise _HintedInput(LoadError(clashes), _CLASH_HINT.format(file=file), as_json,
+                                   files_given(click.get_current_context()))
+            return model, None
+        return model, KnowledgeBase(model)
+
+
+_CLASH_HINT = "hint: no poses make these relations all hold together ('kr solve {file}' says more)"
+
+
+def _clashes(model: AssemblyModel) -> list[Problem]:
+    """The relations of ``model`` that no poses make hold together, as problems at their places."""
+    from kr.solve.report import clash_problems
+    from kr.solve.solver import solve
+
+    return clash_problems(solve(model))
 
 
 def _verdict(file: str, data: dict[str, Any]) -> str:

@@ -2,7 +2,7 @@
 # is at z = 0 and a ceiling whose bottom is at z = 20.
 # Answer: kr solve squeeze.yaml -> exit 1, these two relations cannot hold together; at
 # the best pose (B halfway, its centre at z = 10) each pair of faces is 5 apart.
-# kr check squeeze.yaml names the same two relations (exit 0: nothing is posed yet).
+# kr check squeeze.yaml names the same two relations, each at its place (exit 2).
 assembly: squeeze
 objects:
   FLOOR: {shape: block, size: [100, 100, 10], pose: {xyz: [0, 0, -5]}, stationary: true}

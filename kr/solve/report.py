@@ -4,7 +4,8 @@
   turn about it"), empty when it is held fast.
 - :func:`report_lines` -- the text report of a :class:`~kr.solve.solver.Solution`.
 - :func:`report_json` -- the same as data (docs/cli.md, ``kr solve --json``).
-- :func:`clash_lines` -- the clashes alone, as ``kr check`` adds them to its errors.
+- :func:`clash_lines` -- the clashes alone, as ``kr solve`` prints them.
+- :func:`clash_problems` -- the same as located problems, one per relation, for ``kr check``.
 
 A unit is named by its first object; the poses printed are its objects' poses in their
 parents' frames, in the file's form (:func:`kr.model.writer.pose_to_yaml`).
@@ -18,13 +19,14 @@ from typing import Any
 import numpy as np
 
 from kr.dof.constraints import Constraint
+from kr.errors import Problem
 from kr.geometry.formatting import number_text, rounded, vector_text
 from kr.geometry.tolerance import Tolerance, is_parallel
-from kr.model.assembly import AssemblyModel
+from kr.model.assembly import AssemblyModel, Relation
 from kr.model.writer import pose_to_yaml
 from kr.solve.solver import Clash, Solution
 
-__all__ = ["freedom_text", "report_lines", "report_json", "clash_lines", "fate_of"]
+__all__ = ["freedom_text", "report_lines", "report_json", "clash_lines", "clash_problems", "fate_of"]
 
 _AXES = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
 
@@ -174,3 +176,23 @@ def report_json(solution: Solution, file: str, written: str | None) -> dict[str,
                               for i, m in zip(c.relations, c.misses, strict=True)]}
                for c in solution.clashes]
     return {"file": file, "solved": solution.ok, "written": written, "objects": objects, "clashes": clashes}
+
+
+def _line_of(relation: Relation) -> str:
+    line = getattr(relation.mark, "line", None)
+    return f" (line {line})" if line else ""
+
+
+def clash_problems(solution: Solution) -> list[Problem]:
+    """One problem per relation of each clash, at the relation's place, naming the others of its set."""
+    model = solution.model
+    problems = []
+    for clash in solution.clashes:
+        for index, misses in zip(clash.relations, clash.misses, strict=True):
+            rel = model.relations[index]
+            others = [model.relations[i] for i in clash.relations if i != index]
+            together = ("cannot hold together with " + "; ".join(f"{o}{_line_of(o)}" for o in others)) if others \
+                else _clash_title(clash)
+            miss = f": at the best poses found, {'; '.join(misses)}" if misses else ""
+            problems.append(Problem(rel.mark if rel.mark is not None else model.file, f"{rel} {together}{miss}"))
+    return problems

@@ -131,6 +131,33 @@ class TestClashes:
         assert "big.yaml:23:5: BASE.P1 fits PLATE.H1: the shaft's radius 2.5 exceeds the hole's 2" in result.output
 
 
+class TestCheckFindsClashes:
+    """kr check runs the solver where poses are to solve or relations miss: a clash is an error at its places."""
+
+    def test_on_a_file_with_poses_to_solve(self, tmp_path):
+        result = run("check", str(copy(tmp_path, "squeeze.yaml")))
+        assert result.exit_code == 2, result.output
+        errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
+        assert [e.split("squeeze.yaml:")[1].split(": ")[0] for e in errors] == ["12:5", "13:5"]
+        assert errors[0].endswith("B.bottom against FLOOR.top cannot hold together with B.top against CEIL.bottom "
+                                  "(line 13): at the best poses found, faces are 5 apart (must touch)")
+        assert result.stderr.splitlines()[-1].startswith("hint: no poses make these relations all hold together")
+
+    def test_on_a_file_whose_given_poses_miss(self, tmp_path):
+        path = tmp_path / "given.yaml"
+        path.write_text((SOLVE / "squeeze.yaml").read_text().replace("pose: solve", "pose: {xyz: [0, 0, 5]}"))
+        result = run("check", str(path), "--json")
+        assert result.exit_code == 2
+        messages = [e["message"] for e in json.loads(result.stdout)["errors"]]
+        assert messages[0] == "B.top against CEIL.bottom: faces are 10 apart (must touch)"
+        assert [m.split(" cannot hold together")[0] for m in messages[1:]] == ["B.bottom against FLOOR.top",
+                                                                              "B.top against CEIL.bottom"]
+
+    def test_a_file_that_solves_gets_no_clash(self, tmp_path):
+        result = run("check", str(copy(tmp_path, "pin-plate.yaml")))
+        assert result.exit_code == 0 and "2 objects need solving (PLATE, CAP)" in result.output
+
+
 class TestNudged:
     """A file with no marks whose relations do not hold: the non-stationary bodies move, as little as possible."""
 
