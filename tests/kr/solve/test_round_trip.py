@@ -15,6 +15,8 @@ import zlib
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from kr.errors import LoadError
 from kr.model.loader import load_assembly, parse_assembly
@@ -22,6 +24,7 @@ from kr.model.writer import dump_assembly
 from kr.solve.report import clash_lines
 from kr.solve.solver import Solution, solve
 from tests.conftest import EXAMPLES
+from tests.kr.solve.conftest import assemblies
 from tests.kr.solve.helpers import (
     NUDGE_DEGREES,
     NUDGE_DISTANCE,
@@ -123,6 +126,40 @@ def test_markable_is_what_the_loader_lets_a_file_mark(path):
         if name not in names:
             with pytest.raises(LoadError, match=f"'pose: solve' on {name}: "):
                 lenient(marked_text(text, unknown=[name]))
+
+
+@settings(max_examples=40, deadline=None)
+@given(generated=assemblies())
+def test_generated_assemblies_solve_to_their_answers(generated):
+    """A random tower, plate stack or grid piece with every pose that may be marked 'solve': solved, every
+    relation holds and every DOF answer is the generated one, moved with its body, and unmoved where the
+    relations fix it."""
+    original = parse_assembly(generated.text, "generated.yaml")
+    solution = solve(lenient(marked_text(generated.text, unknown=markable(original))))
+    again = solved_and_reloaded(solution)
+    assert failing(again) == {}
+    before, after = dof_answers(original), dof_answers(again)
+    for name in original.objects:
+        motion = again.body2world[name] @ np.linalg.inv(original.body2world[name])
+        assert same_constraint(before[name], after[name], motion), (name, before[name], after[name])
+        if name in generated.exact:
+            assert same_constraint(before[name], after[name]), (name, before[name], after[name])
+
+
+@settings(max_examples=20, deadline=None)
+@given(generated=assemblies(), seed=st.integers(0, 2**32 - 1))
+def test_generated_assemblies_settle_back_from_nudges(generated, seed):
+    """The same assemblies with every markable pose nudged and rough: solved, every relation holds, every
+    DOF code is the generated one, and nothing moved far."""
+    original = parse_assembly(generated.text, "generated.yaml")
+    rough = nudges(original, markable(original), np.random.default_rng(seed))
+    solution = solve(lenient(marked_text(generated.text, rough=rough)))
+    again = solved_and_reloaded(solution)
+    assert failing(again) == {}
+    assert {n: c.code for n, c in dof_answers(again).items()} == {n: c.code for n, c in dof_answers(original).items()}
+    for unit in solution.units.units:
+        distance, angle = solution.motion_of(unit)
+        assert distance <= MOVED_AT_MOST and angle <= TURNED_AT_MOST, (unit, distance, math.degrees(angle))
 
 
 def test_a_nudge_is_as_large_as_it_says():
