@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.geometry.features import block_features
+from kr.geometry.features import Feature, block_features
 from kr.geometry.tolerance import DEFAULT
 from kr.geometry.transforms import (
     axis_angle_from_matrix,
@@ -14,6 +15,7 @@ from kr.geometry.transforms import (
     transform_from,
     transform_from_xyz_rpy,
 )
+from kr.motion.establish import motion_measure
 from kr.solve.least_motion import Link, close, step_about
 
 FLOOR = block_features("FLOOR", [100, 100, 10])
@@ -81,6 +83,44 @@ class TestClose:
         poses = {**FIXED, "B": transform_from_xyz_rpy([0, 0, 9])}
         assert close([ON_FLOOR], poses, ["B"], LENGTHS, DEFAULT)
         assert np.array_equal(poses["FLOOR"], FIXED["FLOOR"])
+
+
+class TestCloseALoop:
+    """``close`` on two blocks in a loop: B1 pinned into the floor, B0 on the floor against B1's left face."""
+
+    B0, B1 = block_features("B0", [6, 6, 4]), block_features("B1", [6, 6, 4])
+    PIN = Feature("B1", "S", "shaft", transform_from_xyz_rpy([0, 0, -2], np.radians([180, 0, 0])), radius=1.0,
+                  length=2.0)
+    HOLE = Feature("FLOOR", "H", "hole", transform_from_xyz_rpy([6, 0, 5]), radius=1.0, depth=3.0)
+
+    def links(self) -> list[Link]:
+        def link(index, kind, a, ua, b, ub):
+            return Link(index, kind, a, ua, a.feature2body, b, ub, b.feature2body)
+        return [link(0, "against", self.B0["bottom"], "B0", FLOOR["top"], "FLOOR"),
+                link(1, "against", self.B0["right"], "B0", self.B1["left"], "B1"),
+                link(2, "against", self.B1["bottom"], "B1", FLOOR["top"], "FLOOR"),
+                link(3, "fit", self.PIN, "B1", self.HOLE, "FLOOR")]
+
+    @pytest.mark.xfail(strict=True, reason="solver bug, reported: close turns both blocks 1.1 degrees about z "
+                                           "(a motion they are free to make together) instead of sliding B0 0.008")
+    def test_a_tilted_and_shifted_loop_closes_without_turning_about_its_free_axis(self):
+        """B1 0.0055 off its pin and tilted 0.09 degrees, B0 0.008 off: both settle by tilting back and sliding
+        (B0 0.008 along x), not by turning together about z, which nothing asks of them."""
+        start = {"B0": transform_from_xyz_rpy([0.008, -0.0409, 2], np.radians([0, 0, 0.289])),
+                 "B1": transform_from_xyz_rpy([6.0055, 0, 2], np.radians([0, 0.09, 0.29]))}
+        poses = {"FLOOR": FIXED["FLOOR"], **{u: p.copy() for u, p in start.items()}}
+        assert close(self.links(), poses, ["B0", "B1"], {"FLOOR": 50.0, "B0": 3.0, "B1": 3.0}, DEFAULT)
+        for unit in ("B0", "B1"):
+            distance, angle = motion_measure(poses[unit] @ np.linalg.inv(start[unit]), start[unit][:3, 3])
+            assert distance <= 0.01 and np.degrees(angle) <= 0.1, (unit, distance, np.degrees(angle))
+
+    def test_a_shifted_loop_closes_by_sliding(self):
+        """B1 0.0055 off its pin, nothing tilted: B1 slides back onto its pin and nothing turns."""
+        start = {"B0": transform_from_xyz_rpy([0, -0.04, 2]), "B1": transform_from_xyz_rpy([6.0055, 0, 2])}
+        poses = {"FLOOR": FIXED["FLOOR"], **{u: p.copy() for u, p in start.items()}}
+        assert close(self.links(), poses, ["B0", "B1"], {"FLOOR": 50.0, "B0": 3.0, "B1": 3.0}, DEFAULT)
+        assert np.allclose(poses["B0"], start["B0"], rtol=0, atol=1.0e-9)
+        assert np.allclose(poses["B1"], transform_from_xyz_rpy([6, 0, 2]), rtol=0, atol=1.0e-9)
 
 
 def rotation(w: np.ndarray) -> np.ndarray:
