@@ -8,8 +8,10 @@
   replaced (:func:`kr.model.pose_patch.replace_poses`), or the whole model written afresh
   when the text cannot be patched safely.
 
-Whatever is written is read back with the strict loader before it is written, so a file
-``kr solve`` writes always passes ``kr check``.
+The poses written are those the solver checked every relation in, in the very form the
+file gives them (:func:`kr.solve.solver.solve` rounds them so and checks again), and the
+patched text is read back to give exactly those poses, so a file ``kr solve`` writes
+passes ``kr check``.
 """
 
 from __future__ import annotations
@@ -20,12 +22,12 @@ import click
 
 from cli.app import answered_no
 from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json
-from kr.errors import LoadError, Problem
+from kr.kb.build import collector_paused
 from kr.model.assembly import AssemblyModel
 from kr.model.files import write_text_atomically
-from kr.model.loader import load_assembly, parse_assembly
+from kr.model.loader import load_assembly
 from kr.model.pose_patch import PosePatchError, replace_poses
-from kr.model.writer import dump_assembly, pose_to_yaml
+from kr.model.writer import dump_assembly
 from kr.solve.report import report_json, report_lines
 from kr.solve.solver import Solution
 from kr.solve.solver import solve as solve_model
@@ -38,7 +40,7 @@ def solved_text(original: str, solution: Solution) -> str:
     """The solved file: ``original`` with the poses that changed replaced, else written afresh."""
     model, before = solution.model, solution.units
     changed = {o for u in solution.rewritten for o in before.units[u].objects}
-    poses = {name: pose_to_yaml(model.objects[name].body2parent, model.tolerance)
+    poses = {name: model.objects[name].pose_written or {}
              for name in model.objects if name in changed and _own_pose_changed(model, name, solution)}
     try:
         return replace_poses(original, poses)
@@ -50,15 +52,6 @@ def _own_pose_changed(model: AssemblyModel, name: str, solution: Solution) -> bo
     """Does ``name`` need its ``pose:`` written (not a part carried by its rigid assembly)?"""
     parent = model.objects[name].parent
     return parent is None or solution.units.unit_of.get(parent) != solution.units.unit_of.get(name)
-
-
-def _checked(text: str, out: str) -> str:
-    """``text`` if it loads strictly with every relation holding; else a LoadError naming why."""
-    try:
-        parse_assembly(text, out)
-    except LoadError as err:  # a rounding of the poses written broke a relation: never write that
-        raise LoadError([Problem(None, f"{out}: not written: the solved file would not load: {err}")]) from err
-    return text
 
 
 @click.command(name="solve")
@@ -74,11 +67,14 @@ def solve(file: str, output: str | None, explain: bool, as_json: bool) -> None:
     Objects marked 'pose: solve' are placed, those marked 'rough: true' and any whose
     relations do not hold are moved as little as possible; stationary ones never move.
     """
-    model = load_assembly(file, relations_must_hold=False)
-    solution = solve_model(model)
+    # The collector held off, as a load holds it: every pass over a big file makes millions
+    # of objects, and each automatic full collection would scan all the earlier ones.
+    with collector_paused():
+        model = load_assembly(file, relations_must_hold=False)
+        solution = solve_model(model)
+        text = solved_text(read_source(file), solution) if solution.ok and output is not None else None
     written = None
-    if solution.ok and output is not None:
-        text = _checked(solved_text(read_source(file), solution), output if output != "-" else "<stdout>")
+    if text is not None and output is not None:
         if output == "-":
             click.echo(text, nl=False)
             return

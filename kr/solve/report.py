@@ -59,11 +59,7 @@ def freedom_text(c: Constraint, tol: Tolerance) -> str:
 
 def fate_of(solution: Solution, unit: str) -> str:
     """``placed`` (had no pose), ``moved`` (rough or given, moved), ``kept`` (anchors no part of the assembly holds)."""
-    if unit in solution.placed:
-        return "placed"
-    if unit in solution.moved:
-        return "moved"
-    return "kept"
+    return solution.fates.get(unit, "kept")
 
 
 def _pose_text(model: AssemblyModel, name: str) -> str:
@@ -78,7 +74,7 @@ def _pose_text(model: AssemblyModel, name: str) -> str:
 
 
 def _changed(solution: Solution) -> list[str]:
-    return [*solution.placed, *solution.moved, *(u for u in solution.anchored if u not in solution.placed)]
+    return list(solution.fates)
 
 
 def report_lines(solution: Solution, file: str) -> list[str]:
@@ -89,7 +85,7 @@ def report_lines(solution: Solution, file: str) -> list[str]:
     if solution.ok:
         counts = ", ".join(f"{n} {what}" for what, n in (
             ("placed", len(solution.placed)), ("moved", len(solution.moved)),
-            ("kept where they start", len([u for u in solution.anchored if u not in solution.placed]))) if n)
+            ("kept where they start", sum(1 for f in solution.fates.values() if f == "kept"))) if n)
         lines.append(f"{file}: solved{': ' + counts if counts else ': nothing to move'}; every relation holds.")
     else:
         n = len(solution.clashes)

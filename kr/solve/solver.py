@@ -34,11 +34,12 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 
 from kr.dof.constraints import AXIS_CODES, Constraint
-from kr.dof.twists import exact_simplify
+from kr.dof.simplify import simplify
 from kr.errors import KRError
 from kr.geometry.features import PlacedFeature
 from kr.geometry.relation_check import check_relation
@@ -46,6 +47,9 @@ from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import invert_transform
 from kr.kb.domain import CONSTRAINT_OF_FIT
 from kr.model.assembly import AssemblyModel, ObjectModel
+from kr.model.poses import matrix_from_written
+from kr.model.relations import relation_misses
+from kr.model.writer import pose_to_yaml
 from kr.motion.establish import motion_measure, relation_motion
 from kr.solve.least_motion import Link, close
 from kr.solve.loop_errors import size_misses
@@ -97,6 +101,13 @@ class Solution:
     links: dict[int, Link] = field(repr=False)
     rewritten: tuple[str, ...] = ()
 
+    @cached_property
+    def fates(self) -> dict[str, str]:
+        """Each unit placed, moved or kept, in file order: ``"placed"``, ``"moved"`` or ``"kept"``."""
+        placed, moved, kept = set(self.placed), set(self.moved), set(self.anchored)
+        return {u: "placed" if u in placed else "moved" if u in moved else "kept"
+                for u in self.units.units if u in placed or u in moved or u in kept}
+
     @property
     def ok(self) -> bool:
         """Does every relation hold in the solved poses?"""
@@ -108,7 +119,8 @@ class Solution:
         return motion_measure(self.poses[unit] @ invert_transform(start), start[:3, 3])
 
     def freedom(self, unit: str) -> Constraint:
-        """What ``unit`` can still do alone in the solved poses: its relations' constraints intersected."""
+        """What ``unit`` can still do alone in the solved poses: its relations' constraints, simplified
+        by the default rule set, as ``kr dof`` answers on the solved file."""
         tol = self.model.tolerance
         constraints = []
         for i in self.units.touching[unit]:
@@ -120,7 +132,7 @@ class Solution:
             constraints.append(_constraint(link, mine))
         if not constraints:
             return Constraint("FREE")
-        return exact_simplify(constraints, tol)
+        return simplify(constraints, tol=tol, trace=False).result
 
 
 def _constraint(link: Link, feature: PlacedFeature) -> Constraint:
@@ -341,16 +353,22 @@ class _Solver:
     # ------------------------------------------------------------------ the result
     def solution(self) -> Solution:
         units = self.units.units
-        moved_units = [n for n, u in units.items() if u.state != UNKNOWN and n not in self.placed
+        was_placed = set(self.placed)
+        moved_units = [n for n, u in units.items() if u.state != UNKNOWN and n not in was_placed
                        and not np.array_equal(self.poses[n], u.start)]
         placed = [n for n in self.placed if units[n].state == UNKNOWN]
-        moved = [n for n in units if n in self.placed and units[n].state != UNKNOWN] + moved_units
+        moved = [n for n in units if n in was_placed and units[n].state != UNKNOWN] + moved_units
         # Also the units whose marks must go though nothing moved them (a rough part
         # attached to a stationary one): a solved file has every pose given.
         marked = {self.units.unit_of[n] for n in self.model.unsolved if n in self.units.unit_of}
-        rewritten = tuple(n for n in units if n in self.placed or n in moved_units or n in self.anchored
-                          or n in marked)
-        model = _solved_model(self.model, self.units, self.poses, rewritten)
+        changed = was_placed | set(moved_units) | set(self.anchored) | marked
+        rewritten = tuple(n for n in units if n in changed)
+        model, missing = _solved_model(self.model, self.units, self.poses, rewritten)
+        if missing and not self.clashes:  # the steps stopped short of the tolerance: say so, never write it
+            self.clashes.append(Clash(tuple(missing), "unsettled",
+                                      tuple(tuple(relation_misses(model, model.relations[i])) for i in missing),
+                                      tuple(dict.fromkeys(u for i in missing
+                                                          for u in self.units.ends(model.relations[i])))))
         return Solution(model, self.units, self.poses, tuple(placed), tuple(dict.fromkeys(moved)),
                         tuple(self.anchored), tuple(self.clashes), self.links, rewritten)
 
@@ -375,22 +393,56 @@ def _is_loop(links: Sequence[Link], units: Units) -> bool:
 
 
 def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarray],
-                  changed: Sequence[str]) -> AssemblyModel:
-    """``model`` with the changed units' objects at their new poses, written afresh."""
+                  changed: Sequence[str]) -> tuple[AssemblyModel, list[int]]:
+    """``model`` with the changed units' objects at their new poses, as the file will write them.
+
+    Each new pose is written in the file's form, noise rounded away
+    (:func:`kr.model.writer.pose_to_yaml`), and the model holds exactly what that form
+    reads back as; every relation touching a rewritten object is then checked the loader's
+    way (:func:`kr.model.relations.relation_misses`), and an object of one that the
+    rounding broke is written as its full-precision matrix instead. Returns the model and
+    the relations that still miss (none but for a solve that did not converge).
+    """
+    tol = model.tolerance
     world = dict(model.body2world)
     objects: dict[str, ObjectModel] = dict(model.objects)
-    names = [o for u in changed for o in units.units[u].objects]
+    members = {m for u in changed for m in units.units[u].objects}
+    names = [o for o in model.objects if o in members]
     for name in names:
         world[name] = poses[units.unit_of[name]] @ units.units[units.unit_of[name]].object2unit[name]
-    for name in names:
-        obj = model.objects[name]
-        if obj.parent is not None and units.unit_of.get(obj.parent) == units.unit_of[name]:
-            continue  # inside its rigid assembly: its pose relative to it does not change
-        parent2world = world[obj.parent] if obj.parent is not None else np.eye(4)
-        updates: dict[str, object] = {"body2parent": invert_transform(parent2world) @ world[name],
-                                      "pose_written": None}
-        objects[name] = replace(obj, pose_state=GIVEN, **updates)  # type: ignore[arg-type]
-    return replace(model, objects=objects, body2world=world)
+    # Not those carried by their rigid assembly: their poses relative to it stay.
+    own = [n for n in names if units.unit_of.get(model.objects[n].parent or "") != units.unit_of[n]]
+    exact = {}
+    for name in own:
+        parent = model.objects[name].parent
+        exact[name] = invert_transform(world[parent] if parent is not None else np.eye(4)) @ world[name]
+
+    def written(forms: dict[str, dict[str, object]]) -> AssemblyModel:
+        for name in own:
+            form = forms[name]
+            objects[name] = replace(model.objects[name], body2parent=matrix_from_written(form), pose_written=form,
+                                    pose_state=GIVEN)
+        for name in names:  # parents first, as the model lists them
+            parent = objects[name].parent
+            world[name] = (world[parent] if parent is not None else np.eye(4)) @ objects[name].body2parent
+        return replace(model, objects=objects, body2world=world)
+
+    forms = {name: pose_to_yaml(exact[name], tol) for name in own}
+    solved = written(forms)
+    # Only where the written form is not the solved pose to the last bit can a relation
+    # that held now miss: the objects so rounded, and everything their assemblies carry.
+    rounded = {n for n in own if not np.array_equal(solved.objects[n].body2parent, exact[n])}
+    rounded |= {n for n in names if units.unit_of[n] in {units.unit_of[r] for r in rounded}}
+    touching = [i for i, rel in enumerate(model.relations) if set(rel.objects) & rounded]
+    missing = [i for i in touching if relation_misses(solved, model.relations[i])]
+    if missing:
+        for i in missing:
+            for name in model.relations[i].objects:
+                if name in exact:
+                    forms[name] = {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}
+        solved = written(forms)
+        missing = [i for i in touching if relation_misses(solved, model.relations[i])]
+    return solved, missing
 
 
 def solve(model: AssemblyModel) -> Solution:
