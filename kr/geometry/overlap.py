@@ -19,6 +19,8 @@ among the projections of the origin on each line and the corners where two lines
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from kr.errors import NoOverlapError
@@ -54,30 +56,39 @@ def _rect_support(centre: np.ndarray, axes: np.ndarray, half: np.ndarray, normal
 
 
 def _nearest_in_halfplanes(normals: np.ndarray, bounds: np.ndarray) -> np.ndarray | None:
-    """The point nearest the origin of {t : normals @ t <= bounds}; None when empty."""
-    scale = 1.0 + float(np.max(np.abs(bounds)))
-    slack = SOLVER_ROUNDING * scale
-    if float(np.min(bounds)) >= -slack:
+    """The point nearest the origin of {t : normals @ t <= bounds}; None when empty.
+
+    The candidates are the origin, its projection on each line and each pair of lines'
+    crossing; the nearest feasible one is the answer (the region is convex). In plain
+    floats: a handful of lines, where numpy's per-call cost is most of the time.
+    """
+    rows = [(float(a), float(b)) for a, b in normals.tolist()]
+    limits = [float(h) for h in bounds.tolist()]
+    slack = SOLVER_ROUNDING * (1.0 + max(abs(h) for h in limits))
+    if min(limits) >= -slack:
         return np.zeros(2)  # the origin is inside: the faces overlap as deeply as asked already
+    lines = list(zip(rows, limits, strict=True))
 
-    def feasible(points: np.ndarray) -> np.ndarray:
-        return np.all(points @ normals.T <= bounds + slack, axis=1)
+    def feasible(x: float, y: float) -> bool:
+        return all(a * x + b * y <= h + slack for (a, b), h in lines)
 
-    candidates = [np.zeros((1, 2)), normals * bounds[:, None]]  # origin, then its projections on each line
-    i, j = np.triu_indices(len(normals), k=1)
-    a, b = normals[i], normals[j]
-    det = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    ok = np.abs(det) > SOLVER_ROUNDING
-    if np.any(ok):
-        a, b, det = a[ok], b[ok], det[ok]
-        ha, hb = bounds[i][ok], bounds[j][ok]
-        corners = np.column_stack(((ha * b[:, 1] - hb * a[:, 1]) / det, (a[:, 0] * hb - b[:, 0] * ha) / det))
-        candidates.append(corners)
-    points = np.vstack(candidates)
-    points = points[feasible(points)]
-    if len(points) == 0:
-        return None
-    return points[int(np.argmin(np.einsum("ij,ij->i", points, points)))]
+    best: tuple[float, float] | None = None
+    best_d = math.inf
+
+    def consider(x: float, y: float) -> None:
+        nonlocal best, best_d
+        d = x * x + y * y
+        if d < best_d and feasible(x, y):
+            best, best_d = (x, y), d
+
+    for (a, b), h in lines:  # the origin's projection on each line (normals are unit vectors)
+        consider(a * h, b * h)
+    for k, ((a1, b1), h1) in enumerate(lines):
+        for (a2, b2), h2 in lines[k + 1:]:
+            det = a1 * b2 - b1 * a2
+            if abs(det) > SOLVER_ROUNDING:
+                consider((h1 * b2 - h2 * b1) / det, (a1 * h2 - a2 * h1) / det)
+    return None if best is None else np.array(best)
 
 
 def _polygon_nearest(point: np.ndarray, centre: np.ndarray, axes: np.ndarray, half: np.ndarray) -> np.ndarray:

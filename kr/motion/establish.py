@@ -50,7 +50,14 @@ from kr.errors import KRError, RefusedError
 from kr.geometry.features import PlacedFeature
 from kr.geometry.formatting import number_text, vector_text
 from kr.geometry.overlap import overlap_shift
-from kr.geometry.relation_check import check_fit, check_relation, depth_range, insertion_depth, key_orientations
+from kr.geometry.relation_check import (
+    check_fit,
+    check_relation,
+    depth_range,
+    face_separation,
+    insertion_depth,
+    key_orientations,
+)
 from kr.geometry.tolerance import DEFAULT, Tolerance, angle_between
 from kr.geometry.transforms import axis_angle_from_matrix, transform_from, transform_from_axis_angle_point
 from kr.motion.feasibility import transform_from_twist, twist_from_transform
@@ -219,8 +226,11 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
     lift = _translation(-float(np.dot(n1, turn[:3, :3] @ moving.origin + turn[:3, 3] - fixed.origin)) * n1)
     M = lift @ turn
     depth = 2.0 * tol.linear if overlap is None else float(overlap)
+    moved = _moved(M, moving)
+    if face_separation(fixed, moved) <= -depth:
+        return M  # the outlines overlap deeply enough already: no slide (the exact test, in plain floats)
     try:
-        slide = overlap_shift(_moved(M, moving), fixed, depth)
+        slide = overlap_shift(moved, fixed, depth)
     except KRError as err:
         raise RefusedError(str(err)) from err
     return _translation(slide) @ M
