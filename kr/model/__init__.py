@@ -28,5 +28,8 @@ Reading, one job a module, each returning what it read:
 Writing:
 
 - :mod:`~kr.model.writer` -- a model written back as YAML that loads to an equal model.
+- :mod:`~kr.model.pose_patch` -- :func:`replace_poses`: new poses written into the user's own
+  text, every other line kept (``kr solve -o``).
+- :mod:`~kr.model.files` -- files written whole or not at all.
 
 """
