@@ -34,10 +34,15 @@ __all__ = ["Link", "close", "step_about", "MAX_STEPS"]
 MAX_STEPS = 200
 #: The error (in tolerances, largest component) below which a loop counts as closed.
 _CLOSED = 1.0e-3
-#: Singular values of the step's Jacobian below this share of the largest count as zero:
-#: a direction vector's error has three components but two freedoms, and rounding in the
-#: third would otherwise give a step of 1e9.
-_RCOND = 1.0e-8
+#: Singular values of the step's Jacobian below this share of the largest count as zero.
+#: A direction vector's error has three components but two freedoms, and rounding in the
+#: third would otherwise give a step of 1e9; and a direction the relations hardly hold
+#: (two blocks turning together about an axis their contact nearly allows) would be spent
+#: to cancel an error of a fraction of the tolerance, turning both by degrees.
+_RCOND = 1.0e-5
+#: Within this share of every tolerance a loop counts as closed when no step can do better
+#: (the loader accepts up to the whole tolerance).
+_GOOD_ENOUGH = 0.5
 #: The least damping, as a share of the largest squared singular value of the Jacobian.
 _MIN_DAMPING = 1.0e-12
 #: How many times one step's damping is raised before "no progress".
@@ -153,9 +158,10 @@ def close(links: Sequence[Link], poses: dict[str, np.ndarray], free: Sequence[st
     Each step is damped (Levenberg-Marquardt: the damping grows while a step fails to
     make the error smaller, and shrinks after one that does), so that far from the
     solution, where the error is not linear, the steps stay short and well defined.
-    Returns True when the largest component of the error is below a thousandth of its
-    tolerance; False when no step makes the error smaller, or after ``max_steps``
-    steps. The poses are then the best found.
+    Steps go on until the largest component of the error is below a thousandth of its
+    tolerance, or no step makes the error smaller, or ``max_steps``. Returns True when
+    it then is below half its tolerance (what the loader accepts, with a margin); the
+    poses are the best found either way.
     """
     column = {u: i for i, u in enumerate(free)}
     active = [link for link in links if link.first_unit in column or link.second_unit in column]
@@ -182,5 +188,5 @@ def close(links: Sequence[Link], poses: dict[str, np.ndarray], free: Sequence[st
             damping = max(4.0 * damping, _MIN_DAMPING * biggest)
         else:
             poses.update(start)
-            return False
-    return r.size == 0 or float(np.max(np.abs(r))) < _CLOSED
+            return float(np.max(np.abs(r))) < _GOOD_ENOUGH
+    return r.size == 0 or float(np.max(np.abs(r))) < _GOOD_ENOUGH

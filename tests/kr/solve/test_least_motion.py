@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -101,8 +100,6 @@ class TestCloseALoop:
                 link(2, "against", self.B1["bottom"], "B1", FLOOR["top"], "FLOOR"),
                 link(3, "fit", self.PIN, "B1", self.HOLE, "FLOOR")]
 
-    @pytest.mark.xfail(strict=True, reason="solver bug, reported: close turns both blocks 1.1 degrees about z "
-                                           "(a motion they are free to make together) instead of sliding B0 0.008")
     def test_a_tilted_and_shifted_loop_closes_without_turning_about_its_free_axis(self):
         """B1 0.0055 off its pin and tilted 0.09 degrees, B0 0.008 off: both settle by tilting back and sliding
         (B0 0.008 along x), not by turning together about z, which nothing asks of them."""
