@@ -62,8 +62,14 @@ def fate_of(solution: Solution, unit: str) -> str:
     return solution.fates.get(unit, "kept")
 
 
+def _pose_form(model: AssemblyModel, name: str) -> dict[str, Any]:
+    """The object's pose as the solved file writes it (the solver's written form, else the writer's)."""
+    obj = model.objects[name]
+    return dict(obj.pose_written) if obj.pose_written is not None else pose_to_yaml(obj.body2parent, model.tolerance)
+
+
 def _pose_text(model: AssemblyModel, name: str) -> str:
-    pose = pose_to_yaml(model.objects[name].body2parent, model.tolerance)
+    pose = _pose_form(model, name)
     if not pose:
         return "at the origin"
     if "matrix" in pose:
@@ -161,7 +167,7 @@ def report_json(solution: Solution, file: str, written: str | None) -> dict[str,
         entry: dict[str, Any] = {
             "name": unit, "fate": fate_of(solution, unit), "was": solution.units.units[unit].state,
             "objects": list(solution.units.units[unit].objects),
-            "pose": pose_to_yaml(model.objects[unit].body2parent, tol),
+            "pose": _pose_form(model, unit),
             "matrix": [[rounded(x) for x in row] for row in model.body2world[unit].tolist()],
             "motion": {"distance": rounded(distance), "angle": rounded(math.degrees(angle))},
             "freedom": _constraint_json(solution.freedom(unit), tol) if solution.ok else None,

@@ -120,23 +120,41 @@ class Solution:
 
     def freedom(self, unit: str) -> Constraint:
         """What ``unit`` can still do alone in the solved poses: its relations' constraints, simplified
-        by the default rule set, as ``kr dof`` answers on the solved file."""
+        by the default rule set, as ``kr dof`` answers on the solved file.
+
+        The answer moves with the constraints, so it is found for them taken relative to
+        the unit's origin and moved back; units whose relations sit alike about their
+        origins (a row of pinned blocks, a stack) share one simplification.
+        """
         tol = self.model.tolerance
+        origin = self.poses[unit][:3, 3]
+        ox, oy, oz = (float(x) for x in origin)
         constraints = []
         for i in self.units.touching[unit]:
             link = self.links.get(i)
             if link is None:
                 continue
             a, b = link.placed(self.poses)
-            mine = a if link.first_unit == unit else b
-            constraints.append(_constraint(link, mine))
+            constraints.append(_constraint(link, a if link.first_unit == unit else b, (ox, oy, oz)))
         if not constraints:
             return Constraint("FREE")
-        return simplify(constraints, tol=tol, trace=False).result
+        key = tuple((c.code, c.cv, c.point, c.pitch) for c in constraints)
+        local = self._freedoms.get(key)
+        if local is None:
+            local = self._freedoms[key] = simplify(constraints, tol=tol, trace=False).result
+        if local.point is None:
+            return local
+        px, py, pz = local.point
+        return replace(local, point=(px + ox, py + oy, pz + oz))
+
+    @cached_property
+    def _freedoms(self) -> dict[tuple[object, ...], Constraint]:
+        return {}
 
 
-def _constraint(link: Link, feature: PlacedFeature) -> Constraint:
-    """The constraint a relation puts on the body of ``feature`` (as the knowledge base maps it)."""
+def _constraint(link: Link, feature: PlacedFeature, origin: tuple[float, float, float]) -> Constraint:
+    """The constraint a relation puts on the body of ``feature`` (as the knowledge base maps it),
+    its axis point taken relative to ``origin``."""
     if link.kind == "against":
         code, pitch = "TPR", None
     elif link.kind == "thread":
@@ -144,7 +162,7 @@ def _constraint(link: Link, feature: PlacedFeature) -> Constraint:
     else:
         code, pitch = CONSTRAINT_OF_FIT[_fit_kind(link)], None
     cv = tuple(float(x) for x in feature.axis)
-    point = tuple(float(x) for x in feature.origin) if code in AXIS_CODES else None
+    point = tuple(float(x) - o for x, o in zip(feature.origin, origin, strict=True)) if code in AXIS_CODES else None
     return Constraint(code, cv, point, pitch)  # type: ignore[arg-type]
 
 
