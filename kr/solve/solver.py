@@ -31,6 +31,7 @@ Deterministic: every order is the file's, and numpy's least squares has no rando
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
@@ -42,6 +43,7 @@ from kr.dof.constraints import AXIS_CODES, Constraint
 from kr.dof.simplify import simplify
 from kr.errors import KRError
 from kr.geometry.features import PlacedFeature
+from kr.geometry.formatting import plain_number, rounded
 from kr.geometry.relation_check import check_relation
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import invert_transform
@@ -143,9 +145,9 @@ class Solution:
         if local is None:
             local = self._freedoms[key] = simplify(constraints, tol=tol, trace=False).result
         if local.point is None:
-            return local
+            return local.canonical(tol)
         px, py, pz = local.point
-        return replace(local, point=(px + ox, py + oy, pz + oz))
+        return replace(local, point=(px + ox, py + oy, pz + oz)).canonical(tol)
 
     @cached_property
     def _freedoms(self) -> dict[tuple[object, ...], Constraint]:
@@ -445,22 +447,48 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
             world[name] = (world[parent] if parent is not None else np.eye(4)) @ objects[name].body2parent
         return replace(model, objects=objects, body2world=world)
 
-    forms = {name: pose_to_yaml(exact[name], tol) for name in own}
-    solved = written(forms)
-    # Only where the written form is not the solved pose to the last bit can a relation
-    # that held now miss: the objects so rounded, and everything their assemblies carry.
-    rounded = {n for n in own if not np.array_equal(solved.objects[n].body2parent, exact[n])}
-    rounded |= {n for n in names if units.unit_of[n] in {units.unit_of[r] for r in rounded}}
-    touching = [i for i, rel in enumerate(model.relations) if set(rel.objects) & rounded]
-    missing = [i for i in touching if relation_misses(solved, model.relations[i])]
-    if missing:
-        for i in missing:
-            for name in model.relations[i].objects:
-                if name in exact:
-                    forms[name] = {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}
-        solved = written(forms)
-        missing = [i for i in touching if relation_misses(solved, model.relations[i])]
+    # Tidiest first: each number to the fewest decimals within a tenth of its tolerance
+    # (a shaft stopped 1e-7 short of its end written 35, not 34.999999907); then as the
+    # writer rounds computed poses; then every bit. Each object takes the first form in
+    # which every relation it is in holds by the loader's check.
+    ladders = {name: [_tidy(exact[name], tol), pose_to_yaml(exact[name], tol),
+                      {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}] for name in own}
+    rung = dict.fromkeys(own, 0)
+    carried = {n: [m for m in names if units.unit_of[m] == units.unit_of[n]] for n in own}
+    relations_of: dict[str, list[int]] = {n: [] for n in names}
+    for i, rel in enumerate(model.relations):
+        for o in dict.fromkeys(rel.objects):
+            if o in relations_of:
+                relations_of[o].append(i)
+    # Only where a written form is not the solved pose to the last bit can a relation that
+    # held now miss: the relations of the objects so written and of all their units carry.
+    solved = written({n: ladders[n][0] for n in own})
+    suspects = {n for n in own if not np.array_equal(solved.objects[n].body2parent, exact[n])}
+    while True:
+        checked = sorted({i for n in suspects for m in carried[n] for i in relations_of[m]})
+        missing = [i for i in checked if relation_misses(solved, model.relations[i])]
+        climbing = {o for i in missing for o in model.relations[i].objects if o in rung and rung[o] < 2}
+        if not missing or not climbing:
+            break
+        for o in climbing:
+            rung[o] += 1
+        solved = written({n: ladders[n][rung[n]] for n in own})
+        suspects = climbing | {o for i in missing for o in model.relations[i].objects if o in rung}
     return solved, missing
+
+
+def _tidy(m: np.ndarray, tol: Tolerance) -> dict[str, object]:
+    """A pose's file form with each number to the fewest decimals within a tenth of its tolerance."""
+    form = pose_to_yaml(m, tol)
+    if "matrix" in form:
+        return form
+    out: dict[str, object] = {}
+    for key, within in (("xyz", 0.1 * tol.linear), ("rpy", math.degrees(0.1 * tol.angular))):
+        if key in form:
+            values = [plain_number(rounded(float(x), within)) for x in form[key]]
+            if any(values):
+                out[key] = values
+    return out
 
 
 def solve(model: AssemblyModel) -> Solution:
