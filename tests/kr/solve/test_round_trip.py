@@ -5,7 +5,9 @@ Dropped: every pose a file may mark (:func:`~tests.kr.solve.helpers.markable`) i
 the solved assembly must load strictly, every relation hold, and every ``kr dof`` answer
 be the original one (moved with its part of the assembly where no stationary or given
 body holds that part). Nudged: every such pose moved a little and marked rough; solved,
-every relation holds, every DOF code is the original, and nothing moved far.
+every relation holds, every DOF code is the original, and nothing moved far. Both again on
+random towers, plate stacks and grid pieces (:mod:`tests.kr.solve.conftest`), whose DOF
+answers are known from the poses they were generated in.
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ def with_known_bugs(cases, ids, bugs):
     """``cases`` as pytest params, those of a file in ``bugs`` marked as failing for the reason given."""
     return [pytest.param(*case, id=i, marks=[pytest.mark.xfail(strict=True, reason=bugs[case[0].stem])]
                          if case[0].stem in bugs else []) for case, i in zip(cases, ids, strict=True)]
+
 
 #: How far a nudged unit may end from where it started: the nudge, and the corrections its
 #: neighbours pass on to it (the most seen in the examples: 0.29 and 0.55 degrees, in a chain of four).
