@@ -13,6 +13,9 @@ answers are known from the poses they were generated in.
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
 import zlib
 
 import numpy as np
@@ -25,7 +28,7 @@ from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from kr.solve.report import clash_lines
 from kr.solve.solver import Solution, solve
-from tests.conftest import EXAMPLES
+from tests.conftest import EXAMPLES, ROOT
 from tests.kr.solve.conftest import assemblies
 from tests.kr.solve.helpers import (
     NUDGE_DEGREES,
@@ -96,6 +99,39 @@ def test_dropped_poses_come_back(path, state):
             assert same_constraint(before[name], after[name], motions[name]), (name, before[name], after[name])
         else:  # an assembly whose parts went different ways: only its code is the original's
             assert before[name].code == after[name].code, (name, before[name], after[name])
+
+
+@pytest.mark.parametrize(("path", "state"), CASES, ids=IDS)
+def test_an_assembly_that_holds_is_left_as_it_is(path, state):
+    """Nothing marked and every relation holding: the solve places, moves and keeps nothing, and writes the same file."""
+    _, original = example(path, state)
+    solution = solve(original)
+    assert solution.ok and (solution.placed, solution.moved, solution.anchored) == ((), (), ())
+    assert all(np.array_equal(solution.model.body2world[n], original.body2world[n]) for n in original.objects)
+    assert dump_assembly(solution.model) == dump_assembly(original)
+
+
+_SOLVE_AND_DUMP = """
+import sys
+from kr.model.loader import load_assembly
+from kr.model.writer import dump_assembly
+from kr.solve.solver import solve
+print(dump_assembly(solve(load_assembly(sys.argv[1], relations_must_hold=False)).model), end="")
+"""
+
+
+@pytest.mark.parametrize("name", ["piston", "fig17", "hinge"])
+def test_the_same_file_gives_the_same_poses(name, tmp_path):
+    """Deterministic: the file with its poses dropped, solved in two processes that order sets differently
+    (each its own string hashing), is written the same."""
+    path = EXAMPLES / f"{name}.yaml"
+    marked = tmp_path / path.name
+    marked.write_text(marked_text(path.read_text(encoding="utf-8"), unknown=markable(load_assembly(path))),
+                      encoding="utf-8")
+    runs = [subprocess.run([sys.executable, "-c", _SOLVE_AND_DUMP, str(marked)], capture_output=True, text=True,
+                           check=True, cwd=ROOT, env={**os.environ, "PYTHONHASHSEED": seed}).stdout
+            for seed in ("1", "2")]
+    assert runs[0] == runs[1] and "pose" in runs[0]
 
 
 @pytest.mark.parametrize(("path", "state"), with_known_bugs(CASES, IDS, KNOWN_BUGS))
