@@ -196,10 +196,49 @@ def test_generated_assemblies_settle_back_from_nudges(generated, seed):
     again = solved_and_reloaded(solution)
     assert failing(again) == {}
     assert {n: c.code for n, c in dof_answers(again).items()} == {n: c.code for n, c in dof_answers(original).items()}
-    # The turn is not bounded here yet: a loop may turn about an axis it is free to turn about (the
-    # xfail of tests/kr/solve/test_least_motion.py, found here); bound it as above once that is fixed.
+    # The turn is not bounded here until test_a_nudged_pair_settles_without_turning_together passes.
     for unit in solution.units.units:
         assert solution.motion_of(unit)[0] <= MOVED_AT_MOST, unit
+
+
+#: A grid piece the random grids nudged (seed 0): B0_1 pinned into the floor, B0_0 against its front.
+NUDGED_PAIR = """\
+assembly: grid
+objects:
+  FLOOR:
+    shape: block
+    size: [100, 100, 10]
+    pose: {xyz: [0, 0, -5]}
+    stationary: true
+    features:
+      H0_1: {kind: hole, at: [0.0, 6.0, 5.0], axis: [0, 0, 1], radius: 1.0, depth: 3.0}
+  B0_0:
+    shape: block
+    size: [6, 6, 4]
+    pose: {xyz: [0.008010708149, -0.040906446333, 2.02761324326], rpy: [0.056495059477, -0.05965946302, 0.288499740167], rough: true}
+  B0_1:
+    shape: block
+    size: [6, 6, 4]
+    pose: {xyz: [-0.044835113806, 5.97791677943, 2.001464219653], rpy: [0.222282727077, 0.161796661404, -0.119737757066], rough: true}
+    features:
+      S: {kind: shaft, at: [0, 0, -2.0], axis: [0, 0, -1], radius: 1.0, length: 2}
+relations:
+- against: [B0_0.bottom, FLOOR.top]
+- against: [B0_0.back, B0_1.front]
+- against: [B0_1.bottom, FLOOR.top]
+- fit: [B0_1.S, FLOOR.H0_1]
+"""
+
+
+@pytest.mark.xfail(strict=True, reason="solver bug, reported: both blocks end turned 4.46 degrees about z "
+                                       "(yaws 0.29 and -0.12 as guessed), a turn nothing asks of them")
+def test_a_nudged_pair_settles_without_turning_together():
+    """Each block nudged 0.05 and 0.3 degrees: each settles by about as much, not by turning the pair about the pin."""
+    solution = solve(lenient(NUDGED_PAIR))
+    solved_and_reloaded(solution)
+    for unit in ("B0_0", "B0_1"):
+        distance, angle = solution.motion_of(unit)
+        assert distance <= MOVED_AT_MOST and angle <= TURNED_AT_MOST, (unit, distance, math.degrees(angle))
 
 
 def test_a_nudge_is_as_large_as_it_says():
