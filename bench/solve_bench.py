@@ -8,7 +8,8 @@ The assemblies are :mod:`bench.kb_bench`'s stack (blocks piled up, each against 
 pinned into the one below: every body but the bottom one RL) and grid (blocks side by
 side on a stationary floor, each against the floor and its neighbours, every other one
 pinned to the floor), with every non-stationary pose written ``pose: solve``. Each shape
-and size runs in a fresh process. Timed in CPU seconds, best of ``--repeat`` runs:
+and size runs in a fresh process. Timed in CPU seconds, best of ``--repeat`` runs, each
+with the cyclic collector held off as ``kr solve`` holds it (the loads hold it off themselves):
 
 - *strict*, the baseline: the strict load of the original file, every pose given
   (:func:`kr.model.loader.parse_assembly`: read, build, check every relation);
@@ -16,7 +17,7 @@ and size runs in a fresh process. Timed in CPU seconds, best of ``--repeat`` run
 - *solve*: :func:`kr.solve.solver.solve`, which must place every body and find no clash;
 - *write*: the solved file's text, the original with the new poses patched in
   (:func:`cli.solve_cmd.solved_text`, what ``kr solve -o`` writes);
-- *recheck*: the strict load of that text (``kr solve -o`` reads back what it writes).
+- *recheck*: the strict load of that text (what ``kr check`` of the solved file costs).
 
 With ``--rough`` every such pose is instead nudged (moved 0.01, -0.02, 0.03 and turned 0.1,
 -0.1, 0.2 degrees roll, pitch, yaw) and marked ``rough: true``: the solver moves each body
@@ -24,7 +25,7 @@ back by the least motion, closing the loops the nudges open. The issue sets no a
 keep the sizes small (a nudged grid's loops close all together, see docs/benchmarks.md).
 
 Printed with the ratios solve / strict and the whole of ``kr solve -o`` (lenient + solve +
-write + recheck) / strict, and the growth per 10x bodies of each. Aims (issue 10): the
+write) / strict, and the growth per 10x bodies of each. Aims (issue 10): the
 solve under 2 s at 1,000 bodies and 20 s at 10,000, growing linearly (x10 per 10x).
 """
 
@@ -44,6 +45,7 @@ from collections.abc import Callable
 from bench import timing
 from bench.kb_bench import grid, stack
 from cli.solve_cmd import solved_text
+from kr.kb.build import collector_paused
 from kr.model.assembly import AssemblyModel
 from kr.model.loader import parse_assembly
 from kr.solve.solver import Solution, solve
@@ -66,8 +68,13 @@ def to_solve(text: str, rough: bool = False) -> str:
 
 
 def best_of(run: Callable[[], object], repeat: int) -> float:
-    """The least CPU time of ``repeat`` runs of ``run``, in seconds."""
-    return timing.best_of(run, repeat, clock=time.process_time)
+    """The least CPU time of ``repeat`` runs of ``run``, in seconds, the collector held off as ``kr solve`` holds it."""
+
+    def paused() -> None:
+        with collector_paused():
+            run()
+
+    return timing.best_of(paused, repeat, clock=time.process_time)
 
 
 def _solved(model: AssemblyModel) -> Solution:
@@ -108,9 +115,10 @@ def profile(kind: str, n: int, top: int, rough: bool = False) -> None:
     model = parse_assembly(to_solve((stack if kind == "stack" else grid)(n)[0], rough), f"<{kind}>",
                            relations_must_hold=False)
     profiler = cProfile.Profile()
-    profiler.enable()
-    _solved(model)
-    profiler.disable()
+    with collector_paused():
+        profiler.enable()
+        _solved(model)
+        profiler.disable()
     stats = pstats.Stats(profiler, stream=sys.stdout).strip_dirs()
     for order in ("tottime", "cumulative"):
         print(f"--- {kind} {n}: the solve's top {top} by {order}")
@@ -127,8 +135,8 @@ def _in_child(kind: str, n: int, repeat: int, rough: bool) -> dict[str, float]:
 
 
 def _whole(r: dict[str, float]) -> float:
-    """``kr solve -o``'s work: the lenient load, the solve, the writing and the recheck."""
-    return r["lenient"] + r["solve"] + r["write"] + r["recheck"]
+    """``kr solve -o``'s work: the lenient load, the solve and the writing."""
+    return r["lenient"] + r["solve"] + r["write"]
 
 
 def main() -> None:
@@ -152,7 +160,7 @@ def main() -> None:
     marked = "nudged and 'rough: true'" if args.rough else "'solve'"
     print(f"solve benchmark: generated assemblies, every non-stationary pose {marked}; CPU seconds, best of "
           f"{args.repeat}; strict = the strict load of the posed file (the baseline), whole = lenient + solve + "
-          "write + recheck (kr solve -o)")
+          "write (kr solve -o), recheck = kr check of the solved file")
     print(f"{'shape':<6} {'bodies':>6} {'marked':>6} " + " ".join(f"{s:>8}" for s in _STEPS)
           + f" {'solve/strict':>12} {'whole/strict':>12} {'solve/body':>10}")
     results: dict[tuple[str, int], dict[str, float]] = {}
