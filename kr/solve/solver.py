@@ -454,7 +454,10 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     ladders = {name: [_tidy(exact[name], tol), pose_to_yaml(exact[name], tol),
                       {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}] for name in own}
     rung = dict.fromkeys(own, 0)
-    carried = {n: [m for m in names if units.unit_of[m] == units.unit_of[n]] for n in own}
+    by_unit: dict[str, list[str]] = {}
+    for m in names:
+        by_unit.setdefault(units.unit_of[m], []).append(m)
+    carried = {n: by_unit[units.unit_of[n]] for n in own}
     relations_of: dict[str, list[int]] = {n: [] for n in names}
     for i, rel in enumerate(model.relations):
         for o in dict.fromkeys(rel.objects):
