@@ -47,6 +47,8 @@ _GOOD_ENOUGH = 0.5
 _MIN_DAMPING = 1.0e-12
 #: How many times one step's damping is raised before "no progress".
 _TRIES = 40
+#: At most this many rounds of taking a closed loop back along its free motions.
+_POLISH_ROUNDS = 8
 #: The largest turn of any unit in one step, in radians.
 _MAX_TURN = 0.25
 #: The finite-difference step, in length units (rotations weighed by the unit's length).
@@ -159,34 +161,79 @@ def close(links: Sequence[Link], poses: dict[str, np.ndarray], free: Sequence[st
     make the error smaller, and shrinks after one that does), so that far from the
     solution, where the error is not linear, the steps stay short and well defined.
     Steps go on until the largest component of the error is below a thousandth of its
-    tolerance, or no step makes the error smaller, or ``max_steps``. Returns True when
-    it then is below half its tolerance (what the loader accepts, with a margin); the
+    tolerance, or no step makes the error smaller, or ``max_steps``. Once closed, the
+    motion is taken back along whatever the relations leave free (:func:`_polish`): the
+    steps may have wandered there, and the least motion does not. Returns True when the
+    error then is below half its tolerance (what the loader accepts, with a margin); the
     poses are the best found either way.
     """
     column = {u: i for i, u in enumerate(free)}
     active = [link for link in links if link.first_unit in column or link.second_unit in column]
+    if not active:
+        return True
+    start = {u: poses[u] for u in free}
+    r, moved = _settle(active, poses, column, lengths, tol, max_steps, np.zeros(6 * len(column)))
+    if float(np.max(np.abs(r))) < _CLOSED:
+        r = _polish(active, poses, column, lengths, tol, start, moved, r)
+    return float(np.max(np.abs(r))) < _GOOD_ENOUGH
+
+
+def _settle(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mapping[str, int],
+            lengths: Mapping[str, float], tol: Tolerance, max_steps: int,
+            moved: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Damped steps until closed or stuck: the error left, and ``moved`` plus the steps taken."""
     r = _errors(active, poses, tol)
     damping = 0.0
     for _ in range(max_steps):
-        if r.size == 0 or float(np.max(np.abs(r))) < _CLOSED:
-            return True
+        if float(np.max(np.abs(r))) < _CLOSED:
+            break
         J = _jacobian(active, poses, column, lengths, tol)
         size = float(r @ r)
-        start = {u: poses[u] for u in free}
+        before = {u: poses[u] for u in column}
         biggest = float(np.linalg.norm(J, 2)) ** 2
         damping = max(damping, _MIN_DAMPING * biggest)
         for _ in range(_TRIES):
             delta = _damped(J, r, damping)
-            scale = _capped(delta, column, lengths)
+            delta *= _capped(delta, column, lengths)
             for u, i in column.items():
-                poses[u] = step_about(start[u], scale * delta[6 * i:6 * i + 6], lengths[u])
+                poses[u] = step_about(before[u], delta[6 * i:6 * i + 6], lengths[u])
             trial = _errors(active, poses, tol)
             if float(trial @ trial) < size * (1.0 - 1.0e-12):
-                r = trial
+                r, moved = trial, moved + delta
                 damping /= 3.0
                 break
             damping = max(4.0 * damping, _MIN_DAMPING * biggest)
         else:
-            poses.update(start)
-            return float(np.max(np.abs(r))) < _GOOD_ENOUGH
-    return r.size == 0 or float(np.max(np.abs(r))) < _GOOD_ENOUGH
+            poses.update(before)
+            break
+    return r, moved
+
+
+def _polish(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mapping[str, int],
+            lengths: Mapping[str, float], tol: Tolerance, start: Mapping[str, np.ndarray], moved: np.ndarray,
+            r: np.ndarray) -> np.ndarray:
+    """Take the closed loop back towards ``start`` along what its relations leave free.
+
+    Each round moves against the motion made so far, projected onto the Jacobian's null
+    space (motions that keep every relation, to first order), then settles back onto the
+    relations; kept while the motion from the start shrinks and the loop stays closed.
+    A few rounds undo a turn the steps made about a free axis (two blocks turned together
+    about a pin one of them is on), which no relation asked for.
+    """
+    for _ in range(_POLISH_ROUNDS):
+        J = _jacobian(active, poses, column, lengths, tol)
+        _, sigma, Vt = np.linalg.svd(J, full_matrices=True)
+        rank = int(np.sum(sigma > _RCOND * (sigma[0] if sigma.size else 0.0)))
+        free_space = Vt[rank:]
+        back = -(free_space.T @ (free_space @ moved))
+        if float(np.linalg.norm(back)) <= tol.linear:
+            break
+        before = {u: poses[u] for u in column}
+        for u, i in column.items():
+            poses[u] = step_about(before[u], back[6 * i:6 * i + 6], lengths[u])
+        trial, trial_moved = _settle(active, poses, column, lengths, tol, MAX_STEPS, moved + back)
+        if float(np.max(np.abs(trial))) >= _CLOSED or float(trial_moved @ trial_moved) >= float(moved @ moved):
+            poses.update(before)
+            break
+        r, moved = trial, trial_moved
+    return r

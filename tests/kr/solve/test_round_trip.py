@@ -230,8 +230,6 @@ relations:
 """
 
 
-@pytest.mark.xfail(strict=True, reason="solver bug, reported: both blocks end turned 4.46 degrees about z "
-                                       "(yaws 0.29 and -0.12 as guessed), a turn nothing asks of them")
 def test_a_nudged_pair_settles_without_turning_together():
     """Each block nudged 0.05 and 0.3 degrees: each settles by about as much, not by turning the pair about the pin."""
     solution = solve(lenient(NUDGED_PAIR))
