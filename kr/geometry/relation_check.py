@@ -9,7 +9,8 @@ compared as the file writes them (radius with radius, each side of a rectangle w
 the side it lies along); the shaft is taken coaxial, so a clearance changes no freedom.
 
 - :func:`check_against` -- faces coplanar, outward normals opposite, outlines overlap.
-- :func:`face_gap`, :func:`face_separation` -- the distance and in-plane separation of two faces.
+- :func:`face_gap`, :func:`face_separation` -- the distance and in-plane separation of two faces;
+  :func:`faces_overlap` -- whether they overlap by a depth, without measuring a gap.
 - :func:`check_fit` -- axes coincident and opposite, profiles fitting within the
   clearance, the insertion depth within :func:`depth_range`.
 - :func:`profile_misses` -- the pose-free half of that: do the sizes fit, within the clearance?
@@ -59,6 +60,7 @@ __all__ = [
     "check_against",
     "face_gap",
     "face_separation",
+    "faces_overlap",
     "check_fit",
     "profile_misses",
     "key_orientations",
@@ -183,7 +185,7 @@ def _inside(point: Vec2, poly: list[Vec2]) -> bool:
     return all(c >= 0.0 for c in cross) or all(c <= 0.0 for c in cross)
 
 
-def _polygon_separation(p: list[Vec2], q: list[Vec2]) -> float:
+def _polygon_separation(p: list[Vec2], q: list[Vec2], exact_apart: bool = True) -> float:
     axes = _side_normals(p) + _side_normals(q)
     if not axes:  # two points
         dx, dy = p[0][0] - q[0][0], p[0][1] - q[0][1]
@@ -196,7 +198,7 @@ def _polygon_separation(p: list[Vec2], q: list[Vec2]) -> float:
     if any(g != g for g in gaps):  # numbers that overflowed (Python's max would pass over a nan)
         return math.nan
     sep = max(gaps)
-    if sep <= 0.0:
+    if sep <= 0.0 or not exact_apart:
         return sep
     # Apart: the exact distance between two convex polygons is a vertex-edge distance.
     return min(_distance_to_outline(p, q), _distance_to_outline(q, p))
@@ -211,7 +213,16 @@ def face_separation(a: PlacedFeature, b: PlacedFeature) -> float:
     return _separation(a.feature, _axes(a), b.feature, _axes(b))
 
 
-def _separation(fa: Feature, a: Axes, fb: Feature, b: Axes) -> float:
+def faces_overlap(a: PlacedFeature, b: PlacedFeature, depth: float) -> bool:
+    """Do the outlines of two faces overlap by at least ``depth`` in ``a``'s plane?
+
+    :func:`face_separation` ``<= -depth``, without measuring how far apart outlines that
+    do not overlap are (what the drivers ask before sliding a face into place).
+    """
+    return bool(_separation(a.feature, _axes(a), b.feature, _axes(b), exact_apart=False) <= -depth)
+
+
+def _separation(fa: Feature, a: Axes, fb: Feature, b: Axes, exact_apart: bool = True) -> float:
     outline_a, outline_b = _outline(fa, a, a), _outline(fb, b, a)
     if outline_a is None or outline_b is None:
         return float("-inf")
@@ -228,7 +239,7 @@ def _separation(fa: Feature, a: Axes, fb: Feature, b: Axes) -> float:
     if kind_a == "disc":
         dist = _distance_to_outline(shape_a, shape_b)
         return (-dist if _inside(shape_a[0], shape_b) else dist) - ra
-    return _polygon_separation(shape_a, shape_b)
+    return _polygon_separation(shape_a, shape_b, exact_apart)
 
 
 #: The one miss of a relation whose numbers overflow (sizes near 1e308, say).

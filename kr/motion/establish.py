@@ -47,6 +47,7 @@ from numpy.typing import ArrayLike
 
 from kr.dof.constraints import Constraint
 from kr.errors import KRError, RefusedError
+from kr.geometry import vec3
 from kr.geometry.features import PlacedFeature
 from kr.geometry.formatting import number_text, vector_text
 from kr.geometry.overlap import overlap_shift
@@ -54,7 +55,7 @@ from kr.geometry.relation_check import (
     check_fit,
     check_relation,
     depth_range,
-    face_separation,
+    faces_overlap,
     insertion_depth,
     key_orientations,
 )
@@ -103,12 +104,13 @@ def _turn_onto(u: np.ndarray, v: np.ndarray, flip_axis: np.ndarray, centre: np.n
     half turn about ``flip_axis`` (at right angles to ``u``) followed by the small
     rotation from ``-u`` to ``v``.
     """
-    cross = np.cross(u, v)
-    sin = float(np.linalg.norm(cross))
-    if sin > tol.angular or float(np.dot(u, v)) > 0.0:
+    uu, vv = u.tolist(), v.tolist()  # one 3-vector each: plain arithmetic beats numpy's calls
+    cross = vec3.cross(uu, vv)
+    sin = vec3.norm(cross)
+    if sin > tol.angular or vec3.dot(uu, vv) > 0.0:
         if sin == 0.0:
             return np.eye(4)
-        return transform_from_axis_angle_point(cross / sin, angle_between(u, v), centre)
+        return transform_from_axis_angle_point(np.array(cross) / sin, angle_between(u, v), centre)
     flip = transform_from_axis_angle_point(flip_axis, np.pi, centre)
     return _turn_onto(-u, v, flip_axis, centre, tol) @ flip
 
@@ -227,7 +229,7 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
     M = lift @ turn
     depth = 2.0 * tol.linear if overlap is None else float(overlap)
     moved = _moved(M, moving)
-    if face_separation(fixed, moved) <= -depth:
+    if faces_overlap(fixed, moved, depth):
         return M  # the outlines overlap deeply enough already: no slide (the exact test, in plain floats)
     try:
         slide = overlap_shift(moved, fixed, depth)
