@@ -189,16 +189,16 @@ def test_generated_assemblies_solve_to_their_answers(generated):
 @given(generated=assemblies(), seed=st.integers(0, 2**32 - 1))
 def test_generated_assemblies_settle_back_from_nudges(generated, seed):
     """The same assemblies with every markable pose nudged and rough: solved, every relation holds, every
-    DOF code is the generated one, and no body's origin moved far."""
+    DOF code is the generated one, and nothing moved far."""
     original = parse_assembly(generated.text, "generated.yaml")
     rough = nudges(original, markable(original), np.random.default_rng(seed))
     solution = solve(lenient(marked_text(generated.text, rough=rough)))
     again = solved_and_reloaded(solution)
     assert failing(again) == {}
     assert {n: c.code for n, c in dof_answers(again).items()} == {n: c.code for n, c in dof_answers(original).items()}
-    # The turn is not bounded here until test_a_nudged_pair_settles_without_turning_together passes.
     for unit in solution.units.units:
-        assert solution.motion_of(unit)[0] <= MOVED_AT_MOST, unit
+        distance, angle = solution.motion_of(unit)
+        assert distance <= MOVED_AT_MOST and angle <= TURNED_AT_MOST, (unit, distance, math.degrees(angle))
 
 
 #: A grid piece the random grids nudged (seed 0): B0_1 pinned into the floor, B0_0 against its front.
