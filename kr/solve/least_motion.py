@@ -26,7 +26,7 @@ import numpy as np
 
 from kr.geometry.features import Feature, PlacedFeature
 from kr.geometry.tolerance import Tolerance
-from kr.solve.loop_errors import LENGTHS, loop_vector
+from kr.solve.loop_errors import LENGTHS, inequality_slack, loop_vector
 
 __all__ = ["Link", "close", "step_about", "MAX_STEPS"]
 
@@ -47,10 +47,17 @@ _GOOD_ENOUGH = 0.5
 _MIN_DAMPING = 1.0e-12
 #: How many times one step's damping is raised before "no progress".
 _TRIES = 40
+#: Steps give up when the error has shrunk by less than this share over the last
+#: :data:`_SLOW_STEPS` steps (a loop that cannot close creeps towards its compromise).
+_SLOW_GAIN = 0.001
+_SLOW_STEPS = 20
 #: At most this many rounds of taking a closed loop back along its free motions.
 _POLISH_ROUNDS = 8
 #: The largest turn of any unit in one step, in radians.
 _MAX_TURN = 0.25
+#: How far (in length units) an inequality must be inside its range for the Jacobian to
+#: leave it out: a thousand times the farthest any feature moves in one difference.
+_SLACK = 1.0e-3
 #: The finite-difference step, in length units (rotations weighed by the unit's length).
 _H = 1.0e-6
 
@@ -115,6 +122,10 @@ def _jacobian(links: Sequence[Link], poses: dict[str, np.ndarray], column: Mappi
     row = 0
     for link in links:
         n = LENGTHS[link.kind]
+        # An overlap or depth comfortably inside its range stays at zero under steps of _H:
+        # its costly test is left out of the differences then.
+        a, b = link.placed(poses)
+        equalities_only = inequality_slack(link.kind, a, b, tol) > _SLACK
         for unit in dict.fromkeys((link.first_unit, link.second_unit)):
             col = column.get(unit)
             if col is None:
@@ -124,10 +135,10 @@ def _jacobian(links: Sequence[Link], poses: dict[str, np.ndarray], column: Mappi
                 p = np.zeros(6)
                 p[k] = _H
                 poses[unit] = step_about(base, p, lengths[unit])
-                plus = link.error(poses, tol)
+                plus = link.error(poses, tol, equalities_only=equalities_only)
                 p[k] = -_H
                 poses[unit] = step_about(base, p, lengths[unit])
-                minus = link.error(poses, tol)
+                minus = link.error(poses, tol, equalities_only=equalities_only)
                 J[row:row + n, 6 * col + k] = (plus - minus) / (2.0 * _H)
             poses[unit] = base
         row += n
@@ -145,9 +156,9 @@ def _capped(delta: np.ndarray, column: Mapping[str, int], lengths: Mapping[str, 
     return min(1.0, _MAX_TURN / turn) if turn > 0.0 else 1.0
 
 
-def _damped(J: np.ndarray, r: np.ndarray, damping: float) -> np.ndarray:
-    """The step minimising ``|J d + r|^2 + damping |d|^2`` (Levenberg-Marquardt), by the SVD."""
-    U, sigma, Vt = np.linalg.svd(J, full_matrices=False)
+def _damped(svd: tuple[np.ndarray, np.ndarray, np.ndarray], r: np.ndarray, damping: float) -> np.ndarray:
+    """The step minimising ``|J d + r|^2 + damping |d|^2`` (Levenberg-Marquardt), from ``J``'s SVD."""
+    U, sigma, Vt = svd
     keep = sigma > _RCOND * (sigma[0] if sigma.size else 0.0)
     gain = np.where(keep, sigma / (sigma * sigma + damping), 0.0)
     return np.asarray(-(Vt.T @ (gain * (U.T @ r))))
@@ -184,16 +195,21 @@ def _settle(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mappin
     """Damped steps until closed or stuck: the error left, and ``moved`` plus the steps taken."""
     r = _errors(active, poses, tol)
     damping = 0.0
+    sizes: list[float] = []
     for _ in range(max_steps):
         if float(np.max(np.abs(r))) < _CLOSED:
             break
-        J = _jacobian(active, poses, column, lengths, tol)
         size = float(r @ r)
+        sizes.append(size)
+        if len(sizes) > _SLOW_STEPS and size > (1.0 - _SLOW_GAIN) * sizes[-1 - _SLOW_STEPS]:
+            break  # creeping: a compromise, not a solution on its way
+        J = _jacobian(active, poses, column, lengths, tol)
+        svd = np.linalg.svd(J, full_matrices=False)
         before = {u: poses[u] for u in column}
-        biggest = float(np.linalg.norm(J, 2)) ** 2
+        biggest = float(svd[1][0]) ** 2 if svd[1].size else 0.0
         damping = max(damping, _MIN_DAMPING * biggest)
         for _ in range(_TRIES):
-            delta = _damped(J, r, damping)
+            delta = _damped(svd, r, damping)
             delta *= _capped(delta, column, lengths)
             for u, i in column.items():
                 poses[u] = step_about(before[u], delta[6 * i:6 * i + 6], lengths[u])

@@ -9,6 +9,7 @@ several bodies at once the solver needs the error as a vector it can differentia
   distances, the angular one for directions), so that a relation the loader accepts has
   every component below 1, and a least-squares step weighs a millimetre and a radian as
   the file's tolerances do.
+- :func:`inequality_slack` -- how far inside its range a relation's inequality is.
 - :func:`size_misses` -- what no pose can mend: profiles that do not fit, a thread's
   profile or pitch.
 
@@ -42,7 +43,7 @@ from kr.geometry.relation_check import (
 )
 from kr.geometry.tolerance import Tolerance
 
-__all__ = ["loop_vector", "size_misses", "LENGTHS"]
+__all__ = ["loop_vector", "inequality_slack", "size_misses", "LENGTHS"]
 
 #: The length of each kind's loop vector.
 LENGTHS = {"against": 5, "fit": 10, "thread": 10}
@@ -90,6 +91,18 @@ def _fit(shaft: PlacedFeature, hole: PlacedFeature, tol: Tolerance, clearance: f
             nearest = min(targets, key=lambda t: float(np.dot(x - t, x - t)))
             out[7:10] = (x - nearest) / tol.angular
     return out
+
+
+def inequality_slack(kind: str, first: PlacedFeature, second: PlacedFeature, tol: Tolerance) -> float:
+    """How far (length units) the relation's inequality is inside its range: the outlines'
+    overlap beyond twice the linear tolerance, or the depth from the nearer end of its range;
+    negative when violated."""
+    if kind == "against":
+        sep = face_separation(first, second)
+        return -(sep + 2.0 * tol.linear) if math.isfinite(sep) else math.inf
+    least, most = depth_range(first.feature, second.feature)
+    depth = insertion_depth(first, second)
+    return min(depth - least, most - depth)
 
 
 def size_misses(kind: str, first: PlacedFeature, second: PlacedFeature, tol: Tolerance,

@@ -340,7 +340,16 @@ class _Solver:
             if close(links, self.poses, group, self.lengths, self.tol) and all(self.holds(lk) for lk in links):
                 return group, True
             self.poses.update(saved)
-            grown = list(dict.fromkeys([*group, *(u for lk in links for u in self.movable_ends(lk))]))
+            # Grow ring by ring until the group has doubled (a loop through many units,
+            # a nudged grid whose every block must turn, is tried whole soon, not ring by ring).
+            grown = group
+            while True:
+                ring = list(dict.fromkeys([*grown, *(u for lk in self.sound_links(self.neighbourhood_links(grown))
+                                                     for u in self.movable_ends(lk))]))
+                if len(ring) == len(grown) or len(ring) >= 2 * len(group) or len(ring) > MAX_NEIGHBOURHOOD:
+                    break
+                grown = ring
+            grown = ring if len(ring) <= MAX_NEIGHBOURHOOD else grown
             if len(grown) == len(group) or len(grown) > MAX_NEIGHBOURHOOD:
                 return group, False
             group = grown
