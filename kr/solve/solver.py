@@ -392,7 +392,7 @@ class _Solver:
         marked = {self.units.unit_of[n] for n in self.model.unsolved if n in self.units.unit_of}
         changed = was_placed | set(moved_units) | set(self.anchored) | marked
         rewritten = tuple(n for n in units if n in changed)
-        model, missing = _solved_model(self.model, self.units, self.poses, rewritten)
+        model, missing = _solved_model(self.model, self.units, self.poses, rewritten, check=not self.clashes)
         if missing and not self.clashes:  # the steps stopped short of the tolerance: say so, never write it
             self.clashes.append(Clash(tuple(missing), "unsettled",
                                       tuple(tuple(relation_misses(model, model.relations[i])) for i in missing),
@@ -422,7 +422,7 @@ def _is_loop(links: Sequence[Link], units: Units) -> bool:
 
 
 def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarray],
-                  changed: Sequence[str]) -> tuple[AssemblyModel, list[int]]:
+                  changed: Sequence[str], check: bool = True) -> tuple[AssemblyModel, list[int]]:
     """``model`` with the changed units' objects at their new poses, as the file will write them.
 
     Each new pose is written in the file's form, noise rounded away
@@ -430,7 +430,9 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     reads back as; every relation touching a rewritten object is then checked the loader's
     way (:func:`kr.model.relations.relation_misses`), and an object of one that the
     rounding broke is written as its full-precision matrix instead. Returns the model and
-    the relations that still miss (none but for a solve that did not converge).
+    the relations that still miss (none but for a solve that did not converge). Without
+    ``check`` (relations clash: the poses are the best found, reported and never written)
+    each takes its tidy form unchecked.
     """
     tol = model.tolerance
     world = dict(model.body2world)
@@ -475,6 +477,8 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     # Only where a written form is not the solved pose to the last bit can a relation that
     # held now miss: the relations of the objects so written and of all their units carry.
     solved = written({n: ladders[n][0] for n in own})
+    if not check:  # relations clash: these are the best poses found, reported, never written
+        return solved, []
     suspects = {n for n in own if not np.array_equal(solved.objects[n].body2parent, exact[n])}
     while True:
         checked = sorted({i for n in suspects for m in carried[n] for i in relations_of[m]})
