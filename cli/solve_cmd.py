@@ -67,6 +67,8 @@ def solve(file: str, output: str | None, explain: bool, as_json: bool) -> None:
     Objects marked 'pose: solve' are placed, those marked 'rough: true' and any whose
     relations do not hold are moved as little as possible; stationary ones never move.
     """
+    if output == "-" and as_json:
+        raise click.UsageError("-o - and --json both print on stdout: give -o a file name, or drop --json")
     # The collector held off, as a load holds it: every pass over a big file makes millions
     # of objects, and each automatic full collection would scan all the earlier ones.
     with collector_paused():

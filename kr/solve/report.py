@@ -91,7 +91,7 @@ def report_lines(solution: Solution, file: str) -> list[str]:
     if solution.ok:
         counts = ", ".join(f"{n} {what}" for what, n in (
             ("placed", len(solution.placed)), ("moved", len(solution.moved)),
-            ("kept where they start", sum(1 for f in solution.fates.values() if f == "kept"))) if n)
+            ("kept", sum(1 for f in solution.fates.values() if f == "kept"))) if n)
         lines.append(f"{file}: solved{': ' + counts if counts else ': nothing to move'}; every relation holds.")
     else:
         n = len(solution.clashes)
@@ -108,7 +108,7 @@ def report_lines(solution: Solution, file: str) -> list[str]:
             line += f" (moved {number_text(distance, tol.linear)} and turned " \
                     f"{number_text(math.degrees(angle), math.degrees(tol.angular))} deg)"
         if fate == "kept":
-            line += " (no stationary or given body holds its part of the assembly)"
+            line += " (nothing places it from a stationary or given body)"
         if len(objects) > 1:
             line += f", with {', '.join(o for o in objects if o != unit)}"
         free = freedom_text(solution.freedom(unit), tol)
@@ -193,8 +193,11 @@ def clash_problems(solution: Solution) -> list[Problem]:
         for index, misses in zip(clash.relations, clash.misses, strict=True):
             rel = model.relations[index]
             others = [model.relations[i] for i in clash.relations if i != index]
-            together = ("cannot hold together with " + "; ".join(f"{o}{_line_of(o)}" for o in others)) if others \
-                else _clash_title(clash)
-            miss = f": at the best poses found, {'; '.join(misses)}" if misses else ""
-            problems.append(Problem(rel.mark if rel.mark is not None else model.file, f"{rel} {together}{miss}"))
+            if others:
+                what = f"{rel} cannot hold together with " + "; ".join(f"{o}{_line_of(o)}" for o in others)
+            else:
+                what = f"{rel}: {_clash_title(clash)}"
+            at = "at the best poses found, " if clash.why in ("together", "unsettled") else ""
+            miss = f": {at}{'; '.join(misses)}" if misses else ""
+            problems.append(Problem(rel.mark if rel.mark is not None else model.file, what + miss))
     return problems

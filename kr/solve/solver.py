@@ -121,23 +121,28 @@ class Solution:
         return motion_measure(self.poses[unit] @ invert_transform(start), start[:3, 3])
 
     def freedom(self, unit: str) -> Constraint:
-        """What ``unit`` can still do alone in the solved poses: its relations' constraints, simplified
-        by the default rule set, as ``kr dof`` answers on the solved file.
+        """What ``unit`` can still do alone in the solved poses, as ``kr dof`` answers on the solved file:
+        with everything attached to it (at any remove), the relations with the rest
+        simplified by the default rule set; STATIONARY if any of that is stationary.
 
         The answer moves with the constraints, so it is found for them taken relative to
         the unit's origin and moved back; units whose relations sit alike about their
         origins (a row of pinned blocks, a stack) share one simplification.
         """
         tol = self.model.tolerance
+        group = self.moving_with(unit)
+        if any(not self.units.units[u].movable for u in group):
+            return Constraint("STATIONARY")
         origin = self.poses[unit][:3, 3]
         ox, oy, oz = (float(x) for x in origin)
         constraints = []
-        for i in self.units.touching[unit]:
-            link = self.links.get(i)
-            if link is None:
-                continue
-            a, b = link.placed(self.poses)
-            constraints.append(_constraint(link, a if link.first_unit == unit else b, (ox, oy, oz)))
+        for u in group:
+            for i in self.units.touching[u]:
+                link = self.links.get(i)
+                if link is None or (link.first_unit in group and link.second_unit in group):
+                    continue
+                a, b = link.placed(self.poses)
+                constraints.append(_constraint(link, a if link.first_unit == u else b, (ox, oy, oz)))
         if not constraints:
             return Constraint("FREE")
         key = tuple((c.code, c.cv, c.point, c.pitch) for c in constraints)
@@ -148,6 +153,33 @@ class Solution:
             return local.canonical(tol)
         px, py, pz = local.point
         return replace(local, point=(px + ox, py + oy, pz + oz)).canonical(tol)
+
+    def moving_with(self, unit: str) -> frozenset[str]:
+        """The units that move with ``unit``: itself and those attached to it, at any remove."""
+        return self._attached_groups.get(unit, frozenset((unit,)))
+
+    @cached_property
+    def _attached_groups(self) -> dict[str, frozenset[str]]:
+        neighbours: dict[str, set[str]] = {}
+        for rel in self.model.relations:
+            if rel.kind == "attached":
+                a, b = (self.units.unit_of.get(o) for o in rel.objects)
+                if a is not None and b is not None and a != b:
+                    neighbours.setdefault(a, set()).add(b)
+                    neighbours.setdefault(b, set()).add(a)
+        groups: dict[str, frozenset[str]] = {}
+        for start in neighbours:
+            if start in groups:
+                continue
+            seen, todo = {start}, [start]
+            while todo:
+                for n in neighbours.get(todo.pop(), ()):
+                    if n not in seen:
+                        seen.add(n)
+                        todo.append(n)
+            group = frozenset(seen)
+            groups.update(dict.fromkeys(group, group))
+        return groups
 
     @cached_property
     def _freedoms(self) -> dict[tuple[object, ...], Constraint]:
@@ -323,15 +355,30 @@ class _Solver:
                 self.clashes.append(self.clash(group))
                 done.update(i for i in self.neighbourhood_links(group))
 
-    def movable_ends(self, link: Link) -> list[str]:
-        return [u for u in dict.fromkeys((link.first_unit, link.second_unit)) if self.units.units[u].movable]
+    def movable_ends(self, link: Link, given: bool = True) -> list[str]:
+        """The ends of ``link`` the solver may move (``given``: those whose pose the file gives too)."""
+        return [u for u in dict.fromkeys((link.first_unit, link.second_unit))
+                if self.units.units[u].movable and (given or self.units.units[u].state != GIVEN)]
 
     def neighbourhood_links(self, group: Sequence[str]) -> list[int]:
         return sorted({i for u in group for i in self.units.touching[u] if i in self.links and i not in self.unsound})
 
     def close_near(self, link: Link) -> tuple[list[str], bool]:
-        """Grow a neighbourhood of movable units around ``link`` until its links close; (group, closed)."""
-        group = self.movable_ends(link)
+        """Close ``link`` by moving a growing neighbourhood of units; (the last group tried, closed).
+
+        The rough and unknown units around it are tried first, so that a pose the file
+        gives moves only when no other way closes the loop (a crank given at 60 degrees
+        stays there while its coupler and rocker are placed); then the given ones too.
+        """
+        group: list[str] = []
+        for given in (False, True):
+            group, closed = self._grow_and_close(link, given)
+            if closed:
+                return group, True
+        return group, False
+
+    def _grow_and_close(self, link: Link, given: bool) -> tuple[list[str], bool]:
+        group = self.movable_ends(link, given)
         if not group:
             return group, False
         while True:
@@ -342,10 +389,10 @@ class _Solver:
             self.poses.update(saved)
             # Grow ring by ring until the group has doubled (a loop through many units,
             # a nudged grid whose every block must turn, is tried whole soon, not ring by ring).
-            grown = group
+            grown = ring = group
             while True:
                 ring = list(dict.fromkeys([*grown, *(u for lk in self.sound_links(self.neighbourhood_links(grown))
-                                                     for u in self.movable_ends(lk))]))
+                                                     for u in self.movable_ends(lk, given))]))
                 if len(ring) == len(grown) or len(ring) >= 2 * len(group) or len(ring) > MAX_NEIGHBOURHOOD:
                     break
                 grown = ring
@@ -356,8 +403,20 @@ class _Solver:
 
     # ------------------------------------------------------------------ clashes
     def closes(self, links: Sequence[Link], group: Sequence[str]) -> bool:
+        """Can ``links`` all hold, moving ``group``? Tried from where the units are, and again
+        after REL-ESTABLISH of each link that fails (least-motion steps cannot turn a shaft
+        the half turn a hole the other way round asks; establishing can)."""
         saved = {u: self.poses[u] for u in group}
         ok = close(links, self.poses, group, self.lengths, self.tol) and all(self.holds(lk) for lk in links)
+        if not ok:
+            self.poses.update(saved)
+            members = set(group)
+            for link in links:
+                if not self.holds(link):
+                    mover = next((u for u in (link.first_unit, link.second_unit) if u in members), None)
+                    if mover is not None:
+                        self.establish(mover, link)
+            ok = close(links, self.poses, group, self.lengths, self.tol) and all(self.holds(lk) for lk in links)
         self.poses.update(saved)
         return ok
 
@@ -462,7 +521,7 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     # (a shaft stopped 1e-7 short of its end written 35, not 34.999999907); then as the
     # writer rounds computed poses; then every bit. Each object takes the first form in
     # which every relation it is in holds by the loader's check.
-    ladders = {name: [_tidy(exact[name], tol), pose_to_yaml(exact[name], tol),
+    ladders = {name: [_tidy(exact[name], tol, units.units[units.unit_of[name]].length), pose_to_yaml(exact[name], tol),
                       {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}] for name in own}
     rung = dict.fromkeys(own, 0)
     by_unit: dict[str, list[str]] = {}
@@ -493,18 +552,21 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     return solved, missing
 
 
-def _tidy(m: np.ndarray, tol: Tolerance) -> dict[str, object]:
-    """A pose's file form with each number to the fewest decimals within a tenth of its tolerance."""
+def _tidy(m: np.ndarray, tol: Tolerance, length: float) -> dict[str, object]:
+    """A pose's file form with each number to the fewest decimals within a tenth of its tolerance:
+    a coordinate within a tenth of the linear one, an angle within what moves a point
+    ``length`` from the origin by as much (or a tenth of the angular one, if less)."""
     form = pose_to_yaml(m, tol)
     if "matrix" in form:
         return form
     out: dict[str, object] = {}
-    for key, within in (("xyz", 0.1 * tol.linear), ("rpy", math.degrees(0.1 * tol.angular))):
+    turn = 0.1 * min(tol.angular, tol.linear / max(length, 1.0))
+    for key, within in (("xyz", 0.1 * tol.linear), ("rpy", math.degrees(turn))):
         if key in form:
             values = [plain_number(rounded(float(x), within)) for x in form[key]]
             if any(values):
                 out[key] = values
-    return out
+    return out or {"xyz": [0, 0, 0]}  # at the identity: said so, not an empty mapping
 
 
 def solve(model: AssemblyModel) -> Solution:

@@ -183,6 +183,35 @@ class TestNudged:
         assert run("check", str(out)).exit_code == 0
 
 
+class TestReviewed:
+    """What the review of issue 10 found, each as it must read now."""
+
+    def test_a_clash_inside_a_rigid_assembly_reads_as_one_sentence(self, tmp_path):
+        path = tmp_path / "rigid.yaml"
+        path.write_text("assembly: r\nobjects:\n  TABLE: {shape: block, size: [100, 100, 10], stationary: true}\n"
+                        "  PAIR:\n    rigid: true\n    pose: solve\n    parts:\n"
+                        "      A: {shape: block, size: [10, 10, 10]}\n"
+                        "      B: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 11]}}\n"
+                        "    relations:\n      - against: [B.bottom, A.top]\n"
+                        "relations:\n  - against: [A.bottom, TABLE.top]\n")
+        result = run("check", str(path))
+        assert result.exit_code == 2
+        assert result.stderr.splitlines()[0].endswith(
+            "rigid.yaml:11:9: B.bottom against A.top: a relation inside PAIR, whose objects keep their poses "
+            "relative to each other: faces are 1 apart (must touch)")
+
+    def test_a_body_attached_to_a_stationary_one_is_not_said_to_move(self, tmp_path):
+        path = tmp_path / "attached.yaml"
+        path.write_text("assembly: a\nobjects:\n  TABLE: {shape: block, size: [100, 100, 10], stationary: true}\n"
+                        "  A: {shape: block, size: [20, 20, 20], pose: solve}\nrelations:\n  - attached: [A, TABLE]\n")
+        result = run("solve", str(path))
+        assert result.exit_code == 0 and "can still" not in result.output
+
+    def test_stdout_cannot_take_both_the_file_and_the_json(self, tmp_path):
+        result = run("solve", str(copy(tmp_path, "pin-plate.yaml")), "-o", "-", "--json")
+        assert result.exit_code == 2 and "-o - and --json both print on stdout" in result.stderr
+
+
 class TestBadInput:
     def test_a_missing_file(self, tmp_path):
         result = run("solve", str(tmp_path / "none.yaml"))

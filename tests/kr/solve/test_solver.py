@@ -125,3 +125,49 @@ def test_a_relation_no_pose_can_make_hold_is_a_clash_of_its_own():
     grown = replace(base, features={**base.features, "P1": replace(base.features["P1"], radius=3.0)})
     solution = solve(replace(model, objects={**model.objects, "BASE": grown}))
     assert [c.why for c in solution.clashes][:1] == ["sizes"]
+
+
+CASES = Path(__file__).resolve().parent / "cases"
+
+
+def test_a_given_pose_stays_when_the_loop_closes_without_it():
+    """The crank is given at 60 degrees: the coupler and rocker are placed, the crank is not moved."""
+    model = lenient((CASES / "fourbar.yaml").read_text())
+    solution = solve(model)
+    assert solution.ok and set(solution.placed) == {"COUPLER", "ROCKER"} and solution.moved == ()
+    assert np.array_equal(solution.model.body2world["CRANK"], model.body2world["CRANK"])
+
+
+def test_a_given_pose_moves_only_when_nothing_else_closes_the_loop():
+    # A rocker of 3 (pins 1.5 either side of its middle) cannot reach with the crank at 60
+    # degrees: the crank turns, and is reported moved.
+    text = (CASES / "fourbar.yaml").read_text().replace("size: [38, 8, 4]", "size: [8, 8, 4]").replace(
+        "at: [-15, 0, -2]", "at: [-1.5, 0, -2]").replace("at: [15, 0, 6]", "at: [1.5, 0, 6]")
+    solution = solve(lenient(text))
+    assert solution.ok and solution.moved == ("CRANK",)
+
+
+def test_each_relation_of_a_clash_is_needed_even_if_a_half_turn_makes_it_hold():
+    """Either fit alone holds (the second with the shaft turned a half turn): the clash names both."""
+    solution = solve(lenient((CASES / "opposite-holes.yaml").read_text()))
+    (clash,) = solution.clashes
+    assert [str(solution.model.relations[i]) for i in clash.relations] == [
+        "SHAFT.shaft fits W1.B (circular)", "SHAFT.shaft fits W2.B (circular)"]
+
+
+def test_what_a_body_can_still_do_counts_what_is_attached_to_it():
+    model = lenient("assembly: a\nobjects:\n" + FLOOR
+                    + "  A: {shape: block, size: [20, 20, 20], pose: solve}\n"
+                      "  B: {shape: block, size: [4, 4, 4], pose: solve}\n"
+                      "relations:\n  - attached: [A, FLOOR]\n  - against: [B.bottom, FLOOR.top]\n")
+    solution = solve(model)
+    assert solution.freedom("A").code == "STATIONARY" and solution.freedom("B").code == "TPR"
+
+
+def test_a_pose_placed_at_the_identity_is_written_as_one():
+    model = lenient("assembly: a\nobjects:\n" + FLOOR + "  B: {shape: block, size: [4, 4, 10], pose: solve}\n"
+                    "relations:\n  - against: [B.bottom, FLOOR.top]\n")
+    solution = solve(model)
+    assert solution.ok and solution.model.objects["B"].pose_written == {"xyz": [0, 0, 5]}
+    anchored = solve(lenient("assembly: a\nobjects:\n  B: {shape: block, size: [4, 4, 10], pose: solve}\n"))
+    assert anchored.model.objects["B"].pose_written == {"xyz": [0, 0, 0]}
