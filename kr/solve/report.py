@@ -22,6 +22,7 @@ from kr.dof.constraints import Constraint
 from kr.errors import Problem
 from kr.geometry.formatting import number_text, rounded, vector_text
 from kr.geometry.tolerance import Tolerance, is_parallel
+from kr.kb.domain import relation_name
 from kr.model.assembly import AssemblyModel, Relation
 from kr.model.writer import pose_to_yaml
 from kr.solve.solver import Clash, Solution
@@ -148,6 +149,11 @@ def _clash_title(clash: Clash) -> str:
     return f"these relations cannot all hold together{loop}"
 
 
+def _frame(relation: Relation) -> str:
+    """The relation's frame name in the knowledge base, as ``kr dof`` and ``kr show`` name it."""
+    return relation_name(relation.kind, relation.first, relation.second)
+
+
 def _names(names: tuple[str, ...]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
@@ -174,7 +180,8 @@ def report_json(solution: Solution, file: str, written: str | None) -> dict[str,
         }
         objects.append(entry)
     clashes = [{"why": c.why, "loop": c.loop, "units": list(c.units),
-                "relations": [{"relation": str(model.relations[i]), "place": _place(model, i), "misses": list(m)}
+                "relations": [{"relation": str(model.relations[i]), "frame": _frame(model.relations[i]),
+                               "place": _place(model, i), "misses": list(m)}
                               for i, m in zip(c.relations, c.misses, strict=True)]}
                for c in solution.clashes]
     return {"file": file, "solved": solution.ok, "written": written, "objects": objects, "clashes": clashes}

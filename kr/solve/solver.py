@@ -445,7 +445,9 @@ class _Solver:
         moved_units = [n for n, u in units.items() if u.state != UNKNOWN and n not in was_placed
                        and not np.array_equal(self.poses[n], u.start)]
         placed = [n for n in self.placed if units[n].state == UNKNOWN]
-        moved = [n for n in units if n in was_placed and units[n].state != UNKNOWN] + moved_units
+        # A rough unit already where its relations hold is not "moved" (it only loses its mark).
+        moved = [n for n in units if n in was_placed and units[n].state != UNKNOWN
+                 and not np.array_equal(self.poses[n], units[n].start)] + moved_units
         # Also the units whose marks must go though nothing moved them (a rough part
         # attached to a stationary one): a solved file has every pose given.
         marked = {self.units.unit_of[n] for n in self.model.unsolved if n in self.units.unit_of}
@@ -523,6 +525,10 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     # which every relation it is in holds by the loader's check.
     ladders = {name: [_tidy(exact[name], tol, units.units[units.unit_of[name]].length), pose_to_yaml(exact[name], tol),
                       {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}] for name in own}
+    for name in own:  # a rough pose nothing moved keeps the form the file gave it (its mark goes)
+        obj = model.objects[name]
+        if obj.pose_written is not None and np.array_equal(exact[name], obj.body2parent):
+            ladders[name][0] = {k: _plain(v) for k, v in obj.pose_written.items() if k != "rough"}
     rung = dict.fromkeys(own, 0)
     by_unit: dict[str, list[str]] = {}
     for m in names:
@@ -550,6 +556,13 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
         solved = written({n: ladders[n][rung[n]] for n in own})
         suspects = climbing | {o for i in missing for o in model.relations[i].objects if o in rung}
     return solved, missing
+
+
+def _plain(value: object) -> object:
+    """A written form's numbers as the file wrote them (whole numbers without a point)."""
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return plain_number(value) if isinstance(value, float) else value
 
 
 def _tidy(m: np.ndarray, tol: Tolerance, length: float) -> dict[str, object]:

@@ -102,9 +102,11 @@ class TestClashes:
         assert data["solved"] is False and data["written"] is None
         (clash,) = data["clashes"]
         assert set(clash) == {"why", "loop", "units", "relations"}
+        assert set(clash["relations"][0]) == {"relation", "frame", "place", "misses"}
         assert clash["why"] == "together"
         assert [r["relation"] for r in clash["relations"]] == ["BASE.P1 fits PLATE.H1 (circular)",
                                                               "BASE.P2 fits PLATE.H2 (circular)"]
+        assert [r["frame"] for r in clash["relations"]] == ["fit:BASE.P1:PLATE.H1", "fit:BASE.P2:PLATE.H2"]
         assert [r["place"].rsplit(":", 2)[1:] for r in clash["relations"]] == [["23", "5"], ["24", "5"]]
         assert [r["misses"] for r in clash["relations"]] == [["axes are 1 apart"], ["axes are 1 apart"]]
 
@@ -206,6 +208,17 @@ class TestReviewed:
                         "  A: {shape: block, size: [20, 20, 20], pose: solve}\nrelations:\n  - attached: [A, TABLE]\n")
         result = run("solve", str(path))
         assert result.exit_code == 0 and "can still" not in result.output
+
+    def test_a_rough_pose_that_was_right_keeps_its_form_and_loses_only_its_mark(self, tmp_path):
+        line = ("  B: {shape: block, size: [2, 2, 2], pose: {matrix: [[1, 0, 0, 3], [0, 1, 0, 0], [0, 0, 1, 1], "
+                "[0, 0, 0, 1]], rough: true}}  # my guess")
+        path = tmp_path / "right.yaml"
+        path.write_text("assembly: a\nobjects:\n  FLOOR: {shape: block, size: [100, 100, 10], pose: {xyz: [0, 0, -5]}, "
+                        "stationary: true}\n" + line + "\nrelations:\n  - against: [B.bottom, FLOOR.top]\n")
+        out = tmp_path / "out.yaml"
+        result = run("solve", str(path), "-o", str(out))
+        assert result.exit_code == 0 and "nothing to move" in result.output
+        assert changed_lines(path.read_text(), out.read_text()) == ["- " + line, "+ " + line.replace(", rough: true", "")]
 
     def test_stdout_cannot_take_both_the_file_and_the_json(self, tmp_path):
         result = run("solve", str(copy(tmp_path, "pin-plate.yaml")), "-o", "-", "--json")
