@@ -167,11 +167,13 @@ def _constraint_json(c: Constraint, tol: Tolerance) -> dict[str, Any]:
 def report_json(solution: Solution, file: str, written: str | None) -> dict[str, Any]:
     """``kr solve --json``: ``file``, ``solved``, ``written``, ``objects`` (one per unit changed), ``clashes``."""
     model, tol = solution.model, solution.model.tolerance
+    clashing = {u for c in solution.clashes for u in c.units}
     objects = []
     for unit in dict.fromkeys(_changed(solution)):
         distance, angle = solution.motion_of(unit)
         entry: dict[str, Any] = {
-            "name": unit, "fate": fate_of(solution, unit), "was": solution.units.units[unit].state,
+            "name": unit, "fate": "clashing" if unit in clashing else fate_of(solution, unit),
+            "was": solution.units.units[unit].state,
             "objects": list(solution.units.units[unit].objects),
             "pose": _pose_form(model, unit),
             "matrix": [[rounded(x) for x in row] for row in model.body2world[unit].tolist()],

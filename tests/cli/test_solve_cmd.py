@@ -100,6 +100,7 @@ class TestClashes:
         assert result.exit_code == 1, result.output
         data = json.loads(result.output)
         assert data["solved"] is False and data["written"] is None
+        assert [(o["name"], o["fate"], o["freedom"]) for o in data["objects"]] == [("PLATE", "clashing", None)]
         (clash,) = data["clashes"]
         assert set(clash) == {"why", "loop", "units", "relations"}
         assert set(clash["relations"][0]) == {"relation", "frame", "place", "misses"}
