@@ -23,7 +23,6 @@ import click
 from cli.app import answered_no
 from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json
 from kr.kb.build import collector_paused
-from kr.model.assembly import AssemblyModel
 from kr.model.files import write_text_atomically
 from kr.model.loader import load_assembly
 from kr.model.pose_patch import PosePatchError, replace_poses
@@ -38,20 +37,10 @@ __all__ = ["solve", "solved_text"]
 
 def solved_text(original: str, solution: Solution) -> str:
     """The solved file: ``original`` with the poses that changed replaced, else written afresh."""
-    model, before = solution.model, solution.units
-    changed = {o for u in solution.rewritten for o in before.units[u].objects}
-    poses = {name: model.objects[name].pose_written or {}
-             for name in model.objects if name in changed and _own_pose_changed(model, name, solution)}
     try:
-        return replace_poses(original, poses)
+        return replace_poses(original, solution.written)
     except PosePatchError:
-        return dump_assembly(model)
-
-
-def _own_pose_changed(model: AssemblyModel, name: str, solution: Solution) -> bool:
-    """Does ``name`` need its ``pose:`` written (not a part carried by its rigid assembly)?"""
-    parent = model.objects[name].parent
-    return parent is None or solution.units.unit_of.get(parent) != solution.units.unit_of.get(name)
+        return dump_assembly(solution.model)
 
 
 @click.command(name="solve")

@@ -81,6 +81,16 @@ RELATION_FRAMES = {
 #: The constraint code each fit kind maps to (paper Fig. 3).
 CONSTRAINT_OF_FIT = {"circular": "TLR", "restricted": "RL", "key": "TL"}
 
+
+def constraint_code(kind: str, fit_kind: str | None = None) -> str:
+    """The constraint code a relation of ``kind`` puts on each of its bodies: an against TPR,
+    a thread HEL, a fit its fit kind's (circular when none is said)."""
+    if kind == "against":
+        return "TPR"
+    if kind == "thread":
+        return "HEL"
+    return CONSTRAINT_OF_FIT[fit_kind or "circular"]
+
 _FRAME = {"type": "frame"}
 
 
@@ -295,11 +305,11 @@ def map_relation(net: Network, rel: str, out: FrameWriter) -> None:
         out.put(second, "attached_to", first)
         return
     if net.isa(rel, "against"):
-        code, pitch = "TPR", None
+        code, pitch = constraint_code("against"), None
     elif net.isa(rel, "thread"):
-        code, pitch = "HEL", net.get1(rel, "pitch")
+        code, pitch = constraint_code("thread"), net.get1(rel, "pitch")
     else:
-        code, pitch = CONSTRAINT_OF_FIT[net.get1(rel, "fit_kind")], None
+        code, pitch = constraint_code("fit", net.get1(rel, "fit_kind")), None
     for feature, other in ((first, second), (second, first)):
         body, partner = net.get1(feature, "of"), net.get1(other, "of")
         name = constraint_name(body, rel)

@@ -26,6 +26,7 @@ import numpy as np
 
 from kr.geometry.features import Feature, PlacedFeature
 from kr.geometry.tolerance import Tolerance
+from kr.geometry.transforms import matrix_from_axis_angle
 from kr.solve.loop_errors import LENGTHS, inequality_slack, loop_vector
 
 __all__ = ["Link", "close", "step_about", "MAX_STEPS"]
@@ -89,23 +90,23 @@ class Link:
         return loop_vector(self.kind, a, b, tol, self.clearance, equalities_only=equalities_only)
 
 
-def _rotation(w: np.ndarray) -> np.ndarray:
-    angle = math.sqrt(float(w @ w))
-    K = np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-    if angle < 1.0e-300:
-        return np.eye(3) + K
-    K /= angle
-    return np.eye(3) + math.sin(angle) * K + 2.0 * math.sin(angle / 2.0) ** 2 * (K @ K)
-
-
 def step_about(pose: np.ndarray, p: np.ndarray, length: float) -> np.ndarray:
     """``pose`` after the motion ``p = (length * w, v)``: turn ``w`` about its origin, then shift ``v``."""
-    R = _rotation(np.asarray(p[:3], dtype=np.float64) / length)
+    w = np.asarray(p[:3], dtype=np.float64) / length
+    angle = math.sqrt(float(w @ w))
+    R = matrix_from_axis_angle(w / angle, angle) if angle > 0.0 else np.eye(3)
     c = pose[:3, 3]
     D = np.eye(4)
     D[:3, :3] = R
     D[:3, 3] = c - R @ c + p[3:]
     return D @ pose
+
+
+def _stepped(poses: dict[str, np.ndarray], before: Mapping[str, np.ndarray], delta: np.ndarray,
+             column: Mapping[str, int], lengths: Mapping[str, float]) -> None:
+    """Each free unit's pose: where it was ``before``, after its share of ``delta``."""
+    for u, i in column.items():
+        poses[u] = step_about(before[u], delta[6 * i:6 * i + 6], lengths[u])
 
 
 def _errors(links: Sequence[Link], poses: Mapping[str, np.ndarray], tol: Tolerance) -> np.ndarray:
@@ -182,10 +183,9 @@ def close(links: Sequence[Link], poses: dict[str, np.ndarray], free: Sequence[st
     active = [link for link in links if link.first_unit in column or link.second_unit in column]
     if not active:
         return True
-    start = {u: poses[u] for u in free}
     r, moved = _settle(active, poses, column, lengths, tol, max_steps, np.zeros(6 * len(column)))
     if float(np.max(np.abs(r))) < _CLOSED:
-        r = _polish(active, poses, column, lengths, tol, start, moved, r)
+        r = _polish(active, poses, column, lengths, tol, moved, r)
     return float(np.max(np.abs(r))) < _GOOD_ENOUGH
 
 
@@ -211,8 +211,7 @@ def _settle(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mappin
         for _ in range(_TRIES):
             delta = _damped(svd, r, damping)
             delta *= _capped(delta, column, lengths)
-            for u, i in column.items():
-                poses[u] = step_about(before[u], delta[6 * i:6 * i + 6], lengths[u])
+            _stepped(poses, before, delta, column, lengths)
             trial = _errors(active, poses, tol)
             if float(trial @ trial) < size * (1.0 - 1.0e-12):
                 r, moved = trial, moved + delta
@@ -226,9 +225,9 @@ def _settle(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mappin
 
 
 def _polish(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mapping[str, int],
-            lengths: Mapping[str, float], tol: Tolerance, start: Mapping[str, np.ndarray], moved: np.ndarray,
-            r: np.ndarray) -> np.ndarray:
-    """Take the closed loop back towards ``start`` along what its relations leave free.
+            lengths: Mapping[str, float], tol: Tolerance, moved: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Take the closed loop back towards where it started (``moved`` is the motion since) along
+    what its relations leave free.
 
     Each round moves against the motion made so far, projected onto the Jacobian's null
     space (motions that keep every relation, to first order), then settles back onto the
@@ -238,15 +237,16 @@ def _polish(active: Sequence[Link], poses: dict[str, np.ndarray], column: Mappin
     """
     for _ in range(_POLISH_ROUNDS):
         J = _jacobian(active, poses, column, lengths, tol)
-        _, sigma, Vt = np.linalg.svd(J, full_matrices=True)
+        if J.shape[0] < J.shape[1]:  # fewer rows than motions: padded, so that Vt spans them all
+            J = np.vstack((J, np.zeros((J.shape[1] - J.shape[0], J.shape[1]))))
+        _, sigma, Vt = np.linalg.svd(J, full_matrices=False)
         rank = int(np.sum(sigma > _RCOND * (sigma[0] if sigma.size else 0.0)))
         free_space = Vt[rank:]
         back = -(free_space.T @ (free_space @ moved))
         if float(np.linalg.norm(back)) <= tol.linear:
             break
         before = {u: poses[u] for u in column}
-        for u, i in column.items():
-            poses[u] = step_about(before[u], back[6 * i:6 * i + 6], lengths[u])
+        _stepped(poses, before, back, column, lengths)
         trial, trial_moved = _settle(active, poses, column, lengths, tol, MAX_STEPS, moved + back)
         if float(np.max(np.abs(trial))) >= _CLOSED or float(trial_moved @ trial_moved) >= float(moved @ moved):
             poses.update(before)

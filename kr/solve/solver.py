@@ -37,6 +37,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 
+import networkx as nx
 import numpy as np
 
 from kr.dof.constraints import AXIS_CODES, Constraint
@@ -47,12 +48,13 @@ from kr.geometry.formatting import plain_number, rounded
 from kr.geometry.relation_check import check_relation
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import invert_transform
-from kr.kb.domain import CONSTRAINT_OF_FIT
+from kr.kb.domain import constraint_code
 from kr.model.assembly import AssemblyModel, ObjectModel
 from kr.model.poses import matrix_from_written
 from kr.model.relations import relation_misses
 from kr.model.writer import pose_to_yaml
 from kr.motion.establish import motion_measure, relation_motion
+from kr.search.groups import attached_groups
 from kr.solve.least_motion import Link, close
 from kr.solve.loop_errors import size_misses
 from kr.solve.units import FIXED, GIVEN, ROUGH, UNKNOWN, Unit, Units, units_of
@@ -89,8 +91,9 @@ class Clash:
 class Solution:
     """What :func:`solve` did: ``model`` (solved if ``ok``), and per unit what happened.
 
-    ``rewritten`` are the units whose objects' poses the solved file writes afresh: those
-    placed, moved or kept, and any that held a rough or unknown mark.
+    ``written`` are the poses the solved file writes, each object's in its file form: of
+    the units placed, moved or kept, and of any that held a rough or unknown mark (not
+    the parts their rigid assemblies carry).
     """
 
     model: AssemblyModel
@@ -101,7 +104,7 @@ class Solution:
     anchored: tuple[str, ...]
     clashes: tuple[Clash, ...]
     links: dict[int, Link] = field(repr=False)
-    rewritten: tuple[str, ...] = ()
+    written: dict[str, dict[str, object]] = field(default_factory=dict)
 
     @cached_property
     def fates(self) -> dict[str, str]:
@@ -160,26 +163,13 @@ class Solution:
 
     @cached_property
     def _attached_groups(self) -> dict[str, frozenset[str]]:
-        neighbours: dict[str, set[str]] = {}
+        graph = nx.Graph()
         for rel in self.model.relations:
             if rel.kind == "attached":
                 a, b = (self.units.unit_of.get(o) for o in rel.objects)
                 if a is not None and b is not None and a != b:
-                    neighbours.setdefault(a, set()).add(b)
-                    neighbours.setdefault(b, set()).add(a)
-        groups: dict[str, frozenset[str]] = {}
-        for start in neighbours:
-            if start in groups:
-                continue
-            seen, todo = {start}, [start]
-            while todo:
-                for n in neighbours.get(todo.pop(), ()):
-                    if n not in seen:
-                        seen.add(n)
-                        todo.append(n)
-            group = frozenset(seen)
-            groups.update(dict.fromkeys(group, group))
-        return groups
+                    graph.add_edge(a, b, kind="attached")
+        return {u: group for group in attached_groups(graph) for u in group}
 
     @cached_property
     def _freedoms(self) -> dict[tuple[object, ...], Constraint]:
@@ -189,19 +179,11 @@ class Solution:
 def _constraint(link: Link, feature: PlacedFeature, origin: tuple[float, float, float]) -> Constraint:
     """The constraint a relation puts on the body of ``feature`` (as the knowledge base maps it),
     its axis point taken relative to ``origin``."""
-    if link.kind == "against":
-        code, pitch = "TPR", None
-    elif link.kind == "thread":
-        code, pitch = "HEL", link.pitch
-    else:
-        code, pitch = CONSTRAINT_OF_FIT[_fit_kind(link)], None
+    code = constraint_code(link.kind, link.fit_kind)
+    pitch = link.pitch if link.kind == "thread" else None
     cv = tuple(float(x) for x in feature.axis)
     point = tuple(float(x) - o for x, o in zip(feature.origin, origin, strict=True)) if code in AXIS_CODES else None
     return Constraint(code, cv, point, pitch)  # type: ignore[arg-type]
-
-
-def _fit_kind(link: Link) -> str:
-    return link.fit_kind or "circular"
 
 
 def _link(model: AssemblyModel, units: Units, index: int) -> Link:
@@ -259,8 +241,7 @@ class _Solver:
         model = self.model
         for i in self.units.inside:
             rel = model.relations[i]
-            misses = check_relation(rel.kind, model.placed(rel.first), model.placed(rel.second), self.tol,
-                                    rel.pitch, model.clearance_of(rel) if rel.kind != "against" else None)
+            misses = relation_misses(model, rel)
             if misses:
                 self.clashes.append(Clash((i,), "rigid", (tuple(misses),), (self.units.ends(rel)[0],)))
 
@@ -441,57 +422,45 @@ class _Solver:
     # ------------------------------------------------------------------ the result
     def solution(self) -> Solution:
         units = self.units.units
-        was_placed = set(self.placed)
-        moved_units = [n for n, u in units.items() if u.state != UNKNOWN and n not in was_placed
-                       and not np.array_equal(self.poses[n], u.start)]
         placed = [n for n in self.placed if units[n].state == UNKNOWN]
-        # A rough unit already where its relations hold is not "moved" (it only loses its mark).
-        moved = [n for n in units if n in was_placed and units[n].state != UNKNOWN
-                 and not np.array_equal(self.poses[n], units[n].start)] + moved_units
+        # Any other unit whose pose changed (a rough unit already where its relations hold
+        # is not "moved": it only loses its mark).
+        moved = [n for n, u in units.items() if u.state != UNKNOWN and not np.array_equal(self.poses[n], u.start)]
         # Also the units whose marks must go though nothing moved them (a rough part
         # attached to a stationary one): a solved file has every pose given.
         marked = {self.units.unit_of[n] for n in self.model.unsolved if n in self.units.unit_of}
-        changed = was_placed | set(moved_units) | set(self.anchored) | marked
+        changed = set(self.placed) | set(moved) | set(self.anchored) | marked
         rewritten = tuple(n for n in units if n in changed)
-        model, missing = _solved_model(self.model, self.units, self.poses, rewritten, check=not self.clashes)
+        model, written, missing = _solved_model(self.model, self.units, self.poses, rewritten,
+                                                check=not self.clashes)
         if missing and not self.clashes:  # the steps stopped short of the tolerance: say so, never write it
             self.clashes.append(Clash(tuple(missing), "unsettled",
                                       tuple(tuple(relation_misses(model, model.relations[i])) for i in missing),
                                       tuple(dict.fromkeys(u for i in missing
                                                           for u in self.units.ends(model.relations[i])))))
-        return Solution(model, self.units, self.poses, tuple(placed), tuple(dict.fromkeys(moved)),
-                        tuple(self.anchored), tuple(self.clashes), self.links, rewritten)
+        return Solution(model, self.units, self.poses, tuple(placed), tuple(moved),
+                        tuple(self.anchored), tuple(self.clashes), self.links, written)
 
 
 def _is_loop(links: Sequence[Link], units: Units) -> bool:
-    """Do the links close a loop, fixed units counting as one ground?"""
-    parent: dict[str, str] = {}
-
-    def find(x: str) -> str:
-        parent.setdefault(x, x)
-        while parent[x] != x:
-            x = parent[x]
-        return x
-
-    for link in links:
-        a, b = (u if units.units[u].movable else "<fixed>" for u in (link.first_unit, link.second_unit))
-        ra, rb = find(a), find(b)
-        if ra == rb:
-            return True
-        parent[ra] = rb
-    return False
+    """Do the links close a loop, fixed units counting as one ground? (More edges than a forest has.)"""
+    graph = nx.MultiGraph()
+    graph.add_edges_from(tuple(u if units.units[u].movable else "<fixed>" for u in (link.first_unit, link.second_unit))
+                         for link in links)
+    return bool(graph.number_of_edges() > graph.number_of_nodes() - nx.number_connected_components(graph))
 
 
 def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarray],
-                  changed: Sequence[str], check: bool = True) -> tuple[AssemblyModel, list[int]]:
+                  changed: Sequence[str], check: bool = True
+                  ) -> tuple[AssemblyModel, dict[str, dict[str, object]], list[int]]:
     """``model`` with the changed units' objects at their new poses, as the file will write them.
 
     Each new pose is written in the file's form, noise rounded away
     (:func:`kr.model.writer.pose_to_yaml`), and the model holds exactly what that form
     reads back as; every relation touching a rewritten object is then checked the loader's
     way (:func:`kr.model.relations.relation_misses`), and an object of one that the
-    rounding broke is written as its full-precision matrix instead. Returns the model and
-    the relations that still miss (none but for a solve that did not converge). Without
+    rounding broke is written as its full-precision matrix instead. Returns the model, the
+    forms written (by object) and the relations that still miss (none but for a solve that did not converge). Without
     ``check`` (relations clash: the poses are the best found, reported and never written)
     each takes its tidy form unchecked.
     """
@@ -523,12 +492,18 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
     # (a shaft stopped 1e-7 short of its end written 35, not 34.999999907); then as the
     # writer rounds computed poses; then every bit. Each object takes the first form in
     # which every relation it is in holds by the loader's check.
-    ladders = {name: [_tidy(exact[name], tol, units.units[units.unit_of[name]].length), pose_to_yaml(exact[name], tol),
-                      {"matrix": [[float(x) for x in row] for row in exact[name].tolist()]}] for name in own}
-    for name in own:  # a rough pose nothing moved keeps the form the file gave it (its mark goes)
-        obj = model.objects[name]
-        if obj.pose_written is not None and np.array_equal(exact[name], obj.body2parent):
-            ladders[name][0] = {k: _plain(v) for k, v in obj.pose_written.items() if k != "rough"}
+    def form(name: str, rung: int) -> dict[str, object]:
+        m = exact[name]
+        if rung == 0:
+            obj = model.objects[name]
+            if obj.pose_written is not None and np.array_equal(m, obj.body2parent):
+                # A rough pose nothing moved keeps the form the file gave it (its mark goes).
+                return {k: _plain(v) for k, v in obj.pose_written.items() if k != "rough"}
+            return _tidy(m, tol, units.units[units.unit_of[name]].length)
+        if rung == 1:
+            return pose_to_yaml(m, tol)
+        return {"matrix": [[float(x) for x in row] for row in m.tolist()]}
+
     rung = dict.fromkeys(own, 0)
     by_unit: dict[str, list[str]] = {}
     for m in names:
@@ -541,9 +516,10 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
                 relations_of[o].append(i)
     # Only where a written form is not the solved pose to the last bit can a relation that
     # held now miss: the relations of the objects so written and of all their units carry.
-    solved = written({n: ladders[n][0] for n in own})
+    forms = {n: form(n, 0) for n in own}
+    solved = written(forms)
     if not check:  # relations clash: these are the best poses found, reported, never written
-        return solved, []
+        return solved, forms, []
     suspects = {n for n in own if not np.array_equal(solved.objects[n].body2parent, exact[n])}
     while True:
         checked = sorted({i for n in suspects for m in carried[n] for i in relations_of[m]})
@@ -553,9 +529,10 @@ def _solved_model(model: AssemblyModel, units: Units, poses: dict[str, np.ndarra
             break
         for o in climbing:
             rung[o] += 1
-        solved = written({n: ladders[n][rung[n]] for n in own})
+            forms[o] = form(o, rung[o])
+        solved = written(forms)
         suspects = climbing | {o for i in missing for o in model.relations[i].objects if o in rung}
-    return solved, missing
+    return solved, forms, missing
 
 
 def _plain(value: object) -> object:

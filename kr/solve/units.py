@@ -18,10 +18,12 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
+import networkx as nx
 import numpy as np
 
 from kr.geometry.transforms import invert_transform
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
+from kr.search.groups import attached_groups
 
 __all__ = ["Unit", "Units", "units_of", "FIXED", "GIVEN", "ROUGH", "UNKNOWN", "pose_state"]
 
@@ -115,16 +117,10 @@ def units_of(model: AssemblyModel) -> Units:
         if obj.is_assembly and not obj.rigid:
             continue
         roots[name] = _root(model, name)
-    # Union-find over the roots: attached objects move together.
-    parent: dict[str, str] = {r: r for r in dict.fromkeys(roots.values())}
-
-    def find(x: str) -> str:
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    order = {r: i for i, r in enumerate(parent)}
+    # Attached objects move together: the attached groups of the roots, each headed by its
+    # first root in file order.
+    graph = nx.Graph()
+    graph.add_nodes_from(dict.fromkeys(roots.values()))
     for rel in model.relations:
         if rel.kind != "attached":
             continue
@@ -133,13 +129,12 @@ def units_of(model: AssemblyModel) -> Units:
         # by its other relations, and the attachment holds wherever it ends.
         if a is None or b is None or UNKNOWN in (pose_state(model.objects[a]), pose_state(model.objects[b])):
             continue
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            first, second = sorted((ra, rb), key=order.__getitem__)
-            parent[second] = first
+        graph.add_edge(a, b, kind="attached")
+    order = {r: i for i, r in enumerate(graph)}
+    head_of = {r: min(group, key=order.__getitem__) for group in attached_groups(graph) for r in group}
     members: dict[str, list[str]] = {}
     for name, root in roots.items():
-        members.setdefault(find(root), []).append(name)
+        members.setdefault(head_of[root], []).append(name)
     units: dict[str, Unit] = {}
     unit_of: dict[str, str] = {}
     for head, names in members.items():
