@@ -36,8 +36,6 @@ import itertools
 import json
 import math
 import resource
-import subprocess
-import sys
 import time
 from collections.abc import Callable
 
@@ -147,11 +145,8 @@ def measure(kind: str, n: int, repeat: int, load_only: bool) -> dict[str, float]
 
 def _in_child(kind: str, n: int, repeat: int, load_only: bool) -> dict[str, float]:
     """:func:`measure` in a fresh interpreter, so that each size's peak memory is its own."""
-    argv = [sys.executable, "-m", "bench.kb_bench", "--one", kind, str(n), "--repeat", str(repeat)]
-    if load_only:
-        argv.append("--load-only")
-    done = subprocess.run(argv, check=True, capture_output=True, text=True)
-    return json.loads(done.stdout.splitlines()[-1])
+    flags = ["--load-only"] if load_only else []
+    return timing.in_child("bench.kb_bench", "--one", kind, str(n), "--repeat", str(repeat), *flags)
 
 
 def main() -> None:

@@ -37,7 +37,6 @@ import itertools
 import json
 import pstats
 import re
-import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -127,11 +126,8 @@ def profile(kind: str, n: int, top: int, rough: bool = False) -> None:
 
 def _in_child(kind: str, n: int, repeat: int, rough: bool) -> dict[str, float]:
     """:func:`measure` in a fresh interpreter."""
-    argv = [sys.executable, "-m", "bench.solve_bench", "--one", kind, str(n), "--repeat", str(repeat)]
-    if rough:
-        argv.append("--rough")
-    done = subprocess.run(argv, check=True, capture_output=True, text=True)
-    return json.loads(done.stdout.splitlines()[-1])
+    flags = ["--rough"] if rough else []
+    return timing.in_child("bench.solve_bench", "--one", kind, str(n), "--repeat", str(repeat), *flags)
 
 
 def _whole(r: dict[str, float]) -> float:
