@@ -47,17 +47,6 @@ FILES = sorted(EXAMPLES.glob("*.yaml"))
 CASES = [(path, state) for path in FILES for state in ("file", "assembled")]
 IDS = [f"{path.stem}-{state}" for path, state in CASES]
 
-#: Solver bugs found by these tests, reported to the solver's owner: the cases fail until they are
-#: fixed (strict: a fix makes them pass, and the mark must then go).
-KNOWN_BUGS: dict[str, str] = {}
-
-
-def with_known_bugs(cases, ids, bugs):
-    """``cases`` as pytest params, those of a file in ``bugs`` marked as failing for the reason given."""
-    return [pytest.param(*case, id=i, marks=[pytest.mark.xfail(strict=True, reason=bugs[case[0].stem])]
-                         if case[0].stem in bugs else []) for case, i in zip(cases, ids, strict=True)]
-
-
 #: How far a nudged unit may end from where it started: the nudge, and the corrections its
 #: neighbours pass on to it (the most seen in the examples: 0.29 and 0.55 degrees, in a chain of four).
 MOVED_AT_MOST = 10 * NUDGE_DISTANCE
@@ -134,7 +123,7 @@ def test_the_same_file_gives_the_same_poses(name, tmp_path):
     assert runs[0] == runs[1] and "pose" in runs[0]
 
 
-@pytest.mark.parametrize(("path", "state"), with_known_bugs(CASES, IDS, KNOWN_BUGS))
+@pytest.mark.parametrize(("path", "state"), CASES, ids=IDS)
 def test_nudged_poses_settle_back(path, state):
     """Every markable pose nudged and marked rough: solved, every relation holds, every DOF code is
     the original, each answer moved with its body, and no unit moved far."""
