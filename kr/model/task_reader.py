@@ -4,7 +4,7 @@
   task (:meth:`~TaskReader.task`) into :mod:`kr.model.tasks` classes: the operation's
   form, the features' kinds, an insert's profiles (within the file's clearance), depth
   and moving side, a screw's features, turns and moving side, a move's motion or
-  destination. Problems go to the
+  destination and the objects moving with it (``with``). Problems go to the
   :class:`~kr.model.readers.Reader`.
 
 An insert's profiles and depth are judged by :mod:`kr.geometry.relation_check`
@@ -174,23 +174,46 @@ class TaskReader:
 
     def move(self, value: Any, vmark: Any, mark: Any) -> Move | None:
         reader = self.reader
-        spec = reader.mapping(value, vmark, "move", ("object", "by", "to"), ("object",))
+        spec = reader.mapping(value, vmark, "move", ("object", "with", "by", "to"), ("object",))
         if spec is None or "object" not in spec:
             return None
         obj = self.refs.object(spec["object"], mark_of(spec, "object"))
+        with_ = self.moving_with(spec["with"], mark_of(spec, "with") or vmark, obj) if "with" in spec else ()
         if ("by" in spec) == ("to" in spec):
             reader.problem(vmark, "expected exactly one of 'by' and 'to' in move, got "
                                   f"{'both' if 'by' in spec else 'neither'}")
             return None
         if "to" in spec:
             to = reader.pose(spec["to"], mark_of(spec, "to"), "the destination ('to')")
-            if obj is None or to is None:
+            if obj is None or to is None or with_ is None:
                 return None
-            return Move(obj, to=to.matrix, written=to.written, mark=mark)
+            return Move(obj, to=to.matrix, written=to.written, with_=with_, mark=mark)
         by = reader.motion(spec["by"], mark_of(spec, "by"))
-        if obj is None or by is None:
+        if obj is None or by is None or with_ is None:
             return None
-        return Move(obj, by=by.matrix, written=by.written, mark=mark)
+        return Move(obj, by=by.matrix, written=by.written, with_=with_, mark=mark)
+
+    def moving_with(self, value: Any, mark: Any, obj: str | None) -> tuple[str, ...] | None:
+        """A move's ``with:``: distinct known objects, none the one moved; None, with a problem, otherwise."""
+        if not isinstance(value, list):
+            self.reader.problem(mark, f"expected 'with' to be a list of object names, got {got(value)}")
+            return None
+        names: list[str] = []
+        good = True
+        for i, item in enumerate(value):
+            item_mark = mark_of(value, i) or mark
+            name = self.refs.object(item, item_mark)
+            if name is None:
+                good = False
+            elif name == obj:
+                self.reader.problem(item_mark, f"expected 'with' to name objects other than the one moved, got {name}")
+                good = False
+            elif name in names:
+                self.reader.problem(item_mark, f"expected the objects in 'with' to be distinct, got {name} twice")
+                good = False
+            else:
+                names.append(name)
+        return tuple(names) if good else None
 
     def break_(self, value: Any, vmark: Any, mark: Any) -> Break | None:
         reader = self.reader

@@ -6,7 +6,8 @@
   (``first``'s body moves).
 - :class:`Insert` -- put ``shaft`` into ``hole``, to ``depth`` or as deep as both allow.
 - :class:`Move` -- move ``object`` ``by`` a world-frame motion (new body2world =
-  by @ old) or ``to`` a world pose; exactly one of the two.
+  by @ old) or ``to`` a world pose; exactly one of the two. With ``with_`` (the
+  file's ``with:``), those objects move with it as one rigid body, and nothing else.
 - :class:`Screw` -- turn along an existing thread: ``turns`` whole or part turns of the
   helix, ``moving`` the side that turns (as for insert).
 - :class:`Break` -- remove the relation between two features or two objects.
@@ -94,6 +95,11 @@ class Move(Task):
 
     Exactly one of ``by`` and ``to`` is given (``ValueError`` otherwise). ``written``
     keeps it as the file wrote it, so that writing the file back keeps the user's form.
+    ``with_`` (the file's ``with:``) names objects that move with ``object`` as one
+    rigid body, keeping their poses relative to it (``to`` is ``object``'s destination):
+    a subassembly taken out whole goes back whole, no subset of it sliding alone. They
+    are distinct and none is ``object`` (``ValueError`` otherwise); none (the default)
+    is a plain move.
     """
 
     op: ClassVar[str] = "move"
@@ -101,6 +107,7 @@ class Move(Task):
     by: np.ndarray | None = None
     to: np.ndarray | None = None
     written: Written | None = field(default=None, compare=False)
+    with_: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if (self.by is None) == (self.to is None):
@@ -109,9 +116,14 @@ class Move(Task):
         for name in ("by", "to"):
             if getattr(self, name) is not None:
                 object.__setattr__(self, name, frozen_array(getattr(self, name)))
+        with_ = tuple(self.with_)
+        if self.object in with_ or len(set(with_)) != len(with_):
+            raise ValueError(f"expected the objects moving with {self.object} to be distinct others, "
+                             f"got {', '.join(with_)}")
+        object.__setattr__(self, "with_", with_)
 
     def __str__(self) -> str:
-        return f"move {self.object}"
+        return f"move {self.object}" + (f" with {', '.join(self.with_)}" if self.with_ else "")
 
 
 @dataclass(frozen=True, eq=False)

@@ -197,6 +197,8 @@ def _relation(r: Relation) -> dict[str, Any]:
 def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
     if isinstance(t, Move):
         spec: dict[str, Any] = _Flow(object=t.object)
+        if t.with_:
+            spec["with"] = list(t.with_)
         if t.by is not None:
             spec["by"] = _motion(t.by, t.written, tol)
         elif t.to is not None:
