@@ -22,11 +22,13 @@ knowledge base's rule set) into what the set may do; :func:`kr.motion.feasibilit
 takes the share of what is left that the set can do (rotation only about an allowed
 axis at its place, translation in the allowed directions), and the set moves by it.
 The search ends when nothing is left, or refuses when the order is exhausted (bounded by
-:data:`MAX_SETS`). A move written as a ``rotate`` is carried out as written: the path
-``exp(t xi)`` of its twist, however many turns and whichever way
-(:func:`kr.motion.feasibility.split_path`), swept along the whole path; other motions
-take the screw of their end pose (at most half a turn). Stationary bodies never move. Afterwards every relation of every
-moved body must still hold (the loop equation, with range of motion: faces overlapping,
+:data:`MAX_SETS`). A ``move`` with ``with`` searches nothing: the set it names (with
+what is attached to it) moves as one rigid body, by the whole motion or not at all.
+A move written as a ``rotate`` is carried out as written: the path ``exp(t xi)`` of its
+twist, however many turns and whichever way (:func:`kr.motion.feasibility.split_path`),
+swept along the whole path; other motions take the screw of their end pose (at most half
+a turn). Stationary bodies never move. Afterwards every relation of every moved body
+must still hold (the loop equation, with range of motion: faces overlapping,
 insertion depths within hole and shaft) and no moved body may interpenetrate a body it
 is not related to; otherwise the task is refused.
 
@@ -307,11 +309,14 @@ class _Driver:
         return named if named.code in NAMED_DOF else None
 
     def carry_out(self, body: str, M: np.ndarray, what: str, path: np.ndarray | None = None,
-                  axis: tuple[float, float, float] | None = None) -> list[Motion]:
+                  axis: tuple[float, float, float] | None = None,
+                  members: frozenset[str] | None = None) -> list[Motion]:
         """Move ``body`` by ``M``, with neighbours when it cannot alone; :class:`RefusedError` if no set can.
 
         ``path`` (a twist with ``exp(path) = M``) is the way to go, every turn kept, and
         ``axis`` the written direction of its turn; without it, the screw of ``M``.
+        ``members`` (holding ``body``) is the one set to move, as one rigid body, instead
+        of the cooperative search's: the whole motion, or a refusal.
         """
         xi = twist_from_transform(M) if path is None else np.asarray(path, dtype=np.float64)
         if self.is_still(xi):
@@ -322,7 +327,8 @@ class _Driver:
         first_result: Constraint | None = None
         tried = 0
         out_of_range: str | None = None
-        for members in self.candidates(body):
+        fixed = members
+        for members in self.candidates(body) if fixed is None else iter((fixed,)):
             tried += 1
             result, space = self.allowed(members)
             if first_result is None:
@@ -353,12 +359,16 @@ class _Driver:
             rest = left
             if self.is_still(rest):
                 return motions
-        raise RefusedError(self.blocked_reason(body, xi, rest, what, first_result, tried, out_of_range))
+        raise RefusedError(self.blocked_reason(body, xi, rest, what, first_result, tried, out_of_range, fixed))
 
     def blocked_reason(self, body: str, xi: np.ndarray, rest: np.ndarray, what: str,
-                       result: Constraint | None, tried: int, out_of_range: str | None) -> str:
-        """Why ``M`` cannot be done: a stationary body, or the relations that forbid what is left."""
-        members = group_members(self.net, (body,))
+                       result: Constraint | None, tried: int, out_of_range: str | None,
+                       fixed: frozenset[str] | None = None) -> str:
+        """Why ``M`` cannot be done: a stationary body, or the relations that forbid what is left.
+
+        ``fixed`` is the one set that was to move (a move ``with``), in place of ``body``'s group.
+        """
+        members = group_members(self.net, (body,)) if fixed is None else fixed
         stationary = [m for m in sorted(members) if self.net.get1(m, "stationary")]
         if stationary:
             whose = "is" if stationary == [body] else f"moves with {', '.join(stationary)}, which is"
@@ -369,6 +379,10 @@ class _Driver:
             return f"{what} needs {self.describe(xi)}, but {out_of_range}"
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
+        if fixed is not None:
+            reason = (f"{what} needs {self.describe(xi)}; {', '.join(sorted(fixed))} can do only {code} together, "
+                      f"not {self.describe(rest)}; blocked by {names}")
+            return reason + (f" ({out_of_range})" if out_of_range else "")
         if tried > 1:
             help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {self.describe(rest)}"
         else:
@@ -647,15 +661,19 @@ def _carry_out(d: _Driver, task: Task) -> list[Motion]:
 
 
 def _move(d: _Driver, task: Move) -> list[Motion]:
+    """Move the object, with neighbours as the cooperative search finds them; with ``with``, exactly
+    that set (and what is attached to it) as one rigid body, or a refusal."""
     body = task.object
-    what = f"move {body}"
+    what = str(task)
+    # The set a move ``with`` names, attached groups and rigid assemblies included.
+    members = group_members(d.net, (body, *task.with_)) if task.with_ else None
     written = _written_rotation(task, d.tol)
     if written is not None:
         # As written: every turn, the written way, swept along the whole path.
         paths, axis = written
         motions = []
         for xi in paths:
-            motions.extend(d.carry_out(body, transform_from_twist(xi), what, path=xi, axis=axis))
+            motions.extend(d.carry_out(body, transform_from_twist(xi), what, path=xi, axis=axis, members=members))
         d.finish()
         return motions
     if task.by is not None:
@@ -664,7 +682,7 @@ def _move(d: _Driver, task: Move) -> list[Motion]:
         M = task.to @ invert_transform(d.kb.pose(body))
     else:  # not reached: a Move has one of the two
         raise TypeError(f"expected 'by' or 'to' in move {body}, got neither")
-    motions = d.carry_out(body, np.asarray(M), what)
+    motions = d.carry_out(body, np.asarray(M), what, members=members)
     d.finish()
     return motions
 
