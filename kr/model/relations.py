@@ -45,6 +45,17 @@ __all__ = ["read_relations", "relation_misses", "RelationsRead", "RelationMiss",
 VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to"}
 
 
+def fit_kind_problem(given: Any, keyed: bool) -> str | None:
+    """What is wrong with a fit kind a file gives (a fit's or an insert's ``kind``), or None.
+
+    ``keyed``: the profiles are rectangular, so the kind must be ``key``, and only then."""
+    if given not in FIT_KINDS:
+        return f"expected fit kind 'circular', 'restricted' or 'key', got {got(given)}"
+    if (given == "key") != keyed:
+        return f"fit kind {given!r} does not suit {'rectangular' if keyed else 'circular'} profiles"
+    return None
+
+
 class RelationMiss(Problem):
     """A relation that does not hold in the poses given, though its sizes fit: moving the
     bodies can make it hold (``kr check`` says that ``kr solve`` does)."""
@@ -226,13 +237,9 @@ class _RelationReader:
         if kind == "thread" or not isinstance(spec, dict) or "kind" not in spec:
             return decided
         given = spec["kind"]
-        kmark = mark_of(spec, "kind")
-        if given not in FIT_KINDS:
-            self.reader.problem(kmark, f"expected fit kind 'circular', 'restricted' or 'key', got {got(given)}")
-            return None
-        if (given == "key") != (decided == "key"):
-            profiles = "rectangular" if decided == "key" else "circular"
-            self.reader.problem(kmark, f"fit kind {given!r} does not suit {profiles} profiles")
+        problem = fit_kind_problem(given, decided == "key")
+        if problem is not None:
+            self.reader.problem(mark_of(spec, "kind"), problem)
             return None
         return str(given)
 

@@ -30,6 +30,7 @@ from kr.geometry.relation_check import depth_range, profile_misses
 from kr.model.numbers import GAP, LENGTH, TURNS
 from kr.model.readers import Reader, got, got_keys
 from kr.model.references import References
+from kr.model.relations import fit_kind_problem
 from kr.model.tasks import INSERT_SIDES, TASK_OPS, Break, EstablishAgainst, Insert, Move, Screw, Task
 from marked_yaml.excerpt import excerpt
 from marked_yaml.reader import mark_of
@@ -104,12 +105,14 @@ class TaskReader:
         depth_mark = None
         moving = "shaft"
         pitch = None
+        kind = None
+        kind_mark = None
         if isinstance(value, list):
             if reader.pair(value, vmark, "insert") is None:
                 return None
             s_val, h_val, marks = value[0], value[1], (mark_of(value, 0), mark_of(value, 1))
         else:
-            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth", "moving", "pitch"),
+            spec = reader.mapping(value, vmark, "insert", ("shaft", "hole", "depth", "moving", "pitch", "kind"),
                                   ("shaft", "hole"))
             if spec is None or "shaft" not in spec or "hole" not in spec:
                 return None
@@ -127,6 +130,11 @@ class TaskReader:
                 pitch = reader.number(spec["pitch"], mark_of(spec, "pitch"), "the thread's pitch", LENGTH)
                 if pitch is None:
                     return None
+            if "kind" in spec:
+                kind, kind_mark = spec["kind"], mark_of(spec, "kind")
+                if pitch is not None:
+                    reader.problem(kind_mark, "expected a fit kind or a pitch, not both: a thread has no fit kind")
+                    return None
         shaft = self.refs.feature(s_val, marks[0], ("shaft",), "the shaft")
         hole = self.refs.feature(h_val, marks[1], ("hole",), "the hole")
         if shaft is None or hole is None or not self.distinct(shaft.object, hole.object, vmark):
@@ -134,6 +142,10 @@ class TaskReader:
         if pitch is not None and hole.profile == "rect":
             reader.problem(mark_of(value, "pitch") or vmark,
                            f"insert {shaft.ref} into {hole.ref}: a thread needs circular profiles, got a key")
+            return None
+        problem = None if kind is None else fit_kind_problem(kind, hole.profile == "rect")
+        if problem is not None:
+            reader.problem(kind_mark, problem)
             return None
         mismatch = profile_misses(shaft, hole, reader.tol, self.clearance)
         if mismatch:
@@ -145,7 +157,7 @@ class TaskReader:
                 reader.problem(depth_mark, f"expected an insertion depth of at most {number_text(most)} "
                                            f"({_deepest(shaft, hole)}), got {number_text(depth)}")
                 return None
-        return Insert(shaft.ref, hole.ref, depth, moving, pitch, mark=mark)
+        return Insert(shaft.ref, hole.ref, depth, moving, pitch, kind, mark=mark)
 
     def screw(self, value: Any, vmark: Any, mark: Any) -> Screw | None:
         """``screw: {shaft, hole, turns, moving}``: the features, a number of turns (any sign), the side that turns."""

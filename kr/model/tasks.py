@@ -67,7 +67,8 @@ class Insert(Task):
     ``moving`` says which side goes onto the other: ``"shaft"`` (the shaft's body moves,
     the default) or ``"hole"`` (the hole's body goes onto the shaft: a nut, a gear, a hub).
     ``pitch`` (positive) makes the relation a thread of that pitch instead of a fit: a nut
-    started on its bolt, to be screwed on.
+    started on its bolt, to be screwed on. ``fit`` is the kind of fit made (None: as the
+    profiles say, key or circular; ``"restricted"``: a circular fit that may not turn).
     """
 
     op: ClassVar[str] = "insert"
@@ -76,11 +77,14 @@ class Insert(Task):
     depth: float | None = None
     moving: str = "shaft"
     pitch: float | None = None
+    fit: str | None = None
 
     def __post_init__(self) -> None:
         _check_side(self.moving)
         if self.pitch is not None and not self.pitch > 0:
             raise ValueError(f"expected a positive pitch, got {self.pitch!r}")
+        if self.fit is not None and self.pitch is not None:
+            raise ValueError("expected a fit kind or a pitch, not both: a thread has no fit kind")
 
     def __str__(self) -> str:
         depth = "" if self.depth is None else f" to depth {number_text(self.depth)}"

@@ -3,6 +3,7 @@
 - :func:`dump_assembly` -- the model as YAML text in the format's layout, ``format: 1`` first.
 - :func:`write_assembly` -- the same, written to a file whole or not at all
   (:func:`kr.model.files.write_text_atomically`).
+- :func:`task_to_yaml` -- a task in its file form.
 - :func:`pose_to_yaml` -- a computed pose in file form: ``{xyz, rpy}`` (degrees), or
   ``{matrix}`` should rpy not give the matrix back within the tolerance.
 
@@ -38,7 +39,7 @@ from kr.model.files import write_text_atomically
 from kr.model.poses import Written, matrix_from_written
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 
-__all__ = ["dump_assembly", "write_assembly", "pose_to_yaml"]
+__all__ = ["dump_assembly", "write_assembly", "pose_to_yaml", "task_to_yaml"]
 
 
 class _Flow(dict):
@@ -194,6 +195,11 @@ def _relation(r: Relation) -> dict[str, Any]:
     return {"fit": [r.first, r.second]}
 
 
+def task_to_yaml(t: Task, tol: Tolerance = DEFAULT) -> dict[str, Any]:
+    """A task in its file form (``{"insert": {...}}``), as ``tasks:`` holds it."""
+    return _task(t, tol)
+
+
 def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
     if isinstance(t, Move):
         spec: dict[str, Any] = _Flow(object=t.object)
@@ -205,7 +211,7 @@ def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
             spec["to"] = _pose(t.to, t.written, tol)
         return {"move": spec}
     if isinstance(t, Insert):
-        if t.depth is None and t.moving == "shaft" and t.pitch is None:
+        if t.depth is None and t.moving == "shaft" and t.pitch is None and t.fit is None:
             return {"insert": [t.shaft, t.hole]}
         spec = _Flow(shaft=t.shaft, hole=t.hole)
         if t.depth is not None:
@@ -214,6 +220,8 @@ def _task(t: Task, tol: Tolerance) -> dict[str, Any]:
             spec["moving"] = t.moving
         if t.pitch is not None:
             spec["pitch"] = _n(t.pitch)
+        if t.fit is not None:
+            spec["kind"] = t.fit
         return {"insert": spec}
     if isinstance(t, Screw):
         spec = _Flow(shaft=t.shaft, hole=t.hole, turns=_n(t.turns))

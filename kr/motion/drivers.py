@@ -764,7 +764,7 @@ def _insert(d: _Driver, task: Insert) -> list[Motion]:
     if task.pitch is not None:
         d.kb.add_relation(Relation("thread", task.shaft, task.hole, pitch=task.pitch))
     else:
-        fit = "key" if d.kb.model.feature(task.hole).profile == "rect" else "circular"
+        fit = task.fit or ("key" if d.kb.model.feature(task.hole).profile == "rect" else "circular")
         d.kb.add_relation(Relation("fit", task.shaft, task.hole, fit=fit))
     return motions
 

@@ -208,7 +208,7 @@ class TestTypedTask:
         with pytest.raises(LoadError) as info:
             typed_task(kb, "move: {object: B2, by: {xyz: [5, 0, 0]}, extra: 1}")
         assert [str(p) for p in info.value.problems] == [
-            f"{TASK_PLACE}:1:42: unknown key 'extra' in move (allowed: object, by, to)"]
+            f"{TASK_PLACE}:1:42: unknown key 'extra' in move (allowed: object, with, by, to)"]
         with pytest.raises(ShellError, match="expected a task"):
             typed_task(kb, "   ")
 

@@ -321,7 +321,7 @@ EXPECTED = {
         'f.yaml:11:13: insert S.shaft into H.k: profiles differ: the shaft is circular, the hole rectangular',
         'f.yaml:12:48: expected an insertion depth of at most 5 (the depth of the blind hole H.h), got 6',
         'f.yaml:13:48: expected the insertion depth to be at least 0, got -1',
-        "f.yaml:14:41: unknown key 'deep' in insert (allowed: shaft, hole, depth, moving, pitch)",
+        "f.yaml:14:41: unknown key 'deep' in insert (allowed: shaft, hole, depth, moving, pitch, kind)",
         'f.yaml:15:14: expected the shaft to be a shaft, got H.h (a hole)',
         'f.yaml:15:19: expected the hole to be a hole, got S.shaft (a shaft)',
     ],
