@@ -3,7 +3,7 @@
 - :func:`dump_assembly` -- the model as YAML text in the format's layout, ``format: 1`` first.
 - :func:`write_assembly` -- the same, written to a file whole or not at all
   (:func:`kr.model.files.write_text_atomically`).
-- :func:`task_to_yaml` -- a task in its file form.
+- :func:`task_to_yaml` -- a task in its file form; :func:`yaml_text` any such data as YAML text.
 - :func:`pose_to_yaml` -- a computed pose in file form: ``{xyz, rpy}`` (degrees), or
   ``{matrix}`` should rpy not give the matrix back within the tolerance.
 
@@ -39,7 +39,7 @@ from kr.model.files import write_text_atomically
 from kr.model.poses import Written, matrix_from_written
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 
-__all__ = ["dump_assembly", "write_assembly", "pose_to_yaml", "task_to_yaml"]
+__all__ = ["dump_assembly", "write_assembly", "pose_to_yaml", "task_to_yaml", "yaml_text"]
 
 
 class _Flow(dict):
@@ -285,7 +285,12 @@ def dump_assembly(model: AssemblyModel) -> str:
         doc["relations"] = [_relation(r) for r in listed[None]]
     if model.tasks:
         doc["tasks"] = [_task(t, model.tolerance) for t in model.tasks]
-    return yaml.dump(doc, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=120, allow_unicode=True)
+    return yaml_text(doc)
+
+
+def yaml_text(data: Any) -> str:
+    """Any data of plain values as YAML in the format's layout (tasks and poses on one line each)."""
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=None, width=120, allow_unicode=True)
 
 
 def write_assembly(model: AssemblyModel, path: str | Path) -> None:

@@ -1,0 +1,68 @@
+"""``kr plan``: the assembly sequence of a finished product, and the exploded file that ``kr run`` builds it from.
+
+- :func:`plan` -- the command: load FILE (every relation holding), take it apart
+  (:func:`kr.plan.planner.plan`), and print the steps in building order (text or
+  ``--json``; ``--tree`` adds the assembly tree), write the plan as YAML (``-o``) and the
+  parts laid apart with the steps as ``tasks:`` (``--exploded``); or, when no part can
+  leave what is left, say which are interlocked and by what (exit 1, nothing written).
+"""
+
+from __future__ import annotations
+
+import click
+
+from cli.app import answered_no
+from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json
+from kr.kb.build import collector_paused
+from kr.kb.knowledge_base import unsolved_error
+from kr.model.files import write_text_atomically
+from kr.model.loader import load_assembly
+from kr.model.writer import write_assembly, yaml_text
+from kr.plan.disassembly import Interlocked
+from kr.plan.planner import plan as plan_model
+from kr.plan.report import interlock_json, interlock_lines, plan_json, plan_lines
+
+__all__ = ["plan"]
+
+
+@click.command(name="plan")
+@FILE_ARGUMENT
+@click.option("-o", "--output", "output", type=click.Path(dir_okay=False), metavar="PLAN.yaml",
+              help="Write the plan (its --json document) here as YAML.")
+@click.option("--exploded", "exploded", type=click.Path(dir_okay=False), metavar="OUT.yaml",
+              help="Write the parts laid apart, with the steps as tasks: 'kr run OUT.yaml' builds the product.")
+@click.option("--tree", is_flag=True, help="Also print the assembly tree: what can be built apart and joined.")
+@JSON_OPTION
+def plan(file: str, output: str | None, exploded: str | None, tree: bool, as_json: bool) -> None:
+    """Plan how to build FILE's product, which it gives assembled; exit 1 if parts are interlocked.
+
+    The parts are taken away one at a time (a part, or a subassembly, along a way its
+    relations leave open and nothing stands in), and the steps are that in reverse.
+    """
+    with collector_paused():
+        model = load_assembly(file)
+        if model.unsolved:
+            raise unsolved_error(model)
+        try:
+            found = plan_model(model)
+        except Interlocked as err:
+            if as_json:
+                echo_json(interlock_json(err, file))
+            else:
+                for line in interlock_lines(err, file):
+                    click.echo(line)
+                click.echo("nothing written")
+            answered_no()
+        if exploded is not None:
+            write_assembly(found.exploded(), exploded)
+    data = plan_json(found, file, exploded)
+    if output is not None:
+        write_text_atomically(output, yaml_text(data))
+    if as_json:
+        echo_json(data)
+        return
+    for line in plan_lines(found, file, tree=tree):
+        click.echo(line)
+    for what, path in (("plan", output), ("exploded", exploded)):
+        if path is not None:
+            click.echo(f"written: {path} ({what})")

@@ -1,0 +1,347 @@
+"""Assembly by disassembly: take units away from the product one at a time, each along a way that is clear.
+
+Glossary: a *piece* is what leaves in one step, a unit or a subassembly (a connected
+set of units); a piece's *ways* are the directions its relations with what stays admit
+(:mod:`kr.plan.directions`); its *blockers* along a way are the units its solids would
+meet on the way to clear of the whole product (:mod:`kr.plan.sweep`).
+
+- :class:`Removal` -- one step of the disassembly: the piece, its way, how far it went
+  to be clear of what was left, the relations it broke.
+- :class:`Stuck` -- one unit that cannot leave, with what holds it each way.
+- :func:`disassemble` -- the removals, last assembled first, or :class:`Interlocked`.
+
+The blocking relation (which unit blocks which along which way) is computed once per
+piece and way, against every unit, and kept: as units leave, a piece's count of
+blockers still present goes down, and it is looked at again only when that count
+reaches zero or its relations change (a partner left, so more ways are admitted). Units
+are tried best first (a heap): those that lift off before those that slide, the last in
+the file first (so that the assembly follows the file's order where it can), the
+previous step's way first (fewer turns of the base). When no single unit can leave,
+connected sets of units are tried, fewest first; their insides are then taken apart in
+turn (:func:`disassemble` on the piece alone).
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+import networkx as nx
+import numpy as np
+
+from kr.errors import KRError
+from kr.geometry.collision import Solid
+from kr.plan.directions import Way, direction_text, way_key, ways_out
+from kr.plan.scene import Contact, Scene, primary_fit
+from kr.plan.sweep import first_meetings
+
+__all__ = ["Removal", "Stuck", "Interlocked", "Stats", "disassemble", "MAX_PIECE"]
+
+#: The most units a subassembly tried as one piece may have.
+MAX_PIECE = 6
+#: The most subassemblies tried before giving up on a stuck product.
+MAX_SETS = 256
+
+
+@dataclass(frozen=True)
+class Removal:
+    """``piece`` (units, file order) left along ``way``, ``distance`` to clear of what was left, breaking ``broken``.
+
+    A subassembly's ``inside`` are its own removals, down to its ``base``."""
+
+    piece: tuple[str, ...]
+    way: Way
+    distance: float
+    broken: tuple[Contact, ...]
+    inside: tuple[Removal, ...] = ()
+    base: str | None = None
+
+
+@dataclass(frozen=True)
+class Stuck:
+    """A unit that cannot leave: each admitted way with the units (and their solids) met on it.
+
+    ``held``: the partners whose relations admit no way at all (then ``blocked`` is empty)."""
+
+    unit: str
+    blocked: tuple[tuple[tuple[float, float, float], tuple[tuple[str, str], ...]], ...]
+    held: tuple[str, ...]
+
+
+class Interlocked(KRError):
+    """No piece can leave what is left: ``stuck`` says what holds each unit, ``core`` the interlocked units."""
+
+    def __init__(self, message: str, stuck: tuple[Stuck, ...], core: tuple[str, ...]) -> None:
+        super().__init__(message)
+        self.stuck = stuck
+        self.core = core
+
+
+@dataclass
+class Stats:
+    """What the search cost: blocking sweeps made (piece and way), pieces looked at, subassemblies tried."""
+
+    sweeps: int = 0
+    looks: int = 0
+    sets: int = 0
+    per_step: list[int] = field(default_factory=list)
+
+
+#: A piece, a way (rounded), and the body holding the other side of the fit it goes in by (None: none).
+_Key = tuple[tuple[str, ...], tuple[float, float, float], str | None]
+
+
+class _Search:
+    def __init__(self, scene: Scene, units: Iterable[str], base: frozenset[str], stats: Stats) -> None:
+        self.scene = scene
+        self.tol = scene.tol
+        self.present: set[str] = set(units) | set(base)
+        self.base = base
+        self.stats = stats
+        self.previous: tuple[float, float, float] | None = None
+        # The obstacles every sweep tests: every present unit's solids, with their units.
+        self.others = [u for u in scene.units if u in self.present]
+        self.obstacle_solids: list[Solid] = [s for u in self.others for s in scene.solids[u]]
+        self.obstacle_unit = [u for u in self.others for _ in scene.solids[u]]
+        self.obstacle_name = [p for u in self.others for p in scene.primitives[u]]
+        centres = np.array([np.asarray(s.body2world)[:3, 3] for s in self.obstacle_solids]).reshape(-1, 3)
+        radii = np.array([s.bounding_radius for s in self.obstacle_solids], dtype=np.float64)
+        self.centres, self.radii = centres, radii
+        # (piece, way key) -> {unit: (t, its solid met first)}; the reverse: unit -> the (piece, way) it blocks.
+        self.blockers: dict[_Key, dict[str, tuple[float, str]]] = {}
+        self.waiting: dict[_Key, int] = {}
+        self.blocks: dict[str, list[_Key]] = {}
+        self.heap: list[tuple[int, int, tuple[str, ...]]] = []
+
+    # -- what a piece may do ----------------------------------------------------------
+    def contacts(self, piece: tuple[str, ...]) -> list[Contact]:
+        inside = set(piece)
+        return [c for u in piece for c in self.scene.contacts[u] if c.other in self.present and c.other not in inside]
+
+    def ways(self, piece: tuple[str, ...]) -> list[Way]:
+        return ways_out(self.contacts(piece), self.tol, self.previous)
+
+    def key(self, piece: tuple[str, ...], way: Way) -> _Key:
+        primary = primary_fit(self.scene, self.contacts(piece)) if len(piece) == 1 else None
+        return (piece, way_key(way.d), None if primary is None else primary.theirs.split(".")[0])
+
+    def met(self, piece: tuple[str, ...], way: Way) -> dict[str, tuple[float, str]]:
+        """The units ``piece`` meets along ``way`` to clear of the whole product, computed once."""
+        key = self.key(piece, way)
+        exempt = key[2]
+        found = self.blockers.get(key)
+        if found is not None:
+            return found
+        self.stats.sweeps += 1
+        movers = [s for u in piece for s in self.scene.solids[u]]
+        inside = set(piece)
+        # It goes in by its primary fit: the drivers let it into that fit's partner body.
+        keep = [i for i, u in enumerate(self.obstacle_unit) if u not in inside and self.obstacle_name[i] != exempt]
+        obstacles = [self.obstacle_solids[i] for i in keep]
+        length = self._clear_length(movers, way.d, keep)
+        t = first_meetings(movers, obstacles, way.d, length, self.tol)
+        found = {}
+        for j in np.flatnonzero(np.isfinite(t)).tolist():
+            i = keep[j]
+            unit = self.obstacle_unit[i]
+            if unit not in found or t[j] < found[unit][0]:
+                found[unit] = (float(t[j]), self.obstacle_name[i])
+        self.blockers[key] = found
+        present = sum(1 for u in found if u in self.present)
+        self.waiting[key] = present
+        for u in found:
+            self.blocks.setdefault(u, []).append(key)
+        return found
+
+    def _clear_length(self, movers: list[Solid], d: tuple[float, float, float], keep: list[int]) -> float:
+        """How far the movers go along ``d`` before every obstacle is behind them (bounding spheres)."""
+        if not keep or not movers:
+            return 0.0
+        direction = np.asarray(d)
+        ahead = float(np.max(self.centres[keep] @ direction + self.radii[keep]))
+        behind = min(float(np.asarray(s.body2world)[:3, 3] @ direction) - s.bounding_radius for s in movers)
+        return max(0.0, ahead - behind) + self.tol.linear
+
+    def distance(self, piece: tuple[str, ...], d: tuple[float, float, float]) -> float:
+        """How far ``piece`` goes along ``d`` to be clear of what is present now (bounding spheres)."""
+        inside = set(piece)
+        direction = np.asarray(d)
+        best = 0.0
+        for s in (s for u in piece for s in self.scene.solids[u]):
+            c, r = np.asarray(s.body2world)[:3, 3], s.bounding_radius
+            delta = self.centres - c
+            along = delta @ direction
+            perp2 = np.einsum("ij,ij->i", delta, delta) - along ** 2
+            reach = r + self.radii + self.tol.linear
+            hit = perp2 < reach ** 2
+            mask = hit & np.array([u in self.present and u not in inside for u in self.obstacle_unit])
+            if mask.any():
+                best = max(best, float(np.max(along[mask] + np.sqrt(reach[mask] ** 2 - perp2[mask]))))
+        return best
+
+    # -- the heap ------------------------------------------------------------------------
+    def push(self, piece: tuple[str, ...], tier: int) -> None:
+        heapq.heappush(self.heap, (tier, -self.scene.order[piece[0]], piece))
+
+    def free_way(self, piece: tuple[str, ...], lifts_only: bool) -> Way | None:
+        """The best way ``piece`` may leave by now, or None; blocked ways are remembered to wait on."""
+        self.stats.looks += 1
+        for way in self.ways(piece):
+            if lifts_only and not way.lifts:
+                continue
+            self.met(piece, way)
+            if self.waiting[self.key(piece, way)] == 0:
+                return way
+        return None
+
+    def remove(self, piece: tuple[str, ...], way: Way) -> Removal:
+        broken = tuple(self.contacts(piece))
+        removal = Removal(piece, way, self.distance(piece, way.d), broken)
+        partners = {c.other for c in broken}
+        for u in piece:
+            self.present.discard(u)
+        self.previous = way.d
+        # Those it blocked wait on one fewer; those it touched may leave other ways now.
+        for u in piece:
+            for key in self.blocks.get(u, ()):
+                self.waiting[key] -= 1
+                if self.waiting[key] == 0 and key[0][0] in self.present and len(key[0]) == 1:
+                    self.push(key[0], 0)
+        for u in partners:
+            if u in self.present and u not in self.base:
+                self.push((u,), 0)
+        return removal
+
+    def run(self, movable: Iterable[str]) -> list[Removal]:
+        for u in movable:
+            self.push((u,), 0)
+        removals: list[Removal] = []
+        while len(self.present) > len(self.base):
+            if not self.heap:
+                removal = self.subassembly()
+                removals.append(removal)
+                self.stats.per_step.append(self.stats.sweeps)
+                continue
+            tier, _, piece = heapq.heappop(self.heap)
+            if piece[0] not in self.present:
+                continue
+            way = self.free_way(piece, lifts_only=tier == 0)
+            if way is None:
+                if tier == 0:
+                    self.push(piece, 1)  # may still slide out, once nothing lifts
+                continue
+            removals.append(self.remove(piece, way))
+            self.stats.per_step.append(self.stats.sweeps)
+        return removals
+
+    # -- when no unit can leave ------------------------------------------------------------
+    def subassembly(self) -> Removal:
+        """The first connected set of units, fewest first, that can leave whole; its inside taken apart."""
+        left = [u for u in self.scene.units if u in self.present and u not in self.base]
+        graph = nx.Graph()
+        graph.add_nodes_from(left)
+        for u in left:
+            for c in self.scene.contacts[u]:
+                if c.other in graph:
+                    graph.add_edge(u, c.other)
+        inner_error: Interlocked | None = None
+        for piece in _connected_sets(graph, left, min(MAX_PIECE, len(left))):
+            if len(piece) < 2:
+                continue
+            self.stats.sets += 1
+            if self.stats.sets > MAX_SETS:
+                break
+            way = self.free_way(piece, lifts_only=False)
+            if way is None:
+                continue
+            inside_base = max(piece, key=lambda u: (self.scene.radius(u), -self.scene.order[u]))
+            inner = _Search(self.scene, piece, frozenset((inside_base,)), self.stats)
+            try:
+                inside = inner.run([u for u in piece if u != inside_base])
+            except Interlocked as err:
+                inner_error = inner_error or err
+                continue  # it leaves whole but cannot itself be taken apart: try another set
+            removal = self.remove(piece, way)
+            return Removal(removal.piece, removal.way, removal.distance, removal.broken, tuple(inside), inside_base)
+        if inner_error is not None:
+            raise inner_error  # a set could leave whole; what is wrong is inside it
+        raise self.interlocked(left)
+
+    def interlocked(self, left: list[str]) -> Interlocked:
+        stuck: list[Stuck] = []
+        holds: dict[str, set[str]] = {}
+        for u in left:
+            piece = (u,)
+            ways = self.ways(piece)
+            blocked = []
+            holds[u] = set()
+            for way in ways:
+                met = self.met(piece, way)
+                here = tuple(sorted(((v, name) for v, (_, name) in met.items() if v in self.present),
+                                    key=lambda item: self.scene.order[item[0]]))
+                blocked.append((way.d, here))
+                holds[u].update(v for v, _ in here)
+            held = tuple(dict.fromkeys(c.other for c in self.contacts(piece))) if not ways else ()
+            holds[u].update(held)
+            stuck.append(Stuck(u, tuple(blocked), held))
+        core = _core(left, holds)
+        text = "; ".join(_stuck_text(s) for s in stuck if s.unit in core)
+        message = (f"no part or subassembly can leave; interlocked: {', '.join(core)}: {text}")
+        return Interlocked(message, tuple(stuck), core)
+
+
+def _connected_sets(graph: nx.Graph, order: list[str], most: int) -> Iterable[tuple[str, ...]]:
+    """Connected sets of ``graph``'s nodes, fewest first, each in ``order``; at most ``most`` nodes."""
+    rank = {u: i for i, u in enumerate(order)}
+    level = {frozenset((u,)) for u in order}
+    for size in range(1, most + 1):
+        for s in sorted(level, key=lambda s: sorted(rank[u] for u in s)):
+            yield tuple(sorted(s, key=rank.__getitem__))
+        if size == most:
+            return
+        grown: set[frozenset[str]] = set()
+        for s in level:
+            for u in s:
+                for v in graph.neighbors(u):
+                    if v not in s:
+                        grown.add(s | {v})
+        level = grown
+        if len(level) > MAX_SETS:
+            level = set(sorted(level, key=lambda s: sorted(rank[u] for u in s))[:MAX_SETS])
+
+
+def _core(left: list[str], holds: dict[str, set[str]]) -> tuple[str, ...]:
+    """The stuck units that hold one another (sink components of "held by"); the rest are only behind them."""
+    graph = nx.DiGraph()
+    graph.add_nodes_from(left)
+    for u in left:
+        for v in holds[u]:
+            if v in graph:
+                graph.add_edge(u, v)
+    condensed = nx.condensation(graph)
+    core: set[str] = set()
+    for node in condensed.nodes:
+        if condensed.out_degree(node) == 0:
+            core.update(condensed.nodes[node]["members"])
+    return tuple(u for u in left if u in core)
+
+
+def _stuck_text(s: Stuck) -> str:
+    if not s.blocked:
+        return f"{s.unit} has no way out (its relations with {', '.join(s.held)} admit no common direction)"
+    parts = []
+    for d, here in s.blocked:
+        by = ", ".join(f"{v}" if v == name else f"{v} ({name})" for v, name in here) or "nothing"
+        parts.append(f"{direction_text(d)} by {by}")
+    return f"{s.unit} is blocked " + ", ".join(parts)
+
+
+def disassemble(scene: Scene, stats: Stats | None = None) -> list[Removal]:
+    """The removals taking ``scene``'s product apart down to its base, first removed first.
+
+    Raises :class:`Interlocked` when what is left cannot be taken further apart.
+    """
+    search = _Search(scene, scene.movable, scene.base, stats if stats is not None else Stats())
+    return search.run(reversed(scene.movable))
+

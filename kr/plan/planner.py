@@ -1,0 +1,79 @@
+"""``kr plan``: the assembly sequence of a finished product, found by taking it apart.
+
+- :class:`Measure` -- what a plan costs, compared between plans (docs/plan.md): turns of
+  the base (changes of approach direction between consecutive steps), steps (tasks),
+  the tree's depth (the longest chain of joins: the less, the more can be built in
+  parallel) and the joins of subassemblies built apart.
+- :class:`Plan` -- the steps in building order, the assembly tree, the measure, the cost.
+- :func:`plan` -- the plan of a model whose relations all hold; :class:`Interlocked`
+  when none exists.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kr.model.assembly import AssemblyModel
+from kr.plan.disassembly import Interlocked, Removal, Stats, disassemble
+from kr.plan.program import Step, exploded_model, steps_of
+from kr.plan.scene import Scene, scene_of
+from kr.plan.tree import Node, assembly_tree, parallel_joins
+
+__all__ = ["Measure", "Plan", "plan", "Interlocked"]
+
+
+@dataclass(frozen=True)
+class Measure:
+    """The cost of a plan, compared in this order: ``turns``, ``tasks``, ``depth``, then more ``parallel`` joins."""
+
+    turns: int
+    tasks: int
+    depth: int
+    parallel: int
+
+    def key(self) -> tuple[int, int, int, int]:
+        return (self.turns, self.tasks, self.depth, -self.parallel)
+
+
+@dataclass
+class Plan:
+    """The steps building ``model`` (first first), its tree, its measure, and what finding it cost."""
+
+    model: AssemblyModel
+    scene: Scene
+    removals: list[Removal]
+    steps: list[Step]
+    tree: Node
+    measure: Measure
+    stats: Stats
+
+    @property
+    def base(self) -> tuple[str, ...]:
+        return tuple(u for u in self.scene.units if u in self.scene.base)
+
+    def exploded(self) -> AssemblyModel:
+        """The product laid apart, with the program that rebuilds it as its tasks."""
+        return exploded_model(self.scene, self.steps)
+
+
+def _turns(steps: list[Step], angular: float) -> int:
+    turns = 0
+    for before, after in zip(steps, steps[1:], strict=False):
+        if float(np.dot(before.approach, after.approach)) < math.cos(angular):
+            turns += 1
+    return turns
+
+
+def plan(model: AssemblyModel) -> Plan:
+    """The plan of ``model`` (its relations holding); :class:`Interlocked` when no part can leave what is left."""
+    scene = scene_of(model)
+    stats = Stats()
+    removals = disassemble(scene, stats)
+    steps = steps_of(scene, removals)
+    tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
+    measure = Measure(_turns(steps, model.tolerance.angular), sum(len(s.tasks) for s in steps), tree.depth,
+                      parallel_joins(tree))
+    return Plan(model, scene, removals, steps, tree, measure, stats)

@@ -1,0 +1,278 @@
+"""From the disassembly to the assembly program: the steps in building order, where each part waits, its tasks.
+
+Glossary: a *step* brings one piece (a unit, or a subassembly built beforehand) from its
+*start*, the place it waits at in the exploded file, along its *approach* (the reverse
+of the way it left) to its place, and makes the relations its leaving broke.
+
+- :class:`Step` -- one step: piece, approach, distance, relations made, tasks.
+- :func:`steps_of` -- the steps of a disassembly, laid out: each start clear of the
+  product built so far (the distance it left by) and of every path taken before it.
+- :func:`exploded_model` -- the model with every piece at its start, only the relations
+  no step makes, and the steps' tasks as ``tasks:``: ``kr run`` on it rebuilds the product.
+
+Where each part waits (the layout): a step's start is its place moved ``D`` along its way
+out, ``D`` at least what took it clear of the product left when it left. While it waits,
+every step before it moves a piece along a path; so, in building order, each start is
+pushed further out until the bounding sphere of the piece there misses every earlier
+path's capsule (the segment its piece's sphere swept), past the far end of the
+capsules it met. Later pieces wait further out: none is ever in the way of an earlier
+step (a sphere and a capsule are on the safe side of the solids in them). A
+subassembly is laid out inside first, in its own place, then moved out whole with one
+sphere round it and its waiting parts.
+
+The tasks of a step, the relations it makes taken fits first (a shaft enters before
+faces meet):
+- a fit along the approach: ``insert`` to the depth it had (``moving: hole`` when the
+  piece holds the hole); a thread: ``insert`` with its ``pitch`` to less than a pitch,
+  then ``screw`` the whole turns that leave it at its depth and in its turn;
+- else an against whose face the approach meets square on: ``establish-against``;
+- else (a slide in, a subassembly): ``move`` by the approach (``with`` the rest of a
+  subassembly, so that it comes as one piece);
+- then every other relation made, by the same tasks, which find no motion left to do.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from kr.geometry.transforms import invert_transform
+from kr.model.assembly import AssemblyModel, ObjectModel, Relation
+from kr.model.tasks import EstablishAgainst, Insert, Move, Screw, Task
+from kr.plan.disassembly import Removal
+from kr.plan.scene import AGAINST, FIT, THREAD, Contact, Scene, primary_fit
+
+__all__ = ["Step", "steps_of", "exploded_model", "fit_depth"]
+
+#: The most times a start is pushed further out (each push clears every capsule it met).
+_MAX_PUSHES = 1000
+
+
+@dataclass(frozen=True)
+class Step:
+    """Step ``number`` (from 1): ``piece`` comes ``distance`` along ``approach`` making ``makes`` by ``tasks``.
+
+    ``objects`` are every object it moves; ``within`` the number of the step that joins
+    the subassembly this step builds (None: built onto the product); ``offset`` how far
+    its place is from the product's (the subassembly waiting apart).
+    """
+
+    number: int
+    piece: tuple[str, ...]
+    objects: tuple[str, ...]
+    approach: tuple[float, float, float]
+    distance: float
+    makes: tuple[Relation, ...]
+    tasks: tuple[Task, ...]
+    within: int | None
+    offset: tuple[float, float, float]
+    unscrews: bool = False
+
+
+@dataclass
+class _Draft:
+    """A step before its start is chosen: its removal, nesting, and its place's offset (set by the layout)."""
+
+    removal: Removal
+    parent: _Draft | None
+    children: list[_Draft]
+    distance: float = 0.0
+    radius: float = 0.0  # of the sphere holding the piece and, for a subassembly, its waiting parts
+    centre: np.ndarray | None = None  # its sphere's centre at its place, in the product's frame
+
+
+def fit_depth(scene: Scene, relation: Relation) -> float:
+    """How deep the shaft's tip is in the hole, from the mouth, in the assembled poses."""
+    shaft, hole = scene.model.placed(relation.first), scene.model.placed(relation.second)
+    return float((hole.origin - shaft.origin) @ hole.axis)
+
+
+def _drafts(removals: list[Removal], parent: _Draft | None) -> list[_Draft]:
+    """Building order: the reverse of the removals, a subassembly's inside before it."""
+    out = []
+    for removal in reversed(removals):
+        draft = _Draft(removal, parent, [])
+        draft.children = _drafts(list(removal.inside), draft)
+        out.append(draft)
+    return out
+
+
+def _sphere(scene: Scene, piece: tuple[str, ...]) -> tuple[np.ndarray, float]:
+    centres = [np.asarray(s.body2world)[:3, 3] for u in piece for s in scene.solids[u]]
+    if not centres:
+        return np.asarray(scene.model.body2world[piece[0]], dtype=np.float64)[:3, 3], 0.0
+    c = np.mean(centres, axis=0)
+    return c, max(scene.radius(u, c) for u in piece)
+
+
+def _lay_out(scene: Scene, drafts: list[_Draft]) -> None:
+    """Choose each draft's distance (building order), subassemblies inside first; see the module."""
+    # Earlier paths as capsules: from, to (centres) and radius.
+    paths: list[tuple[np.ndarray, np.ndarray, float]] = []
+    for draft in drafts:
+        if draft.children:
+            _lay_out(scene, draft.children)
+        centre, radius = _sphere(scene, draft.removal.piece)
+        for child in draft.children:
+            # The waiting parts of a subassembly travel with it: its sphere holds their paths.
+            assert child.centre is not None
+            d = np.asarray(child.removal.way.d)
+            far = child.centre + child.distance * d
+            radius = max(radius, float(np.linalg.norm(far - centre)) + child.radius)
+        d = np.asarray(draft.removal.way.d)
+        gap = 0.1 * radius + 10.0 * scene.tol.linear
+        distance = draft.removal.distance + gap
+        for _ in range(_MAX_PUSHES):
+            start = centre + distance * d
+            pushed = distance
+            for a, b, r in paths:
+                if _segment_distance(start, a, b) < radius + r + gap:
+                    # Beyond the capsule along the way out.
+                    pushed = max(pushed, max(float(a @ d), float(b @ d)) + r + radius + gap - float(centre @ d))
+            if pushed <= distance:
+                break
+            distance = pushed
+        draft.distance, draft.radius, draft.centre = distance, radius, centre
+        paths.append((centre + distance * d, centre, radius))
+
+
+def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    ab = b - a
+    span = float(ab @ ab)
+    t = 0.0 if span == 0.0 else min(1.0, max(0.0, float((p - a) @ ab) / span))
+    return float(np.linalg.norm(p - (a + t * ab)))
+
+
+def _made(broken: tuple[Contact, ...]) -> list[Contact]:
+    """The relations a step makes, once each, fits and threads first, in file order."""
+    seen: dict[int, Contact] = {}
+    for c in broken:
+        seen.setdefault(c.index, c)
+    return sorted(seen.values(), key=lambda c: (c.kind == AGAINST, c.index))
+
+
+def _head(scene: Scene, unit: str) -> str:
+    return scene.units[unit][0]
+
+
+def _insert(scene: Scene, c: Contact, depth: float | None = None, pitch: float | None = None) -> Insert:
+    rel = c.relation
+    moving = "shaft" if c.own == rel.first else "hole"
+    decided = "key" if scene.model.feature(rel.second).profile == "rect" else "circular"
+    kind = rel.fit if rel.kind == FIT and rel.fit != decided else None
+    return Insert(rel.first, rel.second, fit_depth(scene, rel) if depth is None else depth, moving, pitch, kind)
+
+
+def _relation_tasks(scene: Scene, c: Contact) -> list[Task]:
+    """Tasks that make ``c``'s relation where the piece already is."""
+    rel = c.relation
+    if c.kind == AGAINST:
+        return [EstablishAgainst(c.own, c.theirs)]
+    if c.kind == THREAD:
+        return [_insert(scene, c, pitch=rel.pitch)]
+    return [_insert(scene, c)]
+
+
+def _thread_tasks(scene: Scene, c: Contact) -> list[Task]:
+    """In by less than a pitch, then the whole turns to its depth: it ends where and as it was."""
+    rel = c.relation
+    pitch = float(rel.pitch or 0.0)
+    depth = fit_depth(scene, rel)
+    turns = max(0, math.ceil(depth / pitch - 1.0e-9) - 1) if pitch > 0.0 else 0
+    tasks: list[Task] = [_insert(scene, c, depth - turns * pitch, pitch)]
+    if turns:
+        moving = "shaft" if c.own == rel.first else "hole"
+        tasks.append(Screw(rel.first, rel.second, float(turns), moving))
+    return tasks
+
+
+def _tasks(scene: Scene, draft: _Draft) -> list[Task]:
+    removal = draft.removal
+    made = _made(removal.broken)
+    approach = -np.asarray(removal.way.d)
+    tol = scene.tol
+    first: list[Task] = []
+    rest = list(made)
+    primary = primary_fit(scene, made) if len(removal.piece) == 1 else None
+    if primary is not None:
+        made = [primary] + [m for m in made if m is not primary]
+    if len(removal.piece) == 1 and made:
+        c = made[0]
+        square = abs(float(np.asarray(c.normal) @ approach)) >= math.cos(tol.angular)
+        if c.kind == THREAD and square:
+            first, rest = _thread_tasks(scene, c), made[1:]
+        elif c.kind == FIT and square:
+            first, rest = [_insert(scene, c)], made[1:]
+        else:
+            for a in made:
+                if a.kind == AGAINST and float(np.asarray(a.normal) @ approach) <= -math.cos(tol.angular):
+                    first, rest = [EstablishAgainst(a.own, a.theirs)], [m for m in made if m is not a]
+                    break
+    if not first:
+        by = np.eye(4)
+        by[:3, 3] = approach * draft.distance
+        base = removal.base if removal.base is not None else removal.piece[0]
+        others = tuple(_head(scene, u) for u in removal.piece if u != base)
+        first = [Move(_head(scene, base), by=by, with_=others)]
+    return first + [t for c in rest for t in _relation_tasks(scene, c)]
+
+
+def steps_of(scene: Scene, removals: list[Removal]) -> list[Step]:
+    """The assembly steps of ``removals`` (first removed first), laid out; see the module."""
+    drafts = _drafts(removals, None)
+    _lay_out(scene, drafts)
+    steps: list[Step] = []
+
+    def emit(items: list[_Draft], offset: np.ndarray, within: int | None) -> None:
+        for draft in items:
+            removal = draft.removal
+            own = offset + draft.distance * np.asarray(removal.way.d)
+            # A subassembly is built where it waits, then joined.
+            join_number = len(steps) + 1 + _count(draft.children)
+            emit(draft.children, own, join_number)
+            objects = tuple(o for u in removal.piece for o in scene.units[u])
+            steps.append(Step(len(steps) + 1, removal.piece, objects,
+                              tuple(float(x) for x in -np.asarray(removal.way.d)),  # type: ignore[arg-type]
+                              draft.distance, tuple(c.relation for c in _made(removal.broken)),
+                              tuple(_tasks(scene, draft)), within,
+                              tuple(float(x) for x in offset),  # type: ignore[arg-type]
+                              removal.way.unscrews))
+
+    emit(drafts, np.zeros(3), None)
+    return steps
+
+
+def _count(drafts: list[_Draft]) -> int:
+    return sum(1 + _count(d.children) for d in drafts)
+
+
+def start_offsets(steps: list[Step]) -> dict[int, np.ndarray]:
+    """Each step's piece's translation from its assembled place to where it waits in the exploded file."""
+    out: dict[int, np.ndarray] = {}
+    for step in steps:
+        out[step.number] = np.asarray(step.offset) - step.distance * np.asarray(step.approach)
+    return out
+
+
+def exploded_model(scene: Scene, steps: list[Step]) -> AssemblyModel:
+    """The model with each piece where it waits, the relations no step makes, and the steps' tasks."""
+    model = scene.model
+    shift: dict[str, np.ndarray] = {}
+    for step, offset in ((s, start_offsets(steps)[s.number]) for s in steps):
+        for o in step.objects:
+            shift.setdefault(o, offset)  # an object moves in the first step that moves it: its own
+    world = {name: np.array(model.body2world[name], dtype=np.float64) for name in model.objects}
+    for name, t in shift.items():
+        world[name][:3, 3] += t
+    objects: dict[str, ObjectModel] = {}
+    for name, obj in model.objects.items():
+        if name in shift and (obj.parent is None or obj.parent not in shift):
+            parent = np.eye(4) if obj.parent is None else world[obj.parent]
+            obj = replace(obj, body2parent=invert_transform(parent) @ world[name], pose_written=None)
+        objects[name] = obj
+    made = {id(r) for s in steps for r in s.makes}
+    relations = tuple(r for r in model.relations if id(r) not in made)
+    tasks = tuple(t for s in steps for t in s.tasks)
+    return replace(model, objects=objects, relations=relations, tasks=tasks, body2world={})

@@ -1,0 +1,146 @@
+"""The assembled product as the planner sees it: rigid units, their solids, and how each touches the others.
+
+- :class:`Contact` -- one relation between two units, seen from one of them: what it
+  lets that unit do as it leaves (an against's half-space, a fit's or thread's axis).
+- :class:`Scene` -- the units (:mod:`kr.solve.units`: a body, a rigid assembly, or
+  objects attached to each other; nothing the file glued is taken apart), each unit's
+  solids at its assembled pose, its contacts, and the base (the stationary units, or the
+  file's first unit when nothing is stationary), which never leaves.
+- :func:`scene_of` -- the scene of a model whose relations all hold.
+
+Why units: a part of a rigid assembly or an attached object cannot leave alone, and a
+unit's solids move as one; the planner never moves anything, it only takes units away,
+so the assembled poses are the geometry throughout.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from kr.geometry.collision import SOLID_KINDS, Solid, penetrations, solid_from_object
+from kr.geometry.tolerance import Tolerance
+from kr.model.assembly import AssemblyModel, Relation
+from kr.solve.units import FIXED, units_of
+
+__all__ = ["Contact", "Scene", "scene_of", "primary_fit", "AGAINST", "FIT", "THREAD"]
+
+AGAINST, FIT, THREAD = "against", "fit", "thread"
+
+
+@dataclass(frozen=True)
+class Contact:
+    """A relation between ``unit`` and ``other``, as it binds ``unit`` leaving.
+
+    ``kind`` against, fit or thread. For an against, ``normal`` is the other's face
+    normal: ``unit`` may go only where ``d . normal >= 0``, and lifts off where it is
+    positive. For a fit or thread, ``normal`` is the way out: the direction that draws
+    ``unit``'s shaft out of the hole, or its hole off the shaft's tip; a fit may also
+    be left the other way along the axis (a shaft pushed on through a through hole), a
+    thread only unscrewed. ``index`` is the relation's place in ``model.relations``;
+    ``own`` and ``theirs`` the features of ``unit`` and of ``other``.
+    """
+
+    index: int
+    relation: Relation
+    unit: str
+    other: str
+    kind: str
+    normal: tuple[float, float, float]
+    own: str
+    theirs: str
+
+
+@dataclass
+class Scene:
+    """The units of an assembled model, their solids and contacts; ``order`` is each unit's place in the file."""
+
+    model: AssemblyModel
+    tol: Tolerance
+    units: dict[str, tuple[str, ...]]
+    unit_of: dict[str, str]
+    solids: dict[str, list[Solid]]
+    primitives: dict[str, list[str]]
+    contacts: dict[str, list[Contact]]
+    base: frozenset[str]
+    order: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def movable(self) -> list[str]:
+        """The units that leave, in file order."""
+        return [u for u in self.units if u not in self.base]
+
+    def radius(self, unit: str, centre: np.ndarray | None = None) -> float:
+        """The radius of a sphere about ``centre`` (default the unit's own) holding the unit's solids."""
+        c = self.centre(unit) if centre is None else centre
+        return max((float(np.linalg.norm(np.asarray(s.body2world)[:3, 3] - c)) + s.bounding_radius
+                    for s in self.solids[unit]), default=0.0)
+
+    def centre(self, unit: str) -> np.ndarray:
+        """The mean of the unit's solids' centres (its own pose's origin when it has none)."""
+        if not self.solids[unit]:
+            return np.asarray(self.model.body2world[unit], dtype=np.float64)[:3, 3]
+        return np.mean([np.asarray(s.body2world)[:3, 3] for s in self.solids[unit]], axis=0)
+
+
+def _unit_vector(v: np.ndarray) -> tuple[float, float, float]:
+    n = float(np.linalg.norm(v))
+    return (float(v[0] / n), float(v[1] / n), float(v[2] / n))
+
+
+def _contacts(model: AssemblyModel, index: int, rel: Relation, unit_of: dict[str, str]) -> list[Contact]:
+    """The relation as each of its two units sees it (none when both ends are one unit)."""
+    a, b = (unit_of[o] for o in rel.objects)
+    if a == b or rel.kind not in (AGAINST, FIT, THREAD):
+        return []
+    first, second = model.placed(rel.first), model.placed(rel.second)
+    if rel.kind == AGAINST:
+        # Each may leave along the other's face normal.
+        return [Contact(index, rel, a, b, AGAINST, _unit_vector(second.axis), rel.first, rel.second),
+                Contact(index, rel, b, a, AGAINST, _unit_vector(first.axis), rel.second, rel.first)]
+    # The shaft's axis points into the hole: its unit draws it out backwards, the hole's unit slides off its tip.
+    return [Contact(index, rel, a, b, rel.kind, _unit_vector(-first.axis), rel.first, rel.second),
+            Contact(index, rel, b, a, rel.kind, _unit_vector(first.axis), rel.second, rel.first)]
+
+
+def primary_fit(scene: Scene, contacts: Sequence[Contact]) -> Contact | None:
+    """The fit or thread a piece goes in by: the first whose partner its solids overlap where it is, else the first.
+
+    The drivers let a body pass into the partner of the fit being made (and of fits made
+    already), never into another: so the piece's approach is the insert of that fit,
+    and the planner's sweep lets it through that partner alone.
+    """
+    axial = sorted((c for c in contacts if c.kind != AGAINST), key=lambda c: c.index)
+    for c in axial:
+        mine = [s for s in scene.solids[c.unit]]
+        theirs = scene.solids[c.other]
+        if mine and theirs and bool(np.any(penetrations([a for a in mine for _ in theirs],
+                                                         [b for _ in mine for b in theirs], scene.tol)
+                                           > scene.tol.linear)):
+            return c
+    return axial[0] if axial else None
+
+
+def scene_of(model: AssemblyModel) -> Scene:
+    """The scene of an assembled ``model`` (every relation holding)."""
+    found = units_of(model)
+    units = {name: unit.objects for name, unit in found.units.items()}
+    solids: dict[str, list[Solid]] = {}
+    primitives: dict[str, list[str]] = {}
+    for name, objects in units.items():
+        prims = [o for o in objects if model.objects[o].shape in SOLID_KINDS]
+        primitives[name] = prims
+        solids[name] = [solid_from_object(model.objects[o], model.body2world[o]) for o in prims]
+    contacts: dict[str, list[Contact]] = {u: [] for u in units}
+    for index, rel in enumerate(model.relations):
+        for contact in _contacts(model, index, rel, found.unit_of):
+            contacts[contact.unit].append(contact)
+    fixed = frozenset(n for n, u in found.units.items() if u.state == FIXED)
+    order = {u: i for i, u in enumerate(units)}
+    scene = Scene(model, model.tolerance, units, dict(found.unit_of), solids, primitives, contacts, fixed, order)
+    if not fixed and units:
+        # Nothing stationary: the first unit of the file stays, as a file lists the base first.
+        scene.base = frozenset((next(iter(units)),))
+    return scene

@@ -1,0 +1,159 @@
+"""Which solids a set of solids meets when it translates along a direction, and where first.
+
+Glossary: the *movers* translate along the unit direction ``d`` by ``t`` from 0 to
+``length``; an *obstacle* stays; a pair *meets* at ``t`` when the solids interpenetrate
+there deeper than ``tol.linear`` (touching faces do not meet; a shaft within a hole does
+not, the hole being cut out). A pair that interpenetrates where it starts meets at once:
+the same path taken the other way (the drivers' sweep, building) would make it go in.
+
+- :func:`first_meetings` -- for every obstacle, the least ``t`` where a mover meets it
+  (``inf``: never on the way).
+
+How, in three stages, each exact or on the safe side:
+
+1. Bounding spheres: a mover's centre moves along a line, so the ``t`` at which its
+   sphere reaches an obstacle's is a closed-form window (a quadratic); pairs with none
+   are never looked at again.
+2. Separating axes under translation: for a fixed axis ``n`` the overlap of the two
+   shadows is ``reach(n) - |n.(c_o - c_m) - t n.d|``, so the ``t`` at which it exceeds the
+   tolerance is an open interval; the pair can meet only where every axis's interval and
+   the window overlap. For two blocks the 15 axes of :mod:`kr.geometry.collision` are
+   complete (they do not change with a translation), so that intersection *is* the set
+   of meeting ``t``: exact, no sampling.
+3. With a cylinder or a hole the complete axes change with ``t`` (or the holed solid is
+   not convex): the interval of stage 2 is sampled, steps no longer than half the
+   smallest half-extent of the mover (the drivers' rule), by
+   :func:`kr.geometry.collision.penetrations`, which cuts holes out.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import replace
+
+import numpy as np
+
+from kr.geometry.collision import Solid, penetrations
+from kr.geometry.tolerance import DEFAULT, Tolerance
+
+__all__ = ["first_meetings", "reach_on", "sphere_of"]
+
+#: Direction components below this are "not moving along the axis" (the interval is all or nothing).
+_FLAT = 1.0e-12
+
+
+def sphere_of(solid: Solid) -> tuple[np.ndarray, float]:
+    """A solid's centre and bounding radius."""
+    return np.asarray(solid.body2world, dtype=np.float64)[:3, 3], float(solid.bounding_radius)
+
+
+def _frames(solids: Sequence[Solid]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    poses = np.array([s.body2world for s in solids], dtype=np.float64).reshape(-1, 4, 4)
+    half = np.array([s.half_extents for s in solids], dtype=np.float64).reshape(-1, 3)
+    rounds = np.array([s.round_radius for s in solids], dtype=np.float64)
+    return poses[:, :3, 3], poses[:, :3, :3], half, rounds
+
+
+def reach_on(R: np.ndarray, half: np.ndarray, rounds: np.ndarray, axes: np.ndarray) -> np.ndarray:
+    """Half-width of each solid's shadow on each axis: R (P,3,3), half (P,3), rounds (P,), axes (P,K,3) -> (P,K)."""
+    local = np.einsum("pki,pij->pkj", axes, R)
+    along_z = np.clip(np.abs(local[:, :, 2]), 0.0, 1.0)
+    return np.einsum("pkj,pj->pk", np.abs(local), half) + rounds[:, None] * np.sqrt(1.0 - along_z ** 2)
+
+
+def _axes(Ra: np.ndarray, Rb: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Fixed candidate axes of each pair (P, 18, 3): both frames' axes, their 9 crosses, and d x each axis of a.
+
+    For two blocks the first 15 are the complete set; the rest only sharpen the filter
+    for cylinders (a side sliding past an edge)."""
+    ea, eb = np.swapaxes(Ra, 1, 2), np.swapaxes(Rb, 1, 2)
+    cross = np.cross(ea[:, :, None, :], eb[:, None, :, :]).reshape(-1, 9, 3)
+    along = np.cross(np.broadcast_to(d, ea.shape), ea)
+    axes = np.concatenate((ea, eb, cross, along), axis=1)
+    norm = np.linalg.norm(axes, axis=2, keepdims=True)
+    return np.divide(axes, norm, out=np.zeros_like(axes), where=norm > 1.0e-9)
+
+
+def _meeting_intervals(mc: np.ndarray, mR: np.ndarray, mh: np.ndarray, mr: np.ndarray,
+                       oc: np.ndarray, oR: np.ndarray, oh: np.ndarray, orr: np.ndarray,
+                       d: np.ndarray, tol: Tolerance) -> tuple[np.ndarray, np.ndarray]:
+    """The open ``t`` interval (lo, hi) in which every fixed axis sees the pair overlap by more than the tolerance."""
+    axes = _axes(mR, oR, d)
+    good = np.linalg.norm(axes, axis=2) > 0.5
+    spread = reach_on(mR, mh, mr, axes) + reach_on(oR, oh, orr, axes) - tol.linear
+    gap = np.einsum("pki,pi->pk", axes, oc - mc)
+    k = axes @ d
+    moving = np.abs(k) > _FLAT
+    safe_k = np.where(moving, k, 1.0)
+    a = (gap - spread) / safe_k
+    b = (gap + spread) / safe_k
+    lo_axis = np.where(moving, np.minimum(a, b), np.where(np.abs(gap) < spread, -np.inf, np.inf))
+    hi_axis = np.where(moving, np.maximum(a, b), np.where(np.abs(gap) < spread, np.inf, -np.inf))
+    lo_axis = np.where(good & (spread > 0.0), lo_axis, np.where(good, np.inf, -np.inf))
+    hi_axis = np.where(good & (spread > 0.0), hi_axis, np.where(good, -np.inf, np.inf))
+    return lo_axis.max(axis=1), hi_axis.min(axis=1)
+
+
+def first_meetings(movers: Sequence[Solid], obstacles: Sequence[Solid], d: Sequence[float], length: float,
+                   tol: Tolerance = DEFAULT) -> np.ndarray:
+    """For each obstacle, the least ``t`` in ``(0, length]`` at which some mover, moved by ``t d``, meets it.
+
+    ``inf`` where none does. ``d`` is a unit vector.
+    """
+    out = np.full(len(obstacles), math.inf)
+    if not movers or not obstacles or not length > 0.0:
+        return out
+    direction = np.asarray(d, dtype=np.float64)
+    mc, mR, mh, mr = _frames(movers)
+    oc, oR, oh, orr = _frames(obstacles)
+    m_radius = np.hypot(np.linalg.norm(mh, axis=1), mr)
+    o_radius = np.hypot(np.linalg.norm(oh, axis=1), orr)
+    # 1. Sphere windows, every mover against every obstacle.
+    delta = oc[None, :, :] - mc[:, None, :]
+    along = delta @ direction
+    perp2 = np.einsum("mok,mok->mo", delta, delta) - along ** 2
+    reach2 = (m_radius[:, None] + o_radius[None, :] + tol.linear) ** 2
+    near = (perp2 < reach2)
+    half_chord = np.sqrt(np.where(near, reach2 - perp2, 0.0))
+    t0, t1 = along - half_chord, along + half_chord
+    near &= (t1 > 0.0) & (t0 < length)
+    mi, oi = np.nonzero(near)
+    if not len(mi):
+        return out
+    # 2. Separating axes under translation, every near pair at once.
+    lo_axes, hi_axes = _meeting_intervals(mc[mi], mR[mi], mh[mi], mr[mi], oc[oi], oR[oi], oh[oi], orr[oi],
+                                          direction, tol)
+    lo = np.maximum(np.maximum(lo_axes, t0[mi, oi]), 0.0)
+    hi = np.minimum(np.minimum(hi_axes, t1[mi, oi]), length)
+    for p in np.flatnonzero(lo < hi).tolist():
+        m, o = int(mi[p]), int(oi[p])
+        mover, obstacle = movers[m], obstacles[o]
+        exact = mover.kind == "block" and obstacle.kind == "block" and not mover.holes and not obstacle.holes
+        if exact:
+            hit = float(lo[p])  # the open interval (lo, hi): they meet just after lo
+        else:
+            hit = _sampled(mover, obstacle, direction, float(lo[p]), float(hi[p]), tol)
+        out[o] = min(out[o], hit)
+    return out
+
+
+def _step(solid: Solid) -> float:
+    """The longest step between sampled poses: half the smallest half-extent (a cylinder's radius counts)."""
+    half = [h for h in solid.half_extents.tolist() if h > 0.0] + ([solid.round_radius] if solid.round_radius else [])
+    return min(half) / 2.0
+
+
+def _sampled(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi: float, tol: Tolerance) -> float:
+    """The first sampled ``t`` in [lo, hi] where the pair interpenetrates; inf if none."""
+    count = max(2, math.ceil((hi - lo) / _step(mover)) + 1)
+    ts = np.linspace(lo, hi, count)
+    start = np.asarray(mover.body2world, dtype=np.float64)
+    poses = []
+    for t in ts.tolist():
+        pose = start.copy()
+        pose[:3, 3] += t * d
+        poses.append(replace(mover, body2world=pose))
+    depths = penetrations(poses, [obstacle] * len(poses), tol)
+    deeper = np.flatnonzero(depths > tol.linear)
+    return float(ts[deeper[0]]) if len(deeper) else math.inf
