@@ -2,8 +2,8 @@
 
 - :class:`Measure` -- what a plan costs, compared between plans (docs/plan.md): turns of
   the base (changes of approach direction between consecutive steps), steps (tasks),
-  the tree's depth (the longest chain of joins: the less, the more can be built in
-  parallel) and the joins of subassemblies built apart.
+  how deeply the tree's subassemblies nest, and how many subassemblies are built apart
+  (in parallel with the product) and joined.
 - :class:`Plan` -- the steps in building order, the assembly tree, the measure, the cost.
 - :func:`plan` -- the plan of a model whose relations all hold; :class:`Interlocked`
   when none exists.
@@ -20,14 +20,17 @@ from kr.model.assembly import AssemblyModel
 from kr.plan.disassembly import Interlocked, Removal, Stats, disassemble
 from kr.plan.program import Step, exploded_model, steps_of
 from kr.plan.scene import Scene, scene_of
-from kr.plan.tree import Node, assembly_tree, parallel_joins
+from kr.plan.tree import Line, assembly_tree
 
 __all__ = ["Measure", "Plan", "plan", "Interlocked"]
 
 
 @dataclass(frozen=True)
 class Measure:
-    """The cost of a plan, compared in this order: ``turns``, ``tasks``, ``depth``, then more ``parallel`` joins."""
+    """The cost of a plan, compared in this order: ``turns``, ``tasks``, ``depth``, then more ``parallel`` joins.
+
+    ``depth`` counts how deeply subassemblies nest (0: one line of steps); ``parallel``
+    how many subassemblies are built apart and joined."""
 
     turns: int
     tasks: int
@@ -46,7 +49,7 @@ class Plan:
     scene: Scene
     removals: list[Removal]
     steps: list[Step]
-    tree: Node
+    tree: Line
     measure: Measure
     stats: Stats
 
@@ -75,5 +78,5 @@ def plan(model: AssemblyModel) -> Plan:
     steps = steps_of(scene, removals)
     tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
     measure = Measure(_turns(steps, model.tolerance.angular), sum(len(s.tasks) for s in steps), tree.depth,
-                      parallel_joins(tree))
+                      tree.parallel)
     return Plan(model, scene, removals, steps, tree, measure, stats)

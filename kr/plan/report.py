@@ -14,9 +14,9 @@ from kr.model.writer import task_to_yaml
 from kr.plan.directions import direction_text
 from kr.plan.disassembly import Interlocked
 from kr.plan.planner import Plan
-from kr.plan.tree import Node, render
+from kr.plan.tree import render, tree_json
 
-__all__ = ["plan_lines", "plan_json", "interlock_lines", "interlock_json", "tree_json"]
+__all__ = ["plan_lines", "plan_json", "interlock_lines", "interlock_json"]
 
 def _vector(d: tuple[float, float, float]) -> list[float]:
     return [rounded(x, 1.0e-9) + 0.0 for x in d]
@@ -36,8 +36,9 @@ def plan_lines(plan: Plan, file: str, tree: bool = False) -> list[str]:
             lines.append(f"       makes {rel}")
         for task in step.tasks:
             lines.append(f"       task  {_task_text(task_to_yaml(task, tol))}")
-    lines.append(f"measure: {_count(m.turns, 'turn')} of the base, {_count(m.tasks, 'task')}, tree depth {m.depth}, "
-                 f"{_count(m.parallel, 'join')} of subassemblies built apart")
+    built_apart = "1 subassembly" if m.parallel == 1 else f"{m.parallel} subassemblies"
+    lines.append(f"measure: {_count(m.turns, 'turn')} of the base, {_count(m.tasks, 'task')}, "
+                 f"{built_apart} built apart, nested {m.depth} deep")
     if tree:
         lines.append("tree:")
         lines.extend("  " + line for line in render(plan.tree).splitlines())
@@ -61,13 +62,6 @@ def _value_text(v: Any) -> str:
     if isinstance(v, list):
         return "[" + ", ".join(_value_text(x) for x in v) + "]"
     return str(v)
-
-
-def tree_json(node: Node) -> dict[str, Any]:
-    """A tree node as data: a leaf's ``units`` and ``step``, a join's ``step`` and ``joins``."""
-    if not node.children:
-        return {"units": node.label.split(" + "), "step": node.step}
-    return {"step": node.step, "joins": [tree_json(c) for c in node.children]}
 
 
 def plan_json(plan: Plan, file: str, exploded: str | None = None) -> dict[str, Any]:

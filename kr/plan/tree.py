@@ -1,91 +1,138 @@
-"""The assembly tree of a plan: which subassemblies can be built apart and then joined.
+"""The assembly tree of a plan: lines of steps, and the subassemblies built apart and joined to them.
 
-- :class:`Node` -- a part (a leaf: one unit) or a join (a step and what it joins).
-- :func:`assembly_tree` -- the tree of a list of steps.
-- :func:`render` -- the tree as indented text.
+- :class:`Line` -- something built: it starts from one unit, and each of its ``adds``
+  joins to it, at one step, a part or a subassembly (itself a line) built apart.
+- :func:`assembly_tree` -- the tree of a list of steps: the product's line.
+- :func:`render` -- the tree as indented text; :func:`tree_json` as data.
 
-How: in building order, each step joins its piece with every component (a set of
-units built so far, connected by the relations made) that its relations reach; the
-component holding the base is the product so far. Two components a step joins that
-are both more than one part were built apart from each other: work that can be done in
-parallel. A step's ordering with respect to the others in another component is free.
+How: in building order, each step joins its piece to every component (the units built
+so far, connected by the relations made) that its relations reach; the component holding
+the base is the product's line, the others it joins are subassemblies, built apart:
+work that can be done in parallel. A tower is one line of many steps, not a tree many
+levels deep; the depth is how deeply subassemblies nest.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 from kr.plan.program import Step
 
-__all__ = ["Node", "assembly_tree", "render"]
+__all__ = ["Line", "Add", "assembly_tree", "render", "tree_json"]
 
 
 @dataclass
-class Node:
-    """A leaf (``unit`` set, ``step`` the step that brings it, 0 for the base) or a join of ``children`` by ``step``."""
+class Add:
+    """Step ``step`` adds ``units`` (the piece's units not built before) and the lines ``joins`` built apart."""
 
-    label: str
     step: int
-    children: list[Node] = field(default_factory=list)
+    units: tuple[str, ...]
+    joins: list[Line] = field(default_factory=list)
 
-    @property
-    def size(self) -> int:
-        return 1 if not self.children else sum(c.size for c in self.children)
+
+@dataclass
+class Line:
+    """Built from ``start`` (a unit, placed at step ``step``; 0 for a base) by ``adds``, in order."""
+
+    start: str
+    step: int = 0
+    adds: list[Add] = field(default_factory=list)
+
+    def lines(self) -> Iterator[tuple[Line, int]]:
+        """This line and every line built apart inside it, with how deeply each is nested (0: this one)."""
+        stack = [(self, 0)]
+        while stack:
+            line, depth = stack.pop()
+            yield line, depth
+            stack.extend((j, depth + 1) for add in reversed(line.adds) for j in reversed(add.joins))
 
     @property
     def depth(self) -> int:
-        return 0 if not self.children else 1 + max(c.depth for c in self.children)
+        """How deeply subassemblies nest: 0 when everything is added to one line."""
+        return max(depth for _, depth in self.lines())
 
-    def walk(self) -> Iterable[Node]:
-        yield self
-        for c in self.children:
-            yield from c.walk()
+    @property
+    def parallel(self) -> int:
+        """How many times a subassembly built apart is joined."""
+        return sum(len(add.joins) for line, _ in self.lines() for add in line.adds)
 
 
-def assembly_tree(steps: Sequence[Step], base: Sequence[str], unit_of: dict[str, str]) -> Node:
-    """The tree: leaves the base units and each step's piece, joins the steps (see the module)."""
-    component: dict[str, Node] = {}
-    for u in base:
-        component[u] = Node(u, 0)
-    members: dict[int, set[str]] = {id(n): {u} for u, n in component.items()}
+def assembly_tree(steps: Sequence[Step], base: Sequence[str], unit_of: dict[str, str]) -> Line:
+    """The product's line (see the module); without a base, the line of the first step's piece."""
+    component: dict[str, Line] = {u: Line(u) for u in base}
+    members: dict[int, list[str]] = {id(line): [u] for u, line in component.items()}
+    product = component[base[0]] if base else None
     for step in steps:
-        # The subassembly it brings (built beforehand), and what its relations reach.
-        reached = [u for u in step.piece if u in component]
-        reached += [unit_of[obj] for rel in step.makes for obj in rel.objects if unit_of[obj] not in step.piece]
-        joined: list[Node] = []
+        reached = [u for u in step.piece if u in component]  # a subassembly built beforehand
+        reached += [unit_of[o] for rel in step.makes for o in rel.objects if unit_of[o] not in step.piece]
+        joined: list[Line] = []
         for u in reached:
             if u not in component:
-                component[u] = Node(u, 0)  # a subassembly's own base: where its building starts
-                members[id(component[u])] = {u}
-            if all(component[u] is not n for n in joined):
+                component[u] = Line(u)  # a subassembly's own base: where it starts
+                members[id(component[u])] = [u]
+            if all(component[u] is not line for line in joined):
                 joined.append(component[u])
-        new = [u for u in step.piece if u not in component]
-        leaf = [Node(" + ".join(new), step.number)] if new else []
-        node = Node(f"step {step.number}", step.number, [*joined, *leaf]) if joined else leaf[0]
-        united = set(step.piece).union(*(members.pop(id(n)) for n in joined))
-        members[id(node)] = united
-        for u in united:
-            component[u] = node
-    roots = list({id(n): n for n in component.values()}.values())
-    if len(roots) == 1:
-        return roots[0]
-    return Node("product", 0, sorted(roots, key=lambda n: n.step))
+        new = tuple(u for u in step.piece if u not in component)
+        if not joined:
+            main = Line(" + ".join(new), step.number)  # touching nothing built: a line of its own
+            members[id(main)] = list(new)
+        else:
+            # The product's line if it is among them, else the one holding the most.
+            main = next((line for line in joined if line is product),
+                        max(joined, key=lambda line: len(members[id(line)])))
+            main.adds.append(Add(step.number, new, [line for line in joined if line is not main]))
+            for line in joined:
+                if line is not main:
+                    members[id(main)].extend(members.pop(id(line)))
+            members[id(main)].extend(new)
+        for u in members[id(main)]:
+            component[u] = main
+    lines = list({id(line): line for line in component.values()}.values())
+    if product is None:
+        product = lines[0] if lines else Line("nothing")
+    # Parts that touch nothing the product holds are lines of their own, built beside it.
+    others = [line for line in lines if line is not product]
+    if others:
+        product.adds.append(Add(0, (), others))
+    return product
 
 
-def parallel_joins(root: Node) -> int:
-    """How many joins bring together two or more components of more than one part each."""
-    return sum(1 for n in root.walk() if sum(1 for c in n.children if c.children) >= 2)
+def render(root: Line) -> str:
+    """Indented text: each line's start, then its adds, a subassembly's line under the step joining it."""
+    out: list[str] = []
+    stack: list[tuple[str, int, Line | Add]] = [("", 0, root)]
+    while stack:
+        prefix, indent, item = stack.pop()
+        pad = "  " * indent
+        if isinstance(item, Line):
+            out.append(f"{pad}{prefix}{item.start}" + (f" (step {item.step})" if item.step else ""))
+            stack.extend(("", indent + 1, add) for add in reversed(item.adds))
+        else:
+            head = f"{item.step}. + " if item.step else "beside it: "
+            what = " + ".join(item.units)
+            joins = " and the subassembly below" if len(item.joins) == 1 else \
+                f" and the {len(item.joins)} subassemblies below" if item.joins else ""
+            out.append(f"{pad}{head}{what}{joins}".rstrip())
+            stack.extend(("", indent + 2, j) for j in reversed(item.joins))
+    return "\n".join(out)
 
 
-def render(root: Node) -> str:
-    """Indented text, a join above what it joins."""
-    lines: list[str] = []
+def tree_json(root: Line) -> dict[str, Any]:
+    """The tree as data: ``{"start", "step", "adds": [{"step", "units", "joins": [line, ...]}]}``."""
+    def shallow(line: Line) -> dict[str, Any]:
+        return {"start": line.start, "step": line.step, "adds": []}
 
-    def visit(node: Node, depth: int) -> None:
-        lines.append("  " * depth + node.label)
-        for c in node.children:
-            visit(c, depth + 1)
-
-    visit(root, 0)
-    return "\n".join(lines)
+    top = shallow(root)
+    stack: list[tuple[Line, dict[str, Any]]] = [(root, top)]
+    while stack:
+        line, data = stack.pop()
+        for add in line.adds:
+            joins = []
+            for j in add.joins:
+                child = shallow(j)
+                joins.append(child)
+                stack.append((j, child))
+            data["adds"].append({"step": add.step, "units": list(add.units), "joins": joins})
+    return top
