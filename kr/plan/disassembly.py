@@ -31,10 +31,9 @@ import networkx as nx
 import numpy as np
 
 from kr.errors import KRError
-from kr.geometry.collision import Solid
 from kr.plan.directions import Way, direction_text, way_key, ways_out
 from kr.plan.scene import Contact, Scene, primary_fit
-from kr.plan.sweep import first_meetings
+from kr.plan.sweep import Solids, meetings
 
 __all__ = ["Removal", "Stuck", "Interlocked", "Stats", "disassemble", "MAX_PIECE"]
 
@@ -100,14 +99,17 @@ class _Search:
         self.base = base
         self.stats = stats
         self.previous: tuple[float, float, float] | None = None
-        # The obstacles every sweep tests: every present unit's solids, with their units.
+        # The obstacles a sweep tests, made once: every unit's solids, with their units and bodies;
+        # a sweep looks at the rows of units present when it is made (one that left never comes back).
         self.others = [u for u in scene.units if u in self.present]
-        self.obstacle_solids: list[Solid] = [s for u in self.others for s in scene.solids[u]]
+        self.obstacles = Solids([s for u in self.others for s in scene.solids[u]])
         self.obstacle_unit = [u for u in self.others for _ in scene.solids[u]]
         self.obstacle_name = [p for u in self.others for p in scene.primitives[u]]
-        centres = np.array([np.asarray(s.body2world)[:3, 3] for s in self.obstacle_solids]).reshape(-1, 3)
-        radii = np.array([s.bounding_radius for s in self.obstacle_solids], dtype=np.float64)
-        self.centres, self.radii = centres, radii
+        self.rows_of: dict[str, list[int]] = {}
+        for i, u in enumerate(self.obstacle_unit):
+            self.rows_of.setdefault(u, []).append(i)
+        self.here = np.ones(len(self.obstacle_unit), dtype=bool)
+        self.row_of_name = {name: i for i, name in enumerate(self.obstacle_name)}
         # (piece, way key) -> {unit: (t, its solid met first)}; the reverse: unit -> the (piece, way) it blocks.
         self.blockers: dict[_Key, dict[str, tuple[float, str]]] = {}
         self.waiting: dict[_Key, int] = {}
@@ -127,20 +129,20 @@ class _Search:
         return (piece, way_key(way.d), None if primary is None else primary.theirs.split(".")[0])
 
     def met(self, piece: tuple[str, ...], way: Way) -> dict[str, tuple[float, str]]:
-        """The units ``piece`` meets along ``way`` to clear of the whole product, computed once."""
+        """The units ``piece`` meets along ``way`` to clear of what is present, computed once: as units
+        leave, those it met wait on fewer, and none it could meet comes back."""
         key = self.key(piece, way)
         exempt = key[2]
         found = self.blockers.get(key)
         if found is not None:
             return found
         self.stats.sweeps += 1
-        movers = [s for u in piece for s in self.scene.solids[u]]
-        inside = set(piece)
+        movers = Solids([s for u in piece for s in self.scene.solids[u]])
         # It goes in by its primary fit: the drivers let it into that fit's partner body.
-        keep = [i for i, u in enumerate(self.obstacle_unit) if u not in inside and self.obstacle_name[i] != exempt]
-        obstacles = [self.obstacle_solids[i] for i in keep]
-        length = self._clear_length(movers, way.d, keep)
-        t = first_meetings(movers, obstacles, way.d, length, self.tol)
+        rows = np.flatnonzero(self.without(piece, exempt))
+        length = self._clear_length(movers, way.d, rows)
+        t = meetings(movers, self.obstacles, rows, way.d, length, self.tol)
+        keep = rows.tolist()
         found = {}
         for j in np.flatnonzero(np.isfinite(t)).tolist():
             i = keep[j]
@@ -154,31 +156,39 @@ class _Search:
             self.blocks.setdefault(u, []).append(key)
         return found
 
-    def _clear_length(self, movers: list[Solid], d: tuple[float, float, float], keep: list[int]) -> float:
+    def without(self, piece: tuple[str, ...], exempt: str | None = None) -> np.ndarray:
+        """The rows of the solids present, but the piece's own and the ``exempt`` body's, as a mask."""
+        mask = self.here.copy()
+        for u in piece:
+            mask[self.rows_of.get(u, [])] = False
+        if exempt is not None and exempt in self.row_of_name:
+            mask[self.row_of_name[exempt]] = False
+        return mask
+
+    def _clear_length(self, movers: Solids, d: tuple[float, float, float], rows: np.ndarray) -> float:
         """How far the movers go along ``d`` before every obstacle is behind them (bounding spheres)."""
-        if not keep or not movers:
+        if not len(rows) or not len(movers):
             return 0.0
         direction = np.asarray(d)
-        ahead = float(np.max(self.centres[keep] @ direction + self.radii[keep]))
-        behind = min(float(np.asarray(s.body2world)[:3, 3] @ direction) - s.bounding_radius for s in movers)
+        ahead = float(np.max(self.obstacles.centre[rows] @ direction + self.obstacles.radius[rows]))
+        behind = float(np.min(movers.centre @ direction - movers.radius))
         return max(0.0, ahead - behind) + self.tol.linear
 
     def distance(self, piece: tuple[str, ...], d: tuple[float, float, float]) -> float:
         """How far ``piece`` goes along ``d`` to be clear of what is present now (bounding spheres)."""
-        inside = set(piece)
+        rows = np.flatnonzero(self.without(piece))
+        movers = Solids([s for u in piece for s in self.scene.solids[u]])
+        if not len(rows) or not len(movers):
+            return 0.0
         direction = np.asarray(d)
-        best = 0.0
-        for s in (s for u in piece for s in self.scene.solids[u]):
-            c, r = np.asarray(s.body2world)[:3, 3], s.bounding_radius
-            delta = self.centres - c
-            along = delta @ direction
-            perp2 = np.einsum("ij,ij->i", delta, delta) - along ** 2
-            reach = r + self.radii + self.tol.linear
-            hit = perp2 < reach ** 2
-            mask = hit & np.array([u in self.present and u not in inside for u in self.obstacle_unit])
-            if mask.any():
-                best = max(best, float(np.max(along[mask] + np.sqrt(reach[mask] ** 2 - perp2[mask]))))
-        return best
+        delta = self.obstacles.centre[rows][None, :, :] - movers.centre[:, None, :]
+        along = delta @ direction
+        perp2 = np.einsum("mok,mok->mo", delta, delta) - along ** 2
+        reach2 = (movers.radius[:, None] + self.obstacles.radius[rows][None, :] + self.tol.linear) ** 2
+        hit = perp2 < reach2
+        if not hit.any():
+            return 0.0
+        return max(0.0, float(np.max(np.where(hit, along + np.sqrt(np.where(hit, reach2 - perp2, 0.0)), -np.inf))))
 
     # -- the heap ------------------------------------------------------------------------
     def push(self, piece: tuple[str, ...], tier: int) -> None:
@@ -201,6 +211,7 @@ class _Search:
         partners = {c.other for c in broken}
         for u in piece:
             self.present.discard(u)
+            self.here[self.rows_of.get(u, [])] = False
         self.previous = way.d
         # Those it blocked wait on one fewer; those it touched may leave other ways now.
         for u in piece:

@@ -107,10 +107,35 @@ def _sphere(scene: Scene, piece: tuple[str, ...]) -> tuple[np.ndarray, float]:
     return c, max(scene.radius(u, c) for u in piece)
 
 
+class _Capsules:
+    """The paths taken so far, as capsules in arrays that grow: segment ends and radii."""
+
+    def __init__(self, most: int) -> None:
+        self.a = np.empty((most, 3))
+        self.b = np.empty((most, 3))
+        self.r = np.empty(most)
+        self.n = 0
+
+    def add(self, a: np.ndarray, b: np.ndarray, r: float) -> None:
+        self.a[self.n], self.b[self.n], self.r[self.n] = a, b, r
+        self.n += 1
+
+    def pushed(self, start: np.ndarray, radius: float, gap: float, d: np.ndarray, centre: np.ndarray) -> float:
+        """The distance that takes a sphere at ``start`` beyond every capsule it meets along ``d``; 0 if none."""
+        a, b, r = self.a[:self.n], self.b[:self.n], self.r[:self.n]
+        ab = b - a
+        span = np.einsum("ij,ij->i", ab, ab)
+        t = np.clip(np.einsum("ij,ij->i", start - a, ab) / np.where(span > 0.0, span, 1.0), 0.0, 1.0)
+        near = np.linalg.norm(start - (a + t[:, None] * ab), axis=1) < radius + r + gap
+        if not near.any():
+            return 0.0
+        far = np.maximum(a[near] @ d, b[near] @ d) + r[near]
+        return float(np.max(far)) + radius + gap - float(centre @ d)
+
+
 def _lay_out(scene: Scene, drafts: list[_Draft]) -> None:
     """Choose each draft's distance (building order), subassemblies inside first; see the module."""
-    # Earlier paths as capsules: from, to (centres) and radius.
-    paths: list[tuple[np.ndarray, np.ndarray, float]] = []
+    paths = _Capsules(len(drafts))
     for draft in drafts:
         if draft.children:
             _lay_out(scene, draft.children)
@@ -118,31 +143,18 @@ def _lay_out(scene: Scene, drafts: list[_Draft]) -> None:
         for child in draft.children:
             # The waiting parts of a subassembly travel with it: its sphere holds their paths.
             assert child.centre is not None
-            d = np.asarray(child.removal.way.d)
-            far = child.centre + child.distance * d
+            far = child.centre + child.distance * np.asarray(child.removal.way.d)
             radius = max(radius, float(np.linalg.norm(far - centre)) + child.radius)
         d = np.asarray(draft.removal.way.d)
         gap = 0.1 * radius + 10.0 * scene.tol.linear
         distance = draft.removal.distance + gap
         for _ in range(_MAX_PUSHES):
-            start = centre + distance * d
-            pushed = distance
-            for a, b, r in paths:
-                if _segment_distance(start, a, b) < radius + r + gap:
-                    # Beyond the capsule along the way out.
-                    pushed = max(pushed, max(float(a @ d), float(b @ d)) + r + radius + gap - float(centre @ d))
+            pushed = paths.pushed(centre + distance * d, radius, gap, d, centre)
             if pushed <= distance:
                 break
             distance = pushed
         draft.distance, draft.radius, draft.centre = distance, radius, centre
-        paths.append((centre + distance * d, centre, radius))
-
-
-def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    ab = b - a
-    span = float(ab @ ab)
-    t = 0.0 if span == 0.0 else min(1.0, max(0.0, float((p - a) @ ab) / span))
-    return float(np.linalg.norm(p - (a + t * ab)))
+        paths.add(centre + distance * d, centre, radius)
 
 
 def _made(broken: tuple[Contact, ...]) -> list[Contact]:
@@ -260,7 +272,9 @@ def exploded_model(scene: Scene, steps: list[Step]) -> AssemblyModel:
     """The model with each piece where it waits, the relations no step makes, and the steps' tasks."""
     model = scene.model
     shift: dict[str, np.ndarray] = {}
-    for step, offset in ((s, start_offsets(steps)[s.number]) for s in steps):
+    offsets = start_offsets(steps)
+    for step in steps:
+        offset = offsets[step.number]
         for o in step.objects:
             shift.setdefault(o, offset)  # an object moves in the first step that moves it: its own
     world = {name: np.array(model.body2world[name], dtype=np.float64) for name in model.objects}

@@ -37,22 +37,28 @@ import numpy as np
 from kr.geometry.collision import Solid, penetrations
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
-__all__ = ["first_meetings", "reach_on", "sphere_of"]
+__all__ = ["first_meetings", "meetings", "Solids", "reach_on"]
 
 #: Direction components below this are "not moving along the axis" (the interval is all or nothing).
 _FLAT = 1.0e-12
 
 
-def sphere_of(solid: Solid) -> tuple[np.ndarray, float]:
-    """A solid's centre and bounding radius."""
-    return np.asarray(solid.body2world, dtype=np.float64)[:3, 3], float(solid.bounding_radius)
+class Solids:
+    """Many solids as arrays, made once: centres (N, 3), rotations (N, 3, 3), half-extents, round radii,
+    bounding radii, and whether each may be settled exactly (a block without holes)."""
 
+    def __init__(self, solids: Sequence[Solid]) -> None:
+        self.solids = list(solids)
+        poses = np.array([s.body2world for s in self.solids], dtype=np.float64).reshape(-1, 4, 4)
+        self.centre = poses[:, :3, 3].copy()
+        self.R = poses[:, :3, :3].copy()
+        self.half = np.array([s.half_extents for s in self.solids], dtype=np.float64).reshape(-1, 3)
+        self.round = np.array([s.round_radius for s in self.solids], dtype=np.float64)
+        self.radius = np.hypot(np.linalg.norm(self.half, axis=1), self.round)
+        self.exact = np.array([s.kind == "block" and not s.holes for s in self.solids], dtype=bool)
 
-def _frames(solids: Sequence[Solid]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    poses = np.array([s.body2world for s in solids], dtype=np.float64).reshape(-1, 4, 4)
-    half = np.array([s.half_extents for s in solids], dtype=np.float64).reshape(-1, 3)
-    rounds = np.array([s.round_radius for s in solids], dtype=np.float64)
-    return poses[:, :3, 3], poses[:, :3, :3], half, rounds
+    def __len__(self) -> int:
+        return len(self.solids)
 
 
 def reach_on(R: np.ndarray, half: np.ndarray, rounds: np.ndarray, axes: np.ndarray) -> np.ndarray:
@@ -101,40 +107,47 @@ def first_meetings(movers: Sequence[Solid], obstacles: Sequence[Solid], d: Seque
 
     ``inf`` where none does. ``d`` is a unit vector.
     """
-    out = np.full(len(obstacles), math.inf)
-    if not movers or not obstacles or not length > 0.0:
+    if not obstacles:
+        return np.full(0, math.inf)
+    return meetings(Solids(movers), Solids(obstacles), np.arange(len(obstacles)), d, length, tol)
+
+
+def meetings(movers: Solids, obstacles: Solids, rows: np.ndarray, d: Sequence[float], length: float,
+             tol: Tolerance = DEFAULT) -> np.ndarray:
+    """:func:`first_meetings` of the obstacles ``rows`` of a batch made once: the least ``t`` for each row."""
+    out = np.full(len(rows), math.inf)
+    if not len(movers) or not len(rows) or not length > 0.0:
         return out
     direction = np.asarray(d, dtype=np.float64)
-    mc, mR, mh, mr = _frames(movers)
-    oc, oR, oh, orr = _frames(obstacles)
-    m_radius = np.hypot(np.linalg.norm(mh, axis=1), mr)
-    o_radius = np.hypot(np.linalg.norm(oh, axis=1), orr)
+    oc = obstacles.centre[rows]
     # 1. Sphere windows, every mover against every obstacle.
-    delta = oc[None, :, :] - mc[:, None, :]
+    delta = oc[None, :, :] - movers.centre[:, None, :]
     along = delta @ direction
     perp2 = np.einsum("mok,mok->mo", delta, delta) - along ** 2
-    reach2 = (m_radius[:, None] + o_radius[None, :] + tol.linear) ** 2
+    reach2 = (movers.radius[:, None] + obstacles.radius[rows][None, :] + tol.linear) ** 2
     near = (perp2 < reach2)
     half_chord = np.sqrt(np.where(near, reach2 - perp2, 0.0))
     t0, t1 = along - half_chord, along + half_chord
     near &= (t1 > 0.0) & (t0 < length)
-    mi, oi = np.nonzero(near)
+    mi, oj = np.nonzero(near)
     if not len(mi):
         return out
+    oi = rows[oj]
     # 2. Separating axes under translation, every near pair at once.
-    lo_axes, hi_axes = _meeting_intervals(mc[mi], mR[mi], mh[mi], mr[mi], oc[oi], oR[oi], oh[oi], orr[oi],
-                                          direction, tol)
-    lo = np.maximum(np.maximum(lo_axes, t0[mi, oi]), 0.0)
-    hi = np.minimum(np.minimum(hi_axes, t1[mi, oi]), length)
-    for p in np.flatnonzero(lo < hi).tolist():
-        m, o = int(mi[p]), int(oi[p])
-        mover, obstacle = movers[m], obstacles[o]
-        exact = mover.kind == "block" and obstacle.kind == "block" and not mover.holes and not obstacle.holes
-        if exact:
-            hit = float(lo[p])  # the open interval (lo, hi): they meet just after lo
-        else:
-            hit = _sampled(mover, obstacle, direction, float(lo[p]), float(hi[p]), tol)
-        out[o] = min(out[o], hit)
+    lo_axes, hi_axes = _meeting_intervals(movers.centre[mi], movers.R[mi], movers.half[mi], movers.round[mi],
+                                          obstacles.centre[oi], obstacles.R[oi], obstacles.half[oi],
+                                          obstacles.round[oi], direction, tol)
+    lo = np.maximum(np.maximum(lo_axes, t0[mi, oj]), 0.0)
+    hi = np.minimum(np.minimum(hi_axes, t1[mi, oj]), length)
+    meet = lo < hi
+    # Two blocks: exact, they meet just after lo (the interval is open).
+    exact = meet & movers.exact[mi] & obstacles.exact[oi]
+    np.minimum.at(out, oj[exact], lo[exact])
+    # 3. A cylinder or a hole: sampled.
+    for p in np.flatnonzero(meet & ~exact).tolist():
+        hit = _sampled(movers.solids[int(mi[p])], obstacles.solids[int(oi[p])], direction,
+                       float(lo[p]), float(hi[p]), tol)
+        out[oj[p]] = min(out[oj[p]], hit)
     return out
 
 
