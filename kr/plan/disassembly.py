@@ -15,8 +15,9 @@ piece and way, against every unit, and kept: as units leave, a piece's count of
 blockers still present goes down, and it is looked at again only when that count
 reaches zero or its relations change (a partner left, so more ways are admitted). Units
 are tried best first (a heap): those that lift off before those that slide, the last in
-the file first (so that the assembly follows the file's order where it can), the
-previous step's way first (fewer turns of the base). When no single unit can leave,
+the file first (so that the assembly follows the file's order where it can; or the
+first, for a second plan to compare), each by the previous step's way first (fewer turns
+of the base). When no single unit can leave,
 connected sets of units are tried, fewest first; their insides are then taken apart in
 turn (:func:`disassemble` on the piece alone).
 """
@@ -92,8 +93,10 @@ _Key = tuple[tuple[str, ...], tuple[float, float, float], str | None]
 
 
 class _Search:
-    def __init__(self, scene: Scene, units: Iterable[str], base: frozenset[str], stats: Stats) -> None:
+    def __init__(self, scene: Scene, units: Iterable[str], base: frozenset[str], stats: Stats,
+                 last_first: bool = True) -> None:
         self.scene = scene
+        self.last_first = last_first
         self.tol = scene.tol
         self.present: set[str] = set(units) | set(base)
         self.base = base
@@ -192,7 +195,8 @@ class _Search:
 
     # -- the heap ------------------------------------------------------------------------
     def push(self, piece: tuple[str, ...], tier: int) -> None:
-        heapq.heappush(self.heap, (tier, -self.scene.order[piece[0]], piece))
+        order = self.scene.order[piece[0]]
+        heapq.heappush(self.heap, (tier, -order if self.last_first else order, piece))
 
     def free_way(self, piece: tuple[str, ...], lifts_only: bool) -> Way | None:
         """The best way ``piece`` may leave by now, or None; blocked ways are remembered to wait on."""
@@ -267,7 +271,7 @@ class _Search:
             if way is None:
                 continue
             inside_base = max(piece, key=lambda u: (self.scene.radius(u), -self.scene.order[u]))
-            inner = _Search(self.scene, piece, frozenset((inside_base,)), self.stats)
+            inner = _Search(self.scene, piece, frozenset((inside_base,)), self.stats, self.last_first)
             try:
                 inside = inner.run([u for u in piece if u != inside_base])
             except Interlocked as err:
@@ -348,11 +352,13 @@ def _stuck_text(s: Stuck) -> str:
     return f"{s.unit} is blocked " + ", ".join(parts)
 
 
-def disassemble(scene: Scene, stats: Stats | None = None) -> list[Removal]:
+def disassemble(scene: Scene, stats: Stats | None = None, last_first: bool = True) -> list[Removal]:
     """The removals taking ``scene``'s product apart down to its base, first removed first.
 
-    Raises :class:`Interlocked` when what is left cannot be taken further apart.
+    Among the units free to leave, the last in the file goes first (``last_first``, so that
+    the building follows the file), or the first. Raises :class:`Interlocked` when what is
+    left cannot be taken further apart.
     """
-    search = _Search(scene, scene.movable, scene.base, stats if stats is not None else Stats())
+    search = _Search(scene, scene.movable, scene.base, stats if stats is not None else Stats(), last_first)
     return search.run(reversed(scene.movable))
 

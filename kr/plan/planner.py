@@ -71,12 +71,22 @@ def _turns(steps: list[Step], angular: float) -> int:
 
 
 def plan(model: AssemblyModel) -> Plan:
-    """The plan of ``model`` (its relations holding); :class:`Interlocked` when no part can leave what is left."""
+    """The plan of ``model`` (its relations holding); :class:`Interlocked` when no part can leave what is left.
+
+    Two searches are made, taking the free units last-in-file first and first-in-file first;
+    the plan with the smaller :meth:`Measure.key` is kept (the first on a tie). Their cost
+    is added up in ``stats``.
+    """
     scene = scene_of(model)
     stats = Stats()
-    removals = disassemble(scene, stats)
-    steps = steps_of(scene, removals)
-    tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
-    measure = Measure(_turns(steps, model.tolerance.angular), sum(len(s.tasks) for s in steps), tree.depth,
-                      tree.parallel)
-    return Plan(model, scene, removals, steps, tree, measure, stats)
+    best: Plan | None = None
+    for last_first in (True, False):
+        removals = disassemble(scene, stats, last_first)
+        steps = steps_of(scene, removals)
+        tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
+        measure = Measure(_turns(steps, model.tolerance.angular), sum(len(s.tasks) for s in steps), tree.depth,
+                          tree.parallel)
+        if best is None or measure.key() < best.measure.key():
+            best = Plan(model, scene, removals, steps, tree, measure, stats)
+    assert best is not None
+    return best

@@ -8,7 +8,8 @@
 How: in building order, each step joins its piece to every component (the units built
 so far, connected by the relations made) that its relations reach; the component holding
 the base is the product's line, the others it joins are subassemblies, built apart:
-work that can be done in parallel. A tower is one line of many steps, not a tree many
+work that can be done in parallel (a part that touched nothing built when it was placed
+is joined too, but is no subassembly). A tower is one line of many steps, not a tree many
 levels deep; the depth is how deeply subassemblies nest.
 """
 
@@ -41,12 +42,12 @@ class Line:
     adds: list[Add] = field(default_factory=list)
 
     def lines(self) -> Iterator[tuple[Line, int]]:
-        """This line and every line built apart inside it, with how deeply each is nested (0: this one)."""
+        """This line and every subassembly's line inside it, with how deeply each is nested (0: this one)."""
         stack = [(self, 0)]
         while stack:
             line, depth = stack.pop()
             yield line, depth
-            stack.extend((j, depth + 1) for add in reversed(line.adds) for j in reversed(add.joins))
+            stack.extend((j, depth + 1) for add in reversed(line.adds) for j in reversed(add.joins) if j.adds)
 
     @property
     def depth(self) -> int:
@@ -55,8 +56,9 @@ class Line:
 
     @property
     def parallel(self) -> int:
-        """How many times a subassembly built apart is joined."""
-        return sum(len(add.joins) for line, _ in self.lines() for add in line.adds)
+        """How many subassemblies (lines of more than one part) are built apart and joined."""
+        return sum(1 for line, _ in self.lines() for add in line.adds for j in add.joins if j.adds)
+
 
 
 def assembly_tree(steps: Sequence[Step], base: Sequence[str], unit_of: dict[str, str]) -> Line:
@@ -111,11 +113,17 @@ def render(root: Line) -> str:
             stack.extend(("", indent + 1, add) for add in reversed(item.adds))
         else:
             head = f"{item.step}. + " if item.step else "beside it: "
-            what = " + ".join(item.units)
-            joins = " and the subassembly below" if len(item.joins) == 1 else \
-                f" and the {len(item.joins)} subassemblies below" if item.joins else ""
-            out.append(f"{pad}{head}{what}{joins}".rstrip())
-            stack.extend(("", indent + 2, j) for j in reversed(item.joins))
+            parts = [j for j in item.joins if not j.adds]
+            lines = [j for j in item.joins if j.adds]
+            text = " + ".join(item.units)
+            if parts:
+                text += ", joining " + ", ".join(f"{j.start} (placed at step {j.step})" if j.step else j.start
+                                                 for j in parts)
+            if lines:
+                which = "the subassembly below" if len(lines) == 1 else f"the {len(lines)} subassemblies below"
+                text = f"{text} and {which}" if text else which
+            out.append(f"{pad}{head}{text}".rstrip())
+            stack.extend(("", indent + 2, j) for j in reversed(lines))
     return "\n".join(out)
 
 
