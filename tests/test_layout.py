@@ -29,7 +29,7 @@ ALLOWED: dict[str, set[str]] = {
     "kr.kb": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "frames", "rules", "marked_yaml"},
     "kr.motion": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "kr.kb", "frames"},
     "kr.solve": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "kr.kb", "kr.motion", "frames"},
-    "kr.plan": {"kr.errors", "kr.geometry", "kr.model", "kr.solve"},
+    "kr.plan": {"kr.errors", "kr.geometry", "kr.model", "kr.kb", "kr.motion", "kr.solve"},
     "kr.io": {"kr.errors", "kr.geometry", "kr.dof", "kr.model", "kr.search", "kr.kb", "frames"},
     "kr": set(),  # the lazy public map imports nothing eagerly
 }

@@ -6,5 +6,6 @@
 - :mod:`~kr.plan.disassembly` -- the removals, with the blocking relation kept as parts leave.
 - :mod:`~kr.plan.program` -- the building steps, where each part waits, their tasks, the exploded file.
 - :mod:`~kr.plan.tree` -- the assembly tree.
+- :mod:`~kr.plan.check` -- the exploded program carried out and compared with the product.
 - :mod:`~kr.plan.planner` -- :func:`~kr.plan.planner.plan` and the plan's measure.
 """

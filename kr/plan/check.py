@@ -1,0 +1,54 @@
+"""Is a plan true? Carry out its exploded program with the drivers and compare with the product.
+
+- :func:`rebuild_misses` -- what differs between ``original`` and what ``kr run`` makes of
+  the exploded model: a refused task, a pose off by more than the tolerance, a relation
+  missing or extra. Empty: the program rebuilds the product.
+- :func:`relation_key` -- a relation as it is compared: against and attached unordered,
+  a fit with its kind, a thread with its pitch.
+
+The exploded model is written and read back first, as ``kr plan --exploded`` writes it
+and ``kr run`` reads it, so what is checked is the file a user gets.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly import AssemblyModel, Relation
+from kr.model.loader import parse_assembly
+from kr.model.writer import dump_assembly
+from kr.motion.drivers import run_task
+
+__all__ = ["rebuild_misses", "relation_key"]
+
+
+def relation_key(r: Relation) -> tuple[object, ...]:
+    """What makes two relations the same relation."""
+    if r.kind in ("against", "attached"):
+        return (r.kind, frozenset((r.first, r.second)))
+    return (r.kind, r.first, r.second, r.fit, r.pitch)
+
+
+def rebuild_misses(original: AssemblyModel, exploded: AssemblyModel) -> list[str]:
+    """What ``kr run`` on ``exploded`` does not give back of ``original`` (nothing: it rebuilds it)."""
+    model = parse_assembly(dump_assembly(exploded), f"{original.file} (exploded)")
+    kb = KnowledgeBase(model)
+    misses = []
+    for index, task in enumerate(model.tasks):
+        outcome = run_task(kb, task, index)
+        if outcome.status != "done":
+            misses.append(f"task [{index}] {task}: {outcome.reason}")
+    built = kb.to_model(tasks=())
+    tol = original.tolerance
+    for name in original.objects:
+        a, b = np.asarray(original.body2world[name]), np.asarray(built.body2world[name])
+        off = float(np.linalg.norm(a[:3, 3] - b[:3, 3]))
+        turned = float(np.linalg.norm(a[:3, :3] - b[:3, :3]))
+        if off > tol.linear or turned > tol.angular:
+            misses.append(f"{name} ends {off:.3g} from its place and turned by {turned:.3g}")
+    want = {relation_key(r): r for r in original.relations}
+    got = {relation_key(r): r for r in built.relations}
+    misses += [f"relation {want[k]} is not made" for k in want if k not in got]
+    misses += [f"relation {got[k]} is made but not in the product" for k in got if k not in want]
+    return misses
