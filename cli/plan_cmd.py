@@ -3,7 +3,8 @@
 - :func:`plan` -- the command: load FILE (every relation holding), take it apart
   (:func:`kr.plan.planner.plan`), and print the steps in building order (text or
   ``--json``; ``--tree`` adds the assembly tree), write the plan as YAML (``-o``) and the
-  parts laid apart with the steps as ``tasks:`` (``--exploded``); or, when no part can
+  parts laid apart with the steps as ``tasks:`` (``--exploded``), and with ``--check``
+  carry that program out and say whether it rebuilds the product; or, when no part can
   leave what is left, say which are interlocked and by what (exit 1, nothing written).
 """
 
@@ -18,6 +19,7 @@ from kr.kb.knowledge_base import unsolved_error
 from kr.model.files import write_text_atomically
 from kr.model.loader import load_assembly
 from kr.model.writer import write_assembly, yaml_text
+from kr.plan.check import rebuild_misses
 from kr.plan.disassembly import Interlocked
 from kr.plan.planner import plan as plan_model
 from kr.plan.report import interlock_json, interlock_lines, plan_json, plan_lines
@@ -32,8 +34,10 @@ __all__ = ["plan"]
 @click.option("--exploded", "exploded", type=click.Path(dir_okay=False), metavar="OUT.yaml",
               help="Write the parts laid apart, with the steps as tasks: 'kr run OUT.yaml' builds the product.")
 @click.option("--tree", is_flag=True, help="Also print the assembly tree: what can be built apart and joined.")
+@click.option("--check", is_flag=True,
+              help="Carry out the exploded program with the drivers and say whether it rebuilds FILE exactly.")
 @JSON_OPTION
-def plan(file: str, output: str | None, exploded: str | None, tree: bool, as_json: bool) -> None:
+def plan(file: str, output: str | None, exploded: str | None, tree: bool, check: bool, as_json: bool) -> None:
     """Plan how to build FILE's product, which it gives assembled; exit 1 if parts are interlocked.
 
     The parts are taken away one at a time (a part, or a subassembly, along a way its
@@ -53,16 +57,27 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, as_jso
                     click.echo(line)
                 click.echo("nothing written")
             answered_no()
+        misses = rebuild_misses(model, found.exploded()) if check else None
         if exploded is not None:
             write_assembly(found.exploded(), exploded)
     data = plan_json(found, file, exploded)
+    if misses is not None:
+        data["checked"] = not misses
+        data["check_misses"] = misses
     if output is not None:
         write_text_atomically(output, yaml_text(data))
     if as_json:
         echo_json(data)
-        return
-    for line in plan_lines(found, file, tree=tree):
-        click.echo(line)
-    for what, path in (("plan", output), ("exploded", exploded)):
-        if path is not None:
-            click.echo(f"written: {path} ({what})")
+    else:
+        for line in plan_lines(found, file, tree=tree):
+            click.echo(line)
+        if misses is not None:
+            click.echo("checked: kr run on the exploded file rebuilds every pose and relation" if not misses else
+                       "check FAILED: the exploded program does not rebuild the product (a bug in kr plan):")
+            for miss in misses:
+                click.echo(f"  {miss}")
+        for what, path in (("plan", output), ("exploded", exploded)):
+            if path is not None:
+                click.echo(f"written: {path} ({what})")
+    if misses:
+        answered_no()

@@ -1,0 +1,51 @@
+"""``kr plan --check``: the exploded program carried out, and the answer said (exit 1 if it does not rebuild)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from kr.plan import planner
+from kr.plan.program import Step
+from tests.cli.conftest import run
+from tests.conftest import ROOT
+
+HOOKS = str(ROOT / "examples" / "plan" / "hooks.yaml")
+
+
+def test_a_true_plan_is_checked():
+    result = run("plan", HOOKS, "--check")
+    assert result.exit_code == 0, result.output
+    assert "checked: kr run on the exploded file rebuilds every pose and relation" in result.output
+
+
+def test_the_json_says_checked_and_no_misses():
+    data = json.loads(run("plan", HOOKS, "--check", "--json").output)
+    assert data["checked"] is True
+    assert data["check_misses"] == []
+
+
+def test_without_check_the_keys_are_absent():
+    data = json.loads(run("plan", HOOKS, "--json").output)
+    assert "checked" not in data and "check_misses" not in data
+
+
+def test_a_plan_that_does_not_rebuild_fails_the_check(monkeypatch: pytest.MonkeyPatch):
+    # A broken planner (its last step's tasks lost) must be caught, not trusted.
+    real = planner.steps_of
+
+    def lossy(scene, removals):
+        steps: list[Step] = real(scene, removals)
+        last = steps[-1]
+        return [*steps[:-1], Step(last.number, last.piece, last.objects, last.approach, last.distance, last.makes,
+                                  last.tasks[:-1], last.within, last.offset, last.unscrews)]
+
+    monkeypatch.setattr(planner, "steps_of", lossy)
+    result = run("plan", HOOKS, "--check")
+    assert result.exit_code == 1, result.output
+    assert "check FAILED: the exploded program does not rebuild the product (a bug in kr plan):" in result.output
+    assert "  relation YA.bottom against FLOOR.top is not made" in result.output
+    data = json.loads(run("plan", HOOKS, "--check", "--json").output)
+    assert data["checked"] is False
+    assert data["check_misses"] == ["relation YA.bottom against FLOOR.top is not made"]
