@@ -70,12 +70,17 @@ class Stuck:
 
 
 class Interlocked(KRError):
-    """No piece can leave what is left: ``stuck`` says what holds each unit, ``core`` the interlocked units."""
+    """No piece can leave what is left: ``stuck`` says what holds each unit, ``core`` the interlocked units.
 
-    def __init__(self, message: str, stuck: tuple[Stuck, ...], core: tuple[str, ...]) -> None:
+    ``clashes`` are bodies that interpenetrate where they are, with no fit between them
+    (``(body, body, depth)``): no motion can bring them there, so nothing is searched."""
+
+    def __init__(self, message: str, stuck: tuple[Stuck, ...], core: tuple[str, ...],
+                 clashes: tuple[tuple[str, str, float], ...] = ()) -> None:
         super().__init__(message)
         self.stuck = stuck
         self.core = core
+        self.clashes = clashes
 
 
 @dataclass

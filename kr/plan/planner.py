@@ -16,10 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from kr.geometry.formatting import measure_text
 from kr.model.assembly import AssemblyModel
 from kr.plan.disassembly import Interlocked, Removal, Stats, disassemble
 from kr.plan.program import Step, exploded_model, steps_of
-from kr.plan.scene import Scene, scene_of
+from kr.plan.scene import Scene, clashes, scene_of
 from kr.plan.tree import Line, assembly_tree
 
 __all__ = ["Measure", "Plan", "plan", "Interlocked"]
@@ -78,6 +79,13 @@ def plan(model: AssemblyModel) -> Plan:
     is added up in ``stats``.
     """
     scene = scene_of(model)
+    found = clashes(scene)
+    if found:
+        units = tuple(dict.fromkeys(scene.unit_of[b] for a, b, _ in found for b in (a, b)))
+        text = "; ".join(f"{a} and {b} interpenetrate by {measure_text(depth, model.tolerance.linear)}"
+                         for a, b, depth in found)
+        raise Interlocked(f"no assembly sequence: {text} where they are, and no fit joins them: "
+                          "no motion can put them there", (), units, tuple(found))
     stats = Stats()
     best: Plan | None = None
     for last_first in (True, False):

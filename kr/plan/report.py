@@ -92,6 +92,10 @@ def plan_json(plan: Plan, file: str, exploded: str | None = None) -> dict[str, A
 
 def interlock_lines(err: Interlocked, file: str) -> list[str]:
     """The refusal as text: the interlocked units, then each stuck unit and what holds it."""
+    if err.clashes:
+        lines = [f"{file}: no assembly sequence: bodies interpenetrate where they are, and no fit joins them"]
+        lines += [f" * {a} and {b} interpenetrate by {measure_text(depth)}" for a, b, depth in err.clashes]
+        return lines
     lines = [f"{file}: no assembly sequence: {', '.join(err.core)} interlocked"]
     for s in err.stuck:
         mark = "*" if s.unit in err.core else " "
@@ -118,4 +122,5 @@ def interlock_json(err: Interlocked, file: str) -> dict[str, Any]:
             "blocked": [{"way": _vector(d), "by": [{"unit": v, "body": body} for v, body in by]}
                         for d, by in s.blocked],
         } for s in err.stuck],
+        "clashes": [{"bodies": [a, b], "depth": rounded(depth)} for a, b, depth in err.clashes],
     }

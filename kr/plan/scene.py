@@ -7,6 +7,8 @@
   solids at its assembled pose, its contacts, and the base (the stationary units, or the
   file's first unit when nothing is stationary), which never leaves.
 - :func:`scene_of` -- the scene of a model whose relations all hold.
+- :func:`primary_fit` -- the fit a piece goes in by; :func:`clashes` -- bodies that
+  interpenetrate where they are, which no sequence can build.
 
 Why units: a part of a rigid assembly or an attached object cannot leave alone, and a
 unit's solids move as one; the planner never moves anything, it only takes units away,
@@ -20,12 +22,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from kr.geometry.collision import SOLID_KINDS, Solid, penetrations, solid_from_object
+from kr.geometry.collision import SOLID_KINDS, Solid, colliding_pairs, penetrations, solid_from_object
 from kr.geometry.tolerance import Tolerance
 from kr.model.assembly import AssemblyModel, Relation
 from kr.solve.units import FIXED, units_of
 
-__all__ = ["Contact", "Scene", "scene_of", "primary_fit", "AGAINST", "FIT", "THREAD"]
+__all__ = ["Contact", "Scene", "scene_of", "primary_fit", "clashes", "AGAINST", "FIT", "THREAD"]
 
 AGAINST, FIT, THREAD = "against", "fit", "thread"
 
@@ -121,6 +123,18 @@ def primary_fit(scene: Scene, contacts: Sequence[Contact]) -> Contact | None:
                                            > scene.tol.linear)):
             return c
     return axial[0] if axial else None
+
+
+def clashes(scene: Scene) -> list[tuple[str, str, float]]:
+    """Bodies of different units that interpenetrate where they are, and by how much, but those a fit or a
+    thread joins (the drivers let those overlap): a product no motion could put together."""
+    solids = {name: solid for u in scene.units for name, solid in zip(scene.primitives[u], scene.solids[u],
+                                                                        strict=True)}
+    unit_of = {name: u for u in scene.units for name in scene.primitives[u]}
+    exempt = {frozenset((a, b)) for u in scene.units for a in scene.primitives[u] for b in scene.primitives[u]}
+    exempt |= {frozenset((c.own.split(".")[0], c.theirs.split(".")[0]))
+               for cs in scene.contacts.values() for c in cs if c.kind != AGAINST}
+    return [(a, b, depth) for a, b, depth in colliding_pairs(solids, exempt, scene.tol) if unit_of[a] != unit_of[b]]
 
 
 def scene_of(model: AssemblyModel) -> Scene:
