@@ -38,6 +38,8 @@ FAILING = [
     ("rules-show", lambda bad: ["rules", "show", "no-such-set"]),
     ("rules-check", lambda bad: ["rules", "check", "no-such-set"]),
     ("run", lambda bad: ["run", bad]),
+    ("solve", lambda bad: ["solve", bad]),
+    ("plan", lambda bad: ["plan", bad]),
 ]
 
 

@@ -4,10 +4,13 @@ Each case is one example damaged by the seeded mutator (:mod:`tests.cli.mutator`
 in-process through ``kr check`` (text and ``--json``) and three more of the commands
 that read an assembly, chosen by the seed so that every command gets its share:
 ``show``, ``query``, ``find``, ``dof``, ``groups``, ``tree``, ``run`` (with ``--save``
-and ``--program``; a saved file must load again), ``export`` (each format), ``plot``
-and ``shell`` (a damaged task typed at its prompt). Whatever the damage, a command
+and ``--program``; a saved file must load again), ``export`` (each format), ``plot``,
+``shell`` (a damaged task typed at its prompt), ``solve`` and ``plan`` (with ``-o`` and
+``--exploded``: an exploded file must load again and ``kr run`` must build it; with
+``--check``: only interlocked parts may answer "no"). Whatever the damage, a command
 
-- exits 0 or 1 (answered; 1 only where a command may answer "no": a task refused),
+- exits 0 or 1 (answered; 1 only where a command may answer "no": a task refused,
+  relations that cannot all hold, parts interlocked),
   or 2 with every ``error:`` line placed ``FILE:LINE:COL`` (the file given, or
   ``<task>`` for a line typed at the shell);
 - never ends in a Python traceback, nor in the shell's "internal error".
@@ -64,9 +67,12 @@ COMMANDS: dict[str, Command] = {
     "shell": lambda f, body, out: ["shell", f],
     "solve": lambda f, body, out: ["solve", f, "-o", str(out / "solved.yaml")],
     "solve-json": lambda f, body, out: ["solve", f, "--json", "--explain"],
+    "plan": lambda f, body, out: ["plan", f, "--tree", "-o", str(out / "plan.yaml"),
+                                  "--exploded", str(out / "exploded.yaml")],
+    "plan-json": lambda f, body, out: ["plan", f, "--json", "--check"],
 }
-#: The commands that may answer "no" (exit 1): a task refused, relations that cannot all hold.
-_MAY_ANSWER_NO = {"run", "run-json", "shell", "solve", "solve-json"}
+#: The commands that may answer "no" (exit 1): a task refused, relations that cannot all hold, parts interlocked.
+_MAY_ANSWER_NO = {"run", "run-json", "shell", "solve", "solve-json", "plan", "plan-json"}
 #: The commands that take a file whose relations do not hold (which kr check refuses).
 _LENIENT = {"solve", "solve-json"}
 
@@ -137,6 +143,24 @@ def test_a_damaged_file(seed, tmp_path):
             again = _run(["check", str(saved)])
             assert again.exit_code == 0, f"the saved file does not load: {again.output[:1000]}\n  damage: {what}"
             saved.unlink()
+        if name == "plan":
+            _check_the_plan_written(tmp_path, result, what)
+        if name == "plan-json" and result.exit_code == 1:
+            document = json.loads(result.stdout)
+            assert document["ok"] is False, f"kr plan --check: the plan does not rebuild: {document}\n  damage: {what}"
+
+
+def _check_the_plan_written(folder: Path, result: Result, what: str) -> None:
+    """``kr plan -o --exploded`` wrote both files or neither; the exploded file loads, and ``kr run`` builds it."""
+    plan, exploded = folder / "plan.yaml", folder / "exploded.yaml"
+    assert plan.exists() == exploded.exists() == (result.exit_code == 0), \
+        f"kr plan answered {result.exit_code}, plan written: {plan.exists()}, exploded: {exploded.exists()}\n  damage: {what}"
+    if result.exit_code != 0:
+        return
+    built = _run(["run", str(exploded)])
+    assert built.exit_code == 0, f"kr run does not build the exploded file: {built.output[:1000]}\n  damage: {what}"
+    plan.unlink()
+    exploded.unlink()
 
 
 @settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture], deadline=None)

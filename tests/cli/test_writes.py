@@ -1,6 +1,7 @@
 """Every file a command writes (``run --save``/``--program``, ``export -o``, ``plot -o``, the
-shell's ``save``) is written whole or not at all: a write that fails leaves the old file
-byte for byte, exits 2 and names the file, without a traceback."""
+shell's ``save``, ``solve -o``, ``plan -o``/``--exploded``) is written whole or not at all: a
+write that fails leaves the old file byte for byte, exits 2 and names the file, without a
+traceback."""
 
 from __future__ import annotations
 
@@ -16,6 +17,8 @@ from tests.cli.conftest import run
 from tests.conftest import EXAMPLES, ROOT
 
 HINGE = str(EXAMPLES / "hinge.yaml")
+HOOKS = str(EXAMPLES / "plan" / "hooks.yaml")
+PIN_PLATE = str(EXAMPLES / "solve" / "pin-plate.yaml")
 FIG05 = str(EXAMPLES / "fig05.yaml")
 OLD = b"old: file, shorter than the limit\n"
 #: A file-size limit above the old file and below anything a command writes.
@@ -29,6 +32,9 @@ WRITERS = {
     "plot -o PNG": (["plot", FIG05, "-o", "{out}"], "out.png", None),
     "plot -o SVG": (["plot", FIG05, "-o", "{out}"], "out.svg", None),
     "shell save": (["shell", FIG05], "out.yaml", "save {out}\n"),
+    "solve -o": (["solve", PIN_PLATE, "-o", "{out}"], "out.yaml", None),
+    "plan -o": (["plan", HOOKS, "-o", "{out}"], "out.yaml", None),
+    "plan --exploded": (["plan", HOOKS, "--exploded", "{out}"], "out.yaml", None),
 }
 
 # The CLI under a file-size limit set once it is imported (so that only the command's own
