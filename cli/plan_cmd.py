@@ -21,6 +21,7 @@ from kr.model.loader import load_assembly
 from kr.model.writer import write_assembly, yaml_text
 from kr.plan.check import rebuild_misses
 from kr.plan.disassembly import Interlocked
+from kr.plan.planner import Plan
 from kr.plan.planner import plan as plan_model
 from kr.plan.report import interlock_json, interlock_lines, plan_json, plan_lines
 
@@ -29,8 +30,8 @@ __all__ = ["plan"]
 
 @click.command(name="plan")
 @FILE_ARGUMENT
-@click.option("-o", "--output", "output", type=click.Path(dir_okay=False), metavar="PLAN.yaml",
-              help="Write the plan (its --json document) here as YAML.")
+@click.option("-o", "--output", "output", type=click.Path(dir_okay=False, allow_dash=True), metavar="PLAN.yaml",
+              help="Write the plan (its --json document) here as YAML ('-' for stdout, instead of the report).")
 @click.option("--exploded", "exploded", type=click.Path(dir_okay=False), metavar="OUT.yaml",
               help="Write the parts laid apart, with the steps as tasks: 'kr run OUT.yaml' builds the product.")
 @click.option("--tree", is_flag=True, help="Also print the assembly tree: what can be built apart and joined.")
@@ -43,6 +44,8 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
     The parts are taken away one at a time (a part, or a subassembly, along a way its
     relations leave open and nothing stands in), and the steps are that in reverse.
     """
+    if output == "-" and as_json:
+        raise click.UsageError("-o - and --json both print on stdout: give -o a file name, or drop --json")
     with collector_paused():
         model = load_assembly(file)
         if model.unsolved:
@@ -64,20 +67,29 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
     if misses is not None:
         data["checked"] = not misses
         data["check_misses"] = misses
-    if output is not None:
-        write_text_atomically(output, yaml_text(data))
-    if as_json:
-        echo_json(data)
+    if output == "-":
+        click.echo(yaml_text(data), nl=False)  # the plan alone on stdout, as kr solve -o - prints its file
     else:
-        for line in plan_lines(found, file, tree=tree):
-            click.echo(line)
-        if misses is not None:
-            click.echo("checked: kr run on the exploded file rebuilds every pose and relation" if not misses else
-                       "check FAILED: the exploded program does not rebuild the product (a bug in kr plan):")
-            for miss in misses:
-                click.echo(f"  {miss}")
-        for what, path in (("plan", output), ("exploded", exploded)):
-            if path is not None:
-                click.echo(f"written: {path} ({what})")
+        if output is not None:
+            write_text_atomically(output, yaml_text(data))
+        if as_json:
+            echo_json(data)
+        else:
+            _report(found, file, tree, misses, output, exploded)
     if misses:
         answered_no()
+
+
+def _report(found: Plan, file: str, tree: bool, misses: list[str] | None, output: str | None,
+            exploded: str | None) -> None:
+    """The text report: the plan, the check's answer, the files written."""
+    for line in plan_lines(found, file, tree=tree):
+        click.echo(line)
+    if misses is not None:
+        click.echo("checked: kr run on the exploded file rebuilds every pose and relation" if not misses else
+                   "check FAILED: the exploded program does not rebuild the product (a bug in kr plan):")
+        for miss in misses:
+            click.echo(f"  {miss}")
+    for what, path in (("plan", output), ("exploded", exploded)):
+        if path is not None:
+            click.echo(f"written: {path} ({what})")

@@ -27,7 +27,8 @@ def plan_lines(plan: Plan, file: str, tree: bool = False) -> list[str]:
     tol = plan.model.tolerance
     m = plan.measure
     base = ", ".join(plan.base) or "nothing"
-    lines = [f"{file}: {_count(len(plan.steps), 'step')} build {plan.model.name} onto {base}"]
+    builds = "builds" if len(plan.steps) == 1 else "build"
+    lines = [f"{file}: {_count(len(plan.steps), 'step')} {builds} {plan.model.name} onto {base}"]
     for step in plan.steps:
         within = f"  [builds the subassembly of step {step.within}]" if step.within is not None else ""
         lines.append(f"  {step.number}. {' + '.join(step.piece)} comes {direction_text(step.approach)}, "

@@ -117,8 +117,8 @@ def render(root: Line) -> str:
             lines = [j for j in item.joins if j.adds]
             text = " + ".join(item.units)
             if parts:
-                text += ", joining " + ", ".join(f"{j.start} (placed at step {j.step})" if j.step else j.start
-                                                 for j in parts)
+                named = ", ".join(f"{j.start} (placed at step {j.step})" if j.step else j.start for j in parts)
+                text = f"{text}, joining {named}" if text else named
             if lines:
                 which = "the subassembly below" if len(lines) == 1 else f"the {len(lines)} subassemblies below"
                 text = f"{text} and {which}" if text else which

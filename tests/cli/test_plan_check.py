@@ -49,3 +49,27 @@ def test_a_plan_that_does_not_rebuild_fails_the_check(monkeypatch: pytest.Monkey
     data = json.loads(run("plan", HOOKS, "--check", "--json").output)
     assert data["checked"] is False
     assert data["check_misses"] == ["relation YA.bottom against FLOOR.top is not made"]
+
+
+EXAMPLES = ROOT / "examples"
+
+
+def test_parts_beside_the_product_are_named_plainly():
+    lines = run("plan", str(EXAMPLES / "bolted-joint.yaml"), "--tree").output.splitlines()
+    assert lines[-1] == "    beside it: TOP (placed at step 1), BOLT (placed at step 2), NUT (placed at step 3)"
+
+
+def test_one_step_builds():
+    door = str(EXAMPLES / "door.yaml")
+    assert run("plan", door).output.splitlines()[0] == f"{door}: 1 step builds door onto FRAME"
+
+
+def test_dash_prints_the_plan_alone_as_yaml_and_json_with_it_is_a_usage_error():
+    import yaml
+
+    result = run("plan", HOOKS, "-o", "-")
+    assert result.exit_code == 0
+    assert yaml.safe_load(result.output) == json.loads(run("plan", HOOKS, "--json").output)
+    refused = run("plan", HOOKS, "-o", "-", "--json")
+    assert refused.exit_code == 2
+    assert "-o - and --json both print on stdout" in refused.output
