@@ -9,4 +9,5 @@
 - :mod:`~kr.geometry.relation_check` -- whether an against, fit or thread holds.
 - :mod:`~kr.geometry.overlap` -- the least in-plane shift that makes two faces overlap.
 - :mod:`~kr.geometry.collision` -- whether two solids interpenetrate.
+- :mod:`~kr.geometry.sweep` -- which solids a translating set meets, and where first.
 """

@@ -3,7 +3,7 @@
 Glossary: a *piece* is what leaves in one step, a unit or a subassembly (a connected
 set of units); a piece's *ways* are the directions its relations with what stays admit
 (:mod:`kr.plan.directions`); its *blockers* along a way are the units its solids would
-meet on the way to clear of the whole product (:mod:`kr.plan.sweep`).
+meet on the way to clear of the whole product (:mod:`kr.geometry.sweep`).
 
 - :class:`Removal` -- one step of the disassembly: the piece, its way, how far it went
   to be clear of what was left, the relations it broke.
@@ -34,7 +34,7 @@ import numpy as np
 from kr.errors import KRError
 from kr.plan.directions import Way, direction_text, way_key, ways_out
 from kr.plan.scene import Contact, Scene, primary_fit
-from kr.plan.sweep import Solids, meetings
+from kr.geometry.sweep import Solids, meetings
 
 __all__ = ["Removal", "Stuck", "Interlocked", "Stats", "disassemble", "MAX_PIECE"]
 
