@@ -32,9 +32,9 @@ import networkx as nx
 import numpy as np
 
 from kr.errors import KRError
+from kr.geometry.sweep import Solids, meetings
 from kr.plan.directions import Way, direction_text, way_key, ways_out
 from kr.plan.scene import Contact, Scene, primary_fit
-from kr.geometry.sweep import Solids, meetings
 
 __all__ = ["Removal", "Stuck", "Interlocked", "Stats", "disassemble", "MAX_PIECE"]
 
