@@ -1,0 +1,150 @@
+"""Taking products apart: interlocks named (the core and what blocks each of its units, each way), a subassembly
+taken out whole when no part can leave alone, and the blocking relation kept as parts leave (the sweeps of a
+tower grow as the tower, not as its square).
+
+The interlock texts are worked from the files' geometry (examples/plan/*.yaml, their comments):
+
+- ring-trapped: the ring (z 22..38, outer radius 10) may only go along the spindle; up it meets COLLAR2
+  (z 40..45, radius 12) after 2, down COLLAR1 (z 15..20) after 2.
+- hooks-roofed: each hook's lip lies on the other's body and the other's lip on its own, so each may only
+  slide; X (XA x 0..10, its lip XB x 10..15 at z 10..12) sliding +x meets WALL_R (x 20.5) and Y's body YA (at
+  once), -x WALL_L and Y's lip YB (at once), +y and -y only the walls (0.5 away); Y the mirror image. The
+  pair, lifted together, meets the roof 0.5 above the lips.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from kr.model.loader import load_assembly, parse_assembly
+from kr.plan.directions import Way
+from kr.plan.disassembly import Interlocked, Stats, Stuck, disassemble
+from kr.plan.planner import plan
+from kr.plan.scene import scene_of
+from tests.conftest import EXAMPLES
+
+UP, DOWN = (0.0, 0.0, 1.0), (0.0, 0.0, -1.0)
+PLUS_X, MINUS_X, PLUS_Y, MINUS_Y = (1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0)
+
+
+def refusal(path) -> Interlocked:
+    with pytest.raises(Interlocked) as caught:
+        plan(load_assembly(path))
+    return caught.value
+
+
+class TestInterlocks:
+    """No sequence: the refusal names the interlocked units and, for each, every way it has and what is met on it."""
+
+    def test_ring_trapped_between_shoulders(self):
+        err = refusal(EXAMPLES / "plan" / "ring-trapped.yaml")
+        assert err.core == ("RING",)
+        assert str(err) == ("no part or subassembly can leave; interlocked: RING: "
+                            "RING is blocked +z by SHAFT (COLLAR2), -z by SHAFT (COLLAR1)")
+        assert err.stuck == (Stuck("RING", ((UP, (("SHAFT", "COLLAR2"),)), (DOWN, (("SHAFT", "COLLAR1"),))), ()),)
+        assert err.clashes == ()
+
+    def test_hooks_under_a_roof(self):
+        err = refusal(EXAMPLES / "plan" / "hooks-roofed.yaml")
+        assert err.core == ("X", "Y")
+        assert str(err) == (
+            "no part or subassembly can leave; interlocked: X, Y: "
+            "X is blocked +x by BOX (WALL_R), Y (YA), +y by BOX (WALL_B), -x by BOX (WALL_L), Y (YB), "
+            "-y by BOX (WALL_F); "
+            "Y is blocked +x by BOX (WALL_R), X (XB), +y by BOX (WALL_B), -x by BOX (WALL_L), X (XA), "
+            "-y by BOX (WALL_F)")
+        assert err.stuck == (
+            Stuck("X", ((PLUS_X, (("BOX", "WALL_R"), ("Y", "YA"))), (PLUS_Y, (("BOX", "WALL_B"),)),
+                        (MINUS_X, (("BOX", "WALL_L"), ("Y", "YB"))), (MINUS_Y, (("BOX", "WALL_F"),))), ()),
+            Stuck("Y", ((PLUS_X, (("BOX", "WALL_R"), ("X", "XB"))), (PLUS_Y, (("BOX", "WALL_B"),)),
+                        (MINUS_X, (("BOX", "WALL_L"), ("X", "XA"))), (MINUS_Y, (("BOX", "WALL_F"),))), ()))
+
+    def test_held_by_crossed_fits(self):
+        """A block on two crossed pins of a stationary frame has no way at all: held by the frame."""
+        text = """
+assembly: crossed
+objects:
+  FRAME:
+    stationary: true
+    parts:
+      PV: {shape: cylinder, radius: 2, length: 30, pose: {xyz: [0, -5, 0]}}
+      PH: {shape: cylinder, radius: 2, length: 30, pose: {xyz: [0, 5, 0], rpy: [0, 90, 0]}}
+  BLOCK:
+    shape: block
+    size: [20, 20, 20]
+    features:
+      V: {kind: hole, at: [0, -5, 10], axis: [0, 0, 1], radius: 2, through: true}
+      H: {kind: hole, at: [10, 5, 0], axis: [1, 0, 0], radius: 2, through: true}
+relations:
+  - fit: [PV.shaft, BLOCK.V]
+  - fit: [PH.shaft, BLOCK.H]
+"""
+        with pytest.raises(Interlocked) as caught:
+            plan(parse_assembly(text, "crossed.yaml"))
+        err = caught.value
+        assert err.core == ("BLOCK",)
+        assert err.stuck == (Stuck("BLOCK", (), ("FRAME",)),)
+        assert str(err) == ("no part or subassembly can leave; interlocked: BLOCK: "
+                            "BLOCK has no way out (its relations with FRAME admit no common direction)")
+
+
+class TestSubassemblies:
+    """When no unit can leave alone, the fewest units that can leave together do, and are taken apart in turn."""
+
+    def test_hooks_lift_out_together(self):
+        """hooks.yaml: neither hook lifts while the other stays and the walls stop every slide; together they lift
+        out (+z), and apart (X the inside's base) Y slides out along +y, as the file's comment works it."""
+        scene = scene_of(load_assembly(EXAMPLES / "plan" / "hooks.yaml"))
+        for last_first in (True, False):
+            (whole,) = disassemble(scene, Stats(), last_first)
+            assert (whole.piece, whole.way, whole.base) == (("X", "Y"), Way(UP, True), "X")
+            assert [str(c.relation) for c in whole.broken] == ["XA.bottom against FLOOR.top",
+                                                               "YA.bottom against FLOOR.top"]
+            (inner,) = whole.inside
+            assert (inner.piece, inner.way, inner.inside) == (("Y",), Way(PLUS_Y, False), ())
+            assert sorted(str(c.relation) for c in inner.broken) == ["XB.bottom against YA.top",
+                                                                      "YB.bottom against XA.top"]
+
+    def test_the_sets_tried_are_counted(self):
+        scene = scene_of(load_assembly(EXAMPLES / "plan" / "hooks.yaml"))
+        stats = Stats()
+        disassemble(scene, stats)
+        assert stats.sets == 1
+
+
+def tower(n: int, top_first: bool = False) -> str:
+    """``n`` blocks stacked on a floor, each against the one below; listed bottom up (or top down)."""
+    names = [f"B{i}" for i in range(1, n + 1)]
+    lines = ["assembly: tower", "objects:",
+             "  FLOOR: {shape: block, size: [40, 40, 10], pose: {xyz: [0, 0, -5]}, stationary: true}"]
+    for name in reversed(names) if top_first else names:
+        lines.append(f"  {name}: {{shape: block, size: [10, 10, 4], pose: {{xyz: [0, 0, {4 * int(name[1:]) - 2}]}}}}")
+    lines.append("relations:")
+    lines += [f"  - against: [{name}.bottom, {below}.top]" for name, below in zip(names, ["FLOOR"] + names[:-1], strict=True)]
+    return "\n".join(lines) + "\n"
+
+
+class TestBlockingKept:
+    """Each piece's blockers along a way are swept once and kept: a tower of n blocks costs n sweeps a search,
+    whichever end of the tower the search starts from (counts, not times)."""
+
+    @pytest.mark.parametrize("top_first", [False, True], ids=["bottom up", "top down"])
+    @pytest.mark.parametrize("last_first", [True, False], ids=["last first", "first first"])
+    def test_one_sweep_a_block(self, top_first, last_first):
+        counts = []
+        for n in (4, 8, 16, 32):
+            stats = Stats()
+            removals = disassemble(scene_of(parse_assembly(tower(n, top_first), "tower.yaml")), stats, last_first)
+            assert [r.piece[0] for r in removals] == [f"B{i}" for i in range(n, 0, -1)]  # top down, each lifted
+            assert all(r.way == Way(UP, True) for r in removals)
+            counts.append((stats.sweeps, stats.per_step))
+        assert [c for c, _ in counts] == [4, 8, 16, 32]
+        # The sweeps made before each removal grow by one at most.
+        for _, per_step in counts:
+            assert all(0 <= b - a <= 1 for a, b in zip([0] + per_step, per_step, strict=False))
+
+    def test_a_plan_is_two_searches(self):
+        """plan() searches twice (last in the file first, then first first): 2n sweeps in all."""
+        for n in (4, 16):
+            assert plan(parse_assembly(tower(n), "tower.yaml")).stats.sweeps == 2 * n
+
