@@ -1,0 +1,106 @@
+"""The round trip: plan a product, write its exploded file, and ``kr run``'s drivers build the product back from it.
+
+For every example (``examples/*.yaml`` as its tasks leave it, and ``examples/plan/*.yaml``) and for random
+towers, pinned plate stacks and grid pieces (:mod:`tests.kr.generated`): the exploded file is written by the
+writer and read back strictly (every relation it keeps holds), its parts lie apart (no two bodies interpenetrate
+but those a kept fit joins), every task it holds is done, and then every object is where the product has it
+(within the tolerance) and the relations are the product's (againsts and attachments as unordered pairs, fits
+with their kind, threads with their pitch). The interlocked examples are refused, and a generated file whose
+bodies interpenetrate where they are is refused up front with exactly those pairs named.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from kr.geometry.collision import colliding_pairs, solids_from_model
+from kr.kb.knowledge_base import KnowledgeBase
+from kr.model.assembly import AssemblyModel, Relation
+from kr.model.loader import parse_assembly
+from kr.model.writer import dump_assembly
+from kr.motion.drivers import run_task
+from kr.plan.planner import Interlocked, plan
+from kr.solve.units import units_of
+from tests.conftest import EXAMPLES
+from tests.kr.generated import grids, plate_stacks, towers
+from tests.kr.solve.helpers import assembled
+
+FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml"))
+IDS = [str(p.relative_to(EXAMPLES).with_suffix("")) for p in FILES]
+#: The examples no sequence builds (their comments say why).
+INTERLOCKED = {"plan/ring-trapped": ("RING",), "plan/hooks-roofed": ("X", "Y")}
+
+
+def relation_key(r: Relation) -> tuple:
+    if r.kind in ("against", "attached"):
+        return (r.kind, frozenset((r.first, r.second)), None, None)
+    return (r.kind, (r.first, r.second), r.fit, r.pitch)
+
+
+def interpenetrating(model: AssemblyModel) -> set[frozenset[str]]:
+    """The pairs of bodies of different units that interpenetrate, but those a fit or thread of the model joins."""
+    solids = solids_from_model(model)
+    unit_of = units_of(model).unit_of
+    joined = {frozenset((a, b)) for a in solids for b in solids if unit_of[a] == unit_of[b]}
+    joined |= {frozenset(r.objects) for r in model.relations if r.kind in ("fit", "thread")}
+    return {frozenset((a, b)) for a, b, _ in colliding_pairs(solids, joined, model.tolerance)}
+
+
+def rebuild_misses(model: AssemblyModel) -> list[str]:
+    """What the plan's exploded program, carried out, does not give back of ``model`` (nothing: a true plan)."""
+    exploded = parse_assembly(dump_assembly(plan(model).exploded()), "exploded.yaml")
+    misses = [f"{' and '.join(sorted(pair))} interpenetrate in the exploded file"
+              for pair in interpenetrating(exploded)]
+    kb = KnowledgeBase(exploded)
+    for index, task in enumerate(exploded.tasks):
+        outcome = run_task(kb, task, index)
+        if outcome.status != "done":
+            misses.append(f"[{index}] {task}: {outcome.status}: {outcome.reason}")
+    built = kb.to_model(tasks=())
+    tol = model.tolerance
+    for name in model.objects:
+        a, b = np.asarray(model.body2world[name]), np.asarray(built.body2world[name])
+        if np.linalg.norm(a[:3, 3] - b[:3, 3]) > tol.linear or np.abs(a[:3, :3] - b[:3, :3]).max() > tol.angular:
+            misses.append(f"{name} is at {b[:3, 3]}, not {a[:3, 3]}")
+    want, got = {relation_key(r) for r in model.relations}, {relation_key(r) for r in built.relations}
+    misses += [f"not made: {k}" for k in want - got] + [f"made, not in the product: {k}" for k in got - want]
+    return misses
+
+
+@pytest.mark.parametrize("path", FILES, ids=IDS)
+def test_every_example(path):
+    """Every example that plans is rebuilt exactly; the interlocked ones are refused, naming their core."""
+    model = assembled(path)
+    name = str(path.relative_to(EXAMPLES).with_suffix(""))
+    if name in INTERLOCKED:
+        with pytest.raises(Interlocked) as caught:
+            plan(model)
+        assert caught.value.core == INTERLOCKED[name]
+        return
+    assert rebuild_misses(model) == []
+
+
+def test_the_exploded_file_names_only_what_no_step_makes():
+    """The exploded bolted joint keeps no relation (every one is made by a step) and lists each step's tasks."""
+    p = plan(assembled(EXAMPLES / "bolted-joint.yaml"))
+    exploded = parse_assembly(dump_assembly(p.exploded()), "exploded.yaml")
+    assert exploded.relations == ()
+    assert len(exploded.tasks) == p.measure.tasks == sum(len(s.tasks) for s in p.steps)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.one_of(towers(), plate_stacks(), grids()))
+def test_generated_assemblies_rebuild(generated):
+    """A random stacking or pin-and-plate assembly: planned and rebuilt exactly, or, when the generator put two
+    bodies into each other (pins of successive plates may cross), refused up front naming exactly those pairs."""
+    model = parse_assembly(generated.text, "generated.yaml")
+    clashing = interpenetrating(model)
+    if clashing:
+        with pytest.raises(Interlocked) as caught:
+            plan(model)
+        assert {frozenset((a, b)) for a, b, _ in caught.value.clashes} == clashing
+        return
+    assert rebuild_misses(model) == []
