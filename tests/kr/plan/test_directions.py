@@ -180,3 +180,19 @@ class TestHandMadeContacts:
         if admitted:
             assert found["+x"] is (tilt > math.sin(DEFAULT.angular))
 
+
+class TestBlindHoles:
+    """A blind hole's fit is left only by drawing out (pushing on would go through the hole's bottom); a hole whose
+    depth reaches its body's far side goes through, whatever it is called."""
+
+    def test_only_drawn_out(self):
+        text = THROUGH.replace("radius: 3, through: true}", "radius: 3, depth: 6}").replace(
+            "length: 20, pose: {xyz: [0, 0, 2]}", "length: 8, pose: {xyz: [0, 0, 3]}")
+        assert ways(text, "PIN") == [("+z", "lift")]
+        assert ways(text, "PLATE") == [("-z", "lift")]
+
+    def test_depth_to_the_far_side(self):
+        """The plate is 10 thick: a hole 10 deep from its top opens at its bottom."""
+        text = THROUGH.replace("radius: 3, through: true}", "radius: 3, depth: 10}").replace(
+            "length: 20, pose: {xyz: [0, 0, 2]}", "length: 8, pose: {xyz: [0, 0, 2]}")
+        assert ways(text, "PIN") == [("+z", "lift"), ("-z", "lift")]

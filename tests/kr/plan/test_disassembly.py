@@ -14,9 +14,12 @@ The interlock texts are worked from the files' geometry (examples/plan/*.yaml, t
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from kr.model.loader import load_assembly, parse_assembly
+from kr.plan import disassembly
 from kr.plan.directions import Way
 from kr.plan.disassembly import Interlocked, Stats, Stuck, disassemble
 from kr.plan.planner import plan
@@ -148,3 +151,68 @@ class TestBlockingKept:
         for n in (4, 16):
             assert plan(parse_assembly(tower(n), "tower.yaml")).stats.sweeps == 2 * n
 
+
+CASES = Path(__file__).resolve().parent / "cases"
+
+class TestThroughTheFitsPartner:
+    """A piece goes in by its fit: the body holding its shaft (or hole) passes into the partner's, as the drivers
+    let it, and nothing else does."""
+
+    def test_a_collar_does_not_pass_through_the_plate(self):
+        """A pin (a shank through a plate, a wide collar 3 below it) is drawn up only as far as the collar lets it:
+        it leaves downwards, the shank pushed on through the hole."""
+        (removal,) = disassemble(scene_of(load_assembly(CASES / "collared-pin.yaml")))
+        assert (removal.piece, removal.way.d) == (("PIN",), DOWN)
+
+    def test_a_blind_hole_is_not_pushed_through(self):
+        """A peg in a blind hole, a roof 3 above it: it cannot be drawn out, nor pushed on through the hole's
+        bottom: interlocked, blocked up by the roof."""
+        with pytest.raises(Interlocked) as caught:
+            plan(load_assembly(CASES / "blind-under-a-roof.yaml"))
+        assert caught.value.core == ("PEG",)
+        assert caught.value.stuck == (Stuck("PEG", ((UP, (("BASE", "ROOF"),)),), ()),)
+
+
+def boxed_hooks(k: int) -> str:
+    """``k`` pairs of the hooks of examples/plan/hooks.yaml, each pair in its own compartment of one box."""
+    lines = ["assembly: boxed-hooks", "objects:", "  BOX:", "    stationary: true", "    parts:",
+             f"      FLOOR: {{shape: block, size: [{26 * k + 10}, 30, 5], pose: {{xyz: [{13 * k - 3}, 5, -2.5]}}}}"]
+    relations = ["relations:"]
+    for i in range(k):
+        x = 26 * i
+        lines += [f"      L{i}: {{shape: block, size: [2.5, 16, 15], pose: {{xyz: [{x - 1.75}, 5, 7.5]}}}}",
+                  f"      R{i}: {{shape: block, size: [2.5, 16, 15], pose: {{xyz: [{x + 21.75}, 5, 7.5]}}}}",
+                  f"      F{i}: {{shape: block, size: [21, 2.5, 15], pose: {{xyz: [{x + 10}, -1.75, 7.5]}}}}",
+                  f"      K{i}: {{shape: block, size: [21, 2.5, 15], pose: {{xyz: [{x + 10}, 11.75, 7.5]}}}}"]
+    for i in range(k):
+        x = 26 * i
+        lines += [f"  X{i}:", "    parts:",
+                  f"      XA{i}: {{shape: block, size: [10, 10, 10], pose: {{xyz: [{x + 5}, 5, 5]}}}}",
+                  f"      XB{i}: {{shape: block, size: [5, 10, 2], pose: {{xyz: [{x + 12.5}, 5, 11]}}}}",
+                  f"  Y{i}:", "    parts:",
+                  f"      YA{i}: {{shape: block, size: [10, 10, 10], pose: {{xyz: [{x + 15}, 5, 5]}}}}",
+                  f"      YB{i}: {{shape: block, size: [5, 10, 2], pose: {{xyz: [{x + 7.5}, 5, 11]}}}}"]
+        relations += [f"  - against: [XA{i}.bottom, FLOOR.top]", f"  - against: [YA{i}.bottom, FLOOR.top]",
+                      f"  - against: [XB{i}.bottom, YA{i}.top]", f"  - against: [YB{i}.bottom, XA{i}.top]"]
+    return "\n".join(lines + relations) + "\n"
+
+
+class TestTheBudgetOfSets:
+    """MAX_SETS bounds the subassemblies one search tries; plan() makes two searches, each with the whole budget."""
+
+    def test_each_search_alone(self):
+        """Two boxed pairs of hooks: each search takes out a pair at a time, trying one set for each."""
+        scene = scene_of(parse_assembly(boxed_hooks(2), "boxed-hooks.yaml"))
+        for last_first in (True, False):
+            stats = Stats()
+            assert [r.piece for r in disassemble(scene, stats, last_first)] in (
+                [("X0", "Y0"), ("X1", "Y1")], [("X1", "Y1"), ("X0", "Y0")])
+            assert stats.sets == 2
+
+    def test_the_second_search_is_not_charged_for_the_first(self, monkeypatch):
+        """With a budget of 3 sets a search, both searches (2 sets each) plan the two boxed pairs: the second
+        search must not give up because the first already tried 2. (At the real budget, 256, the same happens
+        with 129 boxed pairs: each search alone plans them, plan() refused them as interlocked.)"""
+        monkeypatch.setattr(disassembly, "MAX_SETS", 3)
+        p = plan(parse_assembly(boxed_hooks(2), "boxed-hooks.yaml"))
+        assert len(p.steps) == 4 and p.stats.sets == 4

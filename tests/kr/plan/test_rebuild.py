@@ -11,6 +11,8 @@ bodies interpenetrate where they are is refused up front with exactly those pair
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -19,7 +21,7 @@ from hypothesis import strategies as st
 from kr.geometry.collision import colliding_pairs, solids_from_model
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import AssemblyModel, Relation
-from kr.model.loader import parse_assembly
+from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from kr.motion.drivers import run_task
 from kr.plan.planner import Interlocked, plan
@@ -30,6 +32,7 @@ from tests.kr.solve.helpers import assembled
 
 FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml"))
 IDS = [str(p.relative_to(EXAMPLES).with_suffix("")) for p in FILES]
+CASES = Path(__file__).resolve().parent / "cases"
 #: The examples no sequence builds (their comments say why).
 INTERLOCKED = {"plan/ring-trapped": ("RING",), "plan/hooks-roofed": ("X", "Y")}
 
@@ -81,6 +84,11 @@ def test_every_example(path):
         assert caught.value.core == INTERLOCKED[name]
         return
     assert rebuild_misses(model) == []
+
+
+def test_a_collared_pin():
+    """The pin leaves downwards (its collar below the plate would meet the plate going up): built from below."""
+    assert rebuild_misses(load_assembly(CASES / "collared-pin.yaml")) == []
 
 
 def test_the_exploded_file_names_only_what_no_step_makes():
