@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from kr.geometry.tolerance import DEFAULT
+from kr.geometry.transforms import matrix_from_rpy
 from kr.model.assembly import Relation
 from kr.model.loader import parse_assembly
-from kr.plan.directions import direction_text, ways_out
+from kr.plan.directions import direction_text, way_key, ways_out
 from kr.plan.scene import AGAINST, FIT, Contact, scene_of
 
 FLOOR = """
@@ -196,3 +198,38 @@ class TestBlindHoles:
         text = THROUGH.replace("radius: 3, through: true}", "radius: 3, depth: 10}").replace(
             "length: 20, pose: {xyz: [0, 0, 2]}", "length: 8, pose: {xyz: [0, 0, 2]}")
         assert ways(text, "PIN") == [("+z", "lift"), ("-z", "lift")]
+
+
+class TestTurnedFaces:
+    """Faces turned off the world's axes slide along their own edges: between two opposite faces the only ways are
+    in their plane, and the world's axes are not in it."""
+
+    def test_between_turned_floor_and_roof(self):
+        text = """
+assembly: turned-sandwich
+objects:
+  FLOOR: {shape: block, size: [100, 100, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  ROOF: {shape: block, size: [100, 100, 2], pose: {xyz: [0, 0, 5]}, stationary: true}
+  B: {shape: block, size: [4, 4, 4], pose: {xyz: [0, 0, 2]}}
+relations:
+  - against: [B.bottom, FLOOR.top]
+  - against: [B.top, ROOF.bottom]
+"""
+        model = parse_assembly(text, "sandwich.yaml")
+        R = matrix_from_rpy([30.0, 20.0, 0.0])
+        turned = parse_assembly(text.replace("{xyz: [0, 0, -5]}", _turned(R, (0, 0, -5))).replace(
+            "{xyz: [0, 0, 5]}", _turned(R, (0, 0, 5))).replace("{xyz: [0, 0, 2]}", _turned(R, (0, 0, 2))),
+            "turned.yaml")
+        assert len(model.relations) == len(turned.relations) == 2
+        scene = scene_of(turned)
+        found = ways_out(scene.contacts["B"], scene.tol)
+        expected = {way_key(s * R[:, i]) for i in (0, 1) for s in (1.0, -1.0)}
+        assert {way_key(w.d) for w in found} == expected
+        assert not any(w.lifts for w in found)
+
+
+def _turned(R, at) -> str:
+    """A pose as a matrix: turned by R (about the origin), then at R @ at."""
+    p = R @ np.asarray(at, dtype=float)
+    rows = [[*R[i].tolist(), float(p[i])] for i in range(3)] + [[0, 0, 0, 1]]
+    return "{matrix: " + str(rows) + "}"

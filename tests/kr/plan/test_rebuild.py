@@ -6,7 +6,8 @@ writer and read back strictly (every relation it keeps holds), its parts lie apa
 but those a kept fit joins), every task it holds is done, and then every object is where the product has it
 (within the tolerance) and the relations are the product's (againsts and attachments as unordered pairs, fits
 with their kind, threads with their pitch). The interlocked examples are refused, and a generated file whose
-bodies interpenetrate where they are is refused up front with exactly those pairs named.
+bodies interpenetrate where they are is refused up front with exactly those pairs named. A product turned as a
+whole is planned and rebuilt as well: nothing in it depends on the world's axes.
 """
 
 from __future__ import annotations
@@ -15,10 +16,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.geometry.collision import colliding_pairs, solids_from_model
+from kr.geometry.transforms import matrix_from_axis_angle
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import AssemblyModel, Relation
 from kr.model.loader import load_assembly, parse_assembly
@@ -28,6 +31,7 @@ from kr.plan.planner import Interlocked, plan
 from kr.solve.units import units_of
 from tests.conftest import EXAMPLES
 from tests.kr.generated import grids, plate_stacks, towers
+from tests.kr.plan.conftest import unit_vectors
 from tests.kr.solve.helpers import assembled
 
 FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml"))
@@ -111,4 +115,35 @@ def test_generated_assemblies_rebuild(generated):
             plan(model)
         assert {frozenset((a, b)) for a, b, _ in caught.value.clashes} == clashing
         return
+    assert rebuild_misses(model) == []
+
+
+def turned(model: AssemblyModel, R: np.ndarray, shift) -> AssemblyModel:
+    """``model`` moved as a whole: every top-level object's pose turned by ``R`` about the origin, then shifted."""
+    data = yaml.safe_load(dump_assembly(model))
+    motion = np.eye(4)
+    motion[:3, :3], motion[:3, 3] = R, shift
+    for name, entry in data["objects"].items():
+        entry["pose"] = {"matrix": (motion @ np.asarray(model.objects[name].body2parent)).tolist()}
+    return parse_assembly(yaml.safe_dump(data, sort_keys=False), f"{model.name} (turned)")
+
+
+PLANNED = [p for p in FILES if str(p.relative_to(EXAMPLES).with_suffix("")) not in INTERLOCKED]
+ASSEMBLED = {}
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.sampled_from(PLANNED), unit_vectors(), st.floats(0.1, 3.1))
+def test_turned_examples_rebuild(path, axis, angle):
+    """Every example that plans, turned as a whole about any axis, plans and is rebuilt exactly."""
+    if path not in ASSEMBLED:
+        ASSEMBLED[path] = assembled(path)
+    model = turned(ASSEMBLED[path], matrix_from_axis_angle(axis, angle), (3.0, -2.0, 1.0))
+    assert rebuild_misses(model) == []
+
+
+def test_turned_hooks():
+    """The hooks turned 30 degrees about z: Y leaves X along X's own y axis, which is no world axis."""
+    model = turned(load_assembly(EXAMPLES / "plan" / "hooks.yaml"), matrix_from_axis_angle((0, 0, 1), np.radians(30)),
+                   (0.0, 0.0, 0.0))
     assert rebuild_misses(model) == []
