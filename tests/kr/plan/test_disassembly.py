@@ -23,6 +23,7 @@ from kr.plan import disassembly
 from kr.plan.directions import Way
 from kr.plan.disassembly import Interlocked, Stats, Stuck, disassemble
 from kr.plan.planner import plan
+from kr.plan.report import interlock_lines
 from kr.plan.scene import scene_of
 from tests.conftest import EXAMPLES
 
@@ -46,6 +47,9 @@ class TestInterlocks:
                             "RING is blocked +z by SHAFT (COLLAR2), -z by SHAFT (COLLAR1)")
         assert err.stuck == (Stuck("RING", ((UP, (("SHAFT", "COLLAR2"),)), (DOWN, (("SHAFT", "COLLAR1"),))), ()),)
         assert err.clashes == ()
+        assert interlock_lines(err, "ring-trapped.yaml") == [
+            "ring-trapped.yaml: no assembly sequence: RING interlocked",
+            " * RING: blocked +z by SHAFT (COLLAR2); -z by SHAFT (COLLAR1)"]
 
     def test_hooks_under_a_roof(self):
         err = refusal(EXAMPLES / "plan" / "hooks-roofed.yaml")
@@ -61,6 +65,10 @@ class TestInterlocks:
                         (MINUS_X, (("BOX", "WALL_L"), ("Y", "YB"))), (MINUS_Y, (("BOX", "WALL_F"),))), ()),
             Stuck("Y", ((PLUS_X, (("BOX", "WALL_R"), ("X", "XB"))), (PLUS_Y, (("BOX", "WALL_B"),)),
                         (MINUS_X, (("BOX", "WALL_L"), ("X", "XA"))), (MINUS_Y, (("BOX", "WALL_F"),))), ()))
+        assert interlock_lines(err, "hooks-roofed.yaml") == [
+            "hooks-roofed.yaml: no assembly sequence: X, Y interlocked",
+            " * X: blocked +x by BOX (WALL_R), Y (YA); +y by BOX (WALL_B); -x by BOX (WALL_L), Y (YB); -y by BOX (WALL_F)",
+            " * Y: blocked +x by BOX (WALL_R), X (XB); +y by BOX (WALL_B); -x by BOX (WALL_L), X (XA); -y by BOX (WALL_F)"]
 
     def test_held_by_crossed_fits(self):
         """A block on two crossed pins of a stationary frame has no way at all: held by the frame."""
@@ -89,6 +97,8 @@ relations:
         assert err.stuck == (Stuck("BLOCK", (), ("FRAME",)),)
         assert str(err) == ("no part or subassembly can leave; interlocked: BLOCK: "
                             "BLOCK has no way out (its relations with FRAME admit no common direction)")
+        assert interlock_lines(err, "crossed.yaml")[1:] == [
+            " * BLOCK: no way out: its relations with FRAME admit no common direction"]
 
 
 class TestSubassemblies:
