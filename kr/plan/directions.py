@@ -2,9 +2,9 @@
 
 Glossary: a *way* is a unit direction ``d`` of translation. An against with face
 normal ``n`` (the staying body's face) admits ``d . n >= 0``: lifting off (``> 0``) or
-sliding along the face (``= 0``). A fit admits only its axis, either way along it (drawn
-out, or pushed on through); a thread only its way out (unscrewed). Several relations
-admit the ways every one admits.
+sliding along the face (``= 0``). A fit admits only its axis: drawn out, or, when its
+hole opens at both ends, pushed on through; a thread only its way out (unscrewed).
+Several relations admit the ways every one admits.
 
 - :class:`Way` -- a direction, whether it lifts off every against (a *lift*; else it
   slides along some face), and whether it unscrews a thread.
@@ -12,8 +12,9 @@ admit the ways every one admits.
 - :func:`direction_text` -- a direction as ``-z`` for a world axis, else its components.
 
 Which directions are tried: those admitted among each against's normal, the normals'
-sum, the crossings of two normals (sliding between two faces), the world axes and the
-way out of each fit; for a fit or thread, its axis alone. The set is finite, so a way
+sum, the crossings of two normals (sliding between two faces), the world axes, and each
+face's own x and y axes both ways (a slide between faces turned off the world's axes);
+for a fit or thread, its axis alone. The set is finite, so a way
 out that only a direction outside it admits is missed: a unit held by againsts alone
 has one of these whenever it has any, except in wedge-shaped pockets of three or more
 tilted faces (a known limit, docs/plan.md).
@@ -89,7 +90,9 @@ def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[flo
     candidates: list[tuple[float, float, float]] = []
     if axial:
         first = axial[0].normal
-        candidates += [first, (-first[0], -first[1], -first[2])]
+        candidates.append(first)
+        if all(c.kind != THREAD and c.through for c in axial):
+            candidates.append((-first[0], -first[1], -first[2]))  # pushed on through
     else:
         normals = [c.normal for c in faces]
         candidates += normals
@@ -101,6 +104,10 @@ def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[flo
             if crossing is not None:
                 candidates += [crossing, (-crossing[0], -crossing[1], -crossing[2])]
         candidates += list(_AXES)
+        # Along each face's own edges: the slides between faces turned off the world's axes.
+        for c in faces:
+            for e in c.slides:
+                candidates += [e, (-e[0], -e[1], -e[2])]
     seen: set[tuple[float, float, float]] = set()
     ways: list[Way] = []
     for d in candidates:

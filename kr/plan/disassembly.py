@@ -93,8 +93,8 @@ class Stats:
     per_step: list[int] = field(default_factory=list)
 
 
-#: A piece, a way (rounded), and the body holding the other side of the fit it goes in by (None: none).
-_Key = tuple[tuple[str, ...], tuple[float, float, float], str | None]
+#: A piece, a way (rounded), and the fit it goes in by: its own body and the body holding the other side.
+_Key = tuple[tuple[str, ...], tuple[float, float, float], tuple[str, str] | None]
 
 
 class _Search:
@@ -107,6 +107,7 @@ class _Search:
         self.base = base
         self.stats = stats
         self.previous: tuple[float, float, float] | None = None
+        self.sets = 0  # subassemblies this search tried: MAX_SETS bounds each search alone
         # The obstacles a sweep tests, made once: every unit's solids, with their units and bodies;
         # a sweep looks at the rows of units present when it is made (one that left never comes back).
         self.others = [u for u in scene.units if u in self.present]
@@ -134,7 +135,8 @@ class _Search:
 
     def key(self, piece: tuple[str, ...], way: Way) -> _Key:
         primary = primary_fit(self.scene, self.contacts(piece)) if len(piece) == 1 else None
-        return (piece, way_key(way.d), None if primary is None else primary.theirs.split(".")[0])
+        pair = None if primary is None else (primary.own.split(".")[0], primary.theirs.split(".")[0])
+        return (piece, way_key(way.d), pair)
 
     def met(self, piece: tuple[str, ...], way: Way) -> dict[str, tuple[float, str]]:
         """The units ``piece`` meets along ``way`` to clear of what is present, computed once: as units
@@ -145,12 +147,19 @@ class _Search:
         if found is not None:
             return found
         self.stats.sweeps += 1
-        movers = Solids([s for u in piece for s in self.scene.solids[u]])
-        # It goes in by its primary fit: the drivers let it into that fit's partner body.
-        rows = np.flatnonzero(self.without(piece, exempt))
+        solids = [s for u in piece for s in self.scene.solids[u]]
+        names = [n for u in piece for n in self.scene.primitives[u]]
+        movers = Solids(solids)
+        rows = np.flatnonzero(self.without(piece))
         length = self._clear_length(movers, way.d, rows)
-        t = meetings(movers, self.obstacles, rows, way.d, length, self.tol)
-        keep = rows.tolist()
+        # It goes in by its primary fit: the drivers let that fit's own body into the partner body, and no other.
+        through = -1 if exempt is None else self.row_of_name.get(exempt[1], -1)
+        t = meetings(movers, self.obstacles, rows[rows != through], way.d, length, self.tol)
+        keep = rows[rows != through].tolist()
+        others = [s for s, n in zip(solids, names, strict=True) if exempt is None or n != exempt[0]]
+        if through in rows and others:
+            keep.append(through)
+            t = np.append(t, meetings(Solids(others), self.obstacles, np.array([through]), way.d, length, self.tol))
         found = {}
         for j in np.flatnonzero(np.isfinite(t)).tolist():
             i = keep[j]
@@ -164,13 +173,11 @@ class _Search:
             self.blocks.setdefault(u, []).append(key)
         return found
 
-    def without(self, piece: tuple[str, ...], exempt: str | None = None) -> np.ndarray:
-        """The rows of the solids present, but the piece's own and the ``exempt`` body's, as a mask."""
+    def without(self, piece: tuple[str, ...]) -> np.ndarray:
+        """The rows of the solids present, but the piece's own, as a mask."""
         mask = self.here.copy()
         for u in piece:
             mask[self.rows_of.get(u, [])] = False
-        if exempt is not None and exempt in self.row_of_name:
-            mask[self.row_of_name[exempt]] = False
         return mask
 
     def _clear_length(self, movers: Solids, d: tuple[float, float, float], rows: np.ndarray) -> float:
@@ -269,9 +276,10 @@ class _Search:
         for piece in _connected_sets(graph, left, min(MAX_PIECE, len(left))):
             if len(piece) < 2:
                 continue
-            self.stats.sets += 1
-            if self.stats.sets > MAX_SETS:
+            self.sets += 1
+            if self.sets > MAX_SETS:
                 break
+            self.stats.sets += 1
             way = self.free_way(piece, lifts_only=False)
             if way is None:
                 continue

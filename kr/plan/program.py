@@ -86,7 +86,8 @@ class _Draft:
 def fit_depth(scene: Scene, relation: Relation) -> float:
     """How deep the shaft's tip is in the hole, from the mouth, in the assembled poses."""
     shaft, hole = scene.model.placed(relation.first), scene.model.placed(relation.second)
-    return float((hole.origin - shaft.origin) @ hole.axis)
+    # A tip at the mouth may sit a rounding error outside it: a depth is at least 0.
+    return max(0.0, float((hole.origin - shaft.origin) @ hole.axis))
 
 
 def _drafts(removals: list[Removal], parent: _Draft | None) -> list[_Draft]:

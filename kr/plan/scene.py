@@ -23,6 +23,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kr.geometry.collision import SOLID_KINDS, Solid, colliding_pairs, penetrations, solid_from_object
+from kr.geometry.features import PlacedFeature
+from kr.geometry.sweep import Solids, reach_on
 from kr.geometry.tolerance import Tolerance
 from kr.model.assembly import AssemblyModel, Relation
 from kr.solve.units import FIXED, units_of
@@ -53,6 +55,8 @@ class Contact:
     normal: tuple[float, float, float]
     own: str
     theirs: str
+    through: bool = True
+    slides: tuple[tuple[float, float, float], ...] = ()
 
 
 @dataclass
@@ -100,11 +104,28 @@ def _contacts(model: AssemblyModel, index: int, rel: Relation, unit_of: dict[str
     first, second = model.placed(rel.first), model.placed(rel.second)
     if rel.kind == AGAINST:
         # Each may leave along the other's face normal.
-        return [Contact(index, rel, a, b, AGAINST, _unit_vector(second.axis), rel.first, rel.second),
-                Contact(index, rel, b, a, AGAINST, _unit_vector(first.axis), rel.second, rel.first)]
+        return [Contact(index, rel, a, b, AGAINST, _unit_vector(second.axis), rel.first, rel.second,
+                        slides=(_unit_vector(second.xdir), _unit_vector(second.ydir))),
+                Contact(index, rel, b, a, AGAINST, _unit_vector(first.axis), rel.second, rel.first,
+                        slides=(_unit_vector(first.xdir), _unit_vector(first.ydir)))]
     # The shaft's axis points into the hole: its unit draws it out backwards, the hole's unit slides off its tip.
-    return [Contact(index, rel, a, b, rel.kind, _unit_vector(-first.axis), rel.first, rel.second),
-            Contact(index, rel, b, a, rel.kind, _unit_vector(first.axis), rel.second, rel.first)]
+    through = rel.kind == FIT and _opens_at_both_ends(model, second)
+    return [Contact(index, rel, a, b, rel.kind, _unit_vector(-first.axis), rel.first, rel.second, through),
+            Contact(index, rel, b, a, rel.kind, _unit_vector(first.axis), rel.second, rel.first, through)]
+
+
+def _opens_at_both_ends(model: AssemblyModel, hole: PlacedFeature) -> bool:
+    """Is the hole through its body: said so, or as deep as the body is from the mouth along the axis?"""
+    feature = hole.feature
+    if feature.through or feature.depth is None:
+        return True
+    body = model.objects[feature.object]
+    if body.shape not in SOLID_KINDS:
+        return False
+    solid = Solids([solid_from_object(body, model.body2world[feature.object])])
+    into = -np.asarray(hole.axis, dtype=np.float64)
+    far = float(solid.centre[0] @ into + reach_on(solid.R, solid.half, solid.round, into[None, None, :])[0, 0])
+    return float(feature.depth) >= far - float(hole.origin @ into) - model.tolerance.linear
 
 
 def primary_fit(scene: Scene, contacts: Sequence[Contact]) -> Contact | None:
