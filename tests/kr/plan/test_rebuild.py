@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from hypothesis import given, settings
+from hypothesis import Phase, given, settings
 from hypothesis import strategies as st
 
 from kr.geometry.collision import colliding_pairs, solids_from_model
@@ -147,3 +147,22 @@ def test_turned_hooks():
     model = turned(load_assembly(EXAMPLES / "plan" / "hooks.yaml"), matrix_from_axis_angle((0, 0, 1), np.radians(30)),
                    (0.0, 0.0, 0.0))
     assert rebuild_misses(model) == []
+
+
+def test_a_fit_at_its_mouth_turned():
+    """A fit of depth 0 in poses turned off the axes (its depth computes as -2e-16): the exploded file writes an
+    insert the loader takes (a depth at least 0), and it is rebuilt."""
+    model = turned(load_assembly(CASES / "pin-at-the-mouth.yaml"), matrix_from_axis_angle((1, 0, 0), np.radians(3)),
+                   (3.0, -2.0, 1.0))
+    assert rebuild_misses(model) == []
+
+
+# Not shrunk: a generated file shrinks slowly (minutes), and the failing one is shown whole as drawn.
+@settings(max_examples=25, deadline=None, phases=(Phase.explicit, Phase.reuse, Phase.generate))
+@given(st.one_of(towers(), plate_stacks(), grids()), unit_vectors(), st.floats(0.1, 3.1))
+def test_turned_generated_assemblies_rebuild(generated, axis, angle):
+    """A random stacking or pin-and-plate assembly turned as a whole: planned and rebuilt exactly (those whose
+    bodies interpenetrate are the law above's)."""
+    model = parse_assembly(generated.text, "generated.yaml")
+    if not interpenetrating(model):
+        assert rebuild_misses(turned(model, matrix_from_axis_angle(axis, angle), (3.0, -2.0, 1.0))) == []
