@@ -1,10 +1,11 @@
 """Sequences worked by hand: the bolted joint and the gearbox as their tasks leave them, and the paper's Fig. 17
 stack as its file gives it.
 
-Each is worked from the file's geometry and comments: which unit can leave first along which way (the search
-takes the last unit in the file first, upwards and lifting first, the previous way first), then the building
-order is the reverse, each step coming against the way its piece left and making the relations it broke, fits
-first. The distances a part waits at are the layout's and not checked here; the depths are the files' own.
+Each is worked from the file's geometry and comments: which unit can leave first along which way (a search takes
+the last unit in the file first, lifting before sliding, upwards first, the previous way first; plan() also
+searches from the first unit and keeps that plan only if it turns the base less or takes fewer tasks), then the
+building order is the reverse, each step coming against the way its piece left and making the relations it broke,
+fits first. The distances a part waits at are the layout's and not checked here; the depths are the files' own.
 """
 
 from __future__ import annotations
