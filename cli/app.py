@@ -56,6 +56,7 @@ COMMANDS: dict[str, str] = {
     "plan": "cli.plan_cmd:plan",
     "plot": "cli.plot_cmd:plot",
     "query": "cli.kb_cmds:query",
+    "range": "cli.range_cmd:range_cmd",
     "rules": "cli.rules_cmd:rules_group",
     "run": "cli.run_cmd:run",
     "shell": "cli.shell_cmd:shell",
