@@ -1,60 +1,76 @@
-"""A knowledge base in other tools' formats: its semantic network, or its assembly as a robot.
+"""A knowledge base in other tools' formats: its semantic network, its contact graph, or its assembly as a robot.
 
 - :func:`network_graph` -- the semantic network as a plain networkx graph: each frame a
   node (``kind``: its first ako, ``generic``), each frame-valued slot value an edge
   (``slot``).
 - :func:`graphml_text`, :func:`dot_text`, :func:`json_text` -- the network as GraphML
   (networkx reads it back), Graphviz DOT, and the frame system's own exact JSON.
+- :func:`contact_network` -- the contact graph alone: bodies with their solid, pose and
+  what ``kr dof`` says of each, relations with their kind and features;
+  :func:`contact_graphml_text`, :func:`contact_dot_text`, :func:`contact_json_text` write it.
 - :func:`kinematic_tree` -- the assembly as a tree of :class:`Link` joined by
-  :class:`Joint`, with the contacts a tree cannot hold (:class:`Loop`).
-- :func:`urdf_text` -- that tree as a URDF robot description.
-- :func:`export_text` -- any of them by format name (:data:`FORMATS`).
+  :class:`Joint`, with the contacts a tree cannot hold (:class:`Loop`) and what URDF
+  can only approximate.
+- :func:`joint_limits` -- how far a joint's bodies may go: the one place a range of
+  motion plugs in.
+- :func:`urdf_text` -- that tree as a URDF robot description, with masses and inertias.
+- :func:`export_text` -- any of them by format name (:data:`FORMATS`, :data:`GRAPHS`).
 
 How the tree is made (URDF describes a tree of rigid links rooted at one link): a
 spanning tree of the contact graph (primitive bodies), grown from the stationary
-bodies, each fixed to the root ``world``: the contact whose joint leaves the fewest
+bodies, each fixed to the root ``world``: the contact whose pair leaves the fewest
 freedoms is added first, ties breadth-first, then in file order; a connected set of
-bodies with no stationary body hangs from ``world`` by a ``floating`` joint at its first
-body in file order. Each joint is typed from what the relations between that child and
-its parent alone leave the child (their constraints simplified with the knowledge
-base's rule set; the exact intersection where the set has no answer):
-TPR -> planar, TL -> prismatic, RL -> continuous, TLR -> prismatic then continuous
-through an intermediate link ``CHILD_slide`` (URDF has no cylindrical joint), HEL -> the
-same pair with the prismatic joint mimicking the continuous one (pitch / 2 pi per
-radian), attached, rigid or FIX -> fixed. Contacts off the tree are listed as loops.
+bodies with no stationary body hangs from ``world`` at its first body in file order.
+
+How each joint is typed: by what ``kr dof`` says of the child's subtree (the child and
+every body hanging below it, moving together) with the rest of the tree held, which is
+what the joint moves in URDF: FIX or STATIONARY -> fixed (so is a child attached to its
+parent, or one rigid assembly with it), RL -> revolute where :func:`joint_limits` bounds
+the turn, else continuous, TL -> prismatic, TLR -> prismatic then continuous through an
+intermediate link ``CHILD_slide`` (URDF has no cylindrical joint), HEL -> the same pair
+with the prismatic joint mimicking the continuous one (pitch / 2 pi per radian), TPR ->
+planar, FREE -> floating. A code no URDF joint says (OTHER) is written floating. Where the
+rule set leaves the subtree UNRESOLVED, the exact reference's answer is used (``kr dof
+--rules exact``), and said. Contacts off the tree are listed as loops; TPR, TLR, HEL and
+OTHER as approximations (:attr:`KinematicTree.caveats`, what ``--strict`` refuses).
 
 Joint frames: oriented as the child body, at the point of the axis nearest the child's
 centroid (or at the centroid when the axis position does not matter); a link's frame is
-its joint's frame, and its geometry is offset from it to the body's centroid.
+its joint's frame, and its geometry is offset from it to the body's centroid. A link's
+mass and inertia come from its solid at a density (blocks and cylinders in closed form,
+holes not subtracted).
 """
 
 from __future__ import annotations
 
 import heapq
 import io
+import json
 import math
 import xml.etree.ElementTree as ET
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import networkx as nx
 import numpy as np
 
 from frames import AKO, Network, to_json
 from kr.dof.constraints import AXIS_CODES, Constraint
-from kr.dof.simplify import simplify
+from kr.dof.simplify import EXACT, simplify
 from kr.dof.twists import exact_simplify
 from kr.errors import ExportError
 from kr.geometry.features import PlacedFeature, place
-from kr.geometry.formatting import exact_text
+from kr.geometry.formatting import exact_text, number_text, plain_number, rounded
 from kr.geometry.relation_check import depth_range, face_separation, insertion_depth
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
-from kr.kb.domain import rules_of, tolerance_of, world_constraints
+from kr.kb.domain import rules_of, simplify_constraints, tolerance_of, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = [
     "FORMATS",
+    "GRAPHS",
+    "DEFAULT_DENSITY",
     "ExportError",
     "Link",
     "Joint",
@@ -64,7 +80,12 @@ __all__ = [
     "graphml_text",
     "dot_text",
     "json_text",
+    "contact_network",
+    "contact_graphml_text",
+    "contact_dot_text",
+    "contact_json_text",
     "kinematic_tree",
+    "joint_limits",
     "urdf_text",
     "export_text",
     "WORLD",
@@ -73,13 +94,29 @@ __all__ = [
 #: The name of the URDF root link.
 WORLD = "world"
 
-#: How each simplified code becomes URDF joints (a pair: prismatic to ``_slide``, then continuous).
-JOINT_TYPES = {"FIX": ("fixed",), "TPR": ("planar",), "TL": ("prismatic",), "RL": ("continuous",),
-               "TLR": ("prismatic", "continuous"), "HEL": ("prismatic", "continuous")}
+#: How each code ``kr dof`` answers becomes URDF joints (a pair: prismatic to ``_slide``, then
+#: continuous); RL's continuous joint becomes revolute where :func:`joint_limits` bounds the turn.
+JOINT_TYPES = {"FIX": ("fixed",), "STATIONARY": ("fixed",), "FREE": ("floating",), "TPR": ("planar",),
+               "TL": ("prismatic",), "RL": ("continuous",), "TLR": ("prismatic", "continuous"),
+               "HEL": ("prismatic", "continuous")}
+
+#: How each code URDF can only approximate is written (``--strict`` refuses them).
+APPROXIMATED = {
+    "TPR": "as a planar joint (readers differ on whether URDF's planar joint also turns about its axis, as TPR does)",
+    "TLR": "as a prismatic joint then a continuous one through the massless link {slide} (URDF has no "
+           "cylindrical joint)",
+    "HEL": "as a continuous joint with a prismatic one mimicking it, through the massless link {slide} (URDF has "
+           "no screw joint; a reader that ignores mimic lets it slide freely)",
+}
 
 #: Bisection steps when finding how far a face can slide before it leaves the other.
 _BISECTIONS = 60
 
+#: The density a URDF's masses are estimated with by default: water's, in kg per cubic metre.
+DEFAULT_DENSITY = 1000.0
+
+#: A subtree named in full in messages up to this many bodies; past it by its root and a count.
+_NAMED_BODIES = 4
 
 
 # ---------------------------------------------------------------------- the semantic network
@@ -133,6 +170,115 @@ def json_text(net: Network) -> str:
     return to_json(net) + "\n"
 
 
+# ---------------------------------------------------------------------- the contact graph
+
+
+def contact_network(kb: KnowledgeBase) -> nx.MultiGraph:
+    """The contact graph alone, with plain attributes: the bodies, where they are, what each can do.
+
+    Nodes: the primitive bodies in file order, with ``solid`` (block, cylinder),
+    ``stationary``, ``part_of`` (the innermost assembly, None for none), ``xyz`` and ``rpy``
+    (the pose, rpy in degrees as in the file) and ``dof``: the :class:`Constraint` that
+    ``kr dof FILE BODY`` answers. Edges: one for each relation and pair of primitives it
+    joins, with ``relation`` (its frame), ``kind`` (against, fit, thread, attached; rigid for
+    the parts of a rigid assembly, chained, the assembly as ``relation``), ``first`` and
+    ``second`` (the features or objects the relation names; None for rigid).
+    """
+    net, graph = kb.net, kb.contact_graph()
+    out = nx.MultiGraph(name=kb.model.name)
+    for body in graph.nodes:
+        pose = kb.pose(body)
+        part_of = net.get(body, "part_of")
+        out.add_node(body, solid=kb.model.objects[body].shape, stationary=kb.is_stationary(body),
+                     part_of=str(part_of[0]) if part_of else None, xyz=tuple(float(v) for v in pose[:3, 3]),
+                     rpy=tuple(float(v) for v in np.degrees(rpy_from_matrix(pose[:3, :3]))),
+                     dof=kb.dof(body, trace=False).result)
+    for a, b, data in graph.edges(data=True):
+        rel, kind = data["relation"], data["kind"]
+        first, second = (None, None) if kind == "rigid" else (net.get1(rel, "first"), net.get1(rel, "second"))
+        out.add_edge(a, b, relation=rel, kind=kind, first=first, second=second)
+    return out
+
+
+def _vector(values: Iterable[float]) -> str:
+    return " ".join(number_text(v) for v in values)
+
+
+def _flat(attributes: dict[str, Any]) -> dict[str, Any]:
+    """Attributes as GraphML and DOT hold them: vectors as ``"x y z"`` text, the DOF as ``dof``
+    (its code), ``dof_cv``, ``dof_point``, ``dof_pitch``; a missing value left out."""
+    out: dict[str, Any] = {}
+    for key, value in attributes.items():
+        if isinstance(value, Constraint):
+            out[key] = value.code
+            for part in ("cv", "point"):
+                if getattr(value, part) is not None:
+                    out[f"{key}_{part}"] = _vector(getattr(value, part))
+            if value.pitch is not None:
+                out[f"{key}_pitch"] = plain_number(rounded(value.pitch))
+        elif isinstance(value, tuple):
+            out[key] = _vector(value)
+        elif value is not None:
+            out[key] = value
+    return out
+
+
+def contact_graphml_text(kb: KnowledgeBase) -> str:
+    """The contact graph as GraphML (``networkx.read_graphml`` reads it back), attributes flat."""
+    graph = contact_network(kb)
+    flat = nx.MultiGraph(name=graph.graph["name"])
+    flat.add_nodes_from((n, _flat(d)) for n, d in graph.nodes(data=True))
+    flat.add_edges_from((u, v, _flat(d)) for u, v, d in graph.edges(data=True))
+    buffer = io.BytesIO()
+    nx.write_graphml(flat, buffer, encoding="utf-8")
+    return buffer.getvalue().decode("utf-8")
+
+
+def _dot_attributes(attributes: dict[str, Any]) -> str:
+    return ", ".join(f"{k}={_dot_id(str(v).lower() if isinstance(v, bool) else str(v))}" for k, v in attributes.items())
+
+
+def contact_dot_text(kb: KnowledgeBase) -> str:
+    """The contact graph as an undirected Graphviz graph: each body labelled with its name and DOF code,
+    stationary ones filled; each relation an edge labelled with its kind; every attribute as in GraphML."""
+    graph = contact_network(kb)
+    lines = [f"graph {_dot_id(graph.graph['name'])} {{", "  node [shape=box];"]
+    for node, data in graph.nodes(data=True):
+        style = {"style": "filled", "fillcolor": "lightgray"} if data["stationary"] else {}
+        attributes = {"label": f"{node}\n{data['dof'].code}", **style, **_flat(data)}
+        lines.append(f"  {_dot_id(node)} [{_dot_attributes(attributes)}];")
+    for u, v, data in graph.edges(data=True):
+        lines.append(f"  {_dot_id(u)} -- {_dot_id(v)} [{_dot_attributes({'label': data['kind'], **_flat(data)})}];")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def _plain(value: Any) -> Any:
+    """Floats without rounding noise (whole ones as ints), tuples as lists: what JSON writes."""
+    if isinstance(value, float):
+        return plain_number(rounded(value))
+    if isinstance(value, (tuple, list)):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
+
+
+def contact_json_text(kb: KnowledgeBase) -> str:
+    """The contact graph as one JSON document: ``assembly``, ``graph`` (``"contact"``), ``nodes``
+    (``id``, ``solid``, ``stationary``, ``part_of``, ``pose`` {``xyz``, ``rpy``}, ``dof`` as
+    ``kr dof --json`` gives the code, ``cv``, ``point`` and ``pitch``) and ``edges`` (``relation``,
+    ``kind``, ``bodies``, ``first``, ``second``)."""
+    graph = contact_network(kb)
+    nodes = [{"id": n, "solid": d["solid"], "stationary": d["stationary"], "part_of": d["part_of"],
+              "pose": {"xyz": d["xyz"], "rpy": d["rpy"]}, "dof": d["dof"].to_json()}
+             for n, d in graph.nodes(data=True)]
+    edges = [{"relation": d["relation"], "kind": d["kind"], "bodies": [u, v], "first": d["first"],
+              "second": d["second"]} for u, v, d in graph.edges(data=True)]
+    document = {"assembly": graph.graph["name"], "graph": "contact", "nodes": nodes, "edges": edges}
+    return json.dumps(_plain(document), indent=2, ensure_ascii=False) + "\n"
+
+
 # ---------------------------------------------------------------------- the kinematic tree
 
 
@@ -151,10 +297,12 @@ class Link:
 class Joint:
     """A URDF joint: ``origin`` is child link frame to parent link frame; ``axis`` in the joint frame.
 
-    ``constraint`` is what the relations between the two bodies leave the child (None
-    for joints to ``world``); ``limits`` the travel of a prismatic joint, infinite where nothing
-    bounds it (None for other joints);
-    ``mimic`` the joint it follows and the multiplier (a thread).
+    ``bodies`` are what the joint moves (the child's subtree, the child first);
+    ``constraint`` is what ``kr dof`` says of them moving together with the rest held
+    (STATIONARY for a stationary body fixed to ``world``), ``relations`` the relations
+    that answer comes from; ``limits`` the travel of a prismatic joint (lengths) or the
+    turn of a revolute one (radians), infinite where nothing bounds it (None for other
+    joints); ``mimic`` the joint it follows and the multiplier (a thread).
     """
 
     name: str
@@ -167,6 +315,7 @@ class Joint:
     relations: tuple[str, ...] = ()
     limits: tuple[float, float] | None = None
     mimic: tuple[str, float] | None = None
+    bodies: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -179,13 +328,22 @@ class Loop:
 
 @dataclass(frozen=True)
 class KinematicTree:
-    """Links (``world`` first), joints (each link but ``world`` the child of exactly one) and loops."""
+    """Links (``world`` first), joints (each link but ``world`` the child of exactly one), loops,
+    what the joints only approximate (``approximations``) and other remarks (``notes``)."""
 
     name: str
     links: tuple[Link, ...]
     joints: tuple[Joint, ...]
     loops: tuple[Loop, ...]
+    approximations: tuple[str, ...] = ()
     notes: tuple[str, ...] = ()
+
+    @property
+    def caveats(self) -> tuple[str, ...]:
+        """What the URDF cannot say as ``kr dof`` does, one line each: every loop, then every approximation."""
+        loops = tuple(f"loop: {loop.relation} ({loop.bodies[0]} - {loop.bodies[1]}) is a contact off the tree"
+                      for loop in self.loops)
+        return loops + tuple(f"approximated: {text}" for text in self.approximations)
 
 
 class _Names:
@@ -218,10 +376,10 @@ def _pair(kb: KnowledgeBase, graph: nx.MultiGraph, child: str, parent: str) -> t
 
 
 def _spanning_tree(kb: KnowledgeBase, graph: nx.MultiGraph) -> tuple[dict[str, tuple], set[str]]:
-    """Each primitive's (parent or None, constraint, relations) in the tree, and the stationary primitives.
+    """Each primitive's (parent or None, pair constraint, relations) in the tree, and the stationary primitives.
 
     Grown from the stationary bodies: of the contacts leading out of the tree, the one
-    whose joint leaves the fewest freedoms is taken first, ties going breadth-first
+    whose pair leaves the fewest freedoms is taken first, ties going breadth-first
     (nearest the roots), then in file order; so a body hangs from the neighbour that
     constrains it most (a bolt's nut by its thread, not by its face on the plate).
     """
@@ -267,6 +425,96 @@ def _pair_constraint(kb: KnowledgeBase, child: str, relations: tuple[str, ...]) 
     return result
 
 
+class _Subtrees:
+    """Each body's subtree (itself and every body hanging below it) and what ``kr dof`` says of it
+    moving together, the rest held, without asking ``kr dof`` once per subtree: a chain of n bodies
+    has subtrees of n, n - 1, ... bodies, and walking each would cost n^2.
+
+    The subtrees are slices of one preorder of the tree. Each constraint of a body is one
+    from outside for the subtrees of the body and of its ancestors up to the first that
+    holds its partner too, so it is handed to those alone; each subtree's constraints are
+    then put in the order ``kr dof`` lists them (by body name, then the body's own order)
+    and simplified as ``kr dof`` simplifies them.
+
+    ``kr dof`` of a set also moves what is attached to it (or one rigid assembly with it);
+    no subtree here has such a body outside it unless its own root is attached to its
+    parent, which is fixed without asking: the tree takes a pair that leaves no freedom
+    (an attachment) before any that leaves some, so a group enters the tree whole, each
+    member hanging from another by its attachment.
+    """
+
+    def __init__(self, kb: KnowledgeBase, parents: dict[str, str | None]) -> None:
+        self.kb, self.parents = kb, parents
+        children: dict[str, list[str]] = {body: [] for body in parents}
+        roots: list[str] = []
+        for body, parent in parents.items():
+            (roots if parent is None else children[parent]).append(body)
+        self.order: list[str] = []
+        stack = roots[::-1]
+        while stack:
+            body = stack.pop()
+            self.order.append(body)
+            stack.extend(children[body][::-1])
+        self.start = {body: i for i, body in enumerate(self.order)}
+        self.size = dict.fromkeys(parents, 1)
+        for body in reversed(self.order):
+            parent = parents[body]
+            if parent is not None:
+                self.size[parent] += self.size[body]
+        self.outside: dict[str, list[tuple[str, int, Constraint]]] = {body: [] for body in parents}
+        net = kb.net
+        for body in parents:
+            names = net.get(body, "constraints")
+            constraints = world_constraints(net, frozenset({body}))
+            held = len(constraints) - len(names)  # a STATIONARY of an assembly holding the body comes first
+            for i, c in enumerate(constraints):
+                partners = () if i < held else net.get(names[i - held], "partner")  # none for STATIONARY
+                partner = str(partners[0]) if partners else None
+                for v in self._up(body, partner):
+                    self.outside[v].append((body, i, c))
+
+    def _holds(self, v: str, body: str) -> bool:
+        return self.start[v] <= self.start[body] < self.start[v] + self.size[v]
+
+    def _up(self, body: str, partner: str | None) -> list[str]:
+        """``body`` and its ancestors up to the first whose subtree holds ``partner`` (all of them for None)."""
+        out = []
+        at: str | None = body
+        while at is not None and (partner is None or not self._holds(at, partner)):
+            out.append(at)
+            at = self.parents[at]
+        return out
+
+    def bodies(self, v: str) -> tuple[str, ...]:
+        """``v`` and every body below it, in preorder."""
+        return tuple(self.order[self.start[v]:self.start[v] + self.size[v]])
+
+    def motion(self, v: str) -> tuple[Constraint, tuple[str, ...], str | None]:
+        """What ``kr dof`` says of ``v``'s subtree moving together, the rest held; the relations it comes from;
+        and a note where that answer is not the rule set's own.
+
+        Where the rule set leaves the constraints UNRESOLVED, the exact reference answers
+        (``kr dof --rules exact``).
+        """
+        constraints = [c for _, _, c in sorted(self.outside[v], key=lambda entry: (entry[0], entry[1]))]
+        relations = tuple(dict.fromkeys(c.source for c in constraints
+                                        if c.source is not None and c.source != "stationary"))
+        net = self.kb.net
+        result = simplify_constraints(net, constraints, trace=False).result
+        if result.code != "UNRESOLVED":
+            return result, relations, None
+        exact = simplify_constraints(net, constraints, EXACT, trace=False).result
+        return exact, relations, (f"{_label(self.bodies(v))}: the rule set {self.kb.rules!r} leaves it UNRESOLVED; "
+                                  f"written as the exact reference's answer, {exact} (kr dof --rules exact)")
+
+
+def _label(bodies: tuple[str, ...]) -> str:
+    """The bodies a joint moves, for a message: ``PIN + LEAF2``, or ``B1 and the 7 bodies below it``."""
+    if len(bodies) <= _NAMED_BODIES:
+        return " + ".join(bodies)
+    return f"{bodies[0]} and the {len(bodies) - 1} bodies below it"
+
+
 def _interval(inside: Callable[[float], bool], reach: float) -> tuple[float, float]:
     """The interval of ``s`` around 0 where ``inside(s)`` holds (it is convex), by bisection; +-inf if unbounded."""
 
@@ -282,16 +530,17 @@ def _interval(inside: Callable[[float], bool], reach: float) -> tuple[float, flo
     return edge(-1.0), edge(1.0)
 
 
-def _slid(kb: KnowledgeBase, ref: str, child: str, shift: np.ndarray) -> PlacedFeature:
+def _slid(kb: KnowledgeBase, ref: str, moving: frozenset[str], shift: np.ndarray) -> PlacedFeature:
     feature = kb.model.feature(ref)
     pose = kb.pose(feature.object)
-    if feature.object == child:
+    if feature.object in moving:
         pose = transform_from(np.eye(3), shift) @ pose
     return place(feature, pose)
 
 
-def _travel(kb: KnowledgeBase, child: str, relations: tuple[str, ...], axis: np.ndarray) -> tuple[float, float]:
-    """How far ``child`` may slide along ``axis`` (world) before a relation with its parent stops holding.
+def _travel(kb: KnowledgeBase, moving: frozenset[str], relations: tuple[str, ...],
+            axis: np.ndarray) -> tuple[float, float]:
+    """How far the bodies ``moving`` may slide along ``axis`` (world) before a relation with the rest stops holding.
 
     A fit or thread holds while the insertion depth stays within
     :func:`kr.geometry.relation_check.depth_range`; an against while the faces overlap by
@@ -307,14 +556,14 @@ def _travel(kb: KnowledgeBase, child: str, relations: tuple[str, ...], axis: np.
 
             def inside(s: float, first: str = first, second: str = second) -> bool:
                 shift = s * axis
-                return face_separation(_slid(kb, first, child, shift), _slid(kb, second, child, shift)) <= -tol.linear
+                return face_separation(_slid(kb, first, moving, shift), _slid(kb, second, moving, shift)) <= -tol.linear
 
             lo, hi = _interval(inside, reach)
         else:
             shaft, hole = kb.placed(first), kb.placed(second)
             least, deepest = depth_range(shaft.feature, hole.feature)
             depth = insertion_depth(shaft, hole)
-            rate = float(np.dot(axis, hole.axis)) * (-1.0 if shaft.feature.object == child else 1.0)
+            rate = float(np.dot(axis, hole.axis)) * (-1.0 if shaft.feature.object in moving else 1.0)
             if abs(rate) <= tol.angular:
                 continue
             ends = sorted(((least - depth) / rate, (deepest - depth) / rate))
@@ -330,37 +579,60 @@ def _size(face: PlacedFeature) -> float:
     return float(f.radius) if f.radius is not None else 0.0
 
 
+def joint_limits(kb: KnowledgeBase, bodies: tuple[str, ...], constraint: Constraint, relations: tuple[str, ...],
+                 freedom: Literal["slide", "turn"]) -> tuple[float, float]:
+    """How far ``bodies`` (moving together, the rest held) may go each way along (``"slide"``, in
+    lengths) or about (``"turn"``, in radians) the axis of ``constraint``: (lower, upper), infinite
+    where nothing is known to stop them.
+
+    The one place a range of motion plugs in. Today a slide ends where one of
+    ``relations`` would stop holding, and a turn is never known to end (so RL is written
+    continuous); ``kr range`` (:mod:`kr.motion.ranges`, collisions and every stop) is to
+    answer both here.
+    """
+    if freedom == "turn" or constraint.cv is None:
+        return -math.inf, math.inf
+    return _travel(kb, frozenset(bodies), relations, np.asarray(constraint.cv, dtype=np.float64))
+
+
+def _bounded(limits: tuple[float, float]) -> bool:
+    return all(map(math.isfinite, limits))
+
+
 def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
     """The assembly as a tree of links and joints rooted at ``world`` (see the module docstring)."""
     graph = kb.contact_graph()
     tree, stationary = _spanning_tree(kb, graph)
     parents = {body: entry[0] for body, entry in tree.items()}
+    subtrees = _Subtrees(kb, parents)
     names = _Names()
     names.take(WORLD)
     link_of = {body: names.take(body) for body in graph.nodes}  # an object called "world" becomes "world_2"
     links: dict[str, Link] = {WORLD: Link(WORLD, None, np.eye(4))}
     joints: list[Joint] = []
+    approximations: list[str] = []
     notes: list[str] = []
     for body in tree:  # parents before children
-        body2world = kb.pose(body)
-        parent = parents[body]
+        parent, pair, pair_relations = tree[body]
+        bodies = subtrees.bodies(body)
         parent_link = links[WORLD if parent is None else link_of[parent]]
-        if parent is None:
-            kind = "fixed" if body in stationary else "floating"
-            joints.append(Joint(names.take(f"{WORLD}_to_{body}"), kind, WORLD, link_of[body],
-                                invert_transform(parent_link.link2world) @ body2world))
-            links[link_of[body]] = Link(link_of[body], body, body2world, np.eye(4))
-            continue
-        _, constraint, relations = tree[body]
+        relations: tuple[str, ...]
+        if parent is None and body in stationary:
+            constraint, relations = Constraint("STATIONARY"), ()
+        elif pair is not None and pair.code == "FIX":  # the pair holds it: so does the subtree, which has more
+            constraint, relations = pair, pair_relations
+        else:
+            constraint, relations, note = subtrees.motion(body)
+            if note is not None:
+                notes.append(note)
         types = JOINT_TYPES.get(constraint.code)
         if types is None:
             types = ("floating",)
-            notes.append(f"{body} on {parent}: {constraint} has no URDF joint; written as floating")
-        R = body2world[:3, :3]
-        centre = body2world[:3, 3]
-        origin = centre
-        axis = None
-        if constraint.cv is not None:
+            approximations.append(f"{_label(bodies)}: {constraint} has no URDF joint; written as floating")
+        body2world = kb.pose(body)
+        R, centre = body2world[:3, :3], body2world[:3, 3]
+        origin, axis = centre, None
+        if types[0] not in ("fixed", "floating") and constraint.cv is not None:
             axis = np.asarray(constraint.cv, dtype=np.float64)
             if constraint.code in AXIS_CODES:
                 p = np.asarray(constraint.point, dtype=np.float64)
@@ -369,27 +641,42 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
         local_axis = None if axis is None else R.T @ axis
         joint2parent = invert_transform(parent_link.link2world) @ joint2world
         body2link = invert_transform(joint2world) @ body2world
-        limits = _travel(kb, body, relations, axis) if types[0] == "prismatic" and axis is not None else None
-        if limits is not None and not all(map(math.isfinite, limits)):
-            unbounded = _num(URDF_UNBOUNDED)
-            notes.append(f"{body} on {parent}: its travel is unbounded one way or both; written as +-{unbounded}")
+        slide = turn = None
+        if types[0] == "prismatic":
+            slide = joint_limits(kb, bodies, constraint, relations, "slide")
+            if not _bounded(slide):
+                notes.append(f"{_label(bodies)}: its travel is unbounded one way or both; written as "
+                             f"+-{_num(URDF_UNBOUNDED)}")
+        if types[-1] == "continuous" and constraint.code != "HEL":
+            turn = joint_limits(kb, bodies, constraint, relations, "turn")
+            if not _bounded(turn):
+                turn = None
+        turn_type = "continuous" if turn is None else "revolute"
+        prefix = WORLD if parent is None else parent
         if len(types) == 1:
-            joints.append(Joint(names.take(f"{parent}_to_{body}"), types[0], parent_link.name, link_of[body],
-                                joint2parent, local_axis, constraint, relations, limits))
+            kind = turn_type if types[0] == "continuous" else types[0]
+            joints.append(Joint(names.take(f"{prefix}_to_{body}"), kind, parent_link.name, link_of[body],
+                                joint2parent, local_axis, constraint, relations,
+                                slide if kind == "prismatic" else turn, None, bodies))
         else:
-            slide = names.take(f"{body}_slide")
-            links[slide] = Link(slide, None, joint2world)
+            slide_link = names.take(f"{body}_slide")
+            links[slide_link] = Link(slide_link, None, joint2world)
             turn_name = names.take(f"{body}_turn")
             mimic = None
-            if constraint.code == "HEL":
-                mimic = (turn_name, float(constraint.pitch) / (2.0 * math.pi))
-            joints.append(Joint(names.take(f"{parent}_to_{slide}"), "prismatic", parent_link.name, slide,
-                                joint2parent, local_axis, constraint, relations, limits, mimic))
-            joints.append(Joint(turn_name, "continuous", slide, link_of[body], np.eye(4), local_axis,
-                                constraint, relations))
+            if constraint.pitch is not None:  # HEL: the slide follows the turn
+                mimic = (turn_name, constraint.pitch / (2.0 * math.pi))
+            joints.append(Joint(names.take(f"{prefix}_to_{slide_link}"), "prismatic", parent_link.name, slide_link,
+                                joint2parent, local_axis, constraint, relations, slide, mimic, bodies))
+            joints.append(Joint(turn_name, turn_type, slide_link, link_of[body], np.eye(4), local_axis,
+                                constraint, relations, turn, None, bodies))
+            approximations.append(f"{_label(bodies)}: {constraint} "
+                                  f"{APPROXIMATED[constraint.code].format(slide=slide_link)}")
+        if constraint.code == "TPR":
+            approximations.append(f"{_label(bodies)}: {constraint} {APPROXIMATED['TPR']}")
         links[link_of[body]] = Link(link_of[body], body, joint2world, body2link)
     loops = _loops(graph, parents, stationary)
-    return KinematicTree(kb.model.name, tuple(links.values()), tuple(joints), loops, tuple(notes))
+    return KinematicTree(kb.model.name, tuple(links.values()), tuple(joints), loops, tuple(approximations),
+                         tuple(notes))
 
 
 def _loops(graph: nx.MultiGraph, parents: dict[str, str | None], stationary: set[str]) -> tuple[Loop, ...]:
@@ -400,6 +687,58 @@ def _loops(graph: nx.MultiGraph, parents: dict[str, str | None], stationary: set
             continue
         seen.setdefault(data["relation"], Loop(data["relation"], (a, b)))
     return tuple(seen.values())
+
+
+# ---------------------------------------------------------------------- mass and inertia
+
+
+def _solid_inertia(kb: KnowledgeBase, body: str, scale: float, density: float) -> tuple[float, np.ndarray]:
+    """A solid's mass and inertia tensor about its centre, in its own axes, at ``density`` with lengths
+    times ``scale``: a block's and a cylinder's closed forms (the holes cut in it not subtracted)."""
+    obj = kb.model.objects[body]
+    if obj.shape == "block" and obj.size is not None:
+        a, b, c = (float(v) * scale for v in obj.size)
+        mass = density * a * b * c
+        moments = (b * b + c * c, a * a + c * c, a * a + b * b)
+        return mass, np.diag([mass / 12.0 * m for m in moments])
+    if obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
+        r, h = float(obj.radius) * scale, float(obj.length) * scale
+        mass = density * math.pi * r * r * h
+        across = mass * (3.0 * r * r + h * h) / 12.0  # about a diameter through the centre; the axis is z
+        return mass, np.diag([across, across, mass * r * r / 2.0])
+    raise ExportError(f"object {body}: expected a block with a size or a cylinder with radius and length")
+
+
+def _inertial(solids: list[tuple[float, np.ndarray, np.ndarray]]) -> tuple[float, np.ndarray, np.ndarray]:
+    """The mass, centre of mass and inertia tensor about it (in the link's axes) of solids fixed in one
+    link, each ``(mass, inertia about its centre in its axes, solid2link)``: each tensor turned into
+    the link's axes and moved to the common centre by the parallel axis theorem."""
+    mass = sum(m for m, _, _ in solids)
+    centre = sum((m * pose[:3, 3] for m, _, pose in solids), np.zeros(3)) / mass
+    inertia = np.zeros((3, 3))
+    for m, tensor, pose in solids:
+        R, d = pose[:3, :3], pose[:3, 3] - centre
+        inertia += R @ tensor @ R.T + m * (float(np.dot(d, d)) * np.eye(3) - np.outer(d, d))
+    return mass, centre, inertia
+
+
+def _link_inertial(kb: KnowledgeBase, link: Link, scale: float, density: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """The mass, centre of mass and inertia of the link's solid (its one body), lengths times ``scale``.
+
+    Raises :class:`ExportError` when the numbers leave the floating-point range (a density or a
+    scale too large or too small for the body's size)."""
+    assert link.body is not None and link.body2link is not None
+    mass, tensor = _solid_inertia(kb, link.body, scale, density)
+    solid2link = link.body2link.copy()
+    solid2link[:3, 3] *= scale
+    centre = inertia = np.full(3, math.nan)
+    if math.isfinite(mass) and mass > 0.0 and np.isfinite(tensor).all():
+        with np.errstate(over="ignore", invalid="ignore"):  # a product past the range is refused just below
+            mass, centre, inertia = _inertial([(mass, tensor, solid2link)])
+    if not (np.isfinite(inertia).all() and np.isfinite(centre).all()):
+        raise ExportError(f"object {link.body}: its mass at a density of {_num(density)} with lengths x {_num(scale)} "
+                          f"is {_num(mass)}: expected a positive number within the floating-point range")
+    return mass, centre, inertia
 
 
 # ---------------------------------------------------------------------- URDF
@@ -440,50 +779,80 @@ def _geometry(parent: ET.Element, kb: KnowledgeBase, body: str, scale: float) ->
         raise ExportError(f"object {body}: expected a block with a size or a cylinder with radius and length")
 
 
+def _inertial_element(parent: ET.Element, mass: float, centre: np.ndarray, inertia: np.ndarray) -> None:
+    element = ET.SubElement(parent, "inertial")
+    ET.SubElement(element, "origin", xyz=_nums(centre), rpy="0 0 0")
+    ET.SubElement(element, "mass", value=_num(mass))
+    # the inertia's noise is relative to its largest moment, not to 1: a gram-sized part's moments are ~1e-9
+    zero = 1e-12 * float(np.abs(inertia).max())
+    moments = {f"i{'xyz'[i]}{'xyz'[j]}": exact_text(inertia[i, j], zero)
+               for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))}
+    ET.SubElement(element, "inertia", moments)
+
+
 def _limit_text(x: float, scale: float) -> str:
     return _num(x * scale) if math.isfinite(x) else _num(math.copysign(URDF_UNBOUNDED, x))
 
 
-def urdf_text(kb: KnowledgeBase, scale: float = 1.0) -> str:
-    """The assembly as a URDF robot (lengths times ``scale``, e.g. 0.001 from mm to URDF's metres).
+def _positive(value: float, what: str) -> None:
+    if not (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value) and value > 0):
+        raise ExportError(f"expected a positive {what}, got {value!r}")
 
-    Raises :class:`ExportError` for a scale that is not a positive number.
+
+def urdf_text(kb: KnowledgeBase, scale: float = 1.0, density: float = DEFAULT_DENSITY,
+              tree: KinematicTree | None = None) -> str:
+    """The assembly as a URDF robot: lengths times ``scale`` (0.001 from mm to URDF's metres), masses
+    from ``density`` (mass per cubic unit of the scaled lengths: kg/m^3 in metres).
+
+    ``tree`` is :func:`kinematic_tree` of ``kb`` when the caller has it already (to look at
+    its caveats first). Raises :class:`ExportError` for a scale or density that is not a
+    positive number, or one that takes a mass out of the floating-point range.
     """
-    if not (isinstance(scale, (int, float)) and math.isfinite(scale) and scale > 0):
-        raise ExportError(f"expected a positive scale, got {scale!r}")
-    tree = kinematic_tree(kb)
+    _positive(scale, "scale")
+    _positive(density, "density")
+    tree = kinematic_tree(kb) if tree is None else tree
     robot = ET.Element("robot", name=tree.name)
     robot.append(_comment(
-        f"{tree.name}: exported by kr from {kb.model.file}; lengths x {_num(scale)}. Each joint is what the "
-        "relations between its two bodies alone allow; prismatic limits are the range over which those "
-        "relations hold; effort and velocity are unknown to the knowledge base (0)."))
+        f"{tree.name}: exported by kr from {kb.model.file}; lengths x {_num(scale)}; masses and inertias of "
+        f"the solids at a density of {_num(density)} (holes not subtracted). Each joint moves its child link's "
+        "body and every body below it, as kr dof says they can move together with the rest held; a slide's "
+        "limits are how far it goes before a relation stops holding; a turn nothing is known to bound is "
+        "continuous; effort and velocity are unknown to the knowledge base (0)."))
+    if tree.loops:
+        listed = "; ".join(f"{loop.relation} ({loop.bodies[0]} - {loop.bodies[1]})" for loop in tree.loops)
+        robot.append(_comment(f"contacts closing loops, not representable in a URDF tree: {listed}"))
+    for text in tree.approximations:
+        robot.append(_comment(f"approximated: {text}"))
+    for text in tree.notes:
+        robot.append(_comment(f"note: {text}"))
     for link in tree.links:
         element = ET.SubElement(robot, "link", name=link.name)
         if link.body is not None and link.body2link is not None:
+            _inertial_element(element, *_link_inertial(kb, link, scale, density))
             for tag in ("visual", "collision"):
                 part = ET.SubElement(element, tag)
                 _origin(part, link.body2link, scale)
                 _geometry(part, kb, link.body, scale)
     for joint in tree.joints:
-        if joint.relations:
-            robot.append(_comment(f"{joint.name}: {joint.constraint} from {', '.join(joint.relations)}"))
+        if joint.constraint is not None:
+            source = f" from {', '.join(joint.relations)}" if joint.relations else ""
+            robot.append(_comment(f"{joint.name}: {_label(joint.bodies)} moving, the rest held: "
+                                  f"{joint.constraint}{source}"))
         element = ET.SubElement(robot, "joint", name=joint.name, type=joint.type)
         _origin(element, joint.origin, scale)
         ET.SubElement(element, "parent", link=joint.parent)
         ET.SubElement(element, "child", link=joint.child)
-        if joint.axis is not None and joint.type in ("planar", "prismatic", "continuous"):
+        if joint.axis is not None and joint.type in ("planar", "prismatic", "continuous", "revolute"):
             ET.SubElement(element, "axis", xyz=_nums(joint.axis))
         if joint.type == "prismatic":
             lower, upper = joint.limits if joint.limits is not None else (-math.inf, math.inf)
             ET.SubElement(element, "limit", lower=_limit_text(lower, scale), upper=_limit_text(upper, scale),
                           effort="0", velocity="0")
+        elif joint.type == "revolute" and joint.limits is not None:
+            ET.SubElement(element, "limit", lower=_num(joint.limits[0]), upper=_num(joint.limits[1]),
+                          effort="0", velocity="0")
         if joint.mimic is not None:
             ET.SubElement(element, "mimic", joint=joint.mimic[0], multiplier=_num(joint.mimic[1] * scale), offset="0")
-    if tree.loops:
-        listed = "; ".join(f"{loop.relation} ({loop.bodies[0]} - {loop.bodies[1]})" for loop in tree.loops)
-        robot.append(_comment(f"contacts closing loops, not representable in a URDF tree: {listed}"))
-    for note in tree.notes:
-        robot.append(_comment(f"approximated: {note}"))
     ET.indent(robot)
     return '<?xml version="1.0" encoding="utf-8"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"
 
@@ -493,15 +862,29 @@ def urdf_text(kb: KnowledgeBase, scale: float = 1.0) -> str:
 #: The formats :func:`export_text` writes.
 FORMATS = ("graphml", "dot", "json", "urdf")
 
+#: The graphs the graph formats hold: the whole semantic network (the default), or the contact graph alone.
+GRAPHS = ("network", "contact")
 
-def export_text(kb: KnowledgeBase, fmt: str, scale: float = 1.0) -> str:
-    """The knowledge base in format ``fmt`` (one of :data:`FORMATS`); ``scale`` applies to URDF only."""
-    if fmt == "graphml":
-        return graphml_text(kb.net, kb.model.name)
-    if fmt == "dot":
-        return dot_text(kb.net, kb.model.name)
-    if fmt == "json":
-        return json_text(kb.net)
+
+def export_text(kb: KnowledgeBase, fmt: str, scale: float = 1.0, density: float = DEFAULT_DENSITY,
+                graph: str = "network") -> str:
+    """The knowledge base in format ``fmt`` (one of :data:`FORMATS`); ``graph`` (one of :data:`GRAPHS`)
+    applies to graphml, dot and json, ``scale`` and ``density`` to URDF only."""
+    if graph not in GRAPHS:
+        raise ExportError(f"expected a graph among {', '.join(GRAPHS)}, got {graph!r}")
     if fmt == "urdf":
-        return urdf_text(kb, scale)
-    raise ExportError(f"expected a format among {', '.join(FORMATS)}, got {fmt!r}")
+        if graph != "network":
+            raise ExportError("expected --graph contact with graphml, dot or json: a URDF is always the contact tree")
+        return urdf_text(kb, scale, density)
+    writers: dict[str, Callable[[], str]] = {
+        "graphml": lambda: graphml_text(kb.net, kb.model.name),
+        "dot": lambda: dot_text(kb.net, kb.model.name),
+        "json": lambda: json_text(kb.net),
+    } if graph == "network" else {
+        "graphml": lambda: contact_graphml_text(kb),
+        "dot": lambda: contact_dot_text(kb),
+        "json": lambda: contact_json_text(kb),
+    }
+    if fmt not in writers:
+        raise ExportError(f"expected a format among {', '.join(FORMATS)}, got {fmt!r}")
+    return writers[fmt]()

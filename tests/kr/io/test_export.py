@@ -1,37 +1,35 @@
-"""The knowledge base exported: the semantic network as GraphML, DOT and JSON; the assembly as URDF."""
+"""The knowledge base exported as graphs: the semantic network and the contact graph as GraphML, DOT and JSON.
+
+The assembly as URDF is tested in ``test_export_urdf.py``.
+"""
 
 from __future__ import annotations
 
 import io
-import math
+import json
 import re
-import xml.etree.ElementTree as ET
 from collections import Counter
 
 import networkx as nx
 import numpy as np
 import pytest
-import yaml
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from frames import from_json, to_data
-from kr.geometry.features import place
-from kr.geometry.relation_check import check_relation, insertion_depth
-from kr.geometry.transforms import matrix_from_axis_angle, transform_from_xyz_rpy
+from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.io.export import (
     ExportError,
+    contact_dot_text,
+    contact_graphml_text,
+    contact_json_text,
+    contact_network,
     dot_text,
     export_text,
     graphml_text,
     json_text,
-    kinematic_tree,
     network_graph,
-    urdf_text,
 )
 from kr.kb.domain import domain_registry
 from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.loader import parse_assembly
 from tests.conftest import EXAMPLES
 
 ALL_EXAMPLES = sorted(p.name for p in EXAMPLES.glob("*.yaml"))
@@ -70,12 +68,13 @@ class TestGraphml:
         assert graph.has_edge("against:B2.bottom:B3.top", "B2.bottom", key="first")
 
 
-_DOT_TOKEN = re.compile(r'\s*(?:("(?:[^"\\]|\\.)*")|(->)|([\[\]{};,=])|([A-Za-z_][\w.]*))')
+_DOT_TOKEN = re.compile(r'\s*(?:("(?:[^"\\]|\\.)*")|(->|--)|([\[\]{};,=])|([A-Za-z_][\w.]*))')
 
 
 def parse_dot(text: str) -> tuple[str, dict[str, dict[str, str]], list[tuple[str, str, dict[str, str]]]]:
-    """A reader for the DOT this project writes: ``digraph ID { stmt; ... }`` with node,
-    edge and ``node [...]`` statements; IDs quoted or bare; attributes ``k=v``."""
+    """A reader for the DOT this project writes: ``digraph ID { stmt; ... }`` (or an undirected
+    ``graph`` with ``--`` edges) with node, edge and ``node [...]`` statements; IDs quoted or
+    bare (``\\n`` a newline); attributes ``k=v``."""
     tokens, pos = [], 0
     text = text.strip()
     while pos < len(text):
@@ -84,13 +83,14 @@ def parse_dot(text: str) -> tuple[str, dict[str, dict[str, str]], list[tuple[str
             raise ValueError(f"bad DOT at {pos}: {text[pos:pos + 20]!r}")
         quoted, arrow, punct, bare = m.groups()
         if quoted is not None:
-            tokens.append(("id", re.sub(r"\\(.)", r"\1", quoted[1:-1])))
+            tokens.append(("id", re.sub(r"\\(.)", lambda e: "\n" if e.group(1) == "n" else e.group(1), quoted[1:-1])))
         elif bare is not None:
             tokens.append(("id", bare))
         else:
             tokens.append(("op", arrow or punct))
         pos = m.end()
-    assert tokens[0] == ("id", "digraph") and tokens[2] == ("op", "{") and tokens[-1] == ("op", "}")
+    assert tokens[0] in (("id", "digraph"), ("id", "graph")) and tokens[2] == ("op", "{") and tokens[-1] == ("op", "}")
+    arrow = ("op", "->" if tokens[0][1] == "digraph" else "--")
     name, body = tokens[1][1], tokens[3:-1]
     nodes: dict[str, dict[str, str]] = {}
     edges: list[tuple[str, str, dict[str, str]]] = []
@@ -115,7 +115,7 @@ def parse_dot(text: str) -> tuple[str, dict[str, dict[str, str]], list[tuple[str
         kind, first = body[i]
         assert kind == "id"
         i += 1
-        if body[i] == ("op", "->"):
+        if body[i] == arrow:
             second = body[i + 1][1]
             i += 2
             edges.append((first, second, attrs()))
@@ -179,486 +179,154 @@ class TestJson:
             export_text(kb, "svg")
 
 
-# ---------------------------------------------------------------------- URDF
 
 
-def matrix(origin: ET.Element | None) -> np.ndarray:
-    if origin is None:
-        return np.eye(4)
-    xyz = [float(x) for x in origin.get("xyz", "0 0 0").split()]
-    rpy = [float(x) for x in origin.get("rpy", "0 0 0").split()]
-    return transform_from_xyz_rpy(xyz, rpy)
+# ---------------------------------------------------------------------- the contact graph
 
 
-class Robot:
-    """A parsed URDF: links, joints by child, and link frames composed down from the root."""
-
-    def __init__(self, text: str) -> None:
-        self.text = text
-        self.root = ET.fromstring(text)
-        self.links = {link.get("name"): link for link in self.root.findall("link")}
-        self.joints = {joint.get("name"): joint for joint in self.root.findall("joint")}
-        self.by_child = {}
-        for joint in self.joints.values():
-            child = joint.find("child").get("link")
-            assert child not in self.by_child, f"link {child} has two parents"
-            self.by_child[child] = joint
-
-    def link2world(self, link: str) -> np.ndarray:
-        if link not in self.by_child:
-            return np.eye(4)
-        joint = self.by_child[link]
-        return self.link2world(joint.find("parent").get("link")) @ matrix(joint.find("origin"))
-
-    def body2world(self, link: str) -> np.ndarray:
-        return self.link2world(link) @ matrix(self.links[link].find("visual/origin"))
-
-    def joint_of(self, link: str) -> ET.Element:
-        return self.by_child[link]
-
-    def world_axis(self, joint: ET.Element) -> np.ndarray:
-        """The joint's axis in world coordinates (through the joint frame's origin)."""
-        frame = self.link2world(joint.find("child").get("link"))
-        return frame[:3, :3] @ np.array([float(x) for x in joint.find("axis").get("xyz").split()])
-
-    def comments(self) -> str:
-        return " ".join(re.findall(r"<!--(.*?)-->", self.text, flags=re.S))
+def primitives(kb: KnowledgeBase) -> list[str]:
+    return [n for n, o in kb.model.objects.items() if not o.is_assembly]
 
 
-def robot(name: str, **kwargs) -> Robot:
-    return Robot(urdf_text(load(name), **kwargs))
+def vector(text: str) -> list[float]:
+    return [float(x) for x in text.split()]
 
 
-def parallel(a, b) -> bool:
-    return bool(np.allclose(np.cross(a, b), 0.0, atol=1e-9) and np.linalg.norm(a) > 0.5)
+class TestContactNetwork:
+    """The contact graph alone: each primitive body with its solid, pose and what kr dof says of it."""
 
+    def test_hinge(self):
+        kb = load("hinge.yaml")
+        graph = contact_network(kb)
+        assert list(graph.nodes) == ["FRAME", "LEAF1", "LEAF2", "PIN"]
+        assert graph.graph["name"] == "hinge"
+        assert graph.nodes["PIN"] == {"solid": "cylinder", "stationary": False, "part_of": "HINGE",
+                                      "xyz": (100.0, 0.0, 32.0), "rpy": (0.0, 0.0, 0.0), "dof": kb.dof("PIN").result}
+        assert graph.nodes["FRAME"]["stationary"] is True and graph.nodes["FRAME"]["part_of"] is None
+        assert graph.nodes["LEAF1"]["dof"].code == "STATIONARY"  # attached to the frame
+        assert graph.nodes["LEAF2"]["dof"].code == "RL"
+        edges = Counter((frozenset((u, v)), d["relation"], d["kind"], d["first"], d["second"])
+                        for u, v, d in graph.edges(data=True))
+        assert edges == Counter({
+            (frozenset(("FRAME", "LEAF1")), "attached:FRAME:LEAF1", "attached", "FRAME", "LEAF1"): 1,
+            (frozenset(("PIN", "LEAF1")), "fit:PIN.shaft:LEAF1.H", "fit", "PIN.shaft", "LEAF1.H"): 1,
+            (frozenset(("PIN", "LEAF2")), "fit:PIN.shaft:LEAF2.H", "fit", "PIN.shaft", "LEAF2.H"): 1,
+            (frozenset(("LEAF1", "LEAF2")), "against:LEAF2.bottom:LEAF1.top", "against", "LEAF2.bottom", "LEAF1.top"): 1,
+        })
 
-class TestUrdfTree:
-    """Every example is a URDF tree rooted at world whose link frames reproduce the poses."""
+    def test_rigid_assembly_parts_are_chained(self):
+        """The parts of a rigid assembly are joined by a ``rigid`` edge named after it, with no features."""
+        graph = contact_network(load("bolted-joint.yaml"))
+        rigid = [(u, v, d) for u, v, d in graph.edges(data=True) if d["kind"] == "rigid"]
+        assert [(frozenset((u, v)), d["relation"], d["first"], d["second"]) for u, v, d in rigid] == [
+            (frozenset(("SHANK", "HEAD")), "BOLT", None, None)]
 
     @pytest.mark.parametrize("name", ALL_EXAMPLES)
-    def test_is_a_tree_rooted_at_world(self, name):
-        r = robot(name)
-        assert r.root.tag == "robot" and r.root.get("name") == load(name).model.name
-        assert len(r.links) == len(r.root.findall("link")) and len(r.joints) == len(r.root.findall("joint"))
-        assert set(r.by_child) == set(r.links) - {"world"}, "every link but world has exactly one parent"
-        for link in r.links:  # every parent chain ends at world, without cycles
-            seen, at = set(), link
-            while at != "world":
-                assert at not in seen
-                seen.add(at)
-                at = r.by_child[at].find("parent").get("link")
-        assert all(j.find("parent").get("link") in r.links for j in r.joints.values())
-
-    @pytest.mark.parametrize("name", ALL_EXAMPLES)
-    def test_link_poses_reproduce_the_knowledge_base(self, name):
+    def test_every_example(self, name):
+        """Nodes are the primitives, edges the contact graph's; each pose reads back; each DOF is kr dof's."""
         kb = load(name)
-        r = Robot(urdf_text(kb))
-        primitives = [n for n, o in kb.model.objects.items() if not o.is_assembly]
-        assert set(primitives) <= set(r.links)
-        for body in primitives:
-            assert np.allclose(r.body2world(body), kb.pose(body), atol=1e-9), body
+        graph = contact_network(kb)
+        assert list(graph.nodes) == primitives(kb)
+        assert graph.number_of_edges() == kb.contact_graph().number_of_edges()
+        for body, data in graph.nodes(data=True):
+            pose = transform_from_xyz_rpy(data["xyz"], np.radians(data["rpy"]))
+            assert np.allclose(pose, kb.pose(body), atol=1e-9), body
+            assert data["dof"] == kb.dof(body).result, body
 
-    @pytest.mark.parametrize("name", ALL_EXAMPLES)
-    def test_geometry(self, name):
+
+class TestContactFormats:
+    """The contact graph as GraphML, DOT and JSON, each read back by its own reader."""
+
+    @pytest.mark.parametrize("name", ["hinge.yaml", "fig11b.yaml", "bolted-joint-nut.yaml", "bolted-joint.yaml"])
+    def test_graphml(self, name):
         kb = load(name)
-        r = Robot(urdf_text(kb))
-        for body, obj in kb.model.objects.items():
-            if obj.is_assembly:
-                assert body not in r.links
-                continue
-            for tag in ("visual", "collision"):
-                geometry = r.links[body].find(f"{tag}/geometry")
-                if obj.shape == "block":
-                    assert [float(x) for x in geometry.find("box").get("size").split()] == list(obj.size)
-                else:
-                    cylinder = geometry.find("cylinder")
-                    assert float(cylinder.get("radius")) == obj.radius and float(cylinder.get("length")) == obj.length
+        back = nx.read_graphml(io.BytesIO(contact_graphml_text(kb).encode("utf-8")), force_multigraph=True)
+        graph = contact_network(kb)
+        assert list(back.nodes) == list(graph.nodes) and back.number_of_edges() == graph.number_of_edges()
+        for body, data in graph.nodes(data=True):
+            read = back.nodes[body]
+            dof = data["dof"]
+            assert read["solid"] == data["solid"] and read["stationary"] is data["stationary"]
+            assert vector(read["xyz"]) == pytest.approx(data["xyz"], abs=1e-9)
+            assert vector(read["rpy"]) == pytest.approx(data["rpy"], abs=1e-9)
+            assert read["dof"] == dof.code
+            assert ("dof_cv" in read) is (dof.cv is not None) and ("dof_point" in read) is (dof.point is not None)
+            if dof.cv is not None:
+                assert vector(read["dof_cv"]) == pytest.approx(dof.cv, abs=1e-12)
+            if dof.pitch is not None:
+                assert read["dof_pitch"] == pytest.approx(dof.pitch)
+            assert read.get("part_of") == data["part_of"]
+        assert Counter((frozenset((u, v)), d["relation"], d["kind"], d.get("first")) for u, v, d in back.edges(data=True)) \
+            == Counter((frozenset((u, v)), d["relation"], d["kind"], d["first"]) for u, v, d in graph.edges(data=True))
 
-    def test_stationary_bodies_fixed_to_world(self):
-        r = robot("drawer.yaml")
-        for body in ("BACK", "ROD1", "ROD2"):
-            joint = r.joint_of(body)
-            assert joint.get("type") == "fixed" and joint.find("parent").get("link") == "world"
+    def test_graphml_pitch(self):
+        """A thread's HEL keeps its pitch."""
+        back = nx.read_graphml(io.BytesIO(contact_graphml_text(load("bolted-joint-nut.yaml")).encode("utf-8")))
+        assert back.nodes["NUT"]["dof"] == "HEL" and back.nodes["NUT"]["dof_pitch"] == 1.25
 
-
-class TestUrdfJoints:
-    """Joint types from what the relations between a child and its parent alone allow."""
-
-    def test_hinge_pin_turns_about_its_axis(self):
-        """The restricted fit leaves the pin RL: a continuous joint about z through (100, 0, 0)."""
-        r = robot("hinge.yaml")
-        joint = r.joint_of("PIN")
-        assert joint.get("type") == "continuous" and joint.find("parent").get("link") == "LEAF1"
-        assert parallel(r.world_axis(joint), [0, 0, 1])
-        assert np.allclose(r.link2world("PIN")[:2, 3], [100, 0])
-        assert r.joint_of("LEAF1").get("type") == "fixed"  # attached to the stationary frame
-
-    def test_drawer_second_rod_closes_a_loop(self):
-        """The drawer hangs from ROD1 (a round fit: slide then turn); ROD2's fit is a loop."""
-        r = robot("drawer.yaml")
-        slide, turn = r.joint_of("DRAWER_slide"), r.joint_of("DRAWER")
-        assert (slide.get("type"), turn.get("type")) == ("prismatic", "continuous")
-        assert slide.find("parent").get("link") == "ROD1" and turn.find("parent").get("link") == "DRAWER_slide"
-        assert parallel(r.world_axis(slide), [1, 0, 0]) and parallel(r.world_axis(turn), [1, 0, 0])
-        assert np.allclose(r.link2world("DRAWER")[1:3, 3], [30, 0])  # on ROD1's axis
-        assert "closing loops" in r.comments() and "fit:ROD2.shaft:DRAWER.H2 (ROD2 - DRAWER)" in r.comments()
-        # drawer hole mouth at x = 60, rod tip at x = 0, rod length 100, hole through and 40 deep:
-        # depth 60 in [0, 140] (from the tip at the mouth to the rod's end at the far mouth)
-        limit = slide.find("limit")
-        assert (float(limit.get("lower")), float(limit.get("upper"))) == (-60.0, 80.0)
-
-    def test_keyed_bar_slides(self):
-        """A key fit is TL: one prismatic joint along z, travel while the tenon stays in the slot."""
-        r = robot("keyed.yaml")
-        joint = r.joint_of("BAR")
-        assert joint.get("type") == "prismatic" and joint.find("parent").get("link") == "BASE"
-        assert parallel(r.world_axis(joint), [0, 0, 1])
-        # tenon tip at z = 10, slot mouth at z = 20 and 15 deep, tenon 30 long: depth 10 in [0, 15]
-        limit = joint.find("limit")
-        lower, upper = float(limit.get("lower")), float(limit.get("upper"))
-        axis_z = r.world_axis(joint)[2]
-        assert sorted((lower * axis_z, upper * axis_z)) == [-5.0, 10.0]
-        assert limit.get("effort") is not None and limit.get("velocity") is not None
-
-    def test_bolt_nut_screws_by_mimic(self):
-        """The nut hangs from the bolt by its thread (HEL, 1 freedom), not from the plate by its face (3)."""
-        r = robot("bolt.yaml")
-        slide, turn = r.joint_of("NUT_slide"), r.joint_of("NUT")
-        assert slide.find("parent").get("link") == "BOLT"
-        assert (slide.get("type"), turn.get("type")) == ("prismatic", "continuous")
-        mimic = slide.find("mimic")
-        assert mimic.get("joint") == turn.get("name")
-        assert float(mimic.get("multiplier")) == pytest.approx(1.5 / (2 * math.pi), rel=1e-15)
-        assert float(mimic.get("offset")) == 0.0
-        assert np.allclose(r.world_axis(slide), r.world_axis(turn))  # same sense: the sign of the pitch holds
-        assert "against:NUT.top:PLATE.bottom (PLATE - NUT)" in r.comments()
-        assert r.joint_of("BOLT_slide").find("mimic") is None  # the bolt's round fit is no thread
-
-    def test_bolt_mimic_sense_matches_the_screw(self):
-        """Turning the nut by the continuous joint and sliding by the mimic reproduces the HEL twist."""
-        kb = load("bolt.yaml")
-        tree = kinematic_tree(kb)
-        slide = next(j for j in tree.joints if j.child == "NUT_slide")
-        turn = next(j for j in tree.joints if j.name == slide.mimic[0])
-        frame = next(link for link in tree.links if link.name == "NUT").link2world
-        world_axis = frame[:3, :3] @ turn.axis
-        c = slide.constraint
-        # the HEL constraint's twist: rotation w about cv gives translation pitch / 2 pi * w along cv
-        advance_per_radian = slide.mimic[1] * float(np.dot(frame[:3, :3] @ slide.axis, c.cv))
-        assert advance_per_radian * float(np.dot(world_axis, c.cv)) == pytest.approx(c.pitch / (2 * math.pi))
-
-    def test_figure_5_planar(self):
-        """No stationary body: B3 floats; B2 on B3 and B1 on B2 are planar, about each face normal."""
-        r = robot("fig05.yaml")
-        assert r.joint_of("B3").get("type") == "floating" and r.joint_of("B3").find("parent").get("link") == "world"
-        assert r.joint_of("B2").get("type") == "planar" and parallel(r.world_axis(r.joint_of("B2")), [0, 0, 1])
-        assert r.joint_of("B1").get("type") == "planar" and parallel(r.world_axis(r.joint_of("B1")), [1, 0, 0])
-        assert "closing loops" not in r.comments()
-
-    def test_prismatic_limits_are_the_ends_of_the_fit(self):
-        """At each end of a fit's prismatic travel the insertion depth is 0 or as deep as it can go.
-
-        As deep as it can go: a blind hole's bottom (a shaft shorter than the hole may sit
-        wholly inside), or a through hole's depth plus the shaft's length.
-        """
-        kb = load("piston.yaml")
-        tree = kinematic_tree(kb)
-        for joint in tree.joints:
-            if joint.type != "prismatic":
-                continue
-            rel = joint.relations[0]
-            shaft, hole = kb.placed(kb.net.get1(rel, "first")), kb.placed(kb.net.get1(rel, "second"))
-            child = next(link.body for link in tree.links if link.name == joint.child.replace("_slide", ""))
-            frame = next(link for link in tree.links if link.name == joint.child).link2world
-            axis = frame[:3, :3] @ joint.axis
-            deepest = hole.feature.depth + (shaft.feature.length if hole.feature.through else 0.0)
-            sign = -1.0 if shaft.feature.object == child else 1.0
-            ends = sorted(insertion_depth(shaft, hole) + sign * s * float(np.dot(axis, hole.axis))
-                          for s in joint.limits)
-            assert ends == pytest.approx([0.0, deepest]), joint.name
-
-    def test_face_limits_for_a_crossed_slide(self):
-        """Two face contacts with one parent leave TL; the slide ends where a face would leave the other."""
-        text = """
-assembly: slide
-objects:
-  BASE:
-    shape: block
-    size: [100, 20, 10]
-    stationary: true
-    features: {rail: {kind: face, at: [0, 10, 10], normal: [0, -1, 0], extent: [100, 10]}}
-  CAR: {shape: block, size: [20, 10, 10], pose: {xyz: [30, 5, 10]}}
-relations:
-  - against: [CAR.bottom, BASE.top]
-  - against: [CAR.back, BASE.rail]
-"""
-        kb = KnowledgeBase(parse_assembly(text))
-        r = Robot(urdf_text(kb))
-        joint = r.joint_of("CAR")
-        assert joint.get("type") == "prismatic" and parallel(r.world_axis(joint), [1, 0, 0])
-        limit = joint.find("limit")
-        ends = sorted(float(limit.get(k)) * r.world_axis(joint)[0] for k in ("lower", "upper"))
-        # CAR's faces span x in [20, 40] on faces spanning [-50, 50]: they part at -90 and +30
-        # (less the linear tolerance, by which faces must overlap)
-        tol = kb.model.tolerance.linear
-        assert ends == pytest.approx([-90.0 + tol, 30.0 - tol], abs=1e-9)
-
-    def test_unbounded_travel_is_said(self):
-        """Faces with no outline bound nothing: the slide's limits are written as +-1e9, with a note."""
-        text = """
-assembly: rail
-objects:
-  BASE:
-    shape: block
-    size: [100, 20, 10]
-    stationary: true
-    features:
-      floor: {kind: face, at: [0, 0, 5], normal: [0, 0, 1]}
-      rail: {kind: face, at: [0, 10, 10], normal: [0, -1, 0]}
-  CAR:
-    shape: block
-    size: [20, 10, 10]
-    pose: {xyz: [30, 5, 10]}
-    features:
-      skid: {kind: face, at: [0, 0, -5], normal: [0, 0, -1]}
-      side: {kind: face, at: [0, 5, 0], normal: [0, 1, 0]}
-relations:
-  - against: [CAR.skid, BASE.floor]
-  - against: [CAR.side, BASE.rail]
-"""
-        kb = KnowledgeBase(parse_assembly(text))
-        joint = next(j for j in kinematic_tree(kb).joints if j.child == "CAR")
-        assert joint.type == "prismatic" and joint.limits == (-math.inf, math.inf)
-        r = Robot(urdf_text(kb))
-        limit = r.joint_of("CAR").find("limit")
-        assert (limit.get("lower"), limit.get("upper")) == ("-1000000000", "1000000000")
-        assert "approximated: CAR on BASE: its travel is unbounded" in r.comments()
-
-    def test_paper_rules_fall_back_to_the_exact_answer(self):
-        """The paper's rules have nothing for TL with TPR; the pair's joint comes from the exact answer (FIX)."""
-        text = """
-assembly: keyed-collar
-objects:
-  BASE:
-    shape: block
-    size: [40, 40, 20]
-    pose: {xyz: [0, 0, 10]}
-    stationary: true
-    features: {slot: {kind: hole, at: [0, 0, 10], axis: [0, 0, 1], profile: {rect: [4, 8]}, depth: 15}}
-  BAR:
-    shape: block
-    size: [4, 8, 30]
-    pose: {xyz: [0, 0, 25]}
-    features:
-      tenon: {kind: shaft, at: [0, 0, -15], axis: [0, 0, -1], xdir: [0, 1, 0], profile: {rect: [8, 4]}, length: 30}
-      collar: {kind: face, at: [0, 0, -5], normal: [0, 0, -1], extent: [4, 8]}
-relations:
-  - fit: [BAR.tenon, BASE.slot]
-  - against: [BAR.collar, BASE.top]
-"""
-        kb = KnowledgeBase(parse_assembly(text), "paper")
-        assert kb.dof("BAR").result.code == "UNRESOLVED"
-        joint = next(j for j in kinematic_tree(kb).joints if j.child == "BAR")
-        assert joint.type == "fixed" and joint.constraint.code == "FIX"
-
-
-class TestUrdfNames:
-    """Unique link and joint names, whatever the objects are called; well-formed comments."""
-
-    def test_clashing_names(self):
-        text = """
-assembly: clash
-objects:
-  world: {shape: block, size: [40, 40, 10], stationary: true, features: {
-          H: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1], radius: 3, depth: 5}}}
-  P: {shape: cylinder, radius: 3, length: 10, pose: {xyz: [0, 0, 5]}}
-  P_slide: {shape: block, size: [4, 4, 4], pose: {xyz: [100, 0, 0]}}
-  A--B: {shape: block, size: [4, 4, 4], pose: {xyz: [100, 0, 4]}}
-relations:
-  - fit: [P.shaft, world.H]
-  - against: [A--B.bottom, P_slide.top]
-"""
-        kb = KnowledgeBase(parse_assembly(text))
-        r = Robot(urdf_text(kb))  # parses: no '--' inside a comment
-        names = [link.get("name") for link in r.root.findall("link")]
-        assert len(names) == len(set(names)) and names[0] == "world"
-        joints = [j.get("name") for j in r.root.findall("joint")]
-        assert len(joints) == len(set(joints))
-        assert r.by_child.get("world") is None  # the root has no parent
-        tree = kinematic_tree(kb)
-        body_links = {link.body: link.name for link in tree.links if link.body is not None}
-        assert body_links["world"] != "world" and body_links["P_slide"] == "P_slide"
-        for body, link in body_links.items():
-            assert np.allclose(r.body2world(link), kb.pose(body), atol=1e-9)
-        assert r.joint_of("A--B").get("type") == "planar"
-
-    def test_scale(self):
-        """--scale multiplies every length (mm to m): origins, sizes, limits, the mimic's advance."""
-        kb = load("bolt.yaml")
-        plain, scaled = Robot(urdf_text(kb)), Robot(urdf_text(kb, 0.001))
-        for body in ("PLATE", "NUT", "BOLT"):
-            m = kb.pose(body).copy()
-            m[:3, 3] *= 0.001
-            assert np.allclose(scaled.body2world(body), m, atol=1e-12)
-        size = [float(x) for x in scaled.links["PLATE"].find("visual/geometry/box").get("size").split()]
-        assert size == pytest.approx([0.04, 0.04, 0.01])
-        for name, joint in plain.joints.items():
-            if joint.find("limit") is not None:
-                for k in ("lower", "upper"):
-                    assert float(scaled.joints[name].find("limit").get(k)) == pytest.approx(
-                        float(joint.find("limit").get(k)) * 0.001)
-        assert float(scaled.joint_of("NUT_slide").find("mimic").get("multiplier")) == pytest.approx(
-            0.0015 / (2 * math.pi))
-
-    @pytest.mark.parametrize("scale", [0, -1, math.inf, math.nan])
-    def test_bad_scale(self, scale):
-        with pytest.raises(ExportError, match="expected a positive scale"):
-            urdf_text(load("fig05.yaml"), scale)
-
-
-# ---------------------------------------------------------------------- joints that move as the relations allow
-
-
-def _motion(joint: ET.Element, q) -> np.ndarray:
-    """The joint's own motion at position ``q`` (planar: (u, v, angle)), in its frame."""
-    kind = joint.get("type")
-    if kind in ("fixed", "floating"):
-        return np.eye(4)
-    a = np.array([float(x) for x in joint.find("axis").get("xyz").split()])
-    m = np.eye(4)
-    if kind == "prismatic":
-        m[:3, 3] = q * a
-    elif kind == "continuous":
-        m[:3, :3] = matrix_from_axis_angle(a, q)
-    else:
-        e1 = np.cross(a, [1.0, 0, 0] if abs(a[0]) < 0.9 else [0, 1.0, 0])
-        e1 /= np.linalg.norm(e1)
-        e2 = np.cross(a, e1)
-        m[:3, :3] = matrix_from_axis_angle(a, q[2])
-        m[:3, 3] = q[0] * e1 + q[1] * e2
-    return m
-
-
-def moved_poses(r: Robot, q: dict) -> dict[str, np.ndarray]:
-    """Every link's body pose with joints at ``q`` (others at 0), mimic joints following theirs."""
-    values = dict(q)
-    for name, joint in r.joints.items():
-        mimic = joint.find("mimic")
-        if mimic is not None and mimic.get("joint") in values:
-            values[name] = float(mimic.get("multiplier")) * values[mimic.get("joint")] + float(mimic.get("offset"))
-    frames: dict[str, np.ndarray] = {"world": np.eye(4)}
-
-    def frame(link: str) -> np.ndarray:
-        if link not in frames:
-            joint = r.by_child[link]
-            motion = _motion(joint, values[joint.get("name")]) if joint.get("name") in values else np.eye(4)
-            frames[link] = frame(joint.find("parent").get("link")) @ matrix(joint.find("origin")) @ motion
-        return frames[link]
-
-    return {link: frame(link) @ matrix(r.links[link].find("visual/origin"))
-            for link in r.links if r.links[link].find("visual") is not None}
-
-
-def relation_misses(kb: KnowledgeBase, rel: str, poses: dict[str, np.ndarray]) -> list[str]:
-    net = kb.net
-    kind = next(k for k in ("against", "thread", "fit") if net.isa(rel, k))
-    first, second = (kb.model.feature(net.get1(rel, s)) for s in ("first", "second"))
-    return check_relation(kind, place(first, poses[first.object]), place(second, poses[second.object]),
-                          kb.model.tolerance, net.get1(rel, "pitch") if kind == "thread" else None)
-
-
-def small_positions(joint: ET.Element) -> list:
-    kind = joint.get("type")
-    if kind == "prismatic":
-        limit = joint.find("limit")
-        lower, upper = float(limit.get("lower")), float(limit.get("upper"))
-        return [0.999 * lower, 0.5 * (lower + upper), 0.999 * upper]
-    if kind == "continuous":
-        return [1e-3, -0.5]
-    return [(1e-3, -1e-3, 1e-3)]
-
-
-def check_joint_motions(kb: KnowledgeBase) -> int:
-    """Each joint moved alone keeps the relations it was made from; past a prismatic limit one fails."""
-    r = Robot(urdf_text(kb))
-    tree = kinematic_tree(kb)
-    relations = {j.name: j.relations for j in tree.joints}
-    checked = 0
-    for name, joint in r.joints.items():
-        if joint.get("type") in ("fixed", "floating") or joint.find("mimic") is not None:
-            continue
-        rels = relations[name]
-        # a face turned far about an off-centre axis may leave its partner, and a screw turned
-        # far may run off its thread: those are turned a little only
-        followed = any(m.get("joint") == name for m in r.root.iter("mimic"))
-        big_turn_ok = not followed and not any(kb.net.isa(rel, "against") for rel in rels)
-        for q in small_positions(joint):
-            if joint.get("type") == "continuous" and abs(q) > 0.01 and not big_turn_ok:
-                continue
-            poses = moved_poses(r, {name: q})
-            for rel in rels:
-                assert relation_misses(kb, rel, poses) == [], (name, q, rel)
-            checked += 1
-        if joint.get("type") == "prismatic":
-            limit = joint.find("limit")
-            for end, sign in ((float(limit.get("lower")), -1.0), (float(limit.get("upper")), 1.0)):
-                past = end + sign * 0.01 * max(1.0, abs(end))
-                poses = moved_poses(r, {name: past})
-                assert any(relation_misses(kb, rel, poses) for rel in rels), (name, past)
-    return checked
-
-
-class TestJointMotions:
-    """A joint's motion is what its relations allow: moving it keeps them, within its limits."""
+    def test_dot(self):
+        """An undirected graph: bodies labelled with name and code, stationary ones filled, edges labelled by kind."""
+        kb = load("hinge.yaml")
+        name, nodes, edges = parse_dot(contact_dot_text(kb))
+        assert name == "hinge" and list(nodes) == ["FRAME", "LEAF1", "LEAF2", "PIN"]
+        assert nodes["PIN"]["label"] == "PIN\nRL" and nodes["PIN"]["dof_point"] == "100 0 0"
+        assert nodes["PIN"]["solid"] == "cylinder" and nodes["PIN"]["stationary"] == "false"
+        assert nodes["FRAME"]["style"] == "filled" and "style" not in nodes["PIN"]
+        assert ("LEAF1", "PIN", {"label": "fit", "relation": "fit:PIN.shaft:LEAF1.H", "kind": "fit",
+                                 "first": "PIN.shaft", "second": "LEAF1.H"}) in edges
+        assert len(edges) == 4
 
     @pytest.mark.parametrize("name", ALL_EXAMPLES)
-    def test_examples(self, name):
-        check_joint_motions(load(name))
+    def test_json(self, name):
+        """One document: each node's DOF as kr dof --json gives it, each edge with its bodies and features."""
+        kb = load(name)
+        document = json.loads(contact_json_text(kb))
+        assert set(document) == {"assembly", "graph", "nodes", "edges"}
+        assert document["assembly"] == kb.model.name and document["graph"] == "contact"
+        assert [n["id"] for n in document["nodes"]] == primitives(kb)
+        for node in document["nodes"]:
+            body = node["id"]
+            assert set(node) == {"id", "solid", "stationary", "part_of", "pose", "dof"}
+            assert node["solid"] == kb.model.objects[body].shape and node["stationary"] is kb.is_stationary(body)
+            pose = transform_from_xyz_rpy(node["pose"]["xyz"], np.radians(node["pose"]["rpy"]))
+            assert np.allclose(pose, kb.pose(body), atol=1e-9)
+            expected = kb.dof(body).result.to_json()
+            assert set(node["dof"]) == set(expected) and node["dof"]["code"] == expected["code"]
+            for key in ("cv", "point"):
+                assert (node["dof"][key] is None) is (expected[key] is None)
+                if expected[key] is not None:
+                    assert node["dof"][key] == pytest.approx(expected[key], abs=1e-12)
+        graph = kb.contact_graph()
+        assert Counter((frozenset(e["bodies"]), e["relation"], e["kind"]) for e in document["edges"]) == \
+            Counter((frozenset((u, v)), d["relation"], d["kind"]) for u, v, d in graph.edges(data=True))
+        for edge in document["edges"]:
+            if edge["kind"] == "rigid":
+                assert edge["first"] is None and edge["second"] is None
+            else:
+                assert (edge["first"], edge["second"]) == tuple(kb.net.get1(edge["relation"], s) for s in ("first", "second"))
 
-    def test_something_is_checked(self):
-        assert check_joint_motions(load("bolt.yaml")) == 6  # bolt slide x3, bolt turn x2, nut turn x1 (its slide follows)
-
-    @settings(max_examples=30, deadline=None)
-    @given(data=st.data())
-    def test_generated(self, data):
-        kb = KnowledgeBase(parse_assembly(data.draw(peg_assemblies())))
-        r = Robot(urdf_text(kb))
-        for body in kb.model.objects:
-            if not kb.model.objects[body].is_assembly:
-                assert np.allclose(r.body2world(body), kb.pose(body), atol=1e-9)
-        check_joint_motions(kb)
+    def test_json_numbers_without_noise(self):
+        """A pose computed by turning is written as the file wrote it: 90 degrees, not 89.99999999999999."""
+        text = contact_json_text(load("fig11b.yaml"))
+        assert "9999999" not in text and "0000000" not in text
 
 
-@st.composite
-def peg_assemblies(draw) -> str:
-    """A base (stationary or not), a block on it, a peg in that block (round, restricted or threaded),
-    all turned and placed at random as one group."""
-    angle = st.floats(-180, 180).map(lambda v: round(v, 3))
-    w, d, h = (draw(st.integers(10, 40)) for _ in range(3))
-    top_h = draw(st.integers(5, 20))
-    radius = draw(st.integers(1, 4))
-    depth, length = draw(st.integers(2, 15)), draw(st.integers(5, 30))
-    sink = draw(st.floats(0.1, 0.9)) * min(depth, length)
-    yaw = draw(angle)
-    dx, dy = (draw(st.floats(-0.3, 0.3)) * min(w, d) for _ in range(2))
-    kind = draw(st.sampled_from(["circular", "restricted", "thread"]))
-    fit = ({"thread": {"shaft": "PEG.shaft", "hole": "TOP.h", "pitch": draw(st.sampled_from([0.5, 1.5, 4.0]))}}
-           if kind == "thread" else {"fit": {"shaft": "PEG.shaft", "hole": "TOP.h", "kind": kind}})
-    doc = {
-        "assembly": "peg",
-        "objects": {"G": {
-            "pose": {"xyz": [draw(angle), draw(angle), draw(angle)], "rpy": [draw(angle), draw(angle), draw(angle)]},
-            "parts": {
-                "BASE": {"shape": "block", "size": [w, d, h], "stationary": draw(st.booleans())},
-                "TOP": {"shape": "block", "size": [w / 2, d / 2, top_h],
-                        "pose": {"xyz": [dx, dy, (h + top_h) / 2], "rpy": [0, 0, yaw]},
-                        "features": {"h": {"kind": "hole", "at": [0, 0, top_h / 2], "axis": [0, 0, 1],
-                                           "radius": radius, "depth": depth}}},
-                "PEG": {"shape": "cylinder", "radius": radius, "length": length,
-                        "pose": {"xyz": [dx, dy, h / 2 + top_h - sink + length / 2], "rpy": [0, 0, draw(angle)]}},
-            },
-            "relations": [{"against": ["TOP.bottom", "BASE.top"]}, fit],
-        }},
-    }
-    return yaml.safe_dump(doc, sort_keys=False)
+class TestExportByName:
+    """export_text picks the graph: the whole network by default (as before), the contact graph when asked."""
+
+    @pytest.mark.parametrize("fmt, network, contact", [
+        ("graphml", lambda kb: graphml_text(kb.net, kb.model.name), contact_graphml_text),
+        ("dot", lambda kb: dot_text(kb.net, kb.model.name), contact_dot_text),
+        ("json", lambda kb: json_text(kb.net), contact_json_text),
+    ], ids=["graphml", "dot", "json"])
+    def test_graphs(self, fmt, network, contact):
+        kb = load("bolt.yaml")
+        assert export_text(kb, fmt) == export_text(kb, fmt, graph="network") == network(kb)
+        assert export_text(kb, fmt, graph="contact") == contact(kb)
+
+    def test_bad_names(self):
+        kb = load("fig05.yaml")
+        with pytest.raises(ExportError, match="expected a graph among network, contact, got 'tree'"):
+            export_text(kb, "json", graph="tree")
+        with pytest.raises(ExportError, match="a URDF is always the contact tree"):
+            export_text(kb, "urdf", graph="contact")
