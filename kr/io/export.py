@@ -63,6 +63,7 @@ from kr.errors import ExportError
 from kr.geometry.features import PlacedFeature, place
 from kr.geometry.formatting import exact_text, number_text, plain_number, rounded
 from kr.geometry.relation_check import depth_range, face_separation, insertion_depth
+from kr.geometry.tolerance import ROUNDING
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
 from kr.kb.domain import rules_of, simplify_constraints, tolerance_of, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
@@ -780,12 +781,13 @@ def _geometry(parent: ET.Element, kb: KnowledgeBase, body: str, scale: float) ->
 
 
 def _inertial_element(parent: ET.Element, mass: float, centre: np.ndarray, inertia: np.ndarray) -> None:
+    """The link's ``<inertial>``: an estimate, so written without its rounding noise, which is relative
+    to the mass, and for a moment to ``sqrt(Iii Ijj)`` (a gram-sized part's moments are ~1e-9, and the
+    product of inertia of a turned solid may be noise about zero)."""
     element = ET.SubElement(parent, "inertial")
     ET.SubElement(element, "origin", xyz=_nums(centre), rpy="0 0 0")
-    ET.SubElement(element, "mass", value=_num(mass))
-    # the inertia's noise is relative to its largest moment, not to 1: a gram-sized part's moments are ~1e-9
-    zero = 1e-12 * float(np.abs(inertia).max())
-    moments = {f"i{'xyz'[i]}{'xyz'[j]}": exact_text(inertia[i, j], zero)
+    ET.SubElement(element, "mass", value=number_text(mass, ROUNDING * mass))
+    moments = {f"i{'xyz'[i]}{'xyz'[j]}": number_text(inertia[i, j], ROUNDING * math.sqrt(inertia[i, i] * inertia[j, j]))
                for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))}
     ET.SubElement(element, "inertia", moments)
 

@@ -571,6 +571,7 @@ class TestInertia:
     def test_block_and_cylinder(self):
         """FRAME is a 10 x 40 x 80 block, PIN a cylinder of radius 3 and length 64 along z (mm; --scale 0.001)."""
         r = Robot(urdf_text(load("hinge.yaml"), 0.001, 7850.0))
+        assert '<mass value="0.2512" />' in r.text  # an estimate, written without its rounding noise (...00003)
         frame = r.links["FRAME"].inertial
         m = 7850.0 * 0.01 * 0.04 * 0.08
         assert frame.mass == pytest.approx(m, rel=1e-12)
