@@ -129,10 +129,18 @@ def centre_of(solids: Sequence[Solid]) -> np.ndarray:
     """The volume-weighted centroid of ``solids`` (holes not taken out); the origin when there are none."""
     if not solids:
         return np.zeros(3)
-    volumes = np.array([float(np.prod(s.half_extents)) * 8.0 if s.kind == "block" else
-                        math.pi * s.round_radius ** 2 * 2.0 * float(s.half_extents[2]) for s in solids])
+    volumes = np.array([_volume(s) for s in solids])
     centres = np.array([np.asarray(s.body2world)[:3, 3] for s in solids])
     return np.asarray(volumes @ centres / float(volumes.sum()), dtype=np.float64)
+
+
+def _volume(s: Solid) -> float:
+    """A block's or a cylinder's volume; any other solid's bounding ball's."""
+    if s.kind == "block":
+        return float(np.prod(s.half_extents)) * 8.0
+    if s.kind == "cylinder":
+        return math.pi * s.round_radius ** 2 * 2.0 * float(s.half_extents[2])
+    return 4.0 / 3.0 * math.pi * s.bounding_radius ** 3
 
 
 def free_motions(constraint: Constraint, basis: ArrayLike, centre: ArrayLike, tol: Tolerance) -> list[FreeMotion]:

@@ -109,8 +109,15 @@ def misses_at(kb: KnowledgeBase, rel: OutsideRelation, poses: Mapping[str, np.nd
 
 
 def has_plane_faces(kb: KnowledgeBase, rel: OutsideRelation) -> bool:
-    """Is ``rel`` an against of two plane faces (whose outlines :func:`separation_at` measures)?"""
-    return rel.kind == "against" and all(kb.model.feature(ref).kind == "face" for ref in (rel.first, rel.second))
+    """Is ``rel`` an against of two plane faces (whose outlines :func:`separation_at` measures)?
+
+    A curved face (a cylinder's side, a sphere's surface) is not one.
+    """
+    return rel.kind == "against" and all(_is_plane(kb.model.feature(ref)) for ref in (rel.first, rel.second))
+
+
+def _is_plane(f: Feature) -> bool:
+    return f.kind == "face" and getattr(f, "surface", "plane") == "plane"
 
 
 def separation_at(kb: KnowledgeBase, rel: OutsideRelation, poses: Mapping[str, np.ndarray]) -> float:

@@ -333,16 +333,19 @@ def turn_search(ms: MovingSet, motion: FreeMotion, sign: float, end: float) -> T
 
 
 def _reach(solid: Solid, axis: np.ndarray, point: np.ndarray) -> float:
-    """How far the solid's furthest point is from the axis: a block's corner, a cylinder's rim (at most)."""
+    """How far the solid's furthest point is from the axis: a block's corner, a cylinder's rim (at most), any other
+    solid's bounding ball."""
     pose = np.asarray(solid.body2world)
     R, centre = pose[:3, :3], pose[:3, 3]
     if solid.kind == "block":
         signs = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], dtype=np.float64)
         points = centre + (signs * solid.half_extents) @ R.T
         return float(np.max(_off_axis(points, axis, point)[0]))
-    half = float(solid.half_extents[2])
-    caps = np.array([centre + half * R[:, 2], centre - half * R[:, 2]])
-    return float(np.max(_off_axis(caps, axis, point)[0])) + solid.round_radius
+    if solid.kind == "cylinder":
+        half = float(solid.half_extents[2])
+        caps = np.array([centre + half * R[:, 2], centre - half * R[:, 2]])
+        return float(np.max(_off_axis(caps, axis, point)[0])) + solid.round_radius
+    return float(_off_axis(centre[None, :], axis, point)[0][0]) + solid.bounding_radius
 
 
 def _turn_pairs(ms: MovingSet, axis: np.ndarray, point: np.ndarray, outer: np.ndarray, along: np.ndarray,
