@@ -39,6 +39,7 @@ import numpy as np
 
 from kr.dof.constraints import Constraint
 from kr.dof.twists import exact_basis, exact_simplify
+from kr.geometry.collision import SOLID_KINDS, solid_from_object
 from kr.kb.domain import group_members, world_constraints
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import AssemblyModel
@@ -169,8 +170,10 @@ def ranges(kb: KnowledgeBase, bodies: str | Sequence[str]) -> RangeAnswer:
     constraints = world_constraints(kb.net, members)
     constraint = exact_simplify(constraints, tol)
     basis = exact_basis(constraints, tol)
-    if not len(basis):  # FIX or STATIONARY: nothing to follow, no solid to make
-        return RangeAnswer(asked, tuple(sorted(members)), constraint, basis, np.zeros(3))
+    if not len(basis):  # FIX or STATIONARY: nothing to follow, no obstacle to make
+        own = [solid_from_object(kb.model.objects[n], kb.pose(n)) for n in sorted(members)
+               if kb.model.objects[n].shape in SOLID_KINDS]
+        return RangeAnswer(asked, tuple(sorted(members)), constraint, basis, centre_of(own))
     ms = moving_set(kb, members, outside_relations(kb, members))
     centre = centre_of(ms.solids)
     freedoms = []

@@ -110,6 +110,7 @@ class TestJson:
     def test_no_freedom_is_an_empty_list(self):
         data = json.loads(run("range", example("bolt.yaml"), "NUT", "--json").output)
         assert data["code"] == "FIX" and data["freedoms"] == [] and data["twists"] == []
+        assert data["centre"] == [0, 0, -8]  # the nut's own, though it has nothing to turn about
 
 
 class TestBadInput:
