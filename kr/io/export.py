@@ -37,8 +37,8 @@ OTHER as approximations (:attr:`KinematicTree.caveats`, what ``--strict`` refuse
 Joint frames: oriented as the child body, at the point of the axis nearest the child's
 centroid (or at the centroid when the axis position does not matter); a link's frame is
 its joint's frame, and its geometry is offset from it to the body's centroid. A link's
-mass and inertia come from its solid at a density (blocks and cylinders in closed form,
-holes not subtracted).
+mass and inertia come from its solid at a density (blocks, cylinders and spheres in closed
+form, holes not subtracted).
 """
 
 from __future__ import annotations
@@ -695,7 +695,7 @@ def _loops(graph: nx.MultiGraph, parents: dict[str, str | None], stationary: set
 
 def _solid_inertia(kb: KnowledgeBase, body: str, scale: float, density: float) -> tuple[float, np.ndarray]:
     """A solid's mass and inertia tensor about its centre, in its own axes, at ``density`` with lengths
-    times ``scale``: a block's and a cylinder's closed forms (the holes cut in it not subtracted)."""
+    times ``scale``: a block's, a cylinder's and a sphere's closed forms (the holes cut in it not subtracted)."""
     obj = kb.model.objects[body]
     if obj.shape == "block" and obj.size is not None:
         a, b, c = (float(v) * scale for v in obj.size)
@@ -707,7 +707,12 @@ def _solid_inertia(kb: KnowledgeBase, body: str, scale: float, density: float) -
         mass = density * math.pi * r * r * h
         across = mass * (3.0 * r * r + h * h) / 12.0  # about a diameter through the centre; the axis is z
         return mass, np.diag([across, across, mass * r * r / 2.0])
-    raise ExportError(f"object {body}: expected a block with a size or a cylinder with radius and length")
+    if obj.shape == "sphere" and obj.radius is not None:
+        r = float(obj.radius) * scale
+        mass = density * 4.0 / 3.0 * math.pi * r ** 3
+        return mass, np.eye(3) * (0.4 * mass * r * r)
+    raise ExportError(f"object {body}: expected a block with a size, a cylinder with radius and length, "
+                      "or a sphere with a radius")
 
 
 def _inertial(solids: list[tuple[float, np.ndarray, np.ndarray]]) -> tuple[float, np.ndarray, np.ndarray]:
@@ -776,8 +781,11 @@ def _geometry(parent: ET.Element, kb: KnowledgeBase, body: str, scale: float) ->
         ET.SubElement(geometry, "box", size=_nums(np.asarray(obj.size, dtype=np.float64) * scale))
     elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
         ET.SubElement(geometry, "cylinder", radius=_num(obj.radius * scale), length=_num(obj.length * scale))
+    elif obj.shape == "sphere" and obj.radius is not None:
+        ET.SubElement(geometry, "sphere", radius=_num(obj.radius * scale))
     else:  # the loader gives every solid its dimensions
-        raise ExportError(f"object {body}: expected a block with a size or a cylinder with radius and length")
+        raise ExportError(f"object {body}: expected a block with a size, a cylinder with radius and length, "
+                          "or a sphere with a radius")
 
 
 def _inertial_element(parent: ET.Element, mass: float, centre: np.ndarray, inertia: np.ndarray) -> None:

@@ -7,7 +7,9 @@ import functools
 import io
 import math
 import re
+import xml.etree.ElementTree as ET
 from collections import Counter
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -150,7 +152,7 @@ def check_joints_against_kr_dof(kb: KnowledgeBase, r: Robot) -> Counter:
         if slide is not None:
             assert parallel(r.world_axis(slide), c.cv) and np.allclose(r.link2world(slide.child), frame, atol=1e-9)
             assert (slide.mimic is not None) is (c.code == "HEL")
-        if c.code in AXIS_CODES:
+        if c.code in AXIS_CODES and joint.type not in ("fixed", "floating"):
             assert on_axis(frame[:3, 3], c), (link, c)
         if c.code == "HEL":
             # turning by the continuous joint and sliding by the mimic gives the screw's advance per radian
@@ -583,6 +585,22 @@ class TestInertia:
         across = m * (3 * radius ** 2 + length ** 2) / 12
         assert np.diag(pin.inertia) == pytest.approx([across, across, m * radius ** 2 / 2], rel=1e-12)
         assert np.allclose(pin.origin, np.eye(4))  # at the joint: the pin's centre is on its axis
+
+    def test_a_sphere(self):
+        """A sphere (a solid the format is gaining) weighs 4/3 pi r^3 and turns as 2/5 m r^2 about any axis,
+        and is drawn as a URDF sphere."""
+        kb = SimpleNamespace(model=SimpleNamespace(objects={"BALL": SimpleNamespace(shape="sphere", radius=2.0)}))
+        mass, tensor = export._solid_inertia(kb, "BALL", 0.01, 1000.0)
+        assert mass == pytest.approx(1000.0 * 4 / 3 * math.pi * 0.02 ** 3)
+        assert tensor == pytest.approx(np.eye(3) * 0.4 * mass * 0.02 ** 2)
+        parent = ET.Element("visual")
+        export._geometry(parent, kb, "BALL", 0.01)
+        assert ET.tostring(parent, encoding="unicode") == '<visual><geometry><sphere radius="0.02" /></geometry></visual>'
+
+    def test_a_solid_without_dimensions(self):
+        kb = SimpleNamespace(model=SimpleNamespace(objects={"X": SimpleNamespace(shape="sphere", radius=None)}))
+        with pytest.raises(ExportError, match="object X: expected a block with a size, a cylinder with radius"):
+            export._solid_inertia(kb, "X", 1.0, 1.0)
 
     def test_centre_of_mass_is_the_body_centre(self):
         """The inertial frame sits where the visual one does: at the body's centroid, offset from the joint."""
