@@ -1,8 +1,9 @@
 # The two hooks of hooks.yaml in a box with a roof (a case of our own for kr plan): each
 # hook holds the other down, the walls stop every slide, and the roof (0.5 above the
 # lips) stops the pair lifting out together. No sequence exists.
-# Answer: kr plan hooks-roofed.yaml -> exit 1: X and Y interlocked, each blocked +z by
-#   the other's lip and every other way by the box (its walls, or the other hook).
+# Answer: kr plan hooks-roofed.yaml -> exit 1: X and Y interlocked. Each lies under the
+#   other's lip and on its body, so their relations admit only slides, and every slide is
+#   blocked by the box (its walls) or the other hook; together, the roof stops them.
 assembly: hooks-roofed
 objects:
   BOX:

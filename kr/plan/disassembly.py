@@ -73,14 +73,17 @@ class Interlocked(KRError):
     """No piece can leave what is left: ``stuck`` says what holds each unit, ``core`` the interlocked units.
 
     ``clashes`` are bodies that interpenetrate where they are, with no fit between them
-    (``(body, body, depth)``): no motion can bring them there, so nothing is searched."""
+    (``(body, body, depth)``): no motion can bring them there, so nothing is searched.
+    ``gave_up``: not every subassembly was tried (:data:`MAX_PIECE`, :data:`MAX_SETS`), so
+    the stuck units may yet come apart some other way."""
 
     def __init__(self, message: str, stuck: tuple[Stuck, ...], core: tuple[str, ...],
-                 clashes: tuple[tuple[str, str, float], ...] = ()) -> None:
+                 clashes: tuple[tuple[str, str, float], ...] = (), gave_up: bool = False) -> None:
         super().__init__(message)
         self.stuck = stuck
         self.core = core
         self.clashes = clashes
+        self.gave_up = gave_up
 
 
 @dataclass
@@ -273,11 +276,14 @@ class _Search:
                 if c.other in graph:
                     graph.add_edge(u, c.other)
         inner_error: Interlocked | None = None
-        for piece in _connected_sets(graph, left, min(MAX_PIECE, len(left))):
+        # Every connected set tried, or only some (too many units, or the budget spent)?
+        searched = {"all": len(left) <= MAX_PIECE}
+        for piece in _connected_sets(graph, left, min(MAX_PIECE, len(left)), searched):
             if len(piece) < 2:
                 continue
             self.sets += 1
             if self.sets > MAX_SETS:
+                searched["all"] = False
                 break
             self.stats.sets += 1
             way = self.free_way(piece, lifts_only=False)
@@ -294,9 +300,9 @@ class _Search:
             return Removal(removal.piece, removal.way, removal.distance, removal.broken, tuple(inside), inside_base)
         if inner_error is not None:
             raise inner_error  # a set could leave whole; what is wrong is inside it
-        raise self.interlocked(left)
+        raise self.interlocked(left, gave_up=not searched["all"])
 
-    def interlocked(self, left: list[str]) -> Interlocked:
+    def interlocked(self, left: list[str], gave_up: bool = False) -> Interlocked:
         stuck: list[Stuck] = []
         holds: dict[str, set[str]] = {}
         for u in left:
@@ -315,12 +321,20 @@ class _Search:
             stuck.append(Stuck(u, tuple(blocked), held))
         core = _core(left, holds)
         text = "; ".join(_stuck_text(s) for s in stuck if s.unit in core)
-        message = (f"no part or subassembly can leave; interlocked: {', '.join(core)}: {text}")
-        return Interlocked(message, tuple(stuck), core)
+        if gave_up:
+            message = (f"no part can leave, and none of the subassemblies tried (at most {MAX_SETS} of at most "
+                       f"{MAX_PIECE} units) can leave whole: the search gave up, so {', '.join(core)} may not be "
+                       f"interlocked: {text}")
+        else:
+            message = f"no part or subassembly can leave; interlocked: {', '.join(core)}: {text}"
+        return Interlocked(message, tuple(stuck), core, gave_up=gave_up)
 
 
-def _connected_sets(graph: nx.Graph, order: list[str], most: int) -> Iterable[tuple[str, ...]]:
-    """Connected sets of ``graph``'s nodes, fewest first, each in ``order``; at most ``most`` nodes."""
+def _connected_sets(graph: nx.Graph, order: list[str], most: int,
+                    searched: dict[str, bool]) -> Iterable[tuple[str, ...]]:
+    """Connected sets of ``graph``'s nodes, fewest first, each in ``order``; at most ``most`` nodes.
+
+    A level of more than :data:`MAX_SETS` sets is cut to its first, and ``searched["all"]`` set False."""
     rank = {u: i for i, u in enumerate(order)}
     level = {frozenset((u,)) for u in order}
     for size in range(1, most + 1):
@@ -336,6 +350,7 @@ def _connected_sets(graph: nx.Graph, order: list[str], most: int) -> Iterable[tu
                         grown.add(s | {v})
         level = grown
         if len(level) > MAX_SETS:
+            searched["all"] = False
             level = set(sorted(level, key=lambda s: sorted(rank[u] for u in s))[:MAX_SETS])
 
 

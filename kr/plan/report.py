@@ -97,7 +97,11 @@ def interlock_lines(err: Interlocked, file: str) -> list[str]:
         lines = [f"{file}: no assembly sequence: bodies interpenetrate where they are, and no fit joins them"]
         lines += [f" * {a} and {b} interpenetrate by {measure_text(depth)}" for a, b, depth in err.clashes]
         return lines
-    lines = [f"{file}: no assembly sequence: {', '.join(err.core)} interlocked"]
+    if err.gave_up:
+        lines = [f"{file}: no assembly sequence found: no part can leave, and none of the subassemblies tried "
+                 f"can leave whole (the search gave up: {', '.join(err.core)} may not be interlocked)"]
+    else:
+        lines = [f"{file}: no assembly sequence: {', '.join(err.core)} interlocked"]
     for s in err.stuck:
         mark = "*" if s.unit in err.core else " "
         if not s.blocked:
@@ -117,6 +121,7 @@ def interlock_json(err: Interlocked, file: str) -> dict[str, Any]:
         "file": file,
         "ok": False,
         "interlocked": list(err.core),
+        "gave_up": err.gave_up,
         "stuck": [{
             "unit": s.unit,
             "held": list(s.held),

@@ -235,7 +235,7 @@ class TestInterlocked:
         result = run("plan", RING, "--json")
         assert result.exit_code == 1, result.output
         assert json.loads(result.stdout) == {
-            "file": RING, "ok": False, "interlocked": ["RING"],
+            "file": RING, "ok": False, "interlocked": ["RING"], "gave_up": False,
             "stuck": [{"unit": "RING", "held": [], "blocked": [
                 {"way": [0.0, 0.0, 1.0], "by": [{"unit": "SHAFT", "body": "COLLAR2"}]},
                 {"way": [0.0, 0.0, -1.0], "by": [{"unit": "SHAFT", "body": "COLLAR1"}]}]}],

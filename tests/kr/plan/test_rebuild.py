@@ -31,7 +31,7 @@ from kr.plan.planner import Interlocked, plan
 from kr.solve.units import units_of
 from tests.conftest import EXAMPLES
 from tests.kr.generated import grids, plate_stacks, towers
-from tests.kr.plan.conftest import unit_vectors
+from tests.kr.geometry.solid_strategies import unit_vectors
 from tests.kr.solve.helpers import assembled
 
 FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml"))

@@ -18,7 +18,7 @@ from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.sweep import first_meetings
 from kr.geometry.tolerance import DEFAULT
 from kr.model.loader import parse_assembly
-from tests.kr.plan.conftest import Crossing, blocks, crossings, cylinders
+from tests.kr.geometry.solid_strategies import Crossing, blocks, crossings, cylinders
 
 TOL = DEFAULT
 #: The reference's step: far finer than the smallest solid drawn (1 on a side, radius 1).

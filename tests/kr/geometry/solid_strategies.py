@@ -1,4 +1,4 @@
-"""Hypothesis strategies for the planner's tests: solids in random poses, and a path for one of them.
+"""Hypothesis strategies for solids in random poses and a straight path for one of them (the sweep's tests, the planner's).
 
 - :func:`unit_vectors`, :func:`rotations` -- directions and turns, spread over the sphere.
 - :func:`blocks`, :func:`cylinders` -- a solid of random size, turned at random, its
