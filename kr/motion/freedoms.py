@@ -95,11 +95,11 @@ class FreeMotion:
 
 def canonical_direction(v: ArrayLike, tol: Tolerance) -> Vec3:
     """``v`` as a unit vector whose first component beyond ``tol.angular`` is positive; a world axis when it is
-    one within the tolerance (a direction found by a decomposition carries rounding noise)."""
+    one but for rounding noise (a direction found by a decomposition carries some)."""
     a = np.asarray(v, dtype=np.float64).reshape(3)
     a = a / float(np.linalg.norm(a))
     for e in _AXES:
-        if float(np.linalg.norm(np.cross(a, e))) <= tol.angular:
+        if float(np.linalg.norm(np.cross(a, e))) <= ROUNDING:
             return _vec3(e)
     first = next((float(c) for c in a if abs(c) > tol.angular), 1.0)
     return _vec3(-a if first < 0.0 else a)
