@@ -40,6 +40,7 @@ FAILING = [
     ("run", lambda bad: ["run", bad]),
     ("solve", lambda bad: ["solve", bad]),
     ("plan", lambda bad: ["plan", bad]),
+    ("range", lambda bad: ["range", FIG5, "B9"]),
 ]
 
 

@@ -174,6 +174,7 @@ class TestHint:
 COMMANDS = {
     "show": [], "show-frame": ["B1"], "query": ["B1", "dof"], "find": [], "dof": ["B1"], "groups": ["B1"],
     "tree": ["B1"], "run": [], "export": ["--format", "json", "-o", "{tmp}/out.png"], "plot": ["-o", "{tmp}/out.png"], "shell": [],
+    "range": ["B1"], "plan": [],
 }
 
 

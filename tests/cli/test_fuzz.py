@@ -70,6 +70,7 @@ COMMANDS: dict[str, Command] = {
     "plan": lambda f, body, out: ["plan", f, "--tree", "-o", str(out / "plan.yaml"),
                                   "--exploded", str(out / "exploded.yaml")],
     "plan-json": lambda f, body, out: ["plan", f, "--json", "--check"],
+    "range": lambda f, body, out: ["range", f, body, "--json"],
 }
 #: The commands that may answer "no" (exit 1): a task refused, relations that cannot all hold, parts interlocked.
 _MAY_ANSWER_NO = {"run", "run-json", "shell", "solve", "solve-json", "plan", "plan-json"}
