@@ -5,7 +5,9 @@ answer it should give. The checker runs both on many generated combinations and 
 each kind of disagreement once, shrunk to a smallest example.
 
 - :data:`CHECK_CODES`, :data:`RELATIONS` -- the codes combined and how a pair sits;
-  :data:`TABLE_CASES` -- how many cases the tables of pairs fill.
+  :data:`FLAT_CODES`, :data:`CURVED_CHECK_CODES` -- the codes of flat contacts, fits and
+  threads, and of curved contacts; :data:`TABLE_CASES` -- how many cases the tables of
+  pairs fill.
 - :func:`generate_cases` -- combinations of 2-4 constraints with parallel, perpendicular
   and oblique vectors on coaxial, offset, intersecting and skew axes, near the origin and
   far from it (up to :data:`FAR` away, where a reference that mixes scales badly fails).
@@ -26,12 +28,14 @@ import numpy as np
 
 from kr.dof.constraints import CODES, Constraint
 from kr.dof.simplify import EXACT, Simplification, compiled_rules, simplify
-from kr.dof.twists import exact_simplify
+from kr.dof.twists import exact_simplify, same_motion
 from kr.geometry.tolerance import DEFAULT, Tolerance, is_coaxial, is_parallel, is_perpendicular
 from rules import RuleSet
 
 __all__ = [
     "CHECK_CODES",
+    "FLAT_CODES",
+    "CURVED_CHECK_CODES",
     "RELATIONS",
     "FAR",
     "TABLE_CASES",
@@ -42,8 +46,13 @@ __all__ = [
     "check_rules",
 ]
 
+#: The codes of flat contacts, fits and threads: their tables come first, as they did
+#: before the curved codes came, so that a check of a few hundred cases checks what it did.
+FLAT_CODES = ("FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL")
+#: The codes of curved contacts, paired with every code in tables after the flat ones.
+CURVED_CHECK_CODES = ("TPRP", "TPRL", "RP")
 #: The codes combined by :func:`generate_cases`.
-CHECK_CODES = ("FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL")
+CHECK_CODES = FLAT_CODES + CURVED_CHECK_CODES
 
 #: How the second constraint of a pair sits relative to the first: direction, then axis.
 RELATIONS = (
@@ -60,10 +69,17 @@ RELATIONS = (
 FAR = 1.0e6
 _NEAR_FAR = 1.0e3
 
-_PAIRS = len(CHECK_CODES) * (len(CHECK_CODES) + 1) // 2 * len(RELATIONS)
-#: How many cases the pair tables fill (along the axes, turned, far away) before the
-#: random combinations begin.
-TABLE_CASES = 3 * _PAIRS
+def _pairs_of(codes: tuple[str, ...], wanted: tuple[str, ...] | None = None) -> list[tuple[str, str]]:
+    """Every unordered pair of ``codes`` (with ``wanted``: those holding one of them), in table order."""
+    return [(first, second) for i, first in enumerate(codes) for second in codes[i:]
+            if wanted is None or first in wanted or second in wanted]
+
+
+_FLAT_PAIRS = _pairs_of(FLAT_CODES)
+_CURVED_PAIRS = _pairs_of(CHECK_CODES, CURVED_CHECK_CODES)
+#: How many cases the pair tables fill (the flat codes' along the axes, turned, far away;
+#: then the curved codes' the same three ways) before the random combinations begin.
+TABLE_CASES = 3 * (len(_FLAT_PAIRS) + len(_CURVED_PAIRS)) * len(RELATIONS)
 
 
 def _random_rotation(rng: np.random.Generator) -> np.ndarray:
@@ -74,12 +90,25 @@ def _random_rotation(rng: np.random.Generator) -> np.ndarray:
     return q
 
 
-def _make(code: str, cv: np.ndarray, point: np.ndarray, pitch: float, source: str) -> Constraint:
+def _make(code: str, cv: np.ndarray, point: np.ndarray, pitch: float, source: str,
+          roll: np.ndarray | None = None) -> Constraint:
     if code in ("FREE", "FIX", "STATIONARY"):
         return Constraint(code, source=source)
     if code in ("TPR", "TL"):
         return Constraint(code, tuple(cv.tolist()), source=source)
+    if code == "RP":
+        return Constraint(code, point=tuple(point.tolist()), source=source)
+    if code == "TPRL":
+        if roll is None:
+            raise ValueError("expected a roll direction for a TPRL")
+        return Constraint(code, tuple(cv.tolist()), tuple(point.tolist()), source=source, roll=tuple(roll.tolist()))
     return Constraint(code, tuple(cv.tolist()), tuple(point.tolist()), pitch if code == "HEL" else None, source)
+
+
+def _across(v: np.ndarray, other: np.ndarray) -> np.ndarray:
+    """A unit direction at right angles to ``v``: along ``v x other``."""
+    c = np.cross(v, other)
+    return np.asarray(c / np.linalg.norm(c), dtype=np.float64)
 
 
 def _frame(rng: np.random.Generator, far: bool = False) -> tuple[np.ndarray, np.ndarray]:
@@ -116,16 +145,16 @@ def _pair(
     }[axis]
     pitch = float(rng.choice([1.5, -2.0]))
     other_pitch = pitch if rng.random() < 0.5 else -pitch
-    return (_make(codes[0], z, origin, pitch, "c1"), _make(codes[1], d2, p2, other_pitch, "c2"))
+    rolls: list[np.ndarray | None] = [None, None]
+    if "TPRL" in codes:  # drawn only then: the flat tables' numbers are what they were
+        # the first along x or y; the second along y (shared with the first's plane) or across it
+        rolls = [x if rng.random() < 0.5 else y, y if rng.random() < 0.5 else _across(d2, y)]
+    return (_make(codes[0], z, origin, pitch, "c1", rolls[0]), _make(codes[1], d2, p2, other_pitch, "c2", rolls[1]))
 
 
-def _pair_table(rng: np.random.Generator, aligned: bool, far: bool = False) -> list[tuple[Constraint, ...]]:
-    table = []
-    for i, first in enumerate(CHECK_CODES):
-        for second in CHECK_CODES[i:]:
-            for relation in RELATIONS:
-                table.append(_pair((first, second), relation, rng, aligned, far))
-    return table
+def _pair_table(rng: np.random.Generator, pairs: list[tuple[str, str]], aligned: bool,
+                far: bool = False) -> list[tuple[Constraint, ...]]:
+    return [_pair(pair, relation, rng, aligned, far) for pair in pairs for relation in RELATIONS]
 
 
 def _random_case(rng: np.random.Generator, far: bool) -> tuple[Constraint, ...]:
@@ -134,7 +163,7 @@ def _random_case(rng: np.random.Generator, far: bool) -> tuple[Constraint, ...]:
     R, origin = _frame(rng, far)
     directions = [R[:, 2], R[:, 0], R[:, 1], (R[:, 2] + R[:, 0]) / math.sqrt(2.0), R @ np.array([0.6, 0.0, 0.8])]
     points = [origin, origin + 4.0 * R[:, 1], origin + 3.0 * R[:, 2], origin + 2.5 * R[:, 0] - 1.5 * R[:, 1]]
-    weights = np.array([1, 6, 6, 4, 4, 1, 1, 3], dtype=float)
+    weights = np.array([1, 6, 6, 4, 4, 1, 1, 3, 3, 3, 2], dtype=float)
     count = int(rng.integers(2, 5))
     case = []
     for index in range(count):
@@ -142,18 +171,25 @@ def _random_case(rng: np.random.Generator, far: bool) -> tuple[Constraint, ...]:
         d = directions[int(rng.integers(len(directions)))] * (1 if rng.random() < 0.5 else -1)
         p = points[int(rng.integers(len(points)))] + float(rng.choice([0.0, 6.0])) * d
         pitch = float(rng.choice([1.5, -2.0]))
-        case.append(_make(code, d, p, pitch, f"c{index + 1}"))
+        roll = None
+        if code == "TPRL":  # across d, towards another of the few directions: shared lines come up often
+            others = [e for e in directions if np.linalg.norm(np.cross(d, e)) > 0.1]
+            roll = _across(d, others[int(rng.integers(len(others)))])
+        case.append(_make(code, d, p, pitch, f"c{index + 1}", roll))
     return tuple(case)
 
 
 def generate_cases(count: int, seed: int = 0) -> list[tuple[Constraint, ...]]:
     """``count`` combinations to check, the same for the same seed.
 
-    First a table of every pair of :data:`CHECK_CODES` in every one of
-    :data:`RELATIONS` along the world axes (so that the examples a check prints are easy
-    to read), then the table again in a random frame each, then again in a random frame
-    far from the origin (1e3 to :data:`FAR` away); then random combinations of 2-4,
-    every other one far from the origin.
+    First a table of every pair of :data:`FLAT_CODES` in every one of :data:`RELATIONS`
+    along the world axes (so that the examples a check prints are easy to read), then
+    the table again in a random frame each, then again in a random frame far from the
+    origin (1e3 to :data:`FAR` away); then the same three tables of every pair holding a
+    code of :data:`CURVED_CHECK_CODES` (a TPRL's roll along an axis of the frame, or across
+    the other constraint's vector); then random combinations of 2-4 of
+    :data:`CHECK_CODES`, every other one far from the origin. The flat tables are the
+    cases a check made before the curved codes came, number for number.
 
     Raises
     ------
@@ -164,10 +200,11 @@ def generate_cases(count: int, seed: int = 0) -> list[tuple[Constraint, ...]]:
         raise ValueError(f"expected a number of cases >= 0, got {count}")
     rng = np.random.default_rng(seed)
     cases: list[tuple[Constraint, ...]] = []
-    for aligned, far in ((True, False), (False, False), (False, True)):
-        if len(cases) >= count:
-            break
-        cases += _pair_table(rng, aligned, far)
+    for pairs in (_FLAT_PAIRS, _CURVED_PAIRS):
+        for aligned, far in ((True, False), (False, False), (False, True)):
+            if len(cases) >= count:
+                break
+            cases += _pair_table(rng, pairs, aligned, far)
     del cases[count:]
     while len(cases) < count:
         cases.append(_random_case(rng, far=len(cases) % 2 == 1))
@@ -217,9 +254,20 @@ def _disagrees(
 ) -> tuple[Simplification, Constraint] | None:
     said = simplify(case, source, tol=tol)
     exact = exact_simplify(case, tol)
-    if said.resolved and said.result.same_as(exact, tol):
+    # Compared as subspaces near the case where the canonical forms, nearest the origin, are
+    # too far away to tell (a direction rounded at 1e5 from the origin, seen 1e5 away again).
+    if said.resolved and (said.result.same_as(exact, tol) or same_motion(said.result, exact, tol, about=_where(case))):
         return None
     return said, exact
+
+
+def _where(case: Sequence[Constraint]) -> tuple[float, float, float]:
+    """A point near the case's constraints: the centroid of their points (the origin if none)."""
+    points = [c.point for c in case if c.point is not None]
+    if not points:
+        return (0.0, 0.0, 0.0)
+    x, y, z = np.mean(np.asarray(points, dtype=np.float64), axis=0)
+    return (float(x), float(y), float(z))
 
 
 def _shrink(case: tuple[Constraint, ...], source: str | RuleSet, tol: Tolerance) -> tuple[Constraint, ...]:

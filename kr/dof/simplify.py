@@ -1,9 +1,16 @@
 """Simplify a body's constraints by running a rule set over them.
 
 The knowledge base turns each constraint into a fact ``constraint(body, code, cv, point,
-pitch, source)``, runs a rule set (paper section 7: rules applied pairwise until one
+pitch, source, roll)``, runs a rule set (paper section 7: rules applied pairwise until one
 constraint remains) and reads the one left back. The rules are data
 (``rules/sets/*.yaml``); this module only feeds them and reads the answer.
+
+A set may declare the six fields sets had before ``roll`` came (a line contact's roll
+direction, :data:`LEGACY_FACT_FIELDS`): its facts carry no roll, and a constraint with one
+that no rule touched is read back as given. A set may also leave a pair to the exact
+reference: a rule that asserts a fact ``exact(body)`` says that no code names what is
+left (a point contact on a tilted plane leaves a motion no code of Fig. 3 names), and
+the answer is then :func:`kr.dof.twists.exact_simplify`'s, the firings kept for the trace.
 
 - :func:`simplify` -- one body's constraints (world frame) to a :class:`Simplification`;
   ``rules="exact"`` (:data:`EXACT`) answers with the twist-space reference instead.
@@ -39,6 +46,8 @@ __all__ = [
     "EXACT",
     "FACT_TYPE",
     "FACT_FIELDS",
+    "LEGACY_FACT_FIELDS",
+    "EXACT_FACT",
     "CompiledRules",
     "Simplification",
     "compiled_rules",
@@ -59,7 +68,11 @@ EXACT = "exact"
 
 #: The fact a constraint becomes, and its fields, as rule sets declare them.
 FACT_TYPE = "constraint"
-FACT_FIELDS = ("body", "code", "cv", "point", "pitch", "source")
+FACT_FIELDS = ("body", "code", "cv", "point", "pitch", "source", "roll")
+#: The fields a set written before ``roll`` declares: still read, its facts without a roll.
+LEGACY_FACT_FIELDS = FACT_FIELDS[:6]
+#: The fact a rule asserts to leave the answer to the exact reference: ``exact(body)``.
+EXACT_FACT = "exact"
 
 _ONE_BODY = "body"
 
@@ -70,7 +83,8 @@ class CompiledRules:
 
     ``pairwise`` is true when every rule needs two or more facts, so that a body with at
     most one constraint cannot make any rule fire (its answer is that constraint);
-    ``shortcuts`` the runs its absorbing rules make needless.
+    ``shortcuts`` the runs its absorbing rules make needless; ``rolls`` whether its
+    facts carry ``roll`` (a set declaring :data:`LEGACY_FACT_FIELDS` has none).
     """
 
     rule_set: RuleSet
@@ -79,6 +93,7 @@ class CompiledRules:
     pairwise: bool
     descriptions: Mapping[str, str] = field(default_factory=dict)
     shortcuts: Shortcuts = field(default_factory=Shortcuts)
+    rolls: bool = True
 
     @property
     def name(self) -> str:
@@ -105,16 +120,20 @@ def _cache_key(source: str | Path | RuleSet, tol: Tolerance) -> tuple[Any, ...]:
     return ("path", str(path.resolve()), stamp, tol)
 
 
-def _check_schema(rule_set: RuleSet) -> None:
+def _check_schema(rule_set: RuleSet) -> bool:
+    """Refuse a set whose constraint facts have other fields; say whether they carry ``roll``."""
     declared = rule_set.fact_fields().get(FACT_TYPE)
-    if declared is not None and tuple(declared) != FACT_FIELDS:
-        place = rule_set.source or rule_set.name
-        raise RuleSetError(
-            [
-                f"{place}: rule set {rule_set.name!r}: expected facts: {FACT_TYPE}: [{', '.join(FACT_FIELDS)}], "
-                f"got {FACT_TYPE}: [{', '.join(declared)}]"
-            ]
-        )
+    if declared is None or tuple(declared) == FACT_FIELDS:
+        return True
+    if tuple(declared) == LEGACY_FACT_FIELDS:
+        return False
+    place = rule_set.source or rule_set.name
+    raise RuleSetError(
+        [
+            f"{place}: rule set {rule_set.name!r}: expected facts: {FACT_TYPE}: [{', '.join(FACT_FIELDS)}] "
+            f"(or without roll), got {FACT_TYPE}: [{', '.join(declared)}]"
+        ]
+    )
 
 
 def compiled_rules(source: str | Path | RuleSet = "default", tol: Tolerance = DEFAULT) -> CompiledRules:
@@ -135,11 +154,12 @@ def compiled_rules(source: str | Path | RuleSet = "default", tol: Tolerance = DE
     if functions is None:
         functions = _FUNCTIONS[tol] = rule_functions(tol)
     rule_set = source if isinstance(source, RuleSet) else load_rule_set(source, functions)
-    _check_schema(rule_set)
+    rolls = _check_schema(rule_set)
     program = compile_rule_set(rule_set, functions)
     pairwise = all(len(rule.patterns) >= 2 for rule in rule_set.rules)
     descriptions = {rule.name: rule.description for rule in rule_set.rules}
-    compiled = CompiledRules(rule_set, program, tol, pairwise, descriptions, shortcuts_of(rule_set, FACT_TYPE))
+    compiled = CompiledRules(rule_set, program, tol, pairwise, descriptions, shortcuts_of(rule_set, FACT_TYPE),
+                             rolls)
     _CACHE[key] = compiled
     return compiled
 
@@ -151,11 +171,14 @@ def _code(fields: Mapping[str, Any]) -> str:
     return code
 
 
-def _constraint_of(fact: Fact, rules: CompiledRules) -> Constraint:
+def _constraint_of(fact: Fact, rules: CompiledRules, given: Mapping[int, Constraint]) -> Constraint:
+    """The constraint a fact left holds: the one given, for a fact asserted without its roll."""
+    if fact.tag in given:
+        return given[fact.tag]
     fields = fact.fields
     try:
         get = fields.get
-        return Constraint(_code(fields), get("cv"), get("point"), get("pitch"), get("source"))
+        return Constraint(_code(fields), get("cv"), get("point"), get("pitch"), get("source"), roll=get("roll"))
     except ConstraintError as err:
         place = rules.rule_set.source or rules.name
         message = f"{place}: rule set {rules.name!r} left a fact that is no constraint, {fact}: {err}"
@@ -163,9 +186,12 @@ def _constraint_of(fact: Fact, rules: CompiledRules) -> Constraint:
 
 
 def _label(fact: Fact) -> str:
+    if fact.type == EXACT_FACT:
+        return "ask the exact reference"
     fields = fact.fields
     try:
-        constraint = Constraint(_code(fields), fields.get("cv"), fields.get("point"), fields.get("pitch"))
+        constraint = Constraint(_code(fields), fields.get("cv"), fields.get("point"), fields.get("pitch"),
+                                roll=fields.get("roll"))
         text = str(constraint.canonical())  # a cv's sign carries no meaning: print it one way
     except ConstraintError:
         text = str(fact)
@@ -180,7 +206,8 @@ class Simplification:
     ``result`` is the one constraint left (FREE for no constraints), or ``UNRESOLVED``
     when more than one is left (the paper's set has no rule for TL or RL) or none;
     ``remaining`` holds what is left (canonical); ``rules`` the set's name; ``trace`` the
-    engine's firings in order; ``given`` the constraints asked about.
+    engine's firings in order; ``given`` the constraints asked about; ``deferred`` is
+    true when a rule left the answer to the exact reference (an ``exact`` fact).
     """
 
     result: Constraint
@@ -189,6 +216,7 @@ class Simplification:
     trace: tuple[Firing, ...] = ()
     given: tuple[Constraint, ...] = ()
     _descriptions: Mapping[str, str] = field(default_factory=dict, repr=False, compare=False)
+    deferred: bool = False
 
     @property
     def resolved(self) -> bool:
@@ -210,7 +238,9 @@ class Simplification:
             description = self._descriptions.get(firing.rule, "")
             why = f"{firing.rule}: {description}" if description else firing.rule
             lines.append(f"{number}. IF {condition} THEN {outcome}  -- {why}")
-        if not self.resolved:
+        if self.deferred:
+            lines.append(f"no code names what is left: the exact reference answers {self.result}")
+        elif not self.resolved:
             left = "; ".join(str(c) for c in self.remaining) or "nothing"
             lines.append(f"no rule of {self.rules!r} applies further: UNRESOLVED, left with {left}")
         return lines
@@ -295,9 +325,20 @@ def simplify(
             return _conclude(given, [kept], compiled, ())
     engine = Engine(compiled.program, max_firings=cap, keep_trace=trace)
     add = engine.assert_fact
+    as_given: dict[int, Constraint] = {}
     for c in given:
         # keywords in the declared order: the memory keeps the dict as it is, no copy
-        add(FACT_TYPE, body=_ONE_BODY, code=c.code, cv=c.cv, point=c.point, pitch=c.pitch, source=c.source)
+        if compiled.rolls:
+            add(FACT_TYPE, body=_ONE_BODY, code=c.code, cv=c.cv, point=c.point, pitch=c.pitch, source=c.source,
+                roll=c.roll)
+            continue
+        fact = add(FACT_TYPE, body=_ONE_BODY, code=c.code, cv=c.cv, point=c.point, pitch=c.pitch, source=c.source)
+        if c.roll is not None:
+            as_given[fact.tag] = c
     engine.run()
-    left = [_constraint_of(fact, compiled) for fact in engine.facts(FACT_TYPE)]
+    if engine.facts(EXACT_FACT):
+        result = exact_simplify(given, tol)
+        return Simplification(result, (result,), compiled.name, tuple(engine.trace), given, compiled.descriptions,
+                              deferred=True)
+    left = [_constraint_of(fact, compiled, as_given) for fact in engine.facts(FACT_TYPE)]
     return _conclude(given, left, compiled, tuple(engine.trace))

@@ -7,8 +7,8 @@ velocity ``v`` of the body point at the world origin, so a turn about the axis t
 twists are taken at a reference point ``about`` instead of the origin, with ``v`` in
 units of ``length``; ``tol`` a :class:`~kr.geometry.tolerance.Tolerance`.
 
-- :func:`twist_basis` -- the motions one constraint allows (FREE 6, TPR 3, TLR 2, TL,
-  RL and HEL 1, FIX and STATIONARY 0).
+- :func:`twist_basis` -- the motions one constraint allows (FREE 6, TPRP 5, TPRL 4, TPR
+  and RP 3, TLR 2, TL, RL and HEL 1, FIX and STATIONARY 0).
 - :func:`intersect` -- the motions every one of several bases allows.
 - :func:`constraint_from_twists` -- name a subspace by its code (``OTHER`` with ``dof``
   when no code names it).
@@ -17,6 +17,18 @@ units of ``length``; ``tol`` a :class:`~kr.geometry.tolerance.Tolerance`.
   :func:`exact_basis` -- the same intersection as a world basis.
 - :func:`local_twists`, :func:`world_twists` -- a subspace moved to a reference point and
   back, keeping its dimension (for :mod:`kr.motion.feasibility` too).
+- :func:`readable_basis` -- one orthonormal basis per subspace, made from the world axes
+  in order (a plane's slides come out as x and y), for documents a script reads.
+- :func:`same_motion` -- do two constraints allow the same twists, compared at a point
+  near them (not at their canonical points, which may lie far from where they act)?
+
+The curved contacts are stated by what they forbid, a *wrench* ``(m, f)`` (a moment and
+a force at the reference point, paired with a twist as ``m . w + f . v``) for each contact
+force: a point contact (TPRP) forbids the velocity of its point along the normal ``n``,
+one wrench ``((p - about) x n, n)``; a line contact (TPRL) forbids it at every point of
+the line, the force through ``p`` and the moment ``roll x n`` about the line's
+perpendicular in the plane; a seated sphere (RP) forbids every velocity of its centre,
+the three forces through it. Their motions are the twists no such wrench works on.
 
 How tolerances enter: a subspace is decided by singular values, which mix angular and
 linear parts. Lengths are measured in units of ``tol.linear / tol.angular`` (so one
@@ -41,7 +53,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from kr.dof.constraints import AXIS_CODES, Constraint
+from kr.dof.constraints import AXIS_CODES, CURVED_CODES, POINT_CODES, Constraint
 from kr.errors import ConstraintError
 from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 
@@ -53,6 +65,8 @@ __all__ = [
     "exact_basis",
     "local_twists",
     "world_twists",
+    "same_motion",
+    "readable_basis",
     "FREE_BASIS",
 ]
 
@@ -88,17 +102,38 @@ def _plane(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return e1, np.cross(n, e1)
 
 
+def _free_of(wrenches: np.ndarray) -> np.ndarray:
+    """Orthonormal twists on which none of the independent ``wrenches`` (rows ``(m, f)``) works."""
+    _, _, vt = np.linalg.svd(wrenches, full_matrices=True)
+    return np.array(vt[wrenches.shape[0]:], dtype=np.float64)
+
+
+def _contact_wrenches(c: Constraint, about: np.ndarray, length: float) -> np.ndarray:
+    """The wrenches a curved contact (TPRP, TPRL, RP) forbids (see the module), taken at ``about``."""
+    point = (np.asarray(c.point, dtype=np.float64) - about) / length
+    if c.code == "RP":
+        return np.hstack([np.cross(point, np.eye(3)), np.eye(3)])
+    n = np.asarray(c.cv, dtype=np.float64)
+    rows = [np.r_[np.cross(point, n), n]]
+    if c.roll is not None:
+        rows.append(np.r_[np.cross(np.asarray(c.roll, dtype=np.float64), n), np.zeros(3)])
+    return np.array(rows)
+
+
 def _rows(c: Constraint, about: np.ndarray, length: float) -> np.ndarray:
     """Mutually orthogonal twists spanning what ``c`` allows, taken at ``about``, ``v`` in units of ``length``.
 
     Built at ``about`` rather than moved there, so that no skew enters: the rows are
-    orthogonal by construction (an axis's moment is normal to its direction).
+    orthogonal by construction (an axis's moment is normal to its direction; a curved
+    contact's twists are an orthonormal null space of its wrenches, found there).
     """
     code = c.code
     if code == "FREE":
         return FREE_BASIS.copy()
     if code in ("FIX", "STATIONARY"):
         return np.zeros((0, 6))
+    if code in CURVED_CODES:
+        return _free_of(_contact_wrenches(c, about, length))
     if code in ("OTHER", "UNRESOLVED") or c.cv is None:
         raise ConstraintError(f"constraint {code}: names no single motion space, so it has no twist basis")
     a = np.asarray(c.cv, dtype=np.float64)
@@ -244,29 +279,88 @@ def intersect(bases: Sequence[np.ndarray], tol: Tolerance = DEFAULT, *, about: A
     return world_twists(_intersect_local(local, tol.angular), centre, length)
 
 
-def _classify(local: np.ndarray, threshold: float) -> tuple[str, np.ndarray | None, np.ndarray | None, float | None]:
-    """Code, cv, point and pitch (point and pitch in local units) of orthonormal local rows."""
+#: What :func:`_classify` finds: code, cv, point, pitch and roll (point and pitch in local units).
+_Named = tuple[str, np.ndarray | None, np.ndarray | None, float | None, np.ndarray | None]
+
+_UNNAMED: _Named = ("OTHER", None, None, None, None)
+
+
+def _same_span(rows: np.ndarray, candidate: np.ndarray, threshold: float) -> bool:
+    """Do two sets of orthonormal rows of one size span the same space (no row of ``rows``
+    farther than ``threshold`` from ``candidate``'s span)?"""
+    if rows.shape != candidate.shape:
+        return False
+    off = rows - (rows @ candidate.T) @ candidate
+    return bool(np.linalg.norm(off, 2) <= threshold) if off.size else True
+
+
+def _curved(local: np.ndarray, threshold: float, rank: int) -> _Named:
+    """A curved contact's code for orthonormal local rows of 5, 4 or 3 twists (3: turning
+    about every axis, ``rank`` 3), found from the wrenches they are free of, then checked
+    by building that code's own twists; OTHER when they are not its."""
+    k = local.shape[0]
+    wrenches = _free_of(local)
+    forces = wrenches[:, 3:]
+    _, sf, fvt = np.linalg.svd(forces, full_matrices=True)
+    found: _Named = _UNNAMED
+    if k == 5 and sf[0] > threshold:
+        n = fvt[0]
+        scale = float(np.dot(wrenches[0, 3:], n))
+        moment = wrenches[0, :3] / scale
+        found = ("TPRP", n, np.cross(n, moment), None, None)
+    elif k == 4 and sf[0] > threshold and sf[1] <= threshold:
+        u, _, _ = np.linalg.svd(forces, full_matrices=True)
+        n = fvt[0]
+        pure = u[:, 1] @ wrenches  # the combination with no force: a moment about the line's normal
+        if np.linalg.norm(pure[:3]) > threshold:
+            b = pure[:3] / np.linalg.norm(pure[:3])
+            a = np.cross(n, b)
+            push = u[:, 0] @ wrenches
+            moment = push[:3] / float(np.dot(push[3:], n))
+            moment = moment - float(np.dot(moment, b)) * b
+            found = ("TPRL", n, np.cross(n, moment), None, a / np.linalg.norm(a))
+    elif k == 3 and rank == 3 and sf[2] > threshold:
+        # rotations about a point d: each row's v is d x w
+        w, v = local[:, :3], local[:, 3:]
+        lhs = np.vstack([np.cross(row, np.eye(3)) for row in w])  # row i of each block: w x e_i, so lhs @ d = d x w
+        d = np.linalg.lstsq(lhs, v.reshape(-1), rcond=None)[0]
+        found = ("RP", None, d, None, None)
+    code, cv, point, _, roll = found
+    if code == "OTHER" or point is None:
+        return _UNNAMED
+    probe = Constraint(code, None if cv is None else _vec3(cv), _vec3(point),
+                       roll=None if roll is None else _vec3(roll))
+    if not _same_span(local, _rows(probe, np.zeros(3), 1.0), threshold):
+        return _UNNAMED
+    return code, None if probe.cv is None else np.asarray(probe.cv), point, None, \
+        None if probe.roll is None else np.asarray(probe.roll)
+
+
+def _classify(local: np.ndarray, threshold: float) -> _Named:
+    """Code, cv, point, pitch and roll (point and pitch in local units) of orthonormal local rows."""
     k = local.shape[0]
     if k == 0:
-        return "FIX", None, None, None
+        return "FIX", None, None, None, None
     if k == 6:
-        return "FREE", None, None, None
+        return "FREE", None, None, None, None
     w = local[:, :3]
     _, sw, wvt = np.linalg.svd(w, full_matrices=True)
     rank = int(np.sum(sw > threshold))
     if k == 1:
         wv, vv = local[0, :3], local[0, 3:]
         if rank == 0:
-            return "TL", vv / np.linalg.norm(vv), None, None
+            return "TL", vv / np.linalg.norm(vv), None, None, None
         a = wv / np.linalg.norm(wv)
         rate = float(np.dot(wv, wv))
         point = np.cross(wv, vv) / rate
         lead = float(np.dot(wv, vv)) / rate
         if abs(lead) * 2.0 * math.pi <= threshold:
-            return "RL", a, point, None
-        return "HEL", a, point, lead * 2.0 * math.pi
+            return "RL", a, point, None, None
+        return "HEL", a, point, lead * 2.0 * math.pi, None
+    if k in (4, 5) or (k == 3 and rank == 3):
+        return _curved(local, threshold, rank)
     if rank != 1:
-        return "OTHER", None, None, None
+        return _UNNAMED
     a = wvt[0]
     # the combinations of rows with no rotation: the translations the subspace holds
     u, _, _ = np.linalg.svd(w, full_matrices=True)
@@ -275,14 +369,14 @@ def _classify(local: np.ndarray, threshold: float) -> tuple[str, np.ndarray | No
     if k == 2:
         t = moves[0] / np.linalg.norm(moves[0])
         if np.linalg.norm(np.cross(t, a)) > threshold:
-            return "OTHER", None, None, None
+            return _UNNAMED
         rotation = u[:, 0] @ local
         wv, vv = rotation[:3], rotation[3:]
-        return "TLR", a, np.cross(wv, vv) / float(np.dot(wv, wv)), None
+        return "TLR", a, np.cross(wv, vv) / float(np.dot(wv, wv)), None, None
     if k == 3:
         if np.all(np.abs(local[:, 3:] @ a) <= threshold):
-            return "TPR", a, None, None
-    return "OTHER", None, None, None
+            return "TPR", a, None, None, None
+    return _UNNAMED
 
 
 def _vec3(x: np.ndarray) -> tuple[float, float, float]:
@@ -292,7 +386,7 @@ def _vec3(x: np.ndarray) -> tuple[float, float, float]:
 def _named(local: np.ndarray, centre: np.ndarray, tol: Tolerance, source: str | None = None) -> Constraint:
     """The constraint of orthonormal local rows taken at ``centre``, in world units, canonical."""
     length = _scale(tol)
-    code, cv, point, pitch = _classify(local, tol.angular)
+    code, cv, point, pitch, roll = _classify(local, tol.angular)
     return Constraint(
         code,
         None if cv is None else _vec3(cv),
@@ -300,6 +394,7 @@ def _named(local: np.ndarray, centre: np.ndarray, tol: Tolerance, source: str | 
         None if pitch is None else pitch * length,
         source,
         local.shape[0] if code == "OTHER" else None,
+        None if roll is None else _vec3(roll),
     ).canonical(tol)
 
 
@@ -318,7 +413,7 @@ def constraint_from_twists(
 
 def _centre(constraints: Sequence[Constraint]) -> np.ndarray:
     """The centroid of the axis points: it moves with the constraints, so the decisions do not."""
-    points = [c.point for c in constraints if c.point is not None and c.code in AXIS_CODES]
+    points = [c.point for c in constraints if c.point is not None and c.code in POINT_CODES]
     if not points:
         return np.zeros(3)
     return np.asarray(np.mean(np.asarray(points, dtype=np.float64), axis=0), dtype=np.float64)
@@ -371,3 +466,56 @@ def exact_simplify(constraints: Sequence[Constraint], tol: Tolerance = DEFAULT) 
         return Constraint("STATIONARY")
     local, centre = _local_intersection(constraints, tol)
     return _named(local, centre, tol)
+
+
+def same_motion(a: Constraint, b: Constraint, tol: Tolerance = DEFAULT, *, about: ArrayLike | None = None) -> bool:
+    """Do ``a`` and ``b`` allow the same twists, compared at ``about`` (default: their points' centroid)?
+
+    Two descriptions of one line far from the origin may differ in direction by a few
+    rounding errors of the coordinates; their canonical points, nearest the origin, then
+    lie farther apart than the tolerance, though near where the constraints act they
+    agree. Compared as subspaces at a point near them, as :func:`exact_simplify` decides,
+    they are the same. Codes other than the named ones compare by code and ``dof``.
+    """
+    if a.code != b.code or a.dof != b.dof:
+        return False
+    if a.code in ("OTHER", "UNRESOLVED"):
+        return True
+    centre = _centre((a, b)) if about is None else _point(about)
+    length = _scale(tol)
+    return _same_span(_unit_rows(_rows(a, centre, length)), _unit_rows(_rows(b, centre, length)), tol.angular)
+
+
+def readable_basis(basis: ArrayLike) -> np.ndarray:
+    """Orthonormal rows spanning ``basis``'s rows, the same whichever rows span it.
+
+    Gram-Schmidt on the projections of the six world axes of twist space (turns about x,
+    y, z, then slides along them), taking at each step the first axis, in that order,
+    whose part outside the rows already made is at least half the largest such part: a
+    plane's slides come out along x and y, a turn about a far axis keeps its turn first;
+    each row's first component beyond rounding is positive.
+    The rows given are taken to be independent (orthonormal ones, as :func:`exact_basis`
+    gives them).
+    """
+    rows = np.asarray(basis, dtype=np.float64).reshape(-1, 6)
+    k = rows.shape[0]
+    if k == 0:
+        return np.zeros((0, 6))
+    q = _spanning(rows, k)
+    projector = q.T @ q
+    made: list[np.ndarray] = []
+    left = list(range(6))
+    for _ in range(k):
+        parts = []
+        for i in left:
+            v = projector[:, i].copy()
+            for m in made:
+                v -= float(m @ v) * m
+            parts.append(v)
+        sizes = [float(np.linalg.norm(v)) for v in parts]
+        pick = next(j for j, size in enumerate(sizes) if size >= 0.5 * max(sizes))
+        row = parts[pick] / sizes[pick]
+        first = next(x for x in row if abs(x) > ROUNDING)
+        made.append(row if first > 0.0 else -row)
+        del left[pick]
+    return np.array(made)

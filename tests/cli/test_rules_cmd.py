@@ -50,7 +50,7 @@ def test_show_json_is_one_document() -> None:
     assert data["name"] == "default"
     names = [rule["name"] for rule in data["rules"]]
     assert "tlr-tlr-offset" in names and "hel-hel-same" in names
-    assert data["facts"]["constraint"] == ["body", "code", "cv", "point", "pitch", "source"]
+    assert data["facts"]["constraint"] == ["body", "code", "cv", "point", "pitch", "source", "roll"]
 
 
 def test_show_a_file_by_path(tmp_path: Path) -> None:

@@ -12,11 +12,13 @@ from kr.dof.constraints import CODE_MEANINGS, CODES, NAMED_DOF, Constraint
 from kr.errors import ConstraintError, KRError
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
+X = (1.0, 0.0, 0.0)
+
 
 def test_codes_start_with_the_papers_and_each_has_a_meaning() -> None:
-    """CODES lists the paper's codes first, then HEL, OTHER, UNRESOLVED, each with a meaning."""
+    """CODES lists the paper's codes first, then HEL, the curved contacts, OTHER, UNRESOLVED, each with a meaning."""
     assert CODES[:7] == ("FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY")
-    assert CODES[7:] == ("HEL", "OTHER", "UNRESOLVED")
+    assert CODES[7:] == ("HEL", "TPRP", "TPRL", "RP", "OTHER", "UNRESOLVED")
     assert all(CODE_MEANINGS[code] for code in CODES)
     assert set(NAMED_DOF) == set(CODES) - {"OTHER", "UNRESOLVED"}
 
@@ -52,6 +54,13 @@ def test_meanings_say_what_a_code_allows_not_what_made_it(code: str) -> None:
         ({"code": "OTHER", "dof": 7}, "expected dof"),
         ({"code": "TL", "cv": (1, 0, 0), "dof": 2}, "leaves 1 freedoms"),
         ({"code": "UNRESOLVED", "dof": 2}, "has no dof"),
+        ({"code": "TPRP", "cv": (0, 0, 1)}, "point on its axis"),
+        ({"code": "RP"}, "the point it turns about"),
+        ({"code": "RP", "cv": (0, 0, 1), "point": (0, 0, 0)}, "takes no constraint vector"),
+        ({"code": "TPRL", "cv": (0, 0, 1), "point": (0, 0, 0)}, "direction of the line it rolls about"),
+        ({"code": "TPRL", "cv": (0, 0, 1), "point": (0, 0, 0), "roll": (1, 0, 1)}, "at right angles"),
+        ({"code": "TPRL", "cv": (0, 0, 1), "point": (0, 0, 0), "roll": (0, 0, 0)}, "non-zero roll"),
+        ({"code": "TPRP", "cv": (0, 0, 1), "point": (0, 0, 0), "roll": (1, 0, 0)}, "only TPRL takes a roll"),
     ],
     ids=lambda value: value if isinstance(value, str) else None,
 )
@@ -79,13 +88,18 @@ def test_cv_is_normalised_and_dof_filled_in() -> None:
         (Constraint("HEL", (-1, 0, 0), (7, 1, 2), 1.5), Constraint("HEL", (1, 0, 0), (0, 1, 2), 1.5)),
         (Constraint("TL", (1e-9, -1, 0)), Constraint("TL", (-1e-9, 1, 0))),
         (Constraint("FIX"), Constraint("FIX")),
+        (Constraint("TPRP", (0, 0, -1), (3, 4, 9)), Constraint("TPRP", (0, 0, 1), (3, 4, 0))),
+        (Constraint("TPRL", (0, 0, -1), (3, 4, 9), roll=(-1, 0, 0)), Constraint("TPRL", (0, 0, 1), (0, 4, 0), roll=X)),
+        (Constraint("RP", point=(3, 4, 9)), Constraint("RP", point=(3, 4, 9))),
     ],
-    ids=["tl-sign", "tpr-sign", "rl-foot", "hel-foot-pitch-kept", "sign-beyond-noise", "fix"],
+    ids=["tl-sign", "tpr-sign", "rl-foot", "hel-foot-pitch-kept", "sign-beyond-noise", "fix", "tprp-foot",
+         "tprl-plane-foot", "rp-kept"],
 )
 def test_canonical_fixes_sign_and_foot_point(given_: Constraint, expected: Constraint) -> None:
     """canonical(): first non-zero cv component positive, point nearest the origin."""
     result = given_.canonical()
     assert result.code == expected.code
+    assert result.roll == pytest.approx(expected.roll) if expected.roll else result.roll is None
     assert result.cv == pytest.approx(expected.cv) if expected.cv else result.cv is None
     assert result.point == pytest.approx(expected.point) if expected.point else result.point is None
     assert result.pitch == expected.pitch
@@ -104,6 +118,27 @@ def test_same_as_ignores_sign_and_position_along_the_axis() -> None:
     assert not h.same_as(Constraint("HEL", (0, 0, 1), (0, 0, 0), -1.5))
     assert Constraint("OTHER", dof=2).same_as(Constraint("OTHER", dof=2))
     assert not Constraint("OTHER", dof=2).same_as(Constraint("OTHER", dof=3))
+
+
+def test_same_as_for_the_curved_contacts() -> None:
+    """TPRP: point anywhere on its normal line; TPRL: in the plane of its roll line and
+    normal, roll up to sign; RP: the very point."""
+    ball = Constraint("TPRP", (0, 0, 1), (1, 2, 5))
+    assert ball.same_as(Constraint("TPRP", (0, 0, -1), (1, 2, 0)))
+    assert not ball.same_as(Constraint("TPRP", (0, 0, 1), (1, 3, 5)))
+    roller = Constraint("TPRL", (0, 0, 1), (0, 2, 5), roll=X)
+    assert roller.same_as(Constraint("TPRL", (0, 0, 1), (9, 2, 0), roll=(-1, 0, 0)))
+    assert not roller.same_as(Constraint("TPRL", (0, 0, 1), (0, 3, 5), roll=X))
+    assert not roller.same_as(Constraint("TPRL", (0, 0, 1), (0, 2, 5), roll=(0, 1, 0)))
+    seated = Constraint("RP", point=(1, 2, 3))
+    assert seated.same_as(Constraint("RP", point=(1, 2, 3 + 1e-7)))
+    assert not seated.same_as(Constraint("RP", point=(1, 2, 3.1)))
+
+
+def test_a_roll_nearly_at_right_angles_is_made_exactly_so() -> None:
+    """A roll off the right angle by less than the angular tolerance is straightened, unit."""
+    c = Constraint("TPRL", (0, 0, 1), (0, 0, 0), roll=(2.0, 0.0, 1e-7))
+    assert c.roll == pytest.approx(X) and c.roll[2] == 0.0 and c.dof == 4
 
 
 def test_same_as_follows_the_tolerance() -> None:
@@ -127,11 +162,17 @@ def test_to_json_and_back() -> None:
     assert Constraint.from_json(Constraint("OTHER", dof=4).to_json()).dof == 4
     with pytest.raises(ConstraintError, match="mapping with a code"):
         Constraint.from_json({"cv": [0, 0, 1]})
+    roller = Constraint("TPRL", (0, 0, 1), (0, 2, 0), roll=X)
+    assert roller.to_json() == {"code": "TPRL", "cv": [0.0, 0.0, 1.0], "point": [0.0, 2.0, 0.0], "roll": [1.0, 0.0, 0.0]}
+    assert Constraint.from_json(roller.to_json()) == roller
+    assert Constraint("RP", point=(1, 2, 3)).to_json() == {"code": "RP", "cv": None, "point": [1.0, 2.0, 3.0]}
 
 
 def test_str_is_readable() -> None:
     """str() names the code and the vectors a newcomer needs."""
     assert str(Constraint("RL", (0, 0, 2), (1, 0, 0))) == "RL cv=(0, 0, 1) point=(1, 0, 0)"
+    assert str(Constraint("TPRL", (0, 0, 1), (0, 2, 0), roll=X)) == "TPRL cv=(0, 0, 1) point=(0, 2, 0) roll=(1, 0, 0)"
+    assert str(Constraint("RP", point=(1, 2, 3))) == "RP point=(1, 2, 3)"
 
 
 _coord = st.floats(-100, 100, allow_nan=False)

@@ -8,7 +8,9 @@ import pytest
 from kr.dof.constraints import Constraint
 from kr.dof.rule_check import (
     CHECK_CODES,
+    CURVED_CHECK_CODES,
     FAR,
+    FLAT_CODES,
     RELATIONS,
     TABLE_CASES,
     check_rules,
@@ -18,7 +20,9 @@ from kr.dof.rule_check import (
 
 C = Constraint
 X, Y, Z = (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)
-PAIRS = len(CHECK_CODES) * (len(CHECK_CODES) + 1) // 2 * len(RELATIONS)
+PAIRS = len(FLAT_CODES) * (len(FLAT_CODES) + 1) // 2 * len(RELATIONS)
+CURVED_PAIRS = (len(CHECK_CODES) * (len(CHECK_CODES) + 1) // 2 - len(FLAT_CODES) * (len(FLAT_CODES) + 1) // 2) \
+    * len(RELATIONS)
 
 
 def _reach(case: tuple[Constraint, ...]) -> float:
@@ -44,14 +48,33 @@ def test_check_default_agrees_and_paper_does_not() -> None:
 
 
 def test_the_tables_hold_every_pair_three_times() -> None:
-    """TABLE_CASES counts the three tables of every pair of codes in every relation."""
-    assert TABLE_CASES == 3 * PAIRS == 756
+    """TABLE_CASES counts the three tables of every pair of flat codes, then of every pair with a curved code."""
+    assert TABLE_CASES == 3 * (PAIRS + CURVED_PAIRS) == 756 + 630
+
+
+def test_the_flat_tables_come_first_and_the_curved_ones_within_a_default_check() -> None:
+    """The first 756 cases combine only the flat codes (a check of a few hundred cases checks what
+    it did before the curved codes came); every case of the next tables holds a curved code, and
+    each curved code comes up within the 1000 cases `kr rules check` makes by default."""
+    cases = generate_cases(1000, seed=0)
+    assert all(c.code in FLAT_CODES for case in cases[: 3 * PAIRS] for c in case)
+    assert all(any(c.code in CURVED_CHECK_CODES for c in case) for case in cases[3 * PAIRS :])
+    assert {c.code for case in cases for c in case} == set(CHECK_CODES)
 
 
 def test_default_agrees_on_the_far_table_and_random_far_cases() -> None:
-    """The default set agrees with the exact reference past the tables, far cases included."""
-    result = check_rules("default", cases=3 * PAIRS + 120, seed=1)
+    """The default set agrees with the exact reference past the tables, far cases and curved codes included."""
+    result = check_rules("default", cases=TABLE_CASES + 400, seed=1)
     assert result.agrees, [d.to_json() for d in result.disagreements]
+
+
+def test_a_canonical_point_far_away_is_no_disagreement() -> None:
+    """A kept constraint and the exact reference's, a few rounding errors apart in direction
+    1e5 from the origin, are the same motion near where they act (their canonical points,
+    nearest the origin, lie farther apart than the tolerance)."""
+    cases = generate_cases(6000, seed=2)
+    result = check_rules("default", cases=6000, seed=2)
+    assert len(cases) == 6000 and result.agrees, [d.to_json() for d in result.disagreements]
 
 
 def test_the_exact_reference_agrees_with_itself() -> None:
@@ -74,15 +97,17 @@ def test_generated_cases_are_reproducible_and_sized() -> None:
 
 
 def test_generated_cases_go_far_from_the_origin() -> None:
-    """A third of the table and every other random case lie 1e3 to 1e6 from the origin; the rest near it."""
-    cases = generate_cases(3 * PAIRS + 400, seed=2)
-    near = [_reach(case) for case in cases[: 2 * PAIRS]]
-    table = [_reach(case) for case in cases[2 * PAIRS : 3 * PAIRS] if _reach(case) > 0.0]
-    random = [_reach(case) for case in cases[3 * PAIRS :]]
+    """A third of each table and every other random case lie 1e3 to 1e6 from the origin; the rest near it."""
+    cases = generate_cases(TABLE_CASES + 400, seed=2)
+    curved = 3 * PAIRS
+    near = [_reach(case) for case in cases[: 2 * PAIRS] + cases[curved : curved + 2 * CURVED_PAIRS]]
+    table = [_reach(case) for case in cases[2 * PAIRS : 3 * PAIRS] + cases[curved + 2 * CURVED_PAIRS : TABLE_CASES]
+             if _reach(case) > 0.0]
+    random = [_reach(case) for case in cases[TABLE_CASES:]]
     assert max(near) < 100.0
     assert table and min(table) > 900.0 and max(table) <= FAR + 100.0
     assert max(table) > 1e5
-    assert any(len(case) == 4 for case in cases[3 * PAIRS :])
+    assert any(len(case) == 4 for case in cases[TABLE_CASES:])
     far_random = [r for r in random[1::2] if r > 0.0]
     assert far_random and min(far_random) > 900.0 and all(r < 100.0 for r in random[0::2])
 

@@ -8,9 +8,9 @@ import re
 import pytest
 
 from kr.dof.constraints import CODES
-from kr.dof.rule_check import CHECK_CODES
+from kr.dof.rule_check import CHECK_CODES, CURVED_CHECK_CODES, FLAT_CODES
 from kr.dof.rule_functions import rule_functions
-from kr.dof.simplify import FACT_FIELDS, FACT_TYPE
+from kr.dof.simplify import EXACT_FACT, FACT_FIELDS, FACT_TYPE, LEGACY_FACT_FIELDS
 from rules import Assert, Pattern, load_rule_set, shipped, shipped_names
 
 # paper section 7 as restated in the project's notes
@@ -43,12 +43,13 @@ def test_shipped_sets_are_listed_with_a_description() -> None:
     assert "nine" in descriptions["paper"] and descriptions["default"]
 
 
-@pytest.mark.parametrize("name", ["paper", "default"])
-def test_every_rule_has_a_description_and_the_constraint_fact(name: str) -> None:
-    """Each rule says what it does in one line; the set declares the constraint fact."""
+@pytest.mark.parametrize(("name", "fields"), [("paper", LEGACY_FACT_FIELDS), ("default", FACT_FIELDS)])
+def test_every_rule_has_a_description_and_the_constraint_fact(name: str, fields: tuple[str, ...]) -> None:
+    """Each rule says what it does in one line; the set declares the constraint fact (the
+    paper's set as it was written, without the curved contacts' roll)."""
     rule_set = load_rule_set(name, rule_functions())
     assert rule_set.name == name
-    assert dict(rule_set.facts)[FACT_TYPE] == FACT_FIELDS
+    assert dict(rule_set.facts)[FACT_TYPE] == fields
     for rule in rule_set.rules:
         assert rule.description and "\n" not in rule.description, rule.name
 
@@ -80,26 +81,42 @@ def _codes(rule) -> tuple[str, ...]:
     return tuple(found)
 
 
+def _positive_patterns(rule) -> list:
+    return [p for p in rule.patterns if not p.negated]
+
+
 def test_default_set_has_rules_for_every_pair_of_codes(default) -> None:
-    """For each unordered pair of the codes it handles there is a rule (or an absorbing rule)."""
+    """For each unordered pair of the flat codes there is a rule (or an absorbing rule), and so
+    for each pair of a curved code with a code whose meet with it may be named; the one rule
+    matching any two constraints is the exact reference's, below every other."""
     covered = set()
     for rule in default.rules:
-        codes = _codes(rule)
+        codes = tuple(c for c, p in zip(_codes(rule), rule.patterns, strict=True) if not p.negated)
         assert len(codes) == 2, rule.name
-        if "*" in codes:
+        if codes == ("*", "*"):
+            assert rule.name == "exact-fallback" and rule.salience < min(r.salience for r in default.rules
+                                                                         if r is not rule)
+        elif "*" in codes:
             (known,) = [c for c in codes if c != "*"]
             covered |= {frozenset((known, other)) for other in CHECK_CODES}
         else:
             covered.add(frozenset(codes))
-    for first, second in itertools.combinations_with_replacement(CHECK_CODES, 2):
+    for first, second in itertools.combinations_with_replacement(FLAT_CODES, 2):
         assert frozenset((first, second)) in covered, (first, second)
+    for curved in CURVED_CHECK_CODES:
+        for other in CHECK_CODES:
+            assert frozenset((curved, other)) in covered, (curved, other)
 
 
 def test_default_set_is_closed(default) -> None:
-    """Every code a rule asserts is one the set takes as input (closure under the pairings)."""
+    """Every code a rule asserts is one the set takes as input (closure under the pairings);
+    the one other fact asserted hands the body to the exact reference."""
     for rule in default.rules:
         for action in rule.actions:
             if isinstance(action, Assert):
+                if action.type == EXACT_FACT:
+                    assert rule.name == "exact-fallback"
+                    continue
                 code = dict(action.fields)["code"]
                 assert code.kind == "literal" and code.value in CHECK_CODES, rule.name
     assert set(CHECK_CODES) <= set(CODES)

@@ -246,8 +246,57 @@ def test_a_set_with_other_constraint_fields_is_refused(tmp_path: Path) -> None:
     path = _write(tmp_path, "name: odd\ndescription: x\nfacts:\n  constraint: [body, code]\nrules:\n"
                   "  - name: r\n    description: x\n    when:\n      - constraint: {body: '?b', code: FIX}\n"
                   "    then:\n      - assert: {constraint: {body: '?b', code: FIX}}\n")
-    with pytest.raises(RuleSetError, match=r"expected facts: constraint: \[body, code, cv, point, pitch, source\]"):
+    with pytest.raises(RuleSetError,
+                       match=r"expected facts: constraint: \[body, code, cv, point, pitch, source, roll\] \(or without roll\)"):
         simplify([], path)
+
+
+ROLLER = C("TPRL", Z, (0.0, 2.0, 5.0), roll=X, source="roller")
+BALL = C("TPRP", Z, (4.0, 0.0, 5.0), source="ball")
+
+
+def test_a_set_without_roll_keeps_the_roll_of_what_it_leaves_alone() -> None:
+    """The paper's set declares the six fields of old: a line contact it never touches comes
+    back as given (roll and all), and one it cannot pair leaves the answer UNRESOLVED."""
+    assert not compiled_rules("paper").rolls and compiled_rules("default").rolls
+    alone = simplify([ROLLER, C("FREE")], "paper")
+    assert alone.result.same_as(ROLLER) and alone.result.roll == X
+    stuck = simplify([ROLLER, C("TPR", X)], "paper")
+    assert stuck.result.code == "UNRESOLVED" and {c.code for c in stuck.remaining} == {"TPRL", "TPR"}
+
+
+def test_default_rules_reduce_curved_contacts_they_can_name() -> None:
+    """A ball joint and a plane leave the turn about the plane's normal through the centre; two
+    points on one table leave a line contact: rules fire, nothing is deferred."""
+    said = simplify([C("RP", point=(0, 0, 5)), C("TPR", X)])
+    assert said.result.same_as(C("RL", X, (0, 0, 5))) and not said.deferred
+    assert [f.rule for f in said.trace] == ["tpr-rp"]
+    two = simplify([BALL, C("TPRP", Z, (4.0, 9.0, 5.0))])
+    assert two.result.same_as(C("TPRL", Z, (4.0, 0.0, 5.0), roll=Y)) and not two.deferred
+
+
+def test_a_meet_no_code_names_goes_to_the_exact_reference() -> None:
+    """A ball on a table beside a wall: no code names what is left, so the set's last rule hands
+    the body to the exact reference (OTHER, 2 freedoms), the firing kept and explained."""
+    said = simplify([BALL, C("TPR", X, source="wall")])
+    assert said.deferred and said.resolved
+    assert said.result == exact_simplify([BALL, C("TPR", X)]) == C("OTHER", dof=2)
+    assert [f.rule for f in said.trace] == ["exact-fallback"]
+    lines = said.explain()
+    assert "THEN ask the exact reference" in lines[0]
+    assert lines[-1] == "no code names what is left: the exact reference answers OTHER dof=2"
+    assert simplify([BALL, C("TPR", X)], trace=False).result == C("OTHER", dof=2)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.permutations([BALL, ROLLER, C("TPR", X), C("RP", point=(4.0, 0.0, 5.0))]), st.integers(2, 4))
+def test_default_with_curved_contacts_is_exact_in_any_order(constraints: list[Constraint], count: int) -> None:
+    """Whatever the order and however many, the default set (rules, then the exact reference
+    for what they cannot name) answers as the exact reference does."""
+    case = constraints[:count]
+    said = simplify(case)
+    exact = exact_simplify(case)
+    assert said.resolved and (said.result.same_as(exact) or (exact.code == "OTHER" and said.result == exact))
 
 
 def test_a_set_that_concludes_no_constraint_is_an_error(tmp_path: Path) -> None:

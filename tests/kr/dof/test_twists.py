@@ -35,8 +35,12 @@ EXAMPLES = {
     "HEL": Constraint("HEL", (1, 1, 0), (1, -1, 4), 1.25),
     "FIX": Constraint("FIX"),
     "STATIONARY": Constraint("STATIONARY"),
+    "TPRP": Constraint("TPRP", (0, 0, 2), (4, -1, 3)),
+    "TPRL": Constraint("TPRL", (0, 1, 1), (2, 0, 5), roll=(1, 0, 0)),
+    "RP": Constraint("RP", point=(-2, 7, 1)),
 }
-DIMENSIONS = {"FREE": 6, "TPR": 3, "TLR": 2, "TL": 1, "RL": 1, "HEL": 1, "FIX": 0, "STATIONARY": 0}
+DIMENSIONS = {"FREE": 6, "TPR": 3, "TLR": 2, "TL": 1, "RL": 1, "HEL": 1, "FIX": 0, "STATIONARY": 0,
+              "TPRP": 5, "TPRL": 4, "RP": 3}
 
 
 def _velocity(twist: np.ndarray, point: np.ndarray) -> np.ndarray:
@@ -141,7 +145,7 @@ _point = st.tuples(*[st.integers(-20, 20).map(float)] * 3)
 
 @st.composite
 def _constraint(draw: st.DrawFn) -> Constraint:
-    code = draw(st.sampled_from(["TPR", "TLR", "TL", "RL", "HEL", "FREE"]))
+    code = draw(st.sampled_from(["TPR", "TLR", "TL", "RL", "HEL", "FREE", "TPRP", "TPRL", "RP"]))
     if code == "FREE":
         return Constraint("FREE")
     # vectors from a small set so that parallel, perpendicular and coaxial cases occur
@@ -149,6 +153,11 @@ def _constraint(draw: st.DrawFn) -> Constraint:
     point = draw(st.sampled_from([(0.0, 0.0, 0.0), (0.0, 0.0, 5.0), (3.0, 0.0, 0.0)]) | _point)
     if code in ("TPR", "TL"):
         return Constraint(code, cv)
+    if code == "RP":
+        return Constraint(code, point=point)
+    if code == "TPRL":
+        other = draw(st.sampled_from([X, (0.0, 1.0, 0.0), Z]).filter(lambda v: np.linalg.norm(np.cross(v, cv)) > 0.1))
+        return Constraint(code, cv, point, roll=tuple(np.cross(cv, other).tolist()))
     pitch = draw(st.sampled_from([1.5, -2.0])) if code == "HEL" else None
     return Constraint(code, cv, point, pitch)
 
@@ -156,7 +165,8 @@ def _constraint(draw: st.DrawFn) -> Constraint:
 def _moved(c: Constraint, R: np.ndarray, t: np.ndarray) -> Constraint:
     cv = None if c.cv is None else tuple((R @ np.asarray(c.cv)).tolist())
     point = None if c.point is None else tuple((R @ np.asarray(c.point) + t).tolist())
-    return Constraint(c.code, cv, point, c.pitch, c.source, c.dof)
+    roll = None if c.roll is None else tuple((R @ np.asarray(c.roll)).tolist())
+    return Constraint(c.code, cv, point, c.pitch, c.source, c.dof, roll)
 
 
 _FAR = 1.0e6
@@ -242,3 +252,89 @@ def test_exact_simplify_named_cases() -> None:
     assert exact_simplify([Constraint("TL", X), Constraint("RL", X, (0, 0, 0))]).code == "FIX"
     thread = [Constraint("HEL", Z, (1, 1, 0), 1.5), Constraint("TLR", Z, (1, 1, 7))]
     assert exact_simplify(thread).same_as(Constraint("HEL", Z, (1, 1, 0), 1.5))
+
+
+def _allows(basis: np.ndarray, twist: np.ndarray) -> bool:
+    """Is ``twist`` in the span of the orthonormal ``basis``?"""
+    t = np.asarray(twist, dtype=float)
+    return bool(np.linalg.norm(t - basis.T @ (basis @ t)) <= 1e-9 * max(1.0, float(np.linalg.norm(t))))
+
+
+def _turn(axis, point) -> np.ndarray:
+    a = np.asarray(axis, dtype=float)
+    return np.r_[a, np.cross(np.asarray(point, dtype=float), a)]
+
+
+def _slide(direction) -> np.ndarray:
+    return np.r_[np.zeros(3), np.asarray(direction, dtype=float)]
+
+
+def test_a_point_contact_slides_in_its_plane_and_turns_about_the_sphere_centre() -> None:
+    """TPRP (a ball on a table, centre 5 above it at (4, -1)): slides in the plane, turns
+    about every axis through the centre (or any point of the normal line through it) and
+    about the normal anywhere; never lifts, nor turns about an axis beside the centre."""
+    basis = twist_basis(Constraint("TPRP", Z, (4.0, -1.0, 5.0)))
+    centre = (4.0, -1.0, 5.0)
+    for allowed in (_slide(X), _slide((0, 1, 0)), _turn(X, centre), _turn((0, 1, 0), centre), _turn(Z, (9, 9, 9)),
+                    _turn((1, 2, 3), centre), _turn(X, (4.0, -1.0, 20.0))):
+        assert _allows(basis, allowed)
+    for forbidden in (_slide(Z), _turn(X, (4.0, 5.0, 5.0)), _turn((0, 1, 0), (0, 0, 5))):
+        assert not _allows(basis, forbidden)
+
+
+def test_a_line_contact_slides_turns_about_the_normal_and_rolls() -> None:
+    """TPRL (a roller along x on a table, its axis 5 above y = 2): slides in the plane, turns
+    about the normal, rolls about its own axis and about the contact line; does not tilt
+    about y or lift, and does not turn about a line beside it."""
+    basis = twist_basis(Constraint("TPRL", Z, (0.0, 2.0, 5.0), roll=X))
+    for allowed in (_slide(X), _slide((0, 1, 0)), _turn(Z, (3, 3, 3)), _turn(X, (0, 2, 5)), _turn(X, (7, 2, 0))):
+        assert _allows(basis, allowed)
+    for forbidden in (_slide(Z), _turn((0, 1, 0), (0, 2, 0)), _turn(X, (0, 9, 0))):
+        assert not _allows(basis, forbidden)
+
+
+def test_a_seated_sphere_only_turns_about_its_centre() -> None:
+    """RP: every turn about its centre, nothing else."""
+    centre = (1.0, 2.0, 3.0)
+    basis = twist_basis(Constraint("RP", point=centre))
+    for axis in (X, (0, 1, 0), Z, (1, -1, 2)):
+        assert _allows(basis, _turn(axis, centre))
+    assert not _allows(basis, _slide(X)) and not _allows(basis, _turn(Z, (0, 0, 0)))
+
+
+def test_a_line_contacts_point_may_move_along_the_line_and_the_normal_only() -> None:
+    """The TPRL subspace is the same with its point moved along the roll line or the
+    normal (onto the roller's axis), another when moved across the line in the plane."""
+    line = Constraint("TPRL", Z, (0.0, 2.0, 0.0), roll=X)
+    on_axis = Constraint("TPRL", (0, 0, -1), (8.0, 2.0, 5.0), roll=(-1, 0, 0))
+    beside = Constraint("TPRL", Z, (0.0, 3.0, 0.0), roll=X)
+    assert _same_span(twist_basis(line), twist_basis(on_axis)) and line.same_as(on_axis)
+    assert not _same_span(twist_basis(line), twist_basis(beside)) and not line.same_as(beside)
+
+
+@pytest.mark.parametrize(
+    ("constraints", "expected"),
+    [
+        ([Constraint("TPRP", Z, (0, 0, 5)), Constraint("TPRP", Z, (10, 0, 5))], Constraint("TPRL", Z, (0, 0, 0), roll=X)),
+        ([Constraint("TPRP", Z, (0, 0, 5)), Constraint("TPRP", Z, (10, 0, 5)), Constraint("TPRP", Z, (0, 7, 1))],
+         Constraint("TPR", Z)),
+        ([Constraint("TPRL", Z, (0, 0, 5), roll=X), Constraint("TPRL", Z, (0, 7, 5), roll=X)], Constraint("TPR", Z)),
+        ([Constraint("RP", point=(0, 0, 5)), Constraint("TPR", X)], Constraint("RL", X, (0, 0, 5))),
+        ([Constraint("RP", point=(0, 0, 5)), Constraint("RP", point=(0, 3, 5))], Constraint("RL", (0, 1, 0), (0, 0, 5))),
+        ([Constraint("TPRL", Z, (0, 0, 5), roll=X), Constraint("RP", point=(0, 7, 5))], Constraint("RL", Z, (0, 7, 0))),
+        ([Constraint("TPRP", Z, (0, 0, 5)), Constraint("RP", point=(0, 0, 9))], Constraint("RP", point=(0, 0, 9))),
+        ([Constraint("TPRL", Z, (0, 0, 5), roll=X), Constraint("TLR", X, (0, 0, 5))], Constraint("TLR", X, (0, 0, 5))),
+        ([Constraint("TPRL", Z, (0, 0, 5), roll=X), Constraint("TLR", X, (0, 3, 5))], Constraint("TL", X)),
+    ],
+    ids=["two points make a line", "three points a plane", "two lines a plane", "ball and plane",
+         "two ball joints", "line and ball joint", "point under a ball joint", "roller on its axle",
+         "roller on an axle beside it"],
+)
+def test_curved_contacts_meet_as_worked_by_hand(constraints: list[Constraint], expected: Constraint) -> None:
+    """Hand-worked meets of curved contacts with each other and with the paper's codes."""
+    assert exact_simplify(constraints).same_as(expected), str(exact_simplify(constraints))
+
+
+def test_a_ball_beside_a_plane_contact_leaves_a_motion_no_code_names() -> None:
+    """A ball on a table against a wall: slide along the wall and turn about a line, OTHER with 2 freedoms."""
+    assert exact_simplify([Constraint("TPRP", Z, (0, 0, 5)), Constraint("TPR", X)]) == Constraint("OTHER", dof=2)
