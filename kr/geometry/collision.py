@@ -1,14 +1,15 @@
-"""Do solids interpenetrate at a pose? Blocks and cylinders (paper 8.4, range of motion).
+"""Do solids interpenetrate at a pose? Blocks, cylinders and spheres (paper 8.4, range of motion).
 
-Glossary: a *solid* is a block (half-extents ``h`` along its local axes) or a cylinder
-(radius ``r``, half-length ``h_z`` along its local z axis); ``n`` a unit candidate axis;
+Glossary: a *solid* is a block (half-extents ``h`` along its local axes), a cylinder
+(radius ``r``, half-length ``h_z`` along its local z axis) or a sphere (radius ``b``);
+``n`` a unit candidate axis;
 the *overlap* along ``n`` is how far the two shadows on ``n`` overlap (negative: the gap
 between them); *SAT* the separating axis theorem: two convex solids are apart exactly
 when some axis has a negative overlap, and the smallest overlap over all axes is the
 depth of interpenetration (the shortest translation pulling them apart).
 
-- :class:`Solid`, :func:`solid_from_object`, :func:`solids_from_model` -- a block or
-  cylinder and its world pose, with its holes (:mod:`kr.geometry.holes`), from the
+- :class:`Solid`, :func:`solid_from_object`, :func:`solids_from_model` -- a block,
+  cylinder or sphere and its world pose, with its holes (:mod:`kr.geometry.holes`), from the
   loader's objects; :func:`bounding_radius` the radius of its bounding sphere, without
   making it.
 - :func:`penetration` -- the depth of overlap of two solids (<= ``tol.linear``: none).
@@ -16,9 +17,10 @@ depth of interpenetration (the shortest translation pulling them apart).
 - :func:`colliding_pairs` -- every interpenetrating pair among many solids, with a
   bounding-sphere sweep as the broad phase.
 
-One support formula serves both shapes: the half-width of a solid's shadow on ``n`` is
-``sum_i h_i |R_i . n| + r sqrt(1 - (R_z . n)^2)`` (a block has ``r = 0``; a cylinder
-``h_x = h_y = 0``), exact for both.
+One support formula serves every shape (:func:`shadow`): the half-width of a solid's
+shadow on ``n`` is ``sum_i h_i |R_i . n| + r sqrt(1 - (R_z . n)^2) + b`` (a block has
+``r = b = 0``; a cylinder ``h_x = h_y = 0``, ``b = 0``; a sphere ``h = 0``, ``r = 0``: its
+shadow is its radius on every axis), exact for all three.
 
 Exactness: block-block uses the 15 axes (3 + 3 face normals and the 9 cross products of
 edge directions), which hold the separating direction of every separated pair and the
@@ -42,6 +44,13 @@ assembly puts in: face on face, cap on face, side on face, side on side, a cylin
 along a block edge). So with cylinders "apart" and "touching" are always right, and a
 pair reported interpenetrating does interpenetrate, by at least about ``tol.linear / 2``
 (``2 e`` less GJK's accuracy, ``e / 4``).
+
+With a sphere every verdict and depth is exact: the candidate axes are the other solid's
+face normals (and a cylinder's axis and the direction from its axis to the centre) and
+the direction from the other solid's point nearest the sphere's centre to it, which
+holds the direction of least overlap whether the centre is outside the other solid
+(then the depth is the radius less the distance) or inside it (a face, a cap or the
+side is nearest); two spheres need only the line of their centres.
 
 Holes: a solid with holes is the solid minus their regions. A pair that interpenetrates
 as plain solids is tested again with the holes: if either lies, wherever it is within
@@ -78,9 +87,10 @@ __all__ = [
     "penetration",
     "penetrations",
     "colliding_pairs",
+    "shadow",
 ]
 
-SOLID_KINDS = ("block", "cylinder")
+SOLID_KINDS = ("block", "cylinder", "sphere")
 
 # GJK iterations before giving up (then the candidate axes' answer stands).
 _GJK_STEPS = 100
@@ -88,15 +98,25 @@ _GJK_STEPS = 100
 
 
 def _given(dimension: float | None) -> float:
-    """A cylinder's radius or length, which construction checked is there."""
+    """A cylinder's or a sphere's radius or length, which construction checked is there."""
     if dimension is None:
-        raise SolidError("expected a cylinder's radius and length, got none")
+        raise SolidError("expected a cylinder's radius and length, or a sphere's radius, got none")
     return float(dimension)
+
+
+def shadow(R: np.ndarray, half: np.ndarray, rounds: np.ndarray, balls: np.ndarray, axes: np.ndarray) -> np.ndarray:
+    """Half-width of each solid's shadow on each axis (see the module):
+    R (P,3,3), half (P,3), rounds (P,) a cylinder's radius, balls (P,) a sphere's, axes (P,K,3) -> (P,K)."""
+    local = np.einsum("pki,pij->pkj", axes, R)  # components of n in the local frame
+    along_z = np.clip(np.abs(local[:, :, 2]), 0.0, 1.0)
+    return (np.einsum("pkj,pj->pk", np.abs(local), half) + rounds[:, None] * np.sqrt(1.0 - along_z ** 2)
+            + balls[:, None])
 
 
 @dataclass(frozen=True, eq=False)
 class Solid:
-    """A block of ``size`` (sx, sy, sz) or a cylinder of ``radius`` and ``length`` (local z), at ``body2world``.
+    """A block of ``size`` (sx, sy, sz), a cylinder of ``radius`` and ``length`` (local z) or a
+    sphere of ``radius``, at ``body2world``.
 
     ``holes`` are cut out of it (:mod:`kr.geometry.holes`).
     """
@@ -116,22 +136,35 @@ class Solid:
             raise SolidError(f"expected a 4x4 body2world, got shape {pose.shape}")
         pose.setflags(write=False)
         object.__setattr__(self, "body2world", pose)
-        dims = self.size if self.kind == "block" else (self.radius, self.length)
+        dims = {"block": self.size, "cylinder": (self.radius, self.length), "sphere": (self.radius,)}[self.kind]
         if dims is None or any(d is None or not float(d) > 0.0 for d in dims):
-            need = "size (3 positive numbers)" if self.kind == "block" else "radius and length (positive)"
+            need = {"block": "size (3 positive numbers)", "cylinder": "radius and length (positive)",
+                    "sphere": "a positive radius"}[self.kind]
             raise SolidError(f"a {self.kind} needs {need}, got {dims!r}")
 
     @property
     def half_extents(self) -> np.ndarray:
-        """Half-extents along the local axes (a cylinder: 0, 0, half its length)."""
+        """Half-extents along the local axes (a cylinder: 0, 0, half its length; a sphere: none)."""
         if self.kind == "block":
             return np.asarray(self.size, dtype=np.float64) / 2.0
+        if self.kind == "sphere":
+            return np.zeros(3)
         return np.array([0.0, 0.0, _given(self.length) / 2.0])
 
     @property
     def round_radius(self) -> float:
-        """The radius swept about the local z axis (0 for a block)."""
+        """The radius swept about the local z axis (a cylinder's, a sphere's; 0 for a block)."""
+        return 0.0 if self.kind == "block" else _given(self.radius)
+
+    @property
+    def disc_radius(self) -> float:
+        """A cylinder's radius, the round part of its shadow (0 for a block or a sphere)."""
         return _given(self.radius) if self.kind == "cylinder" else 0.0
+
+    @property
+    def ball_radius(self) -> float:
+        """A sphere's radius, its shadow on every axis (0 for a block or a cylinder)."""
+        return _given(self.radius) if self.kind == "sphere" else 0.0
 
     @property
     def bounding_radius(self) -> float:
@@ -140,7 +173,8 @@ class Solid:
 
 
 def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
-    """The solid of a block or cylinder :class:`kr.model.assembly.ObjectModel` at ``body2world``, its holes cut out.
+    """The solid of a block, cylinder or sphere :class:`kr.model.assembly.ObjectModel` at ``body2world``,
+    its holes cut out.
 
     Raises
     ------
@@ -151,11 +185,13 @@ def solid_from_object(obj: Any, body2world: ArrayLike) -> Solid:
         return Solid("block", np.asarray(body2world), size=tuple(obj.size), holes=_holes(obj))
     if obj.shape == "cylinder":
         return Solid("cylinder", np.asarray(body2world), radius=obj.radius, length=obj.length, holes=_holes(obj))
+    if obj.shape == "sphere":
+        return Solid("sphere", np.asarray(body2world), radius=obj.radius, holes=_holes(obj))
     raise _not_a_solid(obj)
 
 
 def bounding_radius(obj: Any) -> float:
-    """The :attr:`Solid.bounding_radius` of a block or cylinder model object, without making its solid.
+    """The :attr:`Solid.bounding_radius` of a block, cylinder or sphere model object, without making its solid.
 
     Holes only take material away, so they are not needed (nor made) for it: what a
     broad phase over a whole assembly wants once per body.
@@ -169,11 +205,13 @@ def bounding_radius(obj: Any) -> float:
         return _sphere_radius([float(x) / 2.0 for x in obj.size], 0.0)
     if obj.shape == "cylinder":
         return _sphere_radius([0.0, 0.0, _given(obj.length) / 2.0], _given(obj.radius))
+    if obj.shape == "sphere":
+        return _given(obj.radius)
     raise _not_a_solid(obj)
 
 
 def _not_a_solid(obj: Any) -> SolidError:
-    return SolidError(f"object {obj.name} is an {obj.shape}: expected a block or a cylinder (use its parts)")
+    return SolidError(f"object {obj.name} is an {obj.shape}: expected a block, a cylinder or a sphere (use its parts)")
 
 
 def _sphere_radius(half_extents: list[float], round_radius: float) -> float:
@@ -190,7 +228,7 @@ def _holes(obj: Any) -> tuple[Hole, ...]:
 
 
 def solids_from_model(model: Any, body2world: Mapping[str, ArrayLike] | None = None) -> dict[str, Solid]:
-    """Every block and cylinder of a :class:`kr.model.assembly.AssemblyModel`, at ``body2world``.
+    """Every block, cylinder and sphere of a :class:`kr.model.assembly.AssemblyModel`, at ``body2world``.
 
     ``body2world`` defaults to the model's own poses; pass the poses after a simulated
     motion to check the destination. Assemblies are skipped (their parts are listed).
@@ -201,25 +239,37 @@ def solids_from_model(model: Any, body2world: Mapping[str, ArrayLike] | None = N
 
 
 class _Batch:
-    """Centres (P, 3), rotations (P, 3, 3), half-extents (P, 3), round radii (P,) of solids."""
+    """Centres (P, 3), rotations (P, 3, 3), half-extents (P, 3), a cylinder's radii and a sphere's (P,) of solids."""
 
     def __init__(self, solids: list[Solid]) -> None:
         poses = np.array([s.body2world for s in solids]).reshape(-1, 4, 4)
         self.centre = poses[:, :3, 3]
         self.R = poses[:, :3, :3]
         self.half = np.array([s.half_extents for s in solids]).reshape(-1, 3)
-        self.round = np.array([s.round_radius for s in solids], dtype=np.float64)
+        self.round = np.array([s.disc_radius for s in solids], dtype=np.float64)
+        self.ball = np.array([s.ball_radius for s in solids], dtype=np.float64)
 
     def take(self, idx: np.ndarray) -> _Batch:
         out = object.__new__(_Batch)
         out.centre, out.R, out.half, out.round = self.centre[idx], self.R[idx], self.half[idx], self.round[idx]
+        out.ball = self.ball[idx]
         return out
 
     def reach(self, axes: np.ndarray) -> np.ndarray:
         """Half-width of each solid's shadow on each axis: axes (P, K, 3) -> (P, K)."""
-        d = np.einsum("pki,pij->pkj", axes, self.R)  # components of n in the local frame
-        along_z = np.clip(np.abs(d[:, :, 2]), 0.0, 1.0)
-        return np.einsum("pkj,pj->pk", np.abs(d), self.half) + self.round[:, None] * np.sqrt(1.0 - along_z ** 2)
+        return shadow(self.R, self.half, self.round, self.ball, axes)
+
+    def nearest(self, points: np.ndarray, cylinder: bool) -> np.ndarray:
+        """The point of each block (or each cylinder) nearest each point, (P, 3) -> (P, 3)."""
+        local = np.einsum("pji,pj->pi", self.R, points - self.centre)
+        if cylinder:
+            flat = np.hypot(local[:, 0], local[:, 1])
+            scale = np.where(flat > self.round, self.round / np.where(flat > 0.0, flat, 1.0), 1.0)
+            local = np.c_[local[:, 0] * scale, local[:, 1] * scale, np.clip(local[:, 2], -self.half[:, 2],
+                                                                             self.half[:, 2])]
+        else:
+            local = np.clip(local, -self.half, self.half)
+        return self.centre + np.einsum("pij,pj->pi", self.R, local)
 
     @property
     def axis(self) -> np.ndarray:
@@ -297,6 +347,23 @@ def _cylinder_cylinder_axes(a: _Batch, b: _Batch) -> np.ndarray:
     from_a = _perp(rims_b - a.centre[:, None, :], ua)
     return np.concatenate((ua[:, None, :], ub[:, None, :], np.cross(ua, ub)[:, None, :], between[:, None, :],
                            sideways_a[:, None, :], sideways_b[:, None, :], from_b, from_a), axis=1)
+
+
+def _sphere_axes(ball: _Batch, other: _Batch, kind: str) -> np.ndarray:
+    """Candidate axes of a sphere against a block, a cylinder or a sphere (see the module), (P, K, 3).
+
+    The world x axis comes last, so that two spheres on one centre have an axis still.
+    """
+    c = ball.centre
+    x = np.broadcast_to(np.array([1.0, 0.0, 0.0]), c.shape)
+    if kind == "sphere":
+        return np.stack((other.centre - c, x), axis=1)
+    toward = c - other.nearest(c, kind == "cylinder")
+    if kind == "block":
+        return np.concatenate((np.swapaxes(other.R, 1, 2), toward[:, None, :], x[:, None, :]), axis=1)
+    u = other.axis
+    radial = _perp((c - other.centre)[:, None, :], u)[:, 0, :]
+    return np.stack((u, radial, toward, x), axis=1)
 
 
 def _depths(a: _Batch, b: _Batch, axes: np.ndarray) -> np.ndarray:
@@ -430,11 +497,23 @@ def penetrations(first: list[Solid], second: list[Solid], tol: Tolerance = DEFAU
     out = np.empty(len(first))
     if not first:
         return out
-    kinds = np.array([(s.kind == "cylinder") + 2 * (t.kind == "cylinder") for s, t in zip(first, second, strict=True)])
+    code = {"block": 0, "cylinder": 1, "sphere": 4}
+    kinds = np.array([code[s.kind] + 2 * code[t.kind] for s, t in zip(first, second, strict=True)])
     a, b = _Batch(first), _Batch(second)
     for kind in np.unique(kinds):
         idx = np.nonzero(kinds == kind)[0]
         pa, pb = a.take(idx), b.take(idx)
+        if kind >= 4:  # a sphere: exact axes, nothing to refine
+            sphere_a = first[int(idx[0])].kind == "sphere"
+            ball, other = (pa, pb) if sphere_a else (pb, pa)
+            other_kind = (second if sphere_a else first)[int(idx[0])].kind
+            depths = _depths(ball, other, _sphere_axes(ball, other, other_kind))
+            for k in np.flatnonzero(depths > tol.linear).tolist():
+                s, t = first[idx[k]], second[idx[k]]
+                if (s.holes or t.holes) and (_in_a_hole(s, t, tol) or _in_a_hole(t, s, tol)):
+                    depths[k] = 0.0
+            out[idx] = depths
+            continue
         if kind == 0:
             axes = _block_block_axes(pa, pb)
         elif kind == 2:
@@ -463,12 +542,12 @@ def _in_a_hole(holed: Solid, other: Solid, tol: Tolerance) -> bool:
     for hole in holed.holes:
         hole2world = pose @ hole.hole2body
         u = hole2world[:3, 2]
-        d = np.abs(R.T @ u)
-        reach = float(d @ holed.half_extents) + holed.round_radius * float(np.sqrt(max(0.0, 1.0 - min(1.0, d[2]) ** 2)))
+        reach = float(shadow(R[None], holed.half_extents[None], np.array([holed.disc_radius]),
+                             np.array([holed.ball_radius]), u[None, None, :])[0, 0])
         middle = float(u @ (centre - hole2world[:3, 3]))
         other_pose = other.body2world
         if inside_hole(hole2world, hole, (middle - reach, middle + reach), other_pose[:3, 3], other_pose[:3, :3],
-                       other.half_extents, other.round_radius, tol):
+                       other.half_extents, other.disc_radius, tol, ball=other.ball_radius):
             return True
     return False
 

@@ -5,10 +5,18 @@ mouth or the shaft's tip; its z axis is the outward normal (face) or the axis po
 out of the hole or out of the tip; its x axis is ``xdir``, along which a face's first
 extent and a key's width are measured (paper section 2; the format spec).
 
-- :class:`Feature` -- one feature and its data (face extents, profile, depth, length).
+A face is flat unless it is a shape's curved side (:data:`SURFACES`): a cylinder's
+``side`` (its frame at the cylinder's centre, z along its axis; ``radius`` and, along the
+axis, ``length``) or a sphere's ``surface`` (its frame at the centre; ``radius``), the
+curved convex surfaces of the paper's Fig. 1 that lie against a plane along a line or at
+a point.
+
+- :class:`Feature` -- one feature and its data (face extents, surface, profile, depth, length).
+- :data:`SURFACES` -- the kinds of surface a face may be.
 - :func:`feature_frame` -- a feature frame from ``at``, the axis and an optional ``xdir``
   (default: the object's x axis, or its y axis when the feature's axis is along x).
-- :func:`block_features`, :func:`cylinder_features` -- the built-in features of the shapes.
+- :func:`block_features`, :func:`cylinder_features`, :func:`sphere_features` -- the
+  built-in features of the shapes.
 - :class:`PlacedFeature`, :func:`place` -- a feature with its world frame, derived from
   the body's world pose each time (never stored twice).
 """
@@ -29,16 +37,21 @@ from kr.geometry.transforms import concat, transform_from, unit_direction
 
 __all__ = [
     "FEATURE_KINDS",
+    "SURFACES",
     "Feature",
     "feature_frame",
     "block_features",
     "cylinder_features",
+    "sphere_features",
     "PlacedFeature",
     "place",
 ]
 
 #: The kinds of feature the format knows.
 FEATURE_KINDS = ("face", "hole", "shaft")
+#: What a face's surface may be: a plane (every face a file declares, a block's, a
+#: cylinder's ends), a cylinder's side, a sphere's surface.
+SURFACES = ("plane", "cylinder", "sphere")
 
 
 def _frozen(a: ArrayLike) -> np.ndarray:
@@ -52,11 +65,13 @@ class Feature:
     """A face, hole or shaft of the object ``object``, placed by ``feature2body``.
 
     ``extent`` is a face's half-extents along its x and y axes (a rectangle), or
-    ``radius`` its disc; a face with neither is unbounded. Holes and shafts have a
-    profile: ``radius`` (circular) or ``rect`` = (w, h), w along x (a key). Holes have
-    ``depth`` and ``through``; shafts have ``length``. ``builtin`` marks the features
-    a shape brings with it. ``source`` keeps ``at``, the axis and ``xdir`` as the file
-    gave them, so that writing the file back reproduces ``feature2body`` exactly.
+    ``radius`` its disc; a face with neither is unbounded. ``surface`` is ``"plane"``
+    but for a cylinder's side (``"cylinder"``: ``radius``, and ``length`` along its
+    axis, the frame's z) and a sphere's surface (``"sphere"``: ``radius``). Holes and
+    shafts have a profile: ``radius`` (circular) or ``rect`` = (w, h), w along x (a key).
+    Holes have ``depth`` and ``through``; shafts have ``length``. ``builtin`` marks the
+    features a shape brings with it. ``source`` keeps ``at``, the axis and ``xdir`` as
+    the file gave them, so that writing the file back reproduces ``feature2body`` exactly.
     """
 
     object: str
@@ -70,12 +85,21 @@ class Feature:
     through: bool = False
     length: float | None = None
     builtin: bool = False
+    surface: str = "plane"
     source: tuple[tuple[float, ...], tuple[float, ...], tuple[float, ...] | None] | None = field(
         default=None, compare=False)
     mark: Any = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "feature2body", _frozen(self.feature2body))
+        if self.surface not in SURFACES or (self.surface != "plane" and self.kind != "face"):
+            raise ValueError(f"expected a face's surface among {', '.join(SURFACES)}, got {self.surface!r} "
+                             f"on a {self.kind}")
+
+    @property
+    def is_curved(self) -> bool:
+        """Is this a curved face (a cylinder's side, a sphere's surface)?"""
+        return self.surface != "plane"
 
     def __eq__(self, other: builtins.object) -> bool:  # a field is called object
         if not isinstance(other, Feature):
@@ -191,17 +215,27 @@ def block_features(obj: str, size: ArrayLike) -> dict[str, Feature]:
 
 
 def cylinder_features(obj: str, radius: float, length: float) -> dict[str, Feature]:
-    """The end faces (discs) and the shaft of a cylinder along its local z axis.
+    """The end faces (discs), the shaft and the side of a cylinder along its local z axis.
 
     The shaft's tip is the centre of the bottom end and its axis points out of it (-z).
+    The side is the curved face between the ends: its frame at the centre, z along the axis.
     """
     r, half = float(radius), float(length) / 2.0
-    x = (1.0, 0.0, 0.0)
-    top = _face(obj, "top", (0.0, 0.0, half), (0.0, 0.0, 1.0), x, radius=r)
+    x, z = (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)
+    top = _face(obj, "top", (0.0, 0.0, half), z, x, radius=r)
     bottom = _face(obj, "bottom", (0.0, 0.0, -half), (0.0, 0.0, -1.0), x, radius=r)
     shaft = Feature(obj, "shaft", "shaft", _builtin((0.0, 0.0, -half), (0.0, 0.0, -1.0), x),
                     radius=r, length=float(length), builtin=True)
-    return {"top": top, "bottom": bottom, "shaft": shaft}
+    side = Feature(obj, "side", "face", _builtin((0.0, 0.0, 0.0), z, x), radius=r, length=float(length),
+                   builtin=True, surface="cylinder")
+    return {"top": top, "bottom": bottom, "shaft": shaft, "side": side}
+
+
+def sphere_features(obj: str, radius: float) -> dict[str, Feature]:
+    """The one feature of a sphere: its ``surface``, a curved face, its frame at the centre."""
+    surface = Feature(obj, "surface", "face", _builtin((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 0.0)),
+                      radius=float(radius), builtin=True, surface="sphere")
+    return {"surface": surface}
 
 
 class PlacedFeature(NamedTuple):

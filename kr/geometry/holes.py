@@ -9,9 +9,9 @@ along its axis through the mouth; a through hole all the way through the body. I
 the regions of its holes.
 
 - :class:`Hole`, :func:`holes_of` -- the holes of a loader object, from its features.
-- :func:`inside_hole` -- does a block or cylinder, where it lies within the holed body's
-  *slab* (the body's extent along the hole's axis), lie within the hole's region (to
-  ``tol.linear``)? Then it does not touch the holed body's material.
+- :func:`inside_hole` -- does a block, cylinder or sphere, where it lies within the holed
+  body's *slab* (the body's extent along the hole's axis), lie within the hole's region
+  (to ``tol.linear``)? Then it does not touch the holed body's material.
 
 Exactness: the test takes the maximum, over the part of the other solid in the slab, of
 how far it leaves the profile (a convex function, so its maximum over that convex part
@@ -19,7 +19,9 @@ is at an extreme point): for a block, its corners in the slab and its edges' cro
 of the slab's two planes; for a cylinder, its rims and the curves where the slab's
 planes cut its side, each ``p + q cos t + s sin t`` on an arc, maximised exactly at the
 arc's ends and the stationary points (a quartic in ``tan(t/2)`` for a circle, an
-``atan2`` for a rectangle's sides). The slab holds the holed body, so "inside" is
+``atan2`` for a rectangle's sides); for a sphere, its widest section within the slab, at
+the height nearest its centre, at its points farthest out (towards and away from the
+axis, and along the profile's sides). The slab holds the holed body, so "inside" is
 never wrong. It is also necessary (a body not inside does reach the material, beyond
 ``tol.linear``) when the holed body is a prism along the hole's axis -- a hole along a
 block's face normal or a cylinder's axis -- and the hole's region within the slab lies
@@ -180,19 +182,35 @@ def _cylinder_points(centre: np.ndarray, R: np.ndarray, half_length: float, radi
     return np.concatenate(parts, axis=0)
 
 
+def _sphere_points(centre: np.ndarray, radius: float, lo: float, hi: float) -> np.ndarray:
+    """The points of a sphere (hole frame) cut to the slab where a profile's excess is largest.
+
+    Its widest section in the slab is at the height nearest its centre; there the points
+    farthest out of any profile are along the line from the axis and the profile's sides.
+    """
+    z = min(max(float(centre[2]), lo), hi)
+    section = float(np.sqrt(max(radius * radius - (z - float(centre[2])) ** 2, 0.0)))
+    middle = np.array([centre[0], centre[1], z])
+    sideways = np.hypot(centre[0], centre[1])
+    outward = np.array([centre[0], centre[1], 0.0]) / sideways if sideways > 0.0 else np.array([1.0, 0.0, 0.0])
+    ways = np.array([outward, [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]])
+    return np.asarray(middle + section * ways, dtype=np.float64)
+
+
 def inside_hole(hole2world: np.ndarray, hole: Hole, slab: tuple[float, float], centre: np.ndarray,
-                R: np.ndarray, half: np.ndarray, round_radius: float, tol: Tolerance = DEFAULT) -> bool:
+                R: np.ndarray, half: np.ndarray, round_radius: float, tol: Tolerance = DEFAULT, *,
+                ball: float = 0.0) -> bool:
     """Does a solid lie within ``hole``'s region wherever it is within ``slab`` (z range, hole frame)?
 
-    The solid is a block (``round_radius`` 0, half-extents ``half``) or a cylinder
-    (radius ``round_radius``, half-length ``half[2]``), centred at ``centre`` with
-    rotation ``R``, in world coordinates.
+    The solid is a block (``round_radius`` 0, half-extents ``half``), a cylinder
+    (radius ``round_radius``, half-length ``half[2]``) or a sphere (radius ``ball``),
+    centred at ``centre`` with rotation ``R``, in world coordinates.
     """
     Rh, oh = hole2world[:3, :3], hole2world[:3, 3]
     c = Rh.T @ (np.asarray(centre) - oh)
     Rl = Rh.T @ np.asarray(R)
     d = np.abs(Rl[2, :])  # the solid's axes' components along the hole's axis
-    reach = float(d @ half) + round_radius * float(np.sqrt(max(0.0, 1.0 - min(1.0, d[2]) ** 2)))
+    reach = float(d @ half) + round_radius * float(np.sqrt(max(0.0, 1.0 - min(1.0, d[2]) ** 2))) + ball
     lo, hi = slab
     lo, hi = max(lo, c[2] - reach), min(hi, c[2] + reach)
     if lo > hi:
@@ -200,7 +218,9 @@ def inside_hole(hole2world: np.ndarray, hole: Hole, slab: tuple[float, float], c
     if hole.depth is not None and lo < -hole.depth - tol.linear:
         return False  # past a blind hole's bottom
     circle = hole.rect is None
-    if round_radius > 0.0:
+    if ball > 0.0:
+        points = _sphere_points(c, ball, lo, hi)
+    elif round_radius > 0.0:
         points = _cylinder_points(c, Rl, float(half[2]), round_radius, lo, hi, circle)
     else:
         points = _block_points(c, Rl, np.asarray(half), lo, hi)

@@ -8,7 +8,9 @@ their distance when apart, minus their overlap depth when they overlap; the
 compared as the file writes them (radius with radius, each side of a rectangle with
 the side it lies along); the shaft is taken coaxial, so a clearance changes no freedom.
 
-- :func:`check_against` -- faces coplanar, outward normals opposite, outlines overlap.
+- :func:`check_against` -- faces coplanar, outward normals opposite, outlines overlap; a
+  curved contact (:mod:`kr.geometry.curved`: a side or a sphere on a plane, ...) touching
+  as its pair must, its line or point within the plane face's outline.
 - :func:`face_gap`, :func:`face_separation` -- the distance and in-plane separation of two faces;
   :func:`faces_overlap` -- whether they overlap by a depth, without measuring a gap.
 - :func:`check_fit` -- axes coincident and opposite, profiles fitting within the
@@ -40,6 +42,7 @@ import math
 
 import numpy as np
 
+from kr.geometry.curved import UNCOMPUTABLE, is_curved_against, patch, plane_of, shape_misses
 from kr.geometry.features import Feature, PlacedFeature
 from kr.geometry.formatting import measure_text, number_text
 from kr.geometry.tolerance import (
@@ -124,6 +127,8 @@ def _outline(f: Feature, face: Axes, onto: Axes) -> tuple[str, list[Vec2], float
         rel = _minus(p, origin)
         return (_dot(rel, x), _dot(rel, y))
 
+    if f.is_curved:
+        return None  # no flat outline (the contact's own is compared; see _curved_misses)
     if f.extent is not None:
         hx, hy = float(f.extent[0]), float(f.extent[1])
         corners = []
@@ -242,12 +247,18 @@ def _separation(fa: Feature, a: Axes, fb: Feature, b: Axes, exact_apart: bool = 
     return _polygon_separation(shape_a, shape_b, exact_apart)
 
 
-#: The one miss of a relation whose numbers overflow (sizes near 1e308, say).
-UNCOMPUTABLE = "cannot be checked: its numbers are too large or too small to compute with"
 
 
 def check_against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) -> list[str]:
-    """The misses of "face ``a`` against face ``b``": coplanar, normals opposite, overlapping."""
+    """The misses of "face ``a`` against face ``b``": coplanar, normals opposite, overlapping.
+
+    A curved contact (a cylinder's side or a sphere in it, or a hole's rim) is checked as
+    its pair must touch (:func:`kr.geometry.curved.shape_misses`), and a line or point on a
+    plane face within the face's outline (a line meeting it only at its edge, or a point
+    on its edge, is not enough), in either order.
+    """
+    if is_curved_against(a.feature, b.feature):
+        return _curved_misses(a, b, tol)
     misses = []
     fa, fb = _axes(a), _axes(b)
     gap = _gap(fa, fb)  # an overflow shows as inf or nan, refused just below
@@ -263,6 +274,28 @@ def check_against(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) 
         misses.append(f"faces do not overlap (outlines {_length(sep, tol)} apart in the contact plane)")
     elif sep > -tol.linear:
         misses.append("faces meet only along an edge (they must overlap)")
+    return misses
+
+
+def _curved_misses(a: PlacedFeature, b: PlacedFeature, tol: Tolerance) -> list[str]:
+    if not _finite(_axes(a), _axes(b)) or not all(math.isfinite(float(x)) for f in (a.feature, b.feature)
+                                                  for x in (f.radius or 0.0, f.length or 0.0)):
+        return [UNCOMPUTABLE]
+    misses = shape_misses(a, b, tol)
+    on_plane = plane_of(a, b)
+    if on_plane is None or misses == [UNCOMPUTABLE]:
+        return misses
+    curved, plane = on_plane
+    contact = patch(curved, plane)
+    sep = _separation(contact.feature, _axes(contact), plane.feature, _axes(plane))
+    if math.isnan(sep):
+        return [UNCOMPUTABLE]
+    what = "line" if curved.feature.surface == "cylinder" else "point"
+    if sep > tol.linear:
+        misses.append(f"the contact {what} lies {_length(sep, tol)} outside the outline of {plane.feature.ref}")
+    elif sep > -tol.linear:
+        where = "only at its edge" if what == "line" else "on its edge"
+        misses.append(f"the contact {what} meets {plane.feature.ref} {where} (it must lie within the outline)")
     return misses
 
 

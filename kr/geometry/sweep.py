@@ -34,7 +34,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from kr.geometry.collision import Solid, penetrations
+from kr.geometry.collision import Solid, penetrations, shadow
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
 __all__ = ["first_meetings", "meetings", "Solids", "reach_on"]
@@ -44,8 +44,9 @@ _FLAT = 1.0e-12
 
 
 class Solids:
-    """Many solids as arrays, made once: centres (N, 3), rotations (N, 3, 3), half-extents, round radii,
-    bounding radii, and whether each may be settled exactly (a block without holes)."""
+    """Many solids as arrays, made once: centres (N, 3), rotations (N, 3, 3), half-extents, round radii
+    (N, 2: a cylinder's, a sphere's), bounding radii, and whether each may be settled exactly (a block
+    without holes)."""
 
     def __init__(self, solids: Sequence[Solid]) -> None:
         self.solids = list(solids)
@@ -53,8 +54,8 @@ class Solids:
         self.centre = poses[:, :3, 3].copy()
         self.R = poses[:, :3, :3].copy()
         self.half = np.array([s.half_extents for s in self.solids], dtype=np.float64).reshape(-1, 3)
-        self.round = np.array([s.round_radius for s in self.solids], dtype=np.float64)
-        self.radius = np.hypot(np.linalg.norm(self.half, axis=1), self.round)
+        self.round = np.array([(s.disc_radius, s.ball_radius) for s in self.solids], dtype=np.float64).reshape(-1, 2)
+        self.radius = np.hypot(np.linalg.norm(self.half, axis=1), self.round.sum(axis=1))
         self.exact = np.array([s.kind == "block" and not s.holes for s in self.solids], dtype=bool)
 
     def __len__(self) -> int:
@@ -62,10 +63,13 @@ class Solids:
 
 
 def reach_on(R: np.ndarray, half: np.ndarray, rounds: np.ndarray, axes: np.ndarray) -> np.ndarray:
-    """Half-width of each solid's shadow on each axis: R (P,3,3), half (P,3), rounds (P,), axes (P,K,3) -> (P,K)."""
-    local = np.einsum("pki,pij->pkj", axes, R)
-    along_z = np.clip(np.abs(local[:, :, 2]), 0.0, 1.0)
-    return np.einsum("pkj,pj->pk", np.abs(local), half) + rounds[:, None] * np.sqrt(1.0 - along_z ** 2)
+    """Half-width of each solid's shadow on each axis: R (P,3,3), half (P,3), rounds (P,) a cylinder's radii
+    or (P,2) a cylinder's and a sphere's (as :class:`Solids` holds them), axes (P,K,3) -> (P,K).
+
+    :func:`kr.geometry.collision.shadow`'s formula, the one the collision tests use.
+    """
+    disc, ball = (rounds[:, 0], rounds[:, 1]) if rounds.ndim == 2 else (rounds, np.zeros_like(rounds))
+    return shadow(R, half, disc, ball, axes)
 
 
 def _axes(Ra: np.ndarray, Rb: np.ndarray, d: np.ndarray) -> np.ndarray:

@@ -32,8 +32,9 @@ from contextlib import contextmanager
 import numpy as np
 
 from frames import FrameWriter, Network
+from kr.dof.contacts import against_code
 from kr.geometry.features import Feature
-from kr.kb.domain import SETTINGS, builtin_kind, map_relation, map_stationary
+from kr.kb.domain import SETTINGS, builtin_kind, define_kinds, map_relation, map_stationary
 from kr.kb.relations import add_relation, relation_frame
 from kr.model.assembly import AssemblyModel, ObjectModel
 
@@ -76,8 +77,9 @@ def build_frames(net: Network, model: AssemblyModel, rules: str) -> None:
     edge (``tests/kr/kb/test_build_bulk.py``). The other demons a load would fire have
     nothing to do yet: ``group-changed`` drops cached DOF answers (there are none), and
     ``pose-moved`` tells the broad phase of a body's first pose, which it reads at its
-    first use anyway.
+    first use anyway. The kinds a sphere or a curved contact needs are defined first.
     """
+    _define_kinds(net, model)
     with net.bulk() as load:
         _add_settings(load, model, rules)
         _add_objects(load, model)
@@ -99,6 +101,7 @@ def build_frames_by_put(net: Network, model: AssemblyModel, rules: str) -> None:
 
     Slower: the definition the bulk build is held to.
     """
+    _define_kinds(net, model)
     _add_settings(net, model, rules)
     _add_objects(net, model)
     for relation in model.relations:
@@ -106,6 +109,13 @@ def build_frames_by_put(net: Network, model: AssemblyModel, rules: str) -> None:
     for obj in model.objects.values():
         if obj.stationary:
             net.put(obj.name, "stationary", True)
+
+
+def _define_kinds(net: Network, model: AssemblyModel) -> None:
+    """The kinds the model's spheres and curved contacts need (:func:`~kr.kb.domain.define_kinds`)."""
+    codes = {against_code(model.feature(r.first), model.feature(r.second)) for r in model.relations
+             if r.kind == "against"}
+    define_kinds(net, {o.shape for o in model.objects.values()}, codes)
 
 
 def _add_settings(out: FrameWriter, model: AssemblyModel, rules: str) -> None:
@@ -155,12 +165,15 @@ def _add_feature(out: FrameWriter, f: Feature, shape: str) -> None:
         "of": {"value": [f.object]},
         "at": {"value": [_vector_value(f.origin)]},
     }
-    if f.builtin:
+    if f.builtin and not f.is_curved:
         kind = builtin_kind(shape, f.name)  # directions inherited from the shape's kind
     else:
         kind = f.kind
         slots["axis"] = {"value": [_vector_value(f.axis)]}
         slots["xdir"] = {"value": [_vector_value(f.xdir)]}
+    if f.is_curved:  # a cylinder's side, a sphere's surface: a face that says what it is
+        slots["surface"] = {"value": [f.surface]}
+        slots["builtin"] = {"value": [True]}
     for name in ("extent", "rect"):
         if getattr(f, name) is not None:
             slots[name] = {"value": [tuple(getattr(f, name))]}

@@ -9,7 +9,9 @@ This is the paper's frame network (Fig. 19b) on :mod:`frames`:
 - putting ``holds: true`` on a relation fires ``map-relation``, which makes one
   constraint frame on each of the two bodies (paper Fig. 3: against -> TPR along the
   body's own face normal, circular fit -> TLR, restricted -> RL, key -> TL, thread ->
-  HEL); removing that value fires ``unmap-relation``, which deletes them
+  HEL; a curved contact, a cylinder's side or a sphere against a plane, ... -> TPRL,
+  TPRP or RP, :data:`kr.geometry.curved.PAIRS`); removing that value fires
+  ``unmap-relation``, which deletes them
   (``KnowledgeBase.remove_relation`` removes it before deleting the frame).
   ``attached`` maps to no constraint: it links the two bodies' ``attached_to``;
 - ``stationary: true`` on an object fires ``map-stationary`` (a STATIONARY constraint);
@@ -21,12 +23,21 @@ This is the paper's frame network (Fig. 19b) on :mod:`frames`:
   coordinates, and caches the answer as the body's own value; any change to a member's
   ``constraints``, ``pose`` or ``attached_to`` removes the cached answers of the group
   and of the assemblies its members belong to (``group-changed``), so the next ``get``
-  recomputes them; no other cached answer is touched.
+  recomputes them; a pose change also removes those of the bodies in a curved contact
+  with the one moved, whose constraint depends on both poses; no other cached answer is
+  touched.
 
 Constraint frames keep their vectors in the body's own coordinates, as the paper does:
 they do not change when the body moves, and are turned into world coordinates when
-simplified. The settings the demons need (rule set, tolerance) are slots of the frame
-:data:`SETTINGS`, so the whole state is in the network.
+simplified. A curved contact's constraint depends on both bodies' poses (a roller's
+line lies on the table, along the roller's axis), so its frame holds only its code, and
+the world constraint is read from the relation's features as they are placed
+(:func:`kr.dof.contacts.against_constraint`). The settings the demons need (rule set,
+tolerance) are slots of the frame :data:`SETTINGS`, so the whole state is in the network.
+
+The kinds only a sphere or a curved contact needs (``sphere``, ``TPRP``, ``TPRL``,
+``RP``) are defined when a knowledge base first holds one (:func:`define_kinds`), so
+that a knowledge base without them has the frames it had before they came.
 """
 
 from __future__ import annotations
@@ -37,9 +48,11 @@ from collections.abc import Callable, Iterable, Sequence
 import numpy as np
 
 from frames import ALL, DemonCall, DemonRegistry, FrameWriter, Network
-from kr.dof.constraints import AXIS_CODES, NAMED_DOF, Constraint
+from kr.dof.constraints import AXIS_CODES, CURVED_CODES, NAMED_DOF, Constraint
+from kr.dof.contacts import against_constraint
 from kr.dof.simplify import Simplification, simplify
-from kr.geometry.features import block_features, cylinder_features
+from kr.geometry.curved import pair_code
+from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame
 from kr.geometry.tolerance import Tolerance
 
 __all__ = [
@@ -47,6 +60,8 @@ __all__ = [
     "RELATION_FRAMES",
     "CONSTRAINT_OF_FIT",
     "define_domain",
+    "define_kinds",
+    "against_code_of",
     "map_relation",
     "map_stationary",
     "builtin_kind",
@@ -83,8 +98,9 @@ CONSTRAINT_OF_FIT = {"circular": "TLR", "restricted": "RL", "key": "TL"}
 
 
 def constraint_code(kind: str, fit_kind: str | None = None) -> str:
-    """The constraint code a relation of ``kind`` puts on each of its bodies: an against TPR,
-    a thread HEL, a fit its fit kind's (circular when none is said)."""
+    """The constraint code a relation of ``kind`` puts on each of its bodies: an against of
+    flat faces TPR, a thread HEL, a fit its fit kind's (circular when none is said). A curved
+    contact's code depends on its features (:func:`against_code_of`)."""
     if kind == "against":
         return "TPR"
     if kind == "thread":
@@ -132,12 +148,14 @@ def define_domain(net: Network) -> None:
         "world_at": {"if_needed": "world-at"}, "world_axis": {"if_needed": "world-axis"},
         "builtin": {"default": False},
     })
-    net.generic("face", ("feature",), {"extent": {}, "radius": {}})
+    net.generic("face", ("feature",), {"extent": {}, "radius": {}, "length": {}, "surface": {"default": "plane"}})
     net.generic("hole", ("feature",), {"radius": {}, "rect": {}, "depth": {}, "through": {"default": False}})
     net.generic("shaft", ("feature",), {"radius": {}, "rect": {}, "length": {}})
     for shape, features in (("block", block_features("-", (2.0, 2.0, 2.0))),
                             ("cylinder", cylinder_features("-", 1.0, 2.0))):
         for f in features.values():
+            if f.is_curved:
+                continue  # a curved face's frame is a face holding its own (define_kinds: none needed)
             # A built-in feature's directions are the same on every object of the shape:
             # its generic frame holds them once and each object's feature inherits them.
             net.generic(builtin_kind(shape, f.name), (f.kind,), {
@@ -162,10 +180,38 @@ def define_domain(net: Network) -> None:
         "body": _FRAME, "partner": _FRAME, "relation": _FRAME,
     })
     for code in NAMED_DOF:
-        net.generic(code, ("constraint",), {"code": {"default": code}})
+        if code not in CURVED_CODES:
+            net.generic(code, ("constraint",), {"code": {"default": code}})
     net.generic("settings", ("thing",), {
         "rules": {}, "linear": {}, "angular": {}, "file": {}, "name": {}, "next_order": {"default": 0},
     })
+
+
+def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] = ()) -> None:
+    """Define the kinds a sphere (``shapes``) or curved contacts (``codes``) need, if not yet there.
+
+    Called before a bulk build with what the model holds, and by ``map-relation`` for a
+    curved contact made later; a kind defined once stays (a rollback takes back one
+    defined in its transaction).
+    """
+    if "sphere" in shapes and "sphere" not in net:
+        net.generic("sphere", ("primitive",), {"radius": {}})
+    for code in codes:
+        if code in CURVED_CODES and code not in net:
+            net.generic(code, ("constraint",), {"code": {"default": code}})
+
+
+def _surface_of(net: Network, feature: str) -> str:
+    """A feature frame's surface as :data:`kr.geometry.curved.PAIRS` names it."""
+    if net.isa(feature, "hole"):
+        return "hole"
+    return str(net.get1(feature, "surface"))
+
+
+def against_code_of(net: Network, first: str, second: str) -> str:
+    """The code an against between the feature frames ``first`` and ``second`` puts on both bodies."""
+    found = pair_code(_surface_of(net, first), _surface_of(net, second))
+    return "TPR" if found is None else found[0]
 
 
 # ---------------------------------------------------------------------- reading helpers
@@ -262,10 +308,34 @@ def _rotate(pose: Sequence[Sequence[float]], v: Sequence[float]) -> tuple[float,
             r2[0] * v[0] + r2[1] * v[1] + r2[2] * v[2])
 
 
+def _placed_frame(net: Network, feature: str) -> PlacedFeature:
+    """A feature frame as a placed :class:`~kr.geometry.features.Feature`, from its slots and its object's pose."""
+    body = net.get1(feature, "of")
+    get = net.get1
+    frame = feature_frame(get(feature, "at"), get(feature, "axis"), get(feature, "xdir"))
+    name = feature.partition(".")[2]
+    if net.isa(feature, "hole"):
+        f = Feature(body, name, "hole", frame, radius=get(feature, "radius", None), rect=get(feature, "rect", None),
+                    through=True)
+    else:
+        f = Feature(body, name, "face", frame, radius=get(feature, "radius", None), length=get(feature, "length", None),
+                    extent=get(feature, "extent", None), surface=str(get(feature, "surface")))
+    return PlacedFeature(f, _pose(net, body) @ f.feature2body)
+
+
+def _curved_world(net: Network, name: str) -> Constraint:
+    """A curved contact's world constraint, read from its relation's features as they are placed."""
+    rel = net.get1(name, "relation")
+    first, second = net.get1(rel, "first"), net.get1(rel, "second")
+    return against_constraint(_placed_frame(net, first), _placed_frame(net, second), rel)
+
+
 def _to_world(net: Network, name: str, pose: Sequence[Sequence[float]]) -> Constraint:
     code = net.get1(name, "ako")  # a constraint frame is an instance of its code's frame
     if code == "STATIONARY":
         return Constraint(code, source="stationary")
+    if code in CURVED_CODES:
+        return _curved_world(net, name)
     cv = _rotate(pose, net.get1(name, "cv"))
     point = pitch = None
     if code in AXIS_CODES:
@@ -305,7 +375,15 @@ def map_relation(net: Network, rel: str, out: FrameWriter) -> None:
         out.put(second, "attached_to", first)
         return
     if net.isa(rel, "against"):
-        code, pitch = constraint_code("against"), None
+        code, pitch = against_code_of(net, first, second), None
+        if code in CURVED_CODES:
+            for body, partner in ((net.get1(first, "of"), net.get1(second, "of")),
+                                  (net.get1(second, "of"), net.get1(first, "of"))):
+                name = constraint_name(body, rel)
+                out.instance(name, (code,), {"body": {"value": [body]}, "partner": {"value": [partner]},
+                                             "relation": {"value": [rel]}})
+                out.put(body, "constraints", name)
+            return
     elif net.isa(rel, "thread"):
         code, pitch = constraint_code("thread"), net.get1(rel, "pitch")
     else:
@@ -335,7 +413,10 @@ def map_stationary(body: str, out: FrameWriter) -> None:
 
 def _map_relation(call: DemonCall) -> None:
     if call.value is True:
-        map_relation(call.network, call.frame, call.network)
+        net, rel = call.network, call.frame
+        if net.isa(rel, "against"):
+            define_kinds(net, codes=(against_code_of(net, net.get1(rel, "first"), net.get1(rel, "second")),))
+        map_relation(net, rel, net)
 
 
 def _unmap_relation(call: DemonCall) -> None:
@@ -367,6 +448,10 @@ def _group_changed(call: DemonCall) -> None:
     changed = [call.frame]
     if call.slot == "attached_to" and call.value in net:
         changed.append(call.value)  # an attachment changes the groups on both sides
+    if call.slot == "pose":
+        # a curved contact's constraint follows both poses: the partner's answer changes too
+        changed += [net.get1(c, "partner") for c in net.get(call.frame, "constraints")
+                    if net.get1(c, "ako") in CURVED_CODES]
     members = group_members(net, changed)
     # An assembly's answer depends on its parts, so theirs changing changes it.
     for name in members | {a for member in members for a in ancestors(net, member)}:
@@ -386,6 +471,8 @@ def dof_value(result: Constraint, rules: str) -> dict[str, object]:
     value: dict[str, object] = {"code": result.code, "cv": result.cv, "point": result.point, "rules": rules}
     if result.pitch is not None:
         value["pitch"] = result.pitch
+    if result.roll is not None:
+        value["roll"] = result.roll
     return value
 
 

@@ -4,7 +4,7 @@
   every object (nested assemblies flattened, parents first), relations, tasks, and each
   object's world pose; :attr:`AssemblyModel.unsolved`, the objects whose pose is rough
   or unknown.
-- :class:`ObjectModel` -- a block, cylinder or assembly: dimensions, pose relative to
+- :class:`ObjectModel` -- a block, cylinder, sphere or assembly: dimensions, pose relative to
   its parent assembly and the pose's state (:data:`POSE_STATES`: given, a rough guess,
   or unknown, for the solver to find), stationary, features; for assemblies their parts
   and ``rigid``.
@@ -51,7 +51,7 @@ __all__ = [
     "AssemblyModel",
 ]
 
-SHAPES = ("block", "cylinder", "assembly")
+SHAPES = ("block", "cylinder", "sphere", "assembly")
 RELATION_KINDS = ("against", "fit", "attached", "thread")
 FIT_KINDS = ("circular", "restricted", "key")
 #: What an object's pose is (docs/format.md, "Poses"): ``given`` (as written, or the
@@ -69,7 +69,10 @@ FORMAT_VERSIONS = (1,)
 
 @dataclass(frozen=True, eq=False)
 class ObjectModel(ValueEq):
-    """One object: ``shape`` block, cylinder or assembly, posed by ``body2parent``.
+    """One object: ``shape`` block, cylinder, sphere or assembly, posed by ``body2parent``.
+
+    A block has its ``size``; a cylinder its ``radius`` and ``length`` (along its local
+    z); a sphere its ``radius``.
 
     ``parent`` is the assembly it is a part of (None at the top). Assemblies list
     their direct ``parts``; an assembly is ``rigid`` when its ``rigid:`` key says so, or,

@@ -1,8 +1,9 @@
 """The objects of an assembly file and their features, read into an :class:`ObjectTable`.
 
 - :func:`read_objects` -- the ``objects:`` table (nested assemblies' ``parts:`` too):
-  shapes, dimensions, poses composed into world poses, stationary, rigid, features
-  (built-in ones of the shape, plus the file's faces, holes and shafts).
+  shapes (block, cylinder, sphere, assembly), dimensions, poses composed into world
+  poses, stationary, rigid, features (built-in ones of the shape, plus the file's faces,
+  holes and shafts).
 - :class:`ObjectTable` -- what was read: each object's fields, parents first; world
   poses; which objects have a rough or unknown pose; which objects and features did
   not load (so that references to them are not reported again); the relation lists
@@ -22,7 +23,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame
+from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame, sphere_features
 from kr.geometry.transforms import unit_direction
 from kr.model.assembly import SHAPES, ObjectModel
 from kr.model.numbers import COORDINATE, DIRECTION, LENGTH
@@ -34,9 +35,10 @@ __all__ = ["read_objects", "relation_entries", "ObjectTable", "RelationEntry"]
 _OBJECT_KEYS = {
     "block": ("shape", "size", "pose", "stationary", "features"),
     "cylinder": ("shape", "radius", "length", "pose", "stationary", "features"),
+    "sphere": ("shape", "radius", "pose", "stationary", "features"),
     "assembly": ("shape", "pose", "stationary", "rigid", "parts", "relations"),
 }
-_REQUIRED = {"block": ("size",), "cylinder": ("radius", "length"), "assembly": ("parts",)}
+_REQUIRED = {"block": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "assembly": ("parts",)}
 _FEATURE_KEYS = {
     "face": ("kind", "at", "normal", "xdir", "extent", "radius"),
     "hole": ("kind", "at", "axis", "xdir", "radius", "profile", "depth", "through"),
@@ -164,7 +166,7 @@ class _ObjectReader:
                 reader.problem(mark, f"missing key 'shape' in object {name} (or 'parts' for an assembly)")
             else:
                 reader.problem(mark_of(value, "shape"),
-                               f"expected shape 'block', 'cylinder' or 'assembly', got {got(shape)}")
+                               f"expected shape 'block', 'cylinder', 'sphere' or 'assembly', got {got(shape)}")
             return False
         spec = reader.mapping(value, mark, f"object {name} ({shape})", _OBJECT_KEYS[shape], _REQUIRED[shape])
         if spec is None:
@@ -209,6 +211,12 @@ class _ObjectReader:
             if radius is not None and length is not None:
                 fields.update(radius=radius, length=length)
                 features = cylinder_features(name, radius, length)
+                table.incomplete.discard(name)
+        elif shape == "sphere" and "radius" in spec:
+            radius = reader.number(spec["radius"], mark_of(spec, "radius"), f"the radius of {name}", LENGTH)
+            if radius is not None:
+                fields["radius"] = radius
+                features = sphere_features(name, radius)
                 table.incomplete.discard(name)
         if "features" in spec:
             self.feature_table(name, shape, spec["features"], mark_of(spec, "features"), features)

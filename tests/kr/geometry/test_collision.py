@@ -87,11 +87,12 @@ def test_batch_matches_single():
 @pytest.mark.parametrize(
     "kw, match",
     [
-        (dict(kind="sphere", size=(1, 1, 1)), "expected a solid kind"),
+        (dict(kind="cone", size=(1, 1, 1)), "expected a solid kind"),
         (dict(kind="block", size=(1, 0, 1)), "a block needs size"),
         (dict(kind="cylinder", radius=1.0), "a cylinder needs radius and length"),
+        (dict(kind="sphere", radius=0.0), "a sphere needs a positive radius"),
     ],
-    ids=["kind", "zero-size", "no-length"],
+    ids=["kind", "zero-size", "no-length", "zero-radius"],
 )
 def test_bad_solids(kw, match):
     """A solid that cannot be is refused, saying why."""
@@ -338,3 +339,80 @@ def test_an_objects_holes_are_made_once():
     first, second = solid_from_object(obj, np.eye(4)), solid_from_object(obj, np.eye(4))
     assert len(first.holes) == 1
     assert first.holes is second.holes
+
+
+def ball(xyz, r=5.0):
+    return Solid("sphere", transform_from_xyz_rpy(xyz), radius=r)
+
+
+@pytest.mark.parametrize(("a", "b", "expected"), [
+    (ball((0, 0, 10)), block((0, 0, 0)), 0.0),
+    (ball((0, 0, 9)), block((0, 0, 0)), 1.0),
+    (ball((0, 0, 0)), block((0, 0, 0)), 10.0),
+    (ball((9, 9, 0)), block((0, 0, 0)), 5.0 - 4.0 * S2),
+    (ball((8, 9, 1)), block((0, 0, 0), (0.3, 0.2, 0.1)), None),
+    (ball((10, 0, 0)), cyl((0, 0, 0)), 0.0),
+    (ball((9.5, 0, 0)), cyl((0, 0, 0)), 0.5),
+    (ball((8, 0, 8)), cyl((0, 0, 0)), 5.0 - np.hypot(3, 3)),
+    (ball((0, 0, 0)), cyl((0, 0, 0)), 10.0),
+    (ball((0, 0, 0)), ball((0, 9, 0)), 1.0),
+    (ball((0, 0, 0)), ball((0, 0, 0), 2.0), 7.0),
+    (ball((0, 0, 0)), ball((20, 0, 0)), -10.0),
+], ids=["on-a-face", "into-a-face", "centred", "at-an-edge", "turned-block", "on-a-side", "into-a-side",
+        "at-a-rim", "inside-a-cylinder", "two-balls", "concentric", "apart"])
+def test_a_sphere_is_exact_against_every_shape(a, b, expected):
+    """A sphere's depth against a block, a cylinder or a sphere is exact (the least translation apart,
+    or minus the gap for two spheres), either way round; a turned block against a dense reference."""
+    if expected is None:
+        local = np.linalg.inv(b.body2world) @ np.r_[a.body2world[:3, 3], 1.0]
+        nearest = np.clip(local[:3], -5.0, 5.0)
+        expected = 5.0 - float(np.linalg.norm(local[:3] - nearest))
+    got = penetration(a, b)
+    if expected > DEFAULT.linear or expected < -DEFAULT.linear and b.kind == "sphere":
+        assert got == pytest.approx(expected, abs=1e-9)
+    else:
+        assert got <= DEFAULT.linear
+    assert penetration(b, a) == pytest.approx(got, abs=1e-12)
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.tuples(*[st.floats(-12, 12)] * 3), st.tuples(*[st.floats(-np.pi, np.pi)] * 3), st.floats(0.5, 8))
+def test_a_sphere_against_a_block_is_its_radius_less_the_distance(centre, rpy, r):
+    """Law: outside a turned block the depth is the radius less the distance to the block; inside, the
+    radius plus the distance to the nearest face."""
+    box = block((0, 0, 0), rpy)
+    local = box.body2world[:3, :3].T @ np.asarray(centre)
+    outside = np.abs(local) > 5.0
+    if outside.any():
+        expected = r - float(np.linalg.norm(local - np.clip(local, -5.0, 5.0)))
+    else:
+        expected = r + float(np.min(5.0 - np.abs(local)))
+    got = penetration(ball(centre, r), box)
+    if expected > 0.0:
+        assert got == pytest.approx(expected, abs=1e-9)
+    else:
+        assert got <= DEFAULT.linear
+
+
+def test_a_ball_seated_in_a_round_holes_mouth_does_not_collide() -> None:
+    """A ball of radius 5 on the rim of a through hole of radius 3 in a plate dips into the plain plate,
+    but not into the plate with its hole cut out; pushed off the hole's axis it does."""
+    model = parse_assembly(
+        "assembly: seat\nobjects:\n"
+        "  PLATE: {shape: block, size: [40, 40, 10], features: {H: {kind: hole, at: [0, 0, 5], axis: [0, 0, 1],"
+        " radius: 3, through: true}}}\n"
+        "  BALL: {shape: sphere, radius: 5, pose: {xyz: [0, 0, 9]}}\n", "seat.yaml")
+    solids = solids_from_model(model)
+    assert penetration(solids["BALL"], solids["PLATE"]) <= DEFAULT.linear
+    assert penetration(solids["PLATE"], solids["BALL"]) <= DEFAULT.linear
+    off = Solid("sphere", transform_from_xyz_rpy([2, 0, 9]), radius=5.0)
+    assert penetration(off, solids["PLATE"]) > 0.5
+
+
+def test_a_sphere_object_makes_its_solid() -> None:
+    """solid_from_object and bounding_radius know the sphere: its radius is its reach every way."""
+    model = parse_assembly("assembly: b\nobjects:\n  B: {shape: sphere, radius: 4, pose: {xyz: [1, 2, 3]}}\n", "b.yaml")
+    solid = solid_from_object(model.objects["B"], model.body2world["B"])
+    assert solid.kind == "sphere" and solid.ball_radius == 4.0 and solid.disc_radius == 0.0
+    assert solid.bounding_radius == bounding_radius(model.objects["B"]) == 4.0
+    assert np.array_equal(solid.half_extents, np.zeros(3))

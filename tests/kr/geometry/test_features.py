@@ -7,7 +7,14 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame, place
+from kr.geometry.features import (
+    Feature,
+    block_features,
+    cylinder_features,
+    feature_frame,
+    place,
+    sphere_features,
+)
 from kr.geometry.transforms import transform_from_xyz_rpy
 
 angles = st.floats(-np.pi, np.pi, allow_nan=False)
@@ -94,15 +101,38 @@ class TestBuiltins:
         assert list(block_features("B", [1, 1, 1])) == ["right", "left", "back", "front", "top", "bottom"]
 
     def test_cylinder_features(self):
-        """End discs, and a shaft whose tip is the bottom centre, pointing out of it (-z)."""
+        """End discs, a shaft whose tip is the bottom centre, pointing out of it (-z), and the side."""
         fs = cylinder_features("S", 3, 30)
-        assert list(fs) == ["top", "bottom", "shaft"]
+        assert list(fs) == ["top", "bottom", "shaft", "side"]
         assert np.allclose(fs["top"].origin, [0, 0, 15]) and np.allclose(fs["top"].axis, [0, 0, 1])
         assert fs["top"].radius == 3 and fs["top"].extent is None
         assert np.allclose(fs["bottom"].origin, [0, 0, -15]) and np.allclose(fs["bottom"].axis, [0, 0, -1])
         shaft = fs["shaft"]
         assert (shaft.kind, shaft.radius, shaft.length, shaft.profile) == ("shaft", 3, 30, "circle")
         assert np.allclose(shaft.origin, [0, 0, -15]) and np.allclose(shaft.axis, [0, 0, -1])
+        assert not any(fs[name].is_curved for name in ("top", "bottom", "shaft"))
+
+    def test_cylinder_side_is_a_curved_face_about_the_axis(self):
+        """The side: a face on a cylinder surface, its frame at the centre along the axis, radius and length."""
+        side = cylinder_features("S", 3, 30)["side"]
+        assert (side.kind, side.surface, side.is_curved, side.builtin) == ("face", "cylinder", True, True)
+        assert (side.radius, side.length, side.extent, side.profile) == (3, 30, None, None)
+        assert np.allclose(side.origin, [0, 0, 0]) and np.allclose(side.axis, [0, 0, 1])
+
+    def test_sphere_has_its_surface(self):
+        """A sphere brings one feature, its surface: a curved face at the centre with the radius."""
+        fs = sphere_features("BALL", 12.5)
+        assert list(fs) == ["surface"]
+        surface = fs["surface"]
+        assert (surface.kind, surface.surface, surface.radius, surface.builtin) == ("face", "sphere", 12.5, True)
+        assert np.allclose(surface.origin, [0, 0, 0])
+
+    def test_only_a_face_may_be_curved(self):
+        """A surface other than a plane, a cylinder or a sphere, or a curved hole, is refused."""
+        with pytest.raises(ValueError, match="surface"):
+            Feature("B", "H", "hole", feature_frame([0, 0, 1], [0, 0, 1]), radius=1.0, depth=1.0, surface="sphere")
+        with pytest.raises(ValueError, match="surface"):
+            Feature("B", "F", "face", feature_frame([0, 0, 1], [0, 0, 1]), surface="cone")
 
 
 class TestFeatureValue:

@@ -210,3 +210,19 @@ class TestAtTheStart:
         assert first_meetings([block((4, 4, 4))], [block((4, 4, 4))], (1, 0, 0), 0.0, TOL).tolist() == [math.inf]
         assert first_meetings([], [block((4, 4, 4))], (1, 0, 0), 5.0, TOL).tolist() == [math.inf]
         assert first_meetings([block((4, 4, 4))], [], (1, 0, 0), 5.0, TOL).tolist() == []
+
+
+def test_a_ball_rolled_into_a_block_meets_it_where_its_radius_reaches() -> None:
+    """A sphere's shadow on every axis is its radius, in the sweep's filter as in the collision test:
+    a ball of radius 2 moving along x towards a block's face 10 away meets it just past 8 (its
+    step, half the radius); one passing above it meets nothing."""
+    ball = Solid("sphere", np.eye(4), radius=2.0)
+    pose = np.eye(4)
+    pose[:3, 3] = (15.0, 0.0, 0.0)
+    wall = Solid("block", pose, size=(10.0, 10.0, 10.0))
+    (t,) = first_meetings([ball], [wall], (1.0, 0.0, 0.0), 30.0)
+    assert 8.0 < t <= 8.0 + 1.0
+    over = Solid("sphere", np.eye(4) @ np.diag([1.0, 1.0, 1.0, 1.0]), radius=2.0)
+    lifted = np.array(over.body2world)
+    lifted[2, 3] = 7.0 + 1e-3
+    assert first_meetings([replace(over, body2world=lifted)], [wall], (1.0, 0.0, 0.0), 30.0)[0] == math.inf

@@ -48,7 +48,7 @@ CASES = {
  "object-not-mapping": HEAD + "  A: 3\n",
  "object-name": HEAD + "  A.1: {shape: block, size: [1, 1, 1]}\n",
  "missing-shape": HEAD + "  A: {size: [1, 1, 1]}\n",
- "bad-shape": HEAD + "  A: {shape: sphere, radius: 1}\n",
+ "bad-shape": HEAD + "  A: {shape: cone, radius: 1}\n",
  "unknown-object-key": HEAD + "  A: {shape: block, size: [1, 1, 1], colour: red}\n",
  "missing-size": HEAD + "  A: {shape: block}\n  C: {shape: cylinder, radius: 1}\n",
  "size-values": HEAD + "  A: {shape: block, size: [1, -1, x]}\n  C: {shape: block, size: [1, 1]}\n",
@@ -150,7 +150,7 @@ EXPECTED = {
         "f.yaml:3:6: missing key 'shape' in object A (or 'parts' for an assembly)",
     ],
     'bad-shape': [
-        "f.yaml:3:14: expected shape 'block', 'cylinder' or 'assembly', got the string 'sphere'",
+        "f.yaml:3:14: expected shape 'block', 'cylinder', 'sphere' or 'assembly', got the string 'cone'",
     ],
     'unknown-object-key': [
         "f.yaml:3:38: unknown key 'colour' in object A (block) (allowed: shape, size, pose, stationary, features)",
@@ -399,7 +399,7 @@ def test_all_problems_in_a_file_are_reported_in_file_order():
     assert problems(text) == [
         "f.yaml:3:41: unknown key 'colour' in object A (block) (allowed: shape, size, pose, stationary, features)",
         "f.yaml:9:9: P.top against Q.bottom: faces are 2 apart (must touch)",
-        "f.yaml:10:14: expected shape 'block', 'cylinder' or 'assembly', got the string 'cube'",
+        "f.yaml:10:14: expected shape 'block', 'cylinder', 'sphere' or 'assembly', got the string 'cube'",
         "f.yaml:13:22: unknown feature 'nose' of P in 'P.nose' (it has: right, left, back, front, top, bottom)",
         "f.yaml:15:11: expected exactly one of 'by' and 'to' in move, got neither",
     ]
@@ -451,7 +451,7 @@ def test_no_cascade_from_a_wrong_object_or_feature():
     assert problems(text) == [
         "f.yaml:3:32: expected the size of A[1] to be positive, got 0",
         "f.yaml:4:56: the matrix of the pose of B: expected an orthonormal rotation part, got one off by 3 (R^T R - I)",
-        "f.yaml:5:14: expected shape 'block', 'cylinder' or 'assembly', got the string 'blob'",
+        "f.yaml:5:14: expected shape 'block', 'cylinder', 'sphere' or 'assembly', got the string 'blob'",
         "f.yaml:10:44: axis of D.h: expected a non-zero vector, got [0.0, 0.0, 0.0]",
     ]
 
@@ -640,7 +640,7 @@ class TestModel:
         with pytest.raises(UnknownNameError, match=r"^tour.yaml: unknown object 'NOPE'$") as info:
             model.object("NOPE")
         assert isinstance(info.value, KeyError) and isinstance(info.value, KRError)
-        with pytest.raises(UnknownNameError, match=r"tour.yaml: unknown feature 'S1.nose' \(expected one of \['bottom', 'shaft', 'top'\]\)"):
+        with pytest.raises(UnknownNameError, match=r"tour.yaml: unknown feature 'S1.nose' \(expected one of \['bottom', 'shaft', 'side', 'top'\]\)"):
             model.feature("S1.nose")
 
     def test_default_tolerance_and_optional_sections(self):

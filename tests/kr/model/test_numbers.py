@@ -179,7 +179,7 @@ class TestLongValues:
     """A long wrong value is quoted by its start, an ellipsis and its length, wherever it stands."""
 
     @pytest.mark.parametrize(("text", "start"), [
-        ("objects: {A: {shape: " + "x" * 100_000 + "}}\n", "f.yaml:2:22: expected shape 'block', 'cylinder' or"),
+        ("objects: {A: {shape: " + "x" * 100_000 + "}}\n", "f.yaml:2:22: expected shape 'block', 'cylinder', 'sphere' or"),
         ("objects: {A: {shape: block, size: [1, 1, 1], " + "k" * 1000 + ": 1}}\n", "f.yaml:2:46: unknown key 'kkk"),
         ("objects: " + "o" * 100_000 + "\n", "f.yaml:2:10: expected objects to be a mapping"),
         ("objects: {A: {shape: block, size: [1, 1, 1]}}\nrelations: [{attached: [A, " + "Z" * 100_000 + "]}]\n",
