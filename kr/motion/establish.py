@@ -6,7 +6,10 @@ origins of a shaft and of a hole; *measure* of a motion the pair (distance, angl
 far a chosen point moves and by how much the body turns.
 
 - :func:`against_motion` -- put a face against another: turn, lift, slide only if the
-  faces would not overlap.
+  faces would not overlap; a curved contact (a cylinder's side or a sphere on a plane, on
+  a side or a sphere, a sphere in a round hole's mouth) the same way: the least turn that
+  lets the surfaces touch as their pair must, the least lift or push that makes them
+  touch, the least slide that puts the contact within the plane face's outline.
 - :func:`against_within` -- put a face against another by a motion the body is allowed
   (RL, HEL, TL, TLR, TPR, FREE): the parameters of the family solved exactly (an angle
   about the axis, a turn along the helix, a distance along the line, a planar motion),
@@ -32,7 +35,12 @@ lift along ``n1`` into the fixed plane, plus, only when the outlines would not o
 the shortest slide in the plane that makes them overlap by ``overlap`` (default twice
 the linear tolerance: the least the checker accepts, doubled against rounding; see
 :func:`kr.geometry.overlap.overlap_shift`). The rotation about the normal and any further slide
-are left unspent. For a fit, the translation brings the tip onto the hole's axis at
+are left unspent. For a curved contact the turn is about the curved feature's centre (a
+side's axis turned the least way into the plane, or parallel to the other side's; a plane
+face's normal the least way across a side's axis; a sphere never turns) and the
+translation the shortest that makes the surfaces touch, then the contact slid onto the
+plane face's outline (or along the other side's axis) by ``overlap``; a body moving onto
+a curved one moves by the same steps the other way. For a fit, the translation brings the tip onto the hole's axis at
 the depth asked; the rotation about the axis is not spent, except for a key, which takes
 the smallest of the rotations onto the orientations its slot admits (two, up to a half
 turn; four when the key is square).
@@ -48,6 +56,7 @@ from numpy.typing import ArrayLike
 from kr.dof.constraints import Constraint
 from kr.errors import KRError, RefusedError
 from kr.geometry import vec3
+from kr.geometry.curved import is_curved_against, pair_of, patch, seat_height, shape_misses, surface_text
 from kr.geometry.features import PlacedFeature
 from kr.geometry.formatting import number_text, vector_text
 from kr.geometry.overlap import overlap_shift
@@ -221,6 +230,8 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
     >>> against_motion(bottom, top)[:3, 3].tolist()
     [0.0, 0.0, -20.0]
     """
+    if is_curved_against(moving.feature, fixed.feature):
+        return _curved_motion(moving, fixed, tol, 2.0 * tol.linear if overlap is None else float(overlap))
     _require(moving, "face", "the moving feature")
     _require(fixed, "face", "the fixed feature")
     n1 = fixed.axis
@@ -236,6 +247,111 @@ def against_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance =
     except KRError as err:
         raise RefusedError(str(err)) from err
     return _translation(slide) @ M
+
+
+def _surface(f: PlacedFeature) -> str:
+    return "hole" if f.feature.kind == "hole" else f.feature.surface
+
+
+def _unit_or(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+    """``v`` made unit, or ``fallback`` (unit) when ``v`` is nothing."""
+    size = float(np.linalg.norm(v))
+    return v / size if size > 0.0 else fallback
+
+
+def _across(v: np.ndarray, a: np.ndarray) -> np.ndarray:
+    return np.asarray(v - float(np.dot(v, a)) * a, dtype=np.float64)
+
+
+def _onto_outline(M: np.ndarray, curved: PlacedFeature, plane: PlacedFeature, depth: float,
+                  curved_moves: bool) -> np.ndarray:
+    """After ``M`` (of the moving side), the least slide in the plane putting the contact within its outline."""
+    moved_curved, moved_plane = (_moved(M, curved), plane) if curved_moves else (curved, _moved(M, plane))
+    try:
+        slide = overlap_shift(patch(moved_curved, moved_plane), moved_plane, depth)
+    except KRError as err:
+        raise RefusedError(str(err)) from err
+    return _translation(slide if curved_moves else -slide) @ M
+
+
+def _curved_motion(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance, depth: float) -> np.ndarray:
+    """The least motion of ``moving``'s body making a curved contact with ``fixed`` hold (see the module)."""
+    if pair_of(moving.feature, fixed.feature) is None:
+        raise RefusedError(shape_misses(moving, fixed, tol)[0])
+    kinds = (_surface(moving), _surface(fixed))
+    if "hole" in kinds:
+        sphere, hole = (moving, fixed) if kinds[1] == "hole" else (fixed, moving)
+        misses = shape_misses(sphere, hole, tol)
+        if hole.feature.radius is None or float(sphere.feature.radius or 0.0) <= float(hole.feature.radius) \
+                + tol.linear:
+            raise RefusedError(misses[0])
+        seat = hole.origin + seat_height(sphere.feature, hole.feature) * hole.axis
+        shift = seat - sphere.origin
+        return _translation(shift if sphere is moving else -shift)
+    if kinds in (("cylinder", "plane"), ("plane", "cylinder")):
+        return _side_on_plane(moving, fixed, tol, depth)
+    if kinds in (("sphere", "plane"), ("plane", "sphere")):
+        ball, plane = (moving, fixed) if kinds[0] == "sphere" else (fixed, moving)
+        n = plane.axis
+        lift = (float(ball.feature.radius or 0.0) - float(np.dot(n, ball.origin - plane.origin))) * n
+        M = _translation(lift if ball is moving else -lift)
+        return _onto_outline(M, ball, plane, depth, ball is moving)
+    if kinds == ("cylinder", "cylinder"):
+        return _side_on_side(moving, fixed, tol, depth)
+    # a sphere on a sphere or on a side: along the line of the centres (or from the axis)
+    ball, other = (moving, fixed) if kinds[0] == "sphere" else (fixed, moving)
+    reach = float(ball.feature.radius or 0.0) + float(other.feature.radius or 0.0)
+    if _surface(other) == "sphere":
+        base = other.origin
+        out = _unit_or(ball.origin - other.origin, np.array([0.0, 0.0, 1.0]))
+    else:
+        half = float(other.feature.length or 0.0) / 2.0
+        if half <= depth:
+            raise RefusedError(f"{other.feature.ref} is too short for a sphere to touch its side between its ends")
+        along = float(np.clip(np.dot(ball.origin - other.origin, other.axis), -half + depth, half - depth))
+        base = other.origin + along * other.axis
+        out = _unit_or(_across(ball.origin - other.origin, other.axis), _any_across(other.axis))
+    shift = base + reach * out - ball.origin
+    return _translation(shift if ball is moving else -shift)
+
+
+def _any_across(a: np.ndarray) -> np.ndarray:
+    c = np.cross(a, np.eye(3)[int(np.argmin(np.abs(a)))])
+    return np.asarray(c / np.linalg.norm(c), dtype=np.float64)
+
+
+def _side_on_plane(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance, depth: float) -> np.ndarray:
+    """A side laid on a plane (or a plane laid on a side): the least turn, the lift, the slide."""
+    side, plane = (moving, fixed) if _surface(moving) == "cylinder" else (fixed, moving)
+    r = float(side.feature.radius or 0.0)
+    if side is moving:
+        n, u = plane.axis, side.axis
+        target = _unit_or(_across(u, n), _unit_or(_across(side.xdir, n), _any_across(n)))
+        turn = _turn_onto(u, target, side.xdir, side.origin, tol)
+        lift = (r - float(np.dot(n, side.origin - plane.origin))) * n
+        return _onto_outline(_translation(lift) @ turn, side, plane, depth, True)
+    n, u = plane.axis, side.axis
+    target = _unit_or(_across(n, u), _unit_or(_across(plane.xdir, u), _any_across(u)))
+    turn = _turn_onto(n, target, plane.xdir, plane.origin, tol)
+    push = (float(np.dot(target, side.origin - plane.origin)) - r) * target
+    return _onto_outline(_translation(push) @ turn, side, plane, depth, False)
+
+
+def _side_on_side(moving: PlacedFeature, fixed: PlacedFeature, tol: Tolerance, depth: float) -> np.ndarray:
+    """A side laid along a parallel side: the least turn parallel, the push to touch, the slide to overlap."""
+    u = fixed.axis if float(np.dot(moving.axis, fixed.axis)) >= 0.0 else -fixed.axis
+    turn = _turn_onto(moving.axis, u, moving.xdir, moving.origin, tol)
+    offset = _across(moving.origin - fixed.origin, u)
+    out = _unit_or(offset, _any_across(u))
+    reach = float(moving.feature.radius or 0.0) + float(fixed.feature.radius or 0.0)
+    push = (reach - float(np.linalg.norm(offset))) * out
+    half = (float(moving.feature.length or 0.0) + float(fixed.feature.length or 0.0)) / 2.0
+    if half <= depth:
+        raise RefusedError(f"the sides of {moving.feature.ref} and {fixed.feature.ref} are too short to overlap "
+                           f"by {number_text(depth)}")
+    along = float(np.dot(moving.origin - fixed.origin, u))
+    slide = (float(np.clip(along, -half + depth, half - depth)) - along) * u
+    return _translation(push + slide) @ turn
 
 
 def _turn_about(a: np.ndarray, u: np.ndarray, v: np.ndarray, tol: Tolerance) -> float | None:
@@ -288,8 +404,12 @@ def against_within(moving: PlacedFeature, fixed: PlacedFeature, allowed: Constra
     Raises
     ------
     RefusedError
-        When no motion of the family does it; the reason says what was tried.
+        When no motion of the family does it; the reason says what was tried; and for a
+        curved contact, whose families are not searched (the least motion is tried instead).
     """
+    if is_curved_against(moving.feature, fixed.feature):
+        raise RefusedError(f"its own motion ({allowed.code}) is not searched for {surface_text(moving.feature)} "
+                           f"against {surface_text(fixed.feature)}")
     _require(moving, "face", "the moving feature")
     _require(fixed, "face", "the fixed feature")
     code = allowed.code
