@@ -94,7 +94,8 @@ def _fact_json(fact: Any) -> dict[str, Any]:
     fields = fact.fields
     try:
         c = Constraint(fields.get("code"), fields.get("cv"), fields.get("point"), fields.get("pitch"),
-                       fields.get("source"), fields.get("dof") if fields.get("code") == "OTHER" else None)
+                       fields.get("source"), fields.get("dof") if fields.get("code") == "OTHER" else None,
+                       fields.get("roll"))
     except ValueError:  # a rule set's own fact, not a constraint: its fields as they are
         return {k: v for k, v in fields.items() if k != "body"}
     return _constraint_json(c.canonical())

@@ -9,18 +9,25 @@ Two ways to ask, with the same answer:
   (``compute-dof``, :mod:`kr.kb.domain`) computes and the frames cache until a member's
   constraints, pose or attachments change.
 - :class:`DofAnswer` -- the answer of :func:`dof_answer`, and its ``kr dof --json``
-  document.
+  document; :attr:`DofAnswer.twists`, the motions allowed as the exact reference finds
+  them, whatever rule set answered.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
 
 from frames import Network
 from kr.dof.constraints import Constraint
 from kr.dof.simplify import Simplification
+from kr.dof.twists import exact_basis, readable_basis
+from kr.geometry.formatting import rounded
+from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.kb.bodies import check_body
-from kr.kb.domain import group_members, simplify_constraints, world_constraints
+from kr.kb.domain import group_members, simplify_constraints, tolerance_of, world_constraints
 from kr.model.assembly import AssemblyModel
 
 __all__ = ["DofAnswer", "dof_answer", "dof_slot"]
@@ -33,7 +40,8 @@ class DofAnswer:
     ``bodies`` as asked; ``members`` every object that moves with them (attached
     groups, parts of assemblies); ``relations`` the relations with outside bodies that
     constrain them; ``constraints`` those relations' constraints in world coordinates;
-    ``simplification`` the rule set's run over them.
+    ``simplification`` the rule set's run over them; ``tol`` the knowledge base's
+    tolerance.
     """
 
     bodies: tuple[str, ...]
@@ -41,11 +49,19 @@ class DofAnswer:
     relations: tuple[str, ...]
     constraints: tuple[Constraint, ...]
     simplification: Simplification
+    tol: Tolerance = field(default=DEFAULT, compare=False)
 
     @property
     def result(self) -> Constraint:
         """The simplified constraint."""
         return self.simplification.result
+
+    @cached_property
+    def twists(self) -> np.ndarray:
+        """What the bodies may do at this instant, by the exact reference whatever rule set
+        answered: orthonormal world twists ``[wx, wy, wz, vx, vy, vz]`` at the world origin
+        (:func:`kr.dof.twists.readable_basis`), one row per freedom."""
+        return readable_basis(exact_basis(self.constraints, self.tol))
 
     def to_json(self) -> dict[str, object]:
         """The ``kr dof --json`` document (docs/cli.md), plus ``members``."""
@@ -55,6 +71,8 @@ class DofAnswer:
         data["members"] = list(self.members)
         if self.result.code == "UNRESOLVED":
             data["remaining"] = [c.to_json() for c in self.simplification.remaining]
+        data["freedoms"] = int(self.twists.shape[0])
+        data["twists"] = [[rounded(float(x)) for x in row] for row in self.twists]
         return data
 
 
@@ -77,7 +95,7 @@ def dof_answer(net: Network, model: AssemblyModel, bodies: str | tuple[str, ...]
     simplification = simplify_constraints(net, constraints, rules, trace=trace)
     relations = tuple(dict.fromkeys(c.source for c in constraints
                                     if c.source is not None and c.source != "stationary"))
-    return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification)
+    return DofAnswer(asked, tuple(sorted(members)), relations, constraints, simplification, tolerance_of(net))
 
 
 def dof_slot(net: Network, model: AssemblyModel, body: str) -> dict[str, object]:

@@ -1,8 +1,7 @@
 name: default
 description: >-
-  Exact pairwise simplification of FREE TPR TLR TL RL FIX STATIONARY HEL and the
-  curved contacts TPRP TPRL RP, axis positions included (the paper's nine rules,
-  corrected and completed); a pair whose meet no code names goes to the exact reference.
+  Exact pairwise simplification of FREE TPR TLR TL RL FIX STATIONARY HEL, axis
+  positions included (the paper's nine rules, corrected and completed).
 # One fact per constraint on a body, world frame: cv a unit vector (sign meaningless),
 # point a point on the axis (TLR, RL, HEL, TPRP), on the line rolled about (TPRL) or
 # turned about (RP), pitch a thread's signed travel per turn, roll the direction of a

@@ -25,6 +25,20 @@ class TestDof:
         assert data["bodies"] == ["B2"] and data["code"] == "TL" and data["rules"] == "default"
         assert np.allclose(np.abs(data["cv"]), [0, 1, 0]) and data["point"] is None
 
+    def test_json_has_the_freedoms_and_their_twists(self):
+        """Every answer says how many freedoms and gives them as world twists; a line contact its roll."""
+        data = json.loads(run("dof", example("fig05.yaml"), "B2", "--json").output)
+        assert data["freedoms"] == 1 and data["twists"] == [[0.0, 0.0, 0.0, 0.0, 1.0, 0.0]]
+        roller = json.loads(run("dof", example("roller.yaml"), "ROLLER", "--json").output)
+        assert roller["code"] == "TPRL" and roller["roll"] == [1.0, 0.0, 0.0] and roller["freedoms"] == 4
+        rows = np.array(roller["twists"])
+        rolling = np.array([1.0, 0.0, 0.0, 0.0, 10.0, 0.0]) / np.sqrt(101.0)  # about its own axis, 10 above
+        assert np.allclose(rows.T @ (rows @ rolling), rolling)
+        lifting = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
+        assert np.allclose(rows @ lifting, 0.0)
+        paper = json.loads(run("dof", example("drawer.yaml"), "DRAWER", "--rules", "paper", "--json").output)
+        assert paper["code"] == "TLR" and paper["freedoms"] == 1  # the exact motions, whatever the set says
+
     def test_text_and_explain(self):
         result = run("dof", example("fig05.yaml"), "B2", "--explain")
         assert result.exit_code == 0, result.output

@@ -338,3 +338,27 @@ def test_curved_contacts_meet_as_worked_by_hand(constraints: list[Constraint], e
 def test_a_ball_beside_a_plane_contact_leaves_a_motion_no_code_names() -> None:
     """A ball on a table against a wall: slide along the wall and turn about a line, OTHER with 2 freedoms."""
     assert exact_simplify([Constraint("TPRP", Z, (0, 0, 5)), Constraint("TPR", X)]) == Constraint("OTHER", dof=2)
+
+
+@settings(max_examples=60)
+@given(_constraint(), st.integers(0, 2**32 - 1))
+def test_readable_basis_is_one_basis_per_subspace(c: Constraint, seed: int) -> None:
+    """Any basis of a subspace (the rows mixed by a random rotation) gives the same readable rows:
+    orthonormal, spanning it, each row's first component beyond rounding positive."""
+    from kr.dof.twists import readable_basis
+
+    basis = twist_basis(c) if c.code != "FREE" else FREE_BASIS
+    k = basis.shape[0]
+    q, _ = np.linalg.qr(np.random.default_rng(seed).normal(size=(k, k)))
+    a, b = readable_basis(basis), readable_basis(q @ basis)
+    assert np.allclose(a, b, atol=1e-8)
+    assert np.allclose(a @ a.T, np.eye(k), atol=1e-9) and _same_span(a, basis)
+    assert all(next(x for x in row if abs(x) > 1e-12) > 0 for row in a)
+
+
+def test_readable_basis_of_a_plane_slides_along_the_axes() -> None:
+    """A plane contact on z: its turn about z and its slides along x and y, as they read."""
+    from kr.dof.twists import readable_basis
+
+    assert readable_basis(twist_basis(Constraint("TPR", (0, 0, -1)))).tolist() == [
+        [0.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 1.0, 0.0]]

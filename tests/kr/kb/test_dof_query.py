@@ -33,6 +33,30 @@ def test_an_unresolved_answer_lists_what_remains():
     kb.add_relation(Relation("against", "B.bottom", "FLOOR.top"))
     data = kb.dof("B").to_json()
     assert data["code"] == "UNRESOLVED" and len(data["remaining"]) == 2
+    # the exact reference's motions whatever the set says: against the floor and C, a slide along y
+    assert data["freedoms"] == 1 and data["twists"] == [[0.0, 0.0, 0.0, 0.0, 1.0, 0.0]]
+
+
+def test_freedoms_and_twists_are_the_exact_motions_in_one_readable_basis():
+    """The JSON's twists: orthonormal, as many as the exact reference's freedoms, each allowed by every
+    constraint given, the same rows whatever rule set answered; none for a body held still."""
+    import numpy as np
+
+    from kr.dof.twists import exact_basis
+
+    for rules in ("default", "paper", "exact"):
+        kb = KnowledgeBase.from_text(CHAIN, rules=rules)
+        for body in kb.objects():
+            answer = kb.dof(body)
+            data = answer.to_json()
+            rows = np.array(data["twists"]).reshape(-1, 6)
+            basis = exact_basis(answer.constraints)
+            assert data["freedoms"] == len(rows) == basis.shape[0], (rules, body)
+            assert np.allclose(rows @ rows.T, np.eye(len(rows)), atol=1e-9)
+            assert np.allclose(rows.T @ rows, basis.T @ basis, atol=1e-9)  # the same space
+            assert all(x > 0 for row in rows for x in row[np.abs(row) > 1e-12][:1])
+    held = KnowledgeBase.from_text(CHAIN).dof("FLOOR").to_json()
+    assert held["code"] == "STATIONARY" and held["freedoms"] == 0 and held["twists"] == []
 
 
 def test_the_slot_is_a_plain_dict_and_changing_it_changes_no_cache():
