@@ -1,7 +1,8 @@
 """Orthographic drawings of an assembly and its relations, written as PNG or SVG.
 
 - :func:`render` -- the :class:`Drawing` of a knowledge base in one view: every block
-  as its 12 edges, every cylinder as its end circles and silhouette lines, stationary
+  as its 12 edges, every cylinder as its end circles and silhouette lines, every sphere
+  as its outline (a circle in the view plane), stationary
   bodies darker and hatched, each relation a coloured segment between its two features'
   origins, body labels with their DOF codes, and a legend.
 - :class:`Drawing` -- the primitives in image coordinates and the world-to-image map
@@ -249,6 +250,12 @@ def _cylinder_outline(radius: float, length: float, body2world: np.ndarray,
     return circles, [np.array([ends[0] + s, ends[1] + s]) for s in (side, -side)]
 
 
+def _sphere_outline(radius: float, body2world: np.ndarray, rot: np.ndarray) -> list[np.ndarray]:
+    """A sphere's outline seen in the view: the circle of its radius about its centre, across the line of sight."""
+    t = np.linspace(0.0, 2 * np.pi, _CIRCLE_POINTS, endpoint=False)
+    return [body2world[:3, 3] + radius * (np.outer(np.cos(t), rot[0]) + np.outer(np.sin(t), rot[1]))]
+
+
 @dataclass
 class _Body:
     name: str
@@ -273,8 +280,11 @@ def _bodies(kb: KnowledgeBase, rot: np.ndarray) -> list[_Body]:
             segments, loops = list(_block_edges(obj.size, pose)), []
         elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
             loops, segments = _cylinder_outline(obj.radius, obj.length, pose, rot[2])
+        elif obj.shape == "sphere" and obj.radius is not None:
+            loops, segments = _sphere_outline(obj.radius, pose, rot), []
         else:  # the loader gives every solid its dimensions
-            raise ExportError(f"object {name}: expected a block with a size or a cylinder with radius and length")
+            raise ExportError(f"object {name}: expected a block with a size, a cylinder with radius and length, "
+                              "or a sphere with a radius")
         found.append(_Body(name, kb.is_stationary(name), pose[:3, 3], segments, loops))
     return found
 

@@ -54,6 +54,12 @@ def check_dof(case: dict, data: dict) -> None:
         assert np.allclose(np.abs(np.dot(data["cv"], case["cv"])), 1.0, atol=1e-9), (data["cv"], case["note"])
     if case["point"] is None:
         assert data["point"] is None
+    elif "roll" in case:  # a line contact: the roll's direction, its line anywhere in the plane of roll and cv
+        assert np.allclose(np.abs(np.dot(data["roll"], case["roll"])), 1.0, atol=1e-9), (data["roll"], case["note"])
+        across = np.cross(data["cv"], data["roll"])
+        assert abs(float(np.dot(np.subtract(data["point"], case["point"]), across))) < 1e-6, (data["point"], case["note"])
+    elif case["code"] == "RP":  # the very point turned about
+        assert np.allclose(data["point"], case["point"], atol=1e-6), (data["point"], case["note"])
     else:
         choices = [case["point"], *case.get("other_points", [])]  # a rule may keep either axis
         assert any(on_line(data["point"], data["cv"], p) for p in choices), (data["point"], case["note"])

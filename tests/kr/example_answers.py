@@ -10,7 +10,11 @@ Pure data for the CLI tests (nothing here is computed by the code under test).
   reduce the set to one constraint. Optional ``other_points``: where a rule may keep
   either of two constraints (rule 4's "TLR CV1 or TLR CV2" on offset parallel axes), the
   other axes that are equally the rule's answer; a point on any of them is right.
-  Optional ``pitch``: for HEL, the travel per turn.
+  Optional ``pitch``: for HEL, the travel per turn. The curved contacts: TPRP (a ball on a
+  table: the plane's normal and a point on the normal line through the ball's centre),
+  TPRL (a roller on a table: the normal, a point of the line it rolls about, anywhere in
+  the plane of that line and the normal, and ``roll``, the line's direction), RP (a ball
+  seated in a hole's mouth: its centre).
 - :data:`SAVED_ANSWERS` -- the same as :data:`ANSWERS`, but of the state ``kr run FILE
   --save SAVED`` leaves (``kr dof SAVED BODY...``): the examples assembled from parts lying
   apart have no relations before their tasks.
@@ -19,7 +23,8 @@ Pure data for the CLI tests (nothing here is computed by the code under test).
   bodies of each motion it sent, and each motion's ``angle`` in degrees, signed and with
   its turns, and ``translation``, as hand-derived in the example's header).
 
-Semantics (the brief): against -> TPR along the face normal; circular fit -> TLR along
+Semantics (the brief): against -> TPR along the face normal (a cylinder's side on a plane ->
+TPRL, a sphere on a plane -> TPRP); circular fit -> TLR along
 the axis through the axis point; restricted fit -> RL; key -> TL; thread -> HEL with the
 pitch; stationary -> STATIONARY; attached bodies and the parts of a rigid assembly form
 one group whose constraints are their outside ones; relations inside a set moving
@@ -159,9 +164,24 @@ ANSWERS: list[dict] = [
          note="the pin in both knuckles (TLR z, coaxial) and K1 on the frame's knuckle (TPR z): rule 5, RL"),
     dict(file="door-past-frame.yaml", bodies=["LEAF"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
          note="a part of the rigid DOOR: the door's answer"),
+    # -- roller: a cylinder lying on a table ----------------------------------------
+    dict(file="roller.yaml", bodies=["ROLLER"], rules="default", code="TPRL", cv=Z, point=[0.0, 0.0, 0.0], roll=X,
+         note="its side on the top along the x axis: slides in the plane, turns about z, rolls about the "
+              "contact line (or, with a slide, about its own axis 10 above it)"),
+    dict(file="roller.yaml", bodies=["TABLE"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary"),
+    # -- ball: a sphere on a table ----------------------------------------------------
+    dict(file="ball.yaml", bodies=["BALL"], rules="default", code="TPRP", cv=Z, point=[20.0, 10.0, 5.0],
+         note="its surface on the top at (20, 10, 0): slides in the plane, turns about any axis through its "
+              "centre (20, 10, 5), on the normal line through the contact point"),
+    dict(file="ball.yaml", bodies=["TABLE"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary"),
 ]
 
 SAVED_ANSWERS: list[dict] = [
+    # -- roller, rolled one turn along y and slid 40 along x --------------------------
+    dict(file="roller.yaml", bodies=["ROLLER"], rules="default", code="TPRL", cv=Z, point=[40.0, 62.831853, 0.0],
+         roll=X, note="one turn rolls it 2 pi r = 62.831853 along y; it lies on the top along the line y = 62.831853"),
     # -- bolted joint: plates, bolt and nut assembled, the nut on the bolt by a fit ------
     dict(file="bolted-joint.yaml", bodies=["NUT"], rules="default", code="RL", cv=Z, point=[0.0, 0.0, 0.0],
          note="on the shank (TLR z) and against BASE's underside (TPR z): rule 5, RL"),
@@ -234,6 +254,10 @@ TASK_OUTCOMES: list[dict] = [
          motions=[[], [["DOOR", "K1", "K2", "LEAF"]], []], angles=[[], [-110], []], translations=[[], [[0, 0, 0]], []],
          note="the leaf meets the jamb's corner at -111.09 deg: a whole turn is refused, -110 is done, "
               "2 more (to -112) refused"),
+    dict(file="roller.yaml", statuses=["done", "done"], motions=[[["ROLLER"], ["ROLLER"]], [["ROLLER"]]],
+         translations=[[[0, 0, 0], [0, 62.831853, 0]], [[40, 0, 0]]],
+         note="the roll: -360 deg about its own axis (its TPRL holds a turn about the line 10 above the "
+              "contact), then the slide 2 pi r along y, two motions; then 40 along its axis"),
     dict(file="gearbox.yaml", statuses=["done"] * 7,
          motions=[[["BRG1"]], [["BRG2"]], [["SHAFT"]], [], [["KEY"]], [["GEAR"]], []],
          angles=[[0], [0], [0], [], [0], [0], []],

@@ -16,7 +16,10 @@ from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, SAVED_ANSWERS, TASK_
 
 FILES = sorted(EXAMPLES.glob("*.yaml"))
 COUNTS = re.compile(r"^# Counts: objects=(\d+) relations=(\d+) tasks=(\d+)$", re.MULTILINE)
-CODES = {"FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL", "UNRESOLVED"}
+CODES = {"FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL", "TPRP", "TPRL", "RP", "UNRESOLVED"}
+#: The codes with an axis through a fit's or thread's hole (the curved contacts' points are a sphere's centre
+#: or on a side's line, not on a fit's axis).
+FIT_AXIS_CODES = ("TLR", "RL", "HEL")
 
 
 def test_the_examples_are_there():
@@ -78,15 +81,16 @@ def test_answer_names_a_real_file_and_bodies(answer):
     """Each answer is well formed and names bodies of its example."""
     model = load_assembly(EXAMPLES / answer["file"])
     assert {"file", "bodies", "rules", "code", "cv", "point", "note"} <= set(answer)
-    assert set(answer) <= {"file", "bodies", "rules", "code", "cv", "point", "note", "other_points", "pitch"}
+    assert set(answer) <= {"file", "bodies", "rules", "code", "cv", "point", "note", "other_points", "pitch", "roll"}
     assert "pitch" not in answer or (answer["code"] == "HEL" and answer["pitch"] > 0)
+    assert ("roll" in answer) == (answer["code"] == "TPRL")
     assert answer["point"] is not None or "other_points" not in answer
     assert set(answer["bodies"]) <= set(model.objects)
     assert answer["rules"] in ("default", "paper")
     assert answer["code"] in CODES
-    has_axis = answer["code"] in ("TLR", "RL", "HEL")
+    has_axis = answer["code"] in ("TLR", "RL", "HEL", "TPRP", "TPRL", "RP")
     assert (answer["point"] is not None) == has_axis
-    assert (answer["cv"] is not None) == (answer["code"] in ("TPR", "TLR", "TL", "RL", "HEL"))
+    assert (answer["cv"] is not None) == (answer["code"] in ("TPR", "TLR", "TL", "RL", "HEL", "TPRP", "TPRL"))
     if answer["cv"] is not None:
         assert np.isclose(np.linalg.norm(answer["cv"]), 1.0)
     assert answer["note"]
@@ -115,8 +119,9 @@ def test_saved_answer_is_in_its_examples_header(answer):
     assert re.search(rf"->\s+{answer['code']}\b", line)
 
 
-@pytest.mark.parametrize("answer", [a for a in ANSWERS if a["point"] is not None],
-                         ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ANSWERS if a["point"] is not None])
+@pytest.mark.parametrize("answer", [a for a in ANSWERS if a["code"] in FIT_AXIS_CODES],
+                         ids=[f"{a['file']}:{'+'.join(a['bodies'])}:{a['rules']}" for a in ANSWERS
+                              if a["code"] in FIT_AXIS_CODES])
 def test_answer_point_is_on_a_fit_axis_of_the_example(answer):
     """An axis answer's line is the axis of one of the example's fits or threads."""
     model = load_assembly(EXAMPLES / answer["file"])

@@ -213,6 +213,17 @@ class TestGeometry:
         assert sorted(round(abs(p.start[0] - centre[0]) / scale, 6) for p in sides) == [obj.radius] * 2
         assert all(abs(p.end[1] - p.start[1]) == pytest.approx(obj.length * scale) for p in sides)
 
+    @pytest.mark.parametrize("view", ["top", "front", "iso"])
+    def test_sphere_is_a_circle_in_every_view(self, view):
+        """ball.yaml's BALL: one closed circle of its radius about its centre, whatever the view."""
+        kb = load("ball.yaml")
+        drawing = render(kb, view)
+        centre, scale = drawing.project(kb.pose("BALL")[:3, 3]), np.linalg.norm(drawing.world2image[0, :3])
+        (outline,) = [p for p in drawing.in_group("body BALL") if isinstance(p, Polyline)]
+        assert outline.closed and not [p for p in drawing.in_group("body BALL") if isinstance(p, Line)]
+        radius = kb.model.objects["BALL"].radius
+        assert np.linalg.norm(np.array(outline.points) - centre, axis=1) == pytest.approx(radius * scale)
+
     @pytest.mark.parametrize("name", ["hinge.yaml", "bolt.yaml", "piston.yaml", "fig15.yaml"])
     def test_relation_segments(self, name):
         """Each relation's segment joins its features' origins (attached: its bodies' origins), in its colour."""
