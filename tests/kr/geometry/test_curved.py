@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.geometry.curved import contact_of, pair_of, patch, seat_height
+from kr.geometry.curved import contact_error, contact_of, contact_slack, pair_of, patch, seat_height
 from kr.geometry.features import (
     Feature,
     block_features,
@@ -198,3 +198,34 @@ def test_a_roller_laid_on_a_plane_holds_wherever_the_plane_is(rpy, xyz, x, y, sp
     assert check_against(side, top) == []
     lifted = place(side.feature, transform_from_xyz_rpy(2e-6 * n) @ frame)
     assert check_against(lifted, top)[0].startswith("side and plane are 2e-06 apart")
+
+
+class TestContactError:
+    """The error vector a solver differentiates: zero exactly when the contact holds, each miss in tolerances."""
+
+    @pytest.mark.parametrize(("a", "b"), [
+        (roller((0, 0, 10)), TABLE), (TABLE, roller((5, 5, 10), (0, 90, 30))), (ball((0, 0, 5)), TABLE),
+        (roller((0, 0, 10)), roller((10, 20, 10))), (ball((0, 0, 5)), ball((0, 6, 13), name="B2")),
+        (ball((0, 0, 25)), roller((0, 0, 10))), (ball((0, 0, 4)), plate_hole()),
+    ], ids=["side-plane", "plane-side", "sphere-plane", "side-side", "sphere-sphere", "sphere-side", "seated"])
+    def test_zero_where_it_holds(self, a, b):
+        """Every pair that holds has no error."""
+        assert check_against(a, b) == [] and np.allclose(contact_error(a, b), 0.0, atol=1e-3)
+
+    def test_each_miss_in_tolerances(self):
+        """A roller 0.5 up, tilted, or off the table; a ball off its seat: the error says by how much."""
+        up = contact_error(roller((0, 0, 10.5)), TABLE)
+        assert up[3] == pytest.approx(0.5 / 1e-6) and up[0] == pytest.approx(0.0, abs=1e-3)
+        tilted = contact_error(roller((0, 0, 10), (0, 80, 0)), TABLE, equalities_only=True)
+        assert tilted[0] == pytest.approx(math.sin(math.radians(10)) / 1e-6, rel=1e-6) and tilted[4] == 0.0
+        off = contact_error(roller((0, 150, 10)), TABLE)
+        assert off[4] == pytest.approx((100.0 + 2e-6) / 1e-6, rel=1e-9)
+        seated = contact_error(ball((0.5, 0, 5)), plate_hole())
+        assert np.allclose(seated[:4], [0.5e6, 0.0, 0.0, 1e6])
+
+    def test_slack_is_how_far_inside_the_outline(self):
+        """A ball 30 from the table's long edge lies 30 (less twice the tolerance) inside it; off the
+        table, outside; a seated ball has no outline to keep to."""
+        assert contact_slack(ball((0, 20, 5)), TABLE) == pytest.approx(30.0 - 2e-6)
+        assert contact_slack(ball((0, 60, 5)), TABLE) < 0.0
+        assert contact_slack(ball((0, 0, 4)), plate_hole()) == math.inf
