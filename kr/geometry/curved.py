@@ -18,10 +18,9 @@ parallel sides) or a point (a sphere on a plane, on a sphere, on a side), or a c
 - :func:`shape_misses` -- the load check's distances and angles: by how much the
   surfaces miss touching as the pair needs (the outline is :mod:`kr.geometry.relation_check`'s).
 - :func:`seat_height` -- how far out of a round hole's mouth a sphere sits on its rim.
+- :func:`ordered`, :func:`surface_of` -- a pair's features in :data:`PAIRS`'s order, a
+  feature's surface by its name there (for :mod:`kr.geometry.contact_error`).
 - :func:`plane_of` -- the curved feature and the plane face of a pair that has one.
-- :func:`contact_error`, :func:`contact_slack` -- the error of a curved against as a vector
-  of 5 in tolerances, zero when it holds, and how far inside its outline its contact lies:
-  what a solver differentiates (the form of :mod:`kr.solve.loop_errors`'s against vector).
 - :func:`patch` -- the contact as a degenerate face in the plane face's plane (a segment
   of no width, a point), so that outlines are tested and overlaps found with the flat
   faces' tools.
@@ -46,8 +45,8 @@ from kr.geometry.features import Feature, PlacedFeature
 from kr.geometry.formatting import measure_text
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
-__all__ = ["PAIRS", "UNCOMPUTABLE", "Contact", "pair_of", "pair_code", "is_curved_against", "contact_of",
-           "shape_misses", "patch", "surface_text", "seat_height", "plane_of", "contact_error", "contact_slack"]
+__all__ = ["PAIRS", "UNCOMPUTABLE", "Contact", "pair_of", "pair_code", "is_curved_against", "contact_of", "ordered",
+           "surface_of", "shape_misses", "patch", "surface_text", "seat_height", "plane_of"]
 
 #: The pairs of surfaces an against may join (the curved one first), and the code each
 #: leaves: flat faces TPR; a side on a plane or on a parallel side TPRL; a sphere on a
@@ -133,6 +132,23 @@ def _ordered(a: PlacedFeature, b: PlacedFeature) -> tuple[str, PlacedFeature, Pl
                          f"{surface_text(b.feature)}")
     code, in_order = found
     return code, (a if in_order else b), (b if in_order else a)
+
+
+def ordered(a: PlacedFeature, b: PlacedFeature) -> tuple[PlacedFeature, PlacedFeature]:
+    """The two features of an against in :data:`PAIRS`'s order (the curved one first).
+
+    Raises
+    ------
+    ValueError
+        For features no against joins.
+    """
+    _, c, o = _ordered(a, b)
+    return c, o
+
+
+def surface_of(f: PlacedFeature) -> str:
+    """A placed feature's surface as :data:`PAIRS` names it (``hole`` for a hole)."""
+    return _surface(f.feature)
 
 
 def contact_of(a: PlacedFeature, b: PlacedFeature) -> Contact:
@@ -335,71 +351,3 @@ def patch(curved: PlacedFeature, plane: PlacedFeature) -> PlacedFeature:
     frame[:3, 0], frame[:3, 1], frame[:3, 2], frame[:3, 3] = x, np.cross(n, x), n, foot
     contact = Feature(f.object, f"{f.name} contact", "face", frame, extent=extent, radius=radius)
     return PlacedFeature(contact, frame)
-
-
-def _outline_excess(c: PlacedFeature, o: PlacedFeature, tol: Tolerance) -> float:
-    """How far (length) a side's or sphere's contact is from lying within a plane's outline by twice the tolerance."""
-    from kr.geometry.relation_check import face_separation  # the outline test is relation_check's
-
-    sep = face_separation(patch(c, o), o)
-    return max(0.0, sep + 2.0 * tol.linear) if math.isfinite(sep) else 0.0
-
-
-def contact_error(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT, *,
-                  equalities_only: bool = False) -> np.ndarray:
-    """A curved against's error as 5 numbers in tolerances (angles in the angular, lengths in the
-    linear), zero exactly when it holds as :func:`shape_misses` and the outline check say: for a
-    side on a plane its axis's component along the normal, the gap; for two sides their axes'
-    cross product and the gap; for a sphere the gap (for a seated one its centre's offset from the
-    hole's axis and its height off the seat); and, unless ``equalities_only``, how far the contact
-    is from lying within the plane's outline (or the sides' overlap, a sphere on a side between its
-    ends) by twice the tolerance. A pair no against joins is all zeros (the check refuses it).
-    """
-    out = np.zeros(5)
-    found = pair_of(a.feature, b.feature)
-    if found is None:
-        return out
-    _, c, o = _ordered(a, b)
-    kinds = (_surface(c.feature), _surface(o.feature))
-    centre, r = np.asarray(c.origin, dtype=np.float64), float(c.feature.radius or 0.0)
-    lin, ang = tol.linear, tol.angular
-    if kinds[1] == "plane":
-        n = np.asarray(o.axis, dtype=np.float64)
-        if kinds[0] == "cylinder":
-            out[0] = float(np.dot(c.axis, n)) / ang
-        out[3] = (float(np.dot(n, centre - o.origin)) - r) / lin
-        if not equalities_only:
-            out[4] = _outline_excess(c, o, tol) / lin
-    elif kinds == ("cylinder", "cylinder"):
-        u = np.asarray(c.axis, dtype=np.float64)
-        out[:3] = np.cross(u, o.axis) / ang
-        out[3] = (float(np.linalg.norm(_across(o.origin - centre, u))) - r - float(o.feature.radius or 0.0)) / lin
-        if not equalities_only:
-            along = float(np.dot(o.origin - centre, u))
-            half = (float(c.feature.length or 0.0) + float(o.feature.length or 0.0)) / 2.0
-            out[4] = max(0.0, abs(along) - half + 2.0 * lin) / lin
-    elif kinds[1] in ("sphere", "cylinder"):
-        axis = None if kinds[1] == "sphere" else np.asarray(o.axis, dtype=np.float64)
-        offset = centre - o.origin if axis is None else _across(centre - o.origin, axis)
-        out[3] = (float(np.linalg.norm(offset)) - r - float(o.feature.radius or 0.0)) / lin
-        if axis is not None and not equalities_only:
-            beyond = abs(float(np.dot(centre - o.origin, axis))) - float(o.feature.length or 0.0) / 2.0
-            out[4] = max(0.0, beyond + 2.0 * lin) / lin
-    else:  # seated in a hole's mouth
-        h = np.asarray(o.axis, dtype=np.float64)
-        out[:3] = _across(centre - o.origin, h) / lin
-        out[3] = (float(np.dot(centre - o.origin, h)) - seat_height(c.feature, o.feature)) / lin
-    return out
-
-
-def contact_slack(a: PlacedFeature, b: PlacedFeature, tol: Tolerance = DEFAULT) -> float:
-    """How far (length) a curved contact on a plane lies inside the plane's outline beyond twice the
-    tolerance (negative: not enough); infinite for contacts with no outline to keep to."""
-    from kr.geometry.relation_check import face_separation
-
-    on_plane = plane_of(a, b)
-    if on_plane is None:
-        return math.inf
-    curved, plane = on_plane
-    sep = face_separation(patch(curved, plane), plane)
-    return -(sep + 2.0 * tol.linear) if math.isfinite(sep) else math.inf

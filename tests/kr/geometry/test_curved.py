@@ -10,7 +10,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.geometry.curved import contact_error, contact_of, contact_slack, pair_of, patch, seat_height
+from kr.geometry.contact_error import contact_error, contact_slack
+from kr.geometry.curved import contact_of, pair_of, patch, seat_height
 from kr.geometry.features import (
     Feature,
     block_features,
