@@ -117,8 +117,10 @@ def first_meetings(movers: Sequence[Solid], obstacles: Sequence[Solid], d: Seque
 
 
 def meetings(movers: Solids, obstacles: Solids, rows: np.ndarray, d: Sequence[float], length: float,
-             tol: Tolerance = DEFAULT) -> np.ndarray:
-    """:func:`first_meetings` of the obstacles ``rows`` of a batch made once: the least ``t`` for each row."""
+             tol: Tolerance = DEFAULT, work: list[int] | None = None) -> np.ndarray:
+    """:func:`first_meetings` of the obstacles ``rows`` of a batch made once: the least ``t`` for each row.
+
+    ``work``, when given, gains the number of pairs tested and poses sampled: what it cost."""
     out = np.full(len(rows), math.inf)
     if not len(movers) or not len(rows) or not length > 0.0:
         return out
@@ -148,9 +150,13 @@ def meetings(movers: Solids, obstacles: Solids, rows: np.ndarray, d: Sequence[fl
     exact = meet & movers.exact[mi] & obstacles.exact[oi]
     np.minimum.at(out, oj[exact], lo[exact])
     # 3. A cylinder or a hole: sampled.
+    if work is not None:
+        work.append(len(mi))
     for p in np.flatnonzero(meet & ~exact).tolist():
-        hit = _sampled(movers.solids[int(mi[p])], obstacles.solids[int(oi[p])], direction,
-                       float(lo[p]), float(hi[p]), tol)
+        mover = movers.solids[int(mi[p])]
+        if work is not None:
+            work.append(max(2, math.ceil((float(hi[p]) - float(lo[p])) / _step(mover)) + 1))
+        hit = _sampled(mover, obstacles.solids[int(oi[p])], direction, float(lo[p]), float(hi[p]), tol)
         out[oj[p]] = min(out[oj[p]], hit)
     return out
 

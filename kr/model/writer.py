@@ -243,6 +243,8 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
     elif obj.shape == "cylinder" and obj.radius is not None and obj.length is not None:
         out["radius"] = _n(obj.radius)
         out["length"] = _n(obj.length)
+    elif obj.shape == "sphere" and obj.radius is not None:
+        out["radius"] = _n(obj.radius)
     if obj.pose_state == "unknown":
         out["pose"] = SOLVE
     elif obj.pose_state == "rough":

@@ -636,12 +636,14 @@ def _turn_share(swept: np.ndarray, xi: np.ndarray) -> float:
 
 
 def _half_extent(obj: ObjectModel) -> float:
-    """The smallest half-extent of a block or cylinder (how far it may step between two sweep samples)."""
+    """The smallest half-extent of a block, cylinder or sphere (how far it may step between two sweep samples)."""
     if obj.size is not None:
         return min(obj.size) / 2.0
     if obj.radius is not None and obj.length is not None:
         return min(obj.radius, obj.length / 2.0)
-    raise ValueError(f"expected a block or a cylinder, got {obj.name} ({obj.shape})")
+    if obj.radius is not None:
+        return float(obj.radius)
+    raise ValueError(f"expected a block, a cylinder or a sphere, got {obj.name} ({obj.shape})")
 
 
 def _carry_out(d: _Driver, task: Task) -> list[Motion]:

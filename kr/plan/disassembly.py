@@ -36,7 +36,7 @@ from kr.geometry.sweep import Solids, meetings
 from kr.plan.directions import Way, direction_text, way_key, ways_out
 from kr.plan.scene import Contact, Scene, primary_fit
 
-__all__ = ["Removal", "Stuck", "Interlocked", "Stats", "disassemble", "MAX_PIECE"]
+__all__ = ["Removal", "Stuck", "Interlocked", "OverBudget", "Stats", "disassemble", "MAX_PIECE"]
 
 #: The most units a subassembly tried as one piece may have.
 MAX_PIECE = 6
@@ -86,11 +86,16 @@ class Interlocked(KRError):
         self.gave_up = gave_up
 
 
+class OverBudget(KRError):
+    """A search given at most so many sweeps (a second opinion, not the plan itself) went over them."""
+
+
 @dataclass
 class Stats:
     """What the search cost: blocking sweeps made (piece and way), pieces looked at, subassemblies tried."""
 
     sweeps: int = 0
+    work: int = 0  # pairs tested and poses sampled by the sweeps
     looks: int = 0
     sets: int = 0
     per_step: list[int] = field(default_factory=list)
@@ -102,9 +107,10 @@ _Key = tuple[tuple[str, ...], tuple[float, float, float], tuple[str, str] | None
 
 class _Search:
     def __init__(self, scene: Scene, units: Iterable[str], base: frozenset[str], stats: Stats,
-                 last_first: bool = True) -> None:
+                 last_first: bool = True, most_sweeps: int | None = None) -> None:
         self.scene = scene
         self.last_first = last_first
+        self.most_sweeps = most_sweeps
         self.tol = scene.tol
         self.present: set[str] = set(units) | set(base)
         self.base = base
@@ -150,6 +156,8 @@ class _Search:
         if found is not None:
             return found
         self.stats.sweeps += 1
+        if self.most_sweeps is not None and self.stats.work > self.most_sweeps:
+            raise OverBudget(f"more than {self.most_sweeps} pairs and poses tested")
         solids = [s for u in piece for s in self.scene.solids[u]]
         names = [n for u in piece for n in self.scene.primitives[u]]
         movers = Solids(solids)
@@ -157,12 +165,15 @@ class _Search:
         length = self._clear_length(movers, way.d, rows)
         # It goes in by its primary fit: the drivers let that fit's own body into the partner body, and no other.
         through = -1 if exempt is None else self.row_of_name.get(exempt[1], -1)
-        t = meetings(movers, self.obstacles, rows[rows != through], way.d, length, self.tol)
+        cost: list[int] = []
+        t = meetings(movers, self.obstacles, rows[rows != through], way.d, length, self.tol, cost)
         keep = rows[rows != through].tolist()
         others = [s for s, n in zip(solids, names, strict=True) if exempt is None or n != exempt[0]]
         if through in rows and others:
             keep.append(through)
-            t = np.append(t, meetings(Solids(others), self.obstacles, np.array([through]), way.d, length, self.tol))
+            t = np.append(t, meetings(Solids(others), self.obstacles, np.array([through]), way.d, length, self.tol,
+                                      cost))
+        self.stats.work += sum(cost)
         found = {}
         for j in np.flatnonzero(np.isfinite(t)).tolist():
             i = keep[j]
@@ -277,7 +288,7 @@ class _Search:
                     graph.add_edge(u, c.other)
         inner_error: Interlocked | None = None
         # Every connected set tried, or only some (too many units, or the budget spent)?
-        searched = {"all": len(left) <= MAX_PIECE}
+        searched = {"all": all(len(part) <= MAX_PIECE for part in nx.connected_components(graph))}
         for piece in _connected_sets(graph, left, min(MAX_PIECE, len(left)), searched):
             if len(piece) < 2:
                 continue
@@ -290,7 +301,8 @@ class _Search:
             if way is None:
                 continue
             inside_base = max(piece, key=lambda u: (self.scene.radius(u), -self.scene.order[u]))
-            inner = _Search(self.scene, piece, frozenset((inside_base,)), self.stats, self.last_first)
+            inner = _Search(self.scene, piece, frozenset((inside_base,)), self.stats, self.last_first,
+                            self.most_sweeps)
             try:
                 inside = inner.run([u for u in piece if u != inside_base])
             except Interlocked as err:
@@ -380,13 +392,16 @@ def _stuck_text(s: Stuck) -> str:
     return f"{s.unit} is blocked " + ", ".join(parts)
 
 
-def disassemble(scene: Scene, stats: Stats | None = None, last_first: bool = True) -> list[Removal]:
+def disassemble(scene: Scene, stats: Stats | None = None, last_first: bool = True,
+                most_sweeps: int | None = None) -> list[Removal]:
     """The removals taking ``scene``'s product apart down to its base, first removed first.
 
     Among the units free to leave, the last in the file goes first (``last_first``, so that
     the building follows the file), or the first. Raises :class:`Interlocked` when what is
-    left cannot be taken further apart.
+    left cannot be taken further apart; :class:`OverBudget` when ``stats.work`` (pairs
+    tested and poses sampled) passes ``most_sweeps``.
     """
-    search = _Search(scene, scene.movable, scene.base, stats if stats is not None else Stats(), last_first)
+    search = _Search(scene, scene.movable, scene.base, stats if stats is not None else Stats(), last_first,
+                     most_sweeps)
     return search.run(reversed(scene.movable))
 

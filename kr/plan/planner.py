@@ -18,7 +18,7 @@ import numpy as np
 
 from kr.geometry.formatting import measure_text
 from kr.model.assembly import AssemblyModel
-from kr.plan.disassembly import Interlocked, Removal, Stats, disassemble
+from kr.plan.disassembly import Interlocked, OverBudget, Removal, Stats, disassemble
 from kr.plan.program import Step, exploded_model, steps_of
 from kr.plan.scene import Scene, clashes, scene_of
 from kr.plan.tree import Line, assembly_tree
@@ -64,8 +64,10 @@ class Plan:
 
 
 def _turns(steps: list[Step], angular: float) -> int:
+    """Changes of approach between consecutive steps onto the product (a subassembly is built apart)."""
+    onto = [s for s in steps if s.within is None]
     turns = 0
-    for before, after in zip(steps, steps[1:], strict=False):
+    for before, after in zip(onto, onto[1:], strict=False):
         if float(np.dot(before.approach, after.approach)) < math.cos(angular):
             turns += 1
     return turns
@@ -75,7 +77,9 @@ def plan(model: AssemblyModel) -> Plan:
     """The plan of ``model`` (its relations holding); :class:`Interlocked` when no part can leave what is left.
 
     Two searches are made, taking the free units last-in-file first and first-in-file first;
-    the plan with the smaller :meth:`Measure.key` is kept (the first on a tie). Their cost
+    the plan with the smaller :meth:`Measure.key` is kept (the first on a tie). The second
+    is given at most twice the first's work (pairs tested, poses sampled), and dropped when it
+    needs more. Their cost
     is added up in ``stats``.
     """
     scene = scene_of(model)
@@ -89,7 +93,12 @@ def plan(model: AssemblyModel) -> Plan:
     stats = Stats()
     best: Plan | None = None
     for last_first in (True, False):
-        removals = disassemble(scene, stats, last_first)
+        # The second search is a second opinion: it may cost at most twice the first (pairs and poses tested).
+        most = None if best is None else 3 * stats.work + 1000
+        try:
+            removals = disassemble(scene, stats, last_first, most)
+        except OverBudget:
+            break
         steps = steps_of(scene, removals)
         tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
         measure = Measure(_turns(steps, model.tolerance.angular), sum(len(s.tasks) for s in steps), tree.depth,

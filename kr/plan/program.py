@@ -38,8 +38,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from kr.geometry.formatting import rounded
 from kr.geometry.transforms import invert_transform
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
+from kr.model.numbers import TURNS
 from kr.model.tasks import EstablishAgainst, Insert, Move, Screw, Task
 from kr.plan.disassembly import Removal
 from kr.plan.scene import AGAINST, FIT, THREAD, Contact, Scene, primary_fit
@@ -163,7 +165,7 @@ def _made(broken: tuple[Contact, ...]) -> list[Contact]:
     seen: dict[int, Contact] = {}
     for c in broken:
         seen.setdefault(c.index, c)
-    return sorted(seen.values(), key=lambda c: (c.kind == AGAINST, c.index))
+    return sorted(seen.values(), key=lambda c: (c.kind == AGAINST, c.kind != THREAD, c.index))
 
 
 def _head(scene: Scene, unit: str) -> str:
@@ -194,10 +196,14 @@ def _thread_tasks(scene: Scene, c: Contact) -> list[Task]:
     pitch = float(rel.pitch or 0.0)
     depth = fit_depth(scene, rel)
     turns = max(0, math.ceil(depth / pitch - 1.0e-9) - 1) if pitch > 0.0 else 0
-    tasks: list[Task] = [_insert(scene, c, depth - turns * pitch, pitch)]
-    if turns:
-        moving = "shaft" if c.own == rel.first else "hole"
-        tasks.append(Screw(rel.first, rel.second, float(turns), moving))
+    start = rounded(depth - turns * pitch, scene.tol.linear)
+    tasks: list[Task] = [_insert(scene, c, start, pitch)]
+    moving = "shaft" if c.own == rel.first else "hole"
+    while turns > 0:
+        # A screw task turns at most TURNS.most turns (the format's bound): a fine thread takes several.
+        now = min(turns, int(TURNS.most))
+        tasks.append(Screw(rel.first, rel.second, float(now), moving))
+        turns -= now
     return tasks
 
 

@@ -129,15 +129,17 @@ def _opens_at_both_ends(model: AssemblyModel, hole: PlacedFeature) -> bool:
 
 
 def primary_fit(scene: Scene, contacts: Sequence[Contact]) -> Contact | None:
-    """The fit or thread a piece goes in by: the first whose partner its solids overlap where it is, else the first.
+    """The fit or thread a piece goes in by: a thread, else the first fit whose partner its solids overlap where
+    it is, else the first fit.
 
     The drivers let a body pass into the partner of the fit being made (and of fits made
     already), never into another: so the piece's approach is the insert of that fit,
     and the planner's sweep lets it through that partner alone.
     """
-    axial = sorted((c for c in contacts if c.kind != AGAINST), key=lambda c: c.index)
+    # A thread first: the piece is screwed in along it, never pushed.
+    axial = sorted((c for c in contacts if c.kind != AGAINST), key=lambda c: (c.kind != THREAD, c.index))
     for c in axial:
-        mine = [s for s in scene.solids[c.unit]]
+        mine = scene.solids[c.unit]
         theirs = scene.solids[c.other]
         if mine and theirs and bool(np.any(penetrations([a for a in mine for _ in theirs],
                                                          [b for _ in mine for b in theirs], scene.tol)

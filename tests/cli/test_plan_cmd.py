@@ -90,7 +90,7 @@ class TestText:
         assert re.fullmatch(rf"  2\. X \+ Y comes -z, {_NUMBER} from where it waits", lines[7]), lines[7]
         assert re.fullmatch(r"       task  move: \{object: X, with: \[Y\], by: \{xyz: \[0, 0, -[\d.]+\]\}\}",
                             lines[10]), lines[10]
-        assert lines[-1] == "measure: 1 turn of the base, 6 tasks, 1 subassembly built apart, nested 1 deep"
+        assert lines[-1] == "measure: 0 turns of the base, 6 tasks, 1 subassembly built apart, nested 1 deep"
         assert "tree:" not in lines and "written:" not in result.output
 
     def test_the_bolted_joint_as_worked_by_hand(self, bolted):
@@ -146,7 +146,7 @@ class TestJson:
         assert np.isclose(-first["tasks"][0]["move"]["by"]["xyz"][1], first["distance"], atol=1e-6)
         assert (second["piece"], second["approach"], second["within"]) == (["X", "Y"], [0.0, 0.0, -1.0], None)
         assert second["tasks"][0]["move"]["with"] == ["Y"]
-        assert data["measure"] == {"turns": 1, "tasks": 6, "depth": 1, "parallel": 1}
+        assert data["measure"] == {"turns": 0, "tasks": 6, "depth": 1, "parallel": 1}
         assert data["tree"] == {"start": "BOX", "step": 0, "adds": [{"step": 2, "units": [], "joins": [
             {"start": "X", "step": 0, "adds": [{"step": 1, "units": ["Y"], "joins": []}]}]}]}
         assert set(data["cost"]) == {"sweeps", "looks", "sets"}

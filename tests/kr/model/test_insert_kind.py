@@ -67,3 +67,9 @@ def test_a_wrong_kind_is_refused_at_its_place(kind, says):
 def test_a_kind_with_a_pitch_is_refused():
     with pytest.raises(LoadError, match="a thread has no fit kind"):
         parse_assembly(FILE.replace("kind: KIND", "kind: circular, pitch: 1"), "leaf.yaml")
+
+
+def test_a_sphere_is_written_back_with_its_radius():
+    text = "assembly: ball\nobjects:\n  BALL: {shape: sphere, radius: 5, pose: {xyz: [0, 0, 5]}}\n"
+    again = parse_assembly(dump_assembly(parse_assembly(text)), "again.yaml")
+    assert again.objects["BALL"].radius == 5

@@ -112,7 +112,7 @@ def test_hooks_with_a_subassembly():
           {"establish-against": ["YA.bottom", "FLOOR.top"]}]),
     ]
     assert [s.within for s in p.steps] == [2, None]
-    assert p.measure == Measure(turns=1, tasks=6, depth=1, parallel=1)
+    assert p.measure == Measure(turns=0, tasks=6, depth=1, parallel=1)
 
 
 def test_bolted_joint_lying_apart():
