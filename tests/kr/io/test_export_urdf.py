@@ -388,6 +388,8 @@ class TestUrdfTree:
                 [geometry] = [g.geometry for g in geometries]
                 if obj.shape == "block":
                     assert list(geometry.box.size) == list(obj.size)
+                elif obj.shape == "sphere":
+                    assert geometry.sphere.radius == obj.radius
                 else:
                     assert (geometry.cylinder.radius, geometry.cylinder.length) == (obj.radius, obj.length)
 
