@@ -27,7 +27,8 @@ runs (a plan over :data:`LONG` seconds once), each with the cyclic collector hel
 
 And what the search cost (:class:`kr.plan.disassembly.Stats`, every search the plan makes
 counted): the blocking sweeps made (one a piece and way, each against every unit present),
-on average a step and the most for one removal, the pieces looked at and the
+on average a step and the most for one removal; their tests (``work``: the pairs of solids
+tested and the poses sampled), in all and a step; the pieces looked at and the
 subassemblies tried. Printed with the ratio plan / parse and the
 growth 100 -> 1,000 (linear: x10) of each. Aim (issue 12): every plan under 5 s at 1,000
 parts.
@@ -141,8 +142,8 @@ def measure(kind: str, n: int, repeat: int) -> dict[str, float]:
     result["exploded"] = best_of(found.exploded, repeat)
     stats = found.stats
     per_step = np.diff(np.asarray([0, *stats.per_step]))
-    result.update(parts=len(found.scene.movable), steps=len(found.steps), sweeps=stats.sweeps, looks=stats.looks,
-                  sets=stats.sets, most=float(per_step.max(initial=0)))
+    result.update(parts=len(found.scene.movable), steps=len(found.steps), sweeps=stats.sweeps, tests=stats.work,
+                  looks=stats.looks, sets=stats.sets, most=float(per_step.max(initial=0)))
     return result
 
 
@@ -177,7 +178,7 @@ def _load() -> str:
     return "load average " + ", ".join(f"{x:.2f}" for x in os.getloadavg())
 
 
-_GROWN = ("parse", "plan", "exploded", "sweeps")
+_GROWN = ("parse", "plan", "exploded", "sweeps", "tests")
 
 
 def main() -> None:
@@ -205,9 +206,11 @@ def main() -> None:
     print(f"plan benchmark: generated assembled products; CPU seconds, best of {args.repeat} (a plan over "
           f"{LONG:.0f} s once); parse = the strict load (the baseline), plan = kr.plan.planner.plan, exploded = "
           f"Plan.exploded(); sweeps = blocking sweeps (a piece and a way each, every search of the plan counted), "
-          f"/step = sweeps / steps, most = the most made for one removal; {_load()}")
+          f"/step = sweeps / steps, most = the most made for one removal, tests = the sweeps' pairs tested and poses "
+          f"sampled; {_load()}")
     print(f"{'shape':<9} {'parts':>5} {'steps':>5} {'parse':>7} {'plan':>8} {'plan/parse':>10} {'exploded':>8} "
-          f"{'sweeps':>6} {'/step':>5} {'most':>5} {'looks':>5} {'sets':>4} {'plan/part':>9} {'runs':>4}")
+          f"{'sweeps':>6} {'/step':>5} {'most':>5} {'tests':>8} {'/step':>7} {'looks':>5} {'sets':>4} {'plan/part':>9} "
+          f"{'runs':>4}")
     results: dict[tuple[str, int], dict[str, float]] = {}
     for kind in args.shapes:
         for n in args.sizes:
@@ -215,7 +218,8 @@ def main() -> None:
                                                      "--repeat", str(args.repeat))
             print(f"{kind:<9} {r['parts']:>5.0f} {r['steps']:>5.0f} {r['parse']:>7.3f} {r['plan']:>8.3f} "
                   f"{r['plan'] / r['parse']:>10.2f} {r['exploded']:>8.3f} {r['sweeps']:>6.0f} "
-                  f"{r['sweeps'] / max(1.0, r['steps']):>5.2f} {r['most']:>5.0f} {r['looks']:>5.0f} "
+                  f"{r['sweeps'] / max(1.0, r['steps']):>5.2f} {r['most']:>5.0f} {r['tests']:>8.0f} "
+                  f"{r['tests'] / max(1.0, r['steps']):>7.1f} {r['looks']:>5.0f} "
                   f"{r['sets']:>4.0f} {1e3 * r['plan'] / max(1.0, r['parts']):>7.2f}ms {r['runs']:>4.0f}", flush=True)
     sizes = sorted(args.sizes)
     if len(sizes) >= 2:
