@@ -728,21 +728,22 @@ def _inertial(solids: list[tuple[float, np.ndarray, np.ndarray]]) -> tuple[float
     return mass, centre, inertia
 
 
-def _link_inertial(kb: KnowledgeBase, link: Link, scale: float, density: float) -> tuple[float, np.ndarray, np.ndarray]:
-    """The mass, centre of mass and inertia of the link's solid (its one body), lengths times ``scale``.
+def _link_inertial(kb: KnowledgeBase, body: str, body2link: np.ndarray, scale: float,
+                   density: float) -> tuple[float, np.ndarray, np.ndarray]:
+    """The mass, centre of mass and inertia of a link's solid (its one body, at ``body2link``), lengths times
+    ``scale``.
 
     Raises :class:`ExportError` when the numbers leave the floating-point range (a density or a
     scale too large or too small for the body's size)."""
-    assert link.body is not None and link.body2link is not None
-    mass, tensor = _solid_inertia(kb, link.body, scale, density)
-    solid2link = link.body2link.copy()
+    mass, tensor = _solid_inertia(kb, body, scale, density)
+    solid2link = body2link.copy()
     solid2link[:3, 3] *= scale
     centre = inertia = np.full(3, math.nan)
     if math.isfinite(mass) and mass > 0.0 and np.isfinite(tensor).all():
         with np.errstate(over="ignore", invalid="ignore"):  # a product past the range is refused just below
             mass, centre, inertia = _inertial([(mass, tensor, solid2link)])
     if not (np.isfinite(inertia).all() and np.isfinite(centre).all()):
-        raise ExportError(f"object {link.body}: its mass at a density of {_num(density)} with lengths x {_num(scale)} "
+        raise ExportError(f"object {body}: its mass at a density of {_num(density)} with lengths x {_num(scale)} "
                           f"is {_num(mass)}: expected a positive number within the floating-point range")
     return mass, centre, inertia
 
@@ -838,7 +839,7 @@ def urdf_text(kb: KnowledgeBase, scale: float = 1.0, density: float = DEFAULT_DE
     for link in tree.links:
         element = ET.SubElement(robot, "link", name=link.name)
         if link.body is not None and link.body2link is not None:
-            _inertial_element(element, *_link_inertial(kb, link, scale, density))
+            _inertial_element(element, *_link_inertial(kb, link.body, link.body2link, scale, density))
             for tag in ("visual", "collision"):
                 part = ET.SubElement(element, tag)
                 _origin(part, link.body2link, scale)

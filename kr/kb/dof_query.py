@@ -2,6 +2,7 @@
 
 Two ways to ask, with the same answer:
 
+- :func:`asked_set` -- the bodies asked, what moves with them, the constraints from outside.
 - :func:`dof_answer` -- computed on the spot, with everything ``kr dof --explain``
   shows: the members that move with the bodies, the outside relations, their
   constraints in world coordinates and the rule set's run over them.
@@ -15,6 +16,7 @@ Two ways to ask, with the same answer:
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -30,7 +32,7 @@ from kr.kb.bodies import check_body
 from kr.kb.domain import group_members, simplify_constraints, tolerance_of, world_constraints
 from kr.model.assembly import AssemblyModel
 
-__all__ = ["DofAnswer", "dof_answer", "dof_slot"]
+__all__ = ["DofAnswer", "dof_answer", "dof_slot", "asked_set"]
 
 
 @dataclass(frozen=True)
@@ -76,6 +78,20 @@ class DofAnswer:
         return data
 
 
+def asked_set(net: Network, model: AssemblyModel, bodies: str | Sequence[str]
+               ) -> tuple[tuple[str, ...], frozenset[str], tuple[Constraint, ...]]:
+    """The bodies asked (each checked), every object moving with them, and the world constraints on that set
+    from outside it: what a question about several bodies moving together starts from.
+
+    Raises :class:`UnknownBodyError` if a body is not an object of the assembly.
+    """
+    asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
+    for name in asked:
+        check_body(model, name)
+    members = group_members(net, asked)
+    return asked, members, tuple(world_constraints(net, members))
+
+
 def dof_answer(net: Network, model: AssemblyModel, bodies: str | tuple[str, ...] | list[str],
                rules: str | None = None, *, trace: bool = True) -> DofAnswer:
     """What ``bodies`` moving together can still do, simplified with ``rules`` (default: the KB's set).
@@ -87,11 +103,7 @@ def dof_answer(net: Network, model: AssemblyModel, bodies: str | tuple[str, ...]
     UnknownBodyError
         If a body is not an object of the assembly.
     """
-    asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
-    for name in asked:
-        check_body(model, name)
-    members = group_members(net, asked)
-    constraints = tuple(world_constraints(net, members))
+    asked, members, constraints = asked_set(net, model, bodies)
     simplification = simplify_constraints(net, constraints, rules, trace=trace)
     relations = tuple(dict.fromkeys(c.source for c in constraints
                                     if c.source is not None and c.source != "stationary"))

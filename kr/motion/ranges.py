@@ -40,7 +40,7 @@ import numpy as np
 from kr.dof.constraints import Constraint
 from kr.dof.twists import exact_basis, exact_simplify
 from kr.geometry.collision import SOLID_KINDS, solid_from_object
-from kr.kb.domain import group_members, world_constraints
+from kr.kb.dof_query import asked_set
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import AssemblyModel
 from kr.motion.freedoms import ROTATE, SCREW, TRANSLATE, FreeMotion, centre_of, free_motions
@@ -162,12 +162,8 @@ def ranges(kb: KnowledgeBase, bodies: str | Sequence[str]) -> RangeAnswer:
     UnknownBodyError
         If a body is not an object of the assembly.
     """
-    asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
-    for name in asked:
-        kb.check_body(name)
+    asked, members, constraints = asked_set(kb.net, kb.model, bodies)
     tol = kb.model.tolerance
-    members = group_members(kb.net, asked)
-    constraints = world_constraints(kb.net, members)
     constraint = exact_simplify(constraints, tol)
     basis = exact_basis(constraints, tol)
     if not len(basis):  # FIX or STATIONARY: nothing to follow, no obstacle to make

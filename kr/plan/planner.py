@@ -48,7 +48,6 @@ class Plan:
 
     model: AssemblyModel
     scene: Scene
-    removals: list[Removal]
     steps: list[Step]
     tree: Line
     measure: Measure
@@ -91,19 +90,19 @@ def plan(model: AssemblyModel) -> Plan:
         raise Interlocked(f"no assembly sequence: {text} where they are, and no fit joins them: "
                           "no motion can put them there", (), units, tuple(found))
     stats = Stats()
-    best: Plan | None = None
-    for last_first in (True, False):
-        # The second search is a second opinion: it may cost at most twice the first (pairs and poses tested).
-        most = None if best is None else 3 * stats.work + 1000
-        try:
-            removals = disassemble(scene, stats, last_first, most)
-        except OverBudget:
-            break
-        steps = steps_of(scene, removals)
-        tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
-        measure = Measure(_turns(steps, model.tolerance.angular), sum(len(s.tasks) for s in steps), tree.depth,
-                          tree.parallel)
-        if best is None or measure.key() < best.measure.key():
-            best = Plan(model, scene, removals, steps, tree, measure, stats)
-    assert best is not None
-    return best
+    best = _plan_of(scene, disassemble(scene, stats, last_first=True), stats)
+    # The second search is a second opinion: it may cost at most twice the first (pairs and poses tested).
+    try:
+        second = _plan_of(scene, disassemble(scene, stats, last_first=False, most_sweeps=3 * stats.work + 1000),
+                          stats)
+    except OverBudget:
+        return best
+    return second if second.measure.key() < best.measure.key() else best
+
+
+def _plan_of(scene: Scene, removals: list[Removal], stats: Stats) -> Plan:
+    """The plan of one search's removals: its steps, tree and measure."""
+    steps = steps_of(scene, removals)
+    tree = assembly_tree(steps, [u for u in scene.units if u in scene.base], scene.unit_of)
+    measure = Measure(_turns(steps, scene.tol.angular), sum(len(s.tasks) for s in steps), tree.depth, tree.parallel)
+    return Plan(scene.model, scene, steps, tree, measure, stats)

@@ -34,7 +34,7 @@ faces meet):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -70,7 +70,6 @@ class Step:
     tasks: tuple[Task, ...]
     within: int | None
     offset: tuple[float, float, float]
-    unscrews: bool = False
 
 
 @dataclass
@@ -82,7 +81,7 @@ class _Draft:
     children: list[_Draft]
     distance: float = 0.0
     radius: float = 0.0  # of the sphere holding the piece and, for a subassembly, its waiting parts
-    centre: np.ndarray | None = None  # its sphere's centre at its place, in the product's frame
+    centre: np.ndarray = field(default_factory=lambda: np.zeros(3))  # its sphere's centre at its place
 
 
 def fit_depth(scene: Scene, relation: Relation) -> float:
@@ -145,7 +144,6 @@ def _lay_out(scene: Scene, drafts: list[_Draft]) -> None:
         centre, radius = _sphere(scene, draft.removal.piece)
         for child in draft.children:
             # The waiting parts of a subassembly travel with it: its sphere holds their paths.
-            assert child.centre is not None
             far = child.centre + child.distance * np.asarray(child.removal.way.d)
             radius = max(radius, float(np.linalg.norm(far - centre)) + child.radius)
         d = np.asarray(draft.removal.way.d)
@@ -256,8 +254,7 @@ def steps_of(scene: Scene, removals: list[Removal]) -> list[Step]:
                               tuple(float(x) for x in -np.asarray(removal.way.d)),  # type: ignore[arg-type]
                               draft.distance, tuple(c.relation for c in _made(removal.broken)),
                               tuple(_tasks(scene, draft)), within,
-                              tuple(float(x) for x in offset),  # type: ignore[arg-type]
-                              removal.way.unscrews))
+                              tuple(float(x) for x in offset)))  # type: ignore[arg-type]
 
     emit(drafts, np.zeros(3), None)
     return steps

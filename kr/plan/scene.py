@@ -72,6 +72,7 @@ class Scene:
     contacts: dict[str, list[Contact]]
     base: frozenset[str]
     order: dict[str, int] = field(default_factory=dict)
+    overlaps: dict[tuple[str, str], bool] = field(default_factory=dict)
 
     @property
     def movable(self) -> list[str]:
@@ -83,6 +84,18 @@ class Scene:
         c = self.centre(unit) if centre is None else centre
         return max((float(np.linalg.norm(np.asarray(s.body2world)[:3, 3] - c)) + s.bounding_radius
                     for s in self.solids[unit]), default=0.0)
+
+    def overlap(self, unit: str, other: str) -> bool:
+        """Do the two units' solids interpenetrate where they are? Tested once a pair: nothing moves."""
+        key = (unit, other) if unit <= other else (other, unit)
+        found = self.overlaps.get(key)
+        if found is None:
+            mine, theirs = self.solids[unit], self.solids[other]
+            found = bool(mine and theirs and np.any(
+                penetrations([a for a in mine for _ in theirs], [b for _ in mine for b in theirs], self.tol)
+                > self.tol.linear))
+            self.overlaps[key] = found
+        return found
 
     def centre(self, unit: str) -> np.ndarray:
         """The mean of the unit's solids' centres (its own pose's origin when it has none)."""
@@ -139,11 +152,7 @@ def primary_fit(scene: Scene, contacts: Sequence[Contact]) -> Contact | None:
     # A thread first: the piece is screwed in along it, never pushed.
     axial = sorted((c for c in contacts if c.kind != AGAINST), key=lambda c: (c.kind != THREAD, c.index))
     for c in axial:
-        mine = scene.solids[c.unit]
-        theirs = scene.solids[c.other]
-        if mine and theirs and bool(np.any(penetrations([a for a in mine for _ in theirs],
-                                                         [b for _ in mine for b in theirs], scene.tol)
-                                           > scene.tol.linear)):
+        if scene.overlap(c.unit, c.other):
             return c
     return axial[0] if axial else None
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import pytest
 
@@ -38,8 +39,7 @@ def test_a_plan_that_does_not_rebuild_fails_the_check(monkeypatch: pytest.Monkey
     def lossy(scene, removals):
         steps: list[Step] = real(scene, removals)
         last = steps[-1]
-        return [*steps[:-1], Step(last.number, last.piece, last.objects, last.approach, last.distance, last.makes,
-                                  last.tasks[:-1], last.within, last.offset, last.unscrews)]
+        return [*steps[:-1], replace(last, tasks=last.tasks[:-1])]
 
     monkeypatch.setattr(planner, "steps_of", lossy)
     result = run("plan", HOOKS, "--check")

@@ -22,11 +22,10 @@ from hypothesis import strategies as st
 
 from kr.geometry.collision import colliding_pairs, solids_from_model
 from kr.geometry.transforms import matrix_from_axis_angle
-from kr.kb.knowledge_base import KnowledgeBase
-from kr.model.assembly import AssemblyModel, Relation
+from kr.model.assembly import AssemblyModel
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
-from kr.motion.drivers import run_task
+from kr.plan import check
 from kr.plan.planner import Interlocked, plan
 from kr.solve.units import units_of
 from tests.conftest import EXAMPLES
@@ -41,12 +40,6 @@ CASES = Path(__file__).resolve().parent / "cases"
 INTERLOCKED = {"plan/ring-trapped": ("RING",), "plan/hooks-roofed": ("X", "Y")}
 
 
-def relation_key(r: Relation) -> tuple:
-    if r.kind in ("against", "attached"):
-        return (r.kind, frozenset((r.first, r.second)), None, None)
-    return (r.kind, (r.first, r.second), r.fit, r.pitch)
-
-
 def interpenetrating(model: AssemblyModel) -> set[frozenset[str]]:
     """The pairs of bodies of different units that interpenetrate, but those a fit or thread of the model joins."""
     solids = solids_from_model(model)
@@ -57,24 +50,12 @@ def interpenetrating(model: AssemblyModel) -> set[frozenset[str]]:
 
 
 def rebuild_misses(model: AssemblyModel) -> list[str]:
-    """What the plan's exploded program, carried out, does not give back of ``model`` (nothing: a true plan)."""
-    exploded = parse_assembly(dump_assembly(plan(model).exploded()), "exploded.yaml")
-    misses = [f"{' and '.join(sorted(pair))} interpenetrate in the exploded file"
-              for pair in interpenetrating(exploded)]
-    kb = KnowledgeBase(exploded)
-    for index, task in enumerate(exploded.tasks):
-        outcome = run_task(kb, task, index)
-        if outcome.status != "done":
-            misses.append(f"[{index}] {task}: {outcome.status}: {outcome.reason}")
-    built = kb.to_model(tasks=())
-    tol = model.tolerance
-    for name in model.objects:
-        a, b = np.asarray(model.body2world[name]), np.asarray(built.body2world[name])
-        if np.linalg.norm(a[:3, 3] - b[:3, 3]) > tol.linear or np.abs(a[:3, :3] - b[:3, :3]).max() > tol.angular:
-            misses.append(f"{name} is at {b[:3, 3]}, not {a[:3, 3]}")
-    want, got = {relation_key(r) for r in model.relations}, {relation_key(r) for r in built.relations}
-    misses += [f"not made: {k}" for k in want - got] + [f"made, not in the product: {k}" for k in got - want]
-    return misses
+    """What the plan's exploded program, carried out, does not give back of ``model`` (nothing: a true plan),
+    and the pairs of bodies that start in each other in the exploded file (which the drivers let move out)."""
+    exploded = plan(model).exploded()
+    written = parse_assembly(dump_assembly(exploded), "exploded.yaml")
+    return [f"{' and '.join(sorted(pair))} interpenetrate in the exploded file"
+            for pair in interpenetrating(written)] + check.rebuild_misses(model, exploded)
 
 
 @pytest.mark.parametrize("path", FILES, ids=IDS)
