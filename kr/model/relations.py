@@ -29,6 +29,7 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 from kr.errors import Problem
+from kr.geometry.curved import pair_of, surface_text
 from kr.geometry.features import Feature, place
 from kr.geometry.relation_check import check_relation, profile_misses
 from kr.geometry.tolerance import Tolerance
@@ -158,8 +159,12 @@ class _RelationReader:
             pair = reader.pair(value, vmark, "against")
             if pair is None:
                 return None
-            a = self.refs.feature(pair[0], mark_of(value, 0), ("face",), "the first feature")
-            b = self.refs.feature(pair[1], mark_of(value, 1), ("face",), "the second feature")
+            # a hole only for a sphere seated in its mouth (kr.geometry.curved; the check says so otherwise)
+            a = self.refs.feature(pair[0], mark_of(value, 0), ("face", "hole"), "the first feature")
+            b = self.refs.feature(pair[1], mark_of(value, 1), ("face", "hole"), "the second feature")
+            if a is not None and b is not None and pair_of(a, b) is None:
+                reader.problem(vmark, f"expected a contact kr knows, got {surface_text(a)} against {surface_text(b)}")
+                return None
         else:
             shape = self.shaft_hole(kind, value, vmark)
             if shape is None:

@@ -24,6 +24,7 @@ import math
 from collections.abc import Iterable
 from typing import Any
 
+from kr.geometry.curved import pair_of, surface_text
 from kr.geometry.features import Feature
 from kr.geometry.formatting import number_text
 from kr.geometry.relation_check import depth_range, profile_misses
@@ -93,9 +94,12 @@ class TaskReader:
         pair = self.reader.pair(value, vmark, "establish-against")
         if pair is None:
             return None
-        a = self.refs.feature(pair[0], mark_of(value, 0), ("face",), "the first feature")
-        b = self.refs.feature(pair[1], mark_of(value, 1), ("face",), "the second feature")
+        a = self.refs.feature(pair[0], mark_of(value, 0), ("face", "hole"), "the first feature")
+        b = self.refs.feature(pair[1], mark_of(value, 1), ("face", "hole"), "the second feature")
         if a is None or b is None or not self.distinct(a.object, b.object, vmark):
+            return None
+        if pair_of(a, b) is None:  # a hole only for a sphere seated in its mouth, as the relation
+            self.reader.problem(vmark, f"expected a contact kr knows, got {surface_text(a)} against {surface_text(b)}")
             return None
         return EstablishAgainst(a.ref, b.ref, mark=mark)
 

@@ -32,6 +32,8 @@ import math
 
 import numpy as np
 
+from kr.geometry.contact_error import contact_error, contact_slack
+from kr.geometry.curved import is_curved_against
 from kr.geometry.features import PlacedFeature
 from kr.geometry.relation_check import (
     check_thread,
@@ -56,6 +58,8 @@ def loop_vector(kind: str, first: PlacedFeature, second: PlacedFeature, tol: Tol
     ``equalities_only`` leaves the inequality terms (overlap, depth) at zero: what
     decides whether the faces or axes meet at all, at a fraction of the cost.
     """
+    if kind == "against" and is_curved_against(first.feature, second.feature):
+        return contact_error(first, second, tol, equalities_only=equalities_only)
     if kind == "against":
         return _against(first, second, tol, equalities_only)
     return _fit(first, second, tol, clearance, equalities_only)
@@ -97,6 +101,8 @@ def inequality_slack(kind: str, first: PlacedFeature, second: PlacedFeature, tol
     """How far (length units) the relation's inequality is inside its range: the outlines'
     overlap beyond twice the linear tolerance, or the depth from the nearer end of its range;
     negative when violated."""
+    if kind == "against" and is_curved_against(first.feature, second.feature):
+        return contact_slack(first, second, tol)
     if kind == "against":
         sep = face_separation(first, second)
         return -(sep + 2.0 * tol.linear) if math.isfinite(sep) else math.inf

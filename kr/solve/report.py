@@ -50,6 +50,10 @@ def freedom_text(c: Constraint, tol: Tolerance) -> str:
         "TL": f"can still slide along {axis}",
         "RL": f"can still turn about {axis}{through}",
         "HEL": f"can still screw along {axis}{through} (pitch {number_text(c.pitch or 0.0)})",
+        "TPRP": f"can still slide in the plane normal to {axis} and turn about any axis{through}",
+        "TPRL": f"can still slide in the plane normal to {axis}, turn about {axis} and roll about "
+                f"{_axis(c.roll, tol)}{through}",
+        "RP": f"can still turn about any axis{through}",
     }
     if c.code in ("FIX", "STATIONARY"):
         return ""

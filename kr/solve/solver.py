@@ -41,8 +41,10 @@ import networkx as nx
 import numpy as np
 
 from kr.dof.constraints import AXIS_CODES, Constraint
+from kr.dof.contacts import against_constraint
 from kr.dof.simplify import simplify
 from kr.errors import KRError
+from kr.geometry.curved import is_curved_against
 from kr.geometry.features import PlacedFeature
 from kr.geometry.formatting import plain_number, rounded
 from kr.geometry.relation_check import check_relation
@@ -145,7 +147,8 @@ class Solution:
                 if link is None or (link.first_unit in group and link.second_unit in group):
                     continue
                 a, b = link.placed(self.poses)
-                constraints.append(_constraint(link, a if link.first_unit == u else b, (ox, oy, oz)))
+                own, other = (a, b) if link.first_unit == u else (b, a)
+                constraints.append(_constraint(link, own, other, (ox, oy, oz)))
         if not constraints:
             return Constraint("FREE")
         key = tuple((c.code, c.cv, c.point, c.pitch) for c in constraints)
@@ -176,9 +179,14 @@ class Solution:
         return {}
 
 
-def _constraint(link: Link, feature: PlacedFeature, origin: tuple[float, float, float]) -> Constraint:
+def _constraint(link: Link, feature: PlacedFeature, other: PlacedFeature,
+                origin: tuple[float, float, float]) -> Constraint:
     """The constraint a relation puts on the body of ``feature`` (as the knowledge base maps it),
     its axis point taken relative to ``origin``."""
+    if link.kind == "against" and is_curved_against(feature.feature, other.feature):
+        c = against_constraint(feature, other)  # a curved contact always has its point
+        at = c.point or (0.0, 0.0, 0.0)
+        return replace(c, point=(at[0] - origin[0], at[1] - origin[1], at[2] - origin[2]))
     code = constraint_code(link.kind, link.fit_kind)
     pitch = link.pitch if link.kind == "thread" else None
     cv = tuple(float(x) for x in feature.axis)

@@ -176,6 +176,9 @@ ANSWERS: list[dict] = [
               "centre (20, 10, 5), on the normal line through the contact point"),
     dict(file="ball.yaml", bodies=["TABLE"], rules="default", code="STATIONARY", cv=None, point=None,
          note="declared stationary"),
+    dict(file="ball.yaml", bodies=["SEAT"], rules="default", code="RP", cv=None, point=[-40.0, 0.0, 14.0],
+         note="seated on the rim of a round mouth of radius 3, its centre 4 above it on the axis: turns only, "
+              "about its centre"),
 ]
 
 SAVED_ANSWERS: list[dict] = [

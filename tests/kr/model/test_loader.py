@@ -271,7 +271,7 @@ EXPECTED = {
         "f.yaml:8:15: unknown feature 'hole' of A in 'A.hole' (it has: right, left, back, front, top, bottom)",
     ],
     'feature-ref-kind': [
-        'f.yaml:13:22: expected the second feature to be a face, got S.shaft (a shaft)',
+        'f.yaml:13:22: expected the second feature to be a face or a hole, got S.shaft (a shaft)',
         'f.yaml:14:11: expected the shaft to be a shaft, got A.top (a face)',
         'f.yaml:15:20: expected the hole to be a hole, got A.top (a face)',
     ],
@@ -314,7 +314,7 @@ EXPECTED = {
     ],
     'establish-against': [
         'f.yaml:13:24: expected features of two different objects, got A twice',
-        'f.yaml:14:25: expected the first feature to be a face, got S.shaft (a shaft)',
+        'f.yaml:14:25: expected the first feature to be a face or a hole, got S.shaft (a shaft)',
         'f.yaml:15:24: expected establish-against to be a list of 2 names, got a list of 1 items',
     ],
     'insert': [

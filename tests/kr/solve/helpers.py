@@ -43,11 +43,17 @@ def same_constraint(a: Constraint, b: Constraint, motion: np.ndarray | None = No
     Same code and freedoms, cv parallel up to sign, ``b``'s axis point on ``a``'s axis,
     equal pitch, all within :data:`WITHIN`.
     """
+    if a.code in ("TPRP", "TPRL"):
+        # a ball or a roller slides and turns on its plane: its point and line are where the solver
+        # put it, its normal the plane's (not carried by the body's own motion)
+        return a.code == b.code and a.cv is not None and b.cv is not None and \
+            Constraint("TPR", a.cv).same_as(Constraint("TPR", b.cv), WITHIN)
     if motion is not None and a.cv is not None:
         R, t = motion[:3, :3], motion[:3, 3]
         cv = tuple(float(x) for x in R @ np.asarray(a.cv))
         point = None if a.point is None else tuple(float(x) for x in R @ np.asarray(a.point) + t)
-        a = Constraint(a.code, cv, point, a.pitch, a.source, a.dof)
+        roll = None if a.roll is None else tuple(float(x) for x in R @ np.asarray(a.roll))
+        a = Constraint(a.code, cv, point, a.pitch, a.source, a.dof, roll)
     return a.same_as(b, WITHIN)
 
 

@@ -22,6 +22,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.geometry.curved import is_curved_against
 from kr.geometry.features import PlacedFeature
 from kr.geometry.relation_check import check_relation
 from kr.geometry.transforms import matrix_from_axis_angle, transform_from
@@ -34,13 +35,10 @@ from tests.kr.solve.helpers import assembled
 _ROUNDING = 1.0e-6
 
 
-#: Curved contacts (a cylinder's side, a sphere) are not yet placed by kr solve's loop errors (issue 11): these examples wait for it.
-CURVED = {"roller.yaml", "ball.yaml"}
-
 def _held_relations():
     """Every against, fit and thread of the examples, as files give them and as their tasks leave them."""
     out = []
-    for path in sorted(p for p in EXAMPLES.glob("*.yaml") if p.name not in CURVED):
+    for path in sorted(EXAMPLES.glob("*.yaml")):
         for state, model in (("file", load_assembly(path)), ("assembled", assembled(path))):
             for i, rel in enumerate(model.relations):
                 if rel.kind != "attached":
@@ -107,12 +105,14 @@ def test_a_relation_that_holds_has_every_component_below_one(case):
 def test_a_relation_that_misses_has_a_component_above_one(case, how):
     """The second feature shifted 3 tolerances off (along its normal, or off its axis) or tilted 3: it
     misses, and the loop vector shows it."""
-    _, kind, _, b, tol, _, _ = case
+    _, kind, a, b, tol, _, _ = case
     if how == "shifted":
         off = b.axis if kind == "against" else b.xdir
         second = moved(b, b.xdir, 0.0, 3.0 * tol.linear * off)
     else:
-        second = moved(b, b.xdir, 3.0 * tol.angular, np.zeros(3))
+        # a plane tilted about a roller's line (the table's x here) still holds it: tilt across the line
+        curved = kind == "against" and is_curved_against(a.feature, b.feature)
+        second = moved(b, b.ydir if curved else b.xdir, 3.0 * tol.angular, np.zeros(3))
     assert misses(case, second)
     assert float(np.max(np.abs(vector(case, second)))) > 1.0
 

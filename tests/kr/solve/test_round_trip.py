@@ -43,9 +43,7 @@ from tests.kr.solve.helpers import (
     same_constraint,
 )
 
-#: Curved contacts (a cylinder's side, a sphere) are not yet placed by kr solve (issue 11): these examples wait for it.
-CURVED = {"roller.yaml", "ball.yaml"}
-FILES = sorted(p for p in EXAMPLES.glob("*.yaml") if p.name not in CURVED)
+FILES = sorted(EXAMPLES.glob("*.yaml"))
 CASES = [(path, state) for path in FILES for state in ("file", "assembled")]
 IDS = [f"{path.stem}-{state}" for path, state in CASES]
 
