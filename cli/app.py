@@ -53,6 +53,7 @@ COMMANDS: dict[str, str] = {
     "export": "cli.export_cmd:export",
     "find": "cli.kb_cmds:find",
     "groups": "cli.dof_cmds:groups",
+    "import": "cli.import_cmd:import_cmd",
     "plan": "cli.plan_cmd:plan",
     "plot": "cli.plot_cmd:plot",
     "query": "cli.kb_cmds:query",

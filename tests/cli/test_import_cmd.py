@@ -1,0 +1,214 @@
+"""``kr import`` through click's runner: the file on stdout or -o, notes on stderr, --json, and every kind of
+bad URDF refused with exit 2 at its element's FILE:LINE:COL, nothing written."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+import yaml
+
+from kr.io.urdf.xml_tree import MAX_BYTES
+from tests.cli.conftest import run
+from tests.conftest import EXAMPLES
+
+ARM = str(EXAMPLES / "urdf" / "arm.urdf")
+BASE = str(EXAMPLES / "urdf" / "mobile_base.urdf")
+
+#: A robot of two links and one joint; each bad case below breaks one thing in a copy of it.
+GOOD = """\
+<robot name="r">
+  <link name="a"><visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual></link>
+  <link name="b"/>
+  <joint name="j" type="revolute">
+    <parent link="a"/><child link="b"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1"/>
+  </joint>
+</robot>
+"""
+
+#: (id, URDF text or bytes, the place "LINE:COL", a pattern the message matches).
+BAD = [
+    ("not-xml", "<robot name='r'><link name='a'></robot>", "1:34", r"expected well-formed XML, got mismatched tag"),
+    ("empty", "", "1:1", r"expected well-formed XML, got no element found"),
+    ("not-utf8", b"<robot name='\xff'/>", "1:14", r"expected well-formed XML, got not well-formed"),
+    ("no-robot", "<model name='r'><link name='a'/></model>", "1:1", r"expected the root element to be <robot>, "
+                                                                     r"got <model>"),
+    ("doctype", "<!DOCTYPE robot [<!ENTITY big 'x'>]>\n<robot name='r'><link name='a'/></robot>", "1:",
+     r"without a document type declaration"),
+    ("entity", "<robot name='r'><link name='&big;'/></robot>", "1:", r"got undefined entity"),
+    ("no-link", "<robot name='r'/>", "1:1", r"expected at least one <link>"),
+    ("no-name", "<robot><link name='a'/></robot>", "1:1", r"missing attribute 'name' in <robot>"),
+    ("link-twice", GOOD.replace('<link name="b"/>', '<link name="a"/>'), "3:3",
+     r"link 'a' is named twice \(first at .*:2:3\)"),
+    ("unknown-type", GOOD.replace('type="revolute"', 'type="ball"'), "4:3",
+     r"expected the type of <joint name=\"j\"> to be one of revolute, continuous, prismatic, fixed, floating, "
+     r"planar, got 'ball'"),
+    ("missing-axis", GOOD.replace('<axis xyz="0 0 1"/>', ""), "4:3",
+     r"missing <axis> in <joint name=\"j\"> \(revolute\): kr takes no default axis"),
+    ("missing-axis-prismatic", GOOD.replace('<axis xyz="0 0 1"/>', "").replace("revolute", "prismatic"), "4:3",
+     r"missing <axis> in <joint name=\"j\"> \(prismatic\)"),
+    ("zero-axis", GOOD.replace('xyz="0 0 1"', 'xyz="0 0 0"'), "6:5", r"expected a direction in <axis> .* \(zero\)"),
+    ("unknown-link", GOOD.replace('<child link="b"/>', '<child link="c"/>'), "4:3",
+     r"joint 'j' names the link 'c', which the robot does not have"),
+    ("no-root", GOOD.replace('<parent link="a"/><child link="b"/>', '<parent link="b"/><child link="a"/>')
+     .replace("</robot>", '<joint name="k" type="fixed"><parent link="a"/><child link="b"/></joint>\n</robot>'),
+     "1:1", r"no root link in <robot name=\"r\">: every link is a joint's child \(a loop: 'k' \(a to b\) -> "
+            r"'j' \(b to a\)\)"),
+    ("two-roots", GOOD.replace('<link name="b"/>', '<link name="b"/><link name="c"/>'), "3:19",
+     r"expected one root link .* got 2: 'a' \(at .*:2:3\), 'c' \(at .*:3:19\)"),
+    ("loop", GOOD.replace('<link name="b"/>', '<link name="b"/><link name="c"/><link name="d"/>')
+     .replace("</robot>", '<joint name="k" type="fixed"><parent link="c"/><child link="d"/></joint>\n'
+                          '<joint name="l" type="fixed"><parent link="d"/><child link="c"/></joint>\n</robot>'),
+     "9:1", r"the joints 'k' \(c to d\) -> 'l' \(d to c\) make a loop, which no root reaches"),
+    ("self-loop", GOOD.replace('<child link="b"/>', '<child link="a"/>'), "4:3", r"joint 'j' joins the link 'a' to itself"),
+    ("two-parents", GOOD.replace("</robot>", '<joint name="k" type="fixed"><parent link="a"/><child link="b"/>'
+                                             '</joint>\n</robot>'), "9:1",
+     r"link 'b' has two parents: joint 'j' \(at .*:4:3\) and joint 'k'"),
+    ("not-a-number", GOOD.replace('lower="-1"', 'lower="-1rad"'), "7:5",
+     r"expected lower='-1rad' in <limit> of joint 'j' to be a number separated by blanks"),
+    ("nan", GOOD.replace('lower="-1"', 'lower="nan"'), "7:5", r"expected lower='nan'"),
+    ("three-numbers", GOOD.replace('size="0.1 0.1 0.1"', 'size="0.1 0.1"'), "2:36",
+     r"expected size='0.1 0.1' in <box> of the visual of link 'a' to be 3 numbers"),
+    ("zero-size", GOOD.replace('size="0.1 0.1 0.1"', 'size="0.1 0 0.1"'), "2:36",
+     r"expected size\[1\] in <box> of the visual of link 'a' to be a length from 1e-9 to 1e9 "
+     r"\(0 m is 0 in the file\), got 0"),
+    ("huge-origin", GOOD.replace('<parent link="a"/>', '<origin xyz="2e6 0 0"/><parent link="a"/>'), "5:5",
+     r"expected xyz\[0\] in <origin> of joint 'j' to be a coordinate from -1e9 to 1e9 \(2e6 m is 2000000000 in "
+     r"the file\), got 2e6"),
+    ("rpy-past-a-turn", GOOD.replace('<parent link="a"/>', '<origin rpy="0 0 7"/><parent link="a"/>'), "5:5",
+     r"expected rpy\[2\] in <origin> of joint 'j' to be an angle from -360 to 360 degrees"),
+    ("limit-reversed", GOOD.replace('lower="-1" upper="1"', 'lower="1" upper="-1"'), "7:5",
+     r"expected lower <= upper in <limit> of <joint name=\"j\">, got lower=1 and upper=-1"),
+    ("no-limit", GOOD.replace('<limit lower="-1" upper="1"/>', ""), "4:3",
+     r"missing <limit> in <joint name=\"j\"> \(revolute\): URDF requires one"),
+    ("no-child", GOOD.replace('<child link="b"/>', ""), "4:3", r"missing <child> in <joint name=\"j\">"),
+    ("xacro", GOOD.replace('<link name="b"/>', '<link name="b"/><xacro:macro name="m"/>'), "3:19",
+     r"expected URDF, got the xacro element <xacro:macro>: expand the file first"),
+]
+
+
+def _bad_cases():
+    for case_id, text, place, pattern in BAD:
+        data = text if isinstance(text, bytes) else text.encode("utf-8")
+        yield pytest.param(data, place, pattern, id=case_id)
+
+
+class TestBadURDF:
+    """Each kind of bad URDF: exit 2, one located error line at least, no traceback, nothing written."""
+
+    @pytest.mark.parametrize("data, place, pattern", list(_bad_cases()))
+    def test_refused_at_its_place(self, tmp_path, data, place, pattern):
+        robot = tmp_path / "bad.urdf"
+        robot.write_bytes(data)
+        out = tmp_path / "out.yaml"
+        result = run("import", str(robot), "-o", str(out))
+        assert result.exit_code == 2, result.output
+        assert result.exception is None or isinstance(result.exception, SystemExit)
+        errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
+        assert errors, result.stderr
+        expected = re.compile(rf"error: {re.escape(str(robot))}:{re.escape(place)}\d*:? ?.*{pattern}"
+                              if place.endswith(":") else rf"error: {re.escape(str(robot))}:{place}: {pattern}")
+        assert any(expected.match(line) for line in errors), errors
+        assert not out.exists()
+
+    def test_every_problem_is_listed(self, tmp_path):
+        """Problems in several elements are all reported, in file order."""
+        robot = tmp_path / "bad.urdf"
+        robot.write_text(GOOD.replace('size="0.1 0.1 0.1"', 'size="0 0.1 0.1"').replace('<axis xyz="0 0 1"/>', ""))
+        result = run("import", str(robot))
+        assert result.exit_code == 2
+        errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
+        assert [e.split(":")[2] for e in errors] == ["2", "4"], errors
+
+    def test_too_large(self, tmp_path):
+        """A file past the size bound is refused unread."""
+        robot = tmp_path / "big.urdf"
+        robot.write_bytes(b"<robot name='r'>" + b" " * MAX_BYTES + b"</robot>")
+        result = run("import", str(robot))
+        assert result.exit_code == 2
+        assert result.stderr.startswith(f"error: {robot}: expected a URDF file of at most {MAX_BYTES} bytes")
+
+    def test_missing_file(self, tmp_path):
+        result = run("import", str(tmp_path / "none.urdf"))
+        assert result.exit_code == 2
+        assert result.stderr.startswith(f"error: {tmp_path / 'none.urdf'}: No such file")
+
+    def test_json_error_document(self, tmp_path):
+        """With --json a refused import prints the error document, its place in fields."""
+        robot = tmp_path / "bad.urdf"
+        robot.write_text(GOOD.replace('type="revolute"', 'type="ball"'))
+        result = run("import", str(robot), "--json")
+        assert result.exit_code == 2
+        document = json.loads(result.stdout)
+        problem = document["errors"][0]
+        assert (problem["file"], problem["line"], problem["column"]) == (str(robot), 4, 3)
+
+    @pytest.mark.parametrize("scale", ["0", "-1", "x"])
+    def test_bad_scale_is_a_usage_error(self, scale):
+        result = run("import", ARM, "--scale", scale)
+        assert result.exit_code == 2
+        assert "--scale" in result.stderr
+
+    @pytest.mark.parametrize("scale", ["inf", "nan"])
+    def test_scale_not_finite(self, scale):
+        result = run("import", ARM, "--scale", scale)
+        assert result.exit_code == 2 and "Traceback" not in result.output
+        assert result.stderr.startswith("error: ")
+
+    def test_unwritable_output(self, tmp_path):
+        result = run("import", ARM, "-o", str(tmp_path / "none" / "arm.yaml"))
+        assert result.exit_code == 2
+        assert "not written" in result.stderr
+
+
+class TestOutput:
+    """The assembly file on stdout or in OUT, the notes on stderr, the summary, --json."""
+
+    def test_stdout_is_the_file(self):
+        result = run("import", ARM)
+        assert result.exit_code == 0, result.output
+        document = yaml.safe_load(result.stdout)
+        assert document["assembly"] == "arm" and len(document["objects"]) == 12
+        assert result.stdout.startswith("# arm: imported by kr from")
+        assert "# units: mm (URDF's metres x 1000); angles in degrees" in result.stdout
+
+    def test_notes_on_stderr(self):
+        result = run("import", ARM)
+        notes = result.stderr.splitlines()
+        assert f"note: {ARM}: link 'tool0': no geometry; a placeholder block 10 a side stands in for it" in notes
+        assert any("camera_link': a mesh (package://arm_description/meshes/camera.stl)" in n for n in notes)
+
+    def test_written_with_a_summary(self, tmp_path):
+        out = tmp_path / "base.yaml"
+        result = run("import", BASE, "-o", str(out))
+        assert result.exit_code == 0, result.output
+        assert result.stdout.splitlines() == [
+            f"{BASE}: imported robot 'mobile_base' in mm: 8 links as objects (2 placeholders), 7 joints as 7 "
+            "relations (3 fixed, 4 continuous); root base_footprint stationary",
+            f"written: {out}",
+        ]
+        assert out.read_text() == run("import", BASE).stdout
+
+    def test_scale_one_keeps_metres(self):
+        result = run("import", BASE, "--scale", "1")
+        document = yaml.safe_load(result.stdout)
+        assert document["objects"]["chassis"]["size"] == [0.5, 0.36, 0.12]
+        assert "# units: m (URDF's metres x 1)" in result.stdout
+
+    def test_json(self, tmp_path):
+        result = run("import", ARM, "--json")
+        assert result.exit_code == 0
+        document = json.loads(result.stdout)
+        assert document["robot"] == "arm" and document["root"] == "base_link" and document["output"] is None
+        assert yaml.safe_load(document["text"])["assembly"] == "arm"
+        links = {link["link"]: link for link in document["links"]}
+        assert links["tool0"]["source"] == "placeholder" and links["tool0"]["placeholder"] == "no geometry"
+        joints = {joint["joint"]: joint for joint in document["joints"]}
+        assert joints["elbow"] == {"joint": "elbow", "type": "revolute", "kind": "revolute",
+                                   "bodies": ["upper_arm_link", "forearm_link"]}
+        out = tmp_path / "arm.yaml"
+        written = json.loads(run("import", ARM, "--json", "-o", str(out)).stdout)
+        assert written["output"] == str(out) and written["text"] is None and out.exists()
