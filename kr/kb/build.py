@@ -35,6 +35,7 @@ from frames import FrameWriter, Network
 from kr.dof.contacts import against_code
 from kr.geometry.features import Feature
 from kr.kb.domain import SETTINGS, builtin_kind, define_kinds, map_relation, map_stationary
+from kr.kb.joints import JOINT_CODES
 from kr.kb.relations import add_relation, relation_frame
 from kr.model.assembly import AssemblyModel, ObjectModel
 
@@ -115,7 +116,9 @@ def _define_kinds(net: Network, model: AssemblyModel) -> None:
     """The kinds the model's spheres and curved contacts need (:func:`~kr.kb.domain.define_kinds`)."""
     codes = {against_code(model.feature(r.first), model.feature(r.second)) for r in model.relations
              if r.kind == "against"}
-    define_kinds(net, {o.shape for o in model.objects.values()}, codes)
+    joints = {r.joint.kind for r in model.relations if r.joint is not None}
+    define_kinds(net, {o.shape for o in model.objects.values()}, codes | {JOINT_CODES[k] for k in joints},
+                 sorted(joints))
 
 
 def _add_settings(out: FrameWriter, model: AssemblyModel, rules: str) -> None:

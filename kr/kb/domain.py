@@ -13,7 +13,11 @@ This is the paper's frame network (Fig. 19b) on :mod:`frames`:
   TPRP or RP, :data:`kr.geometry.curved.PAIRS`); removing that value fires
   ``unmap-relation``, which deletes them
   (``KnowledgeBase.remove_relation`` removes it before deleting the frame).
-  ``attached`` maps to no constraint: it links the two bodies' ``attached_to``;
+  ``attached`` maps to no constraint: it links the two bodies' ``attached_to``; a
+  ``joint`` (one generic frame per kind, ``revolute-joint``, ...) maps to its kind's
+  code on each body relative to the other (:data:`kr.kb.joints.JOINT_CODES`: revolute
+  RL, prismatic TL, cylindrical TLR, planar TPR, spherical RP, screw HEL, fixed FIX),
+  its vectors in each body's own coordinates;
 - ``stationary: true`` on an object fires ``map-stationary`` (a STATIONARY constraint);
   on an assembly it holds every part still; what these two demons make is made by
   :func:`map_relation` and :func:`map_stationary`, which the bulk build of a loaded file
@@ -35,9 +39,10 @@ the world constraint is read from the relation's features as they are placed
 (:func:`kr.dof.contacts.against_constraint`). The settings the demons need (rule set,
 tolerance) are slots of the frame :data:`SETTINGS`, so the whole state is in the network.
 
-The kinds only a sphere or a curved contact needs (``sphere``, ``TPRP``, ``TPRL``,
-``RP``) are defined when a knowledge base first holds one (:func:`define_kinds`), so
-that a knowledge base without them has the frames it had before they came.
+The kinds only a sphere, a curved contact or a joint needs (``sphere``, ``TPRP``,
+``TPRL``, ``RP``, ``joint`` and its kind's frame) are defined when a knowledge base
+first holds one (:func:`define_kinds`), so that a knowledge base without them has the
+frames it had before they came.
 """
 
 from __future__ import annotations
@@ -48,12 +53,13 @@ from collections.abc import Callable, Iterable, Sequence
 import numpy as np
 
 from frames import ALL, DemonCall, DemonRegistry, FrameWriter, Network
-from kr.dof.constraints import AXIS_CODES, CURVED_CODES, NAMED_DOF, Constraint
+from kr.dof.constraints import AXIS_CODES, CURVED_CODES, NAMED_DOF, POINT_CODES, VECTOR_CODES, Constraint
 from kr.dof.contacts import against_constraint
 from kr.dof.simplify import Simplification, simplify
 from kr.geometry.curved import pair_code
 from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame
 from kr.geometry.tolerance import Tolerance
+from kr.kb.joints import JOINT_CODES, JOINT_FRAMES, joint_constraint_slots
 
 __all__ = [
     "SETTINGS",
@@ -72,6 +78,7 @@ __all__ = [
     "rules_of",
     "group_members",
     "relation_kind",
+    "is_joint",
     "ancestors",
     "is_stationary",
     "dof_value",
@@ -187,8 +194,10 @@ def define_domain(net: Network) -> None:
     })
 
 
-def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] = ()) -> None:
-    """Define the kinds a sphere (``shapes``) or curved contacts (``codes``) need, if not yet there.
+def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] = (),
+                 joints: Iterable[str] = ()) -> None:
+    """Define the kinds a sphere (``shapes``), curved contacts or joints (``codes``) or the ``joints`` need,
+    if not yet there.
 
     Called before a bulk build with what the model holds, and by ``map-relation`` for a
     curved contact made later; a kind defined once stays (a rollback takes back one
@@ -196,6 +205,14 @@ def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] 
     """
     if "sphere" in shapes and "sphere" not in net:
         net.generic("sphere", ("primitive",), {"radius": {}})
+    for kind in joints:
+        if "joint" not in net:
+            net.generic("joint", ("relation",), {
+                "joint_kind": {}, "origin": {}, "axis": {}, "pitch": {}, "turn_limits": {}, "slide_limits": {},
+                "turn": {}, "slide": {}, "zero": {},
+            })
+        if JOINT_FRAMES[kind] not in net:
+            net.generic(JOINT_FRAMES[kind], ("joint",), {"joint_kind": {"default": kind}})
     for code in codes:
         if code in CURVED_CODES and code not in net:
             net.generic(code, ("constraint",), {"code": {"default": code}})
@@ -222,8 +239,15 @@ _RELATION_KINDS = ("attached", "thread", "fit", "against")
 
 
 def relation_kind(net: Network, rel: str) -> str:
-    """The file's kind of the relation frame ``rel``: against, fit, thread or attached."""
+    """The file's kind of the relation frame ``rel``: against, fit, thread, attached or joint."""
+    if is_joint(net, rel):
+        return "joint"
     return next(kind for kind in _RELATION_KINDS if net.isa(rel, kind))
+
+
+def is_joint(net: Network, rel: str) -> bool:
+    """Is the relation frame ``rel`` a joint (whose kinds a knowledge base without one does not define)?"""
+    return "joint" in net and net.isa(rel, "joint")
 
 
 def ancestors(net: Network, name: str) -> list[str]:
@@ -334,11 +358,13 @@ def _to_world(net: Network, name: str, pose: Sequence[Sequence[float]]) -> Const
     code = net.get1(name, "ako")  # a constraint frame is an instance of its code's frame
     if code == "STATIONARY":
         return Constraint(code, source="stationary")
-    if code in CURVED_CODES:
+    if code == "FIX":  # a fixed joint's
+        return Constraint(code, source=net.get1(name, "relation"))
+    if code in CURVED_CODES and not net.get(name, "point"):  # a contact's, read from its features
         return _curved_world(net, name)
-    cv = _rotate(pose, net.get1(name, "cv"))
+    cv = _rotate(pose, net.get1(name, "cv")) if code in VECTOR_CODES else None
     point = pitch = None
-    if code in AXIS_CODES:
+    if code in POINT_CODES:
         x, y, z = _rotate(pose, net.get1(name, "point"))
         point = (x + pose[0][3], y + pose[1][3], z + pose[2][3])
     if code == "HEL":
@@ -373,6 +399,16 @@ def map_relation(net: Network, rel: str, out: FrameWriter) -> None:
     if net.isa(rel, "attached"):
         out.put(first, "attached_to", second)
         out.put(second, "attached_to", first)
+        return
+    if is_joint(net, rel):
+        code = JOINT_CODES[str(net.get1(rel, "joint_kind"))]
+        for body, partner in ((first, second), (second, first)):
+            name = constraint_name(body, rel)
+            held: dict[str, dict[str, object]] = {
+                **joint_constraint_slots(net, rel, body), "body": {"value": [body]},
+                "partner": {"value": [partner]}, "relation": {"value": [rel]}}
+            out.instance(name, (code,), held)
+            out.put(body, "constraints", name)
         return
     if net.isa(rel, "against"):
         code, pitch = against_code_of(net, first, second), None
@@ -416,6 +452,8 @@ def _map_relation(call: DemonCall) -> None:
         net, rel = call.network, call.frame
         if net.isa(rel, "against"):
             define_kinds(net, codes=(against_code_of(net, net.get1(rel, "first"), net.get1(rel, "second")),))
+        elif is_joint(net, rel):  # its kinds are there: the frame is one
+            define_kinds(net, codes=(JOINT_CODES[str(net.get1(rel, "joint_kind"))],))
         map_relation(net, rel, net)
 
 
@@ -426,8 +464,9 @@ def _unmap_relation(call: DemonCall) -> None:
         net.remove(first, "attached_to", second)
         net.remove(second, "attached_to", first)
         return
-    for feature in (first, second):
-        name = constraint_name(net.get1(feature, "of"), rel)
+    joint = is_joint(net, rel)  # between objects, not features
+    for end in (first, second):
+        name = constraint_name(end if joint else net.get1(end, "of"), rel)
         if name in net:
             net.delete(name)
 

@@ -22,7 +22,8 @@ from frames import Network
 from kr.errors import RelationError, UnknownRelationError
 from kr.geometry.relation_check import check_relation
 from kr.kb.bodies import check_body, placed
-from kr.kb.domain import RELATION_FRAMES, SETTINGS, ancestors, relation_kind, relation_name, tolerance_of
+from kr.kb.domain import RELATION_FRAMES, SETTINGS, ancestors, define_kinds, relation_kind, relation_name, tolerance_of
+from kr.kb.joints import JOINT_FRAMES, joint_misses, joint_slots
 from kr.model.assembly import FIT_KINDS, AssemblyModel, Relation
 
 __all__ = ["add_relation", "relation_frame", "remove_relation", "relation_names", "relations_of", "relation_misses",
@@ -43,12 +44,14 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
         If ``check`` and the relation misses (the message says by how much), or if a fit
         names no fit kind of :data:`~kr.model.assembly.FIT_KINDS`.
     """
-    if check:
+    if check and relation.kind != "joint":  # a joint holds where it is made: its value is measured from there
         clearance = model.clearance_of(relation) if relation.kind in ("fit", "thread") else None
         missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch, clearance)
         if missed:
             raise RelationError(f"{relation} does not hold: " + "; ".join(missed))
     with net.transaction():
+        if relation.joint is not None:
+            define_kinds(net, joints=(relation.joint.kind,))
         name, kind, slots = relation_frame(net, relation, _next_order(net) if order is None else order)
         net.instance(name, (kind,), slots)
         net.put(name, "holds", True)
@@ -89,6 +92,9 @@ def relation_frame(net: Network, relation: Relation, order: int) -> tuple[str, s
         slots["pitch"] = {"value": [relation.pitch]}
     if relation.clearance is not None:
         slots["clearance"] = {"value": [relation.clearance]}  # its own; else the file's holds
+    if relation.joint is not None:
+        slots.update(joint_slots(net, relation))
+        return name, JOINT_FRAMES[relation.joint.kind], slots
     return name, RELATION_FRAMES[kind], slots
 
 
@@ -137,6 +143,8 @@ def relations_of(net: Network, model: AssemblyModel, name: str) -> tuple[str, ..
 def relation_misses(net: Network, model: AssemblyModel, rel: str) -> list[str]:
     """By how much the relation frame ``rel`` misses in the current poses ([] when it holds)."""
     kind = relation_kind(net, rel)
+    if kind == "joint":
+        return joint_misses(net, rel, tolerance_of(net))
     clearance = net.get1(rel, "clearance", model.clearance) if kind in ("fit", "thread") else None
     return misses(net, model, kind, net.get1(rel, "first"), net.get1(rel, "second"),
                   net.get1(rel, "pitch") if kind == "thread" else None, clearance)

@@ -18,6 +18,7 @@ import numpy as np
 from frames import Network
 from kr.geometry.transforms import invert_transform
 from kr.kb.domain import relation_kind
+from kr.kb.joints import joint_of
 from kr.kb.relations import relation_names
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
 from kr.model.tasks import Task
@@ -53,6 +54,9 @@ def relation_model(net: Network, rel: str) -> Relation:
     """The relation frame ``rel`` as the model's :class:`~kr.model.assembly.Relation`."""
     first, second = net.get1(rel, "first"), net.get1(rel, "second")
     kind = relation_kind(net, rel)
+    if kind == "joint":  # at its value now
+        return Relation(kind, first, second, owner=net.get1(rel, "owner", None),
+                        listed_in=net.get1(rel, "listed_in", None), joint=joint_of(net, rel))
     return Relation(kind, first, second, fit=net.get1(rel, "fit_kind") if kind == "fit" else None,
                     pitch=net.get1(rel, "pitch") if kind == "thread" else None, owner=net.get1(rel, "owner", None),
                     listed_in=net.get1(rel, "listed_in", None),

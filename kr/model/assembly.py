@@ -8,7 +8,8 @@
   its parent assembly and the pose's state (:data:`POSE_STATES`: given, a rough guess,
   or unknown, for the solver to find), stationary, features; for assemblies their parts
   and ``rigid``.
-- :class:`Relation` -- against, fit (circular, restricted, key), attached, thread; its
+- :class:`Relation` -- against, fit (circular, restricted, key), attached, thread, joint
+  (:class:`~kr.model.joints.Joint`: between two objects, with its kind, frame, limits and value); its
   ``owner`` is the innermost assembly holding both objects (None: the file itself); a
   fit's or thread's own ``clearance`` when the file states one.
 - :data:`SHAPES`, :data:`RELATION_KINDS`, :data:`FIT_KINDS`, :data:`POSE_STATES`,
@@ -34,6 +35,7 @@ from kr.geometry.features import Feature, PlacedFeature, place
 from kr.geometry.formatting import number_text
 from kr.geometry.holes import Hole, holes_of
 from kr.geometry.tolerance import Tolerance
+from kr.model.joints import Joint
 from kr.model.poses import Written
 from kr.model.tasks import Task
 from kr.model.values import ValueEq, frozen_array
@@ -52,7 +54,7 @@ __all__ = [
 ]
 
 SHAPES = ("block", "cylinder", "sphere", "assembly")
-RELATION_KINDS = ("against", "fit", "attached", "thread")
+RELATION_KINDS = ("against", "fit", "attached", "thread", "joint")
 FIT_KINDS = ("circular", "restricted", "key")
 #: What an object's pose is (docs/format.md, "Poses"): ``given`` (as written, or the
 #: identity when left out), ``rough`` (a guess the solver starts from: ``rough: true``) or
@@ -125,6 +127,8 @@ class Relation(ValueEq):
     ``clearance`` how much larger the hole's size may be than the shaft's (None: the
     file's, :attr:`AssemblyModel.clearance`; see :meth:`AssemblyModel.clearance_of`).
     ``listed_in`` is the assembly whose ``relations:`` list held it (None: the file's).
+    A ``joint`` relates two objects, ``first`` (its frame's) and ``second``, and carries
+    its :class:`~kr.model.joints.Joint`.
     """
 
     kind: str
@@ -136,6 +140,7 @@ class Relation(ValueEq):
     listed_in: str | None = None
     mark: Any = field(default=None, compare=False)
     clearance: float | None = None
+    joint: Joint | None = None
 
     @property
     def objects(self) -> tuple[str, str]:
@@ -145,6 +150,8 @@ class Relation(ValueEq):
     def __str__(self) -> str:
         if self.kind == "attached":
             return f"{self.first} attached to {self.second}"
+        if self.kind == "joint":
+            return f"{self.joint.kind if self.joint is not None else '?'} joint {self.first} {self.second}"
         clearance = "" if self.clearance is None else f", clearance {number_text(self.clearance)}"
         if self.kind == "fit":
             return f"{self.first} fits {self.second} ({self.fit}{clearance})"

@@ -3,7 +3,8 @@
 - :func:`read_relations` -- every ``relations:`` list (the file's first, then each
   assembly's in object order) into :class:`~kr.model.assembly.Relation` values: the
   kind's form (``against: [A.f, B.g]``, ``fit: [S.shaft, H.h]`` or ``{shaft, hole,
-  kind, clearance}``, ``thread: {shaft, hole, pitch, clearance}``, ``attached: [A, B]``),
+  kind, clearance}``, ``thread: {shaft, hole, pitch, clearance}``, ``attached: [A, B]``,
+  ``joint: {kind, bodies, origin, axis, pitch, limits, value}``: :mod:`kr.model.joint_reader`),
   the features' kinds, the owner (the innermost assembly holding both objects), and
   whether it holds in the poses (:func:`relation_misses`' check).
 - :func:`relation_misses` -- by how much a relation of a model misses in its poses,
@@ -34,6 +35,8 @@ from kr.geometry.features import Feature, place
 from kr.geometry.relation_check import check_relation, profile_misses
 from kr.geometry.tolerance import Tolerance
 from kr.model.assembly import FIT_KINDS, RELATION_KINDS, AssemblyModel, Relation
+from kr.model.joint_reader import read_joint
+from kr.model.joints import JOINT_KEYS
 from kr.model.numbers import GAP, LENGTH
 from kr.model.objects import ObjectTable
 from kr.model.readers import Reader, got, got_keys
@@ -43,7 +46,8 @@ from marked_yaml.reader import Mark, mark_of
 __all__ = ["read_relations", "relation_misses", "RelationsRead", "RelationMiss", "VERBS"]
 
 #: How a relation of each kind reads in a message: ``A.f fits B.g``.
-VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to"}
+VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to",
+         "joint": "jointed to"}
 
 
 def fit_kind_problem(given: Any, keyed: bool) -> str | None:
@@ -66,9 +70,10 @@ def relation_misses(model: AssemblyModel, relation: Relation) -> list[str]:
     """By how much ``relation`` misses in ``model``'s poses ([] when it holds), checked as the loader checks it.
 
     The file's tolerance, and a fit's or thread's own clearance or else the file's; an
-    ``attached`` has no geometry and always holds.
+    ``attached`` has no geometry and always holds, and so does a joint in the poses it
+    was read in (they are where its value is).
     """
-    if relation.kind == "attached":
+    if relation.kind in ("attached", "joint"):
         return []
     return check_relation(relation.kind, model.placed(relation.first), model.placed(relation.second),
                           model.tolerance, relation.pitch, model.clearance_of(relation))
@@ -154,6 +159,8 @@ class _RelationReader:
         value, vmark = item[kind], mark_of(item, kind)
         if kind == "attached":
             return self.attached(value, vmark, mark, listed_in)
+        if kind == "joint":
+            return self.joint(value, vmark, mark, listed_in)
         fit_kind = pitch = clearance = None
         if kind == "against":
             pair = reader.pair(value, vmark, "against")
@@ -221,6 +228,34 @@ class _RelationReader:
             return None
         ok, owner = self.owner(first, second, mark, listed_in)
         return Relation("attached", first, second, owner=owner, listed_in=listed_in, mark=mark) if ok else None
+
+    def joint(self, value: Any, vmark: Any, mark: Any, listed_in: str | None) -> Relation | None:
+        """A joint: its two bodies (objects, different, not one inside the other) and its own keys."""
+        spec = self.reader.mapping(value, vmark, "joint", JOINT_KEYS, ("kind", "bodies"))
+        if spec is None:
+            return None
+        joint = read_joint(self.reader, spec, vmark)
+        if "bodies" not in spec:
+            return None
+        bodies, at = spec["bodies"], mark_of(spec, "bodies")
+        pair = self.reader.pair(bodies, at, "the joint's bodies")
+        if pair is None:
+            return None
+        first, second = (self.refs.object(v, mark_of(bodies, i)) for i, v in enumerate(pair))
+        if first is None or second is None or joint is None:
+            return None
+        if first == second:
+            self.reader.problem(at, f"expected a joint between two different bodies, got {first} twice")
+            return None
+        ok, owner = self.owner(first, second, mark, listed_in)
+        if not ok:
+            return None
+        unplaced = [b for b in (first, second) if b in self.table.unplaced]
+        if unplaced:
+            self.reader.problem(at, f"a joint's bodies need given poses (its value is measured from them), "
+                                    f"got {unplaced[0]}'s to solve")
+            return None
+        return Relation("joint", first, second, owner=owner, listed_in=listed_in, mark=mark, joint=joint)
 
     def shaft_hole(self, kind: str, value: Any, mark: Any) -> _Shape | None:
         if isinstance(value, list) and kind == "fit":

@@ -181,8 +181,51 @@ def _feature(f: Feature, tol: Tolerance) -> dict[str, Any]:
     return out
 
 
+def _joint_angle(rad: float) -> float | int:
+    """A joint's turn in degrees: noise rounded away, unless only the exact degrees give ``rad`` back."""
+    deg = rounded(float(np.degrees(rad)))
+    return _n(deg) if float(np.radians(deg)) == rad else _degrees_exact(rad)
+
+
+def _joint_bounds(bounds: tuple[float, float], turn: bool) -> list[float | int]:
+    return [_degrees_exact(b) if turn else _n(b) for b in bounds]
+
+
+def _joint(r: Relation) -> dict[str, Any]:
+    """A joint's mapping: kind, bodies, the origin unless at the frame's, axis, pitch, limits, and its value now
+    (left out at 0)."""
+    j = r.joint
+    if j is None:
+        raise ValueError(f"expected a joint relation with its joint, got {r}")
+    out: dict[str, Any] = _Flow(kind=j.kind, bodies=[r.first, r.second])
+    if any(j.origin):
+        out["origin"] = _v(j.origin)
+    if j.axis is not None:
+        out["axis"] = _v(j.axis)
+    if j.pitch is not None:
+        out["pitch"] = _n(j.pitch)
+    if j.kind == "cylindrical":
+        limits = {k: _joint_bounds(b, k == "turn") for k, b in (("turn", j.turn_limits), ("slide", j.slide_limits))
+                  if b is not None}
+        if limits:
+            out["limits"] = _Flow(limits)
+        values = {k: v for k, v in (("turn", _joint_angle(j.turn)), ("slide", _r(j.slide))) if v != 0}
+        if values:
+            out["value"] = _Flow(values)
+        return {"joint": out}
+    bounds = j.turn_limits if j.turns else j.slide_limits
+    if bounds is not None:
+        out["limits"] = _joint_bounds(bounds, j.turns)
+    value = _joint_angle(j.turn) if j.turns else _r(j.slide)
+    if value != 0:
+        out["value"] = value
+    return {"joint": out}
+
+
 def _relation(r: Relation) -> dict[str, Any]:
     """A relation in its form; a fit as a mapping when it has more to say than its features."""
+    if r.kind == "joint":
+        return _joint(r)
     if r.kind in ("against", "attached"):
         return {r.kind: [r.first, r.second]}
     clearance = {} if r.clearance is None else {"clearance": _n(r.clearance)}
