@@ -163,8 +163,10 @@ class _Converter:
     def __init__(self, robot: Robot, scale: float) -> None:
         self.robot, self.scale = robot, scale
         self.notes: list[str] = []
-        taken: set[str] = set()
-        self.names = {link.name: object_name(link.name, taken) for link in robot.links}
+        valid = [link.name for link in robot.links if object_name(link.name, set()) == link.name]
+        taken = set(valid)  # a name kr takes as it is keeps it; the others are mended around them
+        self.names = {link.name: link.name if link.name in valid else object_name(link.name, taken)
+                      for link in robot.links}
         self.solids = {link.name: _solid(link) for link in robot.links}
         self.link2world = self._poses()
 

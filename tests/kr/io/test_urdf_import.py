@@ -17,6 +17,7 @@ from kr.geometry.formatting import rounded
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.io.urdf.convert import import_robot, import_urdf, object_name, unit_of
 from kr.io.urdf.robot import parse_robot
+from kr.model.loader import parse_assembly
 from tests.conftest import EXAMPLES
 
 ROBOTS = sorted((EXAMPLES / "urdf").glob("*.urdf"))
@@ -204,6 +205,11 @@ class TestNames:
         assert result.document["relations"][0]["joint"]["bodies"] == ["base_link", "b_1"]
         assert "  # URDF link 'base link'\n" in result.text
 
+    def test_a_valid_name_keeps_itself(self):
+        """A link whose name kr takes keeps it, even when an earlier link's mended name would have been the same."""
+        text = robot('<link name="a b"/><link name="a_b"/>', joint("j", "fixed", "a b", "a_b"))
+        assert list(imported(text).document["objects"]) == ["a_b_2", "a_b"]
+
     def test_a_line_break_in_a_name_cannot_end_a_comment(self):
         """A name with a line break (an XML character reference) stays inside its comment."""
         text = robot('<link name="a&#10;objects: {}"/>', name="r&#10;x")
@@ -252,10 +258,12 @@ def trees(draw):
 @settings(max_examples=40, deadline=None)
 @given(trees())
 def test_every_link_an_object_every_joint_a_relation(text):
-    """Whatever the tree: the text is the document with comments, every link is an object, every joint a relation
+    """Whatever the tree: the text is the document with comments and loads, every link is an object, every joint a relation
     between the objects of its links, and the limits hold the value the file's poses are at."""
     result = imported(text)
     assert yaml.safe_load(result.text) == result.document
+    model = parse_assembly(result.text, "t.yaml")
+    assert list(model.roots) == [link.name for link in result.robot.links]
     assert list(result.document["objects"]) == [link.name for link in result.robot.links]
     relations = result.document.get("relations", [])
     assert [tuple(r["joint"]["bodies"]) for r in relations] == [(j.parent, j.child) for j in result.robot.joints]
