@@ -36,8 +36,12 @@ BAD = [
     ("not-utf8", b"<robot name='\xff'/>", "1:14", r"expected well-formed XML, got not well-formed"),
     ("no-robot", "<model name='r'><link name='a'/></model>", "1:1", r"expected the root element to be <robot>, "
                                                                      r"got <model>"),
-    ("doctype", "<!DOCTYPE robot [<!ENTITY big 'x'>]>\n<robot name='r'><link name='a'/></robot>", "1:",
-     r"without a document type declaration"),
+    ("doctype", "<?xml version='1.0'?>\n  <!DOCTYPE robot SYSTEM 'robot.dtd'>\n<robot name='r'><link name='a'/></robot>",
+     "2:3", r"expected a URDF without a document type declaration \(<!DOCTYPE robot ...>\): kr reads no DTD and "
+            r"expands no entity"),
+    ("billion-laughs", "<!DOCTYPE robot [<!ENTITY a 'aaaaaaaaaa'><!ENTITY b '&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;'>\n"
+                       "<!ENTITY c '&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;'>]>\n<robot name='&c;'><link name='a'/></robot>",
+     "1:1", r"expected a URDF without a document type declaration"),
     ("entity", "<robot name='r'><link name='&big;'/></robot>", "1:", r"got undefined entity"),
     ("no-link", "<robot name='r'/>", "1:1", r"expected at least one <link>"),
     ("no-name", "<robot><link name='a'/></robot>", "1:1", r"missing attribute 'name' in <robot>"),

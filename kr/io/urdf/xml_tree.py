@@ -111,8 +111,12 @@ def parse_xml(data: bytes, file: str = "<string>") -> Element:
         stack.pop()
 
     def doctype(name: str, *_: object) -> None:
-        raise _Refused(here(), f"expected a URDF without a document type declaration (<!DOCTYPE {name} ...>): "
-                               "kr reads no DTD and expands no entity")
+        # expat reports the declaration past its name; its place is where '<!DOCTYPE' starts
+        start = data.rfind(b"<!DOCTYPE", 0, max(parser.CurrentByteIndex, 0) + 1)
+        place = here() if start < 0 else Place(file, data.count(b"\n", 0, start) + 1,
+                                                start - data.rfind(b"\n", 0, start))
+        raise _Refused(place, f"expected a URDF without a document type declaration (<!DOCTYPE {name} ...>): "
+                              "kr reads no DTD and expands no entity")
 
     def entity(name: str, *_: object) -> None:  # only reachable inside a DOCTYPE, refused first; kept as a guard
         raise _Refused(here(), f"expected no entity declarations, got <!ENTITY {name} ...>")
