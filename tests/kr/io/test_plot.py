@@ -64,10 +64,10 @@ def pixels(data: bytes) -> np.ndarray:
     return rows[:, 1:].reshape(height, width, 3)
 
 
-def endpoints(drawing: Drawing, group: str) -> np.ndarray:
-    """Every point of the lines and polylines of ``group``, shape (n, 2)."""
+def endpoints(drawing: Drawing, group: str, role: str | None = "") -> np.ndarray:
+    """Every point of the lines and polylines of ``group`` (of ``role``: a body's outline unless told), shape (n, 2)."""
     pts = []
-    for p in drawing.in_group(group):
+    for p in drawing.in_group(group, role):
         if isinstance(p, Line):
             pts += [p.start, p.end]
         elif isinstance(p, Polyline):
@@ -192,7 +192,7 @@ class TestGeometry:
         for view in VIEWS:
             drawing = render(kb, view)
             expected = {tuple(np.round(p, 6)) for p in drawing.project(corners)}
-            lines = [p for p in drawing.in_group("body B3") if isinstance(p, Line)]
+            lines = [p for p in drawing.in_group("body B3", "") if isinstance(p, Line)]
             got = {tuple(np.round(pt, 6)) for p in lines for pt in (p.start, p.end)}
             assert got == expected and len(lines) == 12
 
@@ -202,14 +202,14 @@ class TestGeometry:
         pin, obj = kb.pose("PIN"), kb.model.objects["PIN"]
         top = render(kb, "top")
         centre, scale = top.project(pin[:3, 3]), top.world2image[0, 0]
-        circles = [p for p in top.in_group("body PIN") if isinstance(p, Polyline)]
+        circles = [p for p in top.in_group("body PIN", "") if isinstance(p, Polyline)]
         assert len(circles) == 2
         for c in circles:
             assert np.linalg.norm(np.array(c.points) - centre, axis=1) == pytest.approx(obj.radius * scale)
-        assert not [p for p in top.in_group("body PIN") if isinstance(p, Line)]  # seen along its axis
+        assert not [p for p in top.in_group("body PIN", "") if isinstance(p, Line)]  # seen along its axis
         front = render(kb, "front")
         centre, scale = front.project(pin[:3, 3]), front.world2image[0, 0]
-        sides = [p for p in front.in_group("body PIN") if isinstance(p, Line)]
+        sides = [p for p in front.in_group("body PIN", "") if isinstance(p, Line)]
         assert sorted(round(abs(p.start[0] - centre[0]) / scale, 6) for p in sides) == [obj.radius] * 2
         assert all(abs(p.end[1] - p.start[1]) == pytest.approx(obj.length * scale) for p in sides)
 
@@ -219,8 +219,8 @@ class TestGeometry:
         kb = load("ball.yaml")
         drawing = render(kb, view)
         centre, scale = drawing.project(kb.pose("BALL")[:3, 3]), np.linalg.norm(drawing.world2image[0, :3])
-        (outline,) = [p for p in drawing.in_group("body BALL") if isinstance(p, Polyline)]
-        assert outline.closed and not [p for p in drawing.in_group("body BALL") if isinstance(p, Line)]
+        (outline,) = [p for p in drawing.in_group("body BALL", "") if isinstance(p, Polyline)]
+        assert outline.closed and not [p for p in drawing.in_group("body BALL", "") if isinstance(p, Line)]
         radius = kb.model.objects["BALL"].radius
         assert np.linalg.norm(np.array(outline.points) - centre, axis=1) == pytest.approx(radius * scale)
 
@@ -248,8 +248,8 @@ class TestGeometry:
     def test_stationary_darker_and_hatched(self):
         """hinge's stationary FRAME is darker than a moving leaf and hatched; the leaf is not."""
         drawing = render(load("hinge.yaml"), "iso")
-        frame = [p for p in drawing.in_group("body FRAME") if isinstance(p, Line)]
-        leaf = [p for p in drawing.in_group("body LEAF2") if isinstance(p, Line)]
+        frame = [p for p in drawing.in_group("body FRAME", "") if isinstance(p, Line)]
+        leaf = [p for p in drawing.in_group("body LEAF2", "") if isinstance(p, Line)]
         assert len(frame) > 12 and len(leaf) == 12
 
         def brightness(colour: str) -> int:
@@ -263,14 +263,14 @@ class TestGeometry:
         """Every body's points and every relation's ends lie inside the image (markers may be cut)."""
         drawing = render(load("piston.yaml"), view, size)
         ends = [pt for p in drawing.in_group("relations") if isinstance(p, Line) for pt in (p.start, p.end)]
-        for group, pts in [(g, endpoints(drawing, g)) for g in drawing.groups() if g.startswith("body ")] \
+        for group, pts in [(g, endpoints(drawing, g, None)) for g in drawing.groups() if g.startswith("body ")] \
                 + [("relations", np.array(ends))]:
             assert (pts >= -1e-6).all() and (pts <= np.array(size) + 1e-6).all(), group
 
     def test_labels(self):
         """Each body's label is its name and DOF code; --no-labels leaves them out."""
         kb = load("fig17.yaml")
-        texts = [p.text for p in render(kb, "top").primitives if isinstance(p, Text) and p.group != "legend"]
+        texts = [p.text for p in render(kb, "top").primitives if isinstance(p, Text) and p.group.startswith("body ")]
         assert texts == [f"{n} {kb.dof(n).result.code}" for n in kb.model.objects]
         assert not [p for p in render(kb, "top", labels=False).primitives
                     if isinstance(p, Text) and p.group != "legend"]
