@@ -39,11 +39,11 @@ from typing import Any
 import numpy as np
 import yaml
 
-from kr.errors import ExportError
+from kr.errors import ExportError, LoadError, Problem
 from kr.geometry.formatting import number_text, plain_number, rounded
 from kr.geometry.transforms import invert_transform, matrix_from_axis_angle, transform_from
 from kr.io.urdf.robot import Geometry, Joint, Link, Robot, read_robot
-from kr.model.numbers import NAME_LENGTH
+from kr.model.numbers import COORDINATE, NAME_LENGTH
 from kr.model.writer import pose_to_yaml, yaml_text
 
 __all__ = ["Imported", "ImportedLink", "ImportedJoint", "import_robot", "import_urdf", "DEFAULT_SCALE",
@@ -163,6 +163,7 @@ class _Converter:
     def __init__(self, robot: Robot, scale: float) -> None:
         self.robot, self.scale = robot, scale
         self.notes: list[str] = []
+        self.problems: list[Problem] = []
         valid = [link.name for link in robot.links if object_name(link.name, set()) == link.name]
         taken = set(valid)  # a name kr takes as it is keeps it; the others are mended around them
         self.names = {link.name: link.name if link.name in valid else object_name(link.name, taken)
@@ -227,11 +228,18 @@ class _Converter:
                                   f"{left} more {geometry.source}{'s' if left > 1 else ''} not imported "
                                   "(a body is one solid)")
         pose = pose_to_yaml(_scaled(self.solid2world(link.name), self.scale))
+        self.within(pose.get("xyz", ()), link.place, f"the pose of link {link.name!r}, composed down the tree,")
         if pose:
             out["pose"] = pose
         if link.name == self.robot.root:
             out["stationary"] = True
         return out, imported, comments
+
+    def within(self, xyz: Any, place: Any, what: str) -> None:
+        """Record a problem at ``place`` when a computed position lies beyond the format's coordinates."""
+        if any(not COORDINATE.holds(x) for x in xyz):
+            self.problems.append(Problem(place, f"expected {what} to be within {COORDINATE.text} in the file's "
+                                                f"unit, got ({', '.join(number_text(x) for x in xyz)})"))
 
     def relation(self, joint: Joint) -> tuple[dict[str, Any] | None, ImportedJoint, str]:
         """The ``joint`` relation of a URDF joint (None for floating), what it became, and its comment."""
@@ -248,6 +256,7 @@ class _Converter:
         spec: dict[str, Any] = {"kind": kind, "bodies": [parent, child]}
         if kind != "fixed":
             spec["origin"] = _rv(joint2parent[:3, 3] * self.scale)
+            self.within(spec["origin"], joint.place, f"the origin of joint {joint.name!r} in {parent}'s frame")
         if joint.axis is not None:
             axis = joint2parent[:3, :3] @ joint.axis
             spec["axis"] = _rv(axis / np.linalg.norm(axis))
@@ -306,6 +315,8 @@ def import_robot(robot: Robot, scale: float = DEFAULT_SCALE) -> Imported:
         else:
             relations.append(relation)
             relation_text.append(_comment_lines([comment]) + yaml_text([relation]))
+    if converter.problems:
+        raise LoadError(converter.problems)
     if robot.ignored:
         converter.notes.append(f"not imported: {'; '.join(robot.ignored)}")
     unit = unit_of(scale)

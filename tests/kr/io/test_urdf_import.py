@@ -12,7 +12,7 @@ import yourdfpy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.errors import ExportError
+from kr.errors import ExportError, LoadError
 from kr.geometry.formatting import rounded
 from kr.geometry.transforms import transform_from_xyz_rpy
 from kr.io.urdf.convert import import_robot, import_urdf, object_name, unit_of
@@ -107,6 +107,16 @@ class TestPoses:
                                       '<axis xyz="0 0 1"/><limit lower="-2" upper="-1.5707963267948966"/>')))
         assert turned.document["relations"][0]["joint"]["value"] == -90
         assert turned.document["objects"]["b"]["pose"] == {"rpy": [0, 0, -90]}
+
+
+    def test_a_pose_composed_beyond_the_coordinates_is_refused(self):
+        """Each origin within range, their sum down the chain beyond it: refused at the link, not written."""
+        links = "".join(f'<link name="l{i}">{BOX}</link>' for i in range(3))
+        joints = "".join(joint(f"j{i}", "fixed", f"l{i - 1}", f"l{i}", '<origin xyz="6e5 0 0"/>') for i in (1, 2))
+        with pytest.raises(LoadError, match=r"t.urdf:2:\d+: expected the pose of link 'l2', composed down the tree, "
+                                            r"to be within a coordinate from -1e9 to 1e9 in the file's unit, got "
+                                            r"\(1200000000, 0, 0\)"):
+            imported(robot(links, joints))
 
 
 class TestJoints:
