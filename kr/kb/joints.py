@@ -26,9 +26,10 @@ its limits.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from frames import Network
 from kr.geometry.tolerance import Tolerance
@@ -191,7 +192,7 @@ def _pose_misses(joint: Joint, now: np.ndarray, zero: np.ndarray, tol: Tolerance
     return out
 
 
-def joint_rates(net: Network, rel: str, members: Iterable[str], xi: Sequence[float]) -> tuple[float, float]:
+def joint_rates(net: Network, rel: str, members: Iterable[str], xi: ArrayLike) -> tuple[float, float]:
     """How much the joint's turn (radians) and slide change when ``members`` move along the world twist ``xi``
     (per unit of it): none when both bodies or neither move; a screw's slide follows its turn (0 here)."""
     inside = set(members)
@@ -210,7 +211,7 @@ def joint_rates(net: Network, rel: str, members: Iterable[str], xi: Sequence[flo
     return turn, slide
 
 
-def advance_joints(net: Network, joints: Iterable[str], members: Iterable[str], xi: Sequence[float]) -> None:
+def advance_joints(net: Network, joints: Iterable[str], members: Iterable[str], xi: ArrayLike) -> None:
     """Turn and slide each of ``joints`` by ``members``' path ``xi`` (a world twist, every turn kept), before
     the set moves along it (the axis is read from the first body's pose)."""
     inside = frozenset(members)

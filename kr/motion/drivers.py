@@ -29,8 +29,10 @@ twist, however many turns and whichever way (:func:`kr.motion.feasibility.split_
 swept along the whole path; other motions take the screw of their end pose (at most half
 a turn). Stationary bodies never move. Afterwards every relation of every moved body
 must still hold (the loop equation, with range of motion: faces overlapping,
-insertion depths within hole and shaft) and no moved body may interpenetrate a body it
-is not related to; otherwise the task is refused.
+insertion depths within hole and shaft, joints within their limits) and no moved body
+may interpenetrate a body it is not related to; otherwise the task is refused. A joint's
+value follows the path (:func:`kr.kb.joints.advance_joints`, every turn counted), so a
+turn past a limit is refused, naming the joint and the limit, however it ends.
 
 establish-against and insert compute the minimal motion (:mod:`kr.motion.establish`), carry it
 out, and iterate (paper Fig. 15, 16): when the motion also carried the other body, the
@@ -66,7 +68,8 @@ from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.formatting import measure_text, number_text, rounded, vector_text
 from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
-from kr.kb.domain import group_members, relation_kind, world_constraints
+from kr.kb.domain import group_members, is_joint, relation_kind, world_constraints
+from kr.kb.joints import advance_joints, joint_text
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import ObjectModel, Relation
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
@@ -346,6 +349,7 @@ class _Driver:
                         swept = []
                         for share in shares:
                             swept.append((share, {name: self.kb.pose(name) for name in members}))
+                            advance_joints(self.net, self.joints_of(members), members, share)
                             self.apply(members, transform_from_twist(share))
                         self.check_relations(members)  # first: cheaper, and it bounds a long screw
                         for share, starts in swept:
@@ -396,6 +400,12 @@ class _Driver:
             pose = M @ np.array(self.net.get1(name, "pose"), dtype=np.float64)
             self.net.set(name, "pose", [tuple(tuple(float(x) for x in row) for row in pose)])
 
+    def joints_of(self, members: frozenset[str]) -> list[str]:
+        """The joints between ``members`` and the bodies that stay: those a motion of the set turns or slides."""
+        found = dict.fromkeys(rel for body in sorted(members) for rel in self.kb.relations_of(body)
+                              if is_joint(self.net, rel))
+        return [rel for rel in found if sum(b in members for b in self.net.get(rel, "bodies")) == 1]
+
     def allows(self, xi: np.ndarray, c: Constraint) -> bool:
         """Does ``c`` allow the path ``xi`` (at most half a turn: its end pose)?"""
         if float(np.linalg.norm(xi[:3])) > math.pi:
@@ -420,6 +430,9 @@ class _Driver:
         for rel in dict.fromkeys(r for body in sorted(self.moved if bodies is None else bodies)
                                  for r in self.kb.relations_of(body)):
             misses = self.kb.relation_misses(rel)
+            if misses and is_joint(self.net, rel):
+                raise RefusedError(f"the motion would take the {joint_text(self.net, rel)} out of its range: "
+                                   + "; ".join(misses))
             if misses:
                 raise RefusedError(f"the motion would break {rel}: " + "; ".join(misses))
 
@@ -560,11 +573,12 @@ class _Driver:
         return max(SWEEP_SAMPLES, math.ceil(needed))
 
     def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
-        """Pairs of bodies in a fit or thread (made, or being made): their solids overlap by design."""
+        """Pairs of bodies in a fit, thread (made, or being made) or joint: their solids overlap (or touch at
+        the joint) by design."""
         pairs = set(self.pending_fits)
         for body in bodies:
             for rel in self.kb.relations_of(body):
-                if relation_kind(self.net, rel) in ("fit", "thread"):
+                if relation_kind(self.net, rel) in ("fit", "thread", "joint"):
                     a, b = self.net.get(rel, "bodies")
                     pairs.add(frozenset((a, b)))
         return pairs

@@ -16,6 +16,8 @@ overlapping (:func:`~kr.geometry.relation_check.check_against`).
   exactly, by separating axes for two rectangles, by a line through a rounded rectangle
   or a disc otherwise. None where no closed form applies (an against of features other
   than plane faces): the caller checks the relation along the way.
+- :func:`joint_bound` -- how far a motion of the set may go before a joint's value
+  reaches a limit (its value is linear in the motion), and which limit.
 - :func:`misses_at` -- whether the relation holds with the set moved (the one relation
   check of :mod:`kr.geometry.relation_check`); :func:`separation_at` -- how far apart an
   against's outlines are then (:func:`has_plane_faces`: when it has outlines to
@@ -37,14 +39,17 @@ import numpy as np
 from kr.geometry.features import Feature, PlacedFeature, place
 from kr.geometry.relation_check import check_relation, depth_range, face_separation, insertion_depth
 from kr.kb.domain import relation_kind
+from kr.kb.joints import joint_of, joint_rates
 from kr.kb.knowledge_base import KnowledgeBase
 
-__all__ = ["OutsideRelation", "outside_relations", "Limit", "slide_limits", "misses_at", "has_plane_faces",
-           "separation_at", "fit_end", "MOUTH", "BOTTOM", "FAR_MOUTH"]
+__all__ = ["OutsideRelation", "outside_relations", "Limit", "slide_limits", "joint_bound", "misses_at",
+           "has_plane_faces", "separation_at", "fit_end", "MOUTH", "BOTTOM", "FAR_MOUTH", "LOWER", "UPPER"]
 
 #: The ends of a fit's range: the shaft out of the hole; its tip at a blind hole's bottom; its far end at a
 #: through hole's far mouth.
 MOUTH, BOTTOM, FAR_MOUTH = "mouth", "bottom", "far-mouth"
+#: The ends of a joint's range: its lower and its upper limit.
+LOWER, UPPER = "lower", "upper"
 
 #: A slide component below this moves nothing along an axis (the interval is all or nothing).
 _FLAT = 1.0e-12
@@ -54,8 +59,9 @@ _FLAT = 1.0e-12
 class OutsideRelation:
     """A relation between a body of the moving set and one that stays.
 
-    ``name`` is its frame; ``kind`` against, fit or thread; ``first`` and ``second`` its
-    features as the relation names them (a fit's shaft, then its hole); ``first_moves``
+    ``name`` is its frame; ``kind`` against, fit, thread or joint; ``first`` and ``second``
+    its features as the relation names them (a fit's shaft, then its hole; a joint's two
+    bodies); ``first_moves``
     whether ``first``'s body is in the set; ``pitch`` and ``clearance`` as the relation
     check wants them.
     """
@@ -102,8 +108,34 @@ def _placed(kb: KnowledgeBase, ref: str, poses: Mapping[str, np.ndarray]) -> Pla
     return place(feature, kb.pose(feature.object) if pose is None else pose)
 
 
+def joint_bound(kb: KnowledgeBase, rel: OutsideRelation, xi: np.ndarray) -> tuple[float, str | None]:
+    """How far the set may move along the unit world twist ``xi`` (its amount: a length, or radians) before the
+    joint ``rel`` reaches a limit, and which (:data:`LOWER`, :data:`UPPER`); ``(inf, None)`` when none is in the way.
+
+    The joint's turn and slide are linear in the amount (:func:`kr.kb.joints.joint_rates`).
+    """
+    moving = rel.bodies[0] if rel.first_moves else rel.bodies[1]
+    turn_rate, slide_rate = joint_rates(kb.net, rel.name, (moving,), xi)
+    joint = joint_of(kb.net, rel.name)
+    best: tuple[float, str | None] = (math.inf, None)
+    for rate, bounds, now in ((turn_rate, joint.turn_limits, joint.turn),
+                              (slide_rate, joint.slide_limits, joint.slide)):
+        if bounds is None or abs(rate) <= _FLAT:
+            continue
+        amount, end = ((bounds[1] - now) / rate, UPPER) if rate > 0.0 else ((now - bounds[0]) / -rate, LOWER)
+        if max(0.0, amount) < best[0]:
+            best = (max(0.0, amount), end)
+    return best
+
+
 def misses_at(kb: KnowledgeBase, rel: OutsideRelation, poses: Mapping[str, np.ndarray]) -> list[str]:
-    """By how much ``rel`` misses with the bodies at ``poses`` (the others where the knowledge base has them)."""
+    """By how much ``rel`` misses with the bodies at ``poses`` (the others where the knowledge base has them).
+
+    A joint never does here: its limits are met in closed form (:func:`joint_bound`), and the set's
+    motions are the joint's own.
+    """
+    if rel.kind == "joint":
+        return []
     return check_relation(rel.kind, _placed(kb, rel.first, poses), _placed(kb, rel.second, poses),
                           kb.model.tolerance, rel.pitch, rel.clearance)
 
@@ -154,8 +186,11 @@ def slide_limits(kb: KnowledgeBase, rel: OutsideRelation, d: np.ndarray) -> Limi
     """How far the set may slide along ``d`` (a unit vector the relation allows) either way, in closed form.
 
     None for a relation no closed form here covers (an against of features other than
-    two plane faces): the caller follows it with the relation check instead.
+    two plane faces): the caller follows it with the relation check instead. A joint's
+    ends are its limits.
     """
+    if rel.kind == "joint":
+        return _joint_limits(kb, rel, d)
     first, second = _placed(kb, rel.first, {}), _placed(kb, rel.second, {})
     if rel.kind == "against":
         if not has_plane_faces(kb, rel):
@@ -166,6 +201,13 @@ def slide_limits(kb: KnowledgeBase, rel: OutsideRelation, d: np.ndarray) -> Limi
     if rel.kind in ("fit", "thread"):
         return _fit_limits(first, second, rel.first_moves, d)
     return None
+
+
+def _joint_limits(kb: KnowledgeBase, rel: OutsideRelation, d: np.ndarray) -> Limit:
+    """A slide's way each side to a joint's limits."""
+    plus, plus_end = joint_bound(kb, rel, np.r_[np.zeros(3), d])
+    minus, minus_end = joint_bound(kb, rel, np.r_[np.zeros(3), -d])
+    return Limit(plus, minus, plus_end, minus_end)
 
 
 def _fit_limits(shaft: PlacedFeature, hole: PlacedFeature, shaft_moves: bool, d: np.ndarray) -> Limit:

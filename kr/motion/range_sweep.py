@@ -61,7 +61,7 @@ class MovingSet:
 
     ``movers`` and ``solids`` the set's primitives and their solids where they are;
     ``obstacles`` the primitives that stay, ``batch`` their solids made once; ``rows[i]``
-    the obstacle rows mover ``i`` is tested against (not its fit partners);
+    the obstacle rows mover ``i`` is tested against (not its fit or joint partners);
     ``relations`` the set's relations with bodies that stay; ``steps`` each mover's step.
     """
 
@@ -96,7 +96,7 @@ def moving_set(kb: KnowledgeBase, members: frozenset[str], relations: Sequence[O
     solids = tuple(solid_from_object(model.objects[n], kb.pose(n)) for n in movers)
     batch = Solids([solid_from_object(model.objects[n], kb.pose(n)) for n in obstacles])
     fitted = {frozenset(net.get(rel, "bodies")) for m in movers for rel in kb.relations_of(m)
-              if relation_kind(net, rel) in ("fit", "thread")}
+              if relation_kind(net, rel) in ("fit", "thread", "joint")}
     rows = tuple(np.array([j for j, o in enumerate(obstacles) if frozenset((m, o)) not in fitted], dtype=np.intp)
                  for m in movers)
     steps = tuple(_half_step(s) for s in solids)

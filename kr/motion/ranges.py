@@ -12,8 +12,9 @@ its direction, ``-`` the other); a *stop* what ends a way.
 - :class:`Freedom`, :class:`Way`, :class:`Stop` -- one freedom with its two ways; how far
   one way goes (a length, or degrees of turn) and what stops it: :data:`COLLISION` (a
   body met), :data:`FIT_END` (a fit's or thread's depth range ends), :data:`FACE_EDGE`
-  (an against's faces stop overlapping), or :data:`UNBOUNDED` (nothing does, within
-  :data:`BOUNDS`).
+  (an against's faces stop overlapping), :data:`JOINT_LIMIT` (a joint reaches a limit),
+  or :data:`UNBOUNDED` (nothing does, within :data:`BOUNDS`).
+- :func:`joint_stop_text` -- a joint limit's stop in words.
 
 What is exact: a slide's relation ends in closed form (:mod:`kr.motion.range_limits`) and
 its collisions from the translation sweep (:mod:`kr.motion.range_sweep`), each where the
@@ -24,9 +25,11 @@ inside the set are not affected. Several stops met at the same place (within the
 tolerance) are all named, nearest first. The drivers' limits hold: a way that would need
 more poses than they test is searched as far as those poses go, and said so.
 
-Where joint limits will plug in: a joint relation's limits would be one more closed-form
-relation end beside a fit's depth range (:func:`kr.motion.range_limits.slide_limits`
-for a slide, an angle bound for a turn), a stop of its own kind.
+A joint's limits are closed-form ends too (its value is linear in a slide, a turn and a
+screw alike: :func:`kr.motion.range_limits.joint_bound`), a stop of their own kind,
+:data:`JOINT_LIMIT`, naming the joint's frame and which limit (``lower``, ``upper``); a
+turn is not searched past its joint's limit. The two bodies of a joint are not tested
+for collision against each other.
 """
 
 from __future__ import annotations
@@ -41,17 +44,19 @@ from kr.dof.constraints import Constraint
 from kr.dof.twists import exact_basis, exact_simplify
 from kr.geometry.collision import SOLID_KINDS, solid_from_object
 from kr.kb.dof_query import asked_set
+from kr.kb.joints import joint_of, joint_text
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.assembly import AssemblyModel
+from kr.model.joints import SLIDE, TURN, joint_limit_text
 from kr.motion.freedoms import ROTATE, SCREW, TRANSLATE, FreeMotion, centre_of, free_motions
-from kr.motion.range_limits import OutsideRelation, fit_end, outside_relations, slide_limits
+from kr.motion.range_limits import UPPER, OutsideRelation, fit_end, joint_bound, outside_relations, slide_limits
 from kr.motion.range_sweep import MovingSet, clear_length, moving_set, slide_contacts, slide_search, turn_search
 
 __all__ = ["ranges", "RangeAnswer", "Freedom", "Way", "Stop", "owner_body", "COLLISION", "FIT_END", "FACE_EDGE",
-           "UNBOUNDED", "BOUNDS", "CLEAR", "WHOLE_TURN", "SAMPLED"]
+           "JOINT_LIMIT", "UNBOUNDED", "joint_stop_text", "BOUNDS", "CLEAR", "WHOLE_TURN", "SAMPLED"]
 
 #: The kinds of stop.
-COLLISION, FIT_END, FACE_EDGE, UNBOUNDED = "collision", "fit-end", "face-edge", "unbounded"
+COLLISION, FIT_END, FACE_EDGE, JOINT_LIMIT, UNBOUNDED = "collision", "fit-end", "face-edge", "joint-limit", "unbounded"
 
 #: The bounds an unbounded way is searched to: past every body and every relation's range (a slide, or a
 #: screw's advance); a whole turn; as far as the most poses a way is tested at.
@@ -61,13 +66,14 @@ BOUNDS = (CLEAR, WHOLE_TURN, SAMPLED)
 
 @dataclass(frozen=True)
 class Stop:
-    """What ends a way: ``kind`` (:data:`COLLISION`, :data:`FIT_END`, :data:`FACE_EDGE`, :data:`UNBOUNDED`).
+    """What ends a way: ``kind`` (:data:`COLLISION`, :data:`FIT_END`, :data:`FACE_EDGE`, :data:`JOINT_LIMIT`,
+    :data:`UNBOUNDED`).
 
     A collision names the ``solids`` met and the ``bodies`` they belong to (the outermost
     rigid assembly holding each, else the solid itself); a relation's end names its frame
     ``relation`` and its two ``bodies``, and a fit's ``end`` (``mouth``, ``bottom``,
-    ``far-mouth``: :mod:`kr.motion.range_limits`); an unbounded way its ``bound``
-    (:data:`BOUNDS`).
+    ``far-mouth``: :mod:`kr.motion.range_limits`) or a joint's (``lower``, ``upper``); an
+    unbounded way its ``bound`` (:data:`BOUNDS`).
     """
 
     kind: str
@@ -207,8 +213,19 @@ def _collision(ms: MovingSet, solids: Sequence[str]) -> Stop:
 
 
 def _relation_stop(rel: OutsideRelation, end: str | None) -> Stop:
-    kind = FACE_EDGE if rel.kind == "against" else FIT_END
-    return Stop(kind, rel.bodies, (), rel.name, end if kind == FIT_END else None)
+    kind = FACE_EDGE if rel.kind == "against" else JOINT_LIMIT if rel.kind == "joint" else FIT_END
+    return Stop(kind, rel.bodies, (), rel.name, end if kind != FACE_EDGE else None)
+
+
+def joint_stop_text(kb: KnowledgeBase, stop: Stop) -> str:
+    """``the upper limit of the revolute joint FRAME DOOR (110 deg)``."""
+    if stop.kind != JOINT_LIMIT or stop.relation is None:
+        raise ValueError(f"expected a joint limit's stop, got {stop.kind}")
+    joint = joint_of(kb.net, stop.relation)
+    index = 1 if stop.end == UPPER else 0
+    limits = [(TURN, joint.turn_limits), (SLIDE, joint.slide_limits)]
+    text = ", ".join(joint_limit_text(c, b[index]) for c, b in limits if b is not None)
+    return f"the {stop.end} limit of the {joint_text(kb.net, stop.relation)} ({text})"
 
 
 def _nearest(candidates: list[tuple[float, Stop]], within: float) -> tuple[float, tuple[Stop, ...]]:
@@ -261,14 +278,20 @@ def _advancing(motion: FreeMotion, sign: float) -> np.ndarray:
 
 
 def _relation_turn_bound(ms: MovingSet, motion: FreeMotion, sign: float) -> tuple[float, list[tuple[float, Stop]]]:
-    """For a screw: the turn at which each fit's depth, linear in the advance, ends (radians); none for a turn."""
-    if motion.kind != SCREW or not motion.pitch:
-        return math.inf, []
-    per_radian = abs(motion.advance(1.0))
-    d = _advancing(motion, sign)
+    """The turn (radians) at which each joint reaches a limit and, for a screw, each fit's depth (linear in the
+    advance) ends."""
     out = []
     for rel in ms.relations:
-        if rel.kind == "against":
+        if rel.kind == "joint":
+            amount, end = joint_bound(ms.kb, rel, sign * motion.twist())
+            if math.isfinite(amount):
+                out.append((amount, _relation_stop(rel, end)))
+    if motion.kind != SCREW or not motion.pitch:
+        return min((c[0] for c in out), default=math.inf), out
+    per_radian = abs(motion.advance(1.0))
+    d = _advancing(motion, sign)
+    for rel in ms.relations:
+        if rel.kind in ("against", "joint"):
             continue
         limit = slide_limits(ms.kb, rel, d)
         if limit is not None and math.isfinite(limit.plus):
@@ -282,7 +305,7 @@ def _turn(ms: MovingSet, motion: FreeMotion, sign: float) -> Way:
     tol = ms.tol
     bound, ends = _relation_turn_bound(ms, motion, sign)
     if motion.kind == ROTATE:
-        end, unbounded = 2.0 * math.pi, WHOLE_TURN
+        end, unbounded = min(2.0 * math.pi, bound), WHOLE_TURN  # not past a joint's limit
     else:
         clear = clear_length(ms, _advancing(motion, sign)) / abs(motion.advance(1.0)) + 2.0 * math.pi
         end, unbounded = min(bound, clear), CLEAR
@@ -292,7 +315,7 @@ def _turn(ms: MovingSet, motion: FreeMotion, sign: float) -> Way:
         if found.solids:
             stops.append(_collision(ms, found.solids))
         poses = ms.poses(motion.transform(sign * found.amount))
-        stops += [_relation_stop(rel, fit_end(ms.kb, rel, poses) if rel.kind != "against" else None)
+        stops += [_relation_stop(rel, fit_end(ms.kb, rel, poses) if rel.kind in ("fit", "thread") else None)
                   for rel in found.relations]
         return _turn_way(motion, found.amount, tuple(stops))
     if found.capped:
