@@ -88,6 +88,8 @@ BAD = [
      r"expected lower <= upper in <limit> of <joint name=\"j\">, got lower=1 and upper=-1"),
     ("no-limit", GOOD.replace('<limit lower="-1" upper="1"/>', ""), "4:3",
      r"missing <limit> in <joint name=\"j\"> \(revolute\): URDF requires one"),
+    ("capsule", GOOD.replace('<box size="0.1 0.1 0.1"/>', '<capsule radius="1" length="2"/>'), "2:26",
+     r"expected one of <box>, <cylinder>, <sphere>, <mesh> in <geometry> of the visual of link 'a', got <capsule>"),
     ("no-child", GOOD.replace('<child link="b"/>', ""), "4:3", r"missing <child> in <joint name=\"j\">"),
     ("xacro", GOOD.replace('<link name="b"/>', '<link name="b"/><xacro:macro name="m"/>'), "3:19",
      r"expected URDF, got the xacro element <xacro:macro>: expand the file first"),

@@ -168,6 +168,7 @@ class _Converter:
         taken = set(valid)  # a name kr takes as it is keeps it; the others are mended around them
         self.names = {link.name: link.name if link.name in valid else object_name(link.name, taken)
                       for link in robot.links}
+        self.links = {link.name: link for link in robot.links}
         self.solids = {link.name: _solid(link) for link in robot.links}
         self.link2world = self._poses()
 
@@ -187,11 +188,8 @@ class _Converter:
         geometry, _ = self.solids[link]
         if geometry is not None:
             return geometry.origin
-        meshes = [g for g in self._link(link).geometries if g.kind == "mesh"]
+        meshes = [g for g in self.links[link].geometries if g.kind == "mesh"]
         return meshes[0].origin if meshes else np.eye(4)
-
-    def _link(self, name: str) -> Link:
-        return next(link for link in self.robot.links if link.name == name)
 
     def solid2world(self, link: str) -> np.ndarray:
         return self.link2world[link] @ self.solid2link(link)

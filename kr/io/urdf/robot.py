@@ -198,8 +198,9 @@ def _geometry(reader: _Reader, holder: Element, source: str, link: str) -> Geome
         return None
     shapes = [child for child in element.children if child.tag in ("box", "cylinder", "sphere", "mesh")]
     if len(shapes) != 1:
+        given = ", ".join(f"<{child.tag}>" for child in element.children) or "nothing"
         reader.problem(element.place, f"expected one of <box>, <cylinder>, <sphere>, <mesh> in <geometry> of {what}, "
-                                      f"got {len(shapes) or 'none'}")
+                                      f"got {given}")
         return None
     shape = shapes[0]
     if origin is None:
