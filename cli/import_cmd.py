@@ -9,6 +9,7 @@ import click
 
 from cli.common import JSON_OPTION, echo_json, note_file
 from kr.io.urdf.convert import DEFAULT_SCALE, Imported, import_urdf
+from kr.io.urdf.robot import JOINT_TYPES
 from kr.model.files import write_text_atomically
 
 __all__ = ["import_cmd"]
@@ -18,7 +19,8 @@ def _summary(file: str, imported: Imported) -> str:
     robot = imported.robot
     placeholders = len(imported.placeholders)
     held = f" ({placeholders} placeholder{'s' if placeholders != 1 else ''})" if placeholders else ""
-    types = Counter(joint.type for joint in imported.joints)
+    counts = Counter(joint.type for joint in imported.joints)
+    types = {kind: counts[kind] for kind in JOINT_TYPES if counts[kind]}
     relations = sum(1 for joint in imported.joints if joint.kind is not None)
     counted = ", ".join(f"{n} {kind}" for kind, n in types.items())
     joints = f"{len(imported.joints)} joints as {relations} relations ({counted})" if imported.joints else "no joints"

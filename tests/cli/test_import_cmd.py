@@ -193,7 +193,7 @@ class TestOutput:
         assert result.exit_code == 0, result.output
         assert result.stdout.splitlines() == [
             f"{BASE}: imported robot 'mobile_base' in mm: 8 links as objects (2 placeholders), 7 joints as 7 "
-            "relations (3 fixed, 4 continuous); root base_footprint stationary",
+            "relations (4 continuous, 3 fixed); root base_footprint stationary",
             f"written: {out}",
         ]
         assert out.read_text() == run("import", BASE).stdout
