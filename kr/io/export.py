@@ -36,7 +36,13 @@ OTHER as approximations (:attr:`KinematicTree.caveats`, what ``--strict`` refuse
 
 Joint frames: oriented as the child body, at the point of the axis nearest the child's
 centroid (or at the centroid when the axis position does not matter); a link's frame is
-its joint's frame, and its geometry is offset from it to the body's centroid. A link's
+its joint's frame, and its geometry is offset from it to the body's centroid. A child
+joined to its parent by a ``joint`` relation has that joint's origin, its limits (a
+turn's in radians, a slide's scaled to metres) and is written at the joint's value 0:
+each body below a joint whose value is not 0 is written where it is at value 0, so the
+URDF's zero position is the file's joints at 0 (a slide's limits from other relations are
+measured where the bodies are). URDF has no spherical joint: a spherical one is written
+floating, and said so. A link's
 mass and inertia come from its solid at a density (blocks, cylinders and spheres in closed
 form, holes not subtracted).
 """
@@ -65,7 +71,8 @@ from kr.geometry.formatting import exact_text, number_text, plain_number, rounde
 from kr.geometry.relation_check import depth_range, face_separation, insertion_depth
 from kr.geometry.tolerance import ROUNDING
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
-from kr.kb.domain import rules_of, simplify_constraints, tolerance_of, world_constraints
+from kr.kb.domain import is_joint, rules_of, simplify_constraints, tolerance_of, world_constraints
+from kr.kb.joints import joint_motion, joint_of
 from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = [
@@ -586,14 +593,60 @@ def joint_limits(kb: KnowledgeBase, bodies: tuple[str, ...], constraint: Constra
     lengths) or about (``"turn"``, in radians) the axis of ``constraint``: (lower, upper), infinite
     where nothing is known to stop them.
 
-    The one place a range of motion plugs in. Today a slide ends where one of
-    ``relations`` would stop holding, and a turn is never known to end (so RL is written
-    continuous); ``kr range`` (:mod:`kr.motion.ranges`, collisions and every stop) is to
-    answer both here.
+    The one place a range of motion plugs in. A joint among ``relations`` bounds its turn
+    or slide by its limits, measured from its value 0 (where the URDF puts it); a slide
+    also ends where another of ``relations`` would stop holding; a turn no joint bounds
+    is never known to end (so RL is written continuous). ``kr range``
+    (:mod:`kr.motion.ranges`, collisions and every stop) may answer more here one day.
     """
-    if freedom == "turn" or constraint.cv is None:
+    if constraint.cv is None:
         return -math.inf, math.inf
-    return _travel(kb, frozenset(bodies), relations, np.asarray(constraint.cv, dtype=np.float64))
+    cv = np.asarray(constraint.cv, dtype=np.float64)
+    joints = [rel for rel in relations if is_joint(kb.net, rel)]
+    others = tuple(rel for rel in relations if rel not in joints)
+    lower, upper = (-math.inf, math.inf) if freedom == "turn" or not others else \
+        _travel(kb, frozenset(bodies), others, cv)
+    for rel in joints:
+        lo, hi = _joint_travel(kb, rel, frozenset(bodies), cv, freedom)
+        lower, upper = max(lower, lo), min(upper, hi)
+    return lower, upper
+
+
+def _joint_travel(kb: KnowledgeBase, rel: str, moving: frozenset[str], cv: np.ndarray,
+                  freedom: Literal["slide", "turn"]) -> tuple[float, float]:
+    """A joint's limits as the motion of ``moving`` along or about ``cv`` from its value 0 (a screw's slide
+    follows its turn limits)."""
+    net = kb.net
+    joint = joint_of(net, rel)
+    first = str(net.get1(rel, "first"))
+    if joint.axis is None:
+        return -math.inf, math.inf
+    axis = kb.pose(first)[:3, :3] @ np.asarray(joint.axis, dtype=np.float64)
+    rate = float(np.dot(axis, cv)) * (-1.0 if first in moving else 1.0)
+    bounds = joint.turn_limits if freedom == "turn" else joint.slide_limits
+    if freedom == "slide" and joint.kind == "screw" and joint.turn_limits is not None and joint.pitch is not None:
+        bounds = (joint.turn_limits[0] * joint.pitch / (2.0 * math.pi),
+                  joint.turn_limits[1] * joint.pitch / (2.0 * math.pi))
+    if bounds is None or abs(rate) < 0.5:  # the joint's axis is the constraint's: rate is +-1
+        return -math.inf, math.inf
+    ends = sorted((bounds[0] / rate, bounds[1] / rate))
+    return ends[0], ends[1]
+
+
+def _joint_between(kb: KnowledgeBase, relations: tuple[str, ...]) -> str | None:
+    """The joint relation among a child's relations with its parent, if one is."""
+    return next((rel for rel in relations if is_joint(kb.net, rel)), None)
+
+
+def _to_zero(kb: KnowledgeBase, rel: str, child: str, parent_correction: np.ndarray) -> np.ndarray:
+    """The world motion taking ``child`` from where it is to where it is with the joint ``rel`` (to its parent)
+    at value 0 and its parent moved by ``parent_correction``."""
+    net = kb.net
+    joint = joint_of(net, rel)
+    first = str(net.get1(rel, "first"))
+    T = kb.pose(first)
+    undo = T @ invert_transform(joint_motion(joint, joint.turn, joint.slide)) @ invert_transform(T)
+    return parent_correction @ (undo if child != first else invert_transform(undo))
 
 
 def _bounded(limits: tuple[float, float]) -> bool:
@@ -613,8 +666,15 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
     joints: list[Joint] = []
     approximations: list[str] = []
     notes: list[str] = []
+    #: each body's motion from where it is to where the URDF's zero position has it (its joints at 0)
+    to_zero: dict[str, np.ndarray] = {}
     for body in tree:  # parents before children
         parent, pair, pair_relations = tree[body]
+        jointed = _joint_between(kb, pair_relations) if parent is not None else None
+        correction = np.eye(4) if parent is None else to_zero[parent]
+        if jointed is not None and parent is not None:
+            correction = _to_zero(kb, jointed, body, correction)
+        to_zero[body] = correction
         bodies = subtrees.bodies(body)
         parent_link = links[WORLD if parent is None else link_of[parent]]
         relations: tuple[str, ...]
@@ -638,9 +698,12 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
             if constraint.code in AXIS_CODES:
                 p = np.asarray(constraint.point, dtype=np.float64)
                 origin = p + float(np.dot(centre - p, axis)) * axis
+        if jointed is not None:  # the joint's own origin
+            first = str(kb.net.get1(jointed, "first"))
+            origin = kb.pose(first)[:3, :3] @ np.asarray(joint_of(kb.net, jointed).origin) + kb.pose(first)[:3, 3]
         joint2world = transform_from(R, origin)
         local_axis = None if axis is None else R.T @ axis
-        joint2parent = invert_transform(parent_link.link2world) @ joint2world
+        joint2parent = invert_transform(parent_link.link2world) @ correction @ joint2world
         body2link = invert_transform(joint2world) @ body2world
         slide = turn = None
         if types[0] == "prismatic":
@@ -648,7 +711,7 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
             if not _bounded(slide):
                 notes.append(f"{_label(bodies)}: its travel is unbounded one way or both; written as "
                              f"+-{_num(URDF_UNBOUNDED)}")
-        if types[-1] == "continuous" and constraint.code != "HEL":
+        if types[-1] == "continuous" and (constraint.code != "HEL" or jointed is not None):
             turn = joint_limits(kb, bodies, constraint, relations, "turn")
             if not _bounded(turn):
                 turn = None
@@ -661,7 +724,7 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
                                 slide if kind == "prismatic" else turn, None, bodies))
         else:
             slide_link = names.take(f"{body}_slide")
-            links[slide_link] = Link(slide_link, None, joint2world)
+            links[slide_link] = Link(slide_link, None, correction @ joint2world)
             turn_name = names.take(f"{body}_turn")
             mimic = None
             if constraint.pitch is not None:  # HEL: the slide follows the turn
@@ -674,7 +737,7 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
                                   f"{APPROXIMATED[constraint.code].format(slide=slide_link)}")
         if constraint.code == "TPR":
             approximations.append(f"{_label(bodies)}: {constraint} {APPROXIMATED['TPR']}")
-        links[link_of[body]] = Link(link_of[body], body, joint2world, body2link)
+        links[link_of[body]] = Link(link_of[body], body, correction @ joint2world, body2link)
     loops = _loops(graph, parents, stationary)
     return KinematicTree(kb.model.name, tuple(links.values()), tuple(joints), loops, tuple(approximations),
                          tuple(notes))
