@@ -14,8 +14,6 @@ from tests.conftest import EXAMPLES
 SVG = "{http://www.w3.org/2000/svg}"
 
 
-
-
 def example(name: str) -> str:
     return str(EXAMPLES / name)
 
@@ -65,6 +63,42 @@ class TestOutput:
         root = ET.fromstring(out.read_text(encoding="utf-8"))
         assert root.find(f"{SVG}g[@id='PIN']/{SVG}text").text == "PIN UNRESOLVED"
 
+    def test_dof(self, tmp_path):
+        """--dof BODY, repeatable: a group of arrows and axes for each, its code in the legend."""
+        out = tmp_path / "fig17.svg"
+        result = run("plot", example("fig17.yaml"), "-o", str(out), "--dof", "B1", "--dof", "B3")
+        assert result.exit_code == 0, result.output
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        assert [g.get("data-body") for g in root.findall(f"{SVG}g[@class='dof']")] == ["B1", "B3"]
+        legend = [t.text for t in root.findall(f"{SVG}g[@class='legend']/{SVG}text[@class='dof']")]
+        assert legend == ["B1 TPR: 2 slides, 1 turn", "B3 TPR: 2 slides, 1 turn"]
+
+    def test_group_code_in_the_label(self, tmp_path):
+        """fig05-b4's B2 cannot move alone: its label gives the group it moves with and that group's code."""
+        out = tmp_path / "b4.svg"
+        assert run("plot", example("fig05-b4.yaml"), "-o", str(out)).exit_code == 0
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        assert root.find(f"{SVG}g[@id='B2']/{SVG}text[@class='label']").text == "B2 FIX (with B1: TL)"
+
+    def test_contacts_and_feature_labels(self, tmp_path):
+        """Each against's patch is drawn; --no-feature-labels leaves the features' labels out."""
+        out = tmp_path / "fig17.svg"
+        assert run("plot", example("fig17.yaml"), "-o", str(out)).exit_code == 0
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        assert len(root.findall(f"{SVG}g[@class='contacts']/{SVG}polygon[@class='patch area']")) == 4
+        assert len(root.findall(f"{SVG}g[@class='features']/{SVG}text")) == 7  # B2.bottom is in two
+        assert run("plot", example("fig17.yaml"), "-o", str(out), "--no-feature-labels").exit_code == 0
+        root = ET.fromstring(out.read_text(encoding="utf-8"))
+        assert not root.findall(f"{SVG}g[@class='features']") and root.findall(f"{SVG}g[@class='body']/{SVG}text")
+
+    @pytest.mark.parametrize("suffix", [".svg", ".png"])
+    def test_same_bytes(self, tmp_path, suffix):
+        """Plotting the same file twice writes the same bytes."""
+        outs = [tmp_path / f"a{suffix}", tmp_path / f"b{suffix}"]
+        for out in outs:
+            assert run("plot", example("ball.yaml"), "-o", str(out), "--dof", "BALL").exit_code == 0
+        assert outs[0].read_bytes() == outs[1].read_bytes()
+
     @pytest.mark.parametrize("view", ["iso", "top", "front", "side"])
     @pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.yaml")), ids=lambda p: p.stem)
     def test_every_example(self, tmp_path, path, view):
@@ -89,6 +123,13 @@ class TestBadInput:
         assert result.exit_code == 2
         assert result.output.startswith("error: ") and message in result.output
         assert "Traceback" not in result.output and len(result.output.splitlines()) == 1
+
+    def test_unknown_dof_body(self, tmp_path):
+        """--dof with a name that is no object: exit 2, the file and the name, nothing written."""
+        out = tmp_path / "x.svg"
+        result = run("plot", example("fig05.yaml"), "-o", str(out), "--dof", "NOPE")
+        assert result.exit_code == 2 and not out.exists()
+        assert result.output.startswith("error: ") and "NOPE" in result.output and "fig05.yaml" in result.output
 
     def test_unwritable_output(self, tmp_path):
         result = run("plot", example("fig05.yaml"), "-o", str(tmp_path / "no" / "x.png"))

@@ -58,6 +58,11 @@ def _span(rows: np.ndarray, cut: float) -> np.ndarray:
     return np.asarray(vt[s > cut * max(1.0, float(s[0]))])
 
 
+def _clean(v: np.ndarray) -> np.ndarray:
+    """``v`` without rounding noise about zero (no ``-0.0``, no ``1e-17``)."""
+    return np.where(np.abs(v) <= ROUNDING * max(1.0, float(np.max(np.abs(v)))), 0.0, v) + 0.0
+
+
 def _readable(directions: np.ndarray) -> np.ndarray:
     """Orthonormal 3-vectors spanning ``directions``' rows, along world axes where they hold them."""
     if not len(directions):
@@ -75,7 +80,7 @@ def freedoms_of(twists: np.ndarray, centre: np.ndarray, tol: Tolerance) -> list[
     u, s, vt = np.linalg.svd(local[:, :3], full_matrices=True)
     rank = int(np.sum(s > tol.angular))
     slides = _span((u[:, rank:].T @ local)[:, 3:], ROUNDING)
-    out = [Freedom(SLIDE, d) for d in _readable(slides)]
+    out = [Freedom(SLIDE, _clean(d)) for d in _readable(slides)]
     turning = u[:, :rank].T @ local
     for a in _readable(vt[:rank]):
         coeffs = np.linalg.lstsq(turning[:, :3].T, a, rcond=None)[0]
@@ -83,5 +88,5 @@ def freedoms_of(twists: np.ndarray, centre: np.ndarray, tol: Tolerance) -> list[
         v = v - slides.T @ (slides @ v)  # what the slides add moves the axis, not the motion
         pitch = float(a @ v)
         kind = SCREW if abs(pitch) * 2.0 * np.pi > tol.linear else TURN
-        out.append(Freedom(kind, a, c + np.cross(a, v), pitch if kind == SCREW else 0.0))
+        out.append(Freedom(kind, _clean(a), _clean(c + np.cross(a, v)), pitch if kind == SCREW else 0.0))
     return out

@@ -68,6 +68,7 @@ _LEADER = "#909090"
 _MARKER = 4.0  # half-size of a relation end's diamond, pixels
 _END_ON = 4.0  # an arrow or axis shorter than this in the image is seen end on, pixels
 _REACH = 1.5  # an arrow's length, and an axis's half-length, in the body's radii
+_MIN_ARROW = 48.0  # the shortest an arrow (or half an axis) is drawn, pixels
 _TINT = 0.3  # how much of the against's colour a flat patch's fill keeps
 
 
@@ -240,11 +241,11 @@ def render(kb: KnowledgeBase, view: str = "iso", size: Sequence[int] = (800, 600
     asked = list(dict.fromkeys(dof))
     answers = {name: kb.dof(name, trace=False) for name in asked}
     freedoms: dict[str, list[Freedom]] = {}
-    freedom_ends: dict[str, list[np.ndarray]] = {}
+    reaches: dict[str, tuple[np.ndarray, float]] = {}
     for name, answer in answers.items():
-        centre, reach = _centre_and_reach(kb, name, outlines)
+        reaches[name] = centre, reach = _centre_and_reach(kb, name, outlines)
         freedoms[name] = freedoms_of(answer.twists, centre, answer.tol)
-        freedom_ends[name] = [_freedom_world(f, centre, reach) for f in freedoms[name]]
+    freedom_ends = {name: [_freedom_world(f, *reaches[name]) for f in freedoms[name]] for name in asked}
 
     legend = Legend(width, margin, scale_text, _INK)
     legend.title(f"{kb.model.name} ({view})")
@@ -295,7 +296,10 @@ def render(kb: KnowledgeBase, view: str = "iso", size: Sequence[int] = (800, 600
 
     for i, name in enumerate(asked):
         colour = DOF_COLOURS[i % len(DOF_COLOURS)]
-        for f, ends in zip(freedoms[name], freedom_ends[name], strict=True):
+        centre, reach = reaches[name]
+        reach = max(reach, _MIN_ARROW / scale)  # a small body's arrows are still seen
+        for f in freedoms[name]:
+            ends = _freedom_world(f, centre, reach)
             point = flat(ends[:1])[0] if f.point is None else flat(f.point[None, :])[0]
             out.extend(_freedom_primitives(f, drawing.project(ends), point, colour, f"dof {name}"))
 

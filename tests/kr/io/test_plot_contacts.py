@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from kr.io.plot import RELATION_COLOURS, Dot, Line, Polyline, render, to_png, to_svg
+from kr.io.plot import OTHER_COLOURS, RELATION_COLOURS, Dot, Line, Polyline, Text, render, to_png, to_svg
 from kr.io.plot.contacts import AREA, LINE, POINT, RING, contact_patch
 from kr.kb.knowledge_base import KnowledgeBase
 from tests.conftest import EXAMPLES
@@ -163,3 +163,24 @@ class TestCurved:
         assert len(againsts) < len(kb.relations())
         assert [p.relation for p in drawing.patches] == againsts
         assert len(drawing.in_group("contacts")) == len(againsts)
+
+
+class TestOtherKinds:
+    """A relation kind the plot does not know (a new one, such as a joint) is drawn, not refused."""
+
+    def test_unknown_kind_gets_a_colour_and_a_legend_entry(self):
+        kb = KnowledgeBase.load(EXAMPLES / "fig05.yaml")
+        kb.net.generic("coupling", ("relation",))
+        order = 1 + max(kb.net.get1(rel, "order") for rel in kb.relations())
+        kb.net.instance("coupling:B1:B3", ("coupling",), {
+            "first": {"value": ["B1"]}, "second": {"value": ["B3"]}, "bodies": {"value": ["B1", "B3"]},
+            "order": {"value": [order]}})
+        drawing = render(kb, "iso")
+        segments = [p for p in drawing.in_group("relations") if isinstance(p, Line)]
+        assert len(segments) == len(kb.relations())
+        last = segments[-1]
+        assert last.colour == OTHER_COLOURS[0] and last.colour not in RELATION_COLOURS.values()
+        ends = drawing.project(np.array([kb.pose("B1")[:3, 3], kb.pose("B3")[:3, 3]]))
+        assert np.array([last.start, last.end]) == pytest.approx(ends)  # a relation between bodies joins their origins
+        assert "coupling" in [p.text for p in drawing.in_group("legend") if isinstance(p, Text)]
+        assert [p.relation for p in drawing.patches] == [r for r in kb.relations() if r.startswith("against")]
