@@ -11,6 +11,7 @@ import yaml
 
 from kr.io.urdf.xml_tree import MAX_BYTES
 from tests.cli.conftest import run
+from tests.cli.test_main import imported_by, within
 from tests.conftest import EXAMPLES
 
 ARM = str(EXAMPLES / "urdf" / "arm.urdf")
@@ -218,3 +219,12 @@ class TestOutput:
         out = tmp_path / "arm.yaml"
         written = json.loads(run("import", ARM, "--json", "-o", str(out)).stdout)
         assert written["output"] == str(out) and written["text"] is None and out.exists()
+
+
+def test_imports_only_what_it_uses(tmp_path):
+    """``kr import`` parses with expat: no xml.sax or xml.dom (nor the urllib, http and ssl they pull in), no
+    knowledge base, drivers, export or plotting. (ElementTree comes with networkx, for every command.)"""
+    modules = imported_by("import", ARM, "-o", str(tmp_path / "arm.yaml"))
+    assert "xml.parsers.expat" in modules
+    assert within(modules, ("xml.sax", "xml.dom", "urllib.request", "http", "ssl", "kr.kb", "kr.motion",
+                            "kr.io.export", "kr.io.plot", "cli.export_cmd")) == []
