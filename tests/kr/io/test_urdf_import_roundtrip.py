@@ -10,9 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yourdfpy
+from hypothesis import HealthCheck, given, settings
 
 from tests.cli.conftest import run
 from tests.conftest import EXAMPLES
+from tests.kr.io.test_urdf_import import trees
 
 ROBOTS = sorted((EXAMPLES / "urdf").glob("*.urdf"))
 
@@ -64,11 +66,9 @@ def solid2world(urdf: yourdfpy.URDF, link: str) -> np.ndarray | None:
     return urdf.get_transform(link, urdf.base_link) @ origin
 
 
-def test_joints_come_back(tmp_path, robot):
-    """Each joint comes back between the same links, of the same type, about or along the same world axis (through
-    the same origin for a turn), with the same limits."""
-    original = yourdfpy.URDF.load(str(robot), build_scene_graph=True, load_meshes=False)
-    back = round_trip(tmp_path, robot)
+def assert_same_joints(original: yourdfpy.URDF, back: yourdfpy.URDF) -> None:
+    """Each joint of ``original`` is in ``back`` between the same links, of the same type, about or along the same
+    world axis (through the same origin for a turn), with the same limits."""
     by_child = {joint.child: joint for joint in back.robot.joints}
     for joint in original.robot.joints:
         again = by_child[joint.child]
@@ -88,10 +88,8 @@ def test_joints_come_back(tmp_path, robot):
             np.testing.assert_allclose(got, limits, atol=1e-9, err_msg=joint.name)
 
 
-def test_solids_come_back_where_they_were(tmp_path, robot):
-    """Every link's solid (a placeholder aside) is where it was, and of the same shape and size."""
-    original = yourdfpy.URDF.load(str(robot), build_scene_graph=True, load_meshes=False)
-    back = round_trip(tmp_path, robot)
+def assert_same_solids(original: yourdfpy.URDF, back: yourdfpy.URDF) -> None:
+    """Every link's solid (a placeholder aside) is where it was in ``original``, of the same shape and size."""
     for link in original.link_map:
         before = solid2world(original, link)
         if before is None:
@@ -106,3 +104,27 @@ def test_solids_come_back_where_they_were(tmp_path, robot):
                     if hasattr(getattr(shape, kind), size):
                         np.testing.assert_allclose(getattr(getattr(shape_back, kind), size),
                                                    getattr(getattr(shape, kind), size), atol=1e-12)
+
+
+def test_joints_come_back(tmp_path, robot):
+    """Each joint comes back between the same links, of the same type, about the same axis, with the same limits."""
+    original = yourdfpy.URDF.load(str(robot), build_scene_graph=True, load_meshes=False)
+    assert_same_joints(original, round_trip(tmp_path, robot))
+
+
+def test_solids_come_back_where_they_were(tmp_path, robot):
+    """Every link's solid (a placeholder aside) is where it was, and of the same shape and size."""
+    original = yourdfpy.URDF.load(str(robot), build_scene_graph=True, load_meshes=False)
+    assert_same_solids(original, round_trip(tmp_path, robot))
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=trees())
+def test_any_tree_comes_back(tmp_path, text):
+    """Import then export is the identity on a random tree's joints and solids, as yourdfpy reads them."""
+    robot = tmp_path / "tree.urdf"
+    robot.write_text(text)
+    original = yourdfpy.URDF.load(str(robot), build_scene_graph=True, load_meshes=False)
+    back = round_trip(tmp_path, robot)
+    assert_same_joints(original, back)
+    assert_same_solids(original, back)
