@@ -73,7 +73,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.errors import SolidError
-from kr.geometry.holes import Hole, holes_of, inside_hole
+from kr.geometry.holes import Hole, holes_of, inside_hole, section_within
 from kr.geometry.tolerance import DEFAULT, SOLVER_ROUNDING, Tolerance
 
 __all__ = [
@@ -534,18 +534,24 @@ def penetrations(first: list[Solid], second: list[Solid], tol: Tolerance = DEFAU
 
 
 def _in_a_hole(holed: Solid, other: Solid, tol: Tolerance) -> bool:
-    """Does ``other`` lie, wherever it is within ``holed``, inside one of ``holed``'s holes?"""
+    """Does ``other`` lie, wherever it is within ``holed``, inside one of ``holed``'s holes?
+
+    Each hole is first given the cheap test (the section across its axis within it), then the full one."""
     if not holed.holes:
         return False
     pose = holed.body2world
+    other_pose = other.body2world
+    frames = [pose @ hole.hole2body for hole in holed.holes]
+    for hole, hole2world in zip(holed.holes, frames, strict=True):
+        if section_within(hole2world, hole, other_pose[:3, 3], other_pose[:3, :3], other.half_extents,
+                          other.disc_radius, tol, ball=other.ball_radius):
+            return True
     R, centre = pose[:3, :3], pose[:3, 3]
-    for hole in holed.holes:
-        hole2world = pose @ hole.hole2body
+    for hole, hole2world in zip(holed.holes, frames, strict=True):
         u = hole2world[:3, 2]
         reach = float(shadow(R[None], holed.half_extents[None], np.array([holed.disc_radius]),
                              np.array([holed.ball_radius]), u[None, None, :])[0, 0])
         middle = float(u @ (centre - hole2world[:3, 3]))
-        other_pose = other.body2world
         if inside_hole(hole2world, hole, (middle - reach, middle + reach), other_pose[:3, 3], other_pose[:3, :3],
                        other.half_extents, other.disc_radius, tol, ball=other.ball_radius):
             return True

@@ -9,6 +9,9 @@ along its axis through the mouth; a through hole all the way through the body. I
 the regions of its holes.
 
 - :class:`Hole`, :func:`holes_of` -- the holes of a loader object, from its features.
+- :func:`section_within` -- does a solid's section across a hole's axis lie within its
+  profile (and, moved along the axis, stay above a blind hole's bottom)? Then the solid lies
+  in the hole's region wherever it is along the way: a cheap, exact sufficient test, first.
 - :func:`inside_hole` -- does a block, cylinder or sphere, where it lies within the holed
   body's *slab* (the body's extent along the hole's axis), lie within the hole's region
   (to ``tol.linear``)? Then it does not touch the holed body's material.
@@ -43,7 +46,7 @@ import numpy as np
 
 from kr.geometry.tolerance import DEFAULT, SOLVER_ROUNDING, Tolerance
 
-__all__ = ["Hole", "holes_of", "inside_hole"]
+__all__ = ["Hole", "holes_of", "inside_hole", "section_within"]
 
 # Angles sampled along each arc besides its exact candidates (cheap insurance only).
 _ARC_SAMPLES = list(np.linspace(0.0, 2.0 * np.pi, 16, endpoint=False))
@@ -227,3 +230,37 @@ def inside_hole(hole2world: np.ndarray, hole: Hole, slab: tuple[float, float], c
     if not len(points):
         return True
     return bool(hole.excess(points).max() <= tol.linear)
+
+
+_CORNERS = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], dtype=np.float64)
+
+
+def section_within(hole2world: np.ndarray, hole: Hole, centre: np.ndarray, R: np.ndarray, half: np.ndarray,
+                   round_radius: float, tol: Tolerance = DEFAULT, *, ball: float = 0.0,
+                   travel: tuple[float, float] = (0.0, 0.0)) -> bool:
+    """Does the solid, moved along the hole's axis by any ``s`` in ``travel`` (hole frame, out positive), lie in
+    ``hole``'s region? True when its section across the axis is within the profile (to ``tol.linear``) and it
+    stays above a blind hole's bottom; False also where the section is not one shape along the axis (a
+    cylinder not along it), which :func:`inside_hole` then settles.
+
+    The solid is given as to :func:`inside_hole` (world coordinates).
+    """
+    Rh, oh = hole2world[:3, :3], hole2world[:3, 3]
+    c = Rh.T @ (np.asarray(centre, dtype=np.float64) - oh)
+    Rl = Rh.T @ np.asarray(R, dtype=np.float64)
+    if round_radius > 0.0 or ball > 0.0:
+        if round_radius > 0.0 and abs(abs(float(Rl[2, 2])) - 1.0) > 1.0e-12:
+            return False
+        r = round_radius + ball
+        if hole.rect is not None:
+            excess = max(abs(float(c[0])) + r - hole.rect[0] / 2.0, abs(float(c[1])) + r - hole.rect[1] / 2.0)
+        else:
+            excess = float(np.hypot(c[0], c[1])) + r - float(hole.radius or 0.0)
+    else:
+        excess = float(hole.excess(c + (_CORNERS * np.asarray(half)) @ Rl.T).max())
+    if excess > tol.linear:
+        return False
+    if hole.depth is None:
+        return True
+    reach = float(np.abs(Rl[2, :]) @ np.asarray(half)) + ball
+    return float(c[2]) - reach + min(travel) >= -hole.depth - tol.linear

@@ -21,8 +21,13 @@ How, in three stages, each exact or on the safe side:
    complete (they do not change with a translation), so that intersection *is* the set
    of meeting ``t``: exact, no sampling.
 3. With a cylinder or a hole the complete axes change with ``t`` (or the holed solid is
-   not convex): the interval of stage 2 is sampled, steps no longer than half the
-   smallest half-extent of the mover (the drivers' rule), by
+   not convex). Two paths along the solids' axes are settled exactly first, the ones an
+   assembly's fits make: a solid whose section across a hole's axis lies within the hole
+   and moves along that axis stays in the hole's region (cut out: they never meet, unless
+   it reaches a blind hole's bottom); two cylinders moving along their axes keep their
+   sections (discs), so they meet where the discs and the lengths overlap. Any other
+   pair's interval from stage 2 is sampled, steps no longer than half the smallest
+   half-extent of the mover (the drivers' rule), by
    :func:`kr.geometry.collision.penetrations`, which cuts holes out.
 """
 
@@ -35,6 +40,7 @@ from dataclasses import replace
 import numpy as np
 
 from kr.geometry.collision import Solid, penetrations, shadow
+from kr.geometry.holes import section_within
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
 __all__ = ["first_meetings", "meetings", "Solids", "reach_on"]
@@ -153,12 +159,68 @@ def meetings(movers: Solids, obstacles: Solids, rows: np.ndarray, d: Sequence[fl
     if work is not None:
         work.append(len(mi))
     for p in np.flatnonzero(meet & ~exact).tolist():
-        mover = movers.solids[int(mi[p])]
-        if work is not None:
-            work.append(max(2, math.ceil((float(hi[p]) - float(lo[p])) / _step(mover)) + 1))
-        hit = _sampled(mover, obstacles.solids[int(oi[p])], direction, float(lo[p]), float(hi[p]), tol)
+        mover, obstacle = movers.solids[int(mi[p])], obstacles.solids[int(oi[p])]
+        hit = _along_axes(mover, obstacle, direction, float(lo[p]), float(hi[p]), tol)
+        if hit is None:
+            if work is not None:
+                work.append(max(2, math.ceil((float(hi[p]) - float(lo[p])) / _step(mover)) + 1))
+            hit = _sampled(mover, obstacle, direction, float(lo[p]), float(hi[p]), tol)
+        elif work is not None:
+            work.append(1)
         out[oj[p]] = min(out[oj[p]], hit)
     return out
+
+
+def _along_axes(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi: float, tol: Tolerance) -> float | None:
+    """The first meeting in [lo, hi] settled without sampling, where the path runs along the solids' axes; None
+    where it does not (then sample).
+
+    Two such cases, the ones an assembly's fits make (a pin drawn along its hole, a stack of pins):
+
+    - one solid's section across ``d`` lies within a hole of the other whose axis is ``d``, all the way
+      along the path (a through hole, or a blind one it does not reach the bottom of): the moving solid
+      stays in that hole's region, cut out of the holed one, so they never meet;
+    - two plain cylinders with their axes along ``d``: their sections are discs that do not change on the
+      way, so they meet where the discs overlap by more than the tolerance and the lengths do too.
+    """
+    for holed, other, sign in ((obstacle, mover, 1.0), (mover, obstacle, -1.0)):
+        if holed.holes and _stays_in_a_hole(holed, other, sign * d, lo, hi, tol):
+            return math.inf
+    if mover.kind == obstacle.kind == "cylinder" and not mover.holes and not obstacle.holes:
+        return _cylinders_along(mover, obstacle, d, lo, hi, tol)
+    return None
+
+
+def _stays_in_a_hole(holed: Solid, other: Solid, d: np.ndarray, lo: float, hi: float, tol: Tolerance) -> bool:
+    """Does ``other``, moved by ``t d`` (t in [lo, hi]) relative to ``holed``, stay in the region of one of
+    its holes whose axis is along ``d`` (:func:`kr.geometry.holes.section_within`)?"""
+    pose = holed.body2world
+    for hole in holed.holes:
+        hole2world = pose @ hole.hole2body
+        along = float(hole2world[:3, 2] @ d)
+        if abs(abs(along) - 1.0) > 1.0e-12:
+            continue
+        if section_within(hole2world, hole, other.body2world[:3, 3], other.body2world[:3, :3], other.half_extents,
+                          other.disc_radius, tol, ball=other.ball_radius, travel=(along * lo, along * hi)):
+            return True
+    return False
+
+
+def _cylinders_along(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi: float,
+                     tol: Tolerance) -> float | None:
+    """The first ``t`` in [lo, hi] at which two cylinders with axes along ``d`` overlap by more than ``tol``."""
+    axis = mover.body2world[:3, 2]
+    if abs(abs(float(axis @ d)) - 1.0) > 1.0e-12 or abs(abs(float(obstacle.body2world[:3, 2] @ d)) - 1.0) > 1.0e-12:
+        return None
+    offset = obstacle.body2world[:3, 3] - mover.body2world[:3, 3]
+    ahead = float(offset @ d)
+    across = offset - ahead * d
+    if mover.disc_radius + obstacle.disc_radius - math.sqrt(float(across @ across)) <= tol.linear:
+        return math.inf  # the discs never overlap by more than the tolerance: the shadow across the offset
+    # Along d the two lengths overlap by more than tol for t in (ahead - reach, ahead + reach).
+    reach = (mover.length or 0.0) / 2.0 + (obstacle.length or 0.0) / 2.0 - tol.linear
+    first, last = max(lo, ahead - reach), min(hi, ahead + reach)
+    return first if first < last else math.inf
 
 
 def _step(solid: Solid) -> float:

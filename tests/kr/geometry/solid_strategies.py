@@ -82,3 +82,44 @@ def crossings(draw, movers: st.SearchStrategy[Solid], obstacles: st.SearchStrate
     centre = along * d + side
     obstacle = replace(obstacle, body2world=_pose(np.asarray(obstacle.body2world)[:3, :3], centre))
     return Crossing(mover, obstacle, d, LENGTH)
+
+
+@st.composite
+def along_axes(draw) -> Crossing:
+    """A path along the axes an assembly's fits make: a plate with a round or square hole (through or blind)
+    along z, turned as a whole, and a cylinder, sphere or block near the hole's axis (its section within the
+    hole, just outside it, or across its wall), the one or the other moving along that axis either way; or two
+    cylinders with their axes along the path."""
+    from kr.geometry.holes import Hole
+
+    R = draw(rotations())
+    axis = R[:, 2]
+    d = axis * draw(st.sampled_from([1.0, -1.0]))
+    if draw(st.integers(0, 3)) == 0:
+        a = Solid("cylinder", _pose(R, np.zeros(3)), radius=draw(st.floats(1.0, 4.0)), length=draw(st.floats(1.0, 10.0)))
+        b = Solid("cylinder", _pose(R, np.zeros(3)), radius=draw(st.floats(1.0, 4.0)), length=draw(st.floats(1.0, 10.0)))
+        side = np.array([draw(st.floats(-9.0, 9.0)), draw(st.floats(-9.0, 9.0)), 0.0])
+        b = replace(b, body2world=_pose(R, R @ side + axis * draw(st.floats(-8.0, LENGTH + 8.0))))
+        return Crossing(a, b, d, LENGTH)
+    radius = draw(st.floats(1.5, 5.0))
+    depth = draw(st.one_of(st.none(), st.floats(1.0, 8.0)))
+    thick = 8.0
+    hole2body = np.eye(4)
+    hole2body[2, 3] = thick / 2.0
+    rect = (2.0 * radius, 2.0 * radius) if draw(st.booleans()) else None
+    hole = Hole(hole2body, radius=None if rect else radius, rect=rect, depth=depth)
+    plate = Solid("block", _pose(R, np.zeros(3)), size=(20.0, 20.0, thick), holes=(hole,))
+    kind = draw(st.sampled_from(["cylinder", "sphere", "block"]))
+    size = draw(st.floats(0.5, 1.0)) * radius
+    offset = np.array([draw(st.floats(-1.0, 1.0)), draw(st.floats(-1.0, 1.0)), 0.0]) * radius * 0.6
+    height = draw(st.floats(-6.0, 10.0))
+    centre = R @ (offset + np.array([0.0, 0.0, height]))
+    if kind == "cylinder":
+        other = Solid("cylinder", _pose(R, centre), radius=size, length=draw(st.floats(1.0, 10.0)))
+    elif kind == "sphere":
+        other = Solid("sphere", _pose(R, centre), radius=size)
+    else:
+        other = Solid("block", _pose(R, centre), size=(size, size, draw(st.floats(1.0, 10.0))))
+    if draw(st.booleans()):
+        return Crossing(other, plate, d, LENGTH)
+    return Crossing(plate, other, d, LENGTH)

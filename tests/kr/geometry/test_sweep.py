@@ -14,11 +14,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from kr.geometry import sweep
 from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.sweep import first_meetings
 from kr.geometry.tolerance import DEFAULT
 from kr.model.loader import parse_assembly
-from tests.kr.geometry.solid_strategies import Crossing, blocks, crossings, cylinders
+from tests.kr.geometry.solid_strategies import Crossing, along_axes, blocks, crossings, cylinders
 
 TOL = DEFAULT
 #: The reference's step: far finer than the smallest solid drawn (1 on a side, radius 1).
@@ -49,6 +50,17 @@ def reference(c: Crossing) -> tuple[np.ndarray, np.ndarray]:
         depths[near] = penetrations([moved(c.mover, t * c.d) for t in ts[near].tolist()],
                                     [c.obstacle] * len(near), TOL)
     return ts, depths
+
+
+def sample_step(solid: Solid) -> float:
+    """The sweep's step where it samples: half the mover's least half-extent (a round radius counts)."""
+    return min(h for h in solid.half_extents.tolist() + [solid.round_radius] if h > 0.0) / 2.0
+
+
+def settled(c: Crossing) -> bool:
+    """Is the crossing one the sweep settles without sampling (along a hole's axis within it, or two cylinders
+    along their axes)?"""
+    return sweep._along_axes(c.mover, c.obstacle, c.d, 0.0, c.length, TOL) is not None
 
 
 def hit_of(c: Crossing) -> float:
@@ -100,7 +112,7 @@ class TestAgainstTheDenseReference:
         if math.isfinite(hit):
             assert 0.0 <= hit <= c.length
             assert penetrations([moved(c.mover, hit * c.d)], [c.obstacle], TOL)[0] > TOL.linear
-        step = min(h for h in c.mover.half_extents.tolist() + [c.mover.round_radius] if h > 0.0) / 2.0
+        step = sample_step(c.mover)
         long_runs = [(i, j) for i, j in runs(depths > TOL.linear) if ts[j] - ts[i] >= step + STEP]
         if long_runs:
             i, _ = long_runs[0]
@@ -108,6 +120,24 @@ class TestAgainstTheDenseReference:
         meets = np.flatnonzero(depths > TOL.linear)
         if math.isfinite(hit) and len(meets):
             assert hit >= float(ts[meets[0]]) - STEP - 1.0e-9
+
+    @settings(max_examples=60, deadline=None)
+    @given(along_axes())
+    def test_along_the_axes_without_samples(self, c):
+        """Along a hole's axis, or two cylinders' (settled without sampling, :func:`kr.geometry.sweep.meetings`):
+        clear where the reference is, meeting where it first meets beyond doubt, to within one of its steps."""
+        hit = hit_of(c)
+        ts, depths = reference(c)
+        # Where the section leaves the hole (by more than the tolerance) the sweep samples: late by a step at most.
+        late = 0.0 if settled(c) else sample_step(c.mover)
+        sure = np.flatnonzero(depths > SURE)
+        if len(sure):
+            first = float(ts[sure[0]])
+            assert hit <= first + late + STEP + 1.0e-9, f"clear until {hit}, but the reference meets at {first}"
+        if math.isfinite(hit):
+            assert 0.0 <= hit <= c.length
+            window = np.abs(ts - hit) <= 2.0 * STEP
+            assert depths[window].max() >= TOL.linear - 2.0 * STEP, f"meets at {hit}, the reference is clear near it"
 
     @settings(max_examples=25, deadline=None)
     @given(st.lists(crossings(blocks(), st.one_of(blocks(), cylinders())), min_size=2, max_size=4))
@@ -190,6 +220,40 @@ class TestHoles:
         sampled step (half the peg's radius, 1.5)."""
         assert first_meetings([self.peg], [self.plate], (0, 0, 1), 40.0, TOL).tolist() == [math.inf]
         assert 0.0 < first_meetings([self.peg], [self.plate], (0, 0, -1), 40.0, TOL)[0] <= 1.5
+
+
+class TestAlongTheAxes:
+    """Paths along a hole's axis within the hole, and two cylinders along their axes, are settled without samples."""
+
+    plate, pin, peg = TestHoles.plate, TestHoles.pin, TestHoles.peg
+
+    @pytest.mark.parametrize("d", [(0, 0, 1), (0, 0, -1)], ids=["out", "through"])
+    def test_a_pin_in_a_through_hole(self, d):
+        """Either way along the axis, the pin never meets the plate; nor does the plate moved along the pin."""
+        assert sweep._along_axes(self.pin, self.plate, np.array(d, dtype=float), 0.0, 40.0, TOL) == math.inf
+        assert sweep._along_axes(self.plate, self.pin, np.array(d, dtype=float), 0.0, 40.0, TOL) == math.inf
+
+    def test_a_peg_in_a_blind_hole(self):
+        """Drawn out: settled, clear; pushed deeper towards the bottom: left to the samples."""
+        assert sweep._along_axes(self.peg, self.plate, np.array([0.0, 0.0, 1.0]), 0.0, 40.0, TOL) == math.inf
+        assert sweep._along_axes(self.peg, self.plate, np.array([0.0, 0.0, -1.0]), 0.0, 40.0, TOL) is None
+
+    def test_two_pins_one_above_the_other(self):
+        """Coaxial pins, the lower's top at 10, the upper's bottom at 26: rising, the lower meets the upper once
+        the 16 between them are closed and the lengths overlap by the tolerance; set off sideways just past the
+        two radii, never."""
+        low = Solid("cylinder", np.eye(4), radius=3.0, length=20.0)
+        high_pose = np.eye(4)
+        high_pose[2, 3] = 30.0
+        high = Solid("cylinder", high_pose, radius=2.0, length=8.0)
+        up = np.array([0.0, 0.0, 1.0])
+        assert sweep._along_axes(low, high, up, 0.0, 40.0, TOL) == pytest.approx(30.0 - 14.0 + TOL.linear)
+        beside = high_pose.copy()
+        beside[0, 3] = 5.0 + TOL.linear
+        assert sweep._along_axes(low, replace(high, body2world=beside), up, 0.0, 40.0, TOL) == math.inf
+
+    def test_a_slanted_path_is_sampled(self):
+        assert sweep._along_axes(self.pin, self.plate, np.array([0.6, 0.0, 0.8]), 0.0, 40.0, TOL) is None
 
 
 class TestAtTheStart:
