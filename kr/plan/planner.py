@@ -77,8 +77,8 @@ def plan(model: AssemblyModel) -> Plan:
 
     Two searches are made, taking the free units last-in-file first and first-in-file first;
     the plan with the smaller :meth:`Measure.key` is kept (the first on a tie). The second
-    is given at most twice the first's work (pairs tested, poses sampled), and dropped when it
-    needs more. Their cost
+    is not made when the first cannot be beaten (:func:`_unbeatable`), is given at most twice
+    the first's work (pairs tested, poses sampled), and is dropped when it needs more. Their cost
     is added up in ``stats``.
     """
     scene = scene_of(model)
@@ -91,6 +91,8 @@ def plan(model: AssemblyModel) -> Plan:
                           "no motion can put them there", (), units, tuple(found))
     stats = Stats()
     best = _plan_of(scene, disassemble(scene, stats, last_first=True), stats)
+    if _unbeatable(best):
+        return best
     # The second search is a second opinion: it may cost at most twice the first (pairs and poses tested).
     try:
         second = _plan_of(scene, disassemble(scene, stats, last_first=False, most_sweeps=3 * stats.work + 1000),
@@ -98,6 +100,15 @@ def plan(model: AssemblyModel) -> Plan:
     except OverBudget:
         return best
     return second if second.measure.key() < best.measure.key() else best
+
+
+def _unbeatable(found: Plan) -> bool:
+    """Can no other plan have a smaller :meth:`Measure.key`? So when it never turns the base, builds nothing
+    apart (no other plan nests less, nor then builds more apart) and makes one task a relation (every plan
+    makes each relation between units once, a task at least)."""
+    m = found.measure
+    relations = {c.index for cs in found.scene.contacts.values() for c in cs}
+    return m.turns == 0 and m.depth == 0 and m.tasks <= len(relations)
 
 
 def _plan_of(scene: Scene, removals: list[Removal], stats: Stats) -> Plan:

@@ -86,16 +86,35 @@ class Scene:
                     for s in self.solids[unit]), default=0.0)
 
     def overlap(self, unit: str, other: str) -> bool:
-        """Do the two units' solids interpenetrate where they are? Tested once a pair: nothing moves."""
+        """Do the two units' solids interpenetrate where they are? Tested once a pair: nothing moves.
+
+        The first question tests every pair a fit or thread joins, in one batch."""
         key = (unit, other) if unit <= other else (other, unit)
+        if not self.overlaps:
+            self._test_overlaps({(c.unit, c.other) for cs in self.contacts.values() for c in cs
+                                 if c.kind != AGAINST} | {key})
         found = self.overlaps.get(key)
         if found is None:
-            mine, theirs = self.solids[unit], self.solids[other]
-            found = bool(mine and theirs and np.any(
-                penetrations([a for a in mine for _ in theirs], [b for _ in mine for b in theirs], self.tol)
-                > self.tol.linear))
-            self.overlaps[key] = found
+            self._test_overlaps({key})
+            found = self.overlaps[key]
         return found
+
+    def _test_overlaps(self, pairs: set[tuple[str, str]]) -> None:
+        keys = sorted({(a, b) if a <= b else (b, a) for a, b in pairs} - set(self.overlaps))
+        first: list[Solid] = []
+        second: list[Solid] = []
+        owner: list[int] = []
+        for k, (a, b) in enumerate(keys):
+            for s in self.solids[a]:
+                for t in self.solids[b]:
+                    first.append(s)
+                    second.append(t)
+                    owner.append(k)
+        hit = np.zeros(len(keys), dtype=bool)
+        if first:
+            deep = penetrations(first, second, self.tol) > self.tol.linear
+            np.logical_or.at(hit, np.asarray(owner), deep)
+        self.overlaps.update(zip(keys, hit.tolist(), strict=True))
 
     def centre(self, unit: str) -> np.ndarray:
         """The mean of the unit's solids' centres (its own pose's origin when it has none)."""

@@ -156,10 +156,20 @@ class TestBlockingKept:
         for _, per_step in counts:
             assert all(0 <= b - a <= 1 for a, b in zip([0] + per_step, per_step, strict=False))
 
-    def test_a_plan_is_two_searches(self):
-        """plan() searches twice (last in the file first, then first first): 2n sweeps in all."""
+    def test_an_unbeatable_plan_is_one_search(self):
+        """A tower's first plan never turns the base and makes one task a relation: no second search (n sweeps)."""
         for n in (4, 16):
-            assert plan(parse_assembly(tower(n), "tower.yaml")).stats.sweeps == 2 * n
+            assert plan(parse_assembly(tower(n), "tower.yaml")).stats.sweeps == n
+
+    def test_a_plan_that_turns_is_two_searches(self):
+        """Fig. 5's first plan turns the base once: the second search (first in the file first) is made too,
+        sweeping as much again."""
+        model = load_assembly(EXAMPLES / "fig05.yaml")
+        first = Stats()
+        disassemble(scene_of(model), first)
+        found = plan(model)
+        assert found.measure.turns == 1
+        assert found.stats.sweeps == 2 * first.sweeps
 
 
 CASES = Path(__file__).resolve().parent / "cases"
