@@ -8,7 +8,7 @@ from typing import Any
 import click
 
 from cli.common import JSON_OPTION, echo_json, note_file
-from kr.io.urdf.convert import DEFAULT_SCALE, Imported, import_urdf
+from kr.io.urdf.convert import DEFAULT_SCALE, Imported, counted, import_urdf
 from kr.io.urdf.robot import JOINT_TYPES
 from kr.model.files import write_text_atomically
 
@@ -18,14 +18,15 @@ __all__ = ["import_cmd"]
 def _summary(file: str, imported: Imported) -> str:
     robot = imported.robot
     placeholders = len(imported.placeholders)
-    held = f" ({placeholders} placeholder{'s' if placeholders != 1 else ''})" if placeholders else ""
+    held = f" ({counted(placeholders, 'placeholder')})" if placeholders else ""
     counts = Counter(joint.type for joint in imported.joints)
     types = {kind: counts[kind] for kind in JOINT_TYPES if counts[kind]}
     relations = sum(1 for joint in imported.joints if joint.kind is not None)
-    counted = ", ".join(f"{n} {kind}" for kind, n in types.items())
-    joints = f"{len(imported.joints)} joints as {relations} relations ({counted})" if imported.joints else "no joints"
-    return (f"{file}: imported robot {robot.name!r} in {imported.unit}: {len(imported.links)} links as objects{held}, "
-            f"{joints}; root {robot.root} stationary")
+    by_type = ", ".join(f"{n} {kind}" for kind, n in types.items())
+    joints = f"{counted(len(imported.joints), 'joint')} as {counted(relations, 'relation')} ({by_type})" \
+        if imported.joints else "no joints"
+    return (f"{file}: imported robot {robot.name!r} in {imported.unit}: {counted(len(imported.links), 'link')} as "
+            f"objects{held}, {joints}; root {robot.root} stationary")
 
 
 def _document(file: str, output: str | None, imported: Imported) -> dict[str, Any]:

@@ -47,7 +47,7 @@ from kr.model.numbers import COORDINATE, NAME_LENGTH
 from kr.model.writer import pose_to_yaml, yaml_text
 
 __all__ = ["Imported", "ImportedLink", "ImportedJoint", "import_robot", "import_urdf", "DEFAULT_SCALE",
-           "PLACEHOLDER_SIZE", "object_name"]
+           "PLACEHOLDER_SIZE", "object_name", "unit_of", "counted"]
 
 #: URDF's metres to the file's unit unless told: millimetres.
 DEFAULT_SCALE = 1000.0
@@ -281,6 +281,11 @@ def _comment_lines(lines: list[str], indent: str = "") -> str:
     return "".join(f"{indent}# {_CONTROL.sub(' ', line)}\n" for line in lines)
 
 
+def counted(n: int, what: str) -> str:
+    """``1 link``, ``2 links``: a count and its noun for a message."""
+    return f"{n} {what}{'' if n == 1 else 's'}"
+
+
 def _indented(text: str, indent: str) -> str:
     return "".join(f"{indent}{line}\n" for line in text.splitlines())
 
@@ -321,14 +326,16 @@ def import_robot(robot: Robot, scale: float = DEFAULT_SCALE) -> Imported:
     document: dict[str, Any] = {"format": 1, "assembly": robot.name, "objects": objects}
     if relations:
         document["relations"] = relations
-    header = [f"{robot.name}: imported by kr from {robot.file} ({len(robot.links)} links, {len(robot.joints)} joints)",
+    header = [f"{robot.name}: imported by kr from {robot.file} ({counted(len(robot.links), 'link')}, "
+              f"{counted(len(robot.joints), 'joint')})",
               f"units: {unit} (URDF's metres x {number_text(scale)}); angles in degrees",
               "poses: the links' at every joint's zero, the root link stationary at the origin",
               *(f"note: {note}" for note in converter.notes)]
     name = yaml.safe_dump({"assembly": robot.name}, default_flow_style=False, allow_unicode=True, width=120)
     text = _comment_lines(header) + "format: 1\n" + name + "objects:\n" + "".join(object_text)
-    if relation_text:
-        text += "relations:\n" + "".join(relation_text)
+    if relations:
+        text += "relations:\n"
+    text += "".join(relation_text)  # a floating joint's comment alone when no joint made a relation
     return Imported(robot, document, text, tuple(links), tuple(joints), scale, unit, tuple(converter.notes))
 
 

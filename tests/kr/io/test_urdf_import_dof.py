@@ -132,3 +132,17 @@ def test_planar_and_clamped_joints_load(tmp_path):
     answer = json.loads(run("dof", str(out), "pin", "--json").stdout)
     assert answer["code"] == "TL" and answer["cv"] == [0, 0, 1]
     assert imported.document["objects"]["pin"]["pose"] == {"xyz": [0, 0, 90]}  # 60 + 10 + the lower limit, 20
+
+
+def test_a_floating_joints_child_is_free(tmp_path):
+    """A floating joint gives no relation: its child is free (FREE), the file still names it and loads."""
+    robot = tmp_path / "f.urdf"
+    robot.write_text('<robot name="f"><link name="table"/><link name="ball"><visual><geometry><sphere radius="0.02"/>'
+                     '</geometry></visual></link><joint name="free" type="floating"><origin xyz="0 0 0.5"/>'
+                     '<parent link="table"/><child link="ball"/></joint></robot>')
+    out = tmp_path / "f.yaml"
+    result = run("import", str(robot), "-o", str(out))
+    assert result.exit_code == 0 and "joint 'free' (floating): no relation" in result.stderr
+    assert run("check", str(out)).exit_code == 0
+    answer = json.loads(run("dof", str(out), "ball", "--json").stdout)
+    assert answer["code"] == "FREE" and answer["freedoms"] == 6
