@@ -285,3 +285,35 @@ def test_cross_check_against_sampling():
             assert margin > -reach, (holed, other, d, margin)
             kinds["colliding"] += 1
     assert min(kinds.values()) >= PAIRS // 10, kinds  # each verdict well represented
+
+
+def test_section_within_is_enough_for_inside_hole():
+    """The cheap test never says "within" where the full one does not: over random solids near a hole's axis
+    (round and square holes, through and blind, solids along the axis or turned), section_within implies
+    inside_hole; and it does say "within" for a coaxial shaft no wider than the hole."""
+    from kr.geometry.holes import inside_hole, section_within
+
+    rng = np.random.default_rng(7)
+    said = 0
+    for _ in range(400):
+        R = _random_rotation(rng) if rng.random() < 0.3 else np.eye(3)
+        radius = float(rng.uniform(1.0, 4.0))
+        rect = (2 * radius, 2 * radius) if rng.random() < 0.3 else None
+        hole = Hole(np.eye(4), radius=None if rect else radius, rect=rect,
+                    depth=None if rng.random() < 0.5 else float(rng.uniform(1.0, 6.0)))
+        centre = np.array([*rng.uniform(-radius, radius, 2), rng.uniform(-8.0, 4.0)])
+        half = np.array([*rng.uniform(0.1, radius, 2), rng.uniform(0.5, 4.0)])
+        kind = rng.integers(3)
+        args = (centre, R, half if kind == 0 else np.array([0.0, 0.0, half[2]]),
+                float(half[0]) if kind == 1 else 0.0)
+        ball = float(half[0]) if kind == 2 else 0.0
+        if kind == 2:
+            args = (centre, R, np.zeros(3), 0.0)
+        if section_within(np.eye(4), hole, *args, DEFAULT, ball=ball):
+            said += 1
+            assert inside_hole(np.eye(4), hole, (-10.0, 0.0), *args, DEFAULT, ball=ball)
+    assert said > 20
+    shaft = (np.array([0.0, 0.0, -2.0]), np.eye(3), np.array([0.0, 0.0, 5.0]), 2.0)
+    assert section_within(np.eye(4), Hole(np.eye(4), radius=2.0), *shaft, DEFAULT)
+    assert not section_within(np.eye(4), Hole(np.eye(4), radius=1.9), *shaft, DEFAULT)
+    assert not section_within(np.eye(4), Hole(np.eye(4), radius=2.0, depth=6.0), *shaft, DEFAULT)  # past the bottom
