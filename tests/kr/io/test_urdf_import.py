@@ -238,9 +238,13 @@ class TestUnits:
             import_urdf(ROBOTS[0], scale)
 
 
+#: The joint types a random tree draws from unless told.
+TREE_JOINTS = ("revolute", "continuous", "prismatic", "fixed", "planar")
+
+
 @st.composite
-def trees(draw):
-    """A random URDF tree: links with random primitives or none, joints of every type but floating."""
+def trees(draw, kinds: tuple[str, ...] = TREE_JOINTS):
+    """A random URDF tree: links with random primitives or none, joints of the types ``kinds``."""
     n = draw(st.integers(1, 8))
     shapes = ['<visual><geometry><box size="0.1 0.2 0.05"/></geometry></visual>',
               '<visual><origin xyz="0 0 0.05" rpy="0.3 0 0"/><geometry><cylinder radius="0.02" length="0.1"/>'
@@ -252,11 +256,11 @@ def trees(draw):
     joints = []
     for i in range(1, n):
         parent = draw(st.integers(0, i - 1))
-        kind = draw(st.sampled_from(["revolute", "continuous", "prismatic", "fixed", "planar"]))
+        kind = draw(st.sampled_from(kinds))
         xyz = " ".join(str(draw(coordinate)) for _ in range(3))
         rpy = " ".join(str(draw(angle)) for _ in range(3))
         extra = f'<origin xyz="{xyz}" rpy="{rpy}"/>'
-        if kind != "fixed":
+        if kind not in ("fixed", "floating"):
             extra += f'<axis xyz="{draw(coordinate)} {draw(coordinate)} 1"/>'
         if kind in ("revolute", "prismatic"):
             lower, upper = sorted((draw(coordinate), draw(coordinate)))
@@ -266,7 +270,7 @@ def trees(draw):
 
 
 @settings(max_examples=40, deadline=None)
-@given(trees())
+@given(trees((*TREE_JOINTS, "floating")))
 def test_every_link_an_object_every_joint_a_relation(text):
     """Whatever the tree: the text is the document with comments and loads, every link is an object, every joint a relation
     between the objects of its links, and the limits hold the value the file's poses are at."""
@@ -276,7 +280,8 @@ def test_every_link_an_object_every_joint_a_relation(text):
     assert list(model.roots) == [link.name for link in result.robot.links]
     assert list(result.document["objects"]) == [link.name for link in result.robot.links]
     relations = result.document.get("relations", [])
-    assert [tuple(r["joint"]["bodies"]) for r in relations] == [(j.parent, j.child) for j in result.robot.joints]
+    assert [tuple(r["joint"]["bodies"]) for r in relations] == \
+        [(j.parent, j.child) for j in result.robot.joints if j.type != "floating"]
     for relation in relations:
         spec = relation["joint"]
         if "limits" in spec:
