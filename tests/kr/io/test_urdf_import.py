@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import yaml
 import yourdfpy
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from kr.errors import ExportError, LoadError
@@ -271,6 +271,7 @@ def trees(draw, kinds: tuple[str, ...] = TREE_JOINTS):
 
 @settings(max_examples=40, deadline=None)
 @given(trees((*TREE_JOINTS, "floating")))
+@example(robot('<link name="l0"/><link name="l1"/>', joint("j1", "floating", "l0", "l1")))  # no relation at all
 def test_every_link_an_object_every_joint_a_relation(text):
     """Whatever the tree: the text is the document with comments and loads, every link is an object, every joint a relation
     between the objects of its links, and the limits hold the value the file's poses are at."""
