@@ -43,10 +43,15 @@ from kr.geometry.collision import Solid, penetrations, shadow
 from kr.geometry.holes import section_within
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
-__all__ = ["first_meetings", "meetings", "Solids", "reach_on"]
+__all__ = ["first_meetings", "meetings", "Solids", "reach_on", "MOST_SAMPLES"]
 
 #: Direction components below this are "not moving along the axis" (the interval is all or nothing).
 _FLAT = 1.0e-12
+#: The most poses a pair's path is sampled at: the drivers' bound (kr.motion.drivers.MAX_SWEEP_SAMPLES), past
+#: which they refuse a motion, so a longer path is taken as meeting at once.
+MOST_SAMPLES = 65536
+#: Poses tested at a time: memory bounded, and a meeting early in a long path stops it early.
+_CHUNK = 512
 
 
 class Solids:
@@ -230,15 +235,23 @@ def _step(solid: Solid) -> float:
 
 
 def _sampled(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi: float, tol: Tolerance) -> float:
-    """The first sampled ``t`` in [lo, hi] where the pair interpenetrates; inf if none."""
+    """The first sampled ``t`` in [lo, hi] where the pair interpenetrates; inf if none.
+
+    Tested :data:`_CHUNK` poses at a time, stopping at the first meeting; a path needing more than
+    :data:`MOST_SAMPLES` poses meets at ``lo``: the drivers would refuse to sweep it."""
     count = max(2, math.ceil((hi - lo) / _step(mover)) + 1)
+    if count > MOST_SAMPLES:
+        return lo
     ts = np.linspace(lo, hi, count)
     start = np.asarray(mover.body2world, dtype=np.float64)
-    poses = []
-    for t in ts.tolist():
-        pose = start.copy()
-        pose[:3, 3] += t * d
-        poses.append(replace(mover, body2world=pose))
-    depths = penetrations(poses, [obstacle] * len(poses), tol)
-    deeper = np.flatnonzero(depths > tol.linear)
-    return float(ts[deeper[0]]) if len(deeper) else math.inf
+    for first in range(0, count, _CHUNK):
+        chunk = ts[first:first + _CHUNK]
+        poses = []
+        for t in chunk.tolist():
+            pose = start.copy()
+            pose[:3, 3] += t * d
+            poses.append(replace(mover, body2world=pose))
+        deeper = np.flatnonzero(penetrations(poses, [obstacle] * len(poses), tol) > tol.linear)
+        if len(deeper):
+            return float(chunk[deeper[0]])
+    return math.inf

@@ -290,3 +290,26 @@ def test_a_ball_rolled_into_a_block_meets_it_where_its_radius_reaches() -> None:
     lifted = np.array(over.body2world)
     lifted[2, 3] = 7.0 + 1e-3
     assert first_meetings([replace(over, body2world=lifted)], [wall], (1.0, 0.0, 0.0), 30.0)[0] == math.inf
+
+
+class TestSampleBound:
+    """Sampling is bounded as the drivers' sweep is: the same most poses; a path needing more meets at once."""
+
+    def test_the_drivers_bound(self):
+        from kr.motion.drivers import MAX_SWEEP_SAMPLES
+
+        assert sweep.MOST_SAMPLES == MAX_SWEEP_SAMPLES
+
+    def test_a_thin_rod_along_a_long_tunnel(self):
+        """A rod of radius 0.01 slanting through a 600-long tunnel (a through hole of radius 3 along x) would
+        need some 120,000 poses: it is taken as meeting the tunnel at once, where sampling it would have taken
+        minutes to find it clear; drawn along the tunnel's axis it is settled clear."""
+        from kr.geometry.holes import Hole
+
+        along_x = np.array([[0.0, 0.0, 1.0, 300.0], [0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0, 0, 0, 1.0]])
+        tunnel = Solid("block", np.eye(4), size=(600.0, 20.0, 20.0), holes=(Hole(along_x, radius=3.0),))
+        rod_pose = np.array([[0.0, 0.0, 1.0, -310.0], [0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.0], [0, 0, 0, 1.0]])
+        rod = Solid("cylinder", rod_pose, radius=0.01, length=2.0)
+        slant = np.array([1.0, 0.0, 0.001]) / math.hypot(1.0, 0.001)
+        assert math.isfinite(sweep.first_meetings([rod], [tunnel], slant, 650.0, TOL)[0])
+        assert sweep.first_meetings([rod], [tunnel], np.array([1.0, 0.0, 0.0]), 650.0, TOL)[0] == math.inf
