@@ -9,7 +9,7 @@ import re
 import pytest
 import yaml
 
-from kr.io.urdf.xml_tree import MAX_BYTES
+from kr.io.urdf.xml_tree import MAX_BYTES, MAX_ELEMENTS
 from tests.cli.conftest import run
 from tests.cli.test_main import imported_by, within
 from tests.conftest import EXAMPLES
@@ -137,6 +137,16 @@ class TestBadURDF:
         result = run("import", str(robot))
         assert result.exit_code == 2
         assert result.stderr.startswith(f"error: {robot}: expected a URDF file of at most {MAX_BYTES} bytes")
+
+    def test_too_many_elements(self, tmp_path):
+        """A file of more elements than the bound is refused at the first one past it."""
+        robot = tmp_path / "many.urdf"
+        robot.write_bytes(b"<robot name='r'>\n" + b"<a/>" * MAX_ELEMENTS + b"</robot>")
+        result = run("import", str(robot))
+        assert result.exit_code == 2
+        place = f"2:{4 * (MAX_ELEMENTS - 1) + 1}"
+        assert result.stderr == f"error: {robot}:{place}: expected at most {MAX_ELEMENTS} XML elements in a URDF, " \
+                                "got more\n"
 
     def test_missing_file(self, tmp_path):
         result = run("import", str(tmp_path / "none.urdf"))

@@ -6,12 +6,13 @@ are built on, without their imports (``xml.sax`` pulls in ``urllib``, ``http`` a
 ``ssl``; issue 13 keeps those out of start-up). A document type declaration is refused
 before anything in it is read, so no entity is ever declared or expanded (a file built
 to explode, "billion laughs", never gets the chance); an entity reference is then an
-error of expat's own. A file larger than :data:`MAX_BYTES` is refused unread.
+error of expat's own. A file larger than :data:`MAX_BYTES` is refused unread, and one of
+more than :data:`MAX_ELEMENTS` elements when the next one starts (each is kept, with its place).
 
 - :class:`Place` -- ``FILE:LINE:COL`` as data (a :class:`kr.errors.Problem`'s mark).
 - :class:`Element` -- a tag, its attributes, its child elements and its place.
 - :func:`read_xml` -- a file's root element, or a :class:`kr.errors.LoadError` at its place.
-- :data:`MAX_BYTES` -- the largest file read.
+- :data:`MAX_BYTES`, :data:`MAX_ELEMENTS` -- the largest file read, the most elements kept.
 """
 
 from __future__ import annotations
@@ -23,13 +24,16 @@ from xml.parsers import expat
 
 from kr.errors import LoadError, Problem
 
-__all__ = ["Place", "Element", "read_xml", "parse_xml", "MAX_BYTES"]
+__all__ = ["Place", "Element", "read_xml", "parse_xml", "MAX_BYTES", "MAX_ELEMENTS"]
 
 #: The largest URDF read, in bytes: a robot of thousands of links is far smaller.
 MAX_BYTES = 16 * 1024 * 1024
+#: The most elements a URDF may hold: a link or a joint takes about ten, so 20,000 of them fit; each
+#: element is kept in memory with its place (a file of 16 MiB of ``<a/>`` would hold four million).
+MAX_ELEMENTS = 200_000
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Place:
     """Where something is in a file: ``line`` and ``column`` count from 1."""
 
@@ -41,7 +45,7 @@ class Place:
         return f"{self.file}:{self.line}:{self.column}"
 
 
-@dataclass
+@dataclass(slots=True)
 class Element:
     """One XML element: ``tag``, ``attributes`` as written, ``children`` (elements only) and its ``place``."""
 
@@ -98,11 +102,15 @@ def parse_xml(data: bytes, file: str = "<string>") -> Element:
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     stack: list[Element] = []
     roots: list[Element] = []
+    count = [0]
 
     def here() -> Place:
         return Place(file, parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
 
     def start(tag: str, attributes: dict[str, str]) -> None:
+        count[0] += 1
+        if count[0] > MAX_ELEMENTS:
+            raise _Refused(here(), f"expected at most {MAX_ELEMENTS} XML elements in a URDF, got more")
         element = Element(tag, dict(attributes), here())
         (stack[-1].children if stack else roots).append(element)
         stack.append(element)
