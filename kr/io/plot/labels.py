@@ -9,13 +9,15 @@ label may cover (the legend, the anchors' marks, the labels already placed).
 - :func:`place_labels` -- the labels placed greedily in the order asked: each takes the
   first free candidate of :func:`candidates` (eight places around the anchor, the
   nearest ring first: above right, right, below right, below, below left, left, above
-  left, above), else the free place of a grid over the image nearest the anchor, else
+  left, above), else the free place nearest the anchor on a grid of CELL pixels over the
+  whole image (found at once from the occupied cells' summed table), else
   (no room left anywhere) its first candidate. Deterministic: the same requests give
   the same places. Every box lies inside the image when the image can hold it.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -31,6 +33,8 @@ RINGS = 4
 ANCHOR_MARK = 2.0
 #: The room kept free around each label's box, in pixels, so that texts never touch.
 PAD = 1.0
+#: The side of the cells the search of the whole image works in, in pixels.
+CELL = 4.0
 
 
 @dataclass(frozen=True)
@@ -77,39 +81,61 @@ def candidates(anchor: Point, size: tuple[float, float], gap: float, rings: int 
     return out
 
 
-def _inside(box: Box, width: float, height: float) -> bool:
-    return box[0] >= 0.0 and box[1] >= 0.0 and box[2] <= width and box[3] <= height
-
-
-def _nearest_free_on_grid(size: tuple[float, float], anchor: Point, width: float, height: float, step: float,
-                          taken: Sequence[Box]) -> Box | None:
-    """The box of ``size`` on a grid ``step`` pixels apart, inside the image and clear of ``taken``, nearest
-    ``anchor`` (the first in grid order among equals); None when there is none."""
-    w, h = size
-    xs = np.arange(0.0, width - w + 1e-9, step)
-    ys = np.arange(0.0, height - h + 1e-9, step)
-    if not len(xs) or not len(ys):
-        return None
-    x0, y0 = (a.ravel() for a in np.meshgrid(xs, ys))
-    x1, y1 = x0 + w, y0 + h
-    if taken:
-        t = np.asarray(taken, dtype=np.float64)
-        hit = ((x0[:, None] < t[None, :, 2]) & (t[None, :, 0] < x1[:, None])
-               & (y0[:, None] < t[None, :, 3]) & (t[None, :, 1] < y1[:, None])).any(axis=1)
-    else:
-        hit = np.zeros(len(x0), dtype=bool)
-    if hit.all():
-        return None
-    ax, ay = anchor
-    far = np.hypot(np.maximum.reduce([x0 - ax, np.zeros_like(x0), ax - x1]),
-                   np.maximum.reduce([y0 - ay, np.zeros_like(y0), ay - y1]))
-    far[hit] = np.inf
-    i = int(np.argmin(far))
-    return float(x0[i]), float(y0[i]), float(x1[i]), float(y1[i])
-
-
 def _padded(box: Box) -> Box:
     return box[0] - PAD, box[1] - PAD, box[2] + PAD, box[3] + PAD
+
+
+class _Room:
+    """The boxes taken so far (padded): tested exactly against a candidate, and kept as occupied cells of
+    CELL pixels for the search of the whole image (a cell is occupied when a box covers any of it)."""
+
+    def __init__(self, width: float, height: float, boxes: Sequence[Box]) -> None:
+        self.width, self.height = width, height
+        self.cells = np.zeros((math.ceil(height / CELL), math.ceil(width / CELL)), dtype=np.int32)
+        self.boxes = np.zeros((0, 4))
+        for box in boxes:
+            self.take(box)
+
+    def take(self, box: Box) -> None:
+        """Mark ``box`` (already padded) as taken."""
+        self.boxes = np.vstack([self.boxes, box])
+        rows, cols = self.cells.shape
+        c0, c1 = max(0, math.floor(box[0] / CELL)), min(cols, math.ceil(box[2] / CELL))
+        r0, r1 = max(0, math.floor(box[1] / CELL)), min(rows, math.ceil(box[3] / CELL))
+        if c0 < c1 and r0 < r1:
+            self.cells[r0:r1, c0:c1] = 1
+
+    def free(self, box: Box) -> bool:
+        """Is ``box`` inside the image and, padded, clear of every box taken?"""
+        if box[0] < 0.0 or box[1] < 0.0 or box[2] > self.width or box[3] > self.height:
+            return False
+        x0, y0, x1, y1 = _padded(box)
+        b = self.boxes
+        return not bool(((x0 < b[:, 2]) & (b[:, 0] < x1) & (y0 < b[:, 3]) & (b[:, 1] < y1)).any())
+
+    def nearest_free(self, size: tuple[float, float], anchor: Point) -> Box | None:
+        """The free box of ``size`` nearest ``anchor`` among those whose padded box starts on a cell
+        (the first in row order among equals); None when no cell is free for it."""
+        w, h = size
+        rows, cols = self.cells.shape
+        cw, ch = math.ceil((w + 2 * PAD) / CELL), math.ceil((h + 2 * PAD) / CELL)
+        if cw > cols or ch > rows:
+            return None
+        summed = np.zeros((rows + 1, cols + 1), dtype=np.int64)
+        summed[1:, 1:] = self.cells.cumsum(axis=0).cumsum(axis=1)
+        used = summed[ch:, cw:] - summed[:-ch, cw:] - summed[ch:, :-cw] + summed[:-ch, :-cw]
+        r, c = np.nonzero(used == 0)
+        x0, y0 = c * CELL + PAD, r * CELL + PAD
+        inside = (x0 + w <= self.width) & (y0 + h <= self.height)
+        if not inside.any():
+            return None
+        x0, y0 = x0[inside], y0[inside]
+        ax, ay = anchor
+        dx = np.maximum(np.maximum(x0 - ax, ax - x0 - w), 0.0)
+        dy = np.maximum(np.maximum(y0 - ay, ay - y0 - h), 0.0)
+        far = np.hypot(dx, dy)
+        i = int(np.argmin(far))
+        return float(x0[i]), float(y0[i]), float(x0[i] + w), float(y0[i] + h)
 
 
 def _clamped(box: Box, width: float, height: float) -> Box:
@@ -129,18 +155,15 @@ def place_labels(requests: Sequence[LabelRequest], width: float, height: float, 
     """
     marks = [(r.anchor[0] - ANCHOR_MARK, r.anchor[1] - ANCHOR_MARK, r.anchor[0] + ANCHOR_MARK,
               r.anchor[1] + ANCHOR_MARK) for r in requests]
-    taken: list[Box] = list(obstacles) + marks
+    room = _Room(width, height, list(obstacles) + marks)
     placed = []
     for request in requests:
-        def free(box: Box) -> bool:
-            return _inside(box, width, height) and not any(overlaps(_padded(box), other) for other in taken)
-
         tried = candidates(request.anchor, request.size, gap)
-        box = next((b for b in tried if free(b)), None)
+        box = next((b for b in tried if room.free(b)), None)
         if box is None:
-            box = _nearest_free_on_grid(request.size, request.anchor, width, height, max(gap, 1.0), taken)
+            box = room.nearest_free(request.size, request.anchor)
         if box is None:
             box = _clamped(tried[0], width, height)
-        taken.append(_padded(box))
+        room.take(_padded(box))
         placed.append(Label(request.text, request.anchor, box))
     return placed

@@ -56,8 +56,9 @@ OTHER_COLOURS = ("#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f")
 DOF_COLOURS = ("#0b8a8a", "#c71585", "#6b8e23", "#b8860b", "#4b0082")
 
 #: How many sets of the cooperative order, of how many bodies at most, a label looks
-#: through for the group a FIX body moves with (the drivers' bounds).
-MAX_GROUP_SETS, MAX_GROUP_SIZE = 64, 7
+#: through for the group a FIX body moves with (the drivers try 64 sets of 7 before they
+#: refuse a motion; a picture of a crowded assembly may not take that long a body).
+MAX_GROUP_SETS, MAX_GROUP_SIZE = 16, 7
 
 _BODY = "#1f5fa8"
 _STATIONARY = "#303030"
@@ -89,24 +90,34 @@ def _ends(kb: KnowledgeBase, rel: str) -> tuple[str, str]:
     return str(kb.net.get1(rel, "first")), str(kb.net.get1(rel, "second"))
 
 
-def moving_group(kb: KnowledgeBase, body: str) -> tuple[tuple[str, ...], str] | None:
-    """For a body that cannot move alone (FIX), the first set of its cooperative order that can, and its code."""
+def moving_group(kb: KnowledgeBase, body: str, codes: dict[frozenset[str], str] | None = None
+                 ) -> tuple[tuple[str, ...], str] | None:
+    """For a body that cannot move alone (FIX), the first set of its cooperative order that can, and its code.
+
+    Looks through the first :data:`MAX_GROUP_SETS` sets of at most :data:`MAX_GROUP_SIZE`
+    bodies, in the neighbourhood the drivers search; ``codes`` keeps each set's code
+    between the bodies of one drawing (their orders share sets).
+    """
+    codes = {} if codes is None else codes
     if kb.dof(body, trace=False).result.code != "FIX":
         return None
     own = set(kb.moving_with(body))
-    for bodies in kb.cooperative_order(body, max_size=MAX_GROUP_SIZE, limit=MAX_GROUP_SETS):
+    for bodies in kb.cooperative_order(body, max_size=MAX_GROUP_SIZE, limit=MAX_GROUP_SETS,
+                                       radius=MAX_GROUP_SIZE - 1):
         if set(bodies) <= own:
             continue
-        code = kb.dof(bodies, trace=False).result.code
-        if code not in ("FIX", "STATIONARY", "UNRESOLVED"):
-            return tuple(bodies), code
+        key = frozenset(bodies)
+        if key not in codes:
+            codes[key] = kb.dof(bodies, trace=False).result.code
+        if codes[key] not in ("FIX", "STATIONARY", "UNRESOLVED"):
+            return tuple(bodies), codes[key]
     return None
 
 
-def label_text(kb: KnowledgeBase, body: str) -> str:
+def label_text(kb: KnowledgeBase, body: str, codes: dict[frozenset[str], str] | None = None) -> str:
     """A body's label: ``B2 FIX``, or ``B2 FIX (with B1: TL)`` when a group it moves with can move."""
     text = f"{body} {kb.dof(body, trace=False).result.code}"
-    group = moving_group(kb, body)
+    group = moving_group(kb, body, codes)
     if group is not None:
         others = [b for b in group[0] if b != body]
         text += f" (with {', '.join(others)}: {group[1]})"
@@ -313,8 +324,9 @@ def _label(kb: KnowledgeBase, drawing: Drawing, bodies: list[BodyOutline],
            relations: list[tuple[str, str, np.ndarray]], features: bool, scale: int, legend_bottom: float) -> None:
     """Place the labels of the bodies (then of the relations' features) and draw each with its leader."""
     wanted: list[tuple[str, str, str, np.ndarray]] = []  # text, group, colour, world anchor
+    codes: dict[frozenset[str], str] = {}
     for body in bodies:
-        wanted.append((label_text(kb, body.name), f"body {body.name}", _STATIONARY if body.stationary else _INK,
+        wanted.append((label_text(kb, body.name, codes), f"body {body.name}", _STATIONARY if body.stationary else _INK,
                        body.centre))
     if features:
         refs = dict.fromkeys(ref for rel, _, _ in relations for ref in _ends(kb, rel) if ref not in kb.model.objects)
