@@ -395,7 +395,12 @@ def _ignored(robot: Element) -> tuple[str, ...]:
     for child in robot.children:
         if child.tag not in ("link", "joint"):
             counts[child.tag] = counts.get(child.tag, 0) + 1
-    return tuple(f"<{tag}> x {n}" if n > 1 else f"<{tag}>" for tag, n in counts.items())
+    out = tuple(f"<{tag}> x {n}" if n > 1 else f"<{tag}>" for tag, n in counts.items())
+    inertials = sum(1 for link in robot.all("link") if link.first("inertial") is not None)
+    if inertials:
+        out += (f"<inertial> of {inertials} link{'s' if inertials > 1 else ''} (kr export estimates masses from "
+                "the solids)",)
+    return out
 
 
 def _xacro(reader: _Reader, element: Element) -> None:

@@ -189,6 +189,10 @@ class TestLinks:
         assert result.notes == ("link 'a': its solid is its first visual's box; 1 more visual not imported (a body "
                                 "is one solid)",)
 
+    def test_inertials_noted(self):
+        result = imported(robot(f'<link name="a">{BOX}<inertial><mass value="1"/></inertial></link>'))
+        assert result.notes == ("not imported: <inertial> of 1 link (kr export estimates masses from the solids)",)
+
     def test_sphere(self):
         result = imported(robot('<link name="a"><visual><geometry><sphere radius="0.05"/></geometry></visual>'
                                 "</link>"))
