@@ -14,7 +14,8 @@ What is drawn, in order (each in its group, see :mod:`kr.io.plot.primitives`):
    :data:`OTHER_COLOURS`, so that a new relation kind is drawn without a change here;
 4. each ``--dof`` body's freedoms (:mod:`kr.io.plot.freedoms`): a slide an arrow from
    the body's centre, a turn its axis as a dashed line through its point (a screw's
-   too), what is seen end on as a ring;
+   too, role ``axis screw``); seen end on, a slide is a ring with a dot, an axis a ring
+   with a cross;
 5. the labels (:mod:`kr.io.plot.labels`), each with a leader to its anchor: a body's
    name and DOF code, and for a body that cannot move alone (FIX) the first set of the
    cooperative order (``kr groups``) that can move, with that set's code as ``kr dof``
@@ -35,7 +36,7 @@ import numpy as np
 from kr.errors import ExportError
 from kr.io.plot.bodies import BodyOutline, body_outlines
 from kr.io.plot.contacts import AREA, LINE, POINT, RING, Patch, contact_patch
-from kr.io.plot.freedoms import SCREW, SLIDE, Freedom, freedoms_of
+from kr.io.plot.freedoms import SCREW, SLIDE, TURN, Freedom, freedoms_of
 from kr.io.plot.labels import LabelRequest, place_labels
 from kr.io.plot.layout import Legend, convex_hull, fit, hatch, text_scale
 from kr.io.plot.primitives import Dot, Drawing, Line, Point, Polyline, Primitive, Text, check_size, view_rotation
@@ -183,10 +184,14 @@ def _freedom_primitives(f: Freedom, ends: np.ndarray, point: Point, colour: str,
     (x0, y0), (x1, y1) = ((float(x), float(y)) for x, y in ends)
     length = float(np.hypot(x1 - x0, y1 - y0))
     role = "arrow" if f.kind == SLIDE else "axis"
-    if length < _END_ON:  # along the line of sight: a ring about the point
+    if length < _END_ON:  # along the line of sight: a ring about the point, a dot in a slide's, a cross in an axis's
         centre = (x0, y0) if f.kind == SLIDE else point
-        return [Polyline(_circle_points(centre, 6.0), colour, 1.5, True, group, role),
-                Dot(centre, 2.0, colour, group, role)]
+        ring = Polyline(_circle_points(centre, 6.0), colour, 1.5, True, group, role)
+        if f.kind == SLIDE:
+            return [ring, Dot(centre, 2.0, colour, group, role)]
+        (cx, cy), r = centre, 4.0
+        return [ring, Line((cx - r, cy - r), (cx + r, cy + r), colour, 1.5, group, role),
+                Line((cx - r, cy + r), (cx + r, cy - r), colour, 1.5, group, role)]
     if f.kind == SLIDE:
         ux, uy = (x1 - x0) / length, (y1 - y0) / length
         head = min(10.0, length / 3)
@@ -200,7 +205,7 @@ def _freedom_primitives(f: Freedom, ends: np.ndarray, point: Point, colour: str,
 
 
 def _freedom_words(code: str, freedoms: list[Freedom]) -> str:
-    counts = {kind: sum(1 for f in freedoms if f.kind == kind) for kind in (SLIDE, "turn", SCREW)}
+    counts = {kind: sum(1 for f in freedoms if f.kind == kind) for kind in (SLIDE, TURN, SCREW)}
     words = [f"{n} {kind}{'s' if n > 1 else ''}" for kind, n in counts.items() if n]
     return f"{code}: {', '.join(words) if words else 'no motion'}"
 
@@ -331,8 +336,9 @@ def _label(kb: KnowledgeBase, drawing: Drawing, bodies: list[BodyOutline],
     if features:
         refs = dict.fromkeys(ref for rel, _, _ in relations for ref in _ends(kb, rel) if ref not in kb.model.objects)
         wanted += [(ref, "features", _FEATURE_INK, kb.placed(ref).origin) for ref in refs]
-    requests = [LabelRequest(text, tuple(float(c) for c in drawing.project(anchor)),  # type: ignore[arg-type]
-                             Text((0, 0), text, colour, scale).size) for text, _, colour, anchor in wanted]
+    anchors = [drawing.project(anchor) for _, _, _, anchor in wanted]
+    requests = [LabelRequest(text, (float(x), float(y)), Text((0, 0), text, colour, scale).size)
+                for (text, _, colour, _), (x, y) in zip(wanted, anchors, strict=True)]
     obstacles = [(0.0, 0.0, float(drawing.width), legend_bottom)] if legend_bottom > 0 else []
     placed = place_labels(requests, drawing.width, drawing.height, 3.0 * scale + 2.0, obstacles)
     drawing.labels = placed

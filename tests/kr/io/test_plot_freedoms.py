@@ -104,12 +104,22 @@ class TestDrawn:
         assert (ends[0] - through) @ (drawing.project(kb.pose("B1")[:3, 3] + [0, 0, 1]) - through) < 0
 
     def test_seen_end_on(self):
-        """In the top view B1's turn about z is seen along its axis: a ring about its point, no line."""
+        """In the top view B1's turn about z is seen along its axis: a ring with a cross about its point."""
         kb = KnowledgeBase.load(EXAMPLES / "fig17.yaml")
         drawing = render(kb, "top", dof=["B1"])
-        axis = drawing.in_group("dof B1", "axis")
-        assert [type(p) for p in axis] == [Polyline, Dot]
-        assert axis[1].centre == pytest.approx(drawing.project(kb.pose("B1")[:3, 3]))
+        ring, *cross = drawing.in_group("dof B1", "axis")
+        assert isinstance(ring, Polyline) and [type(p) for p in cross] == [Line, Line]
+        centre = drawing.project(kb.pose("B1")[:3, 3])
+        assert np.mean(ring.points, axis=0) == pytest.approx(centre)
+        assert np.mean([p.start for p in cross] + [p.end for p in cross], axis=0) == pytest.approx(centre)
+
+    def test_slide_seen_end_on(self):
+        """In the front view (along +y) B1's slide along x is an arrow, its slide along y a ring with a dot."""
+        kb = KnowledgeBase.load(EXAMPLES / "fig17.yaml")
+        drawing = render(kb, "front", dof=["B1"])
+        end_on = drawing.in_group("dof B1", "arrow")
+        assert [type(p) for p in end_on] == [Line, Polyline, Dot]  # x seen as an arrow; y as ring and dot
+        assert end_on[2].centre == pytest.approx(drawing.project(kb.pose("B1")[:3, 3]))
 
     def test_legend_names_the_code(self):
         drawing = render(KnowledgeBase.load(EXAMPLES / "fig17.yaml"), "iso", dof=["B1", "B2"])
