@@ -6,9 +6,13 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from kr.io.plot import OTHER_COLOURS, RELATION_COLOURS, Dot, Line, Polyline, Text, render, to_png, to_svg
 from kr.io.plot.contacts import AREA, LINE, POINT, RING, contact_patch
+from kr.geometry.features import block_features, place
+from kr.geometry.transforms import matrix_from_axis_angle
 from kr.kb.knowledge_base import KnowledgeBase
 from tests.conftest import EXAMPLES
 from tests.kr.io.test_plot import pixels
@@ -184,3 +188,32 @@ class TestOtherKinds:
         assert np.array([last.start, last.end]) == pytest.approx(ends)  # a relation between bodies joins their origins
         assert "coupling" in [p.text for p in drawing.in_group("legend") if isinstance(p, Text)]
         assert [p.relation for p in drawing.patches] == [r for r in kb.relations() if r.startswith("against")]
+
+
+class TestLaws:
+    """The flat patch is the outlines' intersection: its area is the overlap's, whatever the placing."""
+
+    @given(dx=st.floats(-25, 25), dy=st.floats(-25, 25), turn=st.sampled_from([0, 90, 180, 270]),
+           sx=st.floats(2, 30), sy=st.floats(2, 30), spin=st.floats(-180, 180))
+    def test_block_on_block_area(self, dx, dy, turn, sx, sy, spin):
+        """A block (sx x sy) on a 20 x 30 block, shifted and turned by quarter turns about z, the pair moved
+        anywhere: the patch's area is the rectangles' overlap, (overlap in x) * (overlap in y)."""
+        base = np.eye(4)
+        base[:3, :3] = matrix_from_axis_angle([1, 2, 3], np.radians(spin))
+        base[:3, 3] = [7, -3, 11]
+        top = np.eye(4)
+        top[:3, :3] = matrix_from_axis_angle([0, 0, 1], np.radians(turn))
+        top[:3, 3] = [dx, dy, 10]
+        lower = place(block_features("A", (20, 30, 10))["top"], base)
+        upper = place(block_features("B", (sx, sy, 10))["bottom"], base @ top)
+        wx, wy = (sx, sy) if turn in (0, 180) else (sy, sx)
+        ox = max(0.0, min(10, dx + wx / 2) - max(-10, dx - wx / 2))
+        oy = max(0.0, min(15, dy + wy / 2) - max(-15, dy - wy / 2))
+        p = contact_patch("r", upper, lower)
+        if ox * oy < 1e-6:
+            assert p is None or area(p.points, base[:3, 2]) == pytest.approx(0, abs=1e-6)
+            return
+        assert p is not None and p.shape == AREA
+        assert area(p.points, base[:3, 2]) == pytest.approx(ox * oy, rel=1e-9, abs=1e-9)
+        on_plane = (p.points - lower.origin) @ base[:3, 2]
+        assert on_plane == pytest.approx(0, abs=1e-9)

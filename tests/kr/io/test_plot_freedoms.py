@@ -7,7 +7,10 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
+from kr.geometry.tolerance import DEFAULT
 from kr.io.plot import DOF_COLOURS, Dot, Line, Polyline, Text, render, to_svg
 from kr.io.plot.freedoms import SCREW, SLIDE, TURN, freedoms_of
 from kr.kb.knowledge_base import KnowledgeBase
@@ -150,4 +153,21 @@ class TestDrawn:
 
 
 def test_no_freedoms_for_no_twists():
-    assert freedoms_of(np.zeros((0, 6)), np.zeros(3), KnowledgeBase.load(EXAMPLES / "fig05.yaml").dof("B1").tol) == []
+    assert freedoms_of(np.zeros((0, 6)), np.zeros(3), DEFAULT) == []
+
+
+@given(seed=st.integers(0, 2**32 - 1), k=st.integers(0, 6), centre=st.lists(st.floats(-100, 100), min_size=3,
+                                                                             max_size=3))
+def test_any_space_is_spanned_again(seed, k, centre):
+    """Whatever the allowed space (a random one of k dimensions, turns, slides and screws mixed) and the
+    centre, the freedoms are k, slides first, and their twists span the space again."""
+    rng = np.random.default_rng(seed)
+    q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+    space = q[:, :k].T
+    freedoms = freedoms_of(space, np.array(centre), DEFAULT)
+    kinds = [f.kind for f in freedoms]
+    assert len(freedoms) == k and kinds == sorted(kinds, key=lambda kind: kind != SLIDE)
+    for f in freedoms:
+        assert np.linalg.norm(f.direction) == pytest.approx(1.0)
+    twists = np.array([f.twist() for f in freedoms]).reshape(-1, 6)
+    assert projector(twists) == pytest.approx(projector(space), abs=1e-6)
