@@ -9,10 +9,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kr.io.plot import OTHER_COLOURS, RELATION_COLOURS, Dot, Line, Polyline, Text, render, to_png, to_svg
-from kr.io.plot.contacts import AREA, LINE, POINT, RING, contact_patch
 from kr.geometry.features import block_features, place
 from kr.geometry.transforms import matrix_from_axis_angle
+from kr.io.plot import OTHER_COLOURS, RELATION_COLOURS, Dot, Line, Polyline, Text, render, to_png, to_svg
+from kr.io.plot.contacts import AREA, LINE, POINT, RING, contact_patch
 from kr.kb.knowledge_base import KnowledgeBase
 from tests.conftest import EXAMPLES
 from tests.kr.io.test_plot import pixels
