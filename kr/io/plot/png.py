@@ -89,8 +89,9 @@ def _draw_segments(canvas: np.ndarray, segments: np.ndarray, colour: str, width:
     which = np.repeat(np.arange(len(segments)), steps)
     first = np.cumsum(steps) - steps
     t = (np.arange(steps.sum()) - first[which]) / np.maximum(steps - 1, 1)[which]
-    xs = np.rint(x0[which] + t * dx[which]).astype(np.int64)
-    ys = np.rint(y0[which] + t * dy[which]).astype(np.int64)
+    # Halves round up, never to even (np.rint): a line along a row of half pixels would be dotted.
+    xs = np.floor(x0[which] + t * dx[which] + 0.5).astype(np.int64)
+    ys = np.floor(y0[which] + t * dy[which] + 0.5).astype(np.int64)
     across = (np.abs(dx) >= np.abs(dy))[which]  # widen across the line: in y when it runs along x
     n = max(1, int(round(width)))
     for k in range(n):

@@ -97,6 +97,12 @@ class TestPng:
         red = np.all(img == (255, 0, 0), axis=2)
         assert red[5, 2:13].all() and red.sum() == 11
 
+    def test_line_on_half_pixels(self):
+        """A vertical line from y = 2.5 to 12.5 paints every row between (halves once rounded to even: dotted)."""
+        drawing = Drawing(20, 16, "top", np.zeros((2, 4)), [Line((5, 2.5), (5, 12.5), "#ff0000")])
+        red = np.all(pixels(to_png(drawing)) == (255, 0, 0), axis=2)
+        assert red[3:14, 5].all() and red.sum() == 11
+
     def test_wide_line(self):
         """A 2-pixel line is two pixels thick."""
         drawing = Drawing(20, 10, "top", np.zeros((2, 4)), [Line((2, 5), (12, 5), "#00ff00", 2.0)])
