@@ -8,6 +8,8 @@ the same path taken the other way (the drivers' sweep, building) would make it g
 
 - :func:`first_meetings` -- for every obstacle, the least ``t`` where a mover meets it
   (``inf``: never on the way).
+- :func:`first_deepening` -- for a pair that may interpenetrate where it starts (a body
+  and the partner of the fit it goes in by), the least ``t`` where it gets deeper.
 
 How, in three stages, each exact or on the safe side:
 
@@ -43,7 +45,7 @@ from kr.geometry.collision import Solid, penetrations, shadow
 from kr.geometry.holes import section_within
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
-__all__ = ["first_meetings", "meetings", "Solids", "reach_on", "MOST_SAMPLES"]
+__all__ = ["first_meetings", "meetings", "first_deepening", "Solids", "reach_on", "MOST_SAMPLES"]
 
 #: Direction components below this are "not moving along the axis" (the interval is all or nothing).
 _FLAT = 1.0e-12
@@ -228,6 +230,37 @@ def _cylinders_along(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi
     return first if first < last else math.inf
 
 
+def first_deepening(mover: Solid, obstacle: Solid, d: Sequence[float], length: float,
+                    tol: Tolerance = DEFAULT) -> float:
+    """The least ``t`` in ``(0, length]`` at which ``mover``, moved by ``t d``, interpenetrates ``obstacle`` deeper
+    (by more than ``tol.linear``) than where it starts; ``inf`` where it never does.
+
+    For the body a fit is made with and the fit's partner: the drivers let the pair overlap
+    (a block's tenon is a feature, not a solid, so the block's box may reach into the
+    plate), but a path on which the overlap grows goes through the partner. A pair that
+    starts apart is :func:`first_meetings`' case.
+    """
+    direction = np.asarray(d, dtype=np.float64)
+    start = float(penetrations([mover], [obstacle], tol)[0])
+    if start <= tol.linear:
+        return float(first_meetings([mover], [obstacle], d, length, tol)[0])
+    if not length > 0.0 or _along_axes(mover, obstacle, direction, 0.0, length, tol) == math.inf:
+        return math.inf
+    # Where the bounding spheres overlap; beyond, the pair is apart.
+    delta = np.asarray(obstacle.body2world)[:3, 3] - np.asarray(mover.body2world)[:3, 3]
+    along = float(delta @ direction)
+    reach2 = (mover.bounding_radius + obstacle.bounding_radius) ** 2 - (float(delta @ delta) - along ** 2)
+    if reach2 <= 0.0:
+        return math.inf
+    hi = min(length, along + math.sqrt(reach2))
+    if hi <= 0.0:
+        return math.inf
+    count = max(2, math.ceil(hi / _step(mover)) + 1)
+    if count > MOST_SAMPLES:
+        return 0.0
+    return _first_deeper(mover, obstacle, direction, np.linspace(0.0, hi, count)[1:], start + tol.linear, tol)
+
+
 def _step(solid: Solid) -> float:
     """The longest step between sampled poses: half the smallest half-extent (a cylinder's radius counts)."""
     half = [h for h in solid.half_extents.tolist() if h > 0.0] + ([solid.round_radius] if solid.round_radius else [])
@@ -242,16 +275,22 @@ def _sampled(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi: float,
     count = max(2, math.ceil((hi - lo) / _step(mover)) + 1)
     if count > MOST_SAMPLES:
         return lo
-    ts = np.linspace(lo, hi, count)
-    start = np.asarray(mover.body2world, dtype=np.float64)
-    for first in range(0, count, _CHUNK):
+    return _first_deeper(mover, obstacle, d, np.linspace(lo, hi, count), tol.linear, tol)
+
+
+def _first_deeper(mover: Solid, obstacle: Solid, d: np.ndarray, ts: np.ndarray, depth: float,
+                  tol: Tolerance) -> float:
+    """The first of ``ts`` at which the mover, moved by ``t d``, interpenetrates the obstacle deeper than ``depth``;
+    inf if none. :data:`_CHUNK` poses at a time, stopping at the first."""
+    origin = np.asarray(mover.body2world, dtype=np.float64)
+    for first in range(0, len(ts), _CHUNK):
         chunk = ts[first:first + _CHUNK]
         poses = []
         for t in chunk.tolist():
-            pose = start.copy()
+            pose = origin.copy()
             pose[:3, 3] += t * d
             poses.append(replace(mover, body2world=pose))
-        deeper = np.flatnonzero(penetrations(poses, [obstacle] * len(poses), tol) > tol.linear)
+        deeper = np.flatnonzero(penetrations(poses, [obstacle] * len(poses), tol) > depth)
         if len(deeper):
             return float(chunk[deeper[0]])
     return math.inf

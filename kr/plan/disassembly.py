@@ -32,7 +32,7 @@ import networkx as nx
 import numpy as np
 
 from kr.errors import KRError
-from kr.geometry.sweep import Solids, meetings
+from kr.geometry.sweep import Solids, first_deepening, meetings
 from kr.plan.directions import Way, direction_text, way_key, ways_out
 from kr.plan.scene import Contact, Scene, primary_fit
 
@@ -164,15 +164,28 @@ class _Search:
         rows = np.flatnonzero(self.without(piece))
         length = self._clear_length(movers, way.d, rows)
         # It goes in by its primary fit: the drivers let that fit's own body into the partner body, and no other.
-        through = -1 if exempt is None else self.row_of_name.get(exempt[1], -1)
+        # Where the two do not overlap where they are (a pin in its hole), nothing needs letting through.
+        through = -1
+        if exempt is not None:
+            row = self.row_of_name.get(exempt[1], -1)
+            if row in rows and self.scene.overlap(self.scene.unit_of[exempt[0]], self.obstacle_unit[row]):
+                through = row
         cost: list[int] = []
         t = meetings(movers, self.obstacles, rows[rows != through], way.d, length, self.tol, cost)
         keep = rows[rows != through].tolist()
-        others = [s for s, n in zip(solids, names, strict=True) if exempt is None or n != exempt[0]]
-        if through in rows and others:
+        if exempt is not None and through >= 0:
+            # The fit's own body may overlap its partner where it starts (a tenon is a feature, not a solid),
+            # but not more on the way; the piece's other bodies may not enter it at all.
+            own = [s for s, n in zip(solids, names, strict=True) if n == exempt[0]]
+            others = [s for s, n in zip(solids, names, strict=True) if n != exempt[0]]
+            partner = self.obstacles.solids[through]
+            hit = min((first_deepening(s, partner, way.d, length, self.tol) for s in own), default=np.inf)
+            if others:
+                hit = min(hit, float(meetings(Solids(others), self.obstacles, np.array([through]), way.d, length,
+                                              self.tol, cost)[0]))
+            cost.append(len(own))
             keep.append(through)
-            t = np.append(t, meetings(Solids(others), self.obstacles, np.array([through]), way.d, length, self.tol,
-                                      cost))
+            t = np.append(t, hit)
         self.stats.work += sum(cost)
         found = {}
         for j in np.flatnonzero(np.isfinite(t)).tolist():

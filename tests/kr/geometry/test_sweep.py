@@ -111,7 +111,10 @@ class TestAgainstTheDenseReference:
         ts, depths = reference(c)
         if math.isfinite(hit):
             assert 0.0 <= hit <= c.length
-            assert penetrations([moved(c.mover, hit * c.d)], [c.obstacle], TOL)[0] > TOL.linear
+            if settled(c):  # exact: the open interval's start, meeting just after it
+                assert depths[np.abs(ts - hit) <= 2.0 * STEP].max() >= TOL.linear - 2.0 * STEP
+            else:  # a sample: meeting there
+                assert penetrations([moved(c.mover, hit * c.d)], [c.obstacle], TOL)[0] > TOL.linear
         step = sample_step(c.mover)
         long_runs = [(i, j) for i, j in runs(depths > TOL.linear) if ts[j] - ts[i] >= step + STEP]
         if long_runs:
@@ -313,3 +316,26 @@ class TestSampleBound:
         slant = np.array([1.0, 0.0, 0.001]) / math.hypot(1.0, 0.001)
         assert math.isfinite(sweep.first_meetings([rod], [tunnel], slant, 650.0, TOL)[0])
         assert sweep.first_meetings([rod], [tunnel], np.array([1.0, 0.0, 0.0]), 650.0, TOL)[0] == math.inf
+
+
+class TestDeepening:
+    """A pair overlapping where it starts (a body and its fit's partner) meets where the overlap grows."""
+
+    BOX = block((20, 20, 10), (0, 0, 8))  # reaches 2 into the plate below: a tenon's box, say
+    PLATE = block((40, 40, 6), (0, 0, 0))
+
+    def test_drawn_out_never(self):
+        assert sweep.first_deepening(self.BOX, self.PLATE, (0, 0, 1), 30.0, TOL) == math.inf
+
+    def test_sideways_never(self):
+        """Along the plate the overlap stays as it is until the box leaves the plate's edge."""
+        assert sweep.first_deepening(self.BOX, self.PLATE, (1, 0, 0), 30.0, TOL) == math.inf
+
+    def test_pushed_in_at_once(self):
+        """Deeper into the plate: within one sampled step (half the box's least half-extent, 2.5)."""
+        assert 0.0 < sweep.first_deepening(self.BOX, self.PLATE, (0, 0, -1), 30.0, TOL) <= 2.5
+
+    def test_apart_at_the_start_is_a_meeting(self):
+        """A pair apart where it starts: first_meetings' answer."""
+        above = block((4, 4, 4), (0, 0, 10))
+        assert sweep.first_deepening(above, self.PLATE, (0, 0, -1), 30.0, TOL) == pytest.approx(5.0 + TOL.linear)

@@ -178,6 +178,14 @@ class TestThroughTheFitsPartner:
     """A piece goes in by its fit: the body holding its shaft (or hole) passes into the partner's, as the drivers
     let it, and nothing else does."""
 
+    def test_a_tenons_block_does_not_pass_through_the_plate(self):
+        """A block whose tenon (a feature) is in a plate's hole may overlap the plate where it is, but not more:
+        under a roof it is interlocked, blocked up by the roof and down by the plate (it went through before)."""
+        err = refusal(CASES / "tenon-under-a-roof.yaml")
+        assert err.core == ("BLOCK",)
+        (stuck,) = err.stuck
+        assert {d: tuple(u for u, _ in here) for d, here in stuck.blocked} == {UP: ("ROOF",), DOWN: ("PLATE",)}
+
     def test_a_collar_does_not_pass_through_the_plate(self):
         """A pin (a shank through a plate, a wide collar 3 below it) is drawn up only as far as the collar lets it:
         it leaves downwards, the shank pushed on through the hole."""
