@@ -19,11 +19,17 @@ Pure data for the CLI tests (nothing here is computed by the code under test).
   --save SAVED`` leaves (``kr dof SAVED BODY...``): the examples assembled from parts lying
   apart have no relations before their tasks.
 - :data:`GROUP_ORDERS` -- ``kr groups FILE BODY --json``: the cooperative search order.
+- :data:`RANGE_ANSWERS` -- ``kr range FILE BODY... --json``: for each freedom (slides
+  first, in the order ``kr range`` lists them) how far each way goes (``plus``, ``minus``:
+  a length or degrees; None unbounded) and what stops it (the stop's ``kind``); ``saved``
+  for the state ``kr run FILE --save`` leaves. The joints' examples (``joints/``).
 - :data:`TASK_OUTCOMES` -- ``kr run FILE --json``: each task's status (and, where given, the
   bodies of each motion it sent, and each motion's ``angle`` in degrees, signed and with
   its turns, and ``translation``, as hand-derived in the example's header).
 
-Semantics (the brief): against -> TPR along the face normal (a cylinder's side on a plane ->
+Semantics (the brief): a joint -> its kind's code on the second body relative to the first
+(revolute RL, prismatic TL, cylindrical TLR, planar TPR, spherical RP, screw HEL, fixed FIX),
+its limits the ends of its range of motion; against -> TPR along the face normal (a cylinder's side on a plane ->
 TPRL, a sphere on a plane -> TPRP); circular fit -> TLR along
 the axis through the axis point; restricted fit -> RL; key -> TL; thread -> HEL with the
 pitch; stationary -> STATIONARY; attached bodies and the parts of a rigid assembly form
@@ -179,6 +185,33 @@ ANSWERS: list[dict] = [
     dict(file="ball.yaml", bodies=["SEAT"], rules="default", code="RP", cv=None, point=[-40.0, 0.0, 14.0],
          note="seated on the rim of a round mouth of radius 3, its centre 4 above it on the axis: turns only, "
               "about its centre"),
+    # -- joints: a hinge, a slide, an arm, a ball joint, a lead screw ------------------
+    dict(file="joints/door-hinge.yaml", bodies=["DOOR"], rules="default", code="RL", cv=Z, point=[5.0, 0.0, 0.0],
+         note="a revolute joint about z through the frame's edge (5, 0, 0): RL"),
+    dict(file="joints/door-hinge.yaml", bodies=["FRAME"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary"),
+    dict(file="joints/slider.yaml", bodies=["CART"], rules="default", code="TL", cv=X, point=None,
+         note="a prismatic joint along x: TL"),
+    dict(file="joints/slider.yaml", bodies=["RAIL"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary"),
+    dict(file="joints/arm.yaml", bodies=["L3"], rules="default", code="RL", cv=Z, point=[180.0, 0.0, 0.0],
+         note="the last link: its own joint, about z at L2's end (x = 180)"),
+    dict(file="joints/arm.yaml", bodies=["L2"], rules="default", code="FIX", cv=None, point=None,
+         note="RL about x = 100 (to L1) and RL about x = 180 (to L3, held): parallel axes apart, FIX"),
+    dict(file="joints/arm.yaml", bodies=["L1"], rules="default", code="FIX", cv=None, point=None,
+         note="RL about the origin (to the base) and RL about x = 100 (to L2, held): FIX"),
+    dict(file="joints/arm.yaml", bodies=["L2", "L3"], rules="default", code="RL", cv=Z, point=[100.0, 0.0, 0.0],
+         note="L2-L3 inside the set; outside only L1-L2's joint: RL about x = 100"),
+    dict(file="joints/arm.yaml", bodies=["L1", "L2", "L3"], rules="default", code="RL", cv=Z,
+         point=[0.0, 0.0, 0.0], note="outside only the base's joint: RL about z through the origin"),
+    dict(file="joints/ball-joint.yaml", bodies=["STICK"], rules="default", code="RP", cv=None,
+         point=[0.0, 0.0, 10.0], note="a spherical joint: turns about any axis through its centre, (0, 0, 10)"),
+    dict(file="joints/ball-joint.yaml", bodies=["SOCKET"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary"),
+    dict(file="joints/lead-screw.yaml", bodies=["NUT"], rules="default", code="HEL", cv=Z, point=[0.0, 0.0, 0.0],
+         pitch=2.0, note="a screw joint about z through the origin, 2 per turn: HEL"),
+    dict(file="joints/lead-screw.yaml", bodies=["SCREW"], rules="default", code="STATIONARY", cv=None, point=None,
+         note="declared stationary"),
 ]
 
 SAVED_ANSWERS: list[dict] = [
@@ -210,6 +243,19 @@ SAVED_ANSWERS: list[dict] = [
          note="outside: the shaft in the two bearings (TLR x, coaxial): turns and slides (no shoulders)"),
     dict(file="gearbox.yaml", bodies=["BRG1"], rules="default", code="TLR", cv=X, point=[0.0, 0.0, 0.0],
          note="in its bore (TLR x) and round the shaft (TLR x), coaxial: TLR"),
+    # -- joints, after their tasks ------------------------------------------------------
+    dict(file="joints/door-hinge.yaml", bodies=["DOOR"], rules="default", code="RL", cv=Z, point=[5.0, 0.0, 0.0],
+         note="open at 110 deg: the hinge's axis has not moved"),
+    dict(file="joints/slider.yaml", bodies=["CART"], rules="default", code="TL", cv=X, point=None,
+         note="slid 60: still TL along x"),
+    dict(file="joints/arm.yaml", bodies=["L3"], rules="default", code="RL", cv=Z, point=[29.294476, 163.876606, 0.0],
+         note="L2-L3's joint (180, 0) turned 45 about (100, 0), then 60 about the origin"),
+    dict(file="joints/arm.yaml", bodies=["L2", "L3"], rules="default", code="RL", cv=Z,
+         point=[50.0, 86.60254, 0.0], note="L1-L2's joint (100, 0) turned 60 about the origin"),
+    dict(file="joints/ball-joint.yaml", bodies=["STICK"], rules="default", code="RP", cv=None,
+         point=[0.0, 0.0, 10.0], note="tilted and turned about its centre, which stays"),
+    dict(file="joints/lead-screw.yaml", bodies=["NUT"], rules="default", code="HEL", cv=Z, point=[0.0, 0.0, 0.0],
+         pitch=2.0, note="8 turns along: the same helix"),
 ]
 
 GROUP_ORDERS: list[dict] = [
@@ -225,6 +271,29 @@ GROUP_ORDERS: list[dict] = [
         ["B1", "B2", "B4", "B5"],  # the set the paper's list leaves out, in its place
         ["B1", "B2", "B3", "B4", "B5"],
     ]),
+]
+
+RANGE_ANSWERS: list[dict] = [
+    dict(file="joints/door-hinge.yaml", bodies=["DOOR"], saved=False, ways=[(110, "joint-limit", 0, "joint-limit")],
+         note="shut at 0, opens to 110"),
+    dict(file="joints/door-hinge.yaml", bodies=["DOOR"], saved=True, ways=[(0, "joint-limit", 110, "joint-limit")],
+         note="open at 110: it may only shut"),
+    dict(file="joints/slider.yaml", bodies=["CART"], saved=False, ways=[(100, "joint-limit", 20, "joint-limit")],
+         note="at 20 of 0 to 120"),
+    dict(file="joints/slider.yaml", bodies=["CART"], saved=True, ways=[(40, "joint-limit", 80, "joint-limit")],
+         note="at 80 of 0 to 120"),
+    dict(file="joints/arm.yaml", bodies=["L3"], saved=False, ways=[(150, "joint-limit", 150, "joint-limit")],
+         note="L2-L3 at 0 of -150 to 150"),
+    dict(file="joints/arm.yaml", bodies=["L1", "L2", "L3"], saved=False,
+         ways=[(90, "joint-limit", 90, "joint-limit")], note="BASE-L1 at 0 of -90 to 90"),
+    dict(file="joints/arm.yaml", bodies=["L1", "L2", "L3"], saved=True,
+         ways=[(30, "joint-limit", 150, "joint-limit")], note="BASE-L1 at 60 of -90 to 90"),
+    dict(file="joints/ball-joint.yaml", bodies=["STICK"], saved=False,
+         ways=[(None, "unbounded", None, "unbounded")] * 3, note="a whole turn about x, y and z: no limits"),
+    dict(file="joints/lead-screw.yaml", bodies=["NUT"], saved=False, ways=[(7200, "joint-limit", 0, "joint-limit")],
+         note="20 turns from its lower limit, at it"),
+    dict(file="joints/lead-screw.yaml", bodies=["NUT"], saved=True,
+         ways=[(4320, "joint-limit", 2880, "joint-limit")], note="at 2880 of 0 to 7200"),
 ]
 
 TASK_OUTCOMES: list[dict] = [
@@ -261,6 +330,21 @@ TASK_OUTCOMES: list[dict] = [
          translations=[[[0, 0, 0], [0, 62.831853, 0]], [[40, 0, 0]]],
          note="the roll: -360 deg about its own axis (its TPRL holds a turn about the line 10 above the "
               "contact), then the slide 2 pi r along y, two motions; then 40 along its axis"),
+    dict(file="joints/door-hinge.yaml", statuses=["done", "done", "refused"], motions=[[["DOOR"]], [["DOOR"]], []],
+         angles=[[90], [20], []], translations=[[[0, 0, 0]], [[0, 0, 0]], []],
+         note="opened 90, then 20 more to the limit 110; 10 more would pass it"),
+    dict(file="joints/slider.yaml", statuses=["done", "refused", "refused"], motions=[[["CART"]], [], []],
+         translations=[[[60, 0, 0]], [], []], note="60 along x (20 -> 80); 50 more passes 120; a lift is no slide"),
+    dict(file="joints/arm.yaml", statuses=["done", "done", "done", "refused"],
+         motions=[[["L3"]], [["L2", "L3"]], [["L1", "L2", "L3"]], []], angles=[[90], [45], [60], []],
+         translations=[[[0, 0, 0]], [[0, 0, 0]], [[0, 0, 0]], []],
+         note="L3 alone about its joint; L2 with L3 about theirs; about the base's joint all three; 40 more "
+              "passes BASE-L1's limit 90"),
+    dict(file="joints/ball-joint.yaml", statuses=["done", "done", "refused"], motions=[[["STICK"]], [["STICK"]], []],
+         note="tilted 30 about x and turned 90 about z through its centre; a lift is refused"),
+    dict(file="joints/lead-screw.yaml", statuses=["done", "done", "refused"], motions=[[["NUT"]], [["NUT"]], []],
+         angles=[[3600], [-720], []], translations=[[[0, 0, 20]], [[0, 0, -4]], []],
+         note="10 turns up 20, 2 back down 4; 13 more would be 7560 deg, past 7200"),
     dict(file="gearbox.yaml", statuses=["done"] * 7,
          motions=[[["BRG1"]], [["BRG2"]], [["SHAFT"]], [], [["KEY"]], [["GEAR"]], []],
          angles=[[0], [0], [0], [], [0], [0], []],

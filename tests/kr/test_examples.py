@@ -12,9 +12,10 @@ from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from kr.motion.drivers import run_task
 from tests.conftest import EXAMPLES, assert_same_within_tolerance, noisy_numbers
-from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, SAVED_ANSWERS, TASK_OUTCOMES
+from kr.motion.ranges import ranges
+from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, RANGE_ANSWERS, SAVED_ANSWERS, TASK_OUTCOMES
 
-FILES = sorted(EXAMPLES.glob("*.yaml"))
+FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted(EXAMPLES.glob("joints/*.yaml"))
 COUNTS = re.compile(r"^# Counts: objects=(\d+) relations=(\d+) tasks=(\d+)$", re.MULTILINE)
 CODES = {"FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL", "TPRP", "TPRL", "RP", "UNRESOLVED"}
 #: The codes with an axis through a fit's or thread's hole (the curved contacts' points are a sphere's centre
@@ -27,7 +28,8 @@ def test_the_examples_are_there():
     names = {f.stem for f in FILES}
     wanted = {"fig05", "fig05-b4", "fig06", "fig07a", "fig07b", "fig08", "fig09", "fig10", "fig11a",
               "fig11b", "fig15", "fig17", "hinge", "drawer", "piston",
-              "bolted-joint", "bolted-joint-nut", "door", "door-past-frame", "gearbox"}
+              "bolted-joint", "bolted-joint-nut", "door", "door-past-frame", "gearbox",
+              "door-hinge", "slider", "arm", "ball-joint", "lead-screw"}
     assert wanted <= names
 
 
@@ -126,15 +128,19 @@ def test_answer_point_is_on_a_fit_axis_of_the_example(answer):
     """An axis answer's line is the axis of one of the example's fits or threads."""
     model = load_assembly(EXAMPLES / answer["file"])
     cv = np.array(answer["cv"])
+    axes = [(model.placed(r.second).origin, model.placed(r.second).axis) for r in model.relations
+            if r.kind in ("fit", "thread")]
+    for r in model.relations:  # a joint's axis, through its origin, in the first body's frame
+        if r.kind == "joint" and r.joint is not None and r.joint.axis is not None:
+            first = model.body2world[r.first]
+            axes.append((first[:3, :3] @ r.joint.origin + first[:3, 3], first[:3, :3] @ r.joint.axis))
     for point in [answer["point"], *answer.get("other_points", [])]:
         on_some_axis = False
-        for r in model.relations:
-            if r.kind in ("fit", "thread"):
-                hole = model.placed(r.second)
-                w = np.array(point) - hole.origin
-                off = np.linalg.norm(w - np.dot(w, hole.axis) * hole.axis)
-                if off < 1e-9 and np.linalg.norm(np.cross(hole.axis, cv)) < 1e-9:
-                    on_some_axis = True
+        for origin, axis in axes:
+            w = np.array(point) - origin
+            off = np.linalg.norm(w - np.dot(w, axis) * axis)
+            if off < 1e-9 and np.linalg.norm(np.cross(axis, cv)) < 1e-9:
+                on_some_axis = True
         assert on_some_axis, point
 
 
@@ -164,3 +170,28 @@ def test_group_orders_and_task_outcomes_name_real_things():
             if key in entry:
                 assert [len(m) for m in entry[key]] == [len(m) for m in entry.get("motions", entry[key])]
                 assert len(entry[key]) == len(model.tasks)
+
+
+def _range_state(entry: dict) -> KnowledgeBase:
+    kb = KnowledgeBase(load_assembly(EXAMPLES / entry["file"]))
+    if entry["saved"]:
+        left = tuple(task for task in kb.model.tasks if run_task(kb, task).status != "done")
+        kb = KnowledgeBase(parse_assembly(dump_assembly(kb.to_model(left)), "saved.yaml"))
+    return kb
+
+
+@pytest.mark.parametrize("entry", RANGE_ANSWERS,
+                         ids=[f"{e['file']}:{'+'.join(e['bodies'])}:{'saved' if e['saved'] else 'file'}"
+                              for e in RANGE_ANSWERS])
+def test_range_answers(entry):
+    """``kr range`` of the joints' examples: each way's distance and stop as worked out in the header."""
+    answer = ranges(_range_state(entry), entry["bodies"])
+    got = [(f.plus.distance, f.plus.stop.kind, f.minus.distance, f.minus.stop.kind) for f in answer.freedoms]
+    assert len(got) == len(entry["ways"]), entry["note"]
+    for (plus, plus_stop, minus, minus_stop), want in zip(got, entry["ways"], strict=True):
+        assert (plus_stop, minus_stop) == (want[1], want[3]), entry["note"]
+        for distance, wanted in ((plus, want[0]), (minus, want[2])):
+            assert distance == (pytest.approx(wanted, abs=1e-6) if wanted is not None else float("inf"))
+    header = _header(entry["file"])
+    name = "saved.yaml" if entry["saved"] else entry["file"].split("/")[-1]
+    assert re.search(rf"kr range {re.escape(name)} {' '.join(entry['bodies'])}\s+->", header), entry["file"]
