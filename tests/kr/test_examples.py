@@ -11,8 +11,8 @@ from kr.kb.knowledge_base import KnowledgeBase
 from kr.model.loader import load_assembly, parse_assembly
 from kr.model.writer import dump_assembly
 from kr.motion.drivers import run_task
-from tests.conftest import EXAMPLES, assert_same_within_tolerance, noisy_numbers
 from kr.motion.ranges import ranges
+from tests.conftest import EXAMPLES, assert_same_within_tolerance, noisy_numbers
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, RANGE_ANSWERS, SAVED_ANSWERS, TASK_OUTCOMES
 
 FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted(EXAMPLES.glob("joints/*.yaml"))
