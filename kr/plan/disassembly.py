@@ -40,7 +40,7 @@ __all__ = ["Removal", "Stuck", "Interlocked", "OverBudget", "Stats", "disassembl
 
 #: The most units a subassembly tried as one piece may have.
 MAX_PIECE = 6
-#: The most subassemblies tried before giving up on a stuck product.
+#: The most subassemblies tried, each time no unit can leave, before giving up.
 MAX_SETS = 256
 
 
@@ -116,7 +116,7 @@ class _Search:
         self.base = base
         self.stats = stats
         self.previous: tuple[float, float, float] | None = None
-        self.sets = 0  # subassemblies this search tried: MAX_SETS bounds each search alone
+        self.sets = 0  # subassemblies tried where the search is stuck now: MAX_SETS bounds each stuck point
         # The obstacles a sweep tests, made once: every unit's solids, with their units and bodies;
         # a sweep looks at the rows of units present when it is made (one that left never comes back).
         self.others = [u for u in scene.units if u in self.present]
@@ -300,6 +300,7 @@ class _Search:
                 if c.other in graph:
                     graph.add_edge(u, c.other)
         inner_error: Interlocked | None = None
+        self.sets = 0
         # Every connected set tried, or only some (too many units, or the budget spent)?
         searched = {"all": all(len(part) <= MAX_PIECE for part in nx.connected_components(graph))}
         for piece in _connected_sets(graph, left, min(MAX_PIECE, len(left)), searched):

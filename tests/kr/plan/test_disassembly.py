@@ -226,7 +226,7 @@ def boxed_hooks(k: int) -> str:
 
 
 class TestTheBudgetOfSets:
-    """MAX_SETS bounds the subassemblies one search tries; plan() makes two searches, each with the whole budget."""
+    """MAX_SETS bounds the subassemblies tried each time the search is stuck, not in all."""
 
     def test_each_search_alone(self):
         """Two boxed pairs of hooks: each search takes out a pair at a time, trying one set for each."""
@@ -237,10 +237,10 @@ class TestTheBudgetOfSets:
                 [("X0", "Y0"), ("X1", "Y1")], [("X1", "Y1"), ("X0", "Y0")])
             assert stats.sets == 2
 
-    def test_the_second_search_is_not_charged_for_the_first(self, monkeypatch):
-        """With a budget of 3 sets a search, both searches (2 sets each) plan the two boxed pairs: the second
-        search must not give up because the first already tried 2. (At the real budget, 256, the same happens
-        with 129 boxed pairs: each search alone plans them, plan() refused them as interlocked.)"""
-        monkeypatch.setattr(disassembly, "MAX_SETS", 3)
-        p = plan(parse_assembly(boxed_hooks(2), "boxed-hooks.yaml"))
-        assert len(p.steps) == 4 and p.stats.sets == 4
+    def test_each_stuck_point_has_the_whole_budget(self, monkeypatch):
+        """With a budget of one set, three boxed pairs still come apart: each time a search is stuck it tries
+        one set, which leaves. (At the real budget, 256, 260 boxed pairs gave up at the end when the budget
+        was the search's.)"""
+        monkeypatch.setattr(disassembly, "MAX_SETS", 1)
+        p = plan(parse_assembly(boxed_hooks(3), "boxed-hooks.yaml"))
+        assert len(p.steps) == 6 and p.stats.sets == 6  # both searches, a set each time they are stuck

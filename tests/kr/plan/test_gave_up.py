@@ -14,7 +14,7 @@ from tests.kr.plan.test_disassembly import boxed_hooks
 
 
 def test_a_spent_budget_gives_up(monkeypatch: pytest.MonkeyPatch):
-    monkeypatch.setattr(disassembly, "MAX_SETS", 1)
+    monkeypatch.setattr(disassembly, "MAX_SETS", 0)
     with pytest.raises(Interlocked) as err:
         plan(parse_assembly(boxed_hooks(2), "boxed-hooks.yaml"))
     assert err.value.gave_up
@@ -29,7 +29,7 @@ def test_a_search_that_tried_every_set_is_sure(monkeypatch: pytest.MonkeyPatch):
 
 
 def test_the_cli_says_so(monkeypatch: pytest.MonkeyPatch, tmp_path):
-    monkeypatch.setattr(disassembly, "MAX_SETS", 1)
+    monkeypatch.setattr(disassembly, "MAX_SETS", 0)
     path = tmp_path / "boxed.yaml"
     path.write_text(boxed_hooks(2), encoding="utf-8")
     result = run("plan", str(path))
