@@ -29,6 +29,11 @@ faces meet):
 - else (a slide in, a subassembly): ``move`` by the approach (``with`` the rest of a
   subassembly, so that it comes as one piece);
 - then every other relation made, by the same tasks, which find no motion left to do.
+
+An approach longer than the drivers sweep in one motion (:func:`longest_sweep`: at most
+:data:`kr.motion.drivers.MAX_SWEEP_SAMPLES` poses, steps of half the thinnest body's
+smallest half-extent) is cut into equal shares: ``move`` tasks bring the piece all but
+the last share of the way, and the first task above does the last.
 """
 
 from __future__ import annotations
@@ -39,17 +44,22 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from kr.geometry.formatting import rounded
+from kr.geometry.sweep import _step as sweep_step
 from kr.geometry.transforms import invert_transform
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
 from kr.model.numbers import TURNS
 from kr.model.tasks import EstablishAgainst, Insert, Move, Screw, Task
+from kr.motion.drivers import MAX_SWEEP_SAMPLES
 from kr.plan.disassembly import Removal
 from kr.plan.scene import AGAINST, FIT, THREAD, Contact, Scene, primary_fit
 
-__all__ = ["Step", "steps_of", "exploded_model", "fit_depth"]
+__all__ = ["Step", "steps_of", "exploded_model", "fit_depth", "longest_sweep"]
 
 #: The most times a start is pushed further out (each push clears every capsule it met).
 _MAX_PUSHES = 1000
+#: The share of the drivers' longest sweep an approach's share may take: rounding in the
+#: written moves never takes one over.
+_SWEEP_SHARE = 0.99
 
 
 @dataclass(frozen=True)
@@ -135,12 +145,21 @@ class _Capsules:
         return float(np.max(far)) + radius + gap - float(centre @ d)
 
 
-def _lay_out(scene: Scene, drafts: list[_Draft]) -> None:
-    """Choose each draft's distance (building order), subassemblies inside first; see the module."""
+def _lay_out(scene: Scene, drafts: list[_Draft], built: list[str]) -> None:
+    """Choose each draft's distance (building order), subassemblies inside first; see the module.
+
+    ``built`` are the units in place before the first draft (the base). A subassembly's
+    sphere, widened by its waiting parts, is also pushed clear of every solid built
+    before it (its own solids are clear by the distance it left by, its waiting parts
+    need not be)."""
     paths = _Capsules(len(drafts))
+    product = _Capsules(sum(len(scene.solids[u]) for u in built)
+                        + sum(len(scene.solids[u]) for draft in drafts for u in draft.removal.piece))
+    for u in built:
+        _add_solids(product, scene, u)
     for draft in drafts:
         if draft.children:
-            _lay_out(scene, draft.children)
+            _lay_out(scene, draft.children, [draft.removal.base or draft.removal.piece[0]])
         centre, radius = _sphere(scene, draft.removal.piece)
         for child in draft.children:
             # The waiting parts of a subassembly travel with it: its sphere holds their paths.
@@ -149,13 +168,23 @@ def _lay_out(scene: Scene, drafts: list[_Draft]) -> None:
         d = np.asarray(draft.removal.way.d)
         gap = 0.1 * radius + 10.0 * scene.tol.linear
         distance = draft.removal.distance + gap
+        obstacles = (paths, product) if draft.children else (paths,)
         for _ in range(_MAX_PUSHES):
-            pushed = paths.pushed(centre + distance * d, radius, gap, d, centre)
+            pushed = max(o.pushed(centre + distance * d, radius, gap, d, centre) for o in obstacles)
             if pushed <= distance:
                 break
             distance = pushed
         draft.distance, draft.radius, draft.centre = distance, radius, centre
         paths.add(centre + distance * d, centre, radius)
+        for u in draft.removal.piece:
+            _add_solids(product, scene, u)
+
+
+def _add_solids(product: _Capsules, scene: Scene, unit: str) -> None:
+    """The unit's solids, in place, as capsules of no length: their bounding spheres."""
+    for s in scene.solids[unit]:
+        c = np.asarray(s.body2world)[:3, 3]
+        product.add(c, c, s.bounding_radius)
 
 
 def _made(broken: tuple[Contact, ...]) -> list[Contact]:
@@ -175,7 +204,9 @@ def _insert(scene: Scene, c: Contact, depth: float | None = None, pitch: float |
     moving = "shaft" if c.own == rel.first else "hole"
     decided = "key" if scene.model.feature(rel.second).profile == "rect" else "circular"
     kind = rel.fit if rel.kind == FIT and rel.fit != decided else None
-    return Insert(rel.first, rel.second, fit_depth(scene, rel) if depth is None else depth, moving, pitch, kind)
+    # A depth without its rounding noise (0.003, not 0.0030000000000001137): the file reads as written.
+    return Insert(rel.first, rel.second, rounded(fit_depth(scene, rel)) if depth is None else depth, moving, pitch,
+                  kind)
 
 
 def _relation_tasks(scene: Scene, c: Contact) -> list[Task]:
@@ -205,7 +236,40 @@ def _thread_tasks(scene: Scene, c: Contact) -> list[Task]:
     return tasks
 
 
+def longest_sweep(scene: Scene, piece: tuple[str, ...]) -> float:
+    """How far ``piece`` may go in one motion of ``kr run``: the drivers test at most
+    :data:`~kr.motion.drivers.MAX_SWEEP_SAMPLES` poses, in steps of half the smallest half-extent
+    of its thinnest body (inf for a piece without solids: nothing is swept)."""
+    steps = [sweep_step(s) for u in piece for s in scene.solids[u]]
+    return MAX_SWEEP_SAMPLES * min(steps) if steps else math.inf
+
+
+def _shares(scene: Scene, draft: _Draft) -> int:
+    """Into how many equal shares the approach is cut, each within the drivers' longest sweep."""
+    longest = _SWEEP_SHARE * longest_sweep(scene, draft.removal.piece)
+    return max(1, math.ceil(draft.distance / longest)) if math.isfinite(longest) else 1
+
+
+def _move(scene: Scene, removal: Removal, by: np.ndarray) -> Move:
+    """A move of the piece by the translation ``by``, as one piece (``with`` the rest of a subassembly)."""
+    motion = np.eye(4)
+    motion[:3, 3] = by
+    base = removal.base if removal.base is not None else removal.piece[0]
+    others = tuple(_head(scene, u) for u in removal.piece if u != base)
+    return Move(_head(scene, base), by=motion, with_=others)
+
+
 def _tasks(scene: Scene, draft: _Draft) -> list[Task]:
+    """The step's tasks (see the module): leading moves for a long approach, the first relation's, the rest."""
+    removal = draft.removal
+    approach = -np.asarray(removal.way.d)
+    shares = _shares(scene, draft)
+    share = approach * (draft.distance / shares)
+    return [_move(scene, removal, share) for _ in range(shares - 1)] + _making_tasks(scene, draft, share)
+
+
+def _making_tasks(scene: Scene, draft: _Draft, last: np.ndarray) -> list[Task]:
+    """The tasks making the step's relations, the piece ``last`` away from its place along its approach."""
     removal = draft.removal
     made = _made(removal.broken)
     approach = -np.asarray(removal.way.d)
@@ -228,18 +292,14 @@ def _tasks(scene: Scene, draft: _Draft) -> list[Task]:
                     first, rest = [EstablishAgainst(a.own, a.theirs)], [m for m in made if m is not a]
                     break
     if not first:
-        by = np.eye(4)
-        by[:3, 3] = approach * draft.distance
-        base = removal.base if removal.base is not None else removal.piece[0]
-        others = tuple(_head(scene, u) for u in removal.piece if u != base)
-        first = [Move(_head(scene, base), by=by, with_=others)]
+        first = [_move(scene, removal, last)]
     return first + [t for c in rest for t in _relation_tasks(scene, c)]
 
 
 def steps_of(scene: Scene, removals: list[Removal]) -> list[Step]:
     """The assembly steps of ``removals`` (first removed first), laid out; see the module."""
     drafts = _drafts(removals, None)
-    _lay_out(scene, drafts)
+    _lay_out(scene, drafts, [u for u in scene.units if u in scene.base])
     steps: list[Step] = []
 
     def emit(items: list[_Draft], offset: np.ndarray, within: int | None) -> None:

@@ -1,4 +1,5 @@
-"""rebuild_misses: the exploded program carried out and compared with the product; it sees what is wrong."""
+"""rebuild_misses: the exploded program carried out and compared with the product; it sees what is wrong, a part
+waiting inside another body too (which the drivers let move out)."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from kr.model.loader import load_assembly
+from kr.model.loader import load_assembly, parse_assembly
 from kr.plan.check import rebuild_misses, relation_key
 from kr.plan.planner import plan
 from tests.conftest import ROOT
@@ -57,3 +58,34 @@ def test_againsts_compare_unordered_and_fits_with_their_kind():
     assert relation_key(swapped) == relation_key(against)
     fit = next(r for r in model.relations if r.kind == "fit" and r.fit == "restricted")
     assert relation_key(replace(fit, fit="circular")) != relation_key(fit)
+
+
+#: B on the floor; a lamp hangs above it.
+PRODUCT = """\
+assembly: lamp
+objects:
+  FLOOR: {shape: block, size: [40, 40, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
+  LAMP: {shape: block, size: [10, 10, 4], pose: {xyz: [0, 0, 30]}, stationary: true}
+  B: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 5]}}
+relations:
+  - against: [B.bottom, FLOOR.top]
+"""
+
+#: The same, with B waiting 1 deep in the lamp (its top at 29, the lamp's underside at 28): moving down, B leaves
+#: the overlap it starts in, which the drivers allow, and rebuilds the product.
+INSIDE = PRODUCT.replace("pose: {xyz: [0, 0, 5]}", "pose: {xyz: [0, 0, 24]}").replace("""relations:
+  - against: [B.bottom, FLOOR.top]
+""", "") + """\
+tasks:
+  - establish-against: [B.bottom, FLOOR.top]
+"""
+
+
+def test_a_part_waiting_inside_another_body_is_named():
+    misses = rebuild_misses(parse_assembly(PRODUCT, "lamp.yaml"), parse_assembly(INSIDE, "apart.yaml"))
+    assert misses == ["B and LAMP interpenetrate by 1 where they wait"]
+
+
+def test_a_part_waiting_clear_is_not():
+    clear = INSIDE.replace("[0, 0, 24]", "[0, 0, 20]")
+    assert rebuild_misses(parse_assembly(PRODUCT, "lamp.yaml"), parse_assembly(clear, "apart.yaml")) == []
