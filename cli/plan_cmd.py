@@ -5,10 +5,13 @@
   ``--json``; ``--tree`` adds the assembly tree), write the plan as YAML (``-o``) and the
   parts laid apart with the steps as ``tasks:`` (``--exploded``), and with ``--check``
   carry that program out and say whether it rebuilds the product; or, when no part can
-  leave what is left, say which are interlocked and by what (exit 1, nothing written).
+  leave what is left, say which are interlocked and by what (exit 1, nothing written; on
+  stderr with ``-o -``, whose stdout holds the plan and nothing else).
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import click
 
@@ -46,6 +49,8 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
     """
     if output == "-" and as_json:
         raise click.UsageError("-o - and --json both print on stdout: give -o a file name, or drop --json")
+    if output not in (None, "-") and exploded is not None and _same_file(output, exploded):
+        raise click.UsageError(f"-o {output} and --exploded {exploded} name the same file: give each its own")
     with collector_paused():
         model = load_assembly(file)
         if model.unsolved:
@@ -56,9 +61,11 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
             if as_json:
                 echo_json(interlock_json(err, file))
             else:
+                # With -o -, stdout is the plan's alone: without one, it stays empty.
+                to_stderr = output == "-"
                 for line in interlock_lines(err, file):
-                    click.echo(line)
-                click.echo("nothing written")
+                    click.echo(line, err=to_stderr)
+                click.echo("nothing written", err=to_stderr)
             answered_no()
         misses = rebuild_misses(model, found.exploded()) if check else None
         if exploded is not None:
@@ -78,6 +85,11 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
             _report(found, file, tree, misses, output, exploded)
     if misses:
         answered_no()
+
+
+def _same_file(a: str, b: str) -> bool:
+    """Do the two paths name one file (resolved: ``./x``, ``x`` and a link to it are one)?"""
+    return Path(a).resolve() == Path(b).resolve()
 
 
 def _report(found: Plan, file: str, tree: bool, misses: list[str] | None, output: str | None,

@@ -3,20 +3,25 @@
 - :func:`plan_lines` -- the text report of a :class:`~kr.plan.planner.Plan`.
 - :func:`plan_json` -- the same as data (docs/cli.md, ``kr plan --json``; ``-o PLAN.yaml`` writes it as YAML).
 - :func:`interlock_lines`, :func:`interlock_json` -- the refusal, with each stuck unit and what holds it.
+- :func:`stuck_text` -- one stuck unit and what holds it, the one wording of it (the lines and
+  :class:`~kr.plan.disassembly.Interlocked`'s message): this module imports nothing of the search
+  at run time, so that :mod:`kr.plan.disassembly` may call it.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from kr.geometry.formatting import measure_text, rounded
 from kr.model.writer import task_to_yaml
 from kr.plan.directions import direction_text
-from kr.plan.disassembly import Interlocked
-from kr.plan.planner import Plan
 from kr.plan.tree import render, tree_json
 
-__all__ = ["plan_lines", "plan_json", "interlock_lines", "interlock_json"]
+if TYPE_CHECKING:  # names for the hints only: kr.plan.disassembly calls stuck_text, so no cycle at run time
+    from kr.plan.disassembly import Interlocked, Stuck
+    from kr.plan.planner import Plan
+
+__all__ = ["plan_lines", "plan_json", "interlock_lines", "interlock_json", "stuck_text"]
 
 def _vector(d: tuple[float, float, float]) -> list[float]:
     return [rounded(x, 1.0e-9) + 0.0 for x in d]
@@ -91,6 +96,17 @@ def plan_json(plan: Plan, file: str, exploded: str | None = None) -> dict[str, A
     }
 
 
+def stuck_text(s: Stuck) -> str:
+    """One stuck unit and what holds it: ``U: blocked WAY by UNIT (BODY), ...; WAY by ...``, or ``U: no way out:
+    ...``. The one wording of a stuck unit: the refusal's lines and :class:`Interlocked`'s message use it."""
+    if not s.blocked:
+        return f"{s.unit}: no way out: its relations with {', '.join(s.held)} admit no common direction"
+    ways = "; ".join(f"{direction_text(d)} by " + (", ".join(v if v == body else f"{v} ({body})" for v, body in by)
+                                                   or "nothing")
+                     for d, by in s.blocked)
+    return f"{s.unit}: blocked {ways}"
+
+
 def interlock_lines(err: Interlocked, file: str) -> list[str]:
     """The refusal as text: the interlocked units, then each stuck unit and what holds it."""
     if err.clashes:
@@ -102,16 +118,7 @@ def interlock_lines(err: Interlocked, file: str) -> list[str]:
                  f"can leave whole (the search gave up: {', '.join(err.core)} may not be interlocked)"]
     else:
         lines = [f"{file}: no assembly sequence: {', '.join(err.core)} interlocked"]
-    for s in err.stuck:
-        mark = "*" if s.unit in err.core else " "
-        if not s.blocked:
-            held = ", ".join(s.held)
-            lines.append(f" {mark} {s.unit}: no way out: its relations with {held} admit no common direction")
-            continue
-        ways = "; ".join(f"{direction_text(d)} by " + (", ".join(v if v == body else f"{v} ({body})"
-                                                                for v, body in by) or "nothing")
-                         for d, by in s.blocked)
-        lines.append(f" {mark} {s.unit}: blocked {ways}")
+    lines += [f" {'*' if s.unit in err.core else ' '} {stuck_text(s)}" for s in err.stuck]
     return lines
 
 

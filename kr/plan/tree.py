@@ -1,15 +1,17 @@
 """The assembly tree of a plan: lines of steps, and the subassemblies built apart and joined to them.
 
-- :class:`Line` -- something built: it starts from one unit, and each of its ``adds``
-  joins to it, at one step, a part or a subassembly (itself a line) built apart.
+- :class:`Line` -- something built: it starts from one unit (or several in place together:
+  the base), and each of its ``adds`` joins to it, at one step, a part or a subassembly
+  (itself a line) built apart.
 - :func:`assembly_tree` -- the tree of a list of steps: the product's line.
 - :func:`render` -- the tree as indented text; :func:`tree_json` as data.
 
 How: in building order, each step joins its piece to every component (the units built
 so far, connected by the relations made) that its relations reach; the component holding
-the base is the product's line, the others it joins are subassemblies, built apart:
-work that can be done in parallel (a part that touched nothing built when it was placed
-is joined too, but is no subassembly). A tower is one line of many steps, not a tree many
+the base (every stationary unit, one line started from them all, touching or not: they
+are in place together) is the product's line; the others it joins are subassemblies,
+built apart: work that can be done in parallel (a part that touched nothing built when
+it was placed is joined too, but is no subassembly). A tower is one line of many steps, not a tree many
 levels deep; the depth is how deeply subassemblies nest.
 """
 
@@ -17,9 +19,10 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from kr.plan.program import Step
+if TYPE_CHECKING:  # kr.plan.report, which kr.plan.disassembly calls, imports this module: no cycle at run time
+    from kr.plan.program import Step
 
 __all__ = ["Line", "Add", "assembly_tree", "render", "tree_json"]
 
@@ -35,7 +38,10 @@ class Add:
 
 @dataclass
 class Line:
-    """Built from ``start`` (a unit, placed at step ``step``; 0 for a base) by ``adds``, in order."""
+    """Built from ``start`` (a unit, placed at step ``step``; 0 for a base) by ``adds``, in order.
+
+    ``start`` names units joined by `` + `` when it is several: the base's stationary units,
+    or parts placed at one step touching nothing built."""
 
     start: str
     step: int = 0
@@ -63,9 +69,10 @@ class Line:
 
 def assembly_tree(steps: Sequence[Step], base: Sequence[str], unit_of: dict[str, str]) -> Line:
     """The product's line (see the module); without a base, the line of the first step's piece."""
-    component: dict[str, Line] = {u: Line(u) for u in base}
-    members: dict[int, list[str]] = {id(line): [u] for u, line in component.items()}
-    product = component[base[0]] if base else None
+    # The base is one line, whatever its number of stationary units: they are in place together.
+    product = Line(" + ".join(base)) if base else None
+    component: dict[str, Line] = {u: product for u in base} if product is not None else {}
+    members: dict[int, list[str]] = {id(product): list(base)} if product is not None else {}
     for step in steps:
         reached = [u for u in step.piece if u in component]  # a subassembly built beforehand
         reached += [unit_of[o] for rel in step.makes for o in rel.objects if unit_of[o] not in step.piece]

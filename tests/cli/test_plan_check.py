@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import pytest
 
-from kr.plan import planner
+from kr.plan import planner, program
 from kr.plan.program import Step
 from tests.cli.conftest import run
 from tests.conftest import ROOT
@@ -73,3 +73,14 @@ def test_dash_prints_the_plan_alone_as_yaml_and_json_with_it_is_a_usage_error():
     refused = run("plan", HOOKS, "-o", "-", "--json")
     assert refused.exit_code == 2
     assert "-o - and --json both print on stdout" in refused.output
+
+
+def test_a_layout_that_leaves_a_part_inside_a_stationary_body_fails_the_check(monkeypatch: pytest.MonkeyPatch):
+    """kr run would move Y out of the lamp it waits in (the drivers let a motion leave an overlap): the check does not."""
+    lamp = str(ROOT / "tests" / "kr" / "plan" / "cases" / "hooks-lamp.yaml")
+    assert run("plan", lamp, "--check").exit_code == 0
+    # The layout as it was: the subassembly's sphere laid out clear of the earlier paths only, not of the base.
+    monkeypatch.setattr(program, "_add_solids", lambda product, scene, unit: None)
+    result = run("plan", lamp, "--check")
+    assert result.exit_code == 1, result.output
+    assert "  LAMP and YA interpenetrate by 5.988407 where they wait" in result.output

@@ -20,6 +20,7 @@ HOOKS = str(EXAMPLES / "plan" / "hooks.yaml")
 RING = str(EXAMPLES / "plan" / "ring-trapped.yaml")
 ROOFED = str(EXAMPLES / "plan" / "hooks-roofed.yaml")
 PIN_PLATE = str(EXAMPLES / "solve" / "pin-plate.yaml")
+CASES = Path(__file__).resolve().parents[1] / "kr" / "plan" / "cases"
 
 #: A number as the text prints a distance.
 _NUMBER = r"\d+(?:\.\d+)?"
@@ -122,6 +123,13 @@ class TestText:
             "tree:", "  B4", "    2. + B2, joining B5 (placed at step 1)", "    3. + B1", "    4. + B3"]
         assert lines[lines.index("tree:") - 1].endswith("0 subassemblies built apart, nested 0 deep")
 
+    def test_the_base_is_one_line_naming_every_stationary_unit(self):
+        lines = run("plan", str(CASES / "washer.yaml"), "--tree").output.splitlines()
+        assert lines[lines.index("tree:"):] == ["tree:", "  STAND + POST + PIN", "    1. + FLAT", "    2. + WASHER"]
+        data = json.loads(run("plan", str(CASES / "hooks-lamp.yaml"), "--json").stdout)
+        assert data["base"] == ["BOX", "LAMP"] and data["tree"]["start"] == "BOX + LAMP"
+        assert [a["step"] for a in data["tree"]["adds"]] == [2]  # no line beside it for the lamp
+
     def test_the_same_file_gives_the_same_plan(self):
         assert run("plan", HOOKS, "--json").output == run("plan", HOOKS, "--json").output
 
@@ -195,6 +203,28 @@ class TestExploded:
         file = str(EXAMPLES / name)
         assert_same_product(file, str(self.rebuild(tmp_path, file)))
 
+    @pytest.mark.parametrize("name", ["foil.yaml", "washer.yaml"])
+    def test_rebuilds_a_thin_part_that_waits_further_than_one_sweep(self, tmp_path, name):
+        """The thin part comes in shares kr run sweeps (tests/kr/plan/cases): a move, then the relation's task."""
+        file = str(CASES / name)
+        planned = run("plan", file)
+        assert planned.exit_code == 0, planned.output
+        assert "       task  move: {object: " in planned.output
+        assert_same_product(file, str(self.rebuild(tmp_path, file)))
+
+    def test_a_subassembly_waits_clear_of_the_stationary_bodies(self, tmp_path):
+        """hooks with a lamp (x 10..20, y 19.5..23.5, z 28..38) where Y would wait beside X: no block waits in it."""
+        file = str(CASES / "hooks-lamp.yaml")
+        apart = tmp_path / "apart.yaml"
+        assert run("plan", file, "--exploded", str(apart)).exit_code == 0
+        model = load_assembly(apart)
+        lamp_low, lamp_high = np.array([10, 19.5, 28]), np.array([20, 23.5, 38])
+        for block, half in (("XA", 5), ("YA", 5), ("XB", (2.5, 5, 1)), ("YB", (2.5, 5, 1))):
+            centre = model.body2world[block][:3, 3]
+            apart_on = (centre + half <= lamp_low) | (centre - half >= lamp_high)
+            assert apart_on.any(), (block, centre)  # a separating axis: the block is not in the lamp
+        assert_same_product(file, str(self.rebuild(tmp_path, file)))
+
     def test_rebuilds_the_bolted_joint(self, tmp_path, bolted):
         assert_same_product(bolted, str(self.rebuild(tmp_path, bolted)))
 
@@ -266,6 +296,17 @@ class TestInterlocked:
         assert (data["ok"], data["stuck"], data["clashes"]) == (False, [], [{"bodies": ["KEY", "SHAFT"], "depth": 3.0}])
         assert sorted(data["interlocked"]) == ["KEY", "SHAFT"]
 
+    def test_with_dash_stdout_holds_no_text(self):
+        """-o - keeps stdout for the plan's document: when there is none, it stays empty; the refusal is on stderr."""
+        result = run("plan", RING, "-o", "-")
+        assert result.exit_code == 1
+        assert result.stdout == ""
+        assert result.stderr.splitlines() == [
+            f"{RING}: no assembly sequence: RING interlocked",
+            " * RING: blocked +z by SHAFT (COLLAR2); -z by SHAFT (COLLAR1)",
+            "nothing written",
+        ]
+
     def test_nothing_is_written(self, tmp_path):
         """-o and --exploded are neither made nor touched."""
         old = tmp_path / "plan.yaml"
@@ -316,6 +357,20 @@ class TestBadInput:
         out = tmp_path / "missing" / "out.yaml"
         assert self.refused("plan", HOOKS, option, str(out)) == [
             f"error: {out}: not written: No such file or directory (no file was made)"]
+
+    @pytest.mark.parametrize("spelling", ["same", "dotted", "linked"])
+    def test_plan_and_exploded_into_one_file(self, tmp_path, monkeypatch, spelling):
+        """A usage error naming both options before any work: FILE is not even read, nothing is written."""
+        monkeypatch.chdir(tmp_path)
+        (tmp_path / "sub").mkdir()
+        if spelling == "linked":
+            (tmp_path / "link.yaml").symlink_to(tmp_path / "out.yaml")
+        other = {"same": "out.yaml", "dotted": "sub/../out.yaml", "linked": "link.yaml"}[spelling]
+        result = run("plan", str(tmp_path / "no-such.yaml"), "-o", "out.yaml", "--exploded", other)
+        assert result.exit_code == 2, result.output
+        assert result.stdout == ""
+        assert result.stderr.startswith(f"error: -o out.yaml and --exploded {other} name the same file")
+        assert not (tmp_path / "out.yaml").exists()
 
     def test_json_error_document(self, tmp_path):
         path = tmp_path / "loose.yaml"
