@@ -224,6 +224,16 @@ class TestNames:
         text = robot('<link name="a b"/><link name="a_b"/>', joint("j", "fixed", "a b", "a_b"))
         assert list(imported(text).document["objects"]) == ["a_b_2", "a_b"]
 
+    def test_names_yaml_would_read_as_other_values(self):
+        """Links called true, 7, null, 1e3 and on stay those names: the file loads them as names, not values."""
+        names = ["true", "7", "null", "1e3", "on"]
+        links = "".join(f'<link name="{n}"/>' for n in names)
+        joints = "".join(joint(f"j{i}", "fixed", a, b) for i, (a, b) in enumerate(zip(names, names[1:], strict=False)))
+        result = imported(robot(links, joints, name="007"))
+        model = parse_assembly(result.text, "t.yaml")
+        assert list(model.roots) == names and model.name == "007"
+        assert [(r.first, r.second) for r in model.relations] == list(zip(names, names[1:], strict=False))
+
     def test_a_line_break_in_a_name_cannot_end_a_comment(self):
         """A name with a line break (an XML character reference) stays inside its comment."""
         text = robot('<link name="a&#10;objects: {}"/>', name="r&#10;x")
