@@ -83,8 +83,9 @@ BAD = [
     ("huge-origin", GOOD.replace('<parent link="a"/>', '<origin xyz="2e6 0 0"/><parent link="a"/>'), "5:5",
      r"expected xyz\[0\] in <origin> of joint 'j' to be a coordinate from -1e9 to 1e9 \(2e6 m is 2000000000 in "
      r"the file\), got 2e6"),
-    ("rpy-past-a-turn", GOOD.replace('<parent link="a"/>', '<origin rpy="0 0 7"/><parent link="a"/>'), "5:5",
-     r"expected rpy\[2\] in <origin> of joint 'j' to be an angle from -360 to 360 degrees"),
+    ("rpy-past-100-turns", GOOD.replace('<parent link="a"/>', '<origin rpy="0 0 700"/><parent link="a"/>'), "5:5",
+     r"expected rpy\[2\] in <origin> of joint 'j' to be an angle from -36000 to 36000 degrees \(100 turns\) "
+     r"\(700 rad is 40107.04565916 in the file\), got 700"),
     ("limit-reversed", GOOD.replace('lower="-1" upper="1"', 'lower="1" upper="-1"'), "7:5",
      r"expected lower <= upper in <limit> of <joint name=\"j\">, got lower=1 and upper=-1"),
     ("no-limit", GOOD.replace('<limit lower="-1" upper="1"/>', ""), "4:3",

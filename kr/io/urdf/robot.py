@@ -37,7 +37,7 @@ from kr.errors import LoadError, Problem
 from kr.geometry.formatting import number_text
 from kr.geometry.transforms import transform_from_xyz_rpy, unit_direction
 from kr.io.urdf.xml_tree import Element, Place, parse_xml, read_xml
-from kr.model.numbers import ANGLE, COORDINATE, DIRECTION, LENGTH, ROTATION, Range
+from kr.model.numbers import COORDINATE, DIRECTION, LENGTH, ROTATION, Range
 
 __all__ = ["Geometry", "Link", "Joint", "Robot", "read_robot", "parse_robot", "JOINT_TYPES", "AXIS_TYPES"]
 
@@ -127,7 +127,8 @@ class _Reader:
         self.problems: list[Problem] = []
         self.length = _Bounded(LENGTH, scale, "m")
         self.coordinate = _Bounded(COORDINATE, scale, "m")
-        self.angle = _Bounded(ANGLE, 180.0 / math.pi, "rad")
+        # an origin's angles are composed, not written: bounded as a turn is (2 pi past a turn is still an angle)
+        self.angle = _Bounded(ROTATION, 180.0 / math.pi, "rad")
         self.turn = _Bounded(ROTATION, 180.0 / math.pi, "rad")
         self.direction = _Bounded(DIRECTION, 1.0, "")
 

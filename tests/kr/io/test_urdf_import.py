@@ -90,6 +90,13 @@ class TestPoses:
         np.testing.assert_allclose(pose_of(objects["c"])[:3, 3], [1, 1, 0], atol=1e-12)
         assert objects["c"]["pose"]["rpy"] == [0, 0, 90]
 
+    def test_an_angle_past_a_turn(self):
+        """An origin's angle a hair past a whole turn (-2 pi written long) is an angle like any other."""
+        text = robot(f'<link name="a"/><link name="b">{BOX}</link>',
+                     joint("j", "fixed", "a", "b", '<origin rpy="0 0 -6.2831853072"/>'))
+        yaw = imported(text).document["objects"]["b"]["pose"]["rpy"][2]
+        assert abs(yaw - math.degrees(2 * math.pi - 6.2831853072)) < 1e-12
+
     def test_root_stationary_at_the_origin(self):
         objects = imported(robot(f'<link name="a">{BOX}</link>')).document["objects"]
         assert objects == {"a": {"shape": "block", "size": [100, 200, 300], "stationary": True}}
