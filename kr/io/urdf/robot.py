@@ -7,15 +7,17 @@ radius length>``, ``<sphere radius>``, ``<mesh filename>``), and its ``<joint na
 type>`` elements with ``<origin>``, ``<parent link>``, ``<child link>``, ``<axis xyz>``
 and ``<limit lower upper>``. URDF is in metres and radians.
 
-What is refused, each at its element's place (``FILE:LINE:COL``), all of them at once:
-a root element that is not ``<robot>``, a missing name or attribute, a number that is
-not one or lies out of its range (the assembly format's ranges,
-:mod:`kr.model.numbers`, after the lengths are scaled), a link or a joint named twice,
-an unknown joint type, a revolute, continuous, prismatic or planar joint without
-``<axis>`` (URDF would take (1, 0, 0); an axis left out is more often forgotten than
-meant, so kr asks for it written), a zero axis, a limit whose lower end is above its
-upper one, a joint to a link the robot does not have, a link with two parents, no link
-or no root link, two roots, a loop, and unexpanded xacro (run ``xacro`` first).
+What is refused, each at its element's place (``FILE:LINE:COL``), every element's
+problems at once, then (when the elements are sound) the tree's: a root element that is
+not ``<robot>``, unexpanded xacro (run ``xacro`` first), a missing name, attribute,
+``<parent>`` or ``<child>``, a number that is not one or lies out of its range (the
+assembly format's ranges, :mod:`kr.model.numbers`, after the lengths are scaled), a
+geometry of no shape kr knows, a link or a joint named twice, an unknown joint type, a
+revolute, continuous, prismatic or planar joint without ``<axis>`` (URDF would take
+(1, 0, 0); an axis left out is more often forgotten than meant, so kr asks for it
+written), a zero axis, a revolute or prismatic joint without ``<limit>`` (URDF requires
+one), a lower limit above the upper; then a joint to a link the robot does not have, a
+link joined to itself or with two parents, no link, no root link, two roots, a loop.
 
 - :class:`Geometry`, :class:`Link`, :class:`Joint`, :class:`Robot` -- the robot as data, in
   metres and radians; every part keeps the place of its element.
