@@ -654,7 +654,17 @@ def _bounded(limits: tuple[float, float]) -> bool:
 
 
 def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
-    """The assembly as a tree of links and joints rooted at ``world`` (see the module docstring)."""
+    """The assembly as a tree of links and joints rooted at ``world`` (see the module docstring).
+
+    Raises :class:`ExportError` for a joint relation that names an assembly (URDF links are
+    the primitive bodies: such a joint is not yet written).
+    """
+    for rel in kb.relations():
+        if is_joint(kb.net, rel):
+            named = [b for b in kb.net.get(rel, "bodies") if kb.model.objects[b].is_assembly]
+            if named:
+                raise ExportError(f"the joint {rel} names the assembly {named[0]}: URDF export takes joints "
+                                  "between blocks, cylinders and spheres only (name a part instead)")
     graph = kb.contact_graph()
     tree, stationary = _spanning_tree(kb, graph)
     parents = {body: entry[0] for body, entry in tree.items()}

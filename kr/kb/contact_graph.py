@@ -16,17 +16,20 @@ bodies into one attached group.
 - :func:`primitives_of` -- the primitives among some names, assemblies replaced by parts.
 - :func:`cooperative_sets` -- the cooperative order from a body (paper 8.2, Fig. 17).
 - :func:`contact_tree_of` -- the graph-to-tree expansion from a body (paper Fig. 18).
+- :func:`joined_pairs` -- the pairs of primitives a joint joins, for some bodies: those
+  that meet at the joint by design (the drivers and ``kr range`` do not test them for
+  collision against each other).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 
 import networkx as nx
 
 from frames import Network
 from kr.kb.bodies import check_body, primitives_in
-from kr.kb.domain import ancestors, group_members, is_stationary, relation_kind, relation_name
+from kr.kb.domain import ancestors, group_members, is_joint, is_stationary, relation_kind, relation_name
 from kr.kb.relations import relation_names
 from kr.model.assembly import AssemblyModel
 from kr.search.contact_tree import TreeNode, contact_tree
@@ -40,6 +43,7 @@ __all__ = [
     "primitives_of",
     "cooperative_sets",
     "contact_tree_of",
+    "joined_pairs",
 ]
 
 
@@ -178,3 +182,16 @@ def _add_relation_edges(net: Network, model: AssemblyModel, graph: nx.MultiGraph
 def _chain(graph: nx.MultiGraph, bodies: list[str] | tuple[str, ...], kind: str, relation: str) -> None:
     """Join ``bodies`` in a chain of ``kind`` edges: one path is enough to make them one group."""
     graph.add_edges_from(zip(bodies, bodies[1:], strict=False), kind=kind, relation=relation)
+
+
+def joined_pairs(net: Network, model: AssemblyModel, bodies: Iterable[str]) -> set[frozenset[str]]:
+    """The pairs of primitives joined by a joint of ``bodies`` or of an assembly they are parts of (a joint
+    naming an assembly joins each of its primitives to each of the other body's)."""
+    pairs: set[frozenset[str]] = set()
+    for body in bodies:
+        for holder in (body, *ancestors(net, body)):
+            for rel, _, key in net.graph.in_edges(holder, keys=True):
+                if key == "bodies" and is_joint(net, rel):
+                    a, b = net.get(rel, "bodies")
+                    pairs.update(frozenset((x, y)) for x in primitives_in(model, a) for y in primitives_in(model, b))
+    return pairs

@@ -68,6 +68,7 @@ from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.formatting import measure_text, number_text, rounded, vector_text
 from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
+from kr.kb.contact_graph import joined_pairs
 from kr.kb.domain import group_members, is_joint, relation_kind, world_constraints
 from kr.kb.joints import advance_joints, joint_text
 from kr.kb.knowledge_base import KnowledgeBase
@@ -575,10 +576,10 @@ class _Driver:
     def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
         """Pairs of bodies in a fit, thread (made, or being made) or joint: their solids overlap (or touch at
         the joint) by design."""
-        pairs = set(self.pending_fits)
+        pairs = set(self.pending_fits) | joined_pairs(self.net, self.kb.model, bodies)
         for body in bodies:
             for rel in self.kb.relations_of(body):
-                if relation_kind(self.net, rel) in ("fit", "thread", "joint"):
+                if relation_kind(self.net, rel) in ("fit", "thread"):
                     a, b = self.net.get(rel, "bodies")
                     pairs.add(frozenset((a, b)))
         return pairs

@@ -89,7 +89,7 @@ def outside_relations(kb: KnowledgeBase, members: frozenset[str]) -> list[Outsid
     """The relations joining a member to a body outside ``members``, in the order they were added."""
     net = kb.net
     out = []
-    found = {rel for body in members if not kb.model.objects[body].is_assembly for rel in kb.relations_of(body)}
+    found = {rel for body in members for rel in kb.relations_of(body)}  # an assembly's: attached, joint
     for rel in sorted(found, key=lambda r: net.get1(r, "order")):
         kind = relation_kind(net, rel)
         a, b = net.get(rel, "bodies")

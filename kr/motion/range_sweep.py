@@ -41,6 +41,7 @@ import numpy as np
 from kr.geometry.collision import SOLID_KINDS, Solid, penetrations, solid_from_object
 from kr.geometry.sweep import Solids, meetings
 from kr.geometry.tolerance import Tolerance
+from kr.kb.contact_graph import joined_pairs
 from kr.kb.domain import relation_kind
 from kr.kb.knowledge_base import KnowledgeBase
 from kr.motion.drivers import MAX_SWEEP_SAMPLES
@@ -96,7 +97,7 @@ def moving_set(kb: KnowledgeBase, members: frozenset[str], relations: Sequence[O
     solids = tuple(solid_from_object(model.objects[n], kb.pose(n)) for n in movers)
     batch = Solids([solid_from_object(model.objects[n], kb.pose(n)) for n in obstacles])
     fitted = {frozenset(net.get(rel, "bodies")) for m in movers for rel in kb.relations_of(m)
-              if relation_kind(net, rel) in ("fit", "thread", "joint")}
+              if relation_kind(net, rel) in ("fit", "thread")} | joined_pairs(net, model, movers)
     rows = tuple(np.array([j for j, o in enumerate(obstacles) if frozenset((m, o)) not in fitted], dtype=np.intp)
                  for m in movers)
     steps = tuple(_half_step(s) for s in solids)

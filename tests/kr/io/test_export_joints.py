@@ -105,3 +105,10 @@ def test_a_cylindrical_joint_has_both_limits_and_a_ball_joint_is_floating_and_sa
         "kind: revolute, bodies: [FRAME, DOOR], origin: [5, 0, 0], axis: [0, 0, 1], limits: [0, 110]",
         "kind: fixed, bodies: [FRAME, DOOR]"), "f.yaml"))))
     assert fixed.joint_of("DOOR").type == "fixed"
+
+
+def test_a_joint_naming_an_assembly_is_refused_by_name():
+    from kr.io.export import ExportError
+    from tests.kr.motion.test_joints import ASSEMBLY_ARM
+    with pytest.raises(ExportError, match="the joint joint:BASE:ARM names the assembly ARM"):
+        urdf_text(kb_of(ASSEMBLY_ARM))

@@ -250,3 +250,30 @@ def test_laws_on_random_joint_chains(case):
     for a, b in zip(kb.relations(), again.relations(), strict=True):
         ja, jb = joint_of(kb.net, a), joint_of(again.net, b)
         assert (ja.turn, ja.slide) == pytest.approx((jb.turn, jb.slide), abs=1e-9)
+
+
+#: A joint to a rigid assembly of two parts: the assembly turns on the base, its parts with it.
+ASSEMBLY_ARM = """\
+assembly: asm
+objects:
+  BASE: {shape: block, size: [20, 20, 10], stationary: true}
+  ARM:
+    pose: {xyz: [30, 0, 0]}
+    parts:
+      A1: {shape: block, size: [20, 6, 6]}
+      A2: {shape: block, size: [6, 6, 20], pose: {xyz: [10, 0, 10]}}
+relations:
+  - joint: {kind: revolute, bodies: [BASE, ARM], origin: [10, 0, 0], axis: [0, 0, 1], limits: [-30, 30]}
+"""
+
+
+def test_a_joint_to_an_assembly_moves_its_parts_keeps_its_limits_and_stops_its_range():
+    kb = kb_of(ASSEMBLY_ARM)
+    assert kb.dof("A2").result.code == "RL"
+    done = run_task(kb, turn("A2", 20, about=(10, 0, 0)))
+    assert done.status == "done" and done.motions[0].bodies == ("A1", "A2", "ARM")
+    assert value(kb) == pytest.approx(20)
+    assert "it would be at 40 deg, past its upper limit 30 deg" in run_task(kb, turn("ARM", 20, (10, 0, 0))).reason
+    (freedom,) = ranges(kb, "A1").freedoms
+    assert freedom.plus.stop.kind == freedom.minus.stop.kind == JOINT_LIMIT
+    assert sorted((freedom.plus.distance, freedom.minus.distance)) == pytest.approx([10, 50])
