@@ -277,3 +277,14 @@ def test_a_joint_to_an_assembly_moves_its_parts_keeps_its_limits_and_stops_its_r
     (freedom,) = ranges(kb, "A1").freedoms
     assert freedom.plus.stop.kind == freedom.minus.stop.kind == JOINT_LIMIT
     assert sorted((freedom.plus.distance, freedom.minus.distance)) == pytest.approx([10, 50])
+
+
+def test_a_fixed_joint_moves_its_bodies_together_as_attached_ones_do():
+    text = DOOR.replace(", stationary: true", "").replace(
+        "kind: revolute, bodies: [FRAME, DOOR], origin: [5, 0, 0], axis: [0, 0, 1], limits: [0, 110]",
+        "kind: fixed, bodies: [FRAME, DOOR]")
+    kb = kb_of(text)
+    assert kb.dof("DOOR").result.code == "FIX" and kb.dof(("FRAME", "DOOR")).result.code == "FREE"
+    done = run_task(kb, Move("DOOR", by=transform_from_xyz_rpy((0, 0, 5))))
+    assert done.status == "done" and done.motions[0].bodies == ("DOOR", "FRAME")
+    assert kb.pose("FRAME")[2, 3] == pytest.approx(5) and every_relation_holds(kb) == []
