@@ -72,7 +72,7 @@ from kr.geometry.relation_check import depth_range, face_separation, insertion_d
 from kr.geometry.tolerance import ROUNDING
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
 from kr.kb.domain import is_joint, rules_of, simplify_constraints, tolerance_of, world_constraints
-from kr.kb.joints import joint_motion, joint_of
+from kr.kb.joints import JOINT_CODES, joint_motion, joint_of
 from kr.kb.knowledge_base import KnowledgeBase
 
 __all__ = [
@@ -708,8 +708,8 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
             if constraint.code in AXIS_CODES:
                 p = np.asarray(constraint.point, dtype=np.float64)
                 origin = p + float(np.dot(centre - p, axis)) * axis
-        if jointed is not None:  # the joint's own origin
-            first = str(kb.net.get1(jointed, "first"))
+        if jointed is not None and constraint.code in (JOINT_CODES[joint_of(kb.net, jointed).kind], "FIX"):
+            first = str(kb.net.get1(jointed, "first"))  # the joint's own origin, on the axis kr dof gives
             origin = kb.pose(first)[:3, :3] @ np.asarray(joint_of(kb.net, jointed).origin) + kb.pose(first)[:3, 3]
         joint2world = transform_from(R, origin)
         local_axis = None if axis is None else R.T @ axis
