@@ -25,7 +25,7 @@ import numpy as np
 
 from kr.io.plot.primitives import Box, Point
 
-__all__ = ["Label", "LabelRequest", "place_labels", "candidates", "overlaps", "RINGS"]
+__all__ = ["Label", "LabelRequest", "place_labels", "candidates", "RINGS", "PAD", "CELL"]
 
 #: How many rings of candidates are tried around an anchor before the whole image is searched.
 RINGS = 4
@@ -60,11 +60,6 @@ class Label:
         x0, y0, x1, y1 = self.box
         ax, ay = self.anchor
         return (min(max(ax, x0), x1), min(max(ay, y0), y1)), (ax, ay)
-
-
-def overlaps(a: Box, b: Box) -> bool:
-    """Do two boxes share more than an edge?"""
-    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
 def candidates(anchor: Point, size: tuple[float, float], gap: float, rings: int = RINGS) -> list[Box]:

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from kr.io.plot import Line, Text, render, to_svg
-from kr.io.plot.labels import Label, LabelRequest, candidates, overlaps, place_labels
+from kr.io.plot.labels import Label, LabelRequest, candidates, place_labels
 from kr.kb.knowledge_base import KnowledgeBase
 from tests.conftest import EXAMPLES
 
@@ -23,6 +23,11 @@ def tower(n: int) -> KnowledgeBase:
                         for i in range(n))
     relations = "\n".join(f"  - against: [B{i + 1}.bottom, B{i}.top]" for i in range(n - 1))
     return KnowledgeBase.from_text(f"assembly: tower\nobjects:\n{objects}\nrelations:\n{relations}\n")
+
+
+def overlaps(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+    """Do two boxes (x0, y0, x1, y1) share more than an edge?"""
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
 
 def assert_apart(labels: list[Label]) -> None:
