@@ -44,6 +44,11 @@ class Way(NamedTuple):
     lifts: bool
     unscrews: bool = False
 
+    @property
+    def upwards(self) -> bool:
+        """Straight up (+z, to 6 digits): a lift, or a slide along upright faces; a product is built top down."""
+        return way_key(self.d) == (0.0, 0.0, 1.0)
+
 
 def direction_text(d: Sequence[float]) -> str:
     """``+x`` ... ``-z`` for a world axis (to 6 digits), else ``(x, y, z)``."""
@@ -81,7 +86,8 @@ def _admitted(d: Sequence[float], contacts: Iterable[Contact], tol: Tolerance) -
 
 
 def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[float] | None = None) -> list[Way]:
-    """The ways ``contacts`` admit, best first: the previous way, lifts before slides, upwards first.
+    """The ways ``contacts`` admit, best first: the previous way, straight up (+z, a lift or a slide along
+    upright faces: products are built top down), lifts before slides, upwards first.
 
     No contacts: any way; the world axes are offered.
     """
@@ -119,9 +125,9 @@ def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[flo
         unscrews = any(c.kind == THREAD for c in axial)
         ways.append(Way(d, lifts, unscrews))
 
-    def rank(item: tuple[int, Way]) -> tuple[bool, bool, float, int]:
+    def rank(item: tuple[int, Way]) -> tuple[bool, bool, bool, float, int]:
         i, way = item
         same = previous is not None and vec3.dot(way.d, previous) > 1.0 - tol.angular
-        return (not same, not way.lifts, -way.d[2], i)
+        return (not same, not way.upwards, not way.lifts, -way.d[2], i)
 
     return [way for _, way in sorted(enumerate(ways), key=rank)]

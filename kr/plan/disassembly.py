@@ -14,7 +14,7 @@ The blocking relation (which unit blocks which along which way) is computed once
 piece and way, against every unit, and kept: as units leave, a piece's count of
 blockers still present goes down, and it is looked at again only when that count
 reaches zero or its relations change (a partner left, so more ways are admitted). Units
-are tried best first (a heap): those that lift off before those that slide, the last in
+are tried best first (a heap): those that lift off or go straight up before those that slide, the last in
 the file first (so that the assembly follows the file's order where it can; or the
 first, for a second plan to compare), each by the previous step's way first (fewer turns
 of the base). When no single unit can leave,
@@ -241,7 +241,7 @@ class _Search:
         """The best way ``piece`` may leave by now, or None; blocked ways are remembered to wait on."""
         self.stats.looks += 1
         for way in self.ways(piece):
-            if lifts_only and not way.lifts:
+            if lifts_only and not (way.lifts or way.upwards):
                 continue
             self.met(piece, way)
             if self.waiting[self.key(piece, way)] == 0:

@@ -67,8 +67,9 @@ relations:
         assert ways(text, "B") == [("+x", "slide"), ("+y", "slide"), ("-x", "slide"), ("-y", "slide")]
 
     def test_corner_of_two_walls(self):
-        """On a floor in the corner of walls facing +x and +y: the way away from all three faces (their normals'
-        sum) lifts off all of them and comes first; then up, then out along each wall; nothing into a wall."""
+        """On a floor in the corner of walls facing +x and +y: straight up (sliding along both walls) comes first,
+        as products are built top down; then the way away from all three faces (their normals' sum), which
+        lifts off all of them; then out along each wall; nothing into a wall."""
         text = f"""
 assembly: corner
 objects:{FLOOR}
@@ -81,7 +82,7 @@ relations:
   - against: [B.front, WY.back]
 """
         third = direction_text([1 / math.sqrt(3)] * 3)
-        assert ways(text, "B") == [(third, "lift"), ("+z", "slide"), ("+x", "slide"), ("+y", "slide")]
+        assert ways(text, "B") == [("+z", "slide"), (third, "lift"), ("+x", "slide"), ("+y", "slide")]
 
     def test_free_unit(self):
         """With no relations any way is admitted: the six world axes are offered, up first."""

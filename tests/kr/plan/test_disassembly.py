@@ -162,9 +162,9 @@ class TestBlockingKept:
             assert plan(parse_assembly(tower(n), "tower.yaml")).stats.sweeps == n
 
     def test_a_plan_that_turns_is_two_searches(self):
-        """Fig. 5's first plan turns the base once: the second search (first in the file first) is made too,
+        """Fig. 8's first plan turns the base once: the second search (first in the file first) is made too,
         sweeping as much again."""
-        model = load_assembly(EXAMPLES / "fig05.yaml")
+        model = load_assembly(EXAMPLES / "fig08.yaml")
         first = Stats()
         disassemble(scene_of(model), first)
         found = plan(model)
