@@ -14,7 +14,8 @@ Several relations admit the ways every one admits.
 Which directions are tried: those admitted among each against's normal, the normals'
 sum, the crossings of two normals (sliding between two faces), the world axes, and each
 face's own x and y axes both ways (a slide between faces turned off the world's axes);
-for a fit or thread, its axis alone. The set is finite, so a way
+for a fit or thread, its axis alone; for a piece with no relation, the world axes and
+its own. The set is finite, so a way
 out that only a direction outside it admits is missed: a unit held by againsts alone
 has one of these whenever it has any, except in wedge-shaped pockets of three or more
 tilted faces (a known limit, docs/plan.md).
@@ -85,11 +86,13 @@ def _admitted(d: Sequence[float], contacts: Iterable[Contact], tol: Tolerance) -
     return True
 
 
-def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[float] | None = None) -> list[Way]:
+def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[float] | None = None,
+             own_axes: Sequence[Sequence[float]] = ()) -> list[Way]:
     """The ways ``contacts`` admit, best first: the previous way, straight up (+z, a lift or a slide along
     upright faces: products are built top down), lifts before slides, upwards first.
 
-    No contacts: any way; the world axes are offered.
+    No contacts: any way; the world axes are offered, then ``own_axes`` both ways (the piece's
+    own edges: a part turned in a slot, held by no relation, leaves along them).
     """
     axial = [c for c in contacts if c.kind != AGAINST]
     faces = [c for c in contacts if c.kind == AGAINST]
@@ -110,6 +113,9 @@ def ways_out(contacts: Sequence[Contact], tol: Tolerance, previous: Sequence[flo
             if crossing is not None:
                 candidates += [crossing, (-crossing[0], -crossing[1], -crossing[2])]
         candidates += list(_AXES)
+        if not faces:
+            for e in own_axes:
+                candidates += [(e[0], e[1], e[2]), (-e[0], -e[1], -e[2])]
         # Along each face's own edges: the slides between faces turned off the world's axes.
         for c in faces:
             for e in c.slides:

@@ -140,7 +140,10 @@ class _Search:
         return [c for u in piece for c in self.scene.contacts[u] if c.other in self.present and c.other not in inside]
 
     def ways(self, piece: tuple[str, ...]) -> list[Way]:
-        return ways_out(self.contacts(piece), self.tol, self.previous)
+        contacts = self.contacts(piece)
+        axes = [] if contacts else [tuple(s.body2world[:3, k]) for u in piece for s in self.scene.solids[u]
+                                    for k in range(3)]
+        return ways_out(contacts, self.tol, self.previous, axes)
 
     def key(self, piece: tuple[str, ...], way: Way) -> _Key:
         primary = primary_fit(self.scene, self.contacts(piece)) if len(piece) == 1 else None
@@ -299,6 +302,8 @@ class _Search:
             for c in self.scene.contacts[u]:
                 if c.other in graph:
                     graph.add_edge(u, c.other)
+        # Units touching with no relation between them may leave together too (a loose part wedged in).
+        graph.add_edges_from(self.scene.touching(left))
         inner_error: Interlocked | None = None
         self.sets = 0
         # Every connected set tried, or only some (too many units, or the budget spent)?

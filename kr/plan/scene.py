@@ -116,6 +116,29 @@ class Scene:
             np.logical_or.at(hit, np.asarray(owner), deep)
         self.overlaps.update(zip(keys, hit.tolist(), strict=True))
 
+    def touching(self, units: Sequence[str]) -> list[tuple[str, str]]:
+        """The pairs of ``units`` whose solids touch (or overlap) where they are: within the linear tolerance."""
+        names = [u for u in units for _ in self.solids[u]]
+        solids = [s for u in units for s in self.solids[u]]
+        if len(solids) < 2:
+            return []
+        centre = np.array([np.asarray(s.body2world)[:3, 3] for s in solids])
+        radius = np.array([s.bounding_radius for s in solids])
+        first: list[Solid] = []
+        second: list[Solid] = []
+        pairs: list[tuple[str, str]] = []
+        for i in range(len(solids) - 1):  # one row at a time: memory linear in the solids
+            gap = np.linalg.norm(centre[i + 1:] - centre[i], axis=1) - radius[i + 1:] - radius[i]
+            for j in (np.flatnonzero(gap <= self.tol.linear) + i + 1).tolist():
+                if names[i] != names[j]:
+                    first.append(solids[i])
+                    second.append(solids[j])
+                    pairs.append((names[i], names[j]))
+        if not pairs:
+            return []
+        near = penetrations(first, second, self.tol) >= -self.tol.linear
+        return list(dict.fromkeys(p for p, t in zip(pairs, near.tolist(), strict=True) if t))
+
     def centre(self, unit: str) -> np.ndarray:
         """The mean of the unit's solids' centres (its own pose's origin when it has none)."""
         if not self.solids[unit]:

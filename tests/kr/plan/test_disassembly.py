@@ -14,6 +14,7 @@ The interlock texts are worked from the files' geometry (examples/plan/*.yaml, t
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import pytest
@@ -173,6 +174,23 @@ class TestBlockingKept:
 
 
 CASES = Path(__file__).resolve().parent / "cases"
+
+class TestWithoutRelations:
+    """Parts held by no relation: they leave along their own axes too, and touching ones are tried together."""
+
+    def test_a_turned_block_leaves_along_its_own_axis(self):
+        """No world axis lets the block out of the turned tunnel; its own x axis does."""
+        (removal,) = disassemble(scene_of(load_assembly(CASES / "turned-in-a-tunnel.yaml")))
+        c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+        assert removal.piece == ("BLOCK",)
+        assert any(abs(removal.way.d[0] - k * c) < 1e-9 and abs(removal.way.d[1] - k * s) < 1e-9 for k in (1, -1))
+
+    def test_touching_hooks_leave_together(self):
+        """The hooks' lips lie on each other's bodies with no relation: X + Y leaves whole, then Y slides out."""
+        (removal,) = disassemble(scene_of(load_assembly(CASES / "hooks-unrelated.yaml")))
+        assert removal.piece == ("X", "Y") and removal.way.d == UP
+        assert [r.piece for r in removal.inside] == [("Y",)]
+
 
 class TestThroughTheFitsPartner:
     """A piece goes in by its fit: the body holding its shaft (or hole) passes into the partner's, as the drivers
