@@ -18,7 +18,9 @@ path's capsule (the segment its piece's sphere swept), past the far end of the
 capsules it met. Later pieces wait further out: none is ever in the way of an earlier
 step (a sphere and a capsule are on the safe side of the solids in them). A
 subassembly is laid out inside first, in its own place, then moved out whole with one
-sphere round it and its waiting parts.
+sphere round it and its waiting parts, which is pushed past the bounding spheres of the
+solids built before it too (its own solids are clear of them by the distance it left
+by; its waiting parts, standing out, need not be).
 
 The tasks of a step, the relations it makes taken fits first (a shaft enters before
 faces meet):
