@@ -8,6 +8,8 @@ import re
 
 import pytest
 import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from kr.io.urdf.xml_tree import MAX_BYTES, MAX_ELEMENTS
 from tests.cli.conftest import run
@@ -239,3 +241,41 @@ def test_imports_only_what_it_uses(tmp_path):
     assert "xml.parsers.expat" in modules
     assert within(modules, ("xml.sax", "xml.dom", "urllib.request", "http", "ssl", "kr.kb", "kr.motion",
                             "kr.io.export", "kr.io.plot", "cli.export_cmd")) == []
+
+
+@st.composite
+def damaged(draw):
+    """The arm's URDF with a few of its characters replaced, deleted or repeated, or cut short."""
+    text = bytearray((EXAMPLES / "urdf" / "arm.urdf").read_bytes())
+    for _ in range(draw(st.integers(1, 4))):
+        at = draw(st.integers(0, len(text) - 1))
+        how = draw(st.sampled_from(["replace", "delete", "repeat", "cut"]))
+        if how == "replace":
+            text[at] = draw(st.sampled_from(b'<>/"= -.e0123x&;\xff'))
+        elif how == "delete":
+            del text[at]
+        elif how == "repeat":
+            text[at:at] = text[at:at + draw(st.integers(1, 40))]
+        else:
+            del text[at:]
+            break
+    return bytes(text)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=damaged())
+def test_a_damaged_urdf_is_imported_or_refused_never_a_traceback(tmp_path, data):
+    """Whatever the damage: exit 0 with a file that loads, or exit 2 with located error lines and no file."""
+    robot = tmp_path / "arm.urdf"
+    robot.write_bytes(data)
+    out = tmp_path / "arm.yaml"
+    out.unlink(missing_ok=True)
+    result = run("import", str(robot), "-o", str(out))
+    assert result.exit_code in (0, 2), result.output
+    assert result.exception is None or isinstance(result.exception, SystemExit), result.exception
+    if result.exit_code == 0:
+        assert run("check", str(out)).exit_code == 0
+    else:
+        errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
+        assert errors and all(line.startswith(f"error: {robot}:") for line in errors), errors
+        assert not out.exists()
