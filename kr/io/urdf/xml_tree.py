@@ -85,8 +85,9 @@ def read_xml(path: str | os.PathLike[str]) -> Element:
     """The root element of the XML file ``path``.
 
     Raises :class:`kr.errors.LoadError` for a file larger than :data:`MAX_BYTES`, one
-    that is not well-formed XML (at expat's line and column), or one with a document
-    type declaration; :class:`OSError` when it cannot be read.
+    that is not well-formed XML (at expat's line and column), one with a document type
+    declaration or more than :data:`MAX_ELEMENTS` elements; :class:`OSError` when it
+    cannot be read.
     """
     file = str(path)
     with Path(path).open("rb") as handle:
