@@ -109,9 +109,12 @@ def _half_extent(obj: ObjectModel) -> float:
     return 0.0
 
 
-def units_of(model: AssemblyModel) -> Units:
+def units_of(model: AssemblyModel, together: tuple[str, ...] = ("attached",)) -> Units:
     """The units of ``model``: rigid groups joined by ``attached`` (where both poses are
-    known), and the relations between them."""
+    known), and the relations between them.
+
+    ``together`` are the relation kinds whose two ends are one unit: a planner that cannot
+    make a ``joint`` (no task does) keeps a mechanism whole with ``("attached", "joint")``."""
     roots: dict[str, str] = {}
     for name, obj in model.objects.items():
         if obj.is_assembly and not obj.rigid:
@@ -122,7 +125,7 @@ def units_of(model: AssemblyModel) -> Units:
     graph = nx.Graph()
     graph.add_nodes_from(dict.fromkeys(roots.values()))
     for rel in model.relations:
-        if rel.kind != "attached":
+        if rel.kind not in together:
             continue
         a, b = (roots.get(o) for o in rel.objects)
         # An object with no pose has no pose relative to its partner to keep: it is placed

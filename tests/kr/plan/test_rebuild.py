@@ -1,6 +1,6 @@
 """The round trip: plan a product, write its exploded file, and ``kr run``'s drivers build the product back from it.
 
-For every example (``examples/*.yaml`` as its tasks leave it, and ``examples/plan/*.yaml``) and for random
+For every example (``examples/*.yaml`` as its tasks leave it, ``examples/plan/*.yaml`` and ``examples/joints``) and for random
 towers, pinned plate stacks and grid pieces (:mod:`tests.kr.generated`): the exploded file is written by the
 writer and read back strictly (every relation it keeps holds), its parts lie apart (no two bodies interpenetrate
 but those a kept fit joins), every task it holds is done, and then every object is where the product has it
@@ -33,7 +33,8 @@ from tests.kr.generated import grids, plate_stacks, towers
 from tests.kr.geometry.solid_strategies import unit_vectors
 from tests.kr.solve.helpers import assembled
 
-FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml"))
+FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml")) \
+    + sorted((EXAMPLES / "joints").glob("*.yaml"))
 IDS = [str(p.relative_to(EXAMPLES).with_suffix("")) for p in FILES]
 CASES = Path(__file__).resolve().parent / "cases"
 #: The examples no sequence builds (their comments say why).
@@ -43,7 +44,7 @@ INTERLOCKED = {"plan/ring-trapped": ("RING",), "plan/hooks-roofed": ("X", "Y")}
 def interpenetrating(model: AssemblyModel) -> set[frozenset[str]]:
     """The pairs of bodies of different units that interpenetrate, but those a fit or thread of the model joins."""
     solids = solids_from_model(model)
-    unit_of = units_of(model).unit_of
+    unit_of = units_of(model, together=("attached", "joint")).unit_of
     joined = {frozenset((a, b)) for a in solids for b in solids if unit_of[a] == unit_of[b]}
     joined |= {frozenset(r.objects) for r in model.relations if r.kind in ("fit", "thread")}
     return {frozenset((a, b)) for a, b, _ in colliding_pairs(solids, joined, model.tolerance)}
@@ -68,6 +69,16 @@ def test_every_example(path):
             plan(model)
         assert caught.value.core == INTERLOCKED[name]
         return
+    assert rebuild_misses(model) == []
+
+
+def test_a_mechanism_stays_whole():
+    """A frame and its door on a revolute joint (at 30 degrees) leave and come back as one unit: no task makes a
+    joint, so the exploded file keeps it, and the frame is put on the table with the door along."""
+    model = load_assembly(CASES / "hinged-on-a-table.yaml")
+    found = plan(model)
+    assert [s.objects for s in found.steps] == [("FRAME", "DOOR")]
+    assert [r.kind for r in found.exploded().relations] == ["joint"]
     assert rebuild_misses(model) == []
 
 
