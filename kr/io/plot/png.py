@@ -100,26 +100,31 @@ def _draw_segments(canvas: np.ndarray, segments: np.ndarray, colour: str, width:
 
 
 def _fill_polygon(canvas: np.ndarray, points: np.ndarray, colour: str) -> None:
-    """Paint the pixels whose centres lie inside the polygon (even-odd) in ``colour``, row by row."""
+    """Paint the pixels whose centres lie inside the polygon (even-odd) in ``colour``, every row at once."""
     h, w, _ = canvas.shape
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
     if len(pts) < 3:
         return
-    a, b = pts, np.roll(pts, -1, axis=0)
     lo, hi = max(0, int(np.ceil(pts[:, 1].min()))), min(h - 1, int(np.floor(pts[:, 1].max())))
-    xs_all, ys_all = [], []
-    for y in range(lo, hi + 1):
-        crosses = (a[:, 1] <= y) != (b[:, 1] <= y)
-        if not crosses.any():
-            continue
-        ya, yb, xa, xb = a[crosses, 1], b[crosses, 1], a[crosses, 0], b[crosses, 0]
-        xs = np.sort(xa + (y - ya) * (xb - xa) / (yb - ya))
-        for left, right in zip(xs[0::2], xs[1::2], strict=False):
-            run = np.arange(max(0, int(np.ceil(left))), min(w - 1, int(np.floor(right))) + 1)
-            xs_all.append(run)
-            ys_all.append(np.full(len(run), y))
-    if xs_all:
-        _stamp(canvas, np.concatenate(xs_all), np.concatenate(ys_all), colour)
+    if lo > hi:
+        return
+    rows = np.arange(lo, hi + 1, dtype=np.float64)[:, None]
+    (xa, ya), (xb, yb) = pts.T[:, None, :], np.roll(pts, -1, axis=0).T[:, None, :]
+    crosses = (ya <= rows) != (yb <= rows)  # (rows, edges): the edge spans the row's centre line
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # rows an edge does not span are dropped
+        at = np.where(crosses, xa + (rows - ya) * (xb - xa) / (yb - ya), np.inf)
+    at.sort(axis=1)
+    pairs = at.shape[1] // 2
+    left, right = at[:, 0:2 * pairs:2], at[:, 1:2 * pairs:2]  # inside from each left crossing to the next
+    spans = np.isfinite(right)
+    start = np.where(spans, np.clip(np.ceil(np.where(spans, left, 0.0)), 0, w), 0).astype(np.int64)
+    stop = np.where(spans, np.clip(np.floor(np.where(spans, right, 0.0)) + 1, 0, w), 0).astype(np.int64)
+    counts = np.maximum(stop - start, 0).ravel()
+    if not counts.sum():
+        return
+    ys = np.repeat(np.broadcast_to(rows.astype(np.int64), start.shape).ravel(), counts)
+    offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    _stamp(canvas, np.repeat(start.ravel(), counts) + offsets, ys, colour)
 
 
 def _fill_dot(canvas: np.ndarray, dot: Dot) -> None:

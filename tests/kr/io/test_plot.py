@@ -103,6 +103,27 @@ class TestPng:
         red = np.all(pixels(to_png(drawing)) == (255, 0, 0), axis=2)
         assert red[3:14, 5].all() and red.sum() == 11
 
+    @given(st.lists(st.tuples(st.floats(-5, 45), st.floats(-5, 35)), min_size=3, max_size=9))
+    def test_filled_polygon_is_its_pixels(self, corners):
+        """A filled polygon (any, even crossing itself; partly outside) paints exactly the pixels whose
+        centres it holds by the even-odd rule, its outline aside (pixels on its edges are either)."""
+        canvas = Drawing(40, 30, "top", np.zeros((2, 4)), [Polyline(tuple(corners), "#ffffff", 1.0, True, fill="#0000ff")],
+                         background="#000000")
+        img = pixels(to_png(canvas))
+        blue, outline = np.all(img == (0, 0, 255), axis=2), np.all(img == (255, 255, 255), axis=2)
+        pts = np.array(corners)
+        a, b = pts, np.roll(pts, -1, axis=0)
+        ys, xs = np.mgrid[0:30, 0:40]
+        inside = np.zeros((30, 40), dtype=bool)
+        near = np.zeros((30, 40), dtype=bool)
+        for (xa, ya), (xb, yb) in zip(a, b, strict=True):
+            spans = (ya <= ys) != (yb <= ys)
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                at = xa + (ys - ya) * (xb - xa) / (yb - ya)
+            inside ^= spans & (at <= xs)
+            near |= spans & (np.abs(at - xs) < 1e-6)
+        assert (blue == inside)[~near & ~outline].all()
+
     def test_wide_line(self):
         """A 2-pixel line is two pixels thick."""
         drawing = Drawing(20, 10, "top", np.zeros((2, 4)), [Line((2, 5), (12, 5), "#00ff00", 2.0)])
