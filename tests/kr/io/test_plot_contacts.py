@@ -217,3 +217,24 @@ class TestLaws:
         assert area(p.points, base[:3, 2]) == pytest.approx(ox * oy, rel=1e-9, abs=1e-9)
         on_plane = (p.points - lower.origin) @ base[:3, 2]
         assert on_plane == pytest.approx(0, abs=1e-9)
+
+
+@pytest.mark.parametrize("view", ["iso", "top", "front", "side"])
+@pytest.mark.parametrize("path", sorted((EXAMPLES / "joints").glob("*.yaml")), ids=lambda p: p.stem)
+def test_joints_drawn_as_a_kind_of_their_own(path, view):
+    """examples/joints: each joint (a relation between bodies) is a segment between its bodies' origins, in a
+    colour none of the four kinds has, with a legend entry; no patch."""
+    kb = KnowledgeBase.load(path)
+    drawing = render(kb, view, (400, 300))
+    segments = [p for p in drawing.in_group("relations") if isinstance(p, Line)]
+    joints = [rel for rel in kb.relations() if kb.net.isa(rel, "joint")]
+    assert joints and len(segments) == len(kb.relations())
+    for rel, seg in zip(kb.relations(), segments, strict=True):
+        if rel in joints:
+            a, b = kb.net.get1(rel, "first"), kb.net.get1(rel, "second")
+            ends = drawing.project(np.array([kb.pose(a)[:3, 3], kb.pose(b)[:3, 3]]))
+            assert np.array([seg.start, seg.end]) == pytest.approx(ends)
+            assert seg.colour in OTHER_COLOURS
+    assert "joint" in [p.text for p in drawing.in_group("legend") if isinstance(p, Text)]
+    assert not [p for p in drawing.patches if p.relation in joints]
+    ET.fromstring(to_svg(drawing))

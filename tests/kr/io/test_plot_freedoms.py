@@ -29,8 +29,12 @@ CASES = [
     ("ball.yaml", "SEAT", [TURN, TURN, TURN]),
     ("bolted-joint-nut.yaml", "NUT", [SCREW]),
     ("bolt.yaml", "NUT", []),
+    ("joints/door-hinge.yaml", "DOOR", [TURN]),
+    ("joints/lead-screw.yaml", "NUT", [SCREW]),
+    ("joints/slider.yaml", "CART", [SLIDE]),
+    ("joints/ball-joint.yaml", "STICK", [TURN, TURN, TURN]),
 ]
-IDS = [f"{f.split('.')[0]}-{b}" for f, b, _ in CASES]
+IDS = [f"{f.split('.')[0].replace('/', '-')}-{b}" for f, b, _ in CASES]
 
 
 def cross2(a: np.ndarray, b: np.ndarray) -> float:
