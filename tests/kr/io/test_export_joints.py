@@ -112,3 +112,28 @@ def test_a_joint_naming_an_assembly_is_refused_by_name():
     from tests.kr.motion.test_joints import ASSEMBLY_ARM
     with pytest.raises(ExportError, match="the joint joint:BASE:ARM names the assembly ARM"):
         urdf_text(kb_of(ASSEMBLY_ARM))
+
+
+@pytest.mark.parametrize("name", ["door-hinge.yaml", "slider.yaml", "arm.yaml"])
+def test_import_then_export_gives_the_same_joints(name, tmp_path):
+    """A joints example exported, imported by kr import (kr.io.urdf) and exported again: the same joint types,
+    parents, origins, axes and limits for every body's link (the import adds the root link as an object)."""
+    from kr.io.urdf.convert import import_urdf
+    from tests.conftest import EXAMPLES
+
+    first = urdf_text(KnowledgeBase.load(EXAMPLES / "joints" / name), scale=0.001)
+    path = tmp_path / "robot.urdf"
+    path.write_text(first, encoding="utf-8")
+    imported = KnowledgeBase(parse_assembly(import_urdf(path, scale=1000.0).text, "imported.yaml"))
+    a, b = Robot(first), Robot(urdf_text(imported, scale=0.001))
+    for link in a.body_links:
+        ja, jb = a.joint_of(link), b.joint_of(link)
+        assert jb.type == ja.type, link
+        if ja.parent != "world":
+            assert jb.parent == ja.parent, link
+        assert np.allclose(b.link2world(link), a.link2world(link), atol=1e-12), link
+        assert np.allclose(b.body2world(link), a.body2world(link), atol=1e-12), link
+        if ja.axis is not None and ja.type != "fixed":
+            assert np.allclose(jb.axis, ja.axis, atol=1e-12), link
+        if ja.limit is not None and ja.type in ("revolute", "prismatic"):
+            assert (jb.limit.lower, jb.limit.upper) == pytest.approx((ja.limit.lower, ja.limit.upper)), link
