@@ -82,6 +82,8 @@ class Stop:
     relation: str | None = None
     end: str | None = None
     bound: str | None = None
+    #: a joint limit's component, ``turn`` or ``slide`` (for its words; not in the JSON)
+    component: str | None = None
 
     def to_json(self) -> dict[str, object]:
         return {"kind": self.kind, "bodies": list(self.bodies), "solids": list(self.solids),
@@ -212,18 +214,21 @@ def _collision(ms: MovingSet, solids: Sequence[str]) -> Stop:
     return Stop(COLLISION, tuple(dict.fromkeys(owner_body(ms.kb.model, s) for s in solids)), solids)
 
 
-def _relation_stop(rel: OutsideRelation, end: str | None) -> Stop:
+def _relation_stop(rel: OutsideRelation, end: str | None, component: str | None = None) -> Stop:
     kind = FACE_EDGE if rel.kind == "against" else JOINT_LIMIT if rel.kind == "joint" else FIT_END
-    return Stop(kind, rel.bodies, (), rel.name, end if kind != FACE_EDGE else None)
+    return Stop(kind, rel.bodies, (), rel.name, end if kind != FACE_EDGE else None,
+                component=component if kind == JOINT_LIMIT else None)
 
 
 def joint_stop_text(kb: KnowledgeBase, stop: Stop) -> str:
-    """``the upper limit of the revolute joint FRAME DOOR (110 deg)``."""
+    """``the upper limit of the revolute joint FRAME DOOR (110 deg)``; a cylindrical joint's the limit met, its
+    turn's or its slide's."""
     if stop.kind != JOINT_LIMIT or stop.relation is None:
         raise ValueError(f"expected a joint limit's stop, got {stop.kind}")
     joint = joint_of(kb.net, stop.relation)
     index = 1 if stop.end == UPPER else 0
-    limits = [(TURN, joint.turn_limits), (SLIDE, joint.slide_limits)]
+    limits = [(c, b) for c, b in ((TURN, joint.turn_limits), (SLIDE, joint.slide_limits))
+              if stop.component in (None, c)]
     text = ", ".join(joint_limit_text(c, b[index]) for c, b in limits if b is not None)
     return f"the {stop.end} limit of the {joint_text(kb.net, stop.relation)} ({text})"
 
@@ -255,7 +260,7 @@ def _slide(ms: MovingSet, d: np.ndarray) -> Way:
         if limit is None:
             searched.append(rel)
         elif math.isfinite(limit.plus):
-            candidates.append((limit.plus, _relation_stop(rel, limit.plus_end)))
+            candidates.append((limit.plus, _relation_stop(rel, limit.plus_end, SLIDE)))
     bound = min((c[0] for c in candidates), default=math.inf)
     # A relation without a closed form is followed until its partner is behind the set (or a nearer end).
     found = slide_search(ms, searched, d, min(bound, clear_length(ms, d, [r.staying for r in searched])))
@@ -285,7 +290,7 @@ def _relation_turn_bound(ms: MovingSet, motion: FreeMotion, sign: float) -> tupl
         if rel.kind == "joint":
             amount, end = joint_bound(ms.kb, rel, sign * motion.twist())
             if math.isfinite(amount):
-                out.append((amount, _relation_stop(rel, end)))
+                out.append((amount, _relation_stop(rel, end, TURN)))
     if motion.kind != SCREW or not motion.pitch:
         return min((c[0] for c in out), default=math.inf), out
     per_radian = abs(motion.advance(1.0))

@@ -288,3 +288,15 @@ def test_a_fixed_joint_moves_its_bodies_together_as_attached_ones_do():
     done = run_task(kb, Move("DOOR", by=transform_from_xyz_rpy((0, 0, 5))))
     assert done.status == "done" and done.motions[0].bodies == ("DOOR", "FRAME")
     assert kb.pose("FRAME")[2, 3] == pytest.approx(5) and every_relation_holds(kb) == []
+
+
+def test_a_cylindrical_joints_stops_name_the_limit_met():
+    kb = kb_of(DOOR.replace(
+        "kind: revolute, bodies: [FRAME, DOOR], origin: [5, 0, 0], axis: [0, 0, 1], limits: [0, 110]",
+        "kind: cylindrical, bodies: [FRAME, DOOR], origin: [5, 0, 0], axis: [0, 0, 1], "
+        "limits: {turn: [0, 110], slide: [-5, 5]}"))
+    slide, turn = ranges(kb, "DOOR").freedoms
+    assert slide.plus.distance == pytest.approx(5) and turn.plus.distance == pytest.approx(110)
+    assert joint_stop_text(kb, slide.plus.stop) == "the upper limit of the cylindrical joint FRAME DOOR (5)"
+    assert joint_stop_text(kb, turn.plus.stop) == "the upper limit of the cylindrical joint FRAME DOOR (110 deg)"
+    assert "component" not in turn.plus.stop.to_json()
