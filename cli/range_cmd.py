@@ -25,12 +25,14 @@ from kr.motion.ranges import (
     COLLISION,
     FACE_EDGE,
     FIT_END,
+    JOINT_LIMIT,
     SAMPLED,
     WHOLE_TURN,
     Freedom,
     RangeAnswer,
     Stop,
     Way,
+    joint_stop_text,
     owner_body,
     ranges,
 )
@@ -148,6 +150,8 @@ def stops_text(kb: KnowledgeBase, stops: Sequence[Stop]) -> str:
                 f"{net.get1(stop.relation, 'first')}/{net.get1(stop.relation, 'second')}")
         elif stop.kind == FACE_EDGE and stop.relation is not None:
             edges.append(relation_text(net, stop.relation))
+        elif stop.kind == JOINT_LIMIT and stop.relation is not None:
+            parts.append(joint_stop_text(kb, stop))
         else:
             parts.append(_BOUNDS.get(stop.bound or "", stop.bound or stop.kind))
     for (kind, end), pairs in fits.items():

@@ -213,7 +213,7 @@ def clashes(scene: Scene) -> list[tuple[str, str, float]]:
 
 def scene_of(model: AssemblyModel) -> Scene:
     """The scene of an assembled ``model`` (every relation holding)."""
-    found = units_of(model, together=("attached", "joint"))  # no task makes a joint: a mechanism stays whole
+    found = units_of(model)  # a joint's bodies are one unit: no task makes a joint, so a mechanism stays whole
     units = {name: unit.objects for name, unit in found.units.items()}
     solids: dict[str, list[Solid]] = {}
     primitives: dict[str, list[str]] = {}

@@ -168,7 +168,7 @@ class Solution:
     def _attached_groups(self) -> dict[str, frozenset[str]]:
         graph = nx.Graph()
         for rel in self.model.relations:
-            if rel.kind == "attached":
+            if rel.kind in ("attached", "joint"):
                 a, b = (self.units.unit_of.get(o) for o in rel.objects)
                 if a is not None and b is not None and a != b:
                     graph.add_edge(a, b, kind="attached")

@@ -109,12 +109,13 @@ def _half_extent(obj: ObjectModel) -> float:
     return 0.0
 
 
-def units_of(model: AssemblyModel, together: tuple[str, ...] = ("attached",)) -> Units:
+def units_of(model: AssemblyModel, together: tuple[str, ...] = ("attached", "joint")) -> Units:
     """The units of ``model``: rigid groups joined by ``attached`` (where both poses are
     known), and the relations between them.
 
-    ``together`` are the relation kinds whose two ends are one unit: a planner that cannot
-    make a ``joint`` (no task does) keeps a mechanism whole with ``("attached", "joint")``."""
+    ``together`` are the relation kinds whose two ends are one unit: attached bodies, and
+    a joint's (its bodies' poses are given: a solve keeps a mechanism as it is, and no plan
+    can make a joint, so a mechanism leaves and comes back whole)."""
     roots: dict[str, str] = {}
     for name, obj in model.objects.items():
         if obj.is_assembly and not obj.rigid:
@@ -162,7 +163,7 @@ def units_of(model: AssemblyModel, together: tuple[str, ...] = ("attached",)) ->
     # Objects of non-rigid assemblies belong to no unit; their parts do.
     result = Units(units, unit_of, touching={u: [] for u in units})
     for i, rel in enumerate(model.relations):
-        if rel.kind == "attached":
+        if rel.kind in together:
             continue
         ua, ub = result.ends(rel)
         if ua == ub:

@@ -50,6 +50,14 @@ class TestText:
             "  about -z through (0, 0, 0): 111.0888 deg to collision with FRAME (its solid JAMB)",
         ]
 
+    def test_a_hinge_at_its_limits(self):
+        """A joint's limits stop a way, named in words (they printed as 'to joint-limit')."""
+        assert lines_of(example("joints/door-hinge.yaml"), "DOOR") == [
+            "DOOR: RL cv=(0, 0, 1) point=(5, 0, 0), 1 freedom",
+            "  about +z through (5, 0, 0): 110 deg to the upper limit of the revolute joint FRAME DOOR (110 deg)",
+            "  about -z through (5, 0, 0): 0 deg to the lower limit of the revolute joint FRAME DOOR (0 deg)",
+        ]
+
     def test_a_screw(self):
         assert lines_of(example("bolted-joint-nut.yaml"), "NUT") == [
             "NUT: HEL cv=(0, 0, 1) point=(0, 0, 0) pitch=1.25, 1 freedom",

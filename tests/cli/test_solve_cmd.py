@@ -243,3 +243,24 @@ class TestBadInput:
         blocker.write_text("x")
         result = run("solve", str(copy(tmp_path, "pin-plate.yaml")), "-o", str(blocker / "out.yaml"), *flag)
         assert result.exit_code == 2 and "not written" in result.output
+
+
+def test_a_mechanism_is_kept_as_it_is(tmp_path: Path):
+    """A joint's bodies have their poses given: kr solve places a cap on the hinge's frame and keeps the door
+    (it exited 2: "unknown feature 'FRAME'")."""
+    path = tmp_path / "hinged.yaml"
+    path.write_text("""assembly: hinged
+objects:
+  FRAME: {shape: block, size: [10, 10, 200], stationary: true}
+  DOOR: {shape: block, size: [80, 4, 200], pose: {xyz: [46, 0, 0]}}
+  CAP: {shape: block, size: [10, 10, 10], pose: solve}
+relations:
+  - joint: {kind: revolute, bodies: [FRAME, DOOR], origin: [5, 0, 0], axis: [0, 0, 1], limits: [0, 110]}
+  - against: [CAP.bottom, FRAME.top]
+""", encoding="utf-8")
+    result = run("solve", str(path), "-o", str(tmp_path / "out.yaml"))
+    assert result.exit_code == 0, result.output
+    solved = load_assembly(tmp_path / "out.yaml")
+    assert np.allclose(np.asarray(solved.body2world["CAP"])[:3, 3], [0, 0, 105])
+    assert np.allclose(np.asarray(solved.body2world["DOOR"])[:3, 3], [46, 0, 0])
+    assert [r.kind for r in solved.relations] == ["joint", "against"]

@@ -44,7 +44,7 @@ INTERLOCKED = {"plan/ring-trapped": ("RING",), "plan/hooks-roofed": ("X", "Y")}
 def interpenetrating(model: AssemblyModel) -> set[frozenset[str]]:
     """The pairs of bodies of different units that interpenetrate, but those a fit or thread of the model joins."""
     solids = solids_from_model(model)
-    unit_of = units_of(model, together=("attached", "joint")).unit_of
+    unit_of = units_of(model).unit_of
     joined = {frozenset((a, b)) for a in solids for b in solids if unit_of[a] == unit_of[b]}
     joined |= {frozenset(r.objects) for r in model.relations if r.kind in ("fit", "thread")}
     return {frozenset((a, b)) for a, b, _ in colliding_pairs(solids, joined, model.tolerance)}
