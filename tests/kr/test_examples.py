@@ -29,7 +29,7 @@ def test_the_examples_are_there():
     wanted = {"fig05", "fig05-b4", "fig06", "fig07a", "fig07b", "fig08", "fig09", "fig10", "fig11a",
               "fig11b", "fig15", "fig17", "hinge", "drawer", "piston",
               "bolted-joint", "bolted-joint-nut", "door", "door-past-frame", "gearbox",
-              "door-hinge", "slider", "arm", "ball-joint", "lead-screw"}
+              "door-hinge", "slider", "arm", "ball-joint", "lead-screw", "kinds"}
     assert wanted <= names
 
 
