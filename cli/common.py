@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Mapping
+from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any
 
 import click
@@ -23,7 +24,7 @@ from kr.geometry.formatting import number_text, rounded
 if TYPE_CHECKING:
     from kr.kb.knowledge_base import KnowledgeBase
 
-__all__ = ["open_kb", "show_value", "number", "echo_json", "note_file", "files_given", "FILE_ARGUMENT",
+__all__ = ["same_file", "open_kb", "show_value", "number", "echo_json", "note_file", "files_given", "FILE_ARGUMENT",
            "RULES_OPTION", "JSON_OPTION", "DEFAULT_RULES"]
 
 #: The rule set ``--rules`` names unless told otherwise.
@@ -117,3 +118,8 @@ def echo_json(data: Any, file: IO[Any] | None = None) -> None:
     """Print ``data`` as one JSON document on stdout (or ``file``): tuples as lists, vectors
     on one line, every float without its rounding noise (``89.99999999999999`` is 90)."""
     click.echo(_dumps(_plain(data), 0), file=file)
+
+
+def same_file(a: str, b: str) -> bool:
+    """Do the two paths name one file (resolved: ``./x``, ``x`` and a link to it are one)?"""
+    return Path(a).resolve() == Path(b).resolve()

@@ -7,7 +7,7 @@ from typing import Any
 
 import click
 
-from cli.common import JSON_OPTION, echo_json, note_file
+from cli.common import JSON_OPTION, echo_json, note_file, same_file
 from kr.io.urdf.convert import DEFAULT_SCALE, Imported, counted, import_urdf
 from kr.io.urdf.robot import JOINT_TYPES
 from kr.model.files import write_text_atomically
@@ -63,6 +63,8 @@ def import_cmd(robot: str, output: str | None, scale: float, as_json: bool) -> N
     at the joints' zeros. What was mended or stood in for is noted on stderr and in the
     file's header. The file is written whole or not at all.
     """
+    if output is not None and same_file(output, robot):
+        raise click.UsageError(f"-o {output} names the URDF file read: give the assembly file its own name")
     imported = import_urdf(robot, scale)
     for note in imported.notes:
         click.echo(f"note: {robot}: {note}", err=True)

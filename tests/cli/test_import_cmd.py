@@ -151,6 +151,16 @@ class TestBadURDF:
         assert result.stderr == f"error: {robot}:{place}: expected at most {MAX_ELEMENTS} XML elements in a URDF, " \
                                 "got more\n"
 
+    def test_the_output_may_not_be_the_robot(self, tmp_path):
+        """-o naming the URDF read (by another path too) is a usage error, before any work: the robot is kept."""
+        robot = tmp_path / "robot.urdf"
+        robot.write_text(GOOD)
+        for same in (str(robot), str(tmp_path / "." / "robot.urdf")):
+            result = run("import", str(robot), "-o", same)
+            assert result.exit_code == 2
+            assert "names the URDF file read" in result.stderr
+            assert robot.read_text() == GOOD
+
     def test_missing_file(self, tmp_path):
         result = run("import", str(tmp_path / "none.urdf"))
         assert result.exit_code == 2
