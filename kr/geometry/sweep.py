@@ -45,7 +45,7 @@ from kr.geometry.collision import Solid, penetrations, shadow
 from kr.geometry.holes import section_within
 from kr.geometry.tolerance import DEFAULT, Tolerance
 
-__all__ = ["first_meetings", "meetings", "first_deepening", "Solids", "reach_on", "MOST_SAMPLES"]
+__all__ = ["first_meetings", "meetings", "first_deepening", "sweep_step", "Solids", "reach_on", "MOST_SAMPLES"]
 
 #: Direction components below this are "not moving along the axis" (the interval is all or nothing).
 _FLAT = 1.0e-12
@@ -170,7 +170,7 @@ def meetings(movers: Solids, obstacles: Solids, rows: np.ndarray, d: Sequence[fl
         hit = _along_axes(mover, obstacle, direction, float(lo[p]), float(hi[p]), tol)
         if hit is None:
             if work is not None:
-                work.append(max(2, math.ceil((float(hi[p]) - float(lo[p])) / _step(mover)) + 1))
+                work.append(max(2, math.ceil((float(hi[p]) - float(lo[p])) / sweep_step(mover)) + 1))
             hit = _sampled(mover, obstacle, direction, float(lo[p]), float(hi[p]), tol)
         elif work is not None:
             work.append(1)
@@ -255,13 +255,13 @@ def first_deepening(mover: Solid, obstacle: Solid, d: Sequence[float], length: f
     hi = min(length, along + math.sqrt(reach2))
     if hi <= 0.0:
         return math.inf
-    count = max(2, math.ceil(hi / _step(mover)) + 1)
+    count = max(2, math.ceil(hi / sweep_step(mover)) + 1)
     if count > MOST_SAMPLES:
         return 0.0
     return _first_deeper(mover, obstacle, direction, np.linspace(0.0, hi, count)[1:], start + tol.linear, tol)
 
 
-def _step(solid: Solid) -> float:
+def sweep_step(solid: Solid) -> float:
     """The longest step between sampled poses: half the smallest half-extent (a cylinder's radius counts)."""
     half = [h for h in solid.half_extents.tolist() if h > 0.0] + ([solid.round_radius] if solid.round_radius else [])
     return min(half) / 2.0
@@ -272,7 +272,7 @@ def _sampled(mover: Solid, obstacle: Solid, d: np.ndarray, lo: float, hi: float,
 
     Tested :data:`_CHUNK` poses at a time, stopping at the first meeting; a path needing more than
     :data:`MOST_SAMPLES` poses meets at ``lo``: the drivers would refuse to sweep it."""
-    count = max(2, math.ceil((hi - lo) / _step(mover)) + 1)
+    count = max(2, math.ceil((hi - lo) / sweep_step(mover)) + 1)
     if count > MOST_SAMPLES:
         return lo
     return _first_deeper(mover, obstacle, d, np.linspace(lo, hi, count), tol.linear, tol)

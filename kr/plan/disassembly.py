@@ -33,7 +33,8 @@ import numpy as np
 
 from kr.errors import KRError
 from kr.geometry.sweep import Solids, first_deepening, meetings
-from kr.plan.directions import Way, direction_text, way_key, ways_out
+from kr.plan.directions import Way, way_key, ways_out
+from kr.plan.report import stuck_text
 from kr.plan.scene import Contact, Scene, primary_fit
 
 __all__ = ["Removal", "Stuck", "Interlocked", "OverBudget", "Stats", "disassemble", "MAX_PIECE"]
@@ -351,13 +352,13 @@ class _Search:
             holds[u].update(held)
             stuck.append(Stuck(u, tuple(blocked), held))
         core = _core(left, holds)
-        text = "; ".join(_stuck_text(s) for s in stuck if s.unit in core)
+        text = " | ".join(stuck_text(s) for s in stuck if s.unit in core)
         if gave_up:
             message = (f"no part can leave, and none of the subassemblies tried (at most {MAX_SETS} of at most "
                        f"{MAX_PIECE} units) can leave whole: the search gave up, so {', '.join(core)} may not be "
                        f"interlocked: {text}")
         else:
-            message = f"no part or subassembly can leave; interlocked: {', '.join(core)}: {text}"
+            message = f"no part or subassembly can leave; interlocked: {text}"
         return Interlocked(message, tuple(stuck), core, gave_up=gave_up)
 
 
@@ -399,16 +400,6 @@ def _core(left: list[str], holds: dict[str, set[str]]) -> tuple[str, ...]:
         if condensed.out_degree(node) == 0:
             core.update(condensed.nodes[node]["members"])
     return tuple(u for u in left if u in core)
-
-
-def _stuck_text(s: Stuck) -> str:
-    if not s.blocked:
-        return f"{s.unit} has no way out (its relations with {', '.join(s.held)} admit no common direction)"
-    parts = []
-    for d, here in s.blocked:
-        by = ", ".join(f"{v}" if v == name else f"{v} ({name})" for v, name in here) or "nothing"
-        parts.append(f"{direction_text(d)} by {by}")
-    return f"{s.unit} is blocked " + ", ".join(parts)
 
 
 def disassemble(scene: Scene, stats: Stats | None = None, last_first: bool = True,

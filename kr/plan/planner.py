@@ -107,8 +107,9 @@ def _unbeatable(found: Plan) -> bool:
     apart (no other plan nests less, nor then builds more apart) and makes one task a relation (every plan
     makes each relation between units once, a task at least)."""
     m = found.measure
-    relations = {c.index for cs in found.scene.contacts.values() for c in cs}
-    return m.turns == 0 and m.depth == 0 and m.tasks <= len(relations)
+    base = found.scene.base
+    made = {c.index for cs in found.scene.contacts.values() for c in cs if not (c.unit in base and c.other in base)}
+    return m.turns == 0 and m.depth == 0 and m.tasks <= len(made)
 
 
 def _plan_of(scene: Scene, removals: list[Removal], stats: Stats) -> Plan:

@@ -46,7 +46,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from kr.geometry.formatting import rounded
-from kr.geometry.sweep import _step as sweep_step
+from kr.geometry.sweep import sweep_step
 from kr.geometry.transforms import invert_transform
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
 from kr.model.numbers import TURNS

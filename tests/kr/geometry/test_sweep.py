@@ -52,11 +52,6 @@ def reference(c: Crossing) -> tuple[np.ndarray, np.ndarray]:
     return ts, depths
 
 
-def sample_step(solid: Solid) -> float:
-    """The sweep's step where it samples: half the mover's least half-extent (a round radius counts)."""
-    return min(h for h in solid.half_extents.tolist() + [solid.round_radius] if h > 0.0) / 2.0
-
-
 def settled(c: Crossing) -> bool:
     """Is the crossing one the sweep settles without sampling (along a hole's axis within it, or two cylinders
     along their axes)?"""
@@ -115,7 +110,7 @@ class TestAgainstTheDenseReference:
                 assert depths[np.abs(ts - hit) <= 2.0 * STEP].max() >= TOL.linear - 2.0 * STEP
             else:  # a sample: meeting there
                 assert penetrations([moved(c.mover, hit * c.d)], [c.obstacle], TOL)[0] > TOL.linear
-        step = sample_step(c.mover)
+        step = sweep.sweep_step(c.mover)
         long_runs = [(i, j) for i, j in runs(depths > TOL.linear) if ts[j] - ts[i] >= step + STEP]
         if long_runs:
             i, _ = long_runs[0]
@@ -132,7 +127,7 @@ class TestAgainstTheDenseReference:
         hit = hit_of(c)
         ts, depths = reference(c)
         # Where the section leaves the hole (by more than the tolerance) the sweep samples: late by a step at most.
-        late = 0.0 if settled(c) else sample_step(c.mover)
+        late = 0.0 if settled(c) else sweep.sweep_step(c.mover)
         sure = np.flatnonzero(depths > SURE)
         if len(sure):
             first = float(ts[sure[0]])

@@ -44,8 +44,8 @@ class TestInterlocks:
     def test_ring_trapped_between_shoulders(self):
         err = refusal(EXAMPLES / "plan" / "ring-trapped.yaml")
         assert err.core == ("RING",)
-        assert str(err) == ("no part or subassembly can leave; interlocked: RING: "
-                            "RING is blocked +z by SHAFT (COLLAR2), -z by SHAFT (COLLAR1)")
+        assert str(err) == ("no part or subassembly can leave; interlocked: "
+                            "RING: blocked +z by SHAFT (COLLAR2); -z by SHAFT (COLLAR1)")
         assert err.stuck == (Stuck("RING", ((UP, (("SHAFT", "COLLAR2"),)), (DOWN, (("SHAFT", "COLLAR1"),))), ()),)
         assert err.clashes == ()
         assert interlock_lines(err, "ring-trapped.yaml") == [
@@ -56,10 +56,10 @@ class TestInterlocks:
         err = refusal(EXAMPLES / "plan" / "hooks-roofed.yaml")
         assert err.core == ("X", "Y")
         assert str(err) == (
-            "no part or subassembly can leave; interlocked: X, Y: "
-            "X is blocked +x by BOX (WALL_R), Y (YA), +y by BOX (WALL_B), -x by BOX (WALL_L), Y (YB), "
-            "-y by BOX (WALL_F); "
-            "Y is blocked +x by BOX (WALL_R), X (XB), +y by BOX (WALL_B), -x by BOX (WALL_L), X (XA), "
+            "no part or subassembly can leave; interlocked: "
+            "X: blocked +x by BOX (WALL_R), Y (YA); +y by BOX (WALL_B); -x by BOX (WALL_L), Y (YB); "
+            "-y by BOX (WALL_F) | "
+            "Y: blocked +x by BOX (WALL_R), X (XB); +y by BOX (WALL_B); -x by BOX (WALL_L), X (XA); "
             "-y by BOX (WALL_F)")
         assert err.stuck == (
             Stuck("X", ((PLUS_X, (("BOX", "WALL_R"), ("Y", "YA"))), (PLUS_Y, (("BOX", "WALL_B"),)),
@@ -96,8 +96,8 @@ relations:
         err = caught.value
         assert err.core == ("BLOCK",)
         assert err.stuck == (Stuck("BLOCK", (), ("FRAME",)),)
-        assert str(err) == ("no part or subassembly can leave; interlocked: BLOCK: "
-                            "BLOCK has no way out (its relations with FRAME admit no common direction)")
+        assert str(err) == ("no part or subassembly can leave; interlocked: "
+                            "BLOCK: no way out: its relations with FRAME admit no common direction")
         assert interlock_lines(err, "crossed.yaml")[1:] == [
             " * BLOCK: no way out: its relations with FRAME admit no common direction"]
 
@@ -161,6 +161,16 @@ class TestBlockingKept:
         """A tower's first plan never turns the base and makes one task a relation: no second search (n sweeps)."""
         for n in (4, 16):
             assert plan(parse_assembly(tower(n), "tower.yaml")).stats.sweeps == n
+
+    def test_relations_between_base_units_are_not_counted(self):
+        """The washer's file has 4 relations, one between two stationary bodies, which no step makes: its plan
+        of 4 tasks (a leading move among them) is not taken as one task a relation, so both searches run."""
+        model = load_assembly(CASES / "washer.yaml")
+        first = Stats()
+        disassemble(scene_of(model), first)
+        found = plan(model)
+        assert found.measure.tasks == 4 and len(model.relations) == 4
+        assert found.stats.sweeps == 2 * first.sweeps
 
     def test_a_plan_that_turns_is_two_searches(self):
         """Fig. 8's first plan turns the base once: the second search (first in the file first) is made too,
