@@ -68,8 +68,11 @@ def read_joint(reader: Reader, spec: dict[str, Any], mark: Any) -> Joint | None:
     turn_limits, slide_limits = limits
     turn, slide = value
     joint = Joint(kind, origin, axis, pitch, turn_limits, slide_limits, turn, slide)
-    for component, bounds, now in ((TURN, turn_limits, turn), (SLIDE, slide_limits, slide)):
-        if bounds is not None and not bounds[0] <= now <= bounds[1]:
+    # Within the tolerance of a limit is at it, as the drivers take it (kr.kb.joints.limit_misses): a value
+    # saved a rounding past its limit loads again.
+    for component, bounds, now, within in ((TURN, turn_limits, turn, reader.tol.angular),
+                                           (SLIDE, slide_limits, slide, reader.tol.linear)):
+        if bounds is not None and not bounds[0] - within <= now <= bounds[1] + within:
             reader.problem(mark_of(spec, "value") or mark,
                            f"the {kind} joint's value {joint_limit_text(component, now)} is outside its limits "
                            f"[{joint_limit_text(component, bounds[0])}, {joint_limit_text(component, bounds[1])}]")

@@ -19,6 +19,7 @@ written as the file said it: ``pose: solve``, or the rough guess with ``rough: t
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -204,19 +205,22 @@ def _joint(r: Relation) -> dict[str, Any]:
         out["axis"] = _v(j.axis)
     if j.pitch is not None:
         out["pitch"] = _n(j.pitch)
+    # A turn without limits is written within one turn either way: the pose is the same, the zero is read again
+    # from it on load, and whole turns piled up by a program would pass the format's bound on an angle.
+    turn = j.turn if j.turn_limits is not None else round(math.remainder(j.turn, 2.0 * math.pi), 12)
     if j.kind == "cylindrical":
         limits = {k: _joint_bounds(b, k == "turn") for k, b in (("turn", j.turn_limits), ("slide", j.slide_limits))
                   if b is not None}
         if limits:
             out["limits"] = _Flow(limits)
-        values = {k: v for k, v in (("turn", _joint_angle(j.turn)), ("slide", _r(j.slide))) if v != 0}
+        values = {k: v for k, v in (("turn", _joint_angle(turn)), ("slide", _r(j.slide))) if v != 0}
         if values:
             out["value"] = _Flow(values)
         return {"joint": out}
     bounds = j.turn_limits if j.turns else j.slide_limits
     if bounds is not None:
         out["limits"] = _joint_bounds(bounds, j.turns)
-    value = _joint_angle(j.turn) if j.turns else _r(j.slide)
+    value = _joint_angle(turn) if j.turns else _r(j.slide)
     if value != 0:
         out["value"] = value
     return {"joint": out}

@@ -380,20 +380,18 @@ class _Driver:
             return f"{what} needs {self.describe(xi)}, but {body} {whose} stationary"
         blockers = [c.source for c in world_constraints(self.net, members)
                     if c.code != "FREE" and c.source is not None and not self.allows(rest, c)]
-        if out_of_range and not blockers:
+        if out_of_range:  # a set could do it, but a joint's limit stops it: that, not the relations, is why
             return f"{what} needs {self.describe(xi)}, but {out_of_range}"
         code = result.code if result is not None else "?"
         names = ", ".join(dict.fromkeys(blockers)) or "the relations of its neighbours"
         if fixed is not None:
-            reason = (f"{what} needs {self.describe(xi)}; {', '.join(sorted(fixed))} can do only {code} together, "
-                      f"not {self.describe(rest)}; blocked by {names}")
-            return reason + (f" ({out_of_range})" if out_of_range else "")
+            return (f"{what} needs {self.describe(xi)}; {', '.join(sorted(fixed))} can do only {code} together, "
+                    f"not {self.describe(rest)}; blocked by {names}")
         if tried > 1:
             help_ = f"none of the {tried - 1} sets of neighbours tried with it can do {self.describe(rest)}"
         else:
             help_ = f"no neighbour can move with it to do {self.describe(rest)}"
-        reason = f"{what} needs {self.describe(xi)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
-        return reason + (f" ({out_of_range})" if out_of_range else "")
+        return f"{what} needs {self.describe(xi)}; {body} can do only {code} alone, and {help_}; blocked by {names}"
 
     def apply(self, members: frozenset[str], M: np.ndarray) -> None:
         """Move every member by ``M`` (new pose = ``M`` @ old)."""
