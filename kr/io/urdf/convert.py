@@ -220,6 +220,10 @@ class _Converter:
             else:  # the reader gives every primitive its dimensions
                 raise ExportError(f"link {link.name!r}: a {geometry.kind} without its dimensions")
             imported = ImportedLink(link.name, name, out["shape"], geometry.source)
+            meshes = [g for g in link.geometries if g.kind == "mesh" and g.source == "visual"]
+            if geometry.source == "collision" and meshes:
+                self.notes.append(f"link {link.name!r}: its visual is a mesh ({meshes[0].filename}); its solid is "
+                                  f"its collision's {geometry.kind}")
             left = sum(1 for g in link.geometries if g.source == geometry.source) - 1
             if left:
                 self.notes.append(f"link {link.name!r}: its solid is its first {geometry.source}'s {geometry.kind}; "

@@ -181,6 +181,7 @@ class TestLinks:
         result = imported(text)
         assert result.document["objects"]["a"]["shape"] == "cylinder" and result.links[0].source == "collision"
         assert result.placeholders == ()
+        assert "link 'a': its visual is a mesh (a.stl); its solid is its collision's cylinder" in result.notes
 
     def test_placeholder_at_the_meshs_origin(self):
         text = robot('<link name="a"><visual><origin xyz="0.1 0 0"/><geometry><mesh filename="a.stl"/></geometry>'
