@@ -176,6 +176,15 @@ ANSWERS: list[dict] = [
               "contact line (or, with a slide, about its own axis 10 above it)"),
     dict(file="roller.yaml", bodies=["TABLE"], rules="default", code="STATIONARY", cv=None, point=None,
          note="declared stationary"),
+    # -- curved: a side on a parallel side, a sphere on a side, a sphere on a sphere ------
+    dict(file="curved/contacts.yaml", bodies=["ROLL"], rules="default", code="TPRL", cv=Z, point=[0.0, 0.0, 20.0], roll=X,
+         note="its side on the log's, parallel, along z = 20: slides in the plane, turns about z, rolls about x"),
+    dict(file="curved/contacts.yaml", bodies=["MARBLE"], rules="default", code="TPRP", cv=Y, point=[-30.0, 14.0, 10.0],
+         note="on the log's side at (-30, 10, 10), the normal along y: turns about its centre, slides in x and z"),
+    dict(file="curved/contacts.yaml", bodies=["PEBBLE"], rules="default", code="TPRP", cv=Z, point=[80.0, 0.0, 13.0],
+         note="on the ball at (80, 0, 10), on the line of the centres"),
+    dict(file="curved/contacts.yaml", bodies=["BALL"], rules="default", code="TPRP", cv=Z, point=[80.0, 0.0, 5.0],
+         note="the floor and the pebble forbid one motion: a force along the vertical through (80, 0)"),
     # -- ball: a sphere on a table ----------------------------------------------------
     dict(file="ball.yaml", bodies=["BALL"], rules="default", code="TPRP", cv=Z, point=[20.0, 10.0, 5.0],
          note="its surface on the top at (20, 10, 0): slides in the plane, turns about any axis through its "
@@ -222,6 +231,10 @@ ANSWERS: list[dict] = [
 
 SAVED_ANSWERS: list[dict] = [
     # -- roller, rolled one turn along y and slid 40 along x --------------------------
+    dict(file="curved/contacts.yaml", bodies=["ROLL"], rules="default", code="TPRL", cv=Z, point=[30.0, 0.0, 20.0], roll=X,
+         note="spun a half turn and slid 30 along the log: the same contact line"),
+    dict(file="curved/contacts.yaml", bodies=["MARBLE"], rules="default", code="TPRP", cv=Y, point=[-40.0, 14.0, 10.0],
+         note="slid 10 along -x on the log's side"),
     dict(file="roller.yaml", bodies=["ROLLER"], rules="default", code="TPRL", cv=Z, point=[40.0, 62.831853, 0.0],
          roll=X, note="one turn rolls it 2 pi r = 62.831853 along y; it lies on the top along the line y = 62.831853"),
     # -- bolted joint: plates, bolt and nut assembled, the nut on the bolt by a fit ------
@@ -300,6 +313,11 @@ RANGE_ANSWERS: list[dict] = [
          ways=[(30, "joint-limit", 150, "joint-limit")], note="BASE-L1 at 60 of -90 to 90"),
     dict(file="joints/ball-joint.yaml", bodies=["STICK"], saved=False,
          ways=[(None, "unbounded", None, "unbounded")] * 3, note="a whole turn about x, y and z: no limits"),
+    dict(file="curved/contacts.yaml", bodies=["MARBLE"], saved=False,
+         ways=[(79.999999, "face-edge", 19.999999, "face-edge"), (0.005291, "face-edge", 0.005291, "face-edge")]
+         + [(None, "unbounded", None, "unbounded")] * 3,
+         note="the contact point along the log's side to its ends (less the tolerance, as every face edge); "
+              "across it, off the curve by the tolerance"),
     dict(file="joints/kinds.yaml", bodies=["SLEEVE"], saved=False,
          ways=[(50, "joint-limit", 0, "joint-limit"), (90, "joint-limit", 90, "joint-limit")],
          note="at slide 0 of 0 to 50, turn 0 of -90 to 90"),
@@ -355,6 +373,10 @@ TASK_OUTCOMES: list[dict] = [
          note="opened 90, then 20 more to the limit 110; 10 more would pass it"),
     dict(file="joints/slider.yaml", statuses=["done", "refused", "refused"], motions=[[["CART"]], [], []],
          translations=[[[60, 0, 0]], [], []], note="60 along x (20 -> 80); 50 more passes 120; a lift is no slide"),
+    dict(file="curved/contacts.yaml", statuses=["done", "done", "done", "done", "refused"],
+         motions=[[["ROLL"]], [["ROLL"]], [["MARBLE"]], [["PEBBLE"]], []],
+         note="ROLL spins about its own axis and slides along the log; MARBLE slides along it; PEBBLE turns "
+              "about the vertical through it; ROLL may not lift off the log"),
     dict(file="joints/kinds.yaml", statuses=["done", "refused", "done", "refused", "refused"],
          motions=[[["SLEEVE"]], [], [["PUCK"]], [], []], angles=[[45], [], [90], [], []],
          note="the sleeve turned 45 and slid 30; 30 more passes the slide's 50; the puck turned and slid in "

@@ -34,7 +34,7 @@ from tests.kr.geometry.solid_strategies import unit_vectors
 from tests.kr.solve.helpers import assembled
 
 FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted((EXAMPLES / "plan").glob("*.yaml")) \
-    + sorted((EXAMPLES / "joints").glob("*.yaml"))
+    + sorted((EXAMPLES / "joints").glob("*.yaml")) + sorted((EXAMPLES / "curved").glob("*.yaml"))
 IDS = [str(p.relative_to(EXAMPLES).with_suffix("")) for p in FILES]
 CASES = Path(__file__).resolve().parent / "cases"
 #: The examples no sequence builds (their comments say why).

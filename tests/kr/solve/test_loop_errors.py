@@ -22,7 +22,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kr.geometry.curved import is_curved_against
+from kr.geometry.curved import is_curved_against, surface_of
 from kr.geometry.features import PlacedFeature
 from kr.geometry.relation_check import check_relation
 from kr.geometry.transforms import matrix_from_axis_angle, transform_from
@@ -106,15 +106,33 @@ def test_a_relation_that_misses_has_a_component_above_one(case, how):
     """The second feature shifted 3 tolerances off (along its normal, or off its axis) or tilted 3: it
     misses, and the loop vector shows it."""
     _, kind, a, b, tol, _, _ = case
+    surface = surface_of(b) if kind == "against" else None
+    if surface == "sphere" and how == "tilted":
+        # A sphere has no orientation: turned about its centre it touches as it did.
+        assert not misses(case, moved(b, b.xdir, 3.0 * tol.angular, np.zeros(3)))
+        return
     if how == "shifted":
-        off = b.axis if kind == "against" else b.xdir
+        # Off the contact: along a plane's normal, across a side from its axis, along a sphere's line of centres.
+        off = b.axis if surface == "plane" else across_to(a.origin, b) if surface in ("cylinder", "sphere") \
+            else b.axis if kind == "against" else b.xdir
         second = moved(b, b.xdir, 0.0, 3.0 * tol.linear * off)
+    elif surface == "cylinder":
+        # A side tilted across the contact (about the line at right angles to its axis and the normal).
+        second = moved(b, np.cross(b.axis, across_to(a.origin, b)), 3.0 * tol.angular, np.zeros(3))
     else:
         # a plane tilted about a roller's line (the table's x here) still holds it: tilt across the line
         curved = kind == "against" and is_curved_against(a.feature, b.feature)
         second = moved(b, b.ydir if curved else b.xdir, 3.0 * tol.angular, np.zeros(3))
     assert misses(case, second)
     assert float(np.max(np.abs(vector(case, second)))) > 1.0
+
+
+def across_to(point: np.ndarray, f: PlacedFeature) -> np.ndarray:
+    """The unit direction from a side's axis (or a sphere's centre) ``f`` towards ``point``."""
+    d = np.asarray(point, dtype=float) - f.origin
+    if surface_of(f) == "cylinder":
+        d = d - float(d @ f.axis) * f.axis
+    return d / np.linalg.norm(d)
 
 
 unit_vectors = st.tuples(*[st.floats(-1.0, 1.0)] * 3).filter(lambda v: sum(x * x for x in v) > 1.0e-2)
