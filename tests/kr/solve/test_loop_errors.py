@@ -38,7 +38,7 @@ _ROUNDING = 1.0e-6
 def _held_relations():
     """Every against, fit and thread of the examples, as files give them and as their tasks leave them."""
     out = []
-    for path in sorted(EXAMPLES.glob("*.yaml")):
+    for path in sorted(EXAMPLES.glob("*.yaml")) + sorted(EXAMPLES.glob("curved/*.yaml")):
         for state, model in (("file", load_assembly(path)), ("assembled", assembled(path))):
             for i, rel in enumerate(model.relations):
                 if rel.kind != "attached":
