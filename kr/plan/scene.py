@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kr.geometry.collision import SOLID_KINDS, Solid, colliding_pairs, penetrations, solid_from_object
+from kr.geometry.curved import contact_of, is_curved_against
 from kr.geometry.features import PlacedFeature
 from kr.geometry.sweep import Solids, reach_on
 from kr.geometry.tolerance import Tolerance
@@ -157,6 +158,8 @@ def _contacts(model: AssemblyModel, index: int, rel: Relation, unit_of: dict[str
     if a == b or rel.kind not in (AGAINST, FIT, THREAD):
         return []
     first, second = model.placed(rel.first), model.placed(rel.second)
+    if rel.kind == AGAINST and is_curved_against(first.feature, second.feature):
+        return _curved_contacts(index, rel, a, b, first, second)
     if rel.kind == AGAINST:
         # Each may leave along the other's face normal.
         return [Contact(index, rel, a, b, AGAINST, _unit_vector(second.axis), rel.first, rel.second,
@@ -167,6 +170,33 @@ def _contacts(model: AssemblyModel, index: int, rel: Relation, unit_of: dict[str
     through = rel.kind == FIT and _opens_at_both_ends(model, second)
     return [Contact(index, rel, a, b, rel.kind, _unit_vector(-first.axis), rel.first, rel.second, through),
             Contact(index, rel, b, a, rel.kind, _unit_vector(first.axis), rel.second, rel.first, through)]
+
+
+def _curved_contacts(index: int, rel: Relation, a: str, b: str, first: PlacedFeature,
+                     second: PlacedFeature) -> list[Contact]:
+    """A curved against (a side, a sphere, a seated sphere) as each unit sees it: each may leave along the
+    contact's normal away from the other (a seated sphere out of the hole's mouth), or slide across it."""
+    contact = contact_of(first, second)
+    if contact.normal is None:  # a sphere seated in a hole's mouth: out along the hole's axis
+        hole = second if second.feature.kind == "hole" else first
+        n = np.asarray(hole.axis, dtype=np.float64)
+        if hole is first:
+            n = -n
+    else:
+        n = np.asarray(contact.normal, dtype=np.float64)
+        if float(n @ (np.asarray(first.origin) - np.asarray(second.origin))) < 0.0:
+            n = -n  # from the second's surface towards the first's
+    along = contact.roll if contact.roll is not None else _across_any(n)
+    slides = (_unit_vector(along), _unit_vector(np.cross(n, along)))
+    return [Contact(index, rel, a, b, AGAINST, _unit_vector(n), rel.first, rel.second, slides=slides),
+            Contact(index, rel, b, a, AGAINST, _unit_vector(-n), rel.second, rel.first, slides=slides)]
+
+
+def _across_any(n: np.ndarray) -> np.ndarray:
+    """A unit vector at right angles to ``n``."""
+    trial = np.array([1.0, 0.0, 0.0]) if abs(float(n[0])) < 0.9 else np.array([0.0, 1.0, 0.0])
+    v = np.cross(n, trial)
+    return v / np.linalg.norm(v)
 
 
 def _opens_at_both_ends(model: AssemblyModel, hole: PlacedFeature) -> bool:

@@ -15,9 +15,10 @@ import pytest
 from kr.geometry.tolerance import DEFAULT
 from kr.geometry.transforms import matrix_from_rpy
 from kr.model.assembly import Relation
-from kr.model.loader import parse_assembly
+from kr.model.loader import load_assembly, parse_assembly
 from kr.plan.directions import direction_text, way_key, ways_out
 from kr.plan.scene import AGAINST, FIT, Contact, scene_of
+from tests.conftest import EXAMPLES
 
 FLOOR = """
   FLOOR: {shape: block, size: [100, 100, 10], pose: {xyz: [0, 0, -5]}, stationary: true}
@@ -234,3 +235,16 @@ def _turned(R, at) -> str:
     p = R @ np.asarray(at, dtype=float)
     rows = [[*R[i].tolist(), float(p[i])] for i in range(3)] + [[0, 0, 0, 1]]
     return "{matrix: " + str(rows) + "}"
+
+
+class TestCurvedContacts:
+    """A curved against binds along its contact's normal, not along a side's axis."""
+
+    def test_a_roll_on_a_log(self):
+        """The roll may lift off the log (+z, the contact's normal) or slide along it (x); nothing lifts along x."""
+        scene = scene_of(load_assembly(EXAMPLES / "curved" / "contacts.yaml"))
+        (log,) = [c for c in scene.contacts["ROLL"] if c.other == "LOG"]
+        assert log.normal == pytest.approx((0.0, 0.0, 1.0))
+        found = ways_out([log], scene.tol)
+        assert found[0].d == pytest.approx((0.0, 0.0, 1.0)) and found[0].lifts
+        assert all(not w.lifts for w in found if abs(w.d[2]) < 1e-9)

@@ -134,6 +134,16 @@ def test_turned_examples_rebuild(path, axis, angle):
     assert rebuild_misses(model) == []
 
 
+def test_turned_curved_contacts():
+    """The curved contacts turned 2 rad about y (found by the law above): a roll on a log leaves along the contact's
+    normal or slides along the log, and comes back by a move then an establish-against; it was taken as leaving
+    along the log's axis 'square on' (the side's axis read as its normal), so establish-against left it 40 short
+    and the ball's path met it."""
+    model = turned(assembled(EXAMPLES / "curved" / "contacts.yaml"), matrix_from_axis_angle((0, 1, 0), 2.0),
+                   (3.0, -2.0, 1.0))
+    assert rebuild_misses(model) == []
+
+
 def test_turned_hooks():
     """The hooks turned 30 degrees about z: Y leaves X along X's own y axis, which is no world axis."""
     model = turned(load_assembly(EXAMPLES / "plan" / "hooks.yaml"), matrix_from_axis_angle((0, 0, 1), np.radians(30)),
