@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -108,22 +109,26 @@ def _limits(reader: Reader, spec: dict[str, Any], kind: str) -> tuple[_Bounds, _
         reader.problem(mark_of(spec, "limits", of_key=True), f"a {kind} joint takes no limits")
         return None
     if kind == "cylindrical":
-        parts = reader.mapping(value, at, "the cylindrical joint's limits", (TURN, SLIDE))
-        if parts is None:
-            return None
-        turn = _bounds(reader, parts[TURN], mark_of(parts, TURN), "the turn limits", TURN) \
-            if TURN in parts else None
-        slide = _bounds(reader, parts[SLIDE], mark_of(parts, SLIDE), "the slide limits", SLIDE) \
-            if SLIDE in parts else None
-        if (TURN in parts and turn is None) or (SLIDE in parts and slide is None) \
-                or any(k not in (TURN, SLIDE) for k in parts):
-            return None
-        return turn, slide
+        return _cylindrical(reader, value, at, "the cylindrical joint's limits", None,
+                            lambda c, v, m: _bounds(reader, v, m, f"the {c} limits", c))
     component = TURN if kind in TURN_KINDS else SLIDE
     bounds = _bounds(reader, value, at, f"the {kind} joint's limits", component)
     if bounds is None:
         return None
     return (bounds, None) if component == TURN else (None, bounds)
+
+
+def _cylindrical(reader: Reader, value: Any, at: Any, what: str, absent: Any,
+                 read: Callable[[str, Any, Any], Any]) -> tuple[Any, Any] | None:
+    """A cylindrical joint's ``{turn, slide}`` mapping (its limits or its value): each part given read by
+    ``read(component, value, mark)``, ``absent`` for one not given; None after a problem (each part read)."""
+    parts = reader.mapping(value, at, what, (TURN, SLIDE))
+    if parts is None:
+        return None
+    out = {c: read(c, parts[c], mark_of(parts, c)) if c in parts else absent for c in (TURN, SLIDE)}
+    if any(c in parts and out[c] is None for c in (TURN, SLIDE)) or any(k not in (TURN, SLIDE) for k in parts):
+        return None
+    return out[TURN], out[SLIDE]
 
 
 def _bounds(reader: Reader, value: Any, mark: Any, what: str, component: str) -> tuple[float, float] | None:
@@ -152,16 +157,12 @@ def _value(reader: Reader, spec: dict[str, Any], kind: str) -> tuple[float, floa
         reader.problem(mark_of(spec, "value", of_key=True), f"a {kind} joint takes no value")
         return None
     if kind == "cylindrical":
-        parts = reader.mapping(value, at, "the cylindrical joint's value", (TURN, SLIDE))
-        if parts is None:
-            return None
-        turn = reader.number(parts[TURN], mark_of(parts, TURN), "the turn (degrees)", ROTATION) \
-            if TURN in parts else 0.0
-        slide = reader.number(parts[SLIDE], mark_of(parts, SLIDE), "the slide", COORDINATE) \
-            if SLIDE in parts else 0.0
-        if turn is None or slide is None or any(k not in (TURN, SLIDE) for k in parts):
-            return None
-        return math.radians(turn), slide
+        def component(c: str, v: Any, m: Any) -> float | None:
+            if c == SLIDE:
+                return reader.number(v, m, "the slide", COORDINATE)
+            degrees = reader.number(v, m, "the turn (degrees)", ROTATION)
+            return None if degrees is None else math.radians(degrees)
+        return _cylindrical(reader, value, at, "the cylindrical joint's value", 0.0, component)
     if kind in TURN_KINDS:
         turn = reader.number(value, at, f"the {kind} joint's value (degrees)", ROTATION)
         return None if turn is None else (math.radians(turn), 0.0)
