@@ -58,6 +58,7 @@ from kr.errors import ConstraintError
 from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 
 __all__ = [
+    "SpaceSplit",
     "twist_basis",
     "intersect",
     "constraint_from_twists",
@@ -519,3 +520,39 @@ def readable_basis(basis: ArrayLike) -> np.ndarray:
         made.append(row if first > 0.0 else -row)
         del left[pick]
     return np.array(made)
+
+
+class SpaceSplit:
+    """A space of allowed twists split as a user names its freedoms, about a ``centre``.
+
+    ``slides``: orthonormal rows (m, 3) spanning its pure translations. ``turns``:
+    orthonormal rows (r, 3) spanning its directions of turning. :meth:`axis` gives, for a
+    direction of turning, the axis point nearest the centre and the advance a radian, the
+    slides taken out (what a slide adds moves the axis, not the motion).
+    """
+
+    def __init__(self, basis: ArrayLike, centre: ArrayLike, tol: Tolerance) -> None:
+        self.centre = np.asarray(centre, dtype=np.float64).reshape(3)
+        rows = np.asarray(basis, dtype=np.float64).reshape(-1, 6)
+        if not len(rows):
+            self.slides, self.turns, self._turning = np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 6))
+            return
+        local = local_twists(rows, self.centre)  # v: the velocity of the body point at the centre
+        u, s, vt = np.linalg.svd(local[:, :3], full_matrices=True)
+        rank = int(np.sum(s > tol.angular))
+        moves = (u[:, rank:].T @ local)[:, 3:]
+        self.slides = np.zeros((0, 3))
+        if len(moves):
+            _, ms, mvt = np.linalg.svd(moves, full_matrices=False)
+            self.slides = np.asarray(mvt[ms > ROUNDING * max(1.0, float(ms[0]))])
+        self.turns = np.asarray(vt[:rank])
+        self._turning = u[:, :rank].T @ local
+
+    def axis(self, direction: ArrayLike) -> tuple[np.ndarray, float]:
+        """The point of the turn about unit ``direction`` nearest the centre, and its advance a radian."""
+        a = np.asarray(direction, dtype=np.float64)
+        coeffs = np.linalg.lstsq(self._turning[:, :3].T, a, rcond=None)[0]
+        v = (coeffs @ self._turning)[3:]
+        v = v - self.slides.T @ (self.slides @ v)
+        return self.centre + np.cross(a, v), float(a @ v)
+

@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from kr.dof.constraints import Constraint
-from kr.dof.twists import local_twists
+from kr.dof.twists import SpaceSplit
 from kr.geometry.collision import Solid
 from kr.geometry.tolerance import ROUNDING, Tolerance
 from kr.motion.feasibility import transform_from_twist
@@ -188,26 +188,14 @@ def _split(basis: np.ndarray, centre: np.ndarray, tol: Tolerance) -> list[FreeMo
     """The freedoms of a space no code names: its slides, then a turn or screw per direction of turning."""
     if basis.shape[0] == 0:
         return []
-    local = local_twists(basis, centre)  # v at the centre, in the file's units
-    u, s, _ = np.linalg.svd(local[:, :3], full_matrices=True)
-    rank = int(np.sum(s > tol.angular))
-    slides = u[:, rank:].T @ local
-    moves = slides[:, 3:]
+    split = SpaceSplit(basis, centre, tol)
     out: list[FreeMotion] = []
-    translations = np.zeros((0, 3))
-    if len(moves):
-        _, ms, mvt = np.linalg.svd(moves, full_matrices=False)
-        translations = mvt[ms > ROUNDING * max(1.0, float(ms[0]))]
-        out += [FreeMotion(TRANSLATE, d) for d in _slide_directions(translations, tol)]
-    turning = u[:, :rank].T @ local
-    w_rows = turning[:, :3]
-    for w in _turn_directions(w_rows, tol):
-        coeffs = np.linalg.lstsq(w_rows.T, np.asarray(w), rcond=None)[0]
-        twist = coeffs @ turning
-        v = twist[3:] - translations.T @ (translations @ twist[3:])
+    if len(split.slides):
+        out += [FreeMotion(TRANSLATE, d) for d in _slide_directions(split.slides, tol)]
+    for w in _turn_directions(split.turns, tol):
         a = np.asarray(w)
-        point = centre + np.cross(a, v)
-        lead = float(a @ v) * 2.0 * math.pi
+        point, advance = split.axis(a)
+        lead = advance * 2.0 * math.pi
         if abs(lead) <= tol.linear:
             out.append(FreeMotion(ROTATE, _vec3(a), _nearest_origin(point, a)))
         else:

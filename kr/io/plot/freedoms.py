@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kr.dof.twists import local_twists, readable_basis
+from kr.dof.twists import SpaceSplit, readable_basis
 from kr.geometry.tolerance import ROUNDING, Tolerance
 
 __all__ = ["Freedom", "freedoms_of", "SLIDE", "TURN", "SCREW"]
@@ -50,14 +50,6 @@ class Freedom:
         return np.r_[a, np.cross(self.point, a) + self.pitch * a]
 
 
-def _span(rows: np.ndarray, cut: float) -> np.ndarray:
-    """Orthonormal rows spanning ``rows`` (singular values above ``cut``)."""
-    if not len(rows):
-        return np.zeros((0, rows.shape[1] if rows.ndim == 2 else 3))
-    _, s, vt = np.linalg.svd(rows, full_matrices=False)
-    return np.asarray(vt[s > cut * max(1.0, float(s[0]))])
-
-
 def _clean(v: np.ndarray) -> np.ndarray:
     """``v`` without rounding noise about zero (no ``-0.0``, no ``1e-17``)."""
     return np.where(np.abs(v) <= ROUNDING * max(1.0, float(np.max(np.abs(v)))), 0.0, v) + 0.0
@@ -75,18 +67,10 @@ def freedoms_of(twists: np.ndarray, centre: np.ndarray, tol: Tolerance) -> list[
     basis = np.asarray(twists, dtype=np.float64).reshape(-1, 6)
     if not len(basis):
         return []
-    c = np.asarray(centre, dtype=np.float64).reshape(3)
-    local = local_twists(basis, c)  # v: the velocity of the body point at the centre
-    u, s, vt = np.linalg.svd(local[:, :3], full_matrices=True)
-    rank = int(np.sum(s > tol.angular))
-    slides = _span((u[:, rank:].T @ local)[:, 3:], ROUNDING)
-    out = [Freedom(SLIDE, _clean(d)) for d in _readable(slides)]
-    turning = u[:, :rank].T @ local
-    for a in _readable(vt[:rank]):
-        coeffs = np.linalg.lstsq(turning[:, :3].T, a, rcond=None)[0]
-        v = (coeffs @ turning)[3:]
-        v = v - slides.T @ (slides @ v)  # what the slides add moves the axis, not the motion
-        pitch = float(a @ v)
+    split = SpaceSplit(basis, centre, tol)
+    out = [Freedom(SLIDE, _clean(d)) for d in _readable(split.slides)]
+    for a in _readable(split.turns):
+        point, pitch = split.axis(a)
         kind = SCREW if abs(pitch) * 2.0 * np.pi > tol.linear else TURN
-        out.append(Freedom(kind, _clean(a), _clean(c + np.cross(a, v)), pitch if kind == SCREW else 0.0))
+        out.append(Freedom(kind, _clean(a), _clean(point), pitch if kind == SCREW else 0.0))
     return out
