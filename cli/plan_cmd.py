@@ -11,12 +11,10 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import click
 
 from cli.app import answered_no
-from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json
+from cli.common import FILE_ARGUMENT, JSON_OPTION, echo_json, same_file
 from kr.kb.build import collector_paused
 from kr.kb.knowledge_base import unsolved_error
 from kr.model.files import write_text_atomically
@@ -49,7 +47,7 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
     """
     if output == "-" and as_json:
         raise click.UsageError("-o - and --json both print on stdout: give -o a file name, or drop --json")
-    if output not in (None, "-") and exploded is not None and _same_file(output, exploded):
+    if output not in (None, "-") and exploded is not None and same_file(output, exploded):
         raise click.UsageError(f"-o {output} and --exploded {exploded} name the same file: give each its own")
     with collector_paused():
         model = load_assembly(file)
@@ -85,11 +83,6 @@ def plan(file: str, output: str | None, exploded: str | None, tree: bool, check:
             _report(found, file, tree, misses, output, exploded)
     if misses:
         answered_no()
-
-
-def _same_file(a: str, b: str) -> bool:
-    """Do the two paths name one file (resolved: ``./x``, ``x`` and a link to it are one)?"""
-    return Path(a).resolve() == Path(b).resolve()
 
 
 def _report(found: Plan, file: str, tree: bool, misses: list[str] | None, output: str | None,

@@ -74,6 +74,7 @@ class Scene:
     base: frozenset[str]
     order: dict[str, int] = field(default_factory=dict)
     overlaps: dict[tuple[str, str], bool] = field(default_factory=dict)
+    touches: list[tuple[str, str]] | None = None
 
     @property
     def movable(self) -> list[str]:
@@ -118,7 +119,15 @@ class Scene:
         self.overlaps.update(zip(keys, hit.tolist(), strict=True))
 
     def touching(self, units: Sequence[str]) -> list[tuple[str, str]]:
-        """The pairs of ``units`` whose solids touch (or overlap) where they are: within the linear tolerance."""
+        """The pairs of ``units`` whose solids touch (or overlap) where they are: within the linear tolerance.
+
+        Found once for every unit (nothing moves), then kept."""
+        if self.touches is None:
+            self.touches = self._touching(list(self.units))
+        among = set(units)
+        return [p for p in self.touches if p[0] in among and p[1] in among]
+
+    def _touching(self, units: Sequence[str]) -> list[tuple[str, str]]:
         names = [u for u in units for _ in self.solids[u]]
         solids = [s for u in units for s in self.solids[u]]
         if len(solids) < 2:
