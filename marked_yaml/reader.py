@@ -260,6 +260,8 @@ class _Builder:
         self.anchors: dict[str, tuple[Any, int] | None] = {}  # None: still open (recursive if used)
         self.tags: dict[tuple[str, Any], str] = {}  # (text, implicit) -> resolved tag
         self.extra = 0  # nodes added by following aliases
+        # Plain (unquoted, untagged) scalars already read: their text -> their value.
+        self.plain: dict[str, Any] = {}
 
     def fail(self, event: Any, message: str) -> SourceError:
         return SourceError(f"{Mark.of(event, self.file)}: {message}")
@@ -282,39 +284,73 @@ class _Builder:
         get = self.loader.get_event
         file = self.file
         new = tuple.__new__  # a Mark per scalar: skip the named tuple's Python-level __new__
+        plain = self.plain
+        scalar_event, alias_event = yaml.ScalarEvent, yaml.AliasEvent
+        top: _Open | None = None  # stack[-1]
         while True:
             event = get()
             kind = type(event)
-            if kind is yaml.ScalarEvent:
+            if kind is scalar_event:
                 start = event.start_mark
-                value, size, mark = self.scalar(event), 1, new(Mark, (file, start.line + 1, start.column + 1))
-            elif kind is yaml.AliasEvent:
+                mark = new(Mark, (file, start.line + 1, start.column + 1))
+                # A plain scalar seen before is the value it was then (ints, floats and
+                # names repeat all through a file): no resolving, no constructing.
+                value = plain.get(event.value, _UNSEEN) if event.implicit[0] and event.tag is None else _UNSEEN
+                if value is _UNSEEN or event.anchor is not None:
+                    value = self.scalar(event)
+                if top is None:
+                    return "<<" if value is _MergeKey else value
+                container = top.value
+                top.size += 1
+                # The common cases inline (an item of a list, a plain key, a plain
+                # value under a new key); the rest as :meth:`add`.
+                if type(container) is MarkedList and value is not _MergeKey:
+                    container.append(value)
+                    container.item_marks.append(mark)
+                    continue
+                if type(container) is MarkedDict and value is not _MergeKey:
+                    if not top.has_key:
+                        top.key, top.key_mark, top.has_key = value, mark, True
+                        continue
+                    key = top.key
+                    if key is not _MergeKey and key not in container:
+                        top.has_key = False
+                        container[key] = value
+                        container.key_marks[key] = top.key_mark  # type: ignore[assignment]
+                        container.value_marks[key] = mark
+                        continue
+                top.size -= 1
+                self.add(top, value, 1, mark)
+                continue
+            if kind is alias_event:
                 value, size = self.alias(event)
                 mark = Mark.of(event, self.file)
             elif kind is yaml.SequenceStartEvent or kind is yaml.MappingStartEvent:
-                if stack and isinstance(stack[-1].value, MarkedDict) and not stack[-1].has_key:
+                if top is not None and isinstance(top.value, MarkedDict) and not top.has_key:
                     raise self.fail(event, "a mapping key must be a plain value")
                 if len(stack) >= self.max_depth:
                     raise self.fail(event, f"collections nest deeper than {self.max_depth} levels")
                 is_seq = kind is yaml.SequenceStartEvent
                 if event.tag not in (None, "!", _SEQ if is_seq else _MAP):
                     raise self.fail(event, f"unsupported tag {excerpt(event.tag)}")
-                mark = Mark.of(event, self.file)
-                opened = _Open(MarkedList(mark) if is_seq else MarkedDict(mark), event.anchor)
+                start = event.start_mark
+                mark = new(Mark, (file, start.line + 1, start.column + 1))
+                top = _Open(MarkedList(mark) if is_seq else MarkedDict(mark), event.anchor)
                 if event.anchor is not None:
                     self.anchors[event.anchor] = None
-                stack.append(opened)
+                stack.append(top)
                 continue
             else:  # the end of a collection
                 closed = stack.pop()
+                top = stack[-1] if stack else None
                 if closed.merges:
                     self.merge(closed)
                 value, size, mark = closed.value, closed.size, closed.value.mark
                 if closed.anchor is not None:
                     self.anchors[closed.anchor] = (value, size)
-            if not stack:
+            if top is None:
                 return "<<" if value is _MergeKey else value
-            self.add(stack[-1], value, size, mark)
+            self.add(top, value, size, mark)
 
     def add(self, parent: _Open, value: Any, size: int, mark: Mark) -> None:
         parent.size += size
@@ -400,6 +436,8 @@ class _Builder:
                                       f"{shorten(problem, _PROBLEM)}") from err
         if event.anchor is not None:
             self.anchors[event.anchor] = (value, 1)
+        elif event.implicit[0] and event.tag is None and len(event.value) <= _PLAIN_KEPT:
+            self.plain[event.value] = value
         return value
 
 
@@ -413,3 +451,7 @@ class _MergeKeyType:
 
 
 _MergeKey = _MergeKeyType()
+#: Not read before (a sentinel of the plain scalars' table).
+_UNSEEN: Any = object()
+#: The longest plain scalar whose value is kept for its next appearance.
+_PLAIN_KEPT = 64

@@ -154,11 +154,44 @@ def feature_frame(
     (it is then made exactly so). Without ``xdir``, x is the body's x axis, or its y
     axis when ``axis`` is along x, made perpendicular to ``axis``.
 
+    A file's features repeat a few directions (every block of a grid has the same pin),
+    so each rotation is made once, kept by the exact bits of its directions and tolerance.
+
     Raises
     ------
     ValueError
         For a zero vector, or an ``xdir`` not at right angles to ``axis``.
     """
+    key = _rotation_key(axis, xdir, tol)
+    rotation = _ROTATIONS.get(key) if key is not None else None
+    if rotation is None:
+        rotation = _rotation(axis, xdir, tol)
+        if key is not None:
+            if len(_ROTATIONS) >= _ROTATIONS_KEPT:
+                _ROTATIONS.clear()
+            _ROTATIONS[key] = rotation
+    return transform_from(rotation, at)
+
+
+_RotationKey = tuple[bytes, bytes | None, Tolerance]
+#: The rotations :func:`feature_frame` has made, by :func:`_rotation_key`; at most this many.
+_ROTATIONS: dict[_RotationKey, np.ndarray] = {}
+_ROTATIONS_KEPT = 4096
+
+
+def _rotation_key(axis: ArrayLike, xdir: ArrayLike | None, tol: Tolerance) -> _RotationKey | None:
+    """The exact bits of the directions (as float64), or None for anything but two 3-vectors."""
+    a = np.asarray(axis, dtype=np.float64)
+    if a.shape != (3,):
+        return None
+    if xdir is None:
+        return a.tobytes(), None, tol
+    x = np.asarray(xdir, dtype=np.float64)
+    return (a.tobytes(), x.tobytes(), tol) if x.shape == (3,) else None
+
+
+def _rotation(axis: ArrayLike, xdir: ArrayLike | None, tol: Tolerance) -> np.ndarray:
+    """The rotation (3x3, read-only) of :func:`feature_frame`."""
     z = unit_direction(axis, tol)
     if xdir is None:
         x0 = np.array([0.0, 1.0, 0.0]) if is_parallel(z, (1.0, 0.0, 0.0), tol) else np.array([1.0, 0.0, 0.0])
@@ -174,7 +207,9 @@ def feature_frame(
     y = cross3(z, x0)
     y /= np.linalg.norm(y)
     x = cross3(y, z)
-    return transform_from(np.column_stack((x, y, z)), at)
+    rotation = np.column_stack((x, y, z))
+    rotation.setflags(write=False)
+    return rotation
 
 
 @cache

@@ -127,17 +127,29 @@ def cross3(a: Sequence[float] | np.ndarray, b: Sequence[float] | np.ndarray) -> 
     return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0))
 
 
+def _floats3(v: ArrayLike) -> tuple[float, float, float]:
+    """A 3-vector as three Python floats (a tuple of floats as it is; anything else through numpy)."""
+    if type(v) is tuple and len(v) == 3:
+        x, y, z = v
+        if type(x) is float and type(y) is float and type(z) is float:
+            return x, y, z
+    x, y, z = _vec(v).tolist()
+    return x, y, z
+
+
 def _sin_cos(u: ArrayLike, v: ArrayLike) -> tuple[float, float]:
-    a = _vec(u)
-    b = _vec(v)
-    na = math.sqrt(float(a @ a))
-    nb = math.sqrt(float(b @ b))
+    # Plain floats: numpy's calls cost several times the arithmetic on three numbers
+    # (the loader compares 100,000s of directions); the same sums, to the bit.
+    a0, a1, a2 = _floats3(u)
+    b0, b1, b2 = _floats3(v)
+    na = math.sqrt(a0 * a0 + a1 * a1 + a2 * a2)
+    nb = math.sqrt(b0 * b0 + b1 * b1 + b2 * b2)
     if na == 0.0 or nb == 0.0:
         raise ValueError("direction vectors must not be zero")
-    a = a / na
-    b = b / nb
-    c = cross3(a, b)
-    return math.sqrt(float(c @ c)), float(a @ b)
+    a0, a1, a2 = a0 / na, a1 / na, a2 / na
+    b0, b1, b2 = b0 / nb, b1 / nb, b2 / nb
+    c0, c1, c2 = a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
+    return math.sqrt(c0 * c0 + c1 * c1 + c2 * c2), a0 * b0 + a1 * b1 + a2 * b2
 
 
 def is_parallel(u: ArrayLike, v: ArrayLike, tol: Tolerance = DEFAULT) -> bool:

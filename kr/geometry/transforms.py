@@ -20,6 +20,7 @@ R = Rz(yaw) Ry(pitch) Rx(roll)); ``axis`` a unit vector; ``angle`` radians.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 import numpy as np
@@ -68,13 +69,17 @@ def unit_direction(v: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
         For a vector that is not 3 finite numbers, or no longer than ``tol.linear``.
     """
     arr = _vec3(v, "a direction")
-    if not np.all(np.isfinite(arr)):
+    # Plain floats for the common case (the loader normalises every feature's axis): the
+    # sums numpy makes, to the bit, without its calls on three numbers.
+    x, y, z = arr.tolist()
+    if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
         raise ValueError(f"expected a direction of finite numbers, got {arr.tolist()!r}")
-    with np.errstate(over="ignore"):
-        norm = float(np.linalg.norm(arr))
-    if not np.isfinite(norm):
-        arr = arr / float(np.max(np.abs(arr)))
-    return unit(arr, tol)
+    norm = math.sqrt(x * x + y * y + z * z)
+    if norm == math.inf:
+        return unit(arr / float(np.max(np.abs(arr))), tol)
+    if norm <= tol.linear:
+        raise ValueError(f"expected a non-zero vector, got {arr.tolist()!r}")
+    return np.array((x / norm, y / norm, z / norm))
 
 
 def _cross_matrix(a: np.ndarray) -> np.ndarray:
@@ -204,8 +209,12 @@ def concat(*transforms: ArrayLike) -> np.ndarray:
 
     As in pytransform3d, the first argument is applied first.
     """
-    result = np.eye(4)
-    for t in transforms:
+    if not transforms:
+        return np.eye(4)
+    result = np.asarray(transforms[0], dtype=np.float64)
+    if len(transforms) == 1:
+        return result.copy()
+    for t in transforms[1:]:
         result = np.asarray(t, dtype=np.float64) @ result
     return result
 
