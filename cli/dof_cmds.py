@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import click
@@ -19,7 +20,9 @@ import click
 from cli.common import FILE_ARGUMENT, JSON_OPTION, RULES_OPTION, echo_json, open_kb
 from kr.dof.constraints import CODE_MEANINGS, Constraint
 from kr.dof.simplify import EXACT
-from kr.kb.dof_sources import STATIONARY_SOURCE, gloss, relation_text, sources_json, stationary_chain
+from kr.geometry.formatting import number_text, rounded, vector_text
+from kr.geometry.tolerance import Tolerance
+from kr.kb.dof_sources import STATIONARY_SOURCE, and_text, gloss, relation_text, sources_json, stationary_chain
 from kr.kb.knowledge_base import DofAnswer, KnowledgeBase
 from kr.search.contact_tree import TreeNode, render_tree, walk
 
@@ -72,6 +75,10 @@ def dof_json(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> dic
     ``explain`` the constraints given and each firing as data."""
     data: dict[str, Any] = answer.to_json()
     data.update(sources_json(kb.net, answer))
+    coupled = kb.coupled(answer.bodies)
+    if coupled:
+        data["coupled"] = [{body: [rounded(float(x)) for x in twist] for body, twist in motion.items()}
+                           for motion in coupled]
     if explain:
         from kr.kb.dof_explain import explain_freedoms  # only --explain pays for it
 
@@ -139,6 +146,41 @@ def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> Non
         click.echo(f"  rule set {answer.simplification.rules!r} leaves these constraints unreduced:")
         for c in answer.simplification.remaining:
             click.echo(f"    {describe(c)}")
+    coupled = kb.coupled(answer.bodies)
+    if coupled:
+        count = f"{len(coupled)} motion{'s' if len(coupled) > 1 else ''}"
+        click.echo(f"  and with each other ({count} through gears and belts, each body by its own twist):")
+        for number, motion in enumerate(coupled, 1):
+            label = f"{number}. " if len(coupled) > 1 else ""
+            for body, twist in motion.items():
+                click.echo(f"    {label}{body}: {twist_text(twist, kb.model.tolerance)}")
+    others = sorted({b for body in answer.bodies for unit in kb.train(body) for b in unit} - set(answer.members))
+    if others:
+        subject = "it turns" if len(answer.bodies) == 1 else "they turn"
+        click.echo(f"  {subject} with {and_text(others)} through gears and belts: "
+                   f"kr dof {kb.model.file} {' '.join([*answer.bodies, *others])} says how")
+
+
+def twist_text(twist: Any, tol: Tolerance) -> str:
+    """One body's share of a coupled motion: ``turn -2 about (0, 0, 1) through (30, 0, 0)``, ``slide 1 along ...``."""
+    w, v = [float(x) for x in twist[:3]], [float(x) for x in twist[3:]]
+    rate = math.sqrt(sum(x * x for x in w))
+    if rate <= tol.angular:
+        speed = math.sqrt(sum(x * x for x in v))
+        if speed <= tol.linear:
+            return "stays"
+        return f"slide {number_text(speed, tol.linear)} along {vector_text([x / speed for x in v], tol.angular)}"
+    axis = [x / rate for x in w]
+    first = next(x for x in axis if abs(x) > tol.angular)
+    sign = 1.0 if first > 0 else -1.0
+    axis = [sign * x for x in axis]
+    # the point of the axis nearest the origin, and the slide along it per radian
+    point = [(w[1] * v[2] - w[2] * v[1]) / rate ** 2, (w[2] * v[0] - w[0] * v[2]) / rate ** 2,
+             (w[0] * v[1] - w[1] * v[0]) / rate ** 2]
+    lead = sum(a * b for a, b in zip(axis, v, strict=True)) / rate
+    text = (f"turn {number_text(sign * rate, tol.angular)} about {vector_text(axis, tol.angular)} "
+            f"through {vector_text(point, tol.linear)}")
+    return text + (f", sliding {number_text(lead, tol.linear)} a radian" if abs(lead) > tol.linear else "")
 
 
 @click.command()

@@ -118,7 +118,7 @@ def _define_kinds(net: Network, model: AssemblyModel) -> None:
              if r.kind == "against"}
     joints = {r.joint.kind for r in model.relations if r.joint is not None}
     define_kinds(net, {o.shape for o in model.objects.values()}, codes | {JOINT_CODES[k] for k in joints},
-                 sorted(joints))
+                 sorted(joints), sorted({r.kind for r in model.relations if r.kind in ("gear", "belt")}))
 
 
 def _add_settings(out: FrameWriter, model: AssemblyModel, rules: str) -> None:

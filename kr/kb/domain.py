@@ -58,6 +58,7 @@ from kr.dof.contacts import against_constraint
 from kr.dof.simplify import Simplification, simplify
 from kr.geometry.curved import pair_code
 from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame
+from kr.geometry.gears import COUPLINGS, MeshError, factor_of, mesh_of
 from kr.geometry.tolerance import Tolerance
 from kr.kb.joints import JOINT_CODES, JOINT_FRAMES, joint_constraint_slots
 
@@ -79,10 +80,14 @@ __all__ = [
     "group_members",
     "relation_kind",
     "is_joint",
+    "coupling_kind",
+    "mesh_constraint",
     "ancestors",
     "is_stationary",
     "dof_value",
     "world_constraints",
+    "constraint_in_world",
+    "world_line",
     "simplify_members",
     "simplify_constraints",
 ]
@@ -195,9 +200,9 @@ def define_domain(net: Network) -> None:
 
 
 def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] = (),
-                 joints: Iterable[str] = ()) -> None:
-    """Define the kinds a sphere (``shapes``), curved contacts or joints (``codes``) or the ``joints`` need,
-    if not yet there.
+                 joints: Iterable[str] = (), couplings: Iterable[str] = ()) -> None:
+    """Define the kinds a sphere (``shapes``), curved contacts or joints (``codes``), the ``joints``
+    or the ``couplings`` (gear, belt) need, if not yet there.
 
     Called before a bulk build with what the model holds, and by ``map-relation`` for a
     curved contact made later; a kind defined once stays (a rollback takes back one
@@ -213,7 +218,10 @@ def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] 
             })
         if JOINT_FRAMES[kind] not in net:
             net.generic(JOINT_FRAMES[kind], ("joint",), {"joint_kind": {"default": kind}})
-    for code in codes:
+    for kind in couplings:
+        if kind not in net:
+            net.generic(kind, ("relation",), {"ratio": {}, "meshed": {}})
+    for code in (*codes, *(["TPRP"] if couplings else [])):
         if code in CURVED_CODES and code not in net:
             net.generic(code, ("constraint",), {"code": {"default": code}})
 
@@ -239,10 +247,18 @@ _RELATION_KINDS = ("attached", "thread", "fit", "against")
 
 
 def relation_kind(net: Network, rel: str) -> str:
-    """The file's kind of the relation frame ``rel``: against, fit, thread, attached or joint."""
+    """The file's kind of the relation frame ``rel``: against, fit, thread, attached, joint, gear or belt."""
     if is_joint(net, rel):
         return "joint"
+    coupling = coupling_kind(net, rel)
+    if coupling is not None:
+        return coupling
     return next(kind for kind in _RELATION_KINDS if net.isa(rel, kind))
+
+
+def coupling_kind(net: Network, rel: str) -> str | None:
+    """``gear`` or ``belt`` for a relation frame coupling two turns (kinds defined only where used), else None."""
+    return next((kind for kind in COUPLINGS if kind in net and net.isa(rel, kind)), None)
 
 
 def is_joint(net: Network, rel: str) -> bool:
@@ -324,6 +340,11 @@ def world_constraints(net: Network, members: frozenset[str]) -> list[Constraint]
     return out
 
 
+def constraint_in_world(net: Network, name: str) -> Constraint:
+    """The constraint frame ``name`` in world coordinates, its body placed as it is now."""
+    return _to_world(net, name, net.get1(net.get1(name, "body"), "pose"))
+
+
 def _rotate(pose: Sequence[Sequence[float]], v: Sequence[float]) -> tuple[float, float, float]:
     # Plain arithmetic: for one 3-vector it is several times faster than numpy's call.
     r0, r1, r2 = pose[0], pose[1], pose[2]
@@ -348,10 +369,34 @@ def _placed_frame(net: Network, feature: str) -> PlacedFeature:
 
 
 def _curved_world(net: Network, name: str) -> Constraint:
-    """A curved contact's world constraint, read from its relation's features as they are placed."""
+    """A curved contact's or a mesh's world constraint, read from its relation's features as they are placed."""
     rel = net.get1(name, "relation")
     first, second = net.get1(rel, "first"), net.get1(rel, "second")
+    coupling = coupling_kind(net, rel)
+    if coupling is not None:
+        return mesh_constraint(net, rel, coupling)
     return against_constraint(_placed_frame(net, first), _placed_frame(net, second), rel)
+
+
+def world_line(net: Network, feature: str) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """A feature's axis in the world: the point at its origin, its direction."""
+    pose = net.get1(net.get1(feature, "of"), "pose")
+    x, y, z = _rotate(pose, net.get1(feature, "at"))
+    return (x + pose[0][3], y + pose[1][3], z + pose[2][3]), _rotate(pose, net.get1(feature, "axis"))
+
+
+def mesh_constraint(net: Network, rel: str, kind: str) -> Constraint:
+    """A gear's or belt's constraint on each of its bodies: TPRP along the mesh's normal at its pitch point.
+
+    Axes that no longer mesh (a motion tilted one, on its way to being refused) leave
+    nothing to move: FIX.
+    """
+    a, b = (world_line(net, net.get1(rel, end)) for end in ("first", "second"))
+    try:
+        mesh = mesh_of(a, b, factor_of(kind, float(net.get1(rel, "ratio"))), tolerance_of(net))
+    except MeshError:
+        return Constraint("FIX", source=rel)
+    return Constraint("TPRP", mesh.normal, mesh.point, source=rel)
 
 
 def _to_world(net: Network, name: str, pose: Sequence[Sequence[float]]) -> Constraint:
@@ -410,8 +455,9 @@ def map_relation(net: Network, rel: str, out: FrameWriter) -> None:
             out.instance(name, (code,), held)
             out.put(body, "constraints", name)
         return
-    if net.isa(rel, "against"):
-        code, pitch = against_code_of(net, first, second), None
+    coupled = coupling_kind(net, rel) is not None
+    if coupled or net.isa(rel, "against"):
+        code, pitch = "TPRP" if coupled else against_code_of(net, first, second), None
         if code in CURVED_CODES:
             for body, partner in ((net.get1(first, "of"), net.get1(second, "of")),
                                   (net.get1(second, "of"), net.get1(first, "of"))):
@@ -454,6 +500,8 @@ def _map_relation(call: DemonCall) -> None:
             define_kinds(net, codes=(against_code_of(net, net.get1(rel, "first"), net.get1(rel, "second")),))
         elif is_joint(net, rel):  # its kinds are there: the frame is one
             define_kinds(net, codes=(JOINT_CODES[str(net.get1(rel, "joint_kind"))],))
+        elif coupling_kind(net, rel) is not None:
+            define_kinds(net, couplings=(str(coupling_kind(net, rel)),))
         map_relation(net, rel, net)
 
 

@@ -41,6 +41,7 @@ from kr.kb import bodies as _bodies
 from kr.kb import contact_graph as _graphs
 from kr.kb import dof_query as _dof
 from kr.kb import relations as _relations
+from kr.kb import trains as _trains
 from kr.kb import write_back as _write
 from kr.kb.broad_phase import BroadPhase
 from kr.kb.build import build_frames, collector_paused
@@ -173,6 +174,19 @@ class KnowledgeBase:
         cached by the frames.
         """
         return _dof.dof_answer(self.net, self.model, bodies, rules, trace=trace)
+
+    def coupled(self, bodies: str | tuple[str, ...] | list[str]) -> list[dict[str, np.ndarray]]:
+        """The motions ``bodies``' units make with each other through gears and belts, beyond moving as one
+        (:func:`kr.kb.trains.coupled_answer`; none when no gear or belt joins two of them)."""
+        asked = (bodies,) if isinstance(bodies, str) else tuple(bodies)
+        for name in asked:
+            self.check_body(name)
+        return _trains.coupled_answer(self.net, asked)
+
+    def train(self, body: str) -> list[frozenset[str]]:
+        """The units ``body``'s gears and belts couple it to, its own first (:func:`kr.kb.trains.train_of`)."""
+        self.check_body(body)
+        return _trains.train_of(self.net, body)
 
     def dof_slot(self, body: str) -> dict[str, object]:
         """A copy of the body's ``dof`` slot (computed by its if-needed demon, then cached)."""

@@ -14,20 +14,23 @@ a relation refused half-way leaves the network as it was.
 - :func:`relations_of` -- the relation frames involving one object.
 - :func:`relation_misses` -- by how much a relation frame misses in the current poses.
 - :func:`misses` -- the same for a relation given by kind and features.
+- :func:`coupling_relation` -- a gear or belt frame as the model's relation (its ratio and how it was meshed).
 """
 
 from __future__ import annotations
 
 from frames import Network
 from kr.errors import RelationError, UnknownRelationError
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.relation_check import check_relation
 from kr.kb.bodies import check_body, placed
 from kr.kb.domain import RELATION_FRAMES, SETTINGS, ancestors, define_kinds, relation_kind, relation_name, tolerance_of
 from kr.kb.joints import JOINT_FRAMES, joint_misses, joint_slots
 from kr.model.assembly import FIT_KINDS, AssemblyModel, Relation
+from kr.model.relations import coupling_misses
 
 __all__ = ["add_relation", "relation_frame", "remove_relation", "relation_names", "relations_of", "relation_misses",
-           "misses"]
+           "misses", "coupling_relation"]
 
 
 def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: int | None = None, *,
@@ -44,7 +47,12 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
         If ``check`` and the relation misses (the message says by how much), or if a fit
         names no fit kind of :data:`~kr.model.assembly.FIT_KINDS`.
     """
-    if check and relation.kind != "joint":  # a joint holds where it is made: its value is measured from there
+    if check and relation.kind in COUPLINGS:
+        missed = coupling_misses(relation, placed(net, model, relation.first), placed(net, model, relation.second),
+                                 tolerance_of(net))
+        if missed:
+            raise RelationError(f"{relation} does not hold: " + "; ".join(missed))
+    elif check and relation.kind != "joint":  # a joint holds where it is made: its value is measured from there
         clearance = model.clearance_of(relation) if relation.kind in ("fit", "thread") else None
         missed = misses(net, model, relation.kind, relation.first, relation.second, relation.pitch, clearance)
         if missed:
@@ -52,6 +60,8 @@ def add_relation(net: Network, model: AssemblyModel, relation: Relation, order: 
     with net.transaction():
         if relation.joint is not None:
             define_kinds(net, joints=(relation.joint.kind,))
+        if relation.kind in COUPLINGS:
+            define_kinds(net, couplings=(relation.kind,))
         name, kind, slots = relation_frame(net, relation, _next_order(net) if order is None else order)
         net.instance(name, (kind,), slots)
         net.put(name, "holds", True)
@@ -95,6 +105,11 @@ def relation_frame(net: Network, relation: Relation, order: int) -> tuple[str, s
     if relation.joint is not None:
         slots.update(joint_slots(net, relation))
         return name, JOINT_FRAMES[relation.joint.kind], slots
+    if relation.kind in COUPLINGS:
+        slots["ratio"] = {"value": [relation.ratio]}
+        if relation.meshed is not None:
+            slots["meshed"] = {"value": [relation.meshed]}
+        return name, relation.kind, slots
     return name, RELATION_FRAMES[kind], slots
 
 
@@ -145,9 +160,20 @@ def relation_misses(net: Network, model: AssemblyModel, rel: str) -> list[str]:
     kind = relation_kind(net, rel)
     if kind == "joint":
         return joint_misses(net, rel, tolerance_of(net))
+    if kind in COUPLINGS:
+        return coupling_misses(coupling_relation(net, rel), placed(net, model, net.get1(rel, "first")),
+                               placed(net, model, net.get1(rel, "second")), tolerance_of(net))
     clearance = net.get1(rel, "clearance", model.clearance) if kind in ("fit", "thread") else None
     return misses(net, model, kind, net.get1(rel, "first"), net.get1(rel, "second"),
                   net.get1(rel, "pitch") if kind == "thread" else None, clearance)
+
+
+def coupling_relation(net: Network, rel: str) -> Relation:
+    """The gear or belt frame ``rel`` as the model's :class:`~kr.model.assembly.Relation`."""
+    meshed = net.get1(rel, "meshed", None)
+    return Relation(relation_kind(net, rel), net.get1(rel, "first"), net.get1(rel, "second"),
+                    owner=net.get1(rel, "owner", None), listed_in=net.get1(rel, "listed_in", None),
+                    ratio=net.get1(rel, "ratio"), meshed=None if meshed is None else (bool(meshed[0]), float(meshed[1])))
 
 
 def misses(net: Network, model: AssemblyModel, kind: str, first: str, second: str,

@@ -16,10 +16,11 @@ from dataclasses import replace
 import numpy as np
 
 from frames import Network
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.transforms import invert_transform
 from kr.kb.domain import relation_kind
 from kr.kb.joints import joint_of
-from kr.kb.relations import relation_names
+from kr.kb.relations import coupling_relation, relation_names
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
 from kr.model.tasks import Task
 
@@ -54,6 +55,8 @@ def relation_model(net: Network, rel: str) -> Relation:
     """The relation frame ``rel`` as the model's :class:`~kr.model.assembly.Relation`."""
     first, second = net.get1(rel, "first"), net.get1(rel, "second")
     kind = relation_kind(net, rel)
+    if kind in COUPLINGS:
+        return coupling_relation(net, rel)
     if kind == "joint":  # at its value now
         return Relation(kind, first, second, owner=net.get1(rel, "owner", None),
                         listed_in=net.get1(rel, "listed_in", None), joint=joint_of(net, rel))

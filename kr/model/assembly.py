@@ -8,7 +8,7 @@
   its parent assembly and the pose's state (:data:`POSE_STATES`: given, a rough guess,
   or unknown, for the solver to find), stationary, features; for assemblies their parts
   and ``rigid``.
-- :class:`Relation` -- against, fit (circular, restricted, key), attached, thread, joint
+- :class:`Relation` -- against, fit (circular, restricted, key), attached, thread, gear, belt, joint
   (:class:`~kr.model.joints.Joint`: between two objects, with its kind, frame, limits and value); its
   ``owner`` is the innermost assembly holding both objects (None: the file itself); a
   fit's or thread's own ``clearance`` when the file states one.
@@ -54,7 +54,7 @@ __all__ = [
 ]
 
 SHAPES = ("block", "cylinder", "sphere", "assembly")
-RELATION_KINDS = ("against", "fit", "attached", "thread", "joint")
+RELATION_KINDS = ("against", "fit", "attached", "thread", "joint", "gear", "belt")
 FIT_KINDS = ("circular", "restricted", "key")
 #: What an object's pose is (docs/format.md, "Poses"): ``given`` (as written, or the
 #: identity when left out), ``rough`` (a guess the solver starts from: ``rough: true``) or
@@ -128,7 +128,10 @@ class Relation(ValueEq):
     file's, :attr:`AssemblyModel.clearance`; see :meth:`AssemblyModel.clearance_of`).
     ``listed_in`` is the assembly whose ``relations:`` list held it (None: the file's).
     A ``joint`` relates two objects, ``first`` (its frame's) and ``second``, and carries
-    its :class:`~kr.model.joints.Joint`.
+    its :class:`~kr.model.joints.Joint`. A ``gear`` or ``belt`` couples the turns of
+    ``first``'s body (``a``) and ``second``'s (``b``) about the features' axes: ``b``
+    turns ``ratio`` times as far (:mod:`kr.geometry.gears`); ``meshed`` is how its axes
+    were when it was made: parallel or meeting, and their distance (or angle).
     """
 
     kind: str
@@ -141,6 +144,8 @@ class Relation(ValueEq):
     mark: Any = field(default=None, compare=False)
     clearance: float | None = None
     joint: Joint | None = None
+    ratio: float | None = None
+    meshed: tuple[bool, float] | None = field(default=None, compare=False)
 
     @property
     def objects(self) -> tuple[str, str]:
@@ -152,6 +157,9 @@ class Relation(ValueEq):
             return f"{self.first} attached to {self.second}"
         if self.kind == "joint":
             return f"{self.joint.kind if self.joint is not None else '?'} joint {self.first} {self.second}"
+        if self.kind in ("gear", "belt"):
+            ratio = "?" if self.ratio is None else number_text(self.ratio)
+            return f"{self.kind} {self.first} {self.second} (ratio {ratio})"
         clearance = "" if self.clearance is None else f", clearance {number_text(self.clearance)}"
         if self.kind == "fit":
             return f"{self.first} fits {self.second} ({self.fit}{clearance})"

@@ -31,23 +31,28 @@ from typing import Any, NamedTuple
 
 from kr.errors import Problem
 from kr.geometry.curved import pair_of, surface_text
-from kr.geometry.features import Feature, place
+from kr.geometry.features import Feature, PlacedFeature, place
+from kr.geometry.gears import Mesh, MeshError, mesh_between, spacing_misses
 from kr.geometry.relation_check import check_relation, profile_misses
 from kr.geometry.tolerance import Tolerance
 from kr.model.assembly import FIT_KINDS, RELATION_KINDS, AssemblyModel, Relation
 from kr.model.joint_reader import read_joint
 from kr.model.joints import JOINT_KEYS
-from kr.model.numbers import GAP, LENGTH
+from kr.model.numbers import GAP, LENGTH, Range
 from kr.model.objects import ObjectTable
 from kr.model.readers import Reader, got, got_keys
 from kr.model.references import References
 from marked_yaml.reader import Mark, mark_of
 
-__all__ = ["read_relations", "relation_misses", "RelationsRead", "RelationMiss", "VERBS"]
+__all__ = ["read_relations", "relation_misses", "coupling_misses", "RelationsRead", "RelationMiss", "VERBS",
+           "COUPLING_KEYS"]
 
 #: How a relation of each kind reads in a message: ``A.f fits B.g``.
 VERBS = {"against": "against", "fit": "fits", "thread": "threads into", "attached": "attached to",
-         "joint": "jointed to"}
+         "joint": "jointed to", "gear": "geared to", "belt": "belted to"}
+#: The keys of a ``gear:`` or ``belt:`` mapping, and the range of its ratio (either sign).
+COUPLING_KEYS = ("a", "b", "ratio")
+RATIO = Range(-1e6, 1e6, "a ratio from -1e6 to 1e6, at least 1e-6 either way")
 
 
 def fit_kind_problem(given: Any, keyed: bool) -> str | None:
@@ -75,8 +80,21 @@ def relation_misses(model: AssemblyModel, relation: Relation) -> list[str]:
     """
     if relation.kind in ("attached", "joint"):
         return []
+    if relation.kind in ("gear", "belt"):
+        return coupling_misses(relation, model.placed(relation.first), model.placed(relation.second), model.tolerance)
     return check_relation(relation.kind, model.placed(relation.first), model.placed(relation.second),
                           model.tolerance, relation.pitch, model.clearance_of(relation))
+
+
+def coupling_misses(relation: Relation, a: PlacedFeature, b: PlacedFeature, tol: Tolerance) -> list[str]:
+    """How a gear or belt misses with its axes placed at ``a`` and ``b``: they must mesh at the spacing made."""
+    try:
+        now: Mesh | str = mesh_between(a, b, relation.kind, relation.ratio or 1.0, tol)
+    except MeshError as err:
+        now = str(err)
+    if relation.meshed is None:
+        return [now] if isinstance(now, str) else []
+    return spacing_misses(now, relation.meshed[1], relation.meshed[0], tol)
 
 
 def _misses_in_every_pose(kind: str, first: Feature, second: Feature, tol: Tolerance,
@@ -161,6 +179,8 @@ class _RelationReader:
             return self.attached(value, vmark, mark, listed_in)
         if kind == "joint":
             return self.joint(value, vmark, mark, listed_in)
+        if kind in ("gear", "belt"):
+            return self.coupling(kind, value, vmark, mark, listed_in)
         fit_kind = pitch = clearance = None
         if kind == "against":
             pair = reader.pair(value, vmark, "against")
@@ -256,6 +276,54 @@ class _RelationReader:
                                     f"got {unplaced[0]}'s to solve")
             return None
         return Relation("joint", first, second, owner=owner, listed_in=listed_in, mark=mark, joint=joint)
+
+    def coupling(self, kind: str, value: Any, vmark: Any, mark: Any, listed_in: str | None) -> Relation | None:
+        """A gear or belt: ``a`` and ``b`` (a cylinder, or a side, shaft or hole) and the ratio of their turns."""
+        spec = self.reader.mapping(value, vmark, kind, COUPLING_KEYS, COUPLING_KEYS)
+        if spec is None:
+            return None
+        a, b = (self.axis_feature(spec[k], mark_of(spec, k), k) if k in spec else None for k in ("a", "b"))
+        ratio = self.reader.number(spec["ratio"], mark_of(spec, "ratio"), "the ratio", RATIO) \
+            if "ratio" in spec else None
+        if ratio is not None and abs(ratio) < 1e-6:
+            self.reader.problem(mark_of(spec, "ratio"), f"expected the ratio to be {RATIO.text}, got {got(ratio)}")
+            return None
+        if a is None or b is None or ratio is None:
+            return None
+        ok, owner = self.owner(a.object, b.object, mark, listed_in)
+        if not ok:
+            return None
+        rel = Relation(kind, a.ref, b.ref, owner=owner, listed_in=listed_in, mark=mark, ratio=ratio)
+        if a.object in self.table.unplaced or b.object in self.table.unplaced or a.object in self.table.broken \
+                or b.object in self.table.broken:
+            return rel
+        try:
+            mesh = mesh_between(place(a, self.table.world[a.object]), place(b, self.table.world[b.object]), kind,
+                                ratio, self.reader.tol)
+        except MeshError as err:
+            self.reader.problem(vmark, f"{rel}: {err}")
+            return None
+        return Relation(kind, a.ref, b.ref, owner=owner, listed_in=listed_in, mark=mark, ratio=ratio,
+                        meshed=(mesh.parallel, mesh.spacing))
+
+    def axis_feature(self, value: Any, mark: Any, role: str) -> Feature | None:
+        """A gear's or belt's ``a`` or ``b``: a cylinder (its side) or a feature with an axis."""
+        if isinstance(value, str) and "." not in value:
+            name = self.refs.object(value, mark)
+            if name is None:
+                return None
+            features = self.refs.features[name]
+            if "side" not in features or features["side"].surface != "cylinder":
+                self.reader.problem(mark, f"expected {role} to be a cylinder (its side's axis) or "
+                                          f"OBJECT.FEATURE (a side, shaft or hole), got {name}, which is no cylinder")
+                return None
+            value = f"{name}.side"
+        found = self.refs.feature(value, mark, ("face", "shaft", "hole"), role)
+        if found is not None and found.kind == "face" and found.surface != "cylinder":
+            self.reader.problem(mark, f"expected {role} to have an axis (a cylinder's side, a shaft or a hole), "
+                                      f"got the face {found.ref}")
+            return None
+        return found
 
     def shaft_hole(self, kind: str, value: Any, mark: Any) -> _Shape | None:
         if isinstance(value, list) and kind == "fit":

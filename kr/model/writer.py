@@ -207,7 +207,8 @@ def _joint(r: Relation) -> dict[str, Any]:
         out["pitch"] = _n(j.pitch)
     # A turn without limits is written within one turn either way: the pose is the same, the zero is read again
     # from it on load, and whole turns piled up by a program would pass the format's bound on an angle.
-    turn = j.turn if j.turn_limits is not None else round(math.remainder(j.turn, 2.0 * math.pi), 12)
+    # (Within a turn already, it is kept as it is: rounding it to 12 places wrote 90 deg as 90.00000000000593.)
+    turn = j.turn if j.turn_limits is not None or abs(j.turn) <= math.pi else math.remainder(j.turn, 2.0 * math.pi)
     if j.kind == "cylindrical":
         limits = {k: _joint_bounds(b, k == "turn") for k, b in (("turn", j.turn_limits), ("slide", j.slide_limits))
                   if b is not None}
@@ -226,12 +227,17 @@ def _joint(r: Relation) -> dict[str, Any]:
     return {"joint": out}
 
 
-def _relation(r: Relation) -> dict[str, Any]:
+def _relation(r: Relation, model: AssemblyModel) -> dict[str, Any]:
     """A relation in its form; a fit as a mapping when it has more to say than its features."""
     if r.kind == "joint":
         return _joint(r)
     if r.kind in ("against", "attached"):
         return {r.kind: [r.first, r.second]}
+    if r.kind in ("gear", "belt"):
+        # A cylinder's side is written as the cylinder, the short form the format gives it.
+        a, b = (ref.partition(".")[0] if model.feature(ref).surface == "cylinder" else ref
+                for ref in (r.first, r.second))
+        return {r.kind: _Flow(a=a, b=b, ratio=None if r.ratio is None else _n(r.ratio))}
     clearance = {} if r.clearance is None else {"clearance": _n(r.clearance)}
     if r.kind == "thread":
         return {"thread": _Flow(shaft=r.first, hole=r.second, pitch=None if r.pitch is None else _n(r.pitch),
@@ -309,7 +315,7 @@ def _object(model: AssemblyModel, obj: ObjectModel, listed: dict[str | None, lis
         out["rigid"] = obj.rigid  # not what its relations alone would say: state it
     out["parts"] = {p: _object(model, model.objects[p], listed) for p in obj.parts}
     if listed.get(obj.name):
-        out["relations"] = [_relation(r) for r in listed[obj.name]]
+        out["relations"] = [_relation(r, model) for r in listed[obj.name]]
     return out
 
 
@@ -331,7 +337,7 @@ def dump_assembly(model: AssemblyModel) -> str:
         doc["clearance"] = _n(model.clearance)
     doc["objects"] = {name: _object(model, model.objects[name], listed) for name in model.roots}
     if listed.get(None):
-        doc["relations"] = [_relation(r) for r in listed[None]]
+        doc["relations"] = [_relation(r, model) for r in listed[None]]
     if model.tasks:
         doc["tasks"] = [_task(t, model.tolerance) for t in model.tasks]
     return yaml_text(doc)

@@ -72,6 +72,7 @@ from kr.kb.contact_graph import joined_pairs
 from kr.kb.domain import group_members, is_joint, relation_kind, world_constraints
 from kr.kb.joints import advance_joints, joint_text
 from kr.kb.knowledge_base import KnowledgeBase
+from kr.kb.trains import driven_twists, train_of
 from kr.model.assembly import ObjectModel, Relation
 from kr.model.tasks import Break, EstablishAgainst, Insert, Move, Screw, Task
 from kr.motion.establish import against_motion, against_within, insert_motion, is_progress, motion_measure
@@ -364,7 +365,49 @@ class _Driver:
             rest = left
             if self.is_still(rest):
                 return motions
+            if tried == 1 and fixed is None:
+                # nothing done yet: the whole motion as asked (``rest`` is it, up to rounding)
+                geared = self.geared(body, rest if motions else xi, path is not None, axis)
+                if isinstance(geared, str):
+                    out_of_range = out_of_range or geared
+                elif geared is not None:
+                    return motions + geared
         raise RefusedError(self.blocked_reason(body, xi, rest, what, first_result, tried, out_of_range, fixed))
+
+    def geared(self, body: str, xi: np.ndarray, as_path: bool, axis: tuple[float, float, float] | None
+               ) -> list[Motion] | str | None:
+        """``body``'s group moving by ``xi`` and the units its gears and belts couple turning with it, or None.
+
+        Each unit of the train moves by its own twist (:func:`kr.kb.trains.driven_twists`:
+        the least motion of the others that lets ``body`` do ``xi``), the whole way or not
+        at all; the joints they turn follow, then the relations and the sweep are checked
+        as for one set. None when the train cannot, or when ``body`` has no gear or belt;
+        the reason when the relations would let the train move but a limit, a relation's
+        range or a collision stops it.
+        """
+        units = train_of(self.net, body)
+        if len(units) < 2:
+            return None
+        twists = driven_twists(self.net, units, xi)
+        if twists is None:
+            return None
+        moving = [(unit, twist) for unit, twist in zip(units, twists, strict=True) if not self.is_still(twist)]
+        try:
+            with self.net.transaction():
+                starts = []
+                for unit, twist in moving:
+                    starts.append({name: self.kb.pose(name) for name in unit})
+                    advance_joints(self.net, self.joints_of(unit), unit, twist)
+                    self.apply(unit, transform_from_twist(twist))
+                self.check_relations(frozenset().union(*(unit for unit, _ in moving)))
+                for (unit, twist), start in zip(moving, starts, strict=True):
+                    self.check_sweep(unit, twist, start)
+        except RefusedError as err:
+            return str(err)
+        for unit, _ in moving:
+            self.moved.update(unit)
+        return [Motion(tuple(sorted(unit)), transform_from_twist(twist), twist if as_path else None,
+                       axis if unit == units[0] else None) for unit, twist in moving]
 
     def blocked_reason(self, body: str, xi: np.ndarray, rest: np.ndarray, what: str,
                        result: Constraint | None, tried: int, out_of_range: str | None,
@@ -572,12 +615,12 @@ class _Driver:
         return max(SWEEP_SAMPLES, math.ceil(needed))
 
     def fitted(self, bodies: list[str]) -> set[frozenset[str]]:
-        """Pairs of bodies in a fit, thread (made, or being made) or joint: their solids overlap (or touch at
-        the joint) by design."""
+        """Pairs of bodies in a fit, thread (made, or being made), joint, gear or belt: their solids overlap
+        (or touch at the joint, or mesh) by design."""
         pairs = set(self.pending_fits) | joined_pairs(self.net, self.kb.model, bodies)
         for body in bodies:
             for rel in self.kb.relations_of(body):
-                if relation_kind(self.net, rel) in ("fit", "thread"):
+                if relation_kind(self.net, rel) in ("fit", "thread", "gear", "belt"):
                     a, b = self.net.get(rel, "bodies")
                     pairs.add(frozenset((a, b)))
         return pairs

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.transforms import invert_transform
 from kr.model.assembly import AssemblyModel, ObjectModel, Relation
 from kr.search.groups import attached_groups
@@ -163,7 +164,7 @@ def units_of(model: AssemblyModel, together: tuple[str, ...] = ("attached", "joi
     # Objects of non-rigid assemblies belong to no unit; their parts do.
     result = Units(units, unit_of, touching={u: [] for u in units})
     for i, rel in enumerate(model.relations):
-        if rel.kind in together:
+        if rel.kind in together or rel.kind in COUPLINGS:  # a gear places nothing: it couples turns
             continue
         ua, ub = result.ends(rel)
         if ua == ub:

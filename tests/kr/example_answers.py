@@ -194,6 +194,15 @@ ANSWERS: list[dict] = [
     dict(file="ball.yaml", bodies=["SEAT"], rules="default", code="RP", cv=None, point=[-40.0, 0.0, 14.0],
          note="seated on the rim of a round mouth of radius 3, its centre 4 above it on the axis: turns only, "
               "about its centre"),
+    # -- gears and belts: a train of two gears and a pulley on revolute joints -----------
+    dict(file="gears/train.yaml", bodies=["G1"], rules="default", code="FIX", cv=None, point=None,
+         note="its joint's turn about z moves the mesh's pitch point (20, 0, 0) across the line of centres"),
+    dict(file="gears/train.yaml", bodies=["G2"], rules="default", code="FIX", cv=None, point=None,
+         note="its joint's turn about z through (30, 0, 0) moves the pitch point (20, 0, 0) along y"),
+    dict(file="gears/train.yaml", bodies=["G1", "G2", "P3"], rules="default", code="FIX", cv=None, point=None,
+         note="as one rigid body nothing turns about three axes at once; they turn with each other instead"),
+    dict(file="gears/bevel.yaml", bodies=["PINION"], rules="default", code="FIX", cv=None, point=None,
+         note="its turn about x moves the pitch point (-30, -15, 0) along z, across the axes' plane"),
     # -- joints: a hinge, a slide, an arm, a ball joint, a lead screw ------------------
     dict(file="joints/door-hinge.yaml", bodies=["DOOR"], rules="default", code="RL", cv=Z, point=[5.0, 0.0, 0.0],
          note="a revolute joint about z through the frame's edge (5, 0, 0): RL"),
@@ -335,6 +344,13 @@ RANGE_ANSWERS: list[dict] = [
 ]
 
 TASK_OUTCOMES: list[dict] = [
+    dict(file="gears/train.yaml", statuses=["done", "done", "refused"],
+         motions=[[["G1"], ["G2"], ["P3"]], [["P3"], ["G1"], ["G2"]], []],
+         angles=[[90, -180, 45], [-90, -180, 360], []],
+         note="G1 turned 90: G2 -2 times as far, P3 half as far; P3 turned -90: G1 -180, G2 360, every turn; "
+              "G2 cannot slide up: its joint, and no set of neighbours can"),
+    dict(file="gears/bevel.yaml", statuses=["done"], motions=[[["PINION"], ["WHEEL"]]],
+         note="the pinion turned 90 about x: the wheel 45 about -y (the other way, half as far)"),
     dict(file="fig17.yaml", statuses=["done"], motions=[[["B1"], ["B1", "B2", "B3", "B4", "B5"]]],
          note="B1 alone slides (10, 0, 0) in its TPR z; the lift (0, 0, 5) needs all five: each smaller "
               "set keeps a contact with normal z (paper Fig. 17: partly alone, partly with neighbours)"),

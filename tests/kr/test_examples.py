@@ -15,7 +15,8 @@ from kr.motion.ranges import ranges
 from tests.conftest import EXAMPLES, assert_same_within_tolerance, noisy_numbers
 from tests.kr.example_answers import ANSWERS, GROUP_ORDERS, RANGE_ANSWERS, SAVED_ANSWERS, TASK_OUTCOMES
 
-FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted(EXAMPLES.glob("joints/*.yaml")) + sorted(EXAMPLES.glob("curved/*.yaml"))
+FILES = sorted(EXAMPLES.glob("*.yaml")) + sorted(EXAMPLES.glob("joints/*.yaml")) + sorted(EXAMPLES.glob("curved/*.yaml")) \
+    + sorted(EXAMPLES.glob("gears/*.yaml"))
 COUNTS = re.compile(r"^# Counts: objects=(\d+) relations=(\d+) tasks=(\d+)$", re.MULTILINE)
 CODES = {"FREE", "TPR", "TLR", "TL", "RL", "FIX", "STATIONARY", "HEL", "TPRP", "TPRL", "RP", "UNRESOLVED"}
 #: The codes with an axis through a fit's or thread's hole (the curved contacts' points are a sphere's centre

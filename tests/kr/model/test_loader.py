@@ -257,9 +257,9 @@ EXPECTED = {
         'f.yaml:5:12: expected relations to be a list, got a mapping',
     ],
     'relation-kind': [
-        "f.yaml:6:5: expected a relation: a mapping with one key among against, fit, attached, thread, joint, got keys ['glued']",
-        'f.yaml:7:5: expected a relation: a mapping with one key among against, fit, attached, thread, joint, got a list of 2 items',
-        "f.yaml:8:5: expected a relation: a mapping with one key among against, fit, attached, thread, joint, got keys ['against', 'fit']",
+        "f.yaml:6:5: expected a relation: a mapping with one key among against, fit, attached, thread, joint, gear, belt, got keys ['glued']",
+        'f.yaml:7:5: expected a relation: a mapping with one key among against, fit, attached, thread, joint, gear, belt, got a list of 2 items',
+        "f.yaml:8:5: expected a relation: a mapping with one key among against, fit, attached, thread, joint, gear, belt, got keys ['against', 'fit']",
     ],
     'relation-pair': [
         'f.yaml:6:14: expected against to be a list of 2 names, got a list of 1 items',
