@@ -170,10 +170,11 @@ def relation_misses(net: Network, model: AssemblyModel, rel: str) -> list[str]:
 
 def coupling_relation(net: Network, rel: str) -> Relation:
     """The gear or belt frame ``rel`` as the model's :class:`~kr.model.assembly.Relation`."""
-    meshed = net.get1(rel, "meshed", None)
+    made = net.get1(rel, "meshed", None)
+    meshed = None if made is None else (bool(made[0]), float(made[1]))
     return Relation(relation_kind(net, rel), net.get1(rel, "first"), net.get1(rel, "second"),
                     owner=net.get1(rel, "owner", None), listed_in=net.get1(rel, "listed_in", None),
-                    ratio=net.get1(rel, "ratio"), meshed=None if meshed is None else (bool(meshed[0]), float(meshed[1])))
+                    ratio=net.get1(rel, "ratio"), meshed=meshed)
 
 
 def misses(net: Network, model: AssemblyModel, kind: str, first: str, second: str,
