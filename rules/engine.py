@@ -209,6 +209,107 @@ class Engine:
                     return iter([(rule, b)]), i
         return None, count
 
+    def _first(
+        self, fact: Fact, triggers: tuple[Any, ...], bucket: Any
+    ) -> tuple[Activation | None, Iterator[Activation] | None, int]:
+        """What a new fact at the top of a stack starts: ``(activation, rest, next trigger)``.
+
+        A trigger of one pattern, or of two with nothing left to test after the second
+        (the pairs a pairwise rule set is made of), gives its first activation at once,
+        found by a plain loop over the partner's bucket; ``rest`` is then its later
+        activations (None for one pattern, else a join resumed after that partner, made
+        lazily). Any other trigger gives ``(None, its activations, next trigger)``, as
+        :meth:`_next_trigger` does, and ``(None, None, len)`` when none can yield.
+        """
+        count = len(triggers)
+        memory = self.memory
+        tag = fact.tag
+        fields = fact.fields
+        seen: Any = triggers[0][4] if bucket is not None else None
+        i = 0
+        while i < count:
+            rank, position, rule, consts, probe, end = triggers[i]
+            if probe is not None:
+                if probe is not seen:
+                    seen = probe
+                    kind, index, key_of = probe
+                    if index < 0:
+                        bucket = memory.by_type.get(kind)
+                    else:
+                        bucket = memory.tables[index].get(key_of(fields))
+                    if bucket and next(iter(bucket)) >= tag:
+                        bucket = None
+                if not bucket:  # no older partner: no trigger of this probe can yield
+                    i = end
+                    continue
+            i += 1
+            for name, value in consts:
+                if fields.get(name) != value:
+                    break
+            else:
+                plan = rule.plans[position]
+                step = plan[0]
+                b = step.bind(fields, fact)
+                if step.same and any(fields.get(name) != b[var] for name, var in step.same):
+                    continue
+                if step.checks and not self._passes(rule, step.checks, step.places, b):
+                    continue
+                if len(plan) == 1:
+                    if self._admits(rule, (fact,), b):
+                        return (rule, b), None, i
+                    continue
+                if len(plan) > 2 or rule.final_checks or rule.negatives or self._room <= 0:
+                    return None, self._join(rule, plan, 1, b, (fact,), tag, bucket), i
+                partner = self._partner(rule, plan[1], b, tag, bucket)
+                if partner is not None:
+                    return (rule, b), _LaterPartners(self, rule, plan, fact, partner, bucket), i
+        return None, None, count
+
+    def _partner(self, rule: CompiledRule, step: Step, b: Bindings, limit: int, bucket: dict[int, Fact]) -> Fact | None:
+        """The newest fact of ``bucket`` older than ``limit`` that completes a two-pattern activation, bound into ``b``.
+
+        :meth:`_join`'s last step without the generator: every candidate counts
+        against the run's match budget.
+        """
+        binds, one_field, one_var, same, checks, fact_key, binding, _, _, _ = step.spec
+        tried = 0
+        for fact in reversed(bucket.values()):
+            tried += 1
+            if fact.tag >= limit:
+                continue
+            fields = fact.fields
+            if one_var is not None:
+                b[one_var] = fields.get(one_field)
+            else:
+                for name, var in binds:
+                    b[var] = fields.get(name)
+            if same and any(fields.get(name) != b[var] for name, var in same):
+                continue
+            b[fact_key] = fact
+            if binding is not None:
+                b[binding] = fact
+            if checks:
+                check = None
+                try:
+                    for check in checks:
+                        if not check(b):
+                            break
+                    else:
+                        check = None
+                except RuleError:
+                    raise
+                except Exception as err:
+                    mark, text = step.places.get(id(check), (rule.rule.mark, "a condition"))
+                    raise _evaluation_error(rule, mark, text, err) from err
+                if check is not None:
+                    continue
+            self._room -= tried
+            self._tried_by[rule.rank] += tried
+            return fact
+        self._room -= tried
+        self._tried_by[rule.rank] += tried
+        return None
+
     def _after_retract(self, fact: Fact) -> None:
         rules = self.program.negative_types.get(fact.type)
         if not rules:
@@ -235,6 +336,7 @@ class Engine:
         used: tuple[Fact, ...],
         limit: int,
         bucket: dict[int, Fact] | None = None,
+        below: int = 0,
     ) -> Iterator[Activation]:
         """The activations that extend ``b`` (facts ``used``) from step ``i`` of the plan on, newest first.
 
@@ -243,6 +345,9 @@ class Engine:
         facts still to try (older than the last one tried) are taken afresh, so a fact
         retracted meanwhile is never tried and a join whose first candidate fires costs
         nothing more. Every candidate counts against the run's match budget.
+
+        ``below``, if given, resumes a join that yielded the candidate of that tag: only
+        older candidates are left, and the budget was checked when it started.
         """
         step = plan[i]
         memory = self.memory
@@ -255,10 +360,14 @@ class Engine:
                 return
         binds, one_field, one_var, same, checks, fact_key, binding, last, distinct, leftover = step.spec
         tried_by, rank = self._tried_by, rule.rank
-        if self._room <= 0:  # the budget is spent: say so, and go on from here in a later run
-            yield _OVER
+        candidates: Iterator[Fact]
+        if below:
+            candidates = _older(bucket, below)
+        else:
+            if self._room <= 0:  # the budget is spent: say so, and go on from here in a later run
+                yield _OVER
+            candidates = reversed(bucket.values())
         clock, removed = memory.clock, memory.removed
-        candidates: Iterator[Fact] = reversed(bucket.values())
         # One bindings dict for the whole join: each candidate overwrites the same keys,
         # and an activation's bindings are used up (fired) before the join goes on.
         nb = b
@@ -461,7 +570,21 @@ class Engine:
                         if not bucket or next(iter(bucket)) >= fact.tag:  # no older partner, now or ever
                             stack.pop()
                             continue
-                    activations, index = self._next_trigger(fact, triggers, 0, bucket)
+                    found, activations, index = self._first(fact, triggers, bucket)
+                    if found is not None:  # one activation, made without a cursor or a generator
+                        rule = found[0]
+                        top = len(stack) - 1
+                        if fired >= cap:  # not lost: the next run fires it first
+                            stack[top] = [_resumed(found, activations), fact, triggers, index]
+                            raise self._cap_error(cap, counts, rule)
+                        fired += 1
+                        counts[rule.rank] += 1
+                        try:
+                            self._fire(rule, found[1])
+                        finally:
+                            if fact.live:  # it may anchor more: its other activations from a cursor
+                                stack[top] = [activations, fact, triggers, index]
+                        break
                     if activations is None:
                         stack.pop()
                         continue
@@ -620,12 +743,43 @@ class _HeapFeed:
         self.engine._push_rules(fact)
 
 
-def _resumed(activation: Activation, rest: Iterator[Activation]) -> Iterator[Activation]:
+class _LaterPartners:
+    """The activations a two-pattern anchor has after its first partner: a join resumed there, made when first asked."""
+
+    __slots__ = ("engine", "rule", "plan", "anchor", "partner", "bucket", "join")
+
+    def __init__(
+        self, engine: Engine, rule: CompiledRule, plan: list[Step], anchor: Fact, partner: Fact, bucket: dict[int, Fact]
+    ) -> None:
+        self.engine = engine
+        self.rule = rule
+        self.plan = plan
+        self.anchor = anchor
+        self.partner = partner
+        self.bucket = bucket
+        self.join: Iterator[Activation] | None = None
+
+    def __iter__(self) -> Iterator[Activation]:
+        return self
+
+    def __next__(self) -> Activation:
+        if self.join is None:
+            anchor = self.anchor
+            if not anchor.live:
+                raise StopIteration
+            b = self.plan[0].bind(anchor.fields, anchor)
+            # only partners older than the one that fired: those the join had still to try
+            self.join = self.engine._join(self.rule, self.plan, 1, b, (anchor,), anchor.tag, self.bucket, self.partner.tag)
+        return next(self.join)
+
+
+def _resumed(activation: Activation, rest: Iterator[Activation] | None) -> Iterator[Activation]:
     """The activation the cap stopped, unless one of its facts went meanwhile, then the rest."""
     rule, b = activation
     if all(b[key].live for key in rule.fact_keys):
         yield activation
-    yield from rest
+    if rest is not None:
+        yield from rest
 
 
 def _older(bucket: dict[int, Fact], below: int) -> Iterator[Fact]:

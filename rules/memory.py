@@ -143,13 +143,18 @@ def _text(value: Any) -> str:
 
 
 #: What the memory keeps per fact type: (declared fields or None, facts by tag, indexes
-#: as (key function, table) pairs, declared field types or None, the sinks fed).
+#: as (key function, table) pairs, declared field types or None, the sinks fed, and for
+#: the commonest shapes, read without a loop: the one index's key function and table
+#: (else None, None), the one sink's ``append`` (else None)).
 Shelf = tuple[
     "tuple[str, ...] | None",
     "dict[int, Fact]",
     "tuple[tuple[KeyFunction, dict[tuple[Any, ...], dict[int, Fact]]], ...]",
     "dict[str, str] | None",
     "list[Any]",
+    "KeyFunction | None",
+    "dict[tuple[Any, ...], dict[int, Fact]] | None",
+    "Callable[[Fact], Any] | None",
 ]
 
 
@@ -189,9 +194,13 @@ class WorkingMemory:
 
     def _shelf(self, type_name: str) -> Shelf:
         """The shelf of a type not seen before (its by-type dict made now)."""
-        facts = self.by_type.setdefault(type_name, {})
-        sinks: list[Any] = []
-        shelf = (self.schema.get(type_name), facts, self.indexes.get(type_name, ()), self.types.get(type_name), sinks)
+        return self._shelved(type_name, self.by_type.setdefault(type_name, {}), [])
+
+    def _shelved(self, type_name: str, facts: dict[int, Fact], sinks: list[Any]) -> Shelf:
+        indexes = self.indexes.get(type_name, ())
+        key_of, table = indexes[0] if len(indexes) == 1 else (None, None)
+        push = sinks[0].append if len(sinks) == 1 else None
+        shelf = (self.schema.get(type_name), facts, indexes, self.types.get(type_name), sinks, key_of, table, push)
         self._shelves[type_name] = shelf
         return shelf
 
@@ -200,7 +209,8 @@ class WorkingMemory:
 
         The engine's agenda is fed so: a new fact goes on its stacks as it is added.
         """
-        (self._shelves.get(type_name) or self._shelf(type_name))[4].append(sink)
+        shelf = self._shelves.get(type_name) or self._shelf(type_name)
+        self._shelved(type_name, shelf[1], [*shelf[4], sink])
 
     def tick(self) -> int:
         """Advance the clock: the next time tag (also used to date events that are not facts)."""
@@ -223,7 +233,7 @@ class WorkingMemory:
             the wrong declared type.
         """
         shelf = self._shelves.get(type_name) or self._shelf(type_name)
-        declared, by_type, indexes, types, sinks = shelf
+        declared, by_type, indexes, types, sinks, key_of, table, push = shelf
         values: dict[str, Any]
         if complete:
             values = fields  # type: ignore[assignment]  # the docstring's contract: a new dict
@@ -245,15 +255,26 @@ class WorkingMemory:
         fact.tag = tag
         fact.live = True
         by_type[tag] = fact
-        for key_of, table in indexes:
+        if key_of is not None:  # one index (the common case): no loop
             key = key_of(values)
-            bucket = table.get(key)
+            bucket = table.get(key)  # type: ignore[union-attr]
             if bucket is None:
-                table[key] = {tag: fact}
+                table[key] = {tag: fact}  # type: ignore[index]
             else:
                 bucket[tag] = fact
-        for sink in sinks:
-            sink.append(fact)
+        else:
+            for index_key, index_table in indexes:
+                key = index_key(values)
+                bucket = index_table.get(key)
+                if bucket is None:
+                    index_table[key] = {tag: fact}
+                else:
+                    bucket[tag] = fact
+        if push is not None:
+            push(fact)
+        else:
+            for sink in sinks:
+                sink.append(fact)
         return fact
 
     def _filled(self, type_name: str, fields: Mapping[str, Any], declared: tuple[str, ...]) -> dict[str, Any]:
@@ -277,12 +298,21 @@ class WorkingMemory:
         del by_type[tag]
         fact.live = False
         self.removed += 1
-        for key_of, table in shelf[2]:
+        key_of = shelf[5]
+        if key_of is not None:  # one index: no loop
+            table = shelf[6]
             key = key_of(fact.fields)
-            bucket = table[key]
+            bucket = table[key]  # type: ignore[index]
             del bucket[tag]
             if not bucket:
-                del table[key]
+                del table[key]  # type: ignore[union-attr]
+            return True
+        for index_key, index_table in shelf[2]:
+            key = index_key(fact.fields)
+            bucket = index_table[key]
+            del bucket[tag]
+            if not bucket:
+                del index_table[key]
         return True
 
     def lookup(self, type_name: str, fields: tuple[str, ...] = (), key: tuple[Any, ...] = ()) -> dict[int, Fact]:
