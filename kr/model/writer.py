@@ -28,7 +28,7 @@ import yaml
 from numpy.typing import ArrayLike
 
 from kr.geometry.features import Feature, feature_frame
-from kr.geometry.formatting import plain_number, rounded
+from kr.geometry.formatting import noise_bound, plain_number, rounded
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import (
     axis_angle_point_from_transform,
@@ -207,8 +207,14 @@ def _joint(r: Relation) -> dict[str, Any]:
         out["pitch"] = _n(j.pitch)
     # A turn without limits is written within one turn either way: the pose is the same, the zero is read again
     # from it on load, and whole turns piled up by a program would pass the format's bound on an angle.
-    # (Within a turn already, it is kept as it is: rounding it to 12 places wrote 90 deg as 90.00000000000593.)
-    turn = j.turn if j.turn_limits is not None or abs(j.turn) <= math.pi else math.remainder(j.turn, 2.0 * math.pi)
+    # The wrapped turn carries the rounding of the whole turns taken off: the degrees it rounds to, when they
+    # are within that noise. (A turn within one turn is kept as it is: rounding it to 12 places in radians,
+    # as this did, wrote 90 deg as 90.00000000000593.)
+    turn = j.turn
+    if j.turn_limits is None and abs(turn) > math.pi:
+        turn = math.remainder(turn, 2.0 * math.pi)
+        snapped = math.radians(rounded(math.degrees(turn)))
+        turn = snapped if abs(snapped - turn) <= noise_bound(j.turn) else turn
     if j.kind == "cylindrical":
         limits = {k: _joint_bounds(b, k == "turn") for k, b in (("turn", j.turn_limits), ("slide", j.slide_limits))
                   if b is not None}
