@@ -55,7 +55,7 @@ import json
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import networkx as nx
@@ -68,10 +68,19 @@ from kr.dof.twists import exact_simplify
 from kr.errors import ExportError
 from kr.geometry.features import PlacedFeature, place
 from kr.geometry.formatting import exact_text, number_text, plain_number, rounded
+from kr.geometry.gears import COUPLINGS, MeshError, factor_of, mesh_between
 from kr.geometry.relation_check import depth_range, face_separation, insertion_depth
-from kr.geometry.tolerance import ROUNDING
+from kr.geometry.tolerance import ROUNDING, Tolerance
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
-from kr.kb.domain import is_joint, rules_of, simplify_constraints, tolerance_of, world_constraints
+from kr.kb.domain import (
+    coupling_kind,
+    is_joint,
+    relation_kind,
+    rules_of,
+    simplify_constraints,
+    tolerance_of,
+    world_constraints,
+)
 from kr.kb.joints import JOINT_CODES, joint_motion, joint_of
 from kr.kb.knowledge_base import KnowledgeBase
 
@@ -476,6 +485,8 @@ class _Subtrees:
             constraints = world_constraints(net, frozenset({body}))
             held = len(constraints) - len(names)  # a STATIONARY of an assembly holding the body comes first
             for i, c in enumerate(constraints):
+                if c.source is not None and c.source in net and coupling_kind(net, c.source) is not None:
+                    continue  # a gear's or belt's: a mimic between the joints, not a hold on the subtree
                 partners = () if i < held else net.get(names[i - held], "partner")  # none for STATIONARY
                 partner = str(partners[0]) if partners else None
                 for v in self._up(body, partner):
@@ -666,6 +677,10 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
                 raise ExportError(f"the joint {rel} names the assembly {named[0]}: URDF export takes joints "
                                   "between blocks, cylinders and spheres only (name a part instead)")
     graph = kb.contact_graph()
+    # A gear or belt couples two joints' values rather than hanging one body from another: it is a mimic.
+    couplings = [(a, b, data["relation"]) for a, b, data in graph.edges(data=True) if data["kind"] in COUPLINGS]
+    graph.remove_edges_from([(a, b, key) for a, b, key, data in list(graph.edges(keys=True, data=True))
+                             if data["kind"] in COUPLINGS])
     tree, stationary = _spanning_tree(kb, graph)
     parents = {body: entry[0] for body, entry in tree.items()}
     subtrees = _Subtrees(kb, parents)
@@ -749,8 +764,57 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
             approximations.append(f"{_label(bodies)}: {constraint} {APPROXIMATED['TPR']}")
         links[link_of[body]] = Link(link_of[body], body, correction @ joint2world, body2link)
     loops = _loops(graph, parents, stationary)
+    joints, unmimicked = _mimics(kb, joints, link_of, couplings)
+    loops += tuple(Loop(rel, (a, b)) for a, b, rel in unmimicked)
     return KinematicTree(kb.model.name, tuple(links.values()), tuple(joints), loops, tuple(approximations),
                          tuple(notes))
+
+
+def _mimics(kb: KnowledgeBase, joints: list[Joint], link_of: dict[str, str],
+            couplings: list[tuple[str, str, str]]) -> tuple[list[Joint], list[tuple[str, str, str]]]:
+    """Each gear's or belt's second joint mimicking the first by the ratio, where both are turns about the mesh's
+    axes and the second follows nothing yet; the couplings that cannot be said so.
+
+    URDF's mimic is ``value = multiplier * other + offset``, both values about each joint's
+    own axis: the multiplier is the mesh's factor with the senses of the joints' axes
+    against the mesh's. A chain (a gear driven by a mimic) follows the first joint itself,
+    the multipliers multiplied: not every reader takes a mimic of a mimic.
+    """
+    by_child = {joint.child: i for i, joint in enumerate(joints)}
+    left: list[tuple[str, str, str]] = []
+    tol = tolerance_of(kb.net)
+    for a, b, rel in couplings:
+        first, second = str(kb.net.get1(rel, "first")), str(kb.net.get1(rel, "second"))
+        ia, ib = by_child.get(link_of.get(first.partition(".")[0], "")), by_child.get(link_of.get(
+            second.partition(".")[0], ""))
+        if ia is None or ib is None:
+            left.append((a, b, rel))
+            continue
+        ja, jb = joints[ia], joints[ib]
+        try:
+            mesh = mesh_between(kb.placed(first), kb.placed(second), str(relation_kind(kb.net, rel)),
+                                float(kb.net.get1(rel, "ratio")), tol)
+        except MeshError:
+            left.append((a, b, rel))
+            continue
+        senses = [_turn_sense(joint, axis, tol) for joint, (_, axis) in zip((ja, jb), mesh.axes, strict=True)]
+        if None in senses or jb.mimic is not None:
+            left.append((a, b, rel))
+            continue
+        multiplier = factor_of(str(relation_kind(kb.net, rel)), float(kb.net.get1(rel, "ratio"))) \
+            * float(senses[0] or 0.0) * float(senses[1] or 0.0)
+        leader, factor = (ja.name, 1.0) if ja.mimic is None else ja.mimic
+        joints[ib] = replace(jb, mimic=(leader, multiplier * factor), relations=(*jb.relations, rel))
+    return joints, left
+
+
+def _turn_sense(joint: Joint, axis: tuple[float, float, float], tol: Tolerance) -> float | None:
+    """+1 or -1: how a turn of ``joint`` about its own axis goes about ``axis`` (None: it turns about no such line)."""
+    c = joint.constraint
+    if joint.type not in ("revolute", "continuous") or c is None or c.cv is None:
+        return None
+    along = float(np.dot(np.asarray(c.cv, dtype=np.float64), np.asarray(axis, dtype=np.float64)))
+    return None if abs(abs(along) - 1.0) > tol.angular else (1.0 if along > 0 else -1.0)
 
 
 def _loops(graph: nx.MultiGraph, parents: dict[str, str | None], stationary: set[str]) -> tuple[Loop, ...]:
@@ -935,8 +999,9 @@ def urdf_text(kb: KnowledgeBase, scale: float = 1.0, density: float = DEFAULT_DE
         elif joint.type == "revolute" and joint.limits is not None:
             ET.SubElement(element, "limit", lower=_num(joint.limits[0]), upper=_num(joint.limits[1]),
                           effort="0", velocity="0")
-        if joint.mimic is not None:
-            ET.SubElement(element, "mimic", joint=joint.mimic[0], multiplier=_num(joint.mimic[1] * scale), offset="0")
+        if joint.mimic is not None:  # a slide following a turn is a length a radian, scaled; a turn's is a ratio
+            multiplier = joint.mimic[1] * (scale if joint.type == "prismatic" else 1.0)
+            ET.SubElement(element, "mimic", joint=joint.mimic[0], multiplier=_num(multiplier), offset="0")
     ET.indent(robot)
     return '<?xml version="1.0" encoding="utf-8"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"
 
