@@ -27,6 +27,7 @@ cannot begin inside a transaction: neither could be undone with the other.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping
 from types import MappingProxyType, TracebackType
 from typing import TYPE_CHECKING, Any, Protocol
@@ -64,6 +65,8 @@ class BulkLoad:
         self._mark: Mapping[str, Any] = MappingProxyType({})
         self._puts: list[tuple[str, str, bool, str | None]] = []  # on older frames: (frame, slot, slot made, ref)
         self._types: dict[tuple[str, ...], dict[str, str | None]] = {}  # checked kinds -> slot -> type facet
+        self._ones: dict[str, tuple[str]] = {}  # a name -> the one-value tuple of it the load's slots share
+        self._shared: dict[int, tuple[Any]] = {}  # id of a tuple value -> the one-value tuple of it (kept alive)
 
     def __enter__(self) -> BulkLoad:
         self._net._log.hold("the network is in a bulk load: expected no other change until it ends")
@@ -101,11 +104,10 @@ class BulkLoad:
             parents = given_kinds
         f = Frame(name, False)
         values = f.values
-        edges: list[tuple[str, str, str]] = []
+        refs: list[tuple[str, str]] = []  # (value, slot) of the frame-valued slots: the frame's edges
         if parents:
             values[AKO] = parents
-            for parent in parents:
-                edges += ((name, parent, AKO), (parent, name, INSTANCE))
+        ones, shared = self._ones, self._shared
         for slot, spec in (slots or _NO_SLOTS).items():
             # The common case first: a dict {"value": [one value]}.
             given = spec.get("value") if type(spec) is dict and len(spec) == 1 and type(slot) is str else None
@@ -114,9 +116,30 @@ class BulkLoad:
                 if given is None:
                     values[slot] = ()
                     continue
+            kept: tuple[Any, ...]
             if len(given) == 1:
                 v = given[0]
-                kept: tuple[Any, ...] = (v if type(v) is str else plain(v, f"{name}.{slot}"),)
+                kind_of_v = type(v)
+                if kind_of_v is str:
+                    # One shared tuple per name: the names repeat from frame to frame
+                    # (every feature's ``of``, every constraint's ``body``).
+                    found = ones.get(v)
+                    if found is None:
+                        found = ones[v] = (v,)
+                    kept = found
+                elif kind_of_v is bool or kind_of_v is int or (kind_of_v is float and math.isfinite(v)):
+                    kept = (v,)
+                elif kind_of_v is tuple:
+                    # A vector given again (the same object: the caller shares equal ones)
+                    # shares its one-value tuple too.
+                    one = shared.get(id(v))
+                    if one is None or one[0] is not v:
+                        one = (plain(v, f"{name}.{slot}"),)
+                        if one[0] is v:
+                            shared[id(v)] = one
+                    kept = one
+                else:
+                    kept = (plain(v, f"{name}.{slot}"),)
             else:
                 kept = _distinct([plain(v, f"{name}.{slot}") for v in given])
                 if not kept:
@@ -128,7 +151,7 @@ class BulkLoad:
                 for v in kept:
                     if type(v) is not str or v not in frames:
                         net._check_ref(name, slot, v)  # raises
-                    edges.append((name, v, slot))
+                    refs.append((v, slot))
             values[slot] = kept if len(kept) <= LARGE else ValueSet(kept)
         # Now that nothing can be refused: the frame, its place among its kinds, its edges.
         f.facets = self._mark
@@ -136,7 +159,7 @@ class BulkLoad:
         net._values[name] = values
         for parent in parents:
             frames[parent].instances_to_write()[name] = None
-        net._graph.add_frame(name, edges)
+        net._graph.add_new_frame(name, parents, refs)
         return name
 
     def put(self, frame: str, slot: str, value: Any) -> bool:

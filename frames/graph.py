@@ -62,6 +62,41 @@ class FrameGraph(nx.MultiDiGraph):
         else:
             self._changed()
 
+    def add_new_frame(self, name: str, kinds: tuple[str, ...], refs: list[tuple[str, str]]) -> None:
+        """A node for the new frame ``name`` with its edges: ``ako`` to each of ``kinds`` and
+        ``instance`` back, then ``(name, value, slot)`` for each ``(value, slot)`` of ``refs``.
+
+        The edges :meth:`add_frame` makes of the same list (``ako`` and ``instance`` of each
+        kind in turn, then the refs), in the same order, built in one pass: nothing else
+        can lie between a new frame and its neighbours yet.
+        """
+        keysets = self._keysets
+        out: dict[str, Mapping[str, Mapping[str, Any]]] = {}
+        into: dict[str, Mapping[str, Mapping[str, Any]]] = {}
+        succ_of, pred_of = self._out, self._in
+        ako = keysets.get(("ako",)) or self._keyset(("ako",))
+        instance = keysets.get(("instance",)) or self._keyset(("instance",))
+        for kind in kinds:
+            out[kind] = ako
+            into[kind] = instance
+        for v, key in refs:
+            keys = out.get(v)
+            if keys is None:
+                out[v] = keysets.get((key,)) or self._keyset((key,))
+            elif key not in keys:
+                out[v] = self._keyset((*keys, key))
+        if name in out:  # a frame naming itself: its own edges in both tables
+            into[name] = out[name]
+        succ_of[name] = out
+        pred_of[name] = into
+        self._data[name] = NO_DATA
+        for kind in kinds:
+            succ_of[kind][name] = instance
+        for v, keys in out.items():
+            if v != name:
+                pred_of[v][name] = keys
+        self._changed()
+
     def drop_frame(self, name: str) -> None:
         """Remove the node ``name`` and any edge left at it."""
         out, into = self._out, self._in

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import builtins
 from dataclasses import dataclass, field, fields
-from functools import cache
+from functools import cache, cached_property
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -117,9 +117,10 @@ class Feature:
 
     __hash__ = None  # type: ignore[assignment]
 
-    @property
+    @cached_property
     def ref(self) -> str:
-        """The feature's name in files: ``OBJECT.FEATURE``."""
+        """The feature's name in files: ``OBJECT.FEATURE`` (made once: it names the feature's frame,
+        a key of many tables, which then share one string)."""
         return f"{self.object}.{self.name}"
 
     @property

@@ -28,6 +28,7 @@ from __future__ import annotations
 import gc
 from collections.abc import Iterator
 from contextlib import contextmanager
+from typing import Any
 
 import numpy as np
 
@@ -131,8 +132,9 @@ def _add_settings(out: FrameWriter, model: AssemblyModel, rules: str) -> None:
 
 def _add_objects(out: FrameWriter, model: AssemblyModel) -> None:
     """Every object and its features, then which is part of which (no demon has anything to do)."""
+    shared = _Shared()
     for obj in model.objects.values():
-        _add_object(out, model, obj)
+        _add_object(out, model, obj, shared)
     for obj in model.objects.values():
         if obj.parent is not None:
             out.put(obj.name, "part_of", obj.parent)
@@ -141,45 +143,57 @@ def _add_objects(out: FrameWriter, model: AssemblyModel) -> None:
             out.put(obj.name, "rigid", True)
 
 
-def _matrix_value(m: np.ndarray) -> tuple[tuple[float, ...], ...]:
-    return tuple(map(tuple, np.asarray(m, dtype=np.float64).tolist()))
+class _Shared:
+    """Equal vectors and matrix rows given as one tuple (kept by their exact bits): a grid's
+    blocks have the same pin, faces of the same size and poses on a few rows, and each
+    tuple of floats costs about 130 bytes a frame (1.3 GB at 100,000 bodies)."""
+
+    def __init__(self) -> None:
+        self.vectors: dict[bytes, tuple[float, ...]] = {}
+
+    def vector(self, v: Any) -> tuple[float, ...]:
+        arr = np.asarray(v, dtype=np.float64)
+        key = arr.tobytes()
+        found = self.vectors.get(key)
+        if found is None:
+            found = self.vectors[key] = tuple(arr.tolist())
+        return found
+
+    def matrix(self, m: np.ndarray) -> tuple[tuple[float, ...], ...]:
+        return tuple(self.vector(row) for row in np.asarray(m, dtype=np.float64))
 
 
-def _vector_value(v: np.ndarray) -> tuple[float, ...]:
-    return tuple(np.asarray(v, dtype=np.float64).tolist())
-
-
-def _add_object(out: FrameWriter, model: AssemblyModel, obj: ObjectModel) -> None:
-    slots: dict[str, dict[str, object]] = {"pose": {"value": [_matrix_value(model.body2world[obj.name])]}}
+def _add_object(out: FrameWriter, model: AssemblyModel, obj: ObjectModel, shared: _Shared) -> None:
+    slots: dict[str, dict[str, object]] = {"pose": {"value": [shared.matrix(model.body2world[obj.name])]}}
     if obj.size is not None:
-        slots["size"] = {"value": [tuple(obj.size)]}
+        slots["size"] = {"value": [shared.vector(obj.size)]}
     if obj.radius is not None:
         slots["radius"] = {"value": [obj.radius]}
     if obj.length is not None:
         slots["length"] = {"value": [obj.length]}
     out.instance(obj.name, (obj.shape,), slots)
     for feature in obj.features.values():
-        _add_feature(out, feature, obj.shape)
+        _add_feature(out, feature, obj.shape, shared)
         out.put(obj.name, "features", feature.ref)
 
 
-def _add_feature(out: FrameWriter, f: Feature, shape: str) -> None:
+def _add_feature(out: FrameWriter, f: Feature, shape: str, shared: _Shared) -> None:
     slots: dict[str, dict[str, object]] = {
         "of": {"value": [f.object]},
-        "at": {"value": [_vector_value(f.origin)]},
+        "at": {"value": [shared.vector(f.origin)]},
     }
     if f.builtin and not f.is_curved:
         kind = builtin_kind(shape, f.name)  # directions inherited from the shape's kind
     else:
         kind = f.kind
-        slots["axis"] = {"value": [_vector_value(f.axis)]}
-        slots["xdir"] = {"value": [_vector_value(f.xdir)]}
+        slots["axis"] = {"value": [shared.vector(f.axis)]}
+        slots["xdir"] = {"value": [shared.vector(f.xdir)]}
     if f.is_curved:  # a cylinder's side, a sphere's surface: a face that says what it is
         slots["surface"] = {"value": [f.surface]}
         slots["builtin"] = {"value": [True]}
     for name in ("extent", "rect"):
         if getattr(f, name) is not None:
-            slots[name] = {"value": [tuple(getattr(f, name))]}
+            slots[name] = {"value": [shared.vector(getattr(f, name))]}
     for name in ("radius", "depth", "length"):
         if getattr(f, name) is not None:
             slots[name] = {"value": [getattr(f, name)]}
