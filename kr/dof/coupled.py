@@ -118,8 +118,27 @@ def coupled_motions(own: Sequence[Sequence[Constraint]], links: Sequence[Link], 
     u, s, _ = np.linalg.svd(product @ same.T, full_matrices=True)
     s = np.r_[s, np.zeros(u.shape[0] - s.shape[0])]
     apart = np.sqrt(np.clip(1.0 - s * s, 0.0, None)) > system.frame.threshold
-    keep = u[:, apart].T @ product
+    keep = _readable(u[:, apart].T @ product, system.frame.threshold)
     return [system.frame.world(row.reshape(units, 6)) for row in keep]
+
+
+def _readable(rows: np.ndarray, threshold: float) -> np.ndarray:
+    """The span of orthonormal ``rows`` again, made from the product's axes in order (each unit's turns about
+    x, y, z, then its slides), each row's entries below ``threshold`` dropped: the same motions for the same
+    span, a gear's turn apart from a slide along the axes rather than mixed with it."""
+    out: list[np.ndarray] = []
+    for axis in np.eye(rows.shape[1]):
+        if len(out) == rows.shape[0]:
+            break
+        v = rows.T @ (rows @ axis)  # the axis projected on the span
+        for q in out:
+            v = v - q * float(q @ v)
+        size = float(np.linalg.norm(v))
+        if size > threshold:
+            v = v / size
+            v[np.abs(v) <= threshold] = 0.0
+            out.append(v / float(np.linalg.norm(v)))
+    return np.array(out).reshape(-1, rows.shape[1])
 
 
 def driven_motion(own: Sequence[Sequence[Constraint]], links: Sequence[Link], driven: int, twist: np.ndarray,

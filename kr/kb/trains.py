@@ -103,9 +103,10 @@ def coupled_answer(net: Network, bodies: Iterable[str]) -> list[dict[str, np.nda
         return []
     out = []
     for twists in coupled_motions(own, links, tolerance_of(net)):
-        first = next(t for t in twists if float(np.linalg.norm(t)) > 1e-12)
-        size = float(np.linalg.norm(first[:3])) or float(np.linalg.norm(first))
-        leading = next(float(x) for x in first if abs(x) > 1e-9 * size)  # its first turn (or slide) positive
+        first = next(t for t in twists if float(np.linalg.norm(t)) > 0.0)
+        turn = float(np.linalg.norm(first[:3]))
+        size = turn if turn > 0.0 else float(np.linalg.norm(first[3:]))
+        leading = next(float(x) for x in first if x != 0.0)  # its first turn (or slide) positive
         twists = twists / (size if leading > 0.0 else -size)
         out.append({member: twists[u] for u, unit in enumerate(units) for member in sorted(unit)})
     return out

@@ -181,3 +181,15 @@ def test_a_gear_broken_by_moving_its_partner_away_is_refused():
     kb = KnowledgeBase.from_text(text, "p.yaml")
     outcome = move(kb, "G2", {"xyz": [5, 0, 0]})
     assert outcome.status == "refused" and "gear" in str(outcome.reason) and "apart" in str(outcome.reason)
+
+
+def test_gears_that_also_slide_show_the_turn_and_the_slide_apart():
+    """On circular fits each wheel may slide along its axis too: the coupled turn, then the relative slide."""
+    text = pair().replace("kind: revolute", "kind: cylindrical")
+    kb = KnowledgeBase.from_text(text, "p.yaml")
+    assert kb.dof(["G1", "G2"]).result.code == "TL"  # both slide together along z
+    turn_motion, slide_motion = kb.coupled(["G1", "G2"])
+    assert turn_motion["G1"] == pytest.approx([0, 0, 1, 0, 0, 0], abs=1e-12)
+    assert turn_motion["G2"] == pytest.approx([0, 0, -2, 0, 60, 0], abs=1e-12)
+    assert slide_motion["G1"] == pytest.approx([0, 0, 0, 0, 0, 1], abs=1e-12)
+    assert slide_motion["G2"] == pytest.approx([0, 0, 0, 0, 0, -1], abs=1e-12)
