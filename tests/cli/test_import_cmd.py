@@ -289,3 +289,15 @@ def test_a_damaged_urdf_is_imported_or_refused_never_a_traceback(tmp_path, data)
         errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
         assert errors and all(line.startswith(f"error: {robot}:") for line in errors), errors
         assert not out.exists()
+
+
+@pytest.mark.parametrize("limit, missing", [('<limit upper="1"/>', "lower"), ('<limit lower="-1"/>', "upper"),
+                                            ("<limit/>", "lower and no upper")])
+def test_a_limit_left_to_urdfs_default_is_said(tmp_path, limit, missing):
+    """URDF takes a missing lower or upper as 0 (a joint that may not turn at all): taken, and said."""
+    path = tmp_path / "r.urdf"
+    path.write_text(GOOD.replace('<limit lower="-1" upper="1"/>', limit), encoding="utf-8")
+    result = run("import", str(path), "-o", str(tmp_path / "r.yaml"))
+    assert result.exit_code == 0, result.output
+    assert f"note: {path}: joint 'j': its <limit> gives no {missing}; URDF's default 0 taken" in result.stderr
+    assert "its <limit> gives" not in run("import", ARM).stderr

@@ -263,6 +263,9 @@ class _Converter:
             axis = joint2parent[:3, :3] @ joint.axis
             spec["axis"] = _rv(axis / np.linalg.norm(axis))
         q = _zero(joint)
+        if joint.defaulted:
+            self.notes.append(f"joint {joint.name!r}: its <limit> gives no {' and no '.join(joint.defaulted)}; "
+                              f"URDF's default 0 taken")
         if joint.limits is not None:
             lower, upper = joint.limits
             if kind == "revolute":

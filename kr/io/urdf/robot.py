@@ -92,6 +92,8 @@ class Joint:
     axis: np.ndarray | None = None
     limits: tuple[float, float] | None = None
     ignored: tuple[str, ...] = ()
+    #: the ``<limit>`` attributes (``lower``, ``upper``) not given, taken at URDF's default 0
+    defaulted: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -300,7 +302,10 @@ def _joint(reader: _Reader, element: Element) -> Joint | None:
         return None
     ignored = tuple(f"{element.label()}: <{tag}> (kr has no {meaning})" for tag, meaning in _UNKEPT.items()
                     if element.first(tag) is not None)
-    return Joint(name, kind, parent, child, origin, element.place, axis, limits, ignored)
+    limit = element.first("limit")
+    defaulted = tuple(end for end in ("lower", "upper") if limits is not None and limit is not None
+                      and end not in limit.attributes)
+    return Joint(name, kind, parent, child, origin, element.place, axis, limits, ignored, defaulted)
 
 
 #: Joint elements read but not kept, and what kr lacks to keep them.
