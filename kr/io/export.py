@@ -742,9 +742,11 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
                 turn = None
         turn_type = "continuous" if turn is None else "revolute"
         prefix = WORLD if parent is None else parent
+        own_name = joint_of(kb.net, jointed).name if jointed is not None else None
         if len(types) == 1:
             kind = turn_type if types[0] == "continuous" else types[0]
-            joints.append(Joint(names.take(f"{prefix}_to_{body}"), kind, parent_link.name, link_of[body],
+            # a joint relation's own name (a URDF joint's, kept by kr import), else the pair's
+            joints.append(Joint(names.take(own_name or f"{prefix}_to_{body}"), kind, parent_link.name, link_of[body],
                                 joint2parent, local_axis, constraint, relations,
                                 slide if kind == "prismatic" else turn, None, bodies))
         else:

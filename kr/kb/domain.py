@@ -213,8 +213,8 @@ def define_kinds(net: Network, shapes: Iterable[str] = (), codes: Iterable[str] 
     for kind in joints:
         if "joint" not in net:
             net.generic("joint", ("relation",), {
-                "joint_kind": {}, "origin": {}, "axis": {}, "pitch": {}, "turn_limits": {}, "slide_limits": {},
-                "turn": {}, "slide": {}, "zero": {},
+                "joint_kind": {}, "name": {}, "origin": {}, "axis": {}, "pitch": {}, "turn_limits": {},
+                "slide_limits": {}, "turn": {}, "slide": {}, "zero": {},
             })
         if JOINT_FRAMES[kind] not in net:
             net.generic(JOINT_FRAMES[kind], ("joint",), {"joint_kind": {"default": kind}})

@@ -93,7 +93,7 @@ def joint_slots(net: Network, relation: Relation) -> dict[str, dict[str, object]
         "turn": {"value": [joint.turn]}, "slide": {"value": [joint.slide]}, "zero": {"value": [_matrix_value(zero)]},
     }
     for name, value in (("axis", joint.axis), ("pitch", joint.pitch), ("turn_limits", joint.turn_limits),
-                        ("slide_limits", joint.slide_limits)):
+                        ("slide_limits", joint.slide_limits), ("name", joint.name)):
         if value is not None:
             slots[name] = {"value": [value]}
     return slots
@@ -107,7 +107,7 @@ def joint_of(net: Network, rel: str) -> Joint:
     return Joint(str(get(rel, "joint_kind")), tuple(get(rel, "origin")), None if axis is None else tuple(axis),
                  get(rel, "pitch", None), None if turn_limits is None else tuple(turn_limits),
                  None if slide_limits is None else tuple(slide_limits), float(get(rel, "turn")),
-                 float(get(rel, "slide")))
+                 float(get(rel, "slide")), get(rel, "name", None))
 
 
 def joint_text(net: Network, rel: str) -> str:

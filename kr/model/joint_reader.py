@@ -1,4 +1,4 @@
-"""Reading a ``joint:`` relation's own keys (kind, origin, axis, pitch, limits, value), each problem at its place.
+"""Reading a ``joint:`` relation's own keys (kind, name, origin, axis, pitch, limits, value), each problem at its place.
 
 - :func:`read_joint` -- the :class:`~kr.model.joints.Joint` of a ``joint:`` mapping (its
   ``bodies`` are the relation reader's, :mod:`kr.model.relations`): a known kind, an
@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from typing import Any
 
@@ -17,11 +18,13 @@ import numpy as np
 
 from kr.geometry.transforms import unit_direction
 from kr.model.joints import AXIS_KINDS, JOINT_KINDS, SLIDE, SLIDE_KINDS, TURN, TURN_KINDS, Joint, joint_limit_text
-from kr.model.numbers import COORDINATE, DIRECTION, LENGTH, ROTATION
+from kr.model.numbers import COORDINATE, DIRECTION, LENGTH, NAME_LENGTH, ROTATION
 from kr.model.readers import Reader, got
 from marked_yaml.reader import mark_of
 
 __all__ = ["read_joint"]
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f\x85\u2028\u2029]")
 
 
 def read_joint(reader: Reader, spec: dict[str, Any], mark: Any) -> Joint | None:
@@ -64,11 +67,12 @@ def read_joint(reader: Reader, spec: dict[str, Any], mark: Any) -> Joint | None:
         ok = False
     limits = _limits(reader, spec, kind)
     value = _value(reader, spec, kind)
-    if not ok or limits is None or value is None:
+    name = _name(reader, spec) if "name" in spec else None
+    if not ok or limits is None or value is None or (name is None and "name" in spec):
         return None
     turn_limits, slide_limits = limits
     turn, slide = value
-    joint = Joint(kind, origin, axis, pitch, turn_limits, slide_limits, turn, slide)
+    joint = Joint(kind, origin, axis, pitch, turn_limits, slide_limits, turn, slide, name)
     # Within the tolerance of a limit is at it, as the drivers take it (kr.kb.joints.limit_misses): a value
     # saved a rounding past its limit loads again.
     for component, bounds, now, within in ((TURN, turn_limits, turn, reader.tol.angular),
@@ -79,6 +83,19 @@ def read_joint(reader: Reader, spec: dict[str, Any], mark: Any) -> Joint | None:
                            f"[{joint_limit_text(component, bounds[0])}, {joint_limit_text(component, bounds[1])}]")
             return None
     return joint
+
+
+def _name(reader: Reader, spec: dict[str, Any]) -> str | None:
+    """A joint's own name: text of 1 to :data:`~kr.model.numbers.NAME_LENGTH` characters, no control character
+    (a URDF joint's name is kept as URDF wrote it, so any other character may be in it)."""
+    value, mark = spec["name"], mark_of(spec, "name")
+    if not isinstance(value, str) or not value or _CONTROL.search(value):
+        reader.problem(mark, f"expected the joint's name to be text without control characters, got {got(value)}")
+        return None
+    if len(value) > NAME_LENGTH:
+        reader.problem(mark, f"expected the joint's name of at most {NAME_LENGTH} characters, got {got(value)}")
+        return None
+    return value
 
 
 def _vec(a: np.ndarray) -> tuple[float, float, float]:

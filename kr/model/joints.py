@@ -31,7 +31,7 @@ TURN_KINDS = frozenset({"revolute", "cylindrical", "screw"})
 #: Kinds whose value (and limits) is a slide, in the file's length unit.
 SLIDE_KINDS = frozenset({"prismatic", "cylindrical"})
 #: The keys a ``joint:`` mapping may hold.
-JOINT_KEYS = ("kind", "bodies", "origin", "axis", "pitch", "limits", "value")
+JOINT_KEYS = ("kind", "name", "bodies", "origin", "axis", "pitch", "limits", "value")
 #: The two components of a joint's value: its turn and its slide.
 TURN, SLIDE = "turn", "slide"
 
@@ -44,7 +44,8 @@ class Joint(ValueEq):
     frame; ``pitch`` the screw's travel per turn. ``turn_limits`` (radians) and
     ``slide_limits`` (length) are ``(lower, upper)`` or None (no limit); ``turn`` and
     ``slide`` the value, where the joint is in the poses (a screw's slide follows its
-    turn and is left 0).
+    turn and is left 0); ``name`` its own name, if the file gives one (a URDF joint's,
+    kept through ``kr import`` and ``kr export``).
     """
 
     kind: str
@@ -55,6 +56,7 @@ class Joint(ValueEq):
     slide_limits: tuple[float, float] | None = None
     turn: float = 0.0
     slide: float = 0.0
+    name: str | None = None
 
     @property
     def turns(self) -> bool:
@@ -69,7 +71,7 @@ class Joint(ValueEq):
     def with_value(self, turn: float, slide: float) -> Joint:
         """The same joint at another value."""
         return Joint(self.kind, self.origin, self.axis, self.pitch, self.turn_limits, self.slide_limits, turn,
-                     slide)
+                     slide, self.name)
 
 
 def joint_limit_text(component: str, amount: float) -> str:

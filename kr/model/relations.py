@@ -145,6 +145,8 @@ class _RelationReader:
         self.table = table
         self.refs = refs
         self.named_pairs: set[frozenset[str]] = set()
+        #: each joint name met, and where
+        self.joint_names: dict[str, Any] = {}
 
     def read(self) -> RelationsRead:
         out = []
@@ -275,6 +277,14 @@ class _RelationReader:
             self.reader.problem(at, f"a joint's bodies need given poses (its value is measured from them), "
                                     f"got {unplaced[0]}'s to solve")
             return None
+        if joint.name is not None:
+            if joint.name in self.joint_names:
+                first_at = self.joint_names[joint.name]
+                where = f" (first at line {first_at.line}, column {first_at.column})" if isinstance(first_at, Mark) \
+                    else ""
+                self.reader.problem(mark_of(spec, "name"), f"a second joint named {joint.name!r}{where}")
+                return None
+            self.joint_names[joint.name] = mark_of(spec, "name")
         return Relation("joint", first, second, owner=owner, listed_in=listed_in, mark=mark, joint=joint)
 
     def coupling(self, kind: str, value: Any, vmark: Any, mark: Any, listed_in: str | None) -> Relation | None:

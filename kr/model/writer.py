@@ -198,7 +198,8 @@ def _joint(r: Relation) -> dict[str, Any]:
     j = r.joint
     if j is None:
         raise ValueError(f"expected a joint relation with its joint, got {r}")
-    out: dict[str, Any] = _Flow(kind=j.kind, bodies=[r.first, r.second])
+    out: dict[str, Any] = _Flow(kind=j.kind, **({} if j.name is None else {"name": j.name}),
+                                bodies=[r.first, r.second])
     if any(j.origin):
         out["origin"] = _v(j.origin)
     if j.axis is not None:

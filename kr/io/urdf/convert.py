@@ -255,7 +255,7 @@ class _Converter:
             return None, imported, comment
         parent2world = self.solid2world(joint.parent)
         joint2parent = invert_transform(parent2world) @ self.link2world[joint.parent] @ joint.origin
-        spec: dict[str, Any] = {"kind": kind, "bodies": [parent, child]}
+        spec: dict[str, Any] = {"kind": kind, "name": joint.name, "bodies": [parent, child]}
         if kind != "fixed":
             spec["origin"] = _rv(joint2parent[:3, 3] * self.scale)
             self.within(spec["origin"], joint.place, f"the origin of joint {joint.name!r} in {parent}'s frame")

@@ -135,12 +135,12 @@ class TestJoints:
 
     def test_revolute_limits_in_degrees(self):
         _, relations = self.relation("revolute", '<axis xyz="0 0 2"/><limit lower="-3.141592653589793" upper="0.5"/>')
-        assert relations == [{"joint": {"kind": "revolute", "bodies": ["a", "b"], "origin": [0, 0, 0],
+        assert relations == [{"joint": {"kind": "revolute", "name": "j", "bodies": ["a", "b"], "origin": [0, 0, 0],
                                         "axis": [0, 0, 1], "limits": [-180, rounded(math.degrees(0.5))]}}]
 
     def test_continuous_is_a_revolute_without_limits(self):
         _, relations = self.relation("continuous", '<axis xyz="0 1 0"/>')
-        assert relations == [{"joint": {"kind": "revolute", "bodies": ["a", "b"], "origin": [0, 0, 0],
+        assert relations == [{"joint": {"kind": "revolute", "name": "j", "bodies": ["a", "b"], "origin": [0, 0, 0],
                                         "axis": [0, 1, 0]}}]
 
     @pytest.mark.parametrize("scale, limits", [(1000.0, [-10, 250]), (1.0, [-0.01, 0.25])], ids=["mm", "m"])
@@ -152,12 +152,12 @@ class TestJoints:
 
     def test_planar_takes_the_axis_as_its_normal(self):
         _, relations = self.relation("planar", '<axis xyz="0 0 1"/>')
-        assert relations == [{"joint": {"kind": "planar", "bodies": ["a", "b"], "origin": [0, 0, 0],
+        assert relations == [{"joint": {"kind": "planar", "name": "j", "bodies": ["a", "b"], "origin": [0, 0, 0],
                                         "axis": [0, 0, 1]}}]
 
     def test_fixed(self):
         _, relations = self.relation("fixed", '<origin xyz="0 0 1"/>')
-        assert relations == [{"joint": {"kind": "fixed", "bodies": ["a", "b"]}}]
+        assert relations == [{"joint": {"kind": "fixed", "name": "j", "bodies": ["a", "b"]}}]
 
     def test_floating_gives_no_relation(self):
         result, relations = self.relation("floating", '<origin xyz="0 0 1"/>')

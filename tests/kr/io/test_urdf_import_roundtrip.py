@@ -67,12 +67,12 @@ def solid2world(urdf: yourdfpy.URDF, link: str) -> np.ndarray | None:
 
 
 def assert_same_joints(original: yourdfpy.URDF, back: yourdfpy.URDF) -> None:
-    """Each joint of ``original`` is in ``back`` between the same links, of the same type, about or along the same
-    world axis (through the same origin for a turn), with the same limits."""
+    """Each joint of ``original`` is in ``back`` by its name, between the same links, of the same type, about or
+    along the same world axis (through the same origin for a turn), with the same limits."""
     by_child = {joint.child: joint for joint in back.robot.joints}
     for joint in original.robot.joints:
         again = by_child[joint.child]
-        assert (again.parent, again.type) == (joint.parent, joint.type), joint.name
+        assert (again.name, again.parent, again.type) == (joint.name, joint.parent, joint.type), joint.name
         if joint.type == "fixed":
             continue
         axis, origin = world_axis(original, joint)

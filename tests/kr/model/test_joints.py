@@ -119,7 +119,7 @@ WRONG = {
         "f.yaml:6:37: expected the joint's bodies to be a list of 2 names, got a list of 1 items",
     "{kind: revolute, axis: [0, 0, 1]}": "f.yaml:6:12: missing key 'bodies' in joint",
     "{kind: revolute, bodies: [A, B], axis: [0, 0, 1], lower: 0}":
-        "f.yaml:6:62: unknown key 'lower' in joint (allowed: kind, bodies, origin, axis, pitch, limits, value)",
+        "f.yaml:6:62: unknown key 'lower' in joint (allowed: kind, name, bodies, origin, axis, pitch, limits, value)",
 }
 
 
@@ -138,3 +138,28 @@ def test_a_joint_body_whose_pose_is_to_solve_is_refused():
     text = HEAD.replace("pose: {xyz: [0, 0, 20]}", "pose: solve") + "  - joint: " + EACH_KIND["fixed"] + "\n"
     assert problems(text) == ["f.yaml:6:34: a joint's bodies need given poses (its value is measured from them), "
                               "got B's to solve"]
+
+
+def test_a_joints_name_is_kept_and_written_back():
+    model = parse_assembly(joint_file('{kind: revolute, name: "shoulder pan.1", bodies: [A, B], axis: [0, 0, 1]}'),
+                           "f.yaml")
+    assert model.relations[0].joint.name == "shoulder pan.1"
+    assert "- joint: {kind: revolute, name: shoulder pan.1, bodies: [A, B], axis: [0, 0, 1]}" in dump_assembly(model)
+
+
+@pytest.mark.parametrize("name, message", [
+    ('""', "expected the joint's name to be text without control characters, got the string ''"),
+    ("3", "expected the joint's name to be text without control characters, got 3"),
+    ('"a\\tb"', "expected the joint's name to be text without control characters"),
+    ("x" * 129, "expected the joint's name of at most 128 characters"),
+])
+def test_a_bad_joint_name_is_refused_at_its_place(name, message):
+    found = problems(joint_file(f"{{kind: fixed, name: {name}, bodies: [A, B]}}"))
+    assert len(found) == 1 and found[0].startswith("f.yaml:6:32: " + message), found
+
+
+def test_two_joints_of_one_name_are_refused():
+    text = HEAD.replace("relations:\n", "  C: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 40]}}\n"
+                                        "relations:\n") \
+        + "  - joint: {kind: fixed, name: j, bodies: [A, B]}\n  - joint: {kind: fixed, name: j, bodies: [B, C]}\n"
+    assert problems(text) == ["f.yaml:8:32: a second joint named 'j' (first at line 7, column 32)"]
