@@ -25,8 +25,12 @@ def _summary(file: str, imported: Imported) -> str:
     by_type = ", ".join(f"{n} {kind}" for kind, n in types.items())
     joints = f"{counted(len(imported.joints), 'joint')} as {counted(relations, 'relation')} ({by_type})" \
         if imported.joints else "no joints"
+    extras = sum(len(link.extras) for link in imported.links)
+    objects = f"{counted(len(imported.links) + extras, 'object')}" if extras else "objects"
+    each = "attached to its link" if extras == 1 else "each attached to its link"
+    more = f" ({counted(extras, 'further solid')}, {each})" if extras else ""
     return (f"{file}: imported robot {robot.name!r} in {imported.unit}: {counted(len(imported.links), 'link')} as "
-            f"objects{held}, {joints}; root {robot.root} stationary")
+            f"{objects}{held}{more}, {joints}; root {robot.root} stationary")
 
 
 def _document(file: str, output: str | None, imported: Imported) -> dict[str, Any]:
@@ -38,7 +42,7 @@ def _document(file: str, output: str | None, imported: Imported) -> dict[str, An
         "unit": imported.unit,
         "root": imported.robot.root,
         "links": [{"link": link.link, "object": link.object, "shape": link.shape, "source": link.source,
-                   "placeholder": link.why} for link in imported.links],
+                   "placeholder": link.why, "extras": list(link.extras)} for link in imported.links],
         "joints": [{"joint": joint.joint, "type": joint.type, "kind": joint.kind, "bodies": list(joint.bodies)}
                    for joint in imported.joints],
         "notes": list(imported.notes),
@@ -57,7 +61,8 @@ def import_cmd(robot: str, output: str | None, scale: float, as_json: bool) -> N
     """Import the URDF robot ROBOT.urdf as an assembly file.
 
     Each link becomes an object (its visual's box, cylinder or sphere, else its
-    collision's; a mesh or no geometry a small placeholder block), each joint a joint
+    collision's, its further ones objects attached to it; a mesh or no geometry a small
+    placeholder block), each joint a joint
     relation (revolute and prismatic with their limits, continuous a revolute without
     limits, planar, fixed; a floating joint none), the root link stationary, every pose
     at the joints' zeros. What was mended or stood in for is noted on stderr and in the

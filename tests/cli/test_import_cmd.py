@@ -301,3 +301,52 @@ def test_a_limit_left_to_urdfs_default_is_said(tmp_path, limit, missing):
     assert result.exit_code == 0, result.output
     assert f"note: {path}: joint 'j': its <limit> gives no {missing}; URDF's default 0 taken" in result.stderr
     assert "its <limit> gives" not in run("import", ARM).stderr
+
+
+MANY = """\
+<robot name="r">
+  <link name="base"><visual><geometry><box size="0.2 0.2 0.02"/></geometry></visual></link>
+  <link name="arm">
+    <visual><origin xyz="0.05 0 0"/><geometry><box size="0.1 0.02 0.02"/></geometry></visual>
+    <visual><origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.015" length="0.03"/>
+    </geometry></visual>
+    <visual><geometry><mesh filename="arm.stl"/></geometry></visual>
+  </link>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/><child link="arm"/><origin xyz="0 0 0.05"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1"/>
+  </joint>
+</robot>
+"""
+
+
+def test_a_links_further_visuals_are_objects_attached_to_it(tmp_path):
+    """Each further box, cylinder or sphere is an object where URDF puts it, attached: the link moves as one."""
+    import numpy as np
+    import yourdfpy
+
+    path, out = tmp_path / "r.urdf", tmp_path / "r.yaml"
+    path.write_text(MANY, encoding="utf-8")
+    result = run("import", str(path), "-o", str(out), "--scale", "1")
+    assert result.exit_code == 0, result.output
+    assert "2 links as 3 objects (1 further solid, attached to its link)" in result.stdout
+    assert f"note: {path}: link 'arm': 1 more visual as 1 object attached to arm: arm_visual_2" in result.stderr
+    assert f"note: {path}: link 'arm': 1 visual mesh beside its box not imported" in result.stderr
+    document = yaml.safe_load(out.read_text(encoding="utf-8"))
+    assert {"attached": ["arm", "arm_visual_2"]} in document["relations"]
+    assert document["objects"]["arm_visual_2"]["shape"] == "cylinder"
+    urdf = yourdfpy.URDF.load(str(path), build_scene_graph=True, load_meshes=False)
+    visual2world = urdf.get_transform("arm", "base") @ urdf.link_map["arm"].visuals[1].origin
+    kb_pose = run("query", str(out), "arm_visual_2", "pose", "--json")
+    np.testing.assert_allclose(np.array(json.loads(kb_pose.output)["values"][0]), visual2world, atol=1e-12)
+    dof = run("dof", str(out), "arm_visual_2")
+    assert dof.output.startswith("arm_visual_2: RL cv=(0, 0, 1)")  # it moves with the arm, on its joint
+    listed = json.loads(run("import", str(path), "--json").stdout)["links"]
+    assert [link["extras"] for link in listed] == [[], ["arm_visual_2"]]
+    back = tmp_path / "back.urdf"
+    assert run("export", str(out), "--format", "urdf", "-o", str(back)).exit_code == 0
+    again = yourdfpy.URDF.load(str(back), build_scene_graph=True, load_meshes=False)
+    fixed = next(j for j in again.robot.joints if j.child == "arm_visual_2")
+    assert (fixed.type, fixed.parent) == ("fixed", "arm")
+    solid = again.get_transform("arm_visual_2", again.base_link) @ again.link_map["arm_visual_2"].visuals[0].origin
+    np.testing.assert_allclose(solid, visual2world, atol=1e-9)  # where the URDF had it

@@ -8,7 +8,9 @@ How a robot becomes an assembly (docs/cli.md, ``kr import``):
 - **Links.** Each link is an object named after it (a name kr cannot take is mended:
   each character outside ``[A-Za-z0-9_-]`` becomes ``_``, a name taken gets ``_2``, and
   the header says so). Its solid is its first visual's box, cylinder or sphere, or else
-  its first collision's; a link with a mesh only, or no geometry, is a placeholder block
+  its first collision's; each further box, cylinder or sphere of that source is an object
+  of its own (``LINK_visual_2``, ...) attached to it, so that the link moves as one body;
+  a link with a mesh only, or no geometry, is a placeholder block
   :data:`PLACEHOLDER_SIZE` metres a side at the mesh's origin (or the link's), said in a
   comment above it and in :attr:`Imported.notes`. The root link is stationary.
 - **Poses** are the links' at every joint's zero, composed down the tree from the root
@@ -60,13 +62,16 @@ _NAME_CHARACTER = re.compile(r"[^A-Za-z0-9_-]")
 @dataclass(frozen=True)
 class ImportedLink:
     """A link as imported: its ``object``'s name, the ``shape`` it became and where the shape came from
-    (``source``: ``visual``, ``collision``, or ``placeholder`` with ``why``)."""
+    (``source``: ``visual``, ``collision``, or ``placeholder`` with ``why``), and the objects its further
+    boxes, cylinders and spheres of that source became (``extras``)."""
 
     link: str
     object: str
     shape: str
     source: str
     why: str | None = None
+    #: the objects of its further primitives of the same source, each attached to ``object``
+    extras: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -170,6 +175,14 @@ class _Converter:
                       for link in robot.links}
         self.links = {link.name: link for link in robot.links}
         self.solids = {link.name: _solid(link) for link in robot.links}
+        #: each link's further primitives of its solid's source, and the names of their objects
+        self.extras: dict[str, list[tuple[str, Geometry]]] = {}
+        for link in robot.links:
+            first, _ = self.solids[link.name]
+            more = [] if first is None else [g for g in link.geometries if g.kind != "mesh"
+                                             and g.source == first.source and g is not first]
+            self.extras[link.name] = [(object_name(f"{self.names[link.name]}_{g.source}_{i}", taken), g)
+                                      for i, g in enumerate(more, 2)]
         self.link2world = self._poses()
 
     def _poses(self) -> dict[str, np.ndarray]:
@@ -210,25 +223,21 @@ class _Converter:
             self.notes.append(f"link {link.name!r}: {why}; a placeholder block {number_text(side)} a side "
                               "stands in for it")
         else:
-            if geometry.kind == "box" and geometry.size is not None:
-                out = {"shape": "block", "size": _rv(np.asarray(geometry.size) * self.scale)}
-            elif geometry.kind == "cylinder" and geometry.radius is not None and geometry.length is not None:
-                out = {"shape": "cylinder", "radius": _r(geometry.radius * self.scale),
-                       "length": _r(geometry.length * self.scale)}
-            elif geometry.kind == "sphere" and geometry.radius is not None:
-                out = {"shape": "sphere", "radius": _r(geometry.radius * self.scale)}
-            else:  # the reader gives every primitive its dimensions
-                raise ExportError(f"link {link.name!r}: a {geometry.kind} without its dimensions")
-            imported = ImportedLink(link.name, name, out["shape"], geometry.source)
+            out = self.shape(link, geometry)
+            extras = tuple(extra for extra, _ in self.extras[link.name])
+            imported = ImportedLink(link.name, name, out["shape"], geometry.source, extras=extras)
             meshes = [g for g in link.geometries if g.kind == "mesh" and g.source == "visual"]
             if geometry.source == "collision" and meshes:
                 self.notes.append(f"link {link.name!r}: its visual is a mesh ({meshes[0].filename}); its solid is "
                                   f"its collision's {geometry.kind}")
-            left = sum(1 for g in link.geometries if g.source == geometry.source) - 1
+            if extras:
+                self.notes.append(f"link {link.name!r}: {counted(len(extras), f'more {geometry.source}')} "
+                                  f"as {counted(len(extras), 'object')} attached to {name}: "
+                                  f"{', '.join(extras)} (a body is one solid)")
+            left = sum(1 for g in link.geometries if g.source == geometry.source and g.kind == "mesh")
             if left:
-                self.notes.append(f"link {link.name!r}: its solid is its first {geometry.source}'s {geometry.kind}; "
-                                  f"{left} more {geometry.source}{'s' if left > 1 else ''} not imported "
-                                  "(a body is one solid)")
+                self.notes.append(f"link {link.name!r}: {counted(left, f'{geometry.source} mesh')} beside its "
+                                  f"{geometry.kind} not imported")
         pose = pose_to_yaml(_scaled(self.solid2world(link.name), self.scale))
         self.within(pose.get("xyz", ()), link.place, f"the pose of link {link.name!r}, composed down the tree,")
         if pose:
@@ -236,6 +245,30 @@ class _Converter:
         if link.name == self.robot.root:
             out["stationary"] = True
         return out, imported, comments
+
+    def shape(self, link: Link, geometry: Geometry) -> dict[str, Any]:
+        """An object's shape keys for a box, cylinder or sphere, lengths scaled."""
+        if geometry.kind == "box" and geometry.size is not None:
+            return {"shape": "block", "size": _rv(np.asarray(geometry.size) * self.scale)}
+        if geometry.kind == "cylinder" and geometry.radius is not None and geometry.length is not None:
+            return {"shape": "cylinder", "radius": _r(geometry.radius * self.scale),
+                    "length": _r(geometry.length * self.scale)}
+        if geometry.kind == "sphere" and geometry.radius is not None:
+            return {"shape": "sphere", "radius": _r(geometry.radius * self.scale)}
+        # the reader gives every primitive its dimensions
+        raise ExportError(f"link {link.name!r}: a {geometry.kind} without its dimensions")
+
+    def extra_objects(self, link: Link) -> list[tuple[str, dict[str, Any]]]:
+        """The objects of ``link``'s further primitives, each where its geometry is in the world."""
+        out = []
+        for name, geometry in self.extras[link.name]:
+            obj = self.shape(link, geometry)
+            pose = pose_to_yaml(_scaled(self.link2world[link.name] @ geometry.origin, self.scale))
+            self.within(pose.get("xyz", ()), link.place, f"the pose of a {geometry.source} of link {link.name!r}")
+            if pose:
+                obj["pose"] = pose
+            out.append((name, obj))
+        return out
 
     def within(self, xyz: Any, place: Any, what: str) -> None:
         """Record a problem at ``place`` when a computed position lies beyond the format's coordinates."""
@@ -309,14 +342,21 @@ def import_robot(robot: Robot, scale: float = DEFAULT_SCALE) -> Imported:
     objects: dict[str, Any] = {}
     links: list[ImportedLink] = []
     object_text: list[str] = []
+    relations: list[dict[str, Any]] = []
+    relation_text: list[str] = []
     for link in robot.links:
         obj, imported, comments = converter.obj(link)
         objects[imported.object] = obj
         links.append(imported)
         object_text.append(_comment_lines(comments, "  ") + _indented(yaml_text({imported.object: obj}), "  "))
-    relations: list[dict[str, Any]] = []
+        for extra, extra_obj in converter.extra_objects(link):
+            objects[extra] = extra_obj
+            where = f"URDF link {link.name!r}: a further {imported.source}, attached to {imported.object}"
+            object_text.append(_comment_lines([where], "  ") + _indented(yaml_text({extra: extra_obj}), "  "))
+            relations.append({"attached": [imported.object, extra]})
+            relation_text.append(_comment_lines([f"URDF link {link.name!r}: one body"])
+                                 + yaml_text([relations[-1]]))
     joints: list[ImportedJoint] = []
-    relation_text: list[str] = []
     for joint in robot.joints:
         relation, imported_joint, comment = converter.relation(joint)
         joints.append(imported_joint)

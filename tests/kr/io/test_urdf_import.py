@@ -192,10 +192,11 @@ class TestLinks:
         assert result.placeholders == ("a",)
         assert "  # placeholder: a mesh (a.stl); a block 10 a side stands in\n  a:\n" in result.text
 
-    def test_more_visuals_noted(self):
+    def test_more_visuals_are_attached_objects(self):
         result = imported(robot(f'<link name="a">{BOX}{BOX}</link>'))
-        assert result.notes == ("link 'a': its solid is its first visual's box; 1 more visual not imported (a body "
-                                "is one solid)",)
+        assert result.notes == ("link 'a': 1 more visual as 1 object attached to a: a_visual_2 (a body is one solid)",)
+        assert result.document["relations"] == [{"attached": ["a", "a_visual_2"]}]
+        assert result.links[0].extras == ("a_visual_2",)
 
     def test_inertials_noted(self):
         result = imported(robot(f'<link name="a">{BOX}<inertial><mass value="1"/></inertial></link>'))
