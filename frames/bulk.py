@@ -174,7 +174,7 @@ class BulkLoad:
         if f.generic or slot == AKO or slot == INSTANCE:
             what = f"generic frame {frame!r}" if f.generic else f"built-in slot {slot!r}"
             raise InvalidValueError(f"{frame}.{slot}: expected a value of an instance frame in a bulk load, got {what}")
-        v = value if type(value) is str else plain(value, f"{frame}.{slot}")
+        v = value if type(value) is str or type(value) is bool else plain(value, f"{frame}.{slot}")
         values = f.values
         old = values.get(slot)
         if old is not None and v in old and (type(old) is not tuple or index_of(old, v) >= 0):

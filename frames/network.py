@@ -435,9 +435,12 @@ class Network(Queries):
         are tried before going on. A slot unknown to the frame and all its kinds is
         :class:`UnknownSlotError`.
         """
+        # No exception for an inherited slot (most of a feature's): raising one costs more
+        # than the lookup. A name that cannot be a key is refused by _lookup.
         try:
-            values = self._values[frame][slot]
-        except (KeyError, TypeError):
+            own = self._values.get(frame)
+            values = own.get(slot) if own is not None else None
+        except TypeError:
             return self._lookup(frame, slot)
         if values:
             return values if values.__class__ is tuple else values.as_tuple()  # type: ignore[union-attr]

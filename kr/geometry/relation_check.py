@@ -101,7 +101,12 @@ def _axes(f: PlacedFeature) -> Axes:
 
 
 def _finite(*frames: Axes) -> bool:
-    return all(math.isfinite(c) for frame in frames for v in frame for c in v)
+    isfinite = math.isfinite
+    for frame in frames:
+        for v in frame:
+            if not (isfinite(v[0]) and isfinite(v[1]) and isfinite(v[2])):
+                return False
+    return True
 
 
 def face_gap(a: PlacedFeature, b: PlacedFeature) -> float:
@@ -120,25 +125,25 @@ _CORNERS = ((1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0))
 def _outline(f: Feature, face: Axes, onto: Axes) -> tuple[str, list[Vec2], float] | None:
     """A face's outline in the 2-D coordinates of ``onto``'s plane: polygon (its four corners) or
     disc (its centre, one point, and radius); None when unbounded."""
-    origin, x, y, _ = onto
-    centre, fx, fy, _ = face
-
-    def in_plane(p: Vec3) -> Vec2:
-        rel = _minus(p, origin)
-        return (_dot(rel, x), _dot(rel, y))
-
     if f.is_curved:
         return None  # no flat outline (the contact's own is compared; see _curved_misses)
+    (o0, o1, o2), (x0, x1, x2), (y0, y1, y2), _ = onto
+    centre, fx, fy, _ = face
+    c0, c1, c2 = centre
+    # A point p in the plane: ((p - origin) . x, (p - origin) . y), written out.
     if f.extent is not None:
         hx, hy = float(f.extent[0]), float(f.extent[1])
         corners = []
         for sx, sy in _CORNERS:
             u, v = sx * hx, sy * hy
-            corners.append(in_plane((centre[0] + (u * fx[0] + v * fy[0]), centre[1] + (u * fx[1] + v * fy[1]),
-                                     centre[2] + (u * fx[2] + v * fy[2]))))
+            r0 = c0 + (u * fx[0] + v * fy[0]) - o0
+            r1 = c1 + (u * fx[1] + v * fy[1]) - o1
+            r2 = c2 + (u * fx[2] + v * fy[2]) - o2
+            corners.append((r0 * x0 + r1 * x1 + r2 * x2, r0 * y0 + r1 * y1 + r2 * y2))
         return "polygon", corners, 0.0
     if f.radius is not None:
-        return "disc", [in_plane(centre)], float(f.radius)
+        r0, r1, r2 = c0 - o0, c1 - o1, c2 - o2
+        return "disc", [(r0 * x0 + r1 * x1 + r2 * x2, r0 * y0 + r1 * y1 + r2 * y2)], float(f.radius)
     return None
 
 
@@ -234,8 +239,9 @@ def _separation(fa: Feature, a: Axes, fb: Feature, b: Axes, exact_apart: bool = 
     kind_a, shape_a, ra = outline_a
     kind_b, shape_b, rb = outline_b
     # Only finite outlines go on: an overflowed corner is no place to compare.
-    if not all(math.isfinite(c) for point in (*shape_a, *shape_b) for c in point):
-        return math.nan
+    for x, y in (*shape_a, *shape_b):
+        if not (math.isfinite(x) and math.isfinite(y)):
+            return math.nan
     if kind_a == "disc" and kind_b == "disc":
         (xa, ya), (xb, yb) = shape_a[0], shape_b[0]
         return math.sqrt((xa - xb) * (xa - xb) + (ya - yb) * (ya - yb)) - ra - rb

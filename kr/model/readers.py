@@ -177,6 +177,15 @@ class Reader:
         if not isinstance(value, list) or len(value) != n:
             self.problem(mark, f"expected {what} to be a list of {n} numbers, got {got(value)}")
             return None
+        # The common case in one pass: every item an int or a float within the range (a
+        # nan, an infinity, a bool, a string is read item by item below, with its message).
+        least, most = allowed.least, allowed.most
+        for v in value:
+            kind = type(v)
+            if not ((kind is float or kind is int) and least <= v <= most):
+                break
+        else:
+            return np.array([float(v) for v in value], dtype=np.float64)
         items = [self.number(v, mark_of(value, i), f"{what}[{i}]", allowed) for i, v in enumerate(value)]
         numbers = [v for v in items if v is not None]
         if len(numbers) != n:
