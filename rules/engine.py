@@ -108,7 +108,7 @@ class Engine:
             self._rule_stacks = [stacks[level] for level in layout.level_of]
             for type_name, found in layout.type_levels.items():
                 for level in found:
-                    self.memory.feed(type_name, stacks[level])
+                    self.memory.feed(type_name, stacks[level], layout.gates[level].get(type_name))
         else:  # a new fact pushes a heap entry per rule it may anchor
             for type_name in program.triggers:
                 self.memory.feed(type_name, _HeapFeed(self))
@@ -118,8 +118,11 @@ class Engine:
 
     # -- facts ----------------------------------------------------------------------
 
-    def assert_fact(self, type_name: str, fields: Mapping[str, Any] | None = None, **more: Any) -> Fact:
+    def assert_fact(self, type_name: str, fields: Mapping[str, Any] | None = None, /, **more: Any) -> Fact:
         """Add a fact (fields from a mapping and/or keywords) and put what it can start on the agenda.
+
+        ``type_name`` and ``fields`` are positional only: a keyword of either name is a
+        field like any other (and the keywords are not compared with them, which costs).
 
         Raises
         ------
@@ -181,7 +184,7 @@ class Engine:
             if probe is not None:
                 if probe is not seen:
                     seen = probe
-                    kind, index, key_of = probe
+                    kind, index, key_of, _ = probe
                     if index < 0:
                         bucket = memory.by_type.get(kind)
                     else:
@@ -211,15 +214,16 @@ class Engine:
 
     def _first(
         self, fact: Fact, triggers: tuple[Any, ...], bucket: Any
-    ) -> tuple[Activation | None, Iterator[Activation] | None, int]:
-        """What a new fact at the top of a stack starts: ``(activation, rest, next trigger)``.
+    ) -> tuple[Any, Iterator[Activation] | None, int]:
+        """What a new fact at the top of a stack starts: ``(found, activations, next trigger)``.
 
         A trigger of one pattern, or of two with nothing left to test after the second
         (the pairs a pairwise rule set is made of), gives its first activation at once,
-        found by a plain loop over the partner's bucket; ``rest`` is then its later
-        activations (None for one pattern, else a join resumed after that partner, made
-        lazily). Any other trigger gives ``(None, its activations, next trigger)``, as
-        :meth:`_next_trigger` does, and ``(None, None, len)`` when none can yield.
+        found by a plain loop over the partner's bucket: ``found`` is then ``(rule,
+        bindings, plan, partner, bucket)`` (the last three None for one pattern), from
+        which :class:`_LaterPartners` gives the trigger's later activations if the fact
+        outlives the firing. Any other trigger gives ``(None, its activations, next
+        trigger)``, as :meth:`_next_trigger` does; ``(None, None, len)`` when none can yield.
         """
         count = len(triggers)
         memory = self.memory
@@ -232,7 +236,7 @@ class Engine:
             if probe is not None:
                 if probe is not seen:
                     seen = probe
-                    kind, index, key_of = probe
+                    kind, index, key_of, _ = probe
                     if index < 0:
                         bucket = memory.by_type.get(kind)
                     else:
@@ -243,72 +247,84 @@ class Engine:
                     i = end
                     continue
             i += 1
-            for name, value in consts:
-                if fields.get(name) != value:
-                    break
-            else:
-                plan = rule.plans[position]
-                step = plan[0]
-                b = step.bind(fields, fact)
-                if step.same and any(fields.get(name) != b[var] for name, var in step.same):
+            if consts and any(fields.get(name) != value for name, value in consts):
+                continue
+            plan = rule.plans[position]
+            step = plan[0]
+            if rule.shape == 2 and self._room > 0:
+                test = rule.pair_tests[position]
+                if test is not False:  # candidates tested on the fields, bindings made for the one that passes
+                    tried = 0
+                    for partner in reversed(bucket.values()):  # newest first, older than the fact
+                        tried += 1
+                        if partner.tag >= tag:
+                            continue
+                        if test is not None:
+                            try:
+                                if not test((fields, partner.fields)):
+                                    continue
+                            except Exception:  # said as the join says it: through the bindings, naming the place
+                                self._passes(rule, plan[1].checks, plan[1].places, _pair_bindings(plan, fact, partner))
+                                raise
+                        self._room -= tried
+                        self._tried_by[rank] += tried
+                        return (rule, _pair_bindings(plan, fact, partner), plan, partner, bucket), None, i
+                    self._room -= tried
+                    self._tried_by[rank] += tried
                     continue
-                if step.checks and not self._passes(rule, step.checks, step.places, b):
-                    continue
+            b = step.bind(fields, fact)
+            if step.same and any(fields.get(name) != b[var] for name, var in step.same):
+                continue
+            if step.checks and not self._passes(rule, step.checks, step.places, b):
+                continue
+            shape = rule.shape
+            if shape == 1:
+                return (rule, b, None, None, None), None, i
+            if shape != 2 or self._room <= 0:  # anything else joins as a generator (or says the budget is spent)
                 if len(plan) == 1:
                     if self._admits(rule, (fact,), b):
-                        return (rule, b), None, i
+                        return (rule, b, None, None, None), None, i
                     continue
-                if len(plan) > 2 or rule.final_checks or rule.negatives or self._room <= 0:
-                    return None, self._join(rule, plan, 1, b, (fact,), tag, bucket), i
-                partner = self._partner(rule, plan[1], b, tag, bucket)
-                if partner is not None:
-                    return (rule, b), _LaterPartners(self, rule, plan, fact, partner, bucket), i
-        return None, None, count
-
-    def _partner(self, rule: CompiledRule, step: Step, b: Bindings, limit: int, bucket: dict[int, Fact]) -> Fact | None:
-        """The newest fact of ``bucket`` older than ``limit`` that completes a two-pattern activation, bound into ``b``.
-
-        :meth:`_join`'s last step without the generator: every candidate counts
-        against the run's match budget.
-        """
-        binds, one_field, one_var, same, checks, fact_key, binding, _, _, _ = step.spec
-        tried = 0
-        for fact in reversed(bucket.values()):
-            tried += 1
-            if fact.tag >= limit:
-                continue
-            fields = fact.fields
-            if one_var is not None:
-                b[one_var] = fields.get(one_field)
-            else:
-                for name, var in binds:
-                    b[var] = fields.get(name)
-            if same and any(fields.get(name) != b[var] for name, var in same):
-                continue
-            b[fact_key] = fact
-            if binding is not None:
-                b[binding] = fact
-            if checks:
-                check = None
-                try:
-                    for check in checks:
-                        if not check(b):
-                            break
-                    else:
-                        check = None
-                except RuleError:
-                    raise
-                except Exception as err:
-                    mark, text = step.places.get(id(check), (rule.rule.mark, "a condition"))
-                    raise _evaluation_error(rule, mark, text, err) from err
-                if check is not None:
+                return None, self._join(rule, plan, 1, b, (fact,), tag, bucket), i
+            # two patterns, nothing after: the newest older partner that passes (the last step of _join)
+            binds, one_field, one_var, same, checks, fact_key, binding, _, _, _ = plan[1].spec
+            tried = 0
+            for partner in reversed(bucket.values()):
+                tried += 1
+                if partner.tag >= tag:
                     continue
+                found = partner.fields
+                if one_var is not None:
+                    b[one_var] = found.get(one_field)
+                else:
+                    for name, var in binds:
+                        b[var] = found.get(name)
+                if same and any(found.get(name) != b[var] for name, var in same):
+                    continue
+                b[fact_key] = partner
+                if binding is not None:
+                    b[binding] = partner
+                if checks:
+                    check = None
+                    try:
+                        for check in checks:
+                            if not check(b):
+                                break
+                        else:
+                            check = None
+                    except RuleError:
+                        raise
+                    except Exception as err:
+                        mark, text = plan[1].places.get(id(check), (rule.rule.mark, "a condition"))
+                        raise _evaluation_error(rule, mark, text, err) from err
+                    if check is not None:
+                        continue
+                self._room -= tried
+                self._tried_by[rank] += tried
+                return (rule, b, plan, partner, bucket), None, i
             self._room -= tried
-            self._tried_by[rule.rank] += tried
-            return fact
-        self._room -= tried
-        self._tried_by[rule.rank] += tried
-        return None
+            self._tried_by[rank] += tried
+        return None, None, count
 
     def _after_retract(self, fact: Fact) -> None:
         rules = self.program.negative_types.get(fact.type)
@@ -555,35 +571,36 @@ class Engine:
                         stack.pop()
                         continue
                     table = table_of[fact.type]
-                    if table.field is None:
-                        triggers = table.rest
-                    else:
-                        triggers = table.by_value.get(fact.fields.get(table.field), table.rest)
-                    if not triggers:
+                    fields = fact.fields
+                    field = table.field
+                    route = table.rest_route if field is None else table.routes.get(fields.get(field), table.rest_route)
+                    if route is None:  # no rule at this level for it
                         stack.pop()
                         continue
-                    probe = triggers[0][4]
-                    bucket = None
-                    if probe is not None and triggers[0][5] == len(triggers):  # one probe for all: ask it here
-                        kind, index, key_of = probe
-                        bucket = tables[index].get(key_of(fact.fields)) if index >= 0 else by_type.get(kind)
+                    triggers, kind, index, key_of = route
+                    if index != -2:  # one probe for all: ask it here
+                        bucket = tables[index].get(key_of(fields)) if index >= 0 else by_type.get(kind)
                         if not bucket or next(iter(bucket)) >= fact.tag:  # no older partner, now or ever
                             stack.pop()
                             continue
+                    else:
+                        bucket = None
                     found, activations, index = self._first(fact, triggers, bucket)
                     if found is not None:  # one activation, made without a cursor or a generator
-                        rule = found[0]
+                        rule, b, plan, partner, pair_bucket = found
                         top = len(stack) - 1
                         if fired >= cap:  # not lost: the next run fires it first
-                            stack[top] = [_resumed(found, activations), fact, triggers, index]
+                            later = _LaterPartners(self, rule, plan, fact, partner, pair_bucket) if plan else None
+                            stack[top] = [_resumed((rule, b), later), fact, triggers, index]
                             raise self._cap_error(cap, counts, rule)
                         fired += 1
                         counts[rule.rank] += 1
                         try:
-                            self._fire(rule, found[1])
+                            self._fire(rule, b)
                         finally:
                             if fact.live:  # it may anchor more: its other activations from a cursor
-                                stack[top] = [activations, fact, triggers, index]
+                                later = _LaterPartners(self, rule, plan, fact, partner, pair_bucket) if plan else None
+                                stack[top] = [later, fact, triggers, index]
                         break
                     if activations is None:
                         stack.pop()
@@ -678,9 +695,12 @@ class Engine:
         return ", ".join(f"{name} ({-count})" for count, _, name in ranked[:3])
 
     def _fire(self, rule: CompiledRule, b: Bindings) -> None:
+        record = self.keep_trace or self._debug
+        if not record and rule.asserts_only:
+            self._fire_quietly(rule, b)
+            return
         memory = self.memory
         sensitive = self.program.negative_types
-        record = self.keep_trace or self._debug
         asserted: list[Fact] = []
         retracted: list[Fact] = []
         for action in rule.actions:
@@ -731,6 +751,29 @@ class Engine:
             logger.debug("%s", firing)
 
 
+    def _fire_quietly(self, rule: CompiledRule, b: Bindings) -> None:
+        """:meth:`_fire` with nothing to record, for a rule that only retracts and asserts (no ``modify:``)."""
+        memory = self.memory
+        sensitive = self.program.negative_types
+        for action in rule.actions:
+            try:
+                if action.kind == "retract":
+                    for name in action.target:
+                        fact = b[name]
+                        if memory.remove(fact) and sensitive:
+                            self._after_retract(fact)
+                    continue
+                values = action.consts.copy()
+                for name, var in action.copies:
+                    values[name] = b[var]
+                for name, fn in action.computed:
+                    value = fn(b)
+                    values[name] = value if type(value) in EXACT_TYPES else plain(value, action.target, name)
+                memory.add(action.target, values, complete=True)
+            except Exception as err:
+                raise _evaluation_error(rule, action.mark, action.text, err) from err
+
+
 class _HeapFeed:
     """What the memory feeds new facts to under a strategy without levels: the engine's heap."""
 
@@ -769,8 +812,22 @@ class _LaterPartners:
                 raise StopIteration
             b = self.plan[0].bind(anchor.fields, anchor)
             # only partners older than the one that fired: those the join had still to try
-            self.join = self.engine._join(self.rule, self.plan, 1, b, (anchor,), anchor.tag, self.bucket, self.partner.tag)
+            engine, plan = self.engine, self.plan
+            self.join = engine._join(self.rule, plan, 1, b, (anchor,), anchor.tag, self.bucket, self.partner.tag)
         return next(self.join)
+
+
+def _pair_bindings(plan: list[Step], anchor: Fact, partner: Fact) -> Bindings:
+    """The bindings of an anchor and its partner (two declared facts), as the join would have made them."""
+    b = plan[0].bind(anchor.fields, anchor)
+    step = plan[1]
+    fields = partner.fields
+    for name, var in step.binds:
+        b[var] = fields[name]
+    b[step.fact_key] = partner
+    if step.binding is not None:
+        b[step.binding] = partner
+    return b
 
 
 def _resumed(activation: Activation, rest: Iterator[Activation] | None) -> Iterator[Activation]:

@@ -60,7 +60,9 @@ __all__ = [
 ]
 
 Bindings = dict[str, Any]
-Compiled = Callable[[Bindings], Any]
+Compiled = Callable[[Any], Any]  # of the bindings (or, compiled with slots, of the facts' field dicts)
+#: Where a variable is read from when an expression is compiled on facts' fields: (i, field).
+Slots = dict[str, tuple[int, str]]
 
 
 @dataclass(frozen=True)
@@ -511,24 +513,27 @@ def _index(target: Compiled, index: Compiled) -> Compiled:
     return compute
 
 
-def _call(node: Call, registry: FunctionRegistry) -> Compiled:
+def _call(node: Call, registry: FunctionRegistry, slots: Slots | None = None) -> Compiled:
     call = registry[node.name].call
     args = node.args
     # Calls on plain variables are the common case (``parallel(?a, ?b)``): read the
     # bindings directly rather than through one closure per argument.
     if args and all(isinstance(arg, Var) for arg in args):
         names = [arg.name for arg in args]  # type: ignore[attr-defined]
-        if len(names) == 1:
-            (n0,) = names
-            return lambda b: call(b[n0])
-        if len(names) == 2:
-            n0, n1 = names
-            return lambda b: call(b[n0], b[n1])
-        if len(names) == 3:
-            n0, n1, n2 = names
-            return lambda b: call(b[n0], b[n1], b[n2])
-        return lambda b: call(*[b[name] for name in names])
-    compiled = [compile_node(arg, registry) for arg in args]
+        if slots is not None and len(names) <= 2:
+            return _slot_call(call, [slots[name] for name in names])
+        if slots is None:
+            if len(names) == 1:
+                (n0,) = names
+                return lambda b: call(b[n0])
+            if len(names) == 2:
+                n0, n1 = names
+                return lambda b: call(b[n0], b[n1])
+            if len(names) == 3:
+                n0, n1, n2 = names
+                return lambda b: call(b[n0], b[n1], b[n2])
+            return lambda b: call(*[b[name] for name in names])
+    compiled = [compile_node(arg, registry, slots) for arg in args]
     if not compiled:
         return lambda b: call()
     if len(compiled) == 1:
@@ -543,31 +548,53 @@ def _call(node: Call, registry: FunctionRegistry) -> Compiled:
     return lambda b: call(*[arg(b) for arg in compiled])
 
 
-def _equality(equal: bool, left: Var | Literal, right: Var | Literal) -> Compiled:
+def _slot_call(call: Callable[..., Any], places: list[tuple[int, str]]) -> Compiled:
+    """A call on one or two variables read from their facts' fields (see :func:`compile_node`'s ``slots``)."""
+    if len(places) == 1:
+        ((i, f),) = places
+        return lambda e: call(e[i][f])
+    (i, f), (j, g) = places
+    return lambda e: call(e[i][f], e[j][g])
+
+
+def _equality(equal: bool, left: Var | Literal, right: Var | Literal, slots: Slots | None = None) -> Compiled:
     """``==``/``!=`` of variables and literals, the commonest tests: one closure reading the bindings."""
     if isinstance(left, Var) and isinstance(right, Var):
+        if slots is not None:
+            (i, f), (j, g) = slots[left.name], slots[right.name]
+            return (lambda e: e[i][f] == e[j][g]) if equal else (lambda e: e[i][f] != e[j][g])
         a, b = left.name, right.name
         return (lambda v: v[a] == v[b]) if equal else (lambda v: v[a] != v[b])
     if isinstance(right, Var):
         left, right = right, left
     if isinstance(left, Var):
-        name, value = left.name, getattr(right, "value", None)
+        value = getattr(right, "value", None)
+        if slots is not None:
+            i, f = slots[left.name]
+            return (lambda e: e[i][f] == value) if equal else (lambda e: e[i][f] != value)
+        name = left.name
         return (lambda v: v[name] == value) if equal else (lambda v: v[name] != value)
     result = (left.value == getattr(right, "value", None)) == equal
     return lambda v: result
 
 
-def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
+def compile_node(node: Node, registry: FunctionRegistry, slots: Slots | None = None) -> Compiled:
     """A closure computing ``node`` from a bindings dict (variable name -> value); ``node`` must be checked.
 
-    The closure raises ``TypeError`` (operators on the wrong types) or whatever a
-    registered function raises; the engine turns that into an
-    :class:`~rules.errors.EvaluationError` naming the rule and the place.
+    With ``slots`` (variable name -> (i, field)) the closure reads a variable from a
+    sequence of field dicts instead, ``e[i][field]``: a join tests its candidates on
+    the facts' fields without building bindings. The closure raises ``TypeError``
+    (operators on the wrong types) or whatever a registered function raises; the
+    engine turns that into an :class:`~rules.errors.EvaluationError` naming the rule
+    and the place.
     """
     if isinstance(node, Literal):
         value = node.value
         return lambda b: value
     if isinstance(node, Var):
+        if slots is not None:
+            i, f = slots[node.name]
+            return lambda e: e[i][f]
         name = node.name
         return lambda b: b[name]
     if isinstance(node, Unary):
@@ -577,17 +604,20 @@ def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
             if isinstance(first, Var) and isinstance(second, Var):
                 # 'not f(?a, ?b)' is the commonest test of a pairwise rule set: one closure, not two
                 call = registry[inner.name].call
+                if slots is not None:
+                    (i, f), (j, g) = slots[first.name], slots[second.name]
+                    return lambda e: not call(e[i][f], e[j][g])
                 n0, n1 = first.name, second.name
                 return lambda b: not call(b[n0], b[n1])
-        operand = compile_node(inner, registry)
+        operand = compile_node(inner, registry, slots)
         if node.op == "not":
             return lambda b: not operand(b)
         return _negation(operand)
     if isinstance(node, Binary):
         if node.op in ("==", "!=") and isinstance(node.left, (Var, Literal)) and isinstance(node.right, (Var, Literal)):
-            return _equality(node.op == "==", node.left, node.right)
-        left = compile_node(node.left, registry)
-        right = compile_node(node.right, registry)
+            return _equality(node.op == "==", node.left, node.right, slots)
+        left = compile_node(node.left, registry, slots)
+        right = compile_node(node.right, registry, slots)
         if node.op == "and":
             return lambda b: left(b) and right(b)
         if node.op == "or":
@@ -598,12 +628,12 @@ def compile_node(node: Node, registry: FunctionRegistry) -> Compiled:
             return lambda b: left(b) != right(b)
         return _arithmetic(node.op, left, right)
     if isinstance(node, Call):
-        return _call(node, registry)
+        return _call(node, registry, slots)
     if isinstance(node, Vector):
-        items = [compile_node(item, registry) for item in node.items]
+        items = [compile_node(item, registry, slots) for item in node.items]
         return lambda b: tuple([item(b) for item in items])
     if isinstance(node, Index):
-        return _index(compile_node(node.target, registry), compile_node(node.index, registry))
+        return _index(compile_node(node.target, registry, slots), compile_node(node.index, registry, slots))
     raise TypeError(f"expected an expression node, got {node!r}")
 
 

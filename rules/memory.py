@@ -21,6 +21,8 @@ from rules.model import is_of_type
 
 __all__ = ["Fact", "WorkingMemory", "key_function", "plain"]
 
+UNLESS_FIRST = 2  # a gate's kind (rules.program.gate): not the first fact of its bucket
+
 _PLAIN = (str, int, float, bool, type(None))
 _EXACT = frozenset(_PLAIN)
 # The plain types a subclass value is converted to (bool and None have no subclasses).
@@ -145,7 +147,7 @@ def _text(value: Any) -> str:
 #: What the memory keeps per fact type: (declared fields or None, facts by tag, indexes
 #: as (key function, table) pairs, declared field types or None, the sinks fed, and for
 #: the commonest shapes, read without a loop: the one index's key function and table
-#: (else None, None), the one sink's ``append`` (else None)).
+#: (else None, None), the one sink's ``append`` (else None) and its gate (see ``feed``)).
 Shelf = tuple[
     "tuple[str, ...] | None",
     "dict[int, Fact]",
@@ -155,6 +157,7 @@ Shelf = tuple[
     "KeyFunction | None",
     "dict[tuple[Any, ...], dict[int, Fact]] | None",
     "Callable[[Fact], Any] | None",
+    "tuple[str | None, dict[Any, int], int] | None",
 ]
 
 
@@ -194,23 +197,30 @@ class WorkingMemory:
 
     def _shelf(self, type_name: str) -> Shelf:
         """The shelf of a type not seen before (its by-type dict made now)."""
-        return self._shelved(type_name, self.by_type.setdefault(type_name, {}), [])
+        return self._shelved(type_name, self.by_type.setdefault(type_name, {}), [], None)
 
-    def _shelved(self, type_name: str, facts: dict[int, Fact], sinks: list[Any]) -> Shelf:
+    def _shelved(self, type_name: str, facts: dict[int, Fact], sinks: list[Any], gate: Any) -> Shelf:
         indexes = self.indexes.get(type_name, ())
         key_of, table = indexes[0] if len(indexes) == 1 else (None, None)
         push = sinks[0].append if len(sinks) == 1 else None
-        shelf = (self.schema.get(type_name), facts, indexes, self.types.get(type_name), sinks, key_of, table, push)
+        if push is None or key_of is None and gate is not None and UNLESS_FIRST in (gate[2], *gate[1].values()):
+            gate = None  # a gate needs the one sink, and 'first of its bucket' the one index
+        shelf = (self.schema.get(type_name), facts, indexes, self.types.get(type_name), sinks, key_of, table, push,
+                 gate)
         self._shelves[type_name] = shelf
         return shelf
 
-    def feed(self, type_name: str, sink: Any) -> None:
+    def feed(self, type_name: str, sink: Any, gate: tuple[str | None, dict[Any, int], int] | None = None) -> None:
         """From now on append every new fact of ``type_name`` to ``sink`` too (a list, or anything with ``append``).
 
         The engine's agenda is fed so: a new fact goes on its stacks as it is added.
+        ``gate`` -- ``(field, kind by that field's value, kind of other values)`` --
+        may spare the sink facts it has no use for: kind 1 never, kind 2 when the fact
+        is the first of its bucket in the type's one index (kind 0: always). It holds
+        only while the type feeds this one sink.
         """
         shelf = self._shelves.get(type_name) or self._shelf(type_name)
-        self._shelved(type_name, shelf[1], [*shelf[4], sink])
+        self._shelved(type_name, shelf[1], [*shelf[4], sink], gate if not shelf[4] else None)
 
     def tick(self) -> int:
         """Advance the clock: the next time tag (also used to date events that are not facts)."""
@@ -233,7 +243,7 @@ class WorkingMemory:
             the wrong declared type.
         """
         shelf = self._shelves.get(type_name) or self._shelf(type_name)
-        declared, by_type, indexes, types, sinks, key_of, table, push = shelf
+        declared, by_type, indexes, types, sinks, key_of, table, push, gate = shelf
         values: dict[str, Any]
         if complete:
             values = fields  # type: ignore[assignment]  # the docstring's contract: a new dict
@@ -255,11 +265,13 @@ class WorkingMemory:
         fact.tag = tag
         fact.live = True
         by_type[tag] = fact
+        first = False
         if key_of is not None:  # one index (the common case): no loop
             key = key_of(values)
             bucket = table.get(key)  # type: ignore[union-attr]
             if bucket is None:
                 table[key] = {tag: fact}  # type: ignore[index]
+                first = True
             else:
                 bucket[tag] = fact
         else:
@@ -271,7 +283,13 @@ class WorkingMemory:
                 else:
                     bucket[tag] = fact
         if push is not None:
-            push(fact)
+            if gate is None:
+                push(fact)
+            else:
+                field, kinds, other = gate
+                kind = kinds.get(values.get(field), other) if field is not None else other
+                if kind == 0 or (kind == 2 and not first):
+                    push(fact)
         else:
             for sink in sinks:
                 sink.append(fact)

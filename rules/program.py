@@ -17,6 +17,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -138,6 +139,20 @@ class CompiledRule:
     final_places: dict[int, tuple[Mark | None, Text]]
     actions: list[CompiledAction]
     fact_keys: tuple[str, ...] = ()
+    #: 1 or 2: that many positive patterns and nothing to check after the last (no
+    #: leftover test, no ``not:``), the shapes the engine matches without a generator; else 0.
+    shape: int = 0
+    #: Per anchor position of a two-pattern rule: the partner's tests compiled on the
+    #: two facts' fields, ``(anchor fields, partner fields)`` -> true (None: nothing to
+    #: test; False: the plan is not of that kind, its candidates are tested on bindings).
+    pair_tests: list[Any] = field(default_factory=list)
+    #: no ``modify:`` among the actions (the engine's quiet firing needs only retract and assert)
+    asserts_only: bool = False
+
+    def __post_init__(self) -> None:
+        simple = not (self.final_checks or self.negatives)
+        self.shape = len(self.plans) if simple and len(self.plans) in (1, 2) else 0
+        self.asserts_only = all(action.kind in ("assert", "retract") for action in self.actions)
 
     @property
     def name(self) -> str:
@@ -166,10 +181,13 @@ class AnchorTable:
     field: str | None
     by_value: dict[Any, list[AnchorGroup]]
     rest: list[AnchorGroup]
+    #: the probes' key functions that read the new fact's own bucket (see AnchorGroup)
+    own: list[Any] = dataclasses.field(default_factory=list)
 
 
-#: An index probe shared by triggers: (fact type, index, key function of the new fact's fields).
-Probe = tuple[str, int, Callable[[Any], tuple[Any, ...]]]
+#: An index probe shared by triggers: (fact type, index, key function of the new fact's
+#: fields, own bucket?) (see AnchorGroup).
+Probe = tuple[str, int, Callable[[Any], tuple[Any, ...]], bool]
 
 #: One trigger: (rank, position, rule, literals left to check, probe or None, end), where
 #: ``end`` is the index after the run of consecutive triggers sharing the probe (all of
@@ -190,6 +208,15 @@ class TriggerTable:
     field: str | None
     by_value: dict[Any, tuple[Trigger, ...]]
     rest: tuple[Trigger, ...]
+    #: the same triggers as routes for the engine's loop: (triggers, and if they all share
+    #: one probe, its fact type, index and key function, else None, -2, None), or None
+    #: when there are no triggers
+    routes: dict[Any, Any] = dataclasses.field(default_factory=dict)
+    rest_route: Any = None
+
+    def __post_init__(self) -> None:
+        self.routes = {value: _route(triggers) for value, triggers in self.by_value.items()}
+        self.rest_route = _route(self.rest)
 
     def of(self, fields: Any) -> tuple[Trigger, ...]:
         """The triggers of a fact with these fields."""
@@ -218,6 +245,8 @@ class Layout:
     level_of: list[int]
     tables: list[dict[str, TriggerTable]]
     type_levels: dict[str, tuple[int, ...]]
+    #: per level and fact type, which new facts the level's stack need not get (see :func:`gate`)
+    gates: list[dict[str, Any]] = dataclasses.field(default_factory=list)
 
 
 @dataclass
@@ -438,6 +467,8 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
             _actions(rule, registry, schema),
             tuple(fact_key(i) for i in range(count)),
         )
+        if compiled.shape == 2:
+            compiled.pair_tests = [_pair_test(plan, registry) for plan in plans]
         rules.append(compiled)
         leftovers = bool(compiled.final_checks or compiled.negatives)
         for plan in plans:
@@ -450,7 +481,45 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
             sensitive = negative_types.setdefault(step.type, [])
             if compiled not in sensitive:
                 sensitive.append(compiled)
-    return Program(rule_set, rules, tuple(indexes), negative_types, _anchor_tables(rules, set(schema)))
+    return Program(rule_set, rules, tuple(indexes), negative_types, _anchor_tables(rules, set(schema), indexes))
+
+
+def _pair_test(plan: list[Step], registry: FunctionRegistry) -> Any:
+    """The tests of a two-pattern plan's second step on ``(anchor fields, partner fields)`` (see CompiledRule).
+
+    Only for declared facts (every field is there to read), an anchor with nothing of
+    its own to check, and a partner whose checks are all ``test:`` conditions; else False.
+    """
+    anchor, partner = plan
+    if not (anchor.complete and partner.complete) or anchor.same or anchor.checks:
+        return False
+    slots = {var: (0, name) for name, var in anchor.binds}
+    slots.update({var: (1, name) for name, var in partner.binds})
+    tests: list[Check] = []
+    for name, var in partner.same:
+        tests.append(_same_field(name, slots[var][1]))
+    for check in partner.checks:
+        part = partner.places[id(check)][1].part
+        if not isinstance(part, Test):
+            return False  # an expression term (``cv: "= ..."``): read through the bindings
+        tests.append(ex.compile_node(part.node, registry, slots))
+    if not tests:
+        return None
+    if len(tests) == 1:
+        return tests[0]
+
+    def every(e: Any) -> bool:
+        for test in tests:
+            if not test(e):
+                return False
+        return True
+
+    return every
+
+
+def _same_field(name: str, first: str) -> Callable[[Any], bool]:
+    """A partner's field repeating a variable it binds in another field."""
+    return lambda e: e[1][name] == e[1][first]
 
 
 def _join_spec(step: Step, i: int, count: int, leftovers: bool) -> tuple[Any, ...]:
@@ -470,7 +539,9 @@ def _probe(plan: list[Step]) -> tuple[Any, int, Any]:
     return (second.type, second.table, recipe)
 
 
-def _anchor_tables(rules: list[CompiledRule], declared: set[str]) -> dict[str, AnchorTable]:
+def _anchor_tables(
+    rules: list[CompiledRule], declared: set[str], indexes: dict[tuple[str, tuple[str, ...]], int]
+) -> dict[str, AnchorTable]:
     by_type: dict[str, list[tuple[CompiledRule, int, Step, Any]]] = {}
     for rule in rules:
         for position, plan in enumerate(rule.plans):
@@ -495,8 +566,12 @@ def _anchor_tables(rules: list[CompiledRule], declared: set[str]) -> dict[str, A
             groups.setdefault(probe, []).append((rule.salience, rule.rank, position, rule, tuple(consts.items())))
 
         complete = type_name in declared  # a declared fact has every declared field
-        by_value = {value: _finished(groups, complete) for value, groups in grouped.items()}
-        tables[type_name] = AnchorTable(split, by_value, _finished(rest, complete))
+        own = [(table, tuple((True, name) for name in fields))
+               for (kind, fields), table in indexes.items() if kind == type_name]
+        own_key = (type_name, *own[0]) if len(own) == 1 else None  # the memory reads one index without a loop
+        own_probes: list[Any] = []
+        by_value = {value: _finished(groups, complete, own_key, own_probes) for value, groups in grouped.items()}
+        tables[type_name] = AnchorTable(split, by_value, _finished(rest, complete, own_key, own_probes), own_probes)
     return tables
 
 
@@ -514,18 +589,23 @@ def _reading(probe: tuple[Any, int, Any], split: str, value: Any) -> tuple[Any, 
     return (kind, table, parts)
 
 
-def _finished(groups: dict[Any, list[Anchor]], complete: bool) -> list[AnchorGroup]:
-    return [
-        (kind, table, key_function(recipe, complete=complete) if recipe is not None else None, anchors)
-        for (kind, table, recipe), anchors in groups.items()
-    ]
+def _finished(groups: dict[Any, list[Anchor]], complete: bool, own_key: Any, own: list[Any]) -> list[AnchorGroup]:
+    """The groups with their probes' key functions; those of the fact's own bucket (``own_key``) also in ``own``."""
+    found: list[AnchorGroup] = []
+    for (kind, table, recipe), anchors in groups.items():
+        key_of = key_function(recipe, complete=complete) if recipe is not None else None
+        if key_of is not None and (kind, table, recipe) == own_key:
+            own.append(key_of)
+        found.append((kind, table, key_of, anchors))
+    return found
 
 
 def _triggers(table: AnchorTable) -> TriggerTable:
     def flat(groups: list[AnchorGroup]) -> list[Trigger]:
         found: list[Trigger] = []
         for kind, index, key_of, anchors in groups:
-            probe: Probe | None = (kind, index, key_of) if key_of is not None else None
+            own = any(key_of is known for known in table.own)
+            probe: Probe | None = (kind, index, key_of, own) if key_of is not None else None
             found.extend((rank, position, rule, consts, probe, 0) for _, rank, position, rule, consts in anchors)
         return found
 
@@ -535,6 +615,15 @@ def _triggers(table: AnchorTable) -> TriggerTable:
     rest = flat(table.rest)
     by_value = {value: ordered(flat(groups) + rest) for value, groups in table.by_value.items()}
     return TriggerTable(table.field, by_value, ordered(rest))
+
+
+def _route(triggers: tuple[Trigger, ...]) -> Any:
+    if not triggers:
+        return None
+    probe = triggers[0][4]
+    if probe is not None and triggers[0][5] == len(triggers):  # one probe for all: the engine asks it first
+        return (triggers, probe[0], probe[1], probe[2])
+    return (triggers, None, -2, None)
 
 
 def runs(triggers: list[Trigger]) -> tuple[Trigger, ...]:
@@ -563,4 +652,28 @@ def _layout(program: Program, level: Callable[[int, int], Any]) -> Layout:
                 tables[number][type_name] = part
                 found.append(number)
         type_levels[type_name] = tuple(found)
-    return Layout(level_of, tables, type_levels)
+    gates = [{type_name: gate(table) for type_name, table in level.items()} for level in tables]
+    return Layout(level_of, tables, type_levels, gates)
+
+
+#: What a stack's gate says of a new fact: push it; never (no trigger of its value at
+#: that level); only if it is not the first of its bucket (every trigger's probe looks in
+#: the fact's own bucket, so a first fact has no older partner, now or ever).
+PUSH, NEVER, UNLESS_FIRST = 0, 1, 2
+
+
+def gate(table: TriggerTable) -> tuple[str | None, dict[Any, int], int] | None:
+    """``(field, kind by value, kind of any other value)`` for :meth:`WorkingMemory.feed`, or None: push every fact."""
+
+    def kind(triggers: tuple[Trigger, ...]) -> int:
+        if not triggers:
+            return NEVER
+        if all(trigger[4] is not None and trigger[4][3] for trigger in triggers):
+            return UNLESS_FIRST
+        return PUSH
+
+    kinds = {value: kind(triggers) for value, triggers in table.by_value.items()}
+    rest = kind(table.rest)
+    if rest == PUSH and all(found == PUSH for found in kinds.values()):
+        return None
+    return (table.field, kinds, rest)
