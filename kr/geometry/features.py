@@ -19,13 +19,15 @@ a point.
   built-in features of the shapes.
 - :class:`PlacedFeature`, :func:`place` -- a feature with its world frame, derived from
   the body's world pose each time (never stored twice).
+- :func:`frozen_frame` -- a read-only feature frame shared by every feature of the same
+  frame (a model of 100,000 blocks has 600,000 faces of a few frames).
 """
 
 from __future__ import annotations
 
 import builtins
 from dataclasses import dataclass, field, fields
-from functools import cache, cached_property
+from functools import cache
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -45,6 +47,7 @@ __all__ = [
     "sphere_features",
     "PlacedFeature",
     "place",
+    "frozen_frame",
 ]
 
 #: The kinds of feature the format knows.
@@ -55,9 +58,33 @@ SURFACES = ("plane", "cylinder", "sphere")
 
 
 def _frozen(a: ArrayLike) -> np.ndarray:
+    """``a`` as a read-only float64 array of its own; one that is so already is kept (shared)."""
+    if type(a) is np.ndarray and a.dtype == np.float64 and a.base is None and not a.flags.writeable:
+        return a
     arr = np.array(a, dtype=np.float64)
     arr.setflags(write=False)
     return arr
+
+
+def frozen_frame(frame: np.ndarray) -> np.ndarray:
+    """A read-only copy of a feature frame, one for every frame of the same bits: features
+    repeat (every block of a size has the same faces, a grid's blocks the same pin), and a
+    :class:`Feature` keeps a frame given so rather than copying it (read-only, it is shared).
+    """
+    arr = np.array(frame, dtype=np.float64)
+    key = arr.tobytes()
+    found = _FROZEN.get(key)
+    if found is None:
+        if len(_FROZEN) >= _FROZEN_KEPT:
+            _FROZEN.clear()
+        arr.setflags(write=False)
+        found = _FROZEN[key] = arr
+    return found
+
+
+#: The frames :func:`frozen_frame` has given, by their bits; at most this many.
+_FROZEN: dict[bytes, np.ndarray] = {}
+_FROZEN_KEPT = 4096
 
 
 @dataclass(frozen=True, eq=False)
@@ -92,6 +119,8 @@ class Feature:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "feature2body", _frozen(self.feature2body))
+        # The name in files, made once: it names the feature's frame, a key of many tables.
+        object.__setattr__(self, "_ref", f"{self.object}.{self.name}")
         if self.surface not in SURFACES or (self.surface != "plane" and self.kind != "face"):
             raise ValueError(f"expected a face's surface among {', '.join(SURFACES)}, got {self.surface!r} "
                              f"on a {self.kind}")
@@ -117,11 +146,11 @@ class Feature:
 
     __hash__ = None  # type: ignore[assignment]
 
-    @cached_property
+    @property
     def ref(self) -> str:
-        """The feature's name in files: ``OBJECT.FEATURE`` (made once: it names the feature's frame,
-        a key of many tables, which then share one string)."""
-        return f"{self.object}.{self.name}"
+        """The feature's name in files: ``OBJECT.FEATURE``."""
+        ref: str = self._ref  # type: ignore[attr-defined]
+        return ref
 
     @property
     def profile(self) -> str | None:
@@ -226,7 +255,7 @@ def _builtin(at: tuple[float, float, float], axis: tuple[float, float, float],
              xdir: tuple[float, float, float]) -> np.ndarray:
     frame = _builtin_frame(axis, xdir).copy()
     frame[:3, 3] = at
-    return frame
+    return frozen_frame(frame)
 
 
 def _face(obj: str, name: str, at: tuple[float, float, float], normal: tuple[float, float, float],

@@ -23,7 +23,14 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from kr.geometry.features import Feature, block_features, cylinder_features, feature_frame, sphere_features
+from kr.geometry.features import (
+    Feature,
+    block_features,
+    cylinder_features,
+    feature_frame,
+    frozen_frame,
+    sphere_features,
+)
 from kr.geometry.transforms import unit_direction
 from kr.model.assembly import SHAPES, ObjectModel
 from kr.model.numbers import COORDINATE, DIRECTION, LENGTH
@@ -291,7 +298,7 @@ class _ObjectReader:
         if not ok:
             return None
         source = (tuple(at.tolist()), tuple(axis.tolist()), None if xdir is None else tuple(xdir.tolist()))
-        return Feature(obj, name, kind, frame, source=source, mark=mark, **data)
+        return Feature(obj, name, kind, frozen_frame(frame), source=source, mark=mark, **data)
 
     def face(self, ref: str, spec: dict[str, Any], mark: Any, data: dict[str, Any]) -> bool:
         reader = self.reader
