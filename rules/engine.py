@@ -37,7 +37,7 @@ from rules.agenda import Agenda, Strategy
 from rules.errors import EvaluationError, FiringCapError, MatchCapError, RuleError
 from rules.functions import FunctionRegistry
 from rules.limits import DEFAULT_MAX_FIRINGS, DEFAULT_MAX_MATCHES
-from rules.memory import EXACT_TYPES, Fact, WorkingMemory, plain
+from rules.memory import EXACT_TYPES, TRUSTED, Fact, WorkingMemory, plain
 from rules.model import RuleSet
 from rules.program import Check, CompiledRule, Program, Step, Text, compile_rule_set, runs
 from rules.trace import Firing
@@ -88,6 +88,7 @@ class Engine:
         self.program = program
         rule_set = program.rule_set
         self.memory = WorkingMemory(program.indexes, rule_set.fact_fields(), rule_set.fact_types())
+        self.assert_fact = self.memory.add  # type: ignore[method-assign]  # the same call, one frame less a fact
         self.agenda = Agenda(strategy)
         self.max_firings = max_firings
         self.max_matches = max_matches
@@ -129,9 +130,7 @@ class Engine:
         FactError
             An undeclared field, a value that is not plain, or a wrong declared type.
         """
-        if fields is None:
-            return self.memory.add(type_name, more, owned=True)
-        return self.memory.add(type_name, {**fields, **more} if more else fields)
+        return self.memory.add(type_name, fields, **more)  # (an engine calls the memory's add directly)
 
     def retract(self, fact: Fact) -> bool:
         """Remove a fact; False if it was already gone."""
@@ -268,7 +267,7 @@ class Engine:
                                 raise
                         self._room -= tried
                         self._tried_by[rank] += tried
-                        return (rule, _pair_bindings(plan, fact, partner), plan, partner, bucket), None, i
+                        return (rule, None, plan, partner, bucket, position), None, i  # bindings when needed
                     self._room -= tried
                     self._tried_by[rank] += tried
                     continue
@@ -279,11 +278,11 @@ class Engine:
                 continue
             shape = rule.shape
             if shape == 1:
-                return (rule, b, None, None, None), None, i
+                return (rule, b, None, None, None, position), None, i
             if shape != 2 or self._room <= 0:  # anything else joins as a generator (or says the budget is spent)
                 if len(plan) == 1:
                     if self._admits(rule, (fact,), b):
-                        return (rule, b, None, None, None), None, i
+                        return (rule, b, None, None, None, position), None, i
                     continue
                 return None, self._join(rule, plan, 1, b, (fact,), tag, bucket), i
             # two patterns, nothing after: the newest older partner that passes (the last step of _join)
@@ -321,7 +320,7 @@ class Engine:
                         continue
                 self._room -= tried
                 self._tried_by[rank] += tried
-                return (rule, b, plan, partner, bucket), None, i
+                return (rule, b, plan, partner, bucket, position), None, i
             self._room -= tried
             self._tried_by[rank] += tried
         return None, None, count
@@ -587,16 +586,21 @@ class Engine:
                         bucket = None
                     found, activations, index = self._first(fact, triggers, bucket)
                     if found is not None:  # one activation, made without a cursor or a generator
-                        rule, b, plan, partner, pair_bucket = found
+                        rule, b, plan, partner, pair_bucket, position = found
                         top = len(stack) - 1
                         if fired >= cap:  # not lost: the next run fires it first
                             later = _LaterPartners(self, rule, plan, fact, partner, pair_bucket) if plan else None
+                            if b is None:
+                                b = _pair_bindings(plan, fact, partner)
                             stack[top] = [_resumed((rule, b), later), fact, triggers, index]
                             raise self._cap_error(cap, counts, rule)
                         fired += 1
                         counts[rule.rank] += 1
                         try:
-                            self._fire(rule, b)
+                            if b is None and rule.pair_actions and not (self.keep_trace or self._debug):
+                                self._fire_pair(rule, rule.pair_actions[position], fact, partner)
+                            else:
+                                self._fire(rule, b if b is not None else _pair_bindings(plan, fact, partner))
                         finally:
                             if fact.live:  # it may anchor more: its other activations from a cursor
                                 later = _LaterPartners(self, rule, plan, fact, partner, pair_bucket) if plan else None
@@ -734,13 +738,13 @@ class Engine:
                             retracted.append(old)
                         if sensitive:
                             self._after_retract(old)
-                    b[action.target] = memory.add(type_name, values, complete=True)
+                    b[action.target] = memory.add(type_name, values, TRUSTED)
                     if record:
                         asserted.append(b[action.target])
                 elif record:
-                    asserted.append(memory.add(type_name, values, complete=True))
+                    asserted.append(memory.add(type_name, values, TRUSTED))
                 else:
-                    memory.add(type_name, values, complete=True)
+                    memory.add(type_name, values, TRUSTED)
             except Exception as err:
                 raise _evaluation_error(rule, action.mark, action.text, err) from err
         if record:
@@ -769,7 +773,32 @@ class Engine:
                 for name, fn in action.computed:
                     value = fn(b)
                     values[name] = value if type(value) in EXACT_TYPES else plain(value, action.target, name)
-                memory.add(action.target, values, complete=True)
+                memory.add(action.target, values, TRUSTED)
+            except Exception as err:
+                raise _evaluation_error(rule, action.mark, action.text, err) from err
+
+
+    def _fire_pair(self, rule: CompiledRule, actions: list[Any], anchor: Fact, partner: Fact) -> None:
+        """:meth:`_fire_quietly` for a two-pattern rule, on its two facts and their fields (no bindings)."""
+        memory = self.memory
+        sensitive = self.program.negative_types
+        facts = (anchor, partner)
+        e = (anchor.fields, partner.fields)
+        for action, sides, copies, computed in actions:
+            try:
+                if sides:
+                    for side in sides:
+                        fact = facts[side]
+                        if memory.remove(fact) and sensitive:
+                            self._after_retract(fact)
+                    continue
+                values = action.consts.copy()
+                for name, side, source in copies:
+                    values[name] = e[side][source]
+                for name, fn in computed:
+                    value = fn(e)
+                    values[name] = value if type(value) in EXACT_TYPES else plain(value, action.target, name)
+                memory.add(action.target, values, TRUSTED)
             except Exception as err:
                 raise _evaluation_error(rule, action.mark, action.text, err) from err
 

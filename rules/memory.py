@@ -21,7 +21,12 @@ from rules.model import is_of_type
 
 __all__ = ["Fact", "WorkingMemory", "key_function", "plain"]
 
-UNLESS_FIRST = 2  # a gate's kind (rules.program.gate): not the first fact of its bucket
+#: A gate's kinds (see :meth:`WorkingMemory.feed`): push a new fact; never; unless it is the
+#: first of its bucket.
+PUSH, NEVER, UNLESS_FIRST = 0, 1, 2
+
+#: What the engine passes :meth:`WorkingMemory.add` for a fact it built itself (see there).
+TRUSTED: Any = object()
 
 _PLAIN = (str, int, float, bool, type(None))
 _EXACT = frozenset(_PLAIN)
@@ -157,7 +162,7 @@ Shelf = tuple[
     "KeyFunction | None",
     "dict[tuple[Any, ...], dict[int, Fact]] | None",
     "Callable[[Fact], Any] | None",
-    "tuple[str | None, dict[Any, int], int] | None",
+    "tuple[str | None, dict[Any, Any], Any] | None",
 ]
 
 
@@ -205,6 +210,10 @@ class WorkingMemory:
         push = sinks[0].append if len(sinks) == 1 else None
         if push is None or key_of is None and gate is not None and UNLESS_FIRST in (gate[2], *gate[1].values()):
             gate = None  # a gate needs the one sink, and 'first of its bucket' the one index
+        if gate is not None:  # each kind as (push if not first, push if first)
+            field, kinds, other = gate
+            flags = {kind: (kind != NEVER, kind == PUSH) for kind in (PUSH, NEVER, UNLESS_FIRST)}
+            gate = (field, {value: flags[kind] for value, kind in kinds.items()}, flags[other])
         shelf = (self.schema.get(type_name), facts, indexes, self.types.get(type_name), sinks, key_of, table, push,
                  gate)
         self._shelves[type_name] = shelf
@@ -227,14 +236,17 @@ class WorkingMemory:
         self.clock += 1
         return self.clock
 
-    def add(self, type_name: str, fields: Mapping[str, Any], *, complete: bool = False, owned: bool = False) -> Fact:
-        """Add a fact and return it.
+    def add(
+        self, type_name: str, fields: Mapping[str, Any] | None = None, trusted: object = None, /, **more: Any
+    ) -> Fact:
+        """Add a fact with fields from a mapping and/or keywords, and return it.
 
-        ``complete`` says that ``fields`` is a new dict the memory may keep, of plain
-        values, holding (for a declared type) every declared field in order: the
-        engine's own asserts are built so, and skip the copy and the checks but that
-        of declared types. ``owned`` says only that ``fields`` is a new dict the memory
-        may keep (a caller's keyword arguments) when it already has the declared order.
+        The engine's :meth:`~rules.engine.Engine.assert_fact` is this method (one call
+        less per fact). ``type_name`` and ``fields`` are positional only, so a keyword
+        of either name is a field like any other. ``trusted`` is the engine's own:
+        :data:`TRUSTED` says ``fields`` is a new dict of plain values holding (for a
+        declared type) every declared field in order, as its asserts are built, kept as
+        it is with only the declared types checked.
 
         Raises
         ------
@@ -245,13 +257,21 @@ class WorkingMemory:
         shelf = self._shelves.get(type_name) or self._shelf(type_name)
         declared, by_type, indexes, types, sinks, key_of, table, push, gate = shelf
         values: dict[str, Any]
-        if complete:
+        if trusted is not None:
+            if trusted is not TRUSTED:
+                raise TypeError(f"add() takes 2 positional arguments (type and fields), got {trusted!r} as a third")
             values = fields  # type: ignore[assignment]  # the docstring's contract: a new dict
         else:
-            if declared is None:
+            if fields is None:  # the keywords: a new dict, kept if it has the declared order
+                if declared is not None and tuple(more) != declared:
+                    more = self._filled(type_name, more, declared)
+                values = more
+            elif more:
+                values = {**fields, **more}
+                if declared is not None and tuple(values) != declared:
+                    values = self._filled(type_name, values, declared)
+            elif declared is None:
                 values = dict(fields)
-            elif owned and tuple(fields) == declared:
-                values = fields  # type: ignore[assignment]
             else:
                 values = self._filled(type_name, fields, declared)
             if not _EXACT.issuperset(map(type, values.values())):
@@ -285,10 +305,9 @@ class WorkingMemory:
         if push is not None:
             if gate is None:
                 push(fact)
-            else:
-                field, kinds, other = gate
-                kind = kinds.get(values.get(field), other) if field is not None else other
-                if kind == 0 or (kind == 2 and not first):
+            else:  # (push if not first, push if first), by the field's value
+                field, flags, other = gate
+                if (flags.get(values.get(field), other) if field is not None else other)[first]:  # type: ignore[index]
                     push(fact)
         else:
             for sink in sinks:

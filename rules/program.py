@@ -26,7 +26,7 @@ from typing import Any
 from marked_yaml.reader import Mark
 from rules import expressions as ex
 from rules.functions import FunctionRegistry
-from rules.memory import key_function
+from rules.memory import NEVER, PUSH, UNLESS_FIRST, key_function
 from rules.model import Assert, Pattern, Retract, Rule, RuleSet, Term, Test
 
 __all__ = [
@@ -148,6 +148,10 @@ class CompiledRule:
     pair_tests: list[Any] = field(default_factory=list)
     #: no ``modify:`` among the actions (the engine's quiet firing needs only retract and assert)
     asserts_only: bool = False
+    #: per anchor position of a two-pattern rule with a pair test (see ``pair_tests``) and
+    #: only asserts and retracts: the actions on (anchor, partner) and their fields, as
+    #: ``(action, sides retracted, copies (field, side, field), computed (field, closure))``
+    pair_actions: list[Any] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         simple = not (self.final_checks or self.negatives)
@@ -469,6 +473,8 @@ def compile_rule_set(rule_set: RuleSet, registry: FunctionRegistry) -> Program:
         )
         if compiled.shape == 2:
             compiled.pair_tests = [_pair_test(plan, registry) for plan in plans]
+            if compiled.asserts_only and all(test is not False for test in compiled.pair_tests):
+                compiled.pair_actions = [_pair_actions(compiled, plan, registry) for plan in plans]
         rules.append(compiled)
         leftovers = bool(compiled.final_checks or compiled.negatives)
         for plan in plans:
@@ -515,6 +521,24 @@ def _pair_test(plan: list[Step], registry: FunctionRegistry) -> Any:
         return True
 
     return every
+
+
+def _pair_actions(rule: CompiledRule, plan: list[Step], registry: FunctionRegistry) -> list[Any]:
+    """A two-pattern rule's actions reading the anchor (side 0) and its partner (side 1), for one plan."""
+    anchor, partner = plan
+    slots = {var: (0, name) for name, var in anchor.binds}
+    slots.update({var: (1, name) for name, var in partner.binds})
+    sides = {anchor.binding: 0, partner.binding: 1}
+    found: list[Any] = []
+    for action, source in zip(rule.actions, rule.rule.actions, strict=True):
+        if action.kind == "retract":
+            found.append((action, tuple(sides[name] for name in action.target), (), ()))
+            continue
+        copies = tuple((name, *slots[var]) for name, var in action.copies)
+        terms = dict(getattr(source, "fields", ()))
+        computed = tuple((name, ex.compile_node(terms[name].node, registry, slots)) for name, _ in action.computed)
+        found.append((action, (), copies, computed))
+    return found
 
 
 def _same_field(name: str, first: str) -> Callable[[Any], bool]:
@@ -656,10 +680,9 @@ def _layout(program: Program, level: Callable[[int, int], Any]) -> Layout:
     return Layout(level_of, tables, type_levels, gates)
 
 
-#: What a stack's gate says of a new fact: push it; never (no trigger of its value at
-#: that level); only if it is not the first of its bucket (every trigger's probe looks in
-#: the fact's own bucket, so a first fact has no older partner, now or ever).
-PUSH, NEVER, UNLESS_FIRST = 0, 1, 2
+#: What a stack's gate says of a new fact (rules.memory): push it; never (no trigger of
+#: its value at that level); only if it is not the first of its bucket (every trigger's
+#: probe looks in the fact's own bucket, so a first fact has no older partner, now or ever).
 
 
 def gate(table: TriggerTable) -> tuple[str | None, dict[Any, int], int] | None:
