@@ -26,7 +26,11 @@ The baseline parse runs with the cyclic garbage collector held off, as the load 
 faster than its text (x25 from 1,000 to 10,000 bodies, against x13 with it off),
 because every automatic full collection scans all the objects parsed so far; that
 growth is the collector's, not the parser's (the floor's one long line of holes costs
-no more a byte than the rest).
+no more a byte than the rest). The parse, the read and the model are timed before the
+load, with nothing else alive: the full collection that ends a paused parse would
+otherwise scan the loaded knowledge base as well (about a quarter of the parse at 10,000
+bodies). ``(kb alive)`` is the ratio against the parse timed after the load, as the
+figures before 17 December 2026 (session 19) were.
 """
 
 from __future__ import annotations
@@ -122,15 +126,20 @@ def measure(kind: str, n: int, repeat: int, load_only: bool) -> dict[str, float]
         holder.clear()  # the previous run's knowledge base goes first: the peak is one load's
         holder.append(KnowledgeBase.from_text(text, f"<{kind}>"))
 
+    # The parts first, with nothing else alive: a paused parse ends with a full collection
+    # (as the load's does), which with the knowledge base alive would scan it too.
+    result["parse"] = best_of(_paused(lambda: yaml.load(text, Loader=yaml.CSafeLoader)), repeat)
+    result["read"] = best_of(_paused(lambda: load_yaml(text, f"<{kind}>")), repeat)
+    result["model"] = best_of(_paused(lambda: parse_assembly(text, f"<{kind}>")), repeat)
     result["load"] = best_of(load, repeat)
-    result["rss"] = _peak_mib()  # before anything else is parsed: the load's own peak
+    result["rss"] = _peak_mib()  # the load's peak: the parts before it held less
     kb = holder[0]
     result["bodies"] = len(kb.objects())
     result["frames"] = len(kb.net)
     result["edges"] = kb.net.graph.number_of_edges()
-    result["parse"] = best_of(_paused(lambda: yaml.load(text, Loader=yaml.CSafeLoader)), repeat)
-    result["read"] = best_of(_paused(lambda: load_yaml(text, f"<{kind}>")), repeat)
-    result["model"] = best_of(_paused(lambda: parse_assembly(text, f"<{kind}>")), repeat)
+    # The baseline as it was measured until 17 December (after the load, the knowledge
+    # base alive, its collection scanning that too), for comparison with older figures.
+    result["parse_kb"] = best_of(_paused(lambda: yaml.load(text, Loader=yaml.CSafeLoader)), repeat)
     if not load_only:
         bodies = list(kb.objects())
         result["dof"] = best_of(lambda: [kb.dof_slot(b)["code"] for b in bodies], 1)
@@ -161,9 +170,10 @@ def main() -> None:
         print(json.dumps(measure(args.one[0], int(args.one[1]), args.repeat, args.load_only)))
         return
     print(f"kb benchmark: generated assemblies, best of {args.repeat}, seconds; yaml = bare C-YAML parse,"
-          " read = marked_yaml, model = read + checks, load = model + frames")
+          " read = marked_yaml, model = read + checks, load = model + frames; (kb alive) = load / the parse"
+          " timed after the load, as until 17 December")
     print(f"{'shape':<6} {'bodies':>6} {'frames':>8} {'yaml':>8} {'read':>8} {'model':>8} {'load':>8} "
-          f"{'load/yaml':>9} {'rss MiB':>8}" + ("" if args.load_only else
+          f"{'load/yaml':>9} {'(kb alive)':>10} {'rss MiB':>8}" + ("" if args.load_only else
                                               f" {'dof all':>8} {'per body':>9} {'cached':>7} {'graph':>7} "
                                               f"{'100 sets':>9}"))
     results: dict[tuple[str, int], dict[str, float]] = {}
@@ -171,7 +181,8 @@ def main() -> None:
         for n in args.sizes:
             r = results[(kind, n)] = _in_child(kind, n, args.repeat, args.load_only)
             line = (f"{kind:<6} {r['bodies']:>6.0f} {r['frames']:>8.0f} {r['parse']:>8.3f} {r['read']:>8.3f} "
-                    f"{r['model']:>8.3f} {r['load']:>8.3f} {r['load'] / r['parse']:>9.2f} {r['rss']:>8.0f}")
+                    f"{r['model']:>8.3f} {r['load']:>8.3f} {r['load'] / r['parse']:>9.2f} "
+                    f"{r['load'] / r['parse_kb']:>10.2f} {r['rss']:>8.0f}")
             if not args.load_only:
                 line += (f" {r['dof']:>8.3f} {1e6 * r['dof'] / r['bodies']:>7.0f}us {r['cached']:>7.3f} "
                          f"{r['graph']:>7.3f} {1e3 * r['order']:>7.1f}ms")

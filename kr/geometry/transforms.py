@@ -82,13 +82,23 @@ def unit_direction(v: ArrayLike, tol: Tolerance = DEFAULT) -> np.ndarray:
     return np.array((x / norm, y / norm, z / norm))
 
 
+#: :func:`matrix_from_rpy` of (0, 0, 0), as the formula gives it.
+_NO_TURN = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-0.0, 0.0, 1.0]])
+_NO_TURN.setflags(write=False)
+
+
 def _cross_matrix(a: np.ndarray) -> np.ndarray:
     return np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
 
 
 def matrix_from_rpy(rpy: ArrayLike) -> np.ndarray:
     """The 3x3 rotation Rz(yaw) Ry(pitch) Rx(roll) of URDF, angles in radians."""
-    roll, pitch, yaw = _vec3(rpy, "rpy")
+    angles = _vec3(rpy, "rpy")
+    if not angles.any() and not np.signbit(angles).any():
+        # No turn at all, the most common pose: the formula's numbers (its -sin(pitch)
+        # is -0.0) without six trigonometric calls.
+        return _NO_TURN.copy()
+    roll, pitch, yaw = angles
     cr, sr = np.cos(roll), np.sin(roll)
     cp, sp = np.cos(pitch), np.sin(pitch)
     cy, sy = np.cos(yaw), np.sin(yaw)

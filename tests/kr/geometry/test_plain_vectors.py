@@ -85,3 +85,15 @@ def test_rotations_are_kept_by_tolerance_and_exact_bits() -> None:
     a = feature_frame((0.0, 0.0, 0.0), (-0.0, 0.0, 1.0))
     b = feature_frame((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
     assert np.array_equal(a, b) and len(features._ROTATIONS) == 3  # -0.0 and 0.0 kept apart
+
+
+@pytest.mark.parametrize("rpy", [(0.0, 0.0, 0.0), (-0.0, 0.0, 0.0), (0.0, 0.0, -0.0), (0, 0, 0), (1e-300, 0.0, 0.0)])
+def test_no_turn_is_the_formula_s_matrix_to_the_bit(rpy) -> None:
+    from kr.geometry.transforms import matrix_from_rpy
+
+    roll, pitch, yaw = (float(a) for a in rpy)
+    cr, sr, cp, sp, cy, sy = (np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw))
+    expected = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                         [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], [-sp, cp * sr, cp * cr]])
+    got = matrix_from_rpy(rpy)
+    assert got.tobytes() == expected.tobytes() and got.flags.writeable
