@@ -47,6 +47,7 @@ frames it had before they came.
 
 from __future__ import annotations
 
+import functools
 from collections import deque
 from collections.abc import Callable, Iterable, Sequence
 
@@ -283,7 +284,13 @@ def is_stationary(net: Network, name: str) -> bool:
 
 def tolerance_of(net: Network) -> Tolerance:
     """The knowledge base's tolerance, from :data:`SETTINGS`."""
-    return Tolerance(linear=net.get1(SETTINGS, "linear"), angular=net.get1(SETTINGS, "angular"))
+    return _tolerance(net.get1(SETTINGS, "linear"), net.get1(SETTINGS, "angular"))
+
+
+@functools.lru_cache(maxsize=64)
+def _tolerance(linear: float, angular: float) -> Tolerance:
+    # Made and checked once for the values a knowledge base holds: every DOF answer asks for it.
+    return Tolerance(linear=linear, angular=angular)
 
 
 def rules_of(net: Network) -> str:
