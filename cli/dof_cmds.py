@@ -154,8 +154,10 @@ def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> Non
             label = f"{number}. " if len(coupled) > 1 else ""
             for body, twist in motion.items():
                 click.echo(f"    {label}{body}: {twist_text(twist, kb.model.tolerance)}")
-    others = sorted({b for body in answer.bodies for unit in kb.train(body) for b in unit} - set(answer.members))
-    if others:
+    # the bodies its gears and belts reach that could turn with it (not one held still)
+    others = sorted({b for body in answer.bodies for unit in kb.train(body) for b in unit
+                     if not any(kb.is_stationary(m) for m in unit)} - set(answer.members))
+    if others and answer.result.code != "STATIONARY":
         subject = "it turns" if len(answer.bodies) == 1 else "they turn"
         click.echo(f"  {subject} with {and_text(others)} through gears and belts: "
                    f"kr dof {kb.model.file} {' '.join([*answer.bodies, *others])} says how")

@@ -28,9 +28,12 @@ import numpy as np
 
 from kr.dof.constraints import POINT_CODES, Constraint
 from kr.dof.twists import exact_basis
-from kr.geometry.tolerance import Tolerance
+from kr.geometry.tolerance import ROUNDING, Tolerance
 
 __all__ = ["Link", "coupled_motions", "driven_motion"]
+
+
+
 
 #: A relation between two units of the set: their indexes and the constraint it puts on
 #: the first relative to the second (world coordinates).
@@ -70,8 +73,11 @@ class _System:
     """The units' own spaces and the links' conditions, and the null space of both."""
 
     def __init__(self, own: Sequence[Sequence[Constraint]], links: Sequence[Link], tol: Tolerance) -> None:
-        everything = [c for cs in own for c in cs] + [c for _, _, cs in links for c in cs]
-        self.frame = _Frame(everything, tol)
+        # Centred on the units' own axes where they have some: a belt's pitch point may lie far out, and a
+        # centre drawn after it leaves the turns near the units below the threshold.
+        held = [c for cs in own for c in cs]
+        placed = [c for c in held if c.point is not None and c.code in POINT_CODES]
+        self.frame = _Frame(placed or held + [c for _, _, cs in links for c in cs], tol)
         self.bases = [self.frame.basis(cs, tol) for cs in own]
         sizes = [b.shape[0] for b in self.bases]
         self.offsets = np.r_[0, np.cumsum(sizes)].astype(int)
@@ -124,8 +130,8 @@ def coupled_motions(own: Sequence[Sequence[Constraint]], links: Sequence[Link], 
 
 def _readable(rows: np.ndarray, threshold: float) -> np.ndarray:
     """The span of orthonormal ``rows`` again, made from the product's axes in order (each unit's turns about
-    x, y, z, then its slides), each row's entries below ``threshold`` dropped: the same motions for the same
-    span, a gear's turn apart from a slide along the axes rather than mixed with it."""
+    x, y, z, then its slides), each row's rounding dropped: the same motions for the same span, a gear's turn
+    apart from a slide along the axes rather than mixed with it."""
     out: list[np.ndarray] = []
     for axis in np.eye(rows.shape[1]):
         if len(out) == rows.shape[0]:
@@ -136,7 +142,7 @@ def _readable(rows: np.ndarray, threshold: float) -> np.ndarray:
         size = float(np.linalg.norm(v))
         if size > threshold:
             v = v / size
-            v[np.abs(v) <= threshold] = 0.0
+            v[np.abs(v) <= ROUNDING] = 0.0  # rounding only: a turn a millionth of another's is real
             out.append(v / float(np.linalg.norm(v)))
     return np.array(out).reshape(-1, rows.shape[1])
 

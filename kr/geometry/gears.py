@@ -16,7 +16,8 @@ each body relative to the other; ``P`` sits where the turns' velocities agree:
 - parallel axes ``d`` apart (``d`` from ``a``'s axis to ``b``'s, square to them):
   ``P = A + s d``, ``s = k / (k - 1)``: between the axes for a gear (``0 < s < 1``),
   outside them for a belt; ``k = 1`` (a 1:1 belt) puts ``P`` at infinity, a pure
-  moment, which no code names (refused);
+  moment, which no code names (refused, with ratios so near 1 that ``|s|`` passes
+  :data:`FARTHEST`);
 - axes meeting at ``O`` with unit directions ``ua``, ``ub`` (towards ``O``):
   ``P = O + l (ua - k ub)``, ``l`` putting ``P`` level with ``a``'s point along ``a``'s axis.
 
@@ -35,10 +36,14 @@ from kr.geometry.tolerance import Tolerance
 from kr.geometry.vec3 import Vec3, cross, dot, neg, norm, sub
 
 __all__ = ["Mesh", "MeshError", "mesh_of", "mesh_between", "spacing_misses", "factor_of", "COUPLINGS",
-           "AXIS_FEATURES"]
+           "AXIS_FEATURES", "FARTHEST"]
 
 #: The relation kinds that couple two turns, and the sense each gives ``b`` (-1: the other way).
 COUPLINGS = {"gear": -1.0, "belt": 1.0}
+#: How far out a parallel mesh's pitch point may be, in spacings (``s``): a ratio within about
+#: 1 / FARTHEST of 1 the same way puts it so far that the twists it is decided in lose their
+#: turn (a belt of 0.999999 moved one pulley alone); nearer 1, no code names the coupling.
+FARTHEST = 1000.0
 #: The features whose axis a gear or belt turns about: a cylinder's side, a shaft, a hole.
 AXIS_FEATURES = ("side", "shaft", "hole")
 
@@ -97,10 +102,11 @@ def mesh_of(a: tuple[Vec3, Vec3], b: tuple[Vec3, Vec3], factor: float, tol: Tole
         distance = norm(d)
         if distance <= tol.linear:
             raise MeshError("the two axes are the same line: a gear or belt couples turns about axes apart")
-        if abs(factor - 1.0) <= tol.angular:
-            raise MeshError("a 1:1 coupling of turns the same way about parallel axes is a pure moment, "
+        s = factor / (factor - 1.0) if factor != 1.0 else math.inf
+        if not abs(s) <= FARTHEST:
+            raise MeshError(f"a coupling of turns the same way about parallel axes at a ratio of 1 (or within "
+                            f"{number_text(1.0 / FARTHEST)} of it) puts its pitch point at infinity (a pure moment), "
                             "which no constraint code names (not yet supported)")
-        s = factor / (factor - 1.0)
         point = _add(pa, d, s)
         return Mesh(point, _unit(cross(ua, d)), ((pa, ua), (pb, ub)), True, distance)
     # Not parallel: they must meet. The nearest points of the two lines.
@@ -111,7 +117,7 @@ def mesh_of(a: tuple[Vec3, Vec3], b: tuple[Vec3, Vec3], factor: float, tol: Tole
         raise MeshError(f"the two axes neither meet nor are parallel (they pass {number_text(gap, tol.linear)} apart): "
                         "a worm drive is not a mesh kr knows")
     c = dot(ua, ub)
-    denominator = 1.0 - c * c
+    denominator = dot(across, across)  # 1 - c^2, without its cancellation for axes nearly parallel
     ta = (c * dot(w, ub) - dot(w, ua)) / denominator
     meet = _add(pa, ua, ta)
     towards = []

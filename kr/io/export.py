@@ -687,6 +687,9 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
     names = _Names()
     names.take(WORLD)
     link_of = {body: names.take(body) for body in graph.nodes}  # an object called "world" becomes "world_2"
+    # A joint relation's own name (a URDF joint's, kept by kr import) is taken before any PARENT_to_CHILD is made.
+    own_names = {rel: names.take(str(joint_of(kb.net, rel).name)) for rel in kb.relations()
+                 if is_joint(kb.net, rel) and joint_of(kb.net, rel).name is not None}
     links: dict[str, Link] = {WORLD: Link(WORLD, None, np.eye(4))}
     joints: list[Joint] = []
     approximations: list[str] = []
@@ -742,11 +745,10 @@ def kinematic_tree(kb: KnowledgeBase) -> KinematicTree:
                 turn = None
         turn_type = "continuous" if turn is None else "revolute"
         prefix = WORLD if parent is None else parent
-        own_name = joint_of(kb.net, jointed).name if jointed is not None else None
+        own_name = own_names.get(jointed) if jointed is not None else None
         if len(types) == 1:
             kind = turn_type if types[0] == "continuous" else types[0]
-            # a joint relation's own name (a URDF joint's, kept by kr import), else the pair's
-            joints.append(Joint(names.take(own_name or f"{prefix}_to_{body}"), kind, parent_link.name, link_of[body],
+            joints.append(Joint(own_name or names.take(f"{prefix}_to_{body}"), kind, parent_link.name, link_of[body],
                                 joint2parent, local_axis, constraint, relations,
                                 slide if kind == "prismatic" else turn, None, bodies))
         else:
@@ -800,14 +802,46 @@ def _mimics(kb: KnowledgeBase, joints: list[Joint], link_of: dict[str, str],
             left.append((a, b, rel))
             continue
         senses = [_turn_sense(joint, axis, tol) for joint, (_, axis) in zip((ja, jb), mesh.axes, strict=True)]
-        if None in senses or jb.mimic is not None:
+        # A joint's value is relative to its parent link: the mesh's turns are the joints' only where both
+        # parents keep their orientation together (one link, or both held in the world; not a planet's carrier).
+        same_frame = ja.parent == jb.parent or (_held(joints, by_child, ja.parent) and _held(joints, by_child,
+                                                                                              jb.parent))
+        if None in senses or jb.mimic is not None or not same_frame:
             left.append((a, b, rel))
             continue
         multiplier = factor_of(str(relation_kind(kb.net, rel)), float(kb.net.get1(rel, "ratio"))) \
             * float(senses[0] or 0.0) * float(senses[1] or 0.0)
-        leader, factor = (ja.name, 1.0) if ja.mimic is None else ja.mimic
-        joints[ib] = replace(jb, mimic=(leader, multiplier * factor), relations=(*jb.relations, rel))
-    return joints, left
+        joints[ib] = replace(jb, mimic=(ja.name, multiplier), relations=(*jb.relations, rel))
+    return _to_leaders(joints), left
+
+
+def _held(joints: list[Joint], by_child: dict[str, int], link: str) -> bool:
+    """Does ``link`` keep its orientation in the world (``world`` itself, or through fixed and prismatic joints
+    only: a screw's turn hangs from its slide's massless link, which only slides)?"""
+    while link != WORLD:
+        i = by_child.get(link)
+        if i is None or joints[i].type not in ("fixed", "prismatic"):
+            return False
+        link = joints[i].parent
+    return True
+
+
+def _to_leaders(joints: list[Joint]) -> list[Joint]:
+    """Each mimic following the joint its leader follows, the multipliers multiplied, up to one that follows
+    none (not every reader takes a mimic of a mimic: a gear's train, a screw's slide after a geared turn)."""
+    by_name = {joint.name: joint for joint in joints}
+    out = []
+    for joint in joints:
+        if joint.mimic is not None:
+            leader, factor = joint.mimic
+            seen = {joint.name}
+            while by_name[leader].mimic is not None and leader not in seen:
+                seen.add(leader)
+                next_leader, more = by_name[leader].mimic  # type: ignore[misc]
+                leader, factor = next_leader, factor * more
+            joint = replace(joint, mimic=(leader, factor))
+        out.append(joint)
+    return out
 
 
 def _turn_sense(joint: Joint, axis: tuple[float, float, float], tol: Tolerance) -> float | None:

@@ -20,7 +20,7 @@ import numpy as np
 from frames import Network
 from kr.dof.constraints import Constraint
 from kr.dof.coupled import Link, coupled_motions, driven_motion
-from kr.geometry.gears import MeshError, factor_of, mesh_of
+from kr.geometry.gears import COUPLINGS, MeshError, factor_of, mesh_of
 from kr.geometry.tolerance import Tolerance
 from kr.kb.domain import ancestors, constraint_in_world, coupling_kind, group_members, tolerance_of, world_line
 
@@ -40,8 +40,15 @@ def units_of(net: Network, bodies: Iterable[str]) -> list[frozenset[str]]:
     return units
 
 
+def _has_couplings(net: Network) -> bool:
+    """Does the knowledge base hold a gear or belt at all (their kinds are defined only where used)?"""
+    return any(kind in net for kind in COUPLINGS)
+
+
 def _couplings(net: Network, body: str) -> list[str]:
     """The gear and belt frames naming ``body``."""
+    if not _has_couplings(net):
+        return []
     return [rel for rel, _, key in net.graph.in_edges(body, keys=True)
             if key == "bodies" and coupling_kind(net, rel) is not None]
 
@@ -97,6 +104,8 @@ def coupled_answer(net: Network, bodies: Iterable[str]) -> list[dict[str, np.nda
     Each motion maps every member to its world twist, scaled so that the first unit that
     moves does so by a unit twist (one radian when it turns), its first component positive.
     """
+    if not _has_couplings(net):
+        return []
     units = units_of(net, bodies)
     own, links, coupled = _system(net, units)
     if not coupled:
@@ -107,7 +116,7 @@ def coupled_answer(net: Network, bodies: Iterable[str]) -> list[dict[str, np.nda
         turn = float(np.linalg.norm(first[:3]))
         size = turn if turn > 0.0 else float(np.linalg.norm(first[3:]))
         leading = next(float(x) for x in first if x != 0.0)  # its first turn (or slide) positive
-        twists = twists / (size if leading > 0.0 else -size)
+        twists = twists / (size if leading > 0.0 else -size) + 0.0  # no -0.0
         out.append({member: twists[u] for u, unit in enumerate(units) for member in sorted(unit)})
     return out
 
@@ -158,12 +167,12 @@ def _geared_turn(net: Network, rel: str, driving: np.ndarray, driving_is_a: bool
     """The other end's twist when one end of the gear or belt ``rel`` turns by ``driving`` about its own axis."""
     kind = coupling_kind(net, rel)
     lines = [world_line(net, net.get1(rel, end)) for end in ("first", "second")]
+    factor = factor_of(str(kind), float(net.get1(rel, "ratio")))
     try:
-        mesh = mesh_of(lines[0], lines[1], factor_of(str(kind), float(net.get1(rel, "ratio"))), tol)
+        mesh = mesh_of(lines[0], lines[1], factor, tol)
     except MeshError:
         return None
     (pa, ua), (pb, ub) = mesh.axes
-    factor = factor_of(str(kind), float(net.get1(rel, "ratio")))
     p_in, u_in, p_out, u_out = (pa, ua, pb, ub) if driving_is_a else (pb, ub, pa, ua)
     w = driving[:3]
     rate = float(np.dot(w, u_in))

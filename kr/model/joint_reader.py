@@ -10,21 +10,29 @@
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from kr.geometry.transforms import unit_direction
-from kr.model.joints import AXIS_KINDS, JOINT_KINDS, SLIDE, SLIDE_KINDS, TURN, TURN_KINDS, Joint, joint_limit_text
-from kr.model.numbers import COORDINATE, DIRECTION, LENGTH, NAME_LENGTH, ROTATION
+from kr.model.joints import (
+    AXIS_KINDS,
+    JOINT_KINDS,
+    SLIDE,
+    SLIDE_KINDS,
+    TURN,
+    TURN_KINDS,
+    Joint,
+    joint_limit_text,
+    joint_name_problem,
+)
+from kr.model.numbers import COORDINATE, DIRECTION, LENGTH, ROTATION
 from kr.model.readers import Reader, got
 from marked_yaml.reader import mark_of
 
 __all__ = ["read_joint"]
 
-_CONTROL = re.compile(r"[\x00-\x1f\x7f\x85\u2028\u2029]")
 
 
 def read_joint(reader: Reader, spec: dict[str, Any], mark: Any) -> Joint | None:
@@ -86,14 +94,17 @@ def read_joint(reader: Reader, spec: dict[str, Any], mark: Any) -> Joint | None:
 
 
 def _name(reader: Reader, spec: dict[str, Any]) -> str | None:
-    """A joint's own name: text of 1 to :data:`~kr.model.numbers.NAME_LENGTH` characters, no control character
-    (a URDF joint's name is kept as URDF wrote it, so any other character may be in it)."""
+    """A joint's own name: text (a whole number taken as text) that :func:`~kr.model.joints.joint_name_problem`
+    passes (a URDF joint's name is kept as URDF wrote it, so any other character may be in it)."""
     value, mark = spec["name"], mark_of(spec, "name")
-    if not isinstance(value, str) or not value or _CONTROL.search(value):
-        reader.problem(mark, f"expected the joint's name to be text without control characters, got {got(value)}")
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() < 512:
+        value = str(value)
+    if not isinstance(value, str):
+        reader.problem(mark, f"expected the joint's name to be text, got {got(value)}")
         return None
-    if len(value) > NAME_LENGTH:
-        reader.problem(mark, f"expected the joint's name of at most {NAME_LENGTH} characters, got {got(value)}")
+    problem = joint_name_problem(value)
+    if problem is not None:
+        reader.problem(mark, problem)
         return None
     return value
 

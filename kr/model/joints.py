@@ -15,13 +15,14 @@ second body's motion relative to the first, so a saved file keeps where the join
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 from kr.geometry.formatting import number_text
 from kr.model.values import ValueEq
 
 __all__ = ["JOINT_KINDS", "AXIS_KINDS", "TURN_KINDS", "SLIDE_KINDS", "JOINT_KEYS", "Joint", "joint_limit_text",
-           "TURN", "SLIDE"]
+           "TURN", "SLIDE", "joint_name_problem", "mended_joint_name", "JOINT_NAME_LENGTH"]
 
 JOINT_KINDS = ("revolute", "prismatic", "cylindrical", "planar", "spherical", "screw", "fixed")
 #: Kinds that need an axis (for planar: the plane's normal); spherical and fixed refuse one.
@@ -72,6 +73,29 @@ class Joint(ValueEq):
         """The same joint at another value."""
         return Joint(self.kind, self.origin, self.axis, self.pitch, self.turn_limits, self.slide_limits, turn,
                      slide, self.name)
+
+
+#: Characters a joint's name may not hold: control characters and line breaks (a YAML scalar would not keep them).
+CONTROL = re.compile(r"[\x00-\x1f\x7f\x85\u2028\u2029]")
+#: The longest joint name, in characters (as an object's).
+JOINT_NAME_LENGTH = 128
+
+
+def joint_name_problem(name: str) -> str | None:
+    """What is wrong with ``name`` as a joint's name (empty, a control character, too long), or None."""
+    if not name:
+        return "expected the joint's name to be text of at least one character, got an empty one"
+    if CONTROL.search(name):
+        return f"expected the joint's name to be text without control characters, got {name!r}"
+    if len(name) > JOINT_NAME_LENGTH:
+        return f"expected the joint's name of at most {JOINT_NAME_LENGTH} characters, got {len(name)}"
+    return None
+
+
+def mended_joint_name(name: str) -> str | None:
+    """``name`` made a joint's name (control characters as ``_``, cut to the length), or None for an empty one."""
+    mended = CONTROL.sub("_", name)[:JOINT_NAME_LENGTH]
+    return mended or None
 
 
 def joint_limit_text(component: str, amount: float) -> str:

@@ -55,6 +55,10 @@ COUPLING_KEYS = ("a", "b", "ratio")
 RATIO = Range(-1e6, 1e6, "a ratio from -1e6 to 1e6, at least 1e-6 either way")
 
 
+def _position(mark: Any) -> tuple[int, int]:
+    return (mark.line, mark.column) if isinstance(mark, Mark) else (0, 0)
+
+
 def fit_kind_problem(given: Any, keyed: bool) -> str | None:
     """What is wrong with a fit kind a file gives (a fit's or an insert's ``kind``), or None.
 
@@ -89,7 +93,9 @@ def relation_misses(model: AssemblyModel, relation: Relation) -> list[str]:
 def coupling_misses(relation: Relation, a: PlacedFeature, b: PlacedFeature, tol: Tolerance) -> list[str]:
     """How a gear or belt misses with its axes placed at ``a`` and ``b``: they must mesh at the spacing made."""
     try:
-        now: Mesh | str = mesh_between(a, b, relation.kind, relation.ratio or 1.0, tol)
+        if relation.ratio is None:
+            raise ValueError(f"expected a {relation.kind} with its ratio, got {relation}")
+        now: Mesh | str = mesh_between(a, b, relation.kind, relation.ratio, tol)
     except MeshError as err:
         now = str(err)
     if relation.meshed is None:
@@ -167,7 +173,30 @@ class _RelationReader:
                 continue
             seen[pair] = rel
             out.append(rel)
-        return RelationsRead(tuple(out), self.named_pairs)
+        return RelationsRead(tuple(self._couplings_apart(out)), self.named_pairs)
+
+    def _couplings_apart(self, relations: list[Relation]) -> list[Relation]:
+        """``relations`` but each gear or belt between two attached objects, refused at its place: one body cannot
+        turn about two axes at different rates."""
+        group: dict[str, str] = {}
+
+        def root(name: str) -> str:
+            while group.get(name, name) != name:
+                name = group[name]
+            return name
+
+        for rel in relations:
+            if rel.kind == "attached":
+                group[root(rel.first)] = root(rel.second)
+        kept = []
+        for rel in relations:
+            a, b = rel.objects
+            if rel.kind in ("gear", "belt") and root(a) == root(b):
+                self.reader.problem(rel.mark, f"{rel}: {a} and {b} are attached, one body, which cannot turn "
+                                              "about two axes at different rates")
+                continue
+            kept.append(rel)
+        return kept
 
     def relation(self, item: Any, mark: Any, listed_in: str | None) -> Relation | None:
         reader = self.reader
@@ -279,10 +308,11 @@ class _RelationReader:
             return None
         if joint.name is not None:
             if joint.name in self.joint_names:
-                first_at = self.joint_names[joint.name]
+                # said at the one further down the file (an assembly's relations are read after the file's)
+                first_at, here = sorted((self.joint_names[joint.name], mark_of(spec, "name")), key=_position)
                 where = f" (first at line {first_at.line}, column {first_at.column})" if isinstance(first_at, Mark) \
                     else ""
-                self.reader.problem(mark_of(spec, "name"), f"a second joint named {joint.name!r}{where}")
+                self.reader.problem(here, f"a second joint named {joint.name!r}{where}")
                 return None
             self.joint_names[joint.name] = mark_of(spec, "name")
         return Relation("joint", first, second, owner=owner, listed_in=listed_in, mark=mark, joint=joint)

@@ -214,7 +214,7 @@ def _joint(r: Relation) -> dict[str, Any]:
     turn = j.turn
     if j.turn_limits is None and abs(turn) > math.pi:
         turn = math.remainder(turn, 2.0 * math.pi)
-        snapped = math.radians(rounded(math.degrees(turn)))
+        snapped = math.radians(rounded(math.degrees(turn), math.degrees(noise_bound(j.turn))))
         turn = snapped if abs(snapped - turn) <= noise_bound(j.turn) else turn
     if j.kind == "cylindrical":
         limits = {k: _joint_bounds(b, k == "turn") for k, b in (("turn", j.turn_limits), ("slide", j.slide_limits))

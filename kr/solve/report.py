@@ -145,6 +145,8 @@ def clash_lines(solution: Solution) -> list[str]:
 def _clash_title(clash: Clash) -> str:
     if clash.why == "sizes":
         return "a relation no pose can make hold"
+    if clash.why == "unmeshed":
+        return "a gear or belt whose axes do not mesh where the other relations place its bodies"
     if clash.why == "rigid":
         return f"a relation inside {clash.units[0]}, whose objects keep their poses relative to each other"
     loop = f" (they close a loop through {_names(clash.units)})" if clash.loop else ""

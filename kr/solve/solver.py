@@ -47,6 +47,7 @@ from kr.errors import KRError
 from kr.geometry.curved import is_curved_against
 from kr.geometry.features import PlacedFeature
 from kr.geometry.formatting import plain_number, rounded
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.relation_check import check_relation
 from kr.geometry.tolerance import Tolerance
 from kr.geometry.transforms import invert_transform
@@ -76,8 +77,9 @@ class Clash:
     ``why`` is ``"sizes"`` (one relation whose profiles or pitch no pose mends),
     ``"rigid"`` (a relation inside a unit that does not hold in its fixed relative
     poses), ``"together"`` (a smallest set that no poses satisfy together, as far as the
-    search goes: dropping any one lets the rest hold) or ``"unsettled"`` (more than
-    :data:`MAX_CLASH_SEARCH` relations, not cut down). ``misses`` are each relation's
+    search goes: dropping any one lets the rest hold), ``"unsettled"`` (more than
+    :data:`MAX_CLASH_SEARCH` relations, not cut down) or ``"unmeshed"`` (a gear or belt
+    whose axes the poses placed by the other relations leave unmeshed). ``misses`` are each relation's
     misses at the best poses found (empty for one that holds there); ``units`` the units
     it moves; ``loop`` whether the relations close a loop among those units.
     """
@@ -446,6 +448,13 @@ class _Solver:
                                       tuple(tuple(relation_misses(model, model.relations[i])) for i in missing),
                                       tuple(dict.fromkeys(u for i in missing
                                                           for u in self.units.ends(model.relations[i])))))
+        if not self.clashes:
+            # A gear places nothing (it couples turns): its axes must mesh wherever the rest put them.
+            for i, rel in enumerate(model.relations):
+                misses = relation_misses(model, rel) if rel.kind in COUPLINGS else []
+                if misses:
+                    self.clashes.append(Clash((i,), "unmeshed", (tuple(misses),),
+                                              tuple(dict.fromkeys(self.units.ends(rel)))))
         return Solution(model, self.units, self.poses, tuple(placed), tuple(moved),
                         tuple(self.anchored), tuple(self.clashes), self.links, written)
 

@@ -59,3 +59,34 @@ def test_kr_run_turns_the_train_and_saves_round_values(tmp_path: Path):
     assert "value: -90}" in saved and "value: 180}" in saved and "value: -45}" in saved
     assert "- gear: {a: G1, b: G2, ratio: 2}" in saved and "- belt: {a: G1, b: P3, ratio: 0.5}" in saved
     assert run("check", str(out)).exit_code == 0
+
+
+def test_kr_solve_refuses_a_placement_that_leaves_a_gear_unmeshed(tmp_path: Path):
+    """A gear places nothing: put on its plate by the rest, G2 lands on G1's axis, and kr solve says so."""
+    text = """\
+assembly: unmeshed
+objects:
+  PLATE: {shape: block, size: [100, 40, 10], stationary: true}
+  G1: {shape: cylinder, radius: 20, length: 10, pose: {xyz: [0, 0, 10]}}
+  G2: {shape: cylinder, radius: 10, length: 10, pose: solve}
+relations:
+  - joint: {kind: revolute, bodies: [PLATE, G1], origin: [0, 0, 5], axis: [0, 0, 1]}
+  - against: [G2.bottom, PLATE.top]
+  - gear: {a: G1, b: G2, ratio: 2}
+"""
+    path, out = tmp_path / "u.yaml", tmp_path / "out.yaml"
+    path.write_text(text, encoding="utf-8")
+    result = run("solve", str(path), "-o", str(out))
+    assert result.exit_code == 1 and not out.exists()
+    assert "a gear or belt whose axes do not mesh where the other relations place its bodies" in result.output
+    assert f"{path}:9:5: gear G1.side G2.side (ratio 2): the two axes are the same line" in result.output
+
+
+def test_the_hint_leaves_out_what_is_held_still(tmp_path: Path):
+    path = tmp_path / "s.yaml"
+    path.write_text((EXAMPLES / "gears" / "train.yaml").read_text(encoding="utf-8").replace(
+        "P3: {shape: cylinder, radius: 40, length: 10, pose: {xyz: [-100, 0, 10]}}",
+        "P3: {shape: cylinder, radius: 40, length: 10, pose: {xyz: [-100, 0, 10]}, stationary: true}"),
+        encoding="utf-8")
+    assert "it turns with G1 through gears and belts" in run("dof", str(path), "G2").output
+    assert "turns with" not in run("dof", str(path), "P3").output

@@ -350,3 +350,14 @@ def test_a_links_further_visuals_are_objects_attached_to_it(tmp_path):
     assert (fixed.type, fixed.parent) == ("fixed", "arm")
     solid = again.get_transform("arm_visual_2", again.base_link) @ again.link_map["arm_visual_2"].visuals[0].origin
     np.testing.assert_allclose(solid, visual2world, atol=1e-9)  # where the URDF had it
+
+
+def test_a_joint_name_kr_cannot_keep_is_mended_and_said(tmp_path):
+    """A line break in a URDF joint's name is no name a file can hold: written mended, noted, and it loads."""
+    path, out = tmp_path / "r.urdf", tmp_path / "r.yaml"
+    path.write_text(GOOD.replace('name="j"', 'name="a&#10;b"'), encoding="utf-8")
+    result = run("import", str(path), "-o", str(out))
+    assert result.exit_code == 0, result.output
+    assert "its relation is named 'a_b'" in result.stderr
+    assert "name: a_b" in out.read_text(encoding="utf-8")
+    assert run("check", str(out)).exit_code == 0

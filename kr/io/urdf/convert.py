@@ -45,6 +45,7 @@ from kr.errors import ExportError, LoadError, Problem
 from kr.geometry.formatting import number_text, plain_number, rounded
 from kr.geometry.transforms import invert_transform, matrix_from_axis_angle, transform_from
 from kr.io.urdf.robot import Geometry, Joint, Link, Robot, read_robot
+from kr.model.joints import CONTROL, JOINT_NAME_LENGTH, mended_joint_name
 from kr.model.numbers import COORDINATE, NAME_LENGTH
 from kr.model.writer import pose_to_yaml, yaml_text
 
@@ -288,7 +289,14 @@ class _Converter:
             return None, imported, comment
         parent2world = self.solid2world(joint.parent)
         joint2parent = invert_transform(parent2world) @ self.link2world[joint.parent] @ joint.origin
-        spec: dict[str, Any] = {"kind": kind, "name": joint.name, "bodies": [parent, child]}
+        spec: dict[str, Any] = {"kind": kind, "bodies": [parent, child]}
+        name = mended_joint_name(joint.name)
+        if name is not None:
+            spec = {"kind": kind, "name": name, "bodies": [parent, child]}
+        if name != joint.name:
+            kept = f"named {name!r}" if name is not None else "without a name"
+            self.notes.append(f"joint {joint.name!r}: a name kr cannot keep as it is (a control character, "
+                              f"more than {JOINT_NAME_LENGTH} characters, or none); its relation is {kept}")
         if kind != "fixed":
             spec["origin"] = _rv(joint2parent[:3, 3] * self.scale)
             self.within(spec["origin"], joint.place, f"the origin of joint {joint.name!r} in {parent}'s frame")
@@ -313,12 +321,9 @@ class _Converter:
         return {"joint": spec}, imported, comment
 
 
-_CONTROL = re.compile(r"[\x00-\x1f\x7f\x85\u2028\u2029]")
-
-
 def _comment_lines(lines: list[str], indent: str = "") -> str:
     """YAML comment lines; a line break in a name read from the URDF cannot end the comment early."""
-    return "".join(f"{indent}# {_CONTROL.sub(' ', line)}\n" for line in lines)
+    return "".join(f"{indent}# {CONTROL.sub(' ', line)}\n" for line in lines)
 
 
 def counted(n: int, what: str) -> str:

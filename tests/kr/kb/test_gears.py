@@ -68,7 +68,7 @@ def test_bevel_gears_pitch_point_is_level_with_the_first():
 
 @pytest.mark.parametrize("b, factor, words", [
     (((0.0, 0.0, 3.0), (0.0, 0.0, 1.0)), -1.0, "the same line"),
-    (((30.0, 0.0, 0.0), (0.0, 0.0, 1.0)), 1.0, "1:1"),
+    (((30.0, 0.0, 0.0), (0.0, 0.0, 1.0)), 1.0, "at a ratio of 1"),
     (((0.0, 30.0, 10.0), (1.0, 0.0, 0.0)), -1.0, "neither meet nor are parallel"),
     (((0.0, 0.0, 0.0), (1.0, 0.0, 0.0)), -1.0, "meet at a's own point"),
 ])
@@ -91,7 +91,7 @@ def test_a_gear_loads_and_is_written_back_as_written():
 
 @pytest.mark.parametrize("text, place, words", [
     (pair().replace("xyz: [30, 0, 10]", "xyz: [0, 0, 30]"), "9:11", "the same line"),
-    (pair(kind="belt", ratio=1), "9:11", "1:1"),
+    (pair(kind="belt", ratio=1), "9:11", "at a ratio of 1"),
     (pair(ratio=0), "9:33", "expected the ratio to be a ratio from -1e6 to 1e6"),
     (pair(a="PLATE"), "9:15", "no cylinder"),
     (pair(a="G1.top"), "9:15", "expected a to have an axis"),
@@ -193,3 +193,38 @@ def test_gears_that_also_slide_show_the_turn_and_the_slide_apart():
     assert turn_motion["G2"] == pytest.approx([0, 0, -2, 0, 60, 0], abs=1e-12)
     assert slide_motion["G1"] == pytest.approx([0, 0, 0, 0, 0, 1], abs=1e-12)
     assert slide_motion["G2"] == pytest.approx([0, 0, 0, 0, 0, -1], abs=1e-12)
+
+
+@pytest.mark.parametrize("kind, ratio", [("belt", 0.999), ("gear", 1e6), ("gear", 1e-6), ("belt", -0.999),
+                                         ("belt", 1.0011)])
+def test_the_coupled_turn_is_the_ratio_at_its_extremes(kind, ratio):
+    """Far pitch points (a belt near 1:1) and huge or tiny ratios: the first turns once, the second by the ratio."""
+    kb = KnowledgeBase.from_text(pair(kind=kind, ratio=ratio), "p.yaml")
+    (motion,) = kb.coupled(["G1", "G2"])
+    w = ratio * (-1.0 if kind == "gear" else 1.0)
+    assert motion["G1"] == pytest.approx([0, 0, 1, 0, 0, 0], abs=1e-9)
+    assert motion["G2"][2] == pytest.approx(w, rel=1e-9)
+    assert motion["G2"][4] == pytest.approx(-30.0 * w, rel=1e-9)
+
+
+def test_a_belt_within_a_thousandth_of_one_to_one_is_refused():
+    """Its pitch point would lie over a thousand spacings out: a belt of 0.999999 used to move one pulley alone."""
+    with pytest.raises(LoadError, match="within 0.001 of it"):
+        parse_assembly(pair(kind="belt", ratio=0.9995), "p.yaml")
+
+
+def test_axes_nearly_parallel_mesh_at_the_ratio():
+    """Just past the angular tolerance from parallel, the meeting point is far but the ratio is still 2."""
+    tilt = 1.745329252e-6
+    text = pair(flip=f", rpy: [0, {math.degrees(tilt)}, 0]").replace(
+        "origin: [30, 0, 5], axis: [0, 0, 1]", f"origin: [30, 0, 10], axis: [{tilt}, 0, 1]")
+    kb = KnowledgeBase.from_text(text, "p.yaml")
+    (motion,) = kb.coupled(["G1", "G2"])
+    assert float(np.linalg.norm(motion["G2"][:3])) == pytest.approx(2.0, rel=1e-6)
+
+
+def test_a_gear_between_attached_bodies_is_refused():
+    text = pair().replace("  - joint: {kind: revolute, bodies: [PLATE, G2], origin: [30, 0, 5], axis: [0, 0, 1]}\n",
+                          "  - attached: [G1, G2]\n")
+    with pytest.raises(LoadError, match="p.yaml:9:5: gear G1.side G2.side .ratio 2.: G1 and G2 are attached"):
+        parse_assembly(text, "p.yaml")

@@ -148,8 +148,8 @@ def test_a_joints_name_is_kept_and_written_back():
 
 
 @pytest.mark.parametrize("name, message", [
-    ('""', "expected the joint's name to be text without control characters, got the string ''"),
-    ("3", "expected the joint's name to be text without control characters, got 3"),
+    ('""', "expected the joint's name to be text of at least one character, got an empty one"),
+    ("[j]", "expected the joint's name to be text, got a list"),
     ('"a\\tb"', "expected the joint's name to be text without control characters"),
     ("x" * 129, "expected the joint's name of at most 128 characters"),
 ])
@@ -158,8 +158,36 @@ def test_a_bad_joint_name_is_refused_at_its_place(name, message):
     assert len(found) == 1 and found[0].startswith("f.yaml:6:32: " + message), found
 
 
+def test_a_whole_number_is_a_joints_name_as_text():
+    model = parse_assembly(joint_file("{kind: fixed, name: 3, bodies: [A, B]}"), "f.yaml")
+    assert model.relations[0].joint.name == "3"
+
+
 def test_two_joints_of_one_name_are_refused():
     text = HEAD.replace("relations:\n", "  C: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 40]}}\n"
                                         "relations:\n") \
         + "  - joint: {kind: fixed, name: j, bodies: [A, B]}\n  - joint: {kind: fixed, name: j, bodies: [B, C]}\n"
     assert problems(text) == ["f.yaml:8:32: a second joint named 'j' (first at line 7, column 32)"]
+
+
+@pytest.mark.parametrize("degrees, written", [(360000.1, "value: 0.1}"), (72090.0, "value: 90}"),
+                                              (36000.0 * 3 + 45.5, "value: 45.5}"), (-36000.0 - 90.0, "value: -90}")])
+def test_whole_turns_wrapped_keep_the_degrees_meant(degrees, written):
+    """The wrapped turn carries the rounding of the whole turns taken off, not its own: 0.1, not 0.09999999995."""
+    from dataclasses import replace
+
+    model = parse_assembly(joint_file("{kind: revolute, bodies: [A, B], axis: [0, 0, 1]}"), "f.yaml")
+    rel = model.relations[0]
+    turned = replace(rel, joint=rel.joint.with_value(math.radians(degrees), 0.0))
+    assert written in dump_assembly(replace(model, relations=(turned,)))
+
+
+def test_a_second_name_is_said_where_it_is_further_down_the_file():
+    """An assembly's relations are read after the file's: the message still stands at the later line."""
+    text = ("assembly: t\nobjects:\n  A: {shape: block, size: [10, 10, 10], stationary: true}\n"
+            "  SUB:\n    shape: assembly\n    parts:\n"
+            "      B: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 20]}}\n"
+            "      C: {shape: block, size: [10, 10, 10], pose: {xyz: [0, 0, 40]}}\n"
+            "    relations:\n      - joint: {kind: fixed, name: j, bodies: [B, C]}\n"
+            "relations:\n  - joint: {kind: fixed, name: j, bodies: [A, B]}\n")
+    assert problems(text) == ["f.yaml:12:32: a second joint named 'j' (first at line 10, column 36)"]
