@@ -29,7 +29,11 @@ hand loop).
 
 Run by hand from the repository root::
 
-    python -m bench.rules_bench [--sizes M1000x4,M10000x4] [--baseline DIR] [--clips PYTHON]
+    python -m bench.rules_bench [--sizes M1000x4,M10000x4] [--baseline DIR] [--clips PYTHON] [--instructions]
+
+``--instructions`` counts each engine's instructions per load + run under valgrind's
+callgrind instead of timing it (slow, but the shared machine's load leaves the counts as
+they are): the ratio to the baseline without the noise of CPU time.
 """
 
 from __future__ import annotations
@@ -40,6 +44,7 @@ import itertools
 import json
 import os
 import random
+import re
 import subprocess
 import sys
 import time
@@ -159,14 +164,20 @@ def check_fixpoint(facts: list[Row], final: Final, firings: int) -> str:
 # -- the engines: each returns (load s, run s, firings, final facts) -------------------
 
 
+_COMPILED: dict[str, Any] = {}  # the rules compiled once a process (compilation is not timed)
+
+
 def run_kr(facts: list[Row]) -> tuple[float, float, int, Final]:
     from rules import Engine, compile_rule_set, generic_functions, load_rule_set_text
 
-    counter = itertools.count(len(facts) + 1)
-    functions = generic_functions()
-    functions.register("cross_axis", lambda a, b: CROSS[(a, b)], "cross product of two axis symbols")
-    functions.register("next_id", lambda: next(counter), "the next fact id", arity=(0, 0))
-    program = compile_rule_set(load_rule_set_text(RULES, "anchor-bench.yaml", functions), functions)
+    ids = _COMPILED.setdefault("ids", [itertools.count()])
+    ids[0] = itertools.count(len(facts) + 1)  # each run numbers its new facts afresh
+    if "program" not in _COMPILED:
+        functions = generic_functions()
+        functions.register("cross_axis", lambda a, b: CROSS[(a, b)], "cross product of two axis symbols")
+        functions.register("next_id", lambda: next(ids[0]), "the next fact id", arity=(0, 0))
+        _COMPILED["program"] = compile_rule_set(load_rule_set_text(RULES, "anchor-bench.yaml", functions), functions)
+    program = _COMPILED["program"]
     start = time.process_time()
     engine = Engine(program, keep_trace=False)
     assert_fact = engine.assert_fact
@@ -255,12 +266,13 @@ RUNNERS: dict[str, Callable[[list[Row]], tuple[float, float, int, Final]]] = {
 }
 
 
-def worker(engine: str, size: str, repeat: int) -> dict[str, Any]:
+def worker(engine: str, size: str, repeat: int, collect: bool = True) -> dict[str, Any]:
     """The best of ``repeat`` runs in this process, with the check of the last run's facts."""
     facts = make_facts(size)
     best: tuple[float, float, float] | None = None
     for _ in range(repeat):
-        gc.collect()
+        if collect:  # not when instructions are counted: a full collection would count as the engine's
+            gc.collect()
         load, run, fired, final = RUNNERS[engine](facts)
         if best is None or load + run < best[0]:
             best = (load + run, load, run)
@@ -272,13 +284,19 @@ def worker(engine: str, size: str, repeat: int) -> dict[str, Any]:
 # -- the driver ---------------------------------------------------------------------
 
 
-def measure(engine: str, size: str, repeat: int, python: str, path: str | None) -> dict[str, Any]:
-    """Run one worker in a fresh process; its result, or {'error': ...}."""
+def measure(
+    engine: str, size: str, repeat: int, python: str, path: str | None, prefix: tuple[str, ...] = ()
+) -> dict[str, Any]:
+    """Run one worker in a fresh process (under ``prefix``, say valgrind); its result, or {'error': ...}."""
     env = dict(os.environ)
     if path is not None:
         env["PYTHONPATH"] = path + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    command = [python, str(Path(__file__).resolve()), "--worker", engine, "--size", size, "--repeat", str(repeat)]
+    command = [*prefix, python, str(Path(__file__).resolve()), "--worker", engine, "--size", size,
+               "--repeat", str(repeat), *(["--instructions"] if prefix else [])]
     done = subprocess.run(command, capture_output=True, text=True, env=env, cwd="/", check=False)
+    if prefix:
+        found = re.search(r"Collected : (\d+)", done.stderr)
+        return {"instructions": int(found.group(1))} if found else {"error": done.stderr.strip()[-200:]}
     for line in done.stdout.splitlines():
         if line.startswith("RESULT "):
             return dict(json.loads(line[7:]))
@@ -292,11 +310,13 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=3, help="processes per engine and size, best kept (default 3)")
     parser.add_argument("--baseline", metavar="DIR", help="a checkout whose rules/ is the baseline")
     parser.add_argument("--clips", metavar="PYTHON", help="an interpreter with clipspy, to run CLIPS")
+    parser.add_argument("--instructions", action="store_true",
+                        help="count instructions under valgrind (callgrind) instead of timing: a load-proof ratio")
     parser.add_argument("--worker", help=argparse.SUPPRESS)
     parser.add_argument("--size", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
-        print("RESULT " + json.dumps(worker(args.worker, args.size, args.repeat)))
+        print("RESULT " + json.dumps(worker(args.worker, args.size, args.repeat, not args.instructions)))
         return
     engines: dict[str, tuple[str, str | None]] = {"kr": (sys.executable, str(ROOT)), "hand": (sys.executable, None)}
     if args.baseline:
@@ -304,6 +324,9 @@ def main() -> None:
     if args.clips:
         engines["clips"] = (args.clips, None)
     sizes = args.sizes.split(",")
+    if args.instructions:
+        count_instructions(sizes, engines)
+        return
     best: dict[tuple[str, str], dict[str, Any]] = {}
     for _ in range(args.rounds):
         for size in sizes:
@@ -315,6 +338,29 @@ def main() -> None:
                 elif kept is None or "error" in kept or result["total"] < kept["total"]:
                     best[(engine, size)] = result
     report(sizes, list(engines), best)
+
+
+def count_instructions(sizes: list[str], engines: dict[str, tuple[str, str | None]]) -> None:
+    """Instructions per run of a worker (load, run, and reading the facts back), each engine under callgrind:
+    (3 runs - 1 run) / 2, so start-up and the rules' compilation cancel."""
+    valgrind = ("valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null")
+    print("| size | engine | instructions per run | kr vs this engine |")
+    print("|---|---|---|---|")
+    for size in sizes:
+        counts: dict[str, int | None] = {}
+        for engine, (python, path) in engines.items():
+            one, three = (measure(engine, size, n, python, path, valgrind) for n in (1, 3))
+            counts[engine] = (three["instructions"] - one["instructions"]) // 2 if "instructions" in one and \
+                "instructions" in three else None
+        mine = counts["kr"]
+        for engine, count in counts.items():
+            if count is None:
+                print(f"| {size} | {engine} | FAILED | |")
+                continue
+            versus = "" if engine == "kr" or not mine else (
+                f"{mine / count:.1f}x more" if engine == "hand" else f"{count / mine:.2f}x fewer")
+            print(f"| {size} | {engine} | {count:,} | {versus} |")
+    print("(valgrind --tool=callgrind instruction counts: the machine's load does not change them)")
 
 
 def report(sizes: list[str], engines: list[str], best: dict[tuple[str, str], dict[str, Any]]) -> None:
