@@ -12,7 +12,6 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import click
@@ -22,6 +21,7 @@ from kr.dof.constraints import CODE_MEANINGS, Constraint
 from kr.dof.simplify import EXACT
 from kr.geometry.formatting import number_text, rounded, vector_text
 from kr.geometry.tolerance import Tolerance
+from kr.geometry.vec3 import cross, dot, norm
 from kr.kb.dof_sources import STATIONARY_SOURCE, and_text, gloss, relation_text, sources_json, stationary_chain
 from kr.kb.knowledge_base import DofAnswer, KnowledgeBase
 from kr.search.contact_tree import TreeNode, render_tree, walk
@@ -165,21 +165,17 @@ def echo_dof(kb: KnowledgeBase, answer: DofAnswer, explain: bool = False) -> Non
 
 def twist_text(twist: Any, tol: Tolerance) -> str:
     """One body's share of a coupled motion: ``turn -2 about (0, 0, 1) through (30, 0, 0)``, ``slide 1 along ...``."""
-    w, v = [float(x) for x in twist[:3]], [float(x) for x in twist[3:]]
-    rate = math.sqrt(sum(x * x for x in w))
+    w, v = tuple(float(x) for x in twist[:3]), tuple(float(x) for x in twist[3:])
+    rate = norm(w)
     if rate <= tol.angular:
-        speed = math.sqrt(sum(x * x for x in v))
+        speed = norm(v)
         if speed <= tol.linear:
             return "stays"
         return f"slide {number_text(speed, tol.linear)} along {vector_text([x / speed for x in v], tol.angular)}"
-    axis = [x / rate for x in w]
-    first = next(x for x in axis if abs(x) > tol.angular)
-    sign = 1.0 if first > 0 else -1.0
-    axis = [sign * x for x in axis]
-    # the point of the axis nearest the origin, and the slide along it per radian
-    point = [(w[1] * v[2] - w[2] * v[1]) / rate ** 2, (w[2] * v[0] - w[0] * v[2]) / rate ** 2,
-             (w[0] * v[1] - w[1] * v[0]) / rate ** 2]
-    lead = sum(a * b for a, b in zip(axis, v, strict=True)) / rate
+    sign = 1.0 if next(x for x in w if abs(x) > tol.angular * rate) > 0 else -1.0  # the axis as kr dof prints one
+    axis = [sign * x / rate for x in w]
+    point = [x / rate ** 2 for x in cross(w, v)]  # the axis's point nearest the origin
+    lead = sign * dot(w, v) / rate ** 2  # slide along the axis printed, a radian
     text = (f"turn {number_text(sign * rate, tol.angular)} about {vector_text(axis, tol.angular)} "
             f"through {vector_text(point, tol.linear)}")
     return text + (f", sliding {number_text(lead, tol.linear)} a radian" if abs(lead) > tol.linear else "")

@@ -162,6 +162,13 @@ class Engine:
                 self.agenda.push(rule.salience, fact.tag, rule.rank, triggers[first][1], cursor, rule, fact)
                 first = index + 1
 
+    def _older(self, probe: Any, fields: Any, tag: int) -> Any:
+        """The bucket a trigger's probe looks in for ``fields``, or None when it holds no fact older than ``tag``
+        (a bucket is oldest first, so its first key tells)."""
+        kind, index, key_of, _ = probe
+        bucket = self.memory.by_type.get(kind) if index < 0 else self.memory.tables[index].get(key_of(fields))
+        return None if bucket and next(iter(bucket)) >= tag else bucket
+
     def _next_trigger(
         self, fact: Fact, triggers: tuple[Any, ...], i: int, bucket: Any = None
     ) -> tuple[Iterator[Activation] | None, int]:
@@ -174,7 +181,6 @@ class Engine:
         ``bucket`` is what trigger ``i``'s probe found, if the caller asked it already.
         """
         count = len(triggers)
-        memory = self.memory
         tag = fact.tag
         fields = fact.fields
         seen: Any = triggers[i][4] if bucket is not None else None
@@ -183,13 +189,7 @@ class Engine:
             if probe is not None:
                 if probe is not seen:
                     seen = probe
-                    kind, index, key_of, _ = probe
-                    if index < 0:
-                        bucket = memory.by_type.get(kind)
-                    else:
-                        bucket = memory.tables[index].get(key_of(fields))
-                    if bucket and next(iter(bucket)) >= tag:
-                        bucket = None
+                    bucket = self._older(probe, fields, tag)
                 if not bucket:  # no older partner: no trigger of this probe can yield
                     i = end
                     continue
@@ -225,7 +225,6 @@ class Engine:
         trigger)``, as :meth:`_next_trigger` does; ``(None, None, len)`` when none can yield.
         """
         count = len(triggers)
-        memory = self.memory
         tag = fact.tag
         fields = fact.fields
         seen: Any = triggers[0][4] if bucket is not None else None
@@ -235,13 +234,7 @@ class Engine:
             if probe is not None:
                 if probe is not seen:
                     seen = probe
-                    kind, index, key_of, _ = probe
-                    if index < 0:
-                        bucket = memory.by_type.get(kind)
-                    else:
-                        bucket = memory.tables[index].get(key_of(fields))
-                    if bucket and next(iter(bucket)) >= tag:
-                        bucket = None
+                    bucket = self._older(probe, fields, tag)
                 if not bucket:  # no older partner: no trigger of this probe can yield
                     i = end
                     continue

@@ -27,13 +27,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from kr.dof.constraints import POINT_CODES, Constraint
-from kr.dof.twists import exact_basis
+from kr.dof.twists import axis_centre, decision_length, exact_basis, local_twists
 from kr.geometry.tolerance import ROUNDING, Tolerance
 
 __all__ = ["Link", "coupled_motions", "driven_motion"]
-
-
-
 
 #: A relation between two units of the set: their indexes and the constraint it puts on
 #: the first relative to the second (world coordinates).
@@ -41,16 +38,16 @@ Link = tuple[int, int, Sequence[Constraint]]
 
 
 class _Frame:
-    """The local twist coordinates every decision is made in: at ``centre``, lengths in ``length``."""
+    """The local twist coordinates every decision is made in, as the exact reference's: at the centroid of the
+    constraints' axis points, lengths in units of ``tol.linear / tol.angular``."""
 
     def __init__(self, constraints: Sequence[Constraint], tol: Tolerance) -> None:
-        points = [c.point for c in constraints if c.point is not None and c.code in POINT_CODES]
-        self.centre = np.mean(np.asarray(points, dtype=np.float64), axis=0) if points else np.zeros(3)
-        self.length = tol.linear / tol.angular
+        self.centre = axis_centre(constraints)
+        self.length = decision_length(tol)
         self.threshold = tol.angular
 
     def local(self, world: np.ndarray) -> np.ndarray:
-        """World twists (rows) at the centre, ``v`` in units of ``length``."""
+        """World twists (rows, each moved on its own, not made orthonormal) at the centre."""
         rows = np.asarray(world, dtype=np.float64).reshape(-1, 6)
         w = rows[:, :3]
         return np.hstack([w, (rows[:, 3:] + np.cross(w, self.centre)) / self.length])
@@ -62,11 +59,7 @@ class _Frame:
 
     def basis(self, constraints: Sequence[Constraint], tol: Tolerance) -> np.ndarray:
         """What ``constraints`` allow, as orthonormal local rows (all of it for none)."""
-        world = exact_basis(constraints, tol) if constraints else np.eye(6)
-        if world.shape[0] == 0:
-            return np.zeros((0, 6))
-        _, s, vt = np.linalg.svd(self.local(world), full_matrices=False)
-        return np.asarray(vt[s > 1e-12 * max(1.0, s[0])], dtype=np.float64)
+        return local_twists(exact_basis(constraints, tol) if constraints else np.eye(6), self.centre, self.length)
 
 
 class _System:
@@ -76,8 +69,9 @@ class _System:
         # Centred on the units' own axes where they have some: a belt's pitch point may lie far out, and a
         # centre drawn after it leaves the turns near the units below the threshold.
         held = [c for cs in own for c in cs]
-        placed = [c for c in held if c.point is not None and c.code in POINT_CODES]
-        self.frame = _Frame(placed or held + [c for _, _, cs in links for c in cs], tol)
+        if not any(c.point is not None and c.code in POINT_CODES for c in held):
+            held += [c for _, _, cs in links for c in cs]
+        self.frame = _Frame(held, tol)
         self.bases = [self.frame.basis(cs, tol) for cs in own]
         sizes = [b.shape[0] for b in self.bases]
         self.offsets = np.r_[0, np.cumsum(sizes)].astype(int)

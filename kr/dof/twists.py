@@ -21,6 +21,8 @@ units of ``length``; ``tol`` a :class:`~kr.geometry.tolerance.Tolerance`.
   in order (a plane's slides come out as x and y), for documents a script reads.
 - :func:`same_motion` -- do two constraints allow the same twists, compared at a point
   near them (not at their canonical points, which may lie far from where they act)?
+- :func:`axis_centre`, :func:`decision_length` -- the reference point and the length unit
+  every decision here is made in (for :mod:`kr.dof.coupled` too).
 
 The curved contacts are stated by what they forbid, a *wrench* ``(m, f)`` (a moment and
 a force at the reference point, paired with a twist as ``m . w + f . v``) for each contact
@@ -68,6 +70,8 @@ __all__ = [
     "world_twists",
     "same_motion",
     "readable_basis",
+    "axis_centre",
+    "decision_length",
     "FREE_BASIS",
 ]
 
@@ -189,7 +193,7 @@ def twist_basis(c: Constraint, tol: Tolerance = DEFAULT) -> np.ndarray:
     return _unit_rows(_rows(c, _ORIGIN, 1.0))
 
 
-def _scale(tol: Tolerance) -> float:
+def decision_length(tol: Tolerance) -> float:
     """The length unit in which both tolerances are the same number."""
     return tol.linear / tol.angular
 
@@ -275,7 +279,7 @@ def intersect(bases: Sequence[np.ndarray], tol: Tolerance = DEFAULT, *, about: A
         Shape ``(m, 6)``, world units.
     """
     centre = _point(about)
-    length = _scale(tol)
+    length = decision_length(tol)
     local = [local_twists(b, centre, length) for b in bases]
     return world_twists(_intersect_local(local, tol.angular), centre, length)
 
@@ -386,7 +390,7 @@ def _vec3(x: np.ndarray) -> tuple[float, float, float]:
 
 def _named(local: np.ndarray, centre: np.ndarray, tol: Tolerance, source: str | None = None) -> Constraint:
     """The constraint of orthonormal local rows taken at ``centre``, in world units, canonical."""
-    length = _scale(tol)
+    length = decision_length(tol)
     code, cv, point, pitch, roll = _classify(local, tol.angular)
     return Constraint(
         code,
@@ -409,10 +413,10 @@ def constraint_from_twists(
     """
     centre = _point(about)
     rows = _orthonormal(np.asarray(basis, dtype=np.float64).reshape(-1, 6), tol.angular)
-    return _named(local_twists(rows, centre, _scale(tol)), centre, tol, source)
+    return _named(local_twists(rows, centre, decision_length(tol)), centre, tol, source)
 
 
-def _centre(constraints: Sequence[Constraint]) -> np.ndarray:
+def axis_centre(constraints: Sequence[Constraint]) -> np.ndarray:
     """The centroid of the axis points: it moves with the constraints, so the decisions do not."""
     points = [c.point for c in constraints if c.point is not None and c.code in POINT_CODES]
     if not points:
@@ -422,8 +426,8 @@ def _centre(constraints: Sequence[Constraint]) -> np.ndarray:
 
 def _local_intersection(constraints: Sequence[Constraint], tol: Tolerance) -> tuple[np.ndarray, np.ndarray]:
     """The intersection as orthonormal local rows, and the point they are taken at."""
-    centre = _centre(constraints)
-    length = _scale(tol)
+    centre = axis_centre(constraints)
+    length = decision_length(tol)
     local = [_unit_rows(_rows(c, centre, length)) for c in constraints]
     return _intersect_local(local, tol.angular), centre
 
@@ -443,7 +447,7 @@ def exact_basis(constraints: Sequence[Constraint], tol: Tolerance = DEFAULT) -> 
     if any(c.code == "STATIONARY" for c in constraints):
         return np.zeros((0, 6))
     local, centre = _local_intersection(constraints, tol)
-    return world_twists(local, centre, _scale(tol))
+    return world_twists(local, centre, decision_length(tol))
 
 
 def exact_simplify(constraints: Sequence[Constraint], tol: Tolerance = DEFAULT) -> Constraint:
@@ -482,8 +486,8 @@ def same_motion(a: Constraint, b: Constraint, tol: Tolerance = DEFAULT, *, about
         return False
     if a.code in ("OTHER", "UNRESOLVED"):
         return True
-    centre = _centre((a, b)) if about is None else _point(about)
-    length = _scale(tol)
+    centre = axis_centre((a, b)) if about is None else _point(about)
+    length = decision_length(tol)
     return _same_span(_unit_rows(_rows(a, centre, length)), _unit_rows(_rows(b, centre, length)), tol.angular)
 
 

@@ -57,7 +57,7 @@ class Mesh(NamedTuple):
 
     ``axes`` are ``(point, unit direction)`` of ``a`` and ``b``, oriented as the senses
     are compared; ``parallel`` says which spacing ``spacing`` is (a distance, or an
-    angle in radians).
+    angle in radians); ``factor`` how far ``b`` turns about its axis for one turn of ``a``.
     """
 
     point: Vec3
@@ -65,6 +65,7 @@ class Mesh(NamedTuple):
     axes: tuple[tuple[Vec3, Vec3], tuple[Vec3, Vec3]]
     parallel: bool
     spacing: float
+    factor: float
 
 
 def factor_of(kind: str, ratio: float) -> float:
@@ -108,7 +109,7 @@ def mesh_of(a: tuple[Vec3, Vec3], b: tuple[Vec3, Vec3], factor: float, tol: Tole
                             f"{number_text(1.0 / FARTHEST)} of it) puts its pitch point at infinity (a pure moment), "
                             "which no constraint code names (not yet supported)")
         point = _add(pa, d, s)
-        return Mesh(point, _unit(cross(ua, d)), ((pa, ua), (pb, ub)), True, distance)
+        return Mesh(point, _unit(cross(ua, d)), ((pa, ua), (pb, ub)), True, distance, factor)
     # Not parallel: they must meet. The nearest points of the two lines.
     n = _unit(across)
     w = sub(pa, pb)
@@ -135,7 +136,7 @@ def mesh_of(a: tuple[Vec3, Vec3], b: tuple[Vec3, Vec3], factor: float, tol: Tole
     lam = along / level if abs(level) > tol.angular else along
     point = _add(meet, _add(ua, ub, -factor), lam)
     angle = math.acos(max(-1.0, min(1.0, dot(ua, ub))))
-    return Mesh(point, n, ((pa, ua), (pb, ub)), False, angle)
+    return Mesh(point, n, ((pa, ua), (pb, ub)), False, angle, factor)
 
 
 def _line(f: PlacedFeature) -> tuple[Vec3, Vec3]:

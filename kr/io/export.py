@@ -68,14 +68,14 @@ from kr.dof.twists import exact_simplify
 from kr.errors import ExportError
 from kr.geometry.features import PlacedFeature, place
 from kr.geometry.formatting import exact_text, number_text, plain_number, rounded
-from kr.geometry.gears import COUPLINGS, MeshError, factor_of, mesh_between
+from kr.geometry.gears import COUPLINGS, MeshError
 from kr.geometry.relation_check import depth_range, face_separation, insertion_depth
 from kr.geometry.tolerance import ROUNDING, Tolerance
 from kr.geometry.transforms import invert_transform, rpy_from_matrix, transform_from
 from kr.kb.domain import (
     coupling_kind,
     is_joint,
-    relation_kind,
+    relation_mesh,
     rules_of,
     simplify_constraints,
     tolerance_of,
@@ -788,30 +788,25 @@ def _mimics(kb: KnowledgeBase, joints: list[Joint], link_of: dict[str, str],
     left: list[tuple[str, str, str]] = []
     tol = tolerance_of(kb.net)
     for a, b, rel in couplings:
-        first, second = str(kb.net.get1(rel, "first")), str(kb.net.get1(rel, "second"))
-        ia, ib = by_child.get(link_of.get(first.partition(".")[0], "")), by_child.get(link_of.get(
-            second.partition(".")[0], ""))
-        if ia is None or ib is None:
+        ia, ib = (by_child.get(link_of.get(body, "")) for body in kb.net.get(rel, "bodies"))  # a's joint, b's
+        try:
+            mesh = relation_mesh(kb.net, rel)
+        except MeshError:
+            mesh = None
+        if ia is None or ib is None or mesh is None:
             left.append((a, b, rel))
             continue
         ja, jb = joints[ia], joints[ib]
-        try:
-            mesh = mesh_between(kb.placed(first), kb.placed(second), str(relation_kind(kb.net, rel)),
-                                float(kb.net.get1(rel, "ratio")), tol)
-        except MeshError:
-            left.append((a, b, rel))
-            continue
-        senses = [_turn_sense(joint, axis, tol) for joint, (_, axis) in zip((ja, jb), mesh.axes, strict=True)]
+        sense_a, sense_b = (_turn_sense(joint, axis, tol) for joint, (_, axis) in zip((ja, jb), mesh.axes,
+                                                                                       strict=True))
         # A joint's value is relative to its parent link: the mesh's turns are the joints' only where both
         # parents keep their orientation together (one link, or both held in the world; not a planet's carrier).
         same_frame = ja.parent == jb.parent or (_held(joints, by_child, ja.parent) and _held(joints, by_child,
                                                                                               jb.parent))
-        if None in senses or jb.mimic is not None or not same_frame:
+        if sense_a is None or sense_b is None or jb.mimic is not None or not same_frame:
             left.append((a, b, rel))
             continue
-        multiplier = factor_of(str(relation_kind(kb.net, rel)), float(kb.net.get1(rel, "ratio"))) \
-            * float(senses[0] or 0.0) * float(senses[1] or 0.0)
-        joints[ib] = replace(jb, mimic=(ja.name, multiplier), relations=(*jb.relations, rel))
+        joints[ib] = replace(jb, mimic=(ja.name, mesh.factor * sense_a * sense_b), relations=(*jb.relations, rel))
     return _to_leaders(joints), left
 
 

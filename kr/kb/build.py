@@ -35,6 +35,7 @@ import numpy as np
 from frames import FrameWriter, Network
 from kr.dof.contacts import against_code
 from kr.geometry.features import Feature
+from kr.geometry.gears import COUPLINGS
 from kr.kb.domain import SETTINGS, builtin_kind, define_kinds, map_relation, map_stationary
 from kr.kb.joints import JOINT_CODES
 from kr.kb.relations import add_relation, relation_frame
@@ -119,7 +120,7 @@ def _define_kinds(net: Network, model: AssemblyModel) -> None:
              if r.kind == "against"}
     joints = {r.joint.kind for r in model.relations if r.joint is not None}
     define_kinds(net, {o.shape for o in model.objects.values()}, codes | {JOINT_CODES[k] for k in joints},
-                 sorted(joints), sorted({r.kind for r in model.relations if r.kind in ("gear", "belt")}))
+                 sorted(joints), sorted({r.kind for r in model.relations if r.kind in COUPLINGS}))
 
 
 def _add_settings(out: FrameWriter, model: AssemblyModel, rules: str) -> None:

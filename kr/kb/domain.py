@@ -59,7 +59,7 @@ from kr.dof.contacts import against_constraint
 from kr.dof.simplify import Simplification, simplify
 from kr.geometry.curved import pair_code
 from kr.geometry.features import Feature, PlacedFeature, block_features, cylinder_features, feature_frame
-from kr.geometry.gears import COUPLINGS, MeshError, factor_of, mesh_of
+from kr.geometry.gears import COUPLINGS, Mesh, MeshError, factor_of, mesh_of
 from kr.geometry.tolerance import Tolerance
 from kr.kb.joints import JOINT_CODES, JOINT_FRAMES, joint_constraint_slots
 
@@ -83,6 +83,7 @@ __all__ = [
     "is_joint",
     "coupling_kind",
     "mesh_constraint",
+    "relation_mesh",
     "ancestors",
     "is_stationary",
     "dof_value",
@@ -378,11 +379,10 @@ def _placed_frame(net: Network, feature: str) -> PlacedFeature:
 def _curved_world(net: Network, name: str) -> Constraint:
     """A curved contact's or a mesh's world constraint, read from its relation's features as they are placed."""
     rel = net.get1(name, "relation")
-    first, second = net.get1(rel, "first"), net.get1(rel, "second")
-    coupling = coupling_kind(net, rel)
-    if coupling is not None:
-        return mesh_constraint(net, rel, coupling)
-    return against_constraint(_placed_frame(net, first), _placed_frame(net, second), rel)
+    if coupling_kind(net, rel) is not None:
+        return mesh_constraint(net, rel)
+    return against_constraint(_placed_frame(net, net.get1(rel, "first")), _placed_frame(net, net.get1(rel, "second")),
+                              rel)
 
 
 def world_line(net: Network, feature: str) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
@@ -392,15 +392,23 @@ def world_line(net: Network, feature: str) -> tuple[tuple[float, float, float], 
     return (x + pose[0][3], y + pose[1][3], z + pose[2][3]), _rotate(pose, net.get1(feature, "axis"))
 
 
-def mesh_constraint(net: Network, rel: str, kind: str) -> Constraint:
+def relation_mesh(net: Network, rel: str) -> Mesh:
+    """The mesh of the gear or belt frame ``rel``, its axes as they are placed now.
+
+    Raises :class:`~kr.geometry.gears.MeshError` for axes that no longer mesh.
+    """
+    a, b = (world_line(net, net.get1(rel, end)) for end in ("first", "second"))
+    return mesh_of(a, b, factor_of(str(coupling_kind(net, rel)), float(net.get1(rel, "ratio"))), tolerance_of(net))
+
+
+def mesh_constraint(net: Network, rel: str) -> Constraint:
     """A gear's or belt's constraint on each of its bodies: TPRP along the mesh's normal at its pitch point.
 
     Axes that no longer mesh (a motion tilted one, on its way to being refused) leave
     nothing to move: FIX.
     """
-    a, b = (world_line(net, net.get1(rel, end)) for end in ("first", "second"))
     try:
-        mesh = mesh_of(a, b, factor_of(kind, float(net.get1(rel, "ratio"))), tolerance_of(net))
+        mesh = relation_mesh(net, rel)
     except MeshError:
         return Constraint("FIX", source=rel)
     return Constraint("TPRP", mesh.normal, mesh.point, source=rel)
@@ -507,8 +515,8 @@ def _map_relation(call: DemonCall) -> None:
             define_kinds(net, codes=(against_code_of(net, net.get1(rel, "first"), net.get1(rel, "second")),))
         elif is_joint(net, rel):  # its kinds are there: the frame is one
             define_kinds(net, codes=(JOINT_CODES[str(net.get1(rel, "joint_kind"))],))
-        elif coupling_kind(net, rel) is not None:
-            define_kinds(net, couplings=(str(coupling_kind(net, rel)),))
+        elif (coupling := coupling_kind(net, rel)) is not None:
+            define_kinds(net, couplings=(coupling,))
         map_relation(net, rel, net)
 
 

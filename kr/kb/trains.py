@@ -20,9 +20,9 @@ import numpy as np
 from frames import Network
 from kr.dof.constraints import Constraint
 from kr.dof.coupled import Link, coupled_motions, driven_motion
-from kr.geometry.gears import COUPLINGS, MeshError, factor_of, mesh_of
+from kr.geometry.gears import COUPLINGS, MeshError
 from kr.geometry.tolerance import Tolerance
-from kr.kb.domain import ancestors, constraint_in_world, coupling_kind, group_members, tolerance_of, world_line
+from kr.kb.domain import ancestors, constraint_in_world, coupling_kind, group_members, relation_mesh, tolerance_of
 
 __all__ = ["train_of", "units_of", "coupled_answer", "driven_twists"]
 
@@ -147,14 +147,11 @@ def _exact_turns(net: Network, units: Sequence[frozenset[str]], twists: np.ndarr
         u = todo.popleft()
         for member in sorted(units[u]):
             for rel in _couplings(net, member):
-                ends = [net.get1(net.get1(rel, end), "of") for end in ("first", "second")]
-                others = [index.get(e) for e in ends]
-                if None in others or index[member] not in others:
+                ends = [index.get(body) for body in net.get(rel, "bodies")]  # a's unit, b's
+                v = ends[1] if ends[0] == u else ends[0]
+                if v is None or v in done:
                     continue
-                v = others[1] if others[0] == u else others[0]
-                if v in done or v is None:
-                    continue
-                exact = _geared_turn(net, rel, twists[u], u == others[0], tol)
+                exact = _geared_turn(net, rel, twists[u], u == ends[0], tol)
                 if exact is not None and float(np.linalg.norm(exact - twists[v])) <= tol.angular * max(
                         1.0, float(np.linalg.norm(twists[v]))):
                     twists[v] = exact
@@ -165,11 +162,8 @@ def _exact_turns(net: Network, units: Sequence[frozenset[str]], twists: np.ndarr
 def _geared_turn(net: Network, rel: str, driving: np.ndarray, driving_is_a: bool, tol: Tolerance
                  ) -> np.ndarray | None:
     """The other end's twist when one end of the gear or belt ``rel`` turns by ``driving`` about its own axis."""
-    kind = coupling_kind(net, rel)
-    lines = [world_line(net, net.get1(rel, end)) for end in ("first", "second")]
-    factor = factor_of(str(kind), float(net.get1(rel, "ratio")))
     try:
-        mesh = mesh_of(lines[0], lines[1], factor, tol)
+        mesh = relation_mesh(net, rel)
     except MeshError:
         return None
     (pa, ua), (pb, ub) = mesh.axes
@@ -180,6 +174,6 @@ def _geared_turn(net: Network, rel: str, driving: np.ndarray, driving_is_a: bool
     if float(np.linalg.norm(w - rate * np.asarray(u_in))) > tol.angular * max(1.0, abs(rate)) or \
             float(np.linalg.norm(driving[3:] - about)) > tol.linear * max(1.0, abs(rate)):
         return None  # not a turn about its own axis: leave the solved twist
-    out = rate * factor if driving_is_a else rate / factor
+    out = rate * mesh.factor if driving_is_a else rate / mesh.factor
     w_out = out * np.asarray(u_out, dtype=np.float64)
     return np.r_[w_out, np.cross(np.asarray(p_out, dtype=np.float64), w_out)]

@@ -33,6 +33,7 @@ import numpy as np
 from kr.errors import UnknownNameError
 from kr.geometry.features import Feature, PlacedFeature, place
 from kr.geometry.formatting import number_text
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.holes import Hole, holes_of
 from kr.geometry.tolerance import Tolerance
 from kr.model.joints import Joint
@@ -157,7 +158,7 @@ class Relation(ValueEq):
             return f"{self.first} attached to {self.second}"
         if self.kind == "joint":
             return f"{self.joint.kind if self.joint is not None else '?'} joint {self.first} {self.second}"
-        if self.kind in ("gear", "belt"):
+        if self.kind in COUPLINGS:
             ratio = "?" if self.ratio is None else number_text(self.ratio)
             return f"{self.kind} {self.first} {self.second} (ratio {ratio})"
         clearance = "" if self.clearance is None else f", clearance {number_text(self.clearance)}"

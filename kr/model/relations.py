@@ -27,12 +27,13 @@ nothing new, and breaking one would leave the other holding.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any, NamedTuple
 
 from kr.errors import Problem
 from kr.geometry.curved import pair_of, surface_text
 from kr.geometry.features import Feature, PlacedFeature, place
-from kr.geometry.gears import Mesh, MeshError, mesh_between, spacing_misses
+from kr.geometry.gears import COUPLINGS, Mesh, MeshError, mesh_between, spacing_misses
 from kr.geometry.relation_check import check_relation, profile_misses
 from kr.geometry.tolerance import Tolerance
 from kr.model.assembly import FIT_KINDS, RELATION_KINDS, AssemblyModel, Relation
@@ -84,7 +85,7 @@ def relation_misses(model: AssemblyModel, relation: Relation) -> list[str]:
     """
     if relation.kind in ("attached", "joint"):
         return []
-    if relation.kind in ("gear", "belt"):
+    if relation.kind in COUPLINGS:
         return coupling_misses(relation, model.placed(relation.first), model.placed(relation.second), model.tolerance)
     return check_relation(relation.kind, model.placed(relation.first), model.placed(relation.second),
                           model.tolerance, relation.pitch, model.clearance_of(relation))
@@ -92,9 +93,9 @@ def relation_misses(model: AssemblyModel, relation: Relation) -> list[str]:
 
 def coupling_misses(relation: Relation, a: PlacedFeature, b: PlacedFeature, tol: Tolerance) -> list[str]:
     """How a gear or belt misses with its axes placed at ``a`` and ``b``: they must mesh at the spacing made."""
+    if relation.ratio is None:
+        raise ValueError(f"expected a {relation.kind} with its ratio, got {relation}")
     try:
-        if relation.ratio is None:
-            raise ValueError(f"expected a {relation.kind} with its ratio, got {relation}")
         now: Mesh | str = mesh_between(a, b, relation.kind, relation.ratio, tol)
     except MeshError as err:
         now = str(err)
@@ -191,7 +192,7 @@ class _RelationReader:
         kept = []
         for rel in relations:
             a, b = rel.objects
-            if rel.kind in ("gear", "belt") and root(a) == root(b):
+            if rel.kind in COUPLINGS and root(a) == root(b):
                 self.reader.problem(rel.mark, f"{rel}: {a} and {b} are attached, one body, which cannot turn "
                                               "about two axes at different rates")
                 continue
@@ -210,7 +211,7 @@ class _RelationReader:
             return self.attached(value, vmark, mark, listed_in)
         if kind == "joint":
             return self.joint(value, vmark, mark, listed_in)
-        if kind in ("gear", "belt"):
+        if kind in COUPLINGS:
             return self.coupling(kind, value, vmark, mark, listed_in)
         fit_kind = pitch = clearance = None
         if kind == "against":
@@ -343,8 +344,7 @@ class _RelationReader:
         except MeshError as err:
             self.reader.problem(vmark, f"{rel}: {err}")
             return None
-        return Relation(kind, a.ref, b.ref, owner=owner, listed_in=listed_in, mark=mark, ratio=ratio,
-                        meshed=(mesh.parallel, mesh.spacing))
+        return replace(rel, meshed=(mesh.parallel, mesh.spacing))
 
     def axis_feature(self, value: Any, mark: Any, role: str) -> Feature | None:
         """A gear's or belt's ``a`` or ``b``: a cylinder (its side) or a feature with an axis."""

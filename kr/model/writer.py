@@ -29,6 +29,7 @@ from numpy.typing import ArrayLike
 
 from kr.geometry.features import Feature, feature_frame
 from kr.geometry.formatting import noise_bound, plain_number, rounded
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.tolerance import DEFAULT, Tolerance
 from kr.geometry.transforms import (
     axis_angle_point_from_transform,
@@ -240,7 +241,7 @@ def _relation(r: Relation, model: AssemblyModel) -> dict[str, Any]:
         return _joint(r)
     if r.kind in ("against", "attached"):
         return {r.kind: [r.first, r.second]}
-    if r.kind in ("gear", "belt"):
+    if r.kind in COUPLINGS:
         # A cylinder's side is written as the cylinder, the short form the format gives it.
         a, b = (ref.partition(".")[0] if model.feature(ref).surface == "cylinder" else ref
                 for ref in (r.first, r.second))

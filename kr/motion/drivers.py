@@ -66,6 +66,7 @@ from kr.dof.twists import constraint_from_twists, exact_basis
 from kr.errors import RefusedError
 from kr.geometry.collision import Solid, penetrations, solid_from_object
 from kr.geometry.formatting import measure_text, number_text, rounded, vector_text
+from kr.geometry.gears import COUPLINGS
 from kr.geometry.tolerance import DEFAULT, ROUNDING, Tolerance
 from kr.geometry.transforms import axis_angle_point_from_transform, invert_transform
 from kr.kb.contact_graph import joined_pairs
@@ -620,7 +621,7 @@ class _Driver:
         pairs = set(self.pending_fits) | joined_pairs(self.net, self.kb.model, bodies)
         for body in bodies:
             for rel in self.kb.relations_of(body):
-                if relation_kind(self.net, rel) in ("fit", "thread", "gear", "belt"):
+                if relation_kind(self.net, rel) in ("fit", "thread", *COUPLINGS):
                     a, b = self.net.get(rel, "bodies")
                     pairs.add(frozenset((a, b)))
         return pairs
